@@ -1,0 +1,11 @@
+# geometry: surfaces, neighbourhoods and the jet fit. Knows nothing of files.
+add_library(surfcap_geometry
+  surface_frame.cc
+  workpiece.cc
+  mesh_sheets.cc
+  point_neighbours.cc
+  jet_fit.cc
+  surface_analysis.cc
+)
+target_include_directories(surfcap_geometry PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(surfcap_geometry PUBLIC Eigen3::Eigen TBB::tbb PRIVATE CGAL::CGAL)

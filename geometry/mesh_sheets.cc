@@ -1,0 +1,194 @@
+#include "geometry/mesh_sheets.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+#include <tuple>
+
+namespace surfcap {
+namespace {
+
+int FindRoot(std::vector<int>& parent, int i) {
+  while (parent[i] != i) {
+    parent[i] = parent[parent[i]];
+    i = parent[i];
+  }
+  return i;
+}
+
+// Angle of the triangle at corner c (0, 1, 2).
+double CornerAngle(const SurfaceSamples& mesh, const std::array<int, 3>& f, int c) {
+  const Eigen::Vector3d& p = mesh.positions_m[f[c]];
+  const Eigen::Vector3d a = mesh.positions_m[f[(c + 1) % 3]] - p;
+  const Eigen::Vector3d b = mesh.positions_m[f[(c + 2) % 3]] - p;
+  return std::atan2(a.cross(b).norm(), a.dot(b));
+}
+
+}  // namespace
+
+void MeshSheetsOptions::Check() const {
+  if (!(sharp_edge_angle_deg > 0 && sharp_edge_angle_deg <= 180)) {
+    throw std::invalid_argument("the sharp-edge angle must be in (0, 180] degrees");
+  }
+  if (!(approach.norm() > 0) || !approach.allFinite()) {
+    throw std::invalid_argument("the approach direction must be a non-zero vector");
+  }
+}
+
+MeshSheets ComputeMeshSheets(const SurfaceSamples& mesh, const MeshSheetsOptions& options) {
+  options.Check();
+  const int nv = mesh.VertexCount();
+  const int nf = static_cast<int>(mesh.faces.size());
+  MeshSheets out;
+
+  std::vector<Eigen::Vector3d> face_normals(nf);
+  std::vector<bool> usable(nf);
+  for (int f = 0; f < nf; ++f) {
+    const auto& t = mesh.faces[f];
+    const Eigen::Vector3d c = (mesh.positions_m[t[1]] - mesh.positions_m[t[0]])
+                                  .cross(mesh.positions_m[t[2]] - mesh.positions_m[t[0]]);
+    const double norm = c.norm();
+    usable[f] = t[0] != t[1] && t[1] != t[2] && t[0] != t[2] && norm > 0 && std::isfinite(norm);
+    face_normals[f] = usable[f] ? Eigen::Vector3d(c / norm) : Eigen::Vector3d::Zero();
+  }
+
+  // Edges as (min vertex, max vertex, face), sorted so that the faces of an edge are adjacent.
+  std::vector<std::tuple<int, int, int>> edges;
+  edges.reserve(3 * static_cast<size_t>(nf));
+  for (int f = 0; f < nf; ++f) {
+    if (!usable[f]) continue;
+    const auto& t = mesh.faces[f];
+    for (int c = 0; c < 3; ++c) {
+      const int a = t[c], b = t[(c + 1) % 3];
+      edges.emplace_back(std::min(a, b), std::max(a, b), f);
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  std::vector<int> parent(nf);
+  std::iota(parent.begin(), parent.end(), 0);
+  const double cos_sharp = std::cos(options.sharp_edge_angle_deg * M_PI / 180.0);
+  for (size_t i = 0; i < edges.size();) {
+    size_t j = i;
+    while (j < edges.size() && std::get<0>(edges[j]) == std::get<0>(edges[i]) &&
+           std::get<1>(edges[j]) == std::get<1>(edges[i])) {
+      ++j;
+    }
+    if (j - i == 2) {
+      const int f = std::get<2>(edges[i]), g = std::get<2>(edges[i + 1]);
+      if (face_normals[f].dot(face_normals[g]) >= cos_sharp) {
+        parent[FindRoot(parent, f)] = FindRoot(parent, g);
+      } else {
+        ++out.sharp_edge_count;
+      }
+    } else if (j - i > 2) {
+      ++out.non_manifold_edge_count;
+    }
+    i = j;
+  }
+  // Sheet ids numbered in order of first face: deterministic.
+  out.face_sheet.assign(nf, -1);
+  std::vector<int> root_id(nf, -1);
+  for (int f = 0; f < nf; ++f) {
+    if (!usable[f]) continue;
+    const int r = FindRoot(parent, f);
+    if (root_id[r] < 0) root_id[r] = out.sheet_count++;
+    out.face_sheet[f] = root_id[r];
+  }
+
+  // Vertex -> faces (CSR).
+  out.vertex_face_offsets.assign(nv + 1, 0);
+  for (int f = 0; f < nf; ++f) {
+    if (!usable[f]) continue;
+    for (int v : mesh.faces[f]) ++out.vertex_face_offsets[v + 1];
+  }
+  for (int v = 0; v < nv; ++v) out.vertex_face_offsets[v + 1] += out.vertex_face_offsets[v];
+  out.vertex_faces.resize(out.vertex_face_offsets[nv]);
+  std::vector<int> fill(out.vertex_face_offsets.begin(), out.vertex_face_offsets.end() - 1);
+  for (int f = 0; f < nf; ++f) {
+    if (!usable[f]) continue;
+    for (int v : mesh.faces[f]) out.vertex_faces[fill[v]++] = f;
+  }
+
+  // Each vertex: angle-weighted normal per incident sheet; keep the sheet facing the approach most.
+  const Eigen::Vector3d approach = options.approach.normalized();
+  out.vertex_sheet.assign(nv, -1);
+  out.vertex_normals.assign(nv, Eigen::Vector3d::Zero());
+  std::vector<std::pair<int, Eigen::Vector3d>> per_sheet;
+  for (int v = 0; v < nv; ++v) {
+    per_sheet.clear();
+    for (int k = out.vertex_face_offsets[v]; k < out.vertex_face_offsets[v + 1]; ++k) {
+      const int f = out.vertex_faces[k];
+      const auto& t = mesh.faces[f];
+      const int corner = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
+      const Eigen::Vector3d weighted = CornerAngle(mesh, t, corner) * face_normals[f];
+      auto it = std::find_if(per_sheet.begin(), per_sheet.end(),
+                             [&](const auto& s) { return s.first == out.face_sheet[f]; });
+      if (it == per_sheet.end()) {
+        per_sheet.emplace_back(out.face_sheet[f], weighted);
+      } else {
+        it->second += weighted;
+      }
+    }
+    double best = -2;
+    for (const auto& [sheet, sum] : per_sheet) {
+      const double norm = sum.norm();
+      if (!(norm > 0)) continue;
+      const double facing = sum.dot(approach) / norm;
+      if (facing > best) {
+        best = facing;
+        out.vertex_sheet[v] = sheet;
+        out.vertex_normals[v] = sum / norm;
+      }
+    }
+  }
+  return out;
+}
+
+std::vector<int> MeshRingNeighbourhood(const SurfaceSamples& mesh, const MeshSheets& sheets, int vertex,
+                                       int min_count, int max_count, RingScratch& scratch) {
+  const int nv = mesh.VertexCount();
+  if (scratch.stamp.size() != static_cast<size_t>(nv)) {
+    scratch.stamp.assign(nv, 0);
+    scratch.current = 0;
+  }
+  if (++scratch.current == 0) {  // wrapped: clear
+    std::fill(scratch.stamp.begin(), scratch.stamp.end(), 0);
+    scratch.current = 1;
+  }
+  const unsigned mark = scratch.current;
+  const int sheet = sheets.vertex_sheet[vertex];
+  std::vector<int> result{vertex};
+  if (sheet < 0) return result;
+  scratch.stamp[vertex] = mark;
+  scratch.ring.assign(1, vertex);
+  while (static_cast<int>(result.size()) < min_count && !scratch.ring.empty()) {
+    scratch.next.clear();
+    for (int w : scratch.ring) {
+      for (int k = sheets.vertex_face_offsets[w]; k < sheets.vertex_face_offsets[w + 1]; ++k) {
+        const int f = sheets.vertex_faces[k];
+        if (sheets.face_sheet[f] != sheet) continue;
+        for (int u : mesh.faces[f]) {
+          if (scratch.stamp[u] != mark) {
+            scratch.stamp[u] = mark;
+            scratch.next.push_back(u);
+          }
+        }
+      }
+    }
+    // Sort the ring by index so that the result does not depend on face order of visits.
+    std::sort(scratch.next.begin(), scratch.next.end());
+    result.insert(result.end(), scratch.next.begin(), scratch.next.end());
+    scratch.ring.swap(scratch.next);
+  }
+  if (static_cast<int>(result.size()) > max_count) {
+    const Eigen::Vector3d& p = mesh.positions_m[vertex];
+    std::stable_sort(result.begin() + 1, result.end(), [&](int a, int b) {
+      return (mesh.positions_m[a] - p).squaredNorm() < (mesh.positions_m[b] - p).squaredNorm();
+    });
+    result.resize(max_count);
+  }
+  return result;
+}
+
+}  // namespace surfcap

@@ -1,0 +1,50 @@
+// Smooth sheets of a triangle mesh and ring neighbourhoods that never cross a sharp edge.
+//
+// A closed CAD block has a free-form top and flat side walls meeting it at a sharp edge. Faces
+// joined across edges whose dihedral angle is below a threshold form a sheet; each vertex is
+// analysed on one sheet (the one of its incident sheets that faces the approach direction most),
+// and its neighbourhood is grown through that sheet's faces only, so the walls never bend the fit
+// of the top.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "geometry/surface_samples.h"
+
+namespace surfcap {
+
+struct MeshSheetsOptions {
+  double sharp_edge_angle_deg = 30;                 ///< Edges whose face normals differ by more are sharp.
+  Eigen::Vector3d approach = Eigen::Vector3d::UnitZ();  ///< Part-frame direction the tool comes from.
+  void Check() const;  ///< Throws std::invalid_argument: angle outside (0, 180], approach zero.
+};
+
+struct MeshSheets {
+  std::vector<int> face_sheet;     ///< #F sheet id per face; -1 for a degenerate (zero-area) face.
+  std::vector<int> vertex_sheet;   ///< #V sheet each vertex is analysed on; -1 if it has no usable face.
+  std::vector<Eigen::Vector3d> vertex_normals;  ///< #V angle-weighted outward normal over that sheet.
+  std::vector<int> vertex_face_offsets;         ///< #V + 1 CSR offsets into vertex_faces.
+  std::vector<int> vertex_faces;                ///< Faces incident to each vertex.
+  int sheet_count = 0;
+  int sharp_edge_count = 0;
+  int non_manifold_edge_count = 0;  ///< Edges shared by more than two faces (treated as sharp).
+};
+
+MeshSheets ComputeMeshSheets(const SurfaceSamples& mesh, const MeshSheetsOptions& options);
+
+/// Per-thread scratch for MeshRingNeighbourhood (a visit stamp per vertex).
+struct RingScratch {
+  std::vector<unsigned> stamp;
+  unsigned current = 0;
+  std::vector<int> ring, next;
+};
+
+/// Vertices around `vertex` on its sheet, grown ring by ring until there are at least
+/// `min_count` (all of the last ring is kept, so the neighbourhood stays isotropic), then cut
+/// by distance to `max_count`. The vertex itself comes first. Fewer than min_count come back when
+/// the sheet is too small.
+std::vector<int> MeshRingNeighbourhood(const SurfaceSamples& mesh, const MeshSheets& sheets, int vertex,
+                                       int min_count, int max_count, RingScratch& scratch);
+
+}  // namespace surfcap

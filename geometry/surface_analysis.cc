@@ -1,0 +1,193 @@
+#include "geometry/surface_analysis.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+
+#include <atomic>
+#include <cmath>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <stdexcept>
+
+#include "geometry/mesh_sheets.h"
+#include "geometry/point_neighbours.h"
+
+namespace surfcap {
+
+const char* SurfaceStatusName(SurfaceStatus s) {
+  switch (s) {
+    case SurfaceStatus::kOk: return "ok";
+    case SurfaceStatus::kNotSelected: return "not_selected";
+    case SurfaceStatus::kTooFewNeighbours: return "too_few_neighbours";
+    case SurfaceStatus::kIllConditioned: return "ill_conditioned";
+    case SurfaceStatus::kNonFiniteInput: return "non_finite_input";
+  }
+  return "unknown";
+}
+
+void SurfaceAnalysisOptions::Check() const {
+  auto fail = [](const std::string& what) { throw std::invalid_argument(what); };
+  if (jet_degree < 2 || jet_degree > 4) fail("jet_degree must be 2, 3 or 4");
+  if (neighbours < JetCoefficientCount(jet_degree)) {
+    fail("neighbours must be at least " + std::to_string(JetCoefficientCount(jet_degree)) +
+         " for a jet of degree " + std::to_string(jet_degree));
+  }
+  if (neighbours > 4096) fail("neighbours must be at most 4096");
+  if (max_neighbours < neighbours) fail("max_neighbours must be at least neighbours");
+  if (!(radius_m >= 0) || !std::isfinite(radius_m)) fail("radius must be >= 0");
+  if (max_radius_points < JetCoefficientCount(jet_degree) || max_radius_points > 4096) {
+    fail("max_radius_points must be between the jet's coefficient count and 4096");
+  }
+  if (!(max_condition > 1)) fail("max_condition must exceed 1");
+  if (!(max_pca_ratio > 0 && max_pca_ratio <= 1)) fail("max_pca_ratio must be in (0, 1]");
+  if (!(cone_half_angle_deg > 0 && cone_half_angle_deg <= 180)) fail("cone half-angle must be in (0, 180]");
+  if (!(approach.norm() > 0) || !approach.allFinite()) fail("approach must be a non-zero vector");
+  if (!viewpoint_m.allFinite()) fail("viewpoint must be finite");
+  if (!(sharp_edge_angle_deg > 0 && sharp_edge_angle_deg <= 180)) fail("sharp-edge angle must be in (0, 180]");
+  if (threads < 0) fail("threads must be >= 0");
+}
+
+namespace {
+
+struct Scratch {
+  RingScratch ring;
+  std::vector<Eigen::Vector3d> points;
+};
+
+}  // namespace
+
+SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnalysisOptions& options,
+                               const ProgressFn& progress) {
+  options.Check();
+  const int nv = samples.VertexCount();
+  const bool has_file_normals = samples.normals.size() == samples.positions_m.size() && !samples.normals.empty();
+  SurfaceAnalysis out;
+  out.points.resize(nv);
+
+  // Non-finite points never enter a search structure (one NaN crashes CGAL's fit).
+  std::vector<int> finite_ids;  // cloud index -> vertex
+  finite_ids.reserve(nv);
+  std::vector<Eigen::Vector3d> finite_points;
+  for (int v = 0; v < nv; ++v) {
+    out.points[v].frame.position_m = samples.positions_m[v];
+    if (samples.positions_m[v].allFinite()) {
+      finite_ids.push_back(v);
+      finite_points.push_back(samples.positions_m[v]);
+    } else {
+      out.points[v].status = SurfaceStatus::kNonFiniteInput;
+    }
+  }
+
+  const Eigen::Vector3d approach = options.approach.normalized();
+  const double cos_cone = std::cos(options.cone_half_angle_deg * M_PI / 180.0);
+  std::optional<MeshSheets> sheets;
+  if (samples.IsMesh()) {
+    MeshSheetsOptions sheet_options;
+    sheet_options.sharp_edge_angle_deg = options.sharp_edge_angle_deg;
+    sheet_options.approach = approach;
+    sheets = ComputeMeshSheets(samples, sheet_options);
+    out.sheet_count = sheets->sheet_count;
+    out.sharp_edge_count = sheets->sharp_edge_count;
+    out.non_manifold_edge_count = sheets->non_manifold_edge_count;
+  }
+  std::unique_ptr<PointIndex> index;
+  if (!finite_points.empty()) {
+    index = std::make_unique<PointIndex>(finite_points);
+    out.median_spacing_m = index->MedianSpacing();
+  }
+  std::vector<int> finite_slot(nv, -1);
+  for (size_t i = 0; i < finite_ids.size(); ++i) finite_slot[finite_ids[i]] = static_cast<int>(i);
+
+  JetFitOptions fit_options;
+  fit_options.jet_degree = options.jet_degree;
+  fit_options.max_condition = options.max_condition;
+
+  tbb::enumerable_thread_specific<Scratch> scratch;
+  std::atomic<long> done{0};
+  std::mutex progress_mutex;
+  const int threads = options.threads > 0 ? options.threads : tbb::info::default_concurrency();
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+
+  auto analyse = [&](int v, Scratch& s) {
+    SurfacePoint& point = out.points[v];
+    if (point.status == SurfaceStatus::kNonFiniteInput) return;
+    // The outward normal known before the fit: the mesh sheet's, the file's, or none.
+    Eigen::Vector3d prior_normal = Eigen::Vector3d::Zero();
+    if (sheets) {
+      if (sheets->vertex_sheet[v] < 0) return;  // isolated vertex: nothing to analyse on
+      prior_normal = sheets->vertex_normals[v];
+    } else if (has_file_normals && samples.normals[v].allFinite() && samples.normals[v].norm() > 0) {
+      prior_normal = samples.normals[v].normalized();
+    }
+    const bool has_prior = prior_normal.squaredNorm() > 0;
+    if (options.selection == Selection::kApproachCone && has_prior && prior_normal.dot(approach) < cos_cone) {
+      return;  // kNotSelected
+    }
+    std::vector<int> ids;
+    const int slot = finite_slot[v];
+    if (options.radius_m > 0) {
+      ids = index->WithinRadius(slot, options.radius_m, options.max_radius_points);
+      for (int& id : ids) id = finite_ids[id];
+    } else if (sheets) {
+      ids = MeshRingNeighbourhood(samples, *sheets, v, options.neighbours, options.max_neighbours, s.ring);
+    } else {
+      ids = index->Nearest(slot, options.neighbours);
+      for (int& id : ids) id = finite_ids[id];
+    }
+    if (sheets && options.radius_m > 0) {
+      // Radius search on a mesh: keep only the vertex's own sheet (no wall leaks in).
+      std::vector<int> kept{ids[0]};
+      for (size_t i = 1; i < ids.size(); ++i) {
+        if (sheets->vertex_sheet[ids[i]] == sheets->vertex_sheet[v]) kept.push_back(ids[i]);
+      }
+      ids.swap(kept);
+    }
+    point.neighbour_count = static_cast<int>(ids.size());
+    s.points.clear();
+    for (int id : ids) s.points.push_back(samples.positions_m[id]);
+
+    Eigen::Vector3d orient = approach;
+    if (has_prior) {
+      orient = prior_normal;
+    } else if (options.use_viewpoint) {
+      orient = options.viewpoint_m - samples.positions_m[v];
+    }
+    const JetFitResult fit = FitJet(s.points, orient, fit_options);
+    point.fit_condition = fit.condition;
+    point.pca_ratio = fit.pca_ratio;
+    switch (fit.status) {
+      case JetFitStatus::kTooFewNeighbours: point.status = SurfaceStatus::kTooFewNeighbours; return;
+      case JetFitStatus::kIllConditioned: point.status = SurfaceStatus::kIllConditioned; return;
+      case JetFitStatus::kNonFinite: point.status = SurfaceStatus::kNonFiniteInput; return;
+      case JetFitStatus::kOk: break;
+    }
+    if (fit.pca_ratio > options.max_pca_ratio) {
+      point.status = SurfaceStatus::kIllConditioned;
+      return;
+    }
+    if (options.selection == Selection::kApproachCone && !has_prior && fit.normal.dot(approach) < cos_cone) {
+      return;  // a cloud point whose fitted normal faces away
+    }
+    point.frame = SurfaceFrameFromMonge(samples.positions_m[v], fit.d1, fit.d2, fit.normal, fit.k1_per_m,
+                                        fit.k2_per_m);
+    point.status = SurfaceStatus::kOk;
+  };
+
+  constexpr int kGrain = 256;
+  tbb::parallel_for(tbb::blocked_range<int>(0, nv, kGrain), [&](const tbb::blocked_range<int>& r) {
+    Scratch& s = scratch.local();
+    for (int v = r.begin(); v != r.end(); ++v) analyse(v, s);
+    const long now = done.fetch_add(r.size()) + r.size();
+    if (progress) {
+      std::lock_guard<std::mutex> lock(progress_mutex);
+      progress(now, nv);
+    }
+  });
+  for (const SurfacePoint& p : out.points) ++out.status_counts[static_cast<int>(p.status)];
+  return out;
+}
+
+}  // namespace surfcap

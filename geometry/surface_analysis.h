@@ -1,0 +1,69 @@
+// Phase A of the paper at every point of a sampled surface: selection of the machinable surface,
+// neighbourhoods, CGAL jet fit, and the full SurfaceFrame (eqs. 8-21, 32, 40, 46) per point.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "geometry/jet_fit.h"
+#include "geometry/surface_frame.h"
+#include "geometry/surface_samples.h"
+
+namespace surfcap {
+
+enum class SurfaceStatus {
+  kOk = 0,
+  kNotSelected,        ///< Outside the analysed surface (normal outside the approach cone).
+  kTooFewNeighbours,   ///< The neighbourhood has fewer points than the jet needs.
+  kIllConditioned,     ///< The fit's condition number, or the neighbourhood's PCA ratio, is too high.
+  kNonFiniteInput,     ///< The point or the fit's result is NaN or infinite.
+};
+constexpr int kSurfaceStatusCount = 5;
+/// Stable snake_case name used in every output ("ok", "not_selected", ...).
+const char* SurfaceStatusName(SurfaceStatus s);
+
+enum class Selection { kApproachCone, kAll };
+
+struct SurfaceAnalysisOptions {
+  int jet_degree = 4;        ///< Jet degree d (2..4): 4 on CAD meshes, 2 on noisy scans.
+  int neighbours = 32;       ///< k: mesh rings grown until at least k points, or k nearest in a cloud.
+  int max_neighbours = 96;   ///< Mesh rings are cut by distance to this many points.
+  double radius_m = 0;       ///< > 0: use every point within this radius instead (clouds and meshes).
+  int max_radius_points = 256;  ///< A radius neighbourhood is evenly subsampled to this many points.
+  double max_condition = 1e12;  ///< Fits with a larger condition number are ill-conditioned.
+  double max_pca_ratio = 0.1;   ///< Neighbourhoods with l3/l2 above this are not a smooth patch.
+  Selection selection = Selection::kApproachCone;
+  double cone_half_angle_deg = 75;  ///< Analysed: outward normal within this angle of `approach`.
+  Eigen::Vector3d approach = Eigen::Vector3d::UnitZ();  ///< Part frame: the side the tool comes from.
+  bool use_viewpoint = false;  ///< Clouds without normals: orient normals towards `viewpoint_m`.
+  Eigen::Vector3d viewpoint_m = Eigen::Vector3d::Zero();
+  double sharp_edge_angle_deg = 30;  ///< Mesh neighbourhoods never cross edges sharper than this.
+  int threads = 0;                   ///< 0: all cores. The result does not depend on it.
+  void Check() const;                ///< Throws std::invalid_argument naming the bad field.
+};
+
+struct SurfacePoint {
+  SurfaceStatus status = SurfaceStatus::kNotSelected;
+  SurfaceFrame frame;              ///< Valid when status == kOk (position and normal always set).
+  double fit_condition = 0;        ///< The jet fit's condition number.
+  double pca_ratio = 0;            ///< l3 / l2 of the neighbourhood.
+  int neighbour_count = 0;
+};
+
+struct SurfaceAnalysis {
+  std::vector<SurfacePoint> points;  ///< One per input vertex, in input order.
+  std::array<int, kSurfaceStatusCount> status_counts{};
+  double median_spacing_m = 0;       ///< Median nearest-neighbour distance of the input.
+  int sheet_count = 0, sharp_edge_count = 0, non_manifold_edge_count = 0;  ///< Meshes only.
+};
+
+/// Called with (points done, points total) from worker threads, serialised; may be empty.
+using ProgressFn = std::function<void(long done, long total)>;
+
+SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnalysisOptions& options,
+                               const ProgressFn& progress = {});
+
+}  // namespace surfcap

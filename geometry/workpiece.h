@@ -1,0 +1,45 @@
+// The reference workpieces WP1 and WP2 (DESIGN.md): closed-form height fields and closed blocks.
+//
+// Block 250 x 250 mm, part frame origin at the centre of the bottom face, x, y in [-125, 125] mm,
+// top z = f(x, y). The closed forms are in millimetres (as DESIGN.md writes them); the functions
+// here take and return SI.
+#pragma once
+
+#include <string>
+
+#include "geometry/surface_frame.h"
+#include "geometry/surface_samples.h"
+
+namespace surfcap {
+
+enum class Workpiece { kWp1, kWp2 };
+
+/// Parses "wp1" / "wp2"; throws std::invalid_argument otherwise.
+Workpiece ParseWorkpiece(const std::string& name);
+std::string WorkpieceName(Workpiece w);
+
+/// f and its partial derivatives up to second order at (x, y), SI (m, dimensionless, 1/m).
+struct HeightDerivatives {
+  double z_m, fx, fy, fxx, fxy, fyy;
+};
+HeightDerivatives WorkpieceHeight(Workpiece w, double x_m, double y_m);
+
+/// The exact surface record of the top surface at (x, y): the ground truth for every test.
+SurfaceFrame WorkpieceSurfaceFrame(Workpiece w, double x_m, double y_m);
+
+constexpr double kWorkpieceHalfWidth_m = 0.125;
+
+struct WorkpieceMeshOptions {
+  double spacing_m = 0.002;  ///< Grid spacing of the top surface (rounded so that it divides 250 mm).
+  bool closed = true;        ///< Add side walls and the bottom (a closed solid), else the top only.
+  void Check() const;        ///< Throws std::invalid_argument if spacing is out of (0.1 mm, 125 mm].
+};
+
+/// The workpiece as a triangle mesh, outward-oriented. The top grid comes first: vertex
+/// i + j * n (i along x, j along y) is at (-125 mm + i h, -125 mm + j h, f).
+SurfaceSamples MakeWorkpieceMesh(Workpiece w, const WorkpieceMeshOptions& options = {});
+
+/// Number of top-grid vertices per side for a requested spacing.
+int WorkpieceGridSide(double spacing_m);
+
+}  // namespace surfcap

@@ -1,0 +1,11 @@
+# kinematics: UR-type arms, analytic IK and the surface-constrained Jacobian. Depends on Eigen only.
+add_library(surfcap_kinematics
+  robot_model.cc
+  forward_kinematics.cc
+  inverse_kinematics.cc
+  tool_pose.cc
+  constrained_jacobian.cc
+  capability.cc
+)
+target_include_directories(surfcap_kinematics PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(surfcap_kinematics PUBLIC Eigen3::Eigen)

@@ -1,0 +1,66 @@
+#include "kinematics/constrained_jacobian.h"
+
+#include <Eigen/LU>
+#include <Eigen/SVD>
+
+namespace surfcap {
+namespace {
+
+template <typename M>
+Eigen::Matrix<double, M::ColsAtCompileTime, M::RowsAtCompileTime> PseudoInverse(const M& m) {
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(m, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  const auto& s = svd.singularValues();
+  const double tol = 1e-12 * std::max(m.rows(), m.cols()) * (s.size() ? s[0] : 0.0);
+  Eigen::VectorXd inv(s.size());
+  for (int i = 0; i < s.size(); ++i) inv[i] = s[i] > tol ? 1 / s[i] : 0;
+  return svd.matrixV() * inv.asDiagonal() * svd.matrixU().transpose();
+}
+
+}  // namespace
+
+StrongJacobians ComputeStrongJacobians(const Matrix6d& J) {
+  const Matrix36d J_T = J.topRows<3>(), J_R = J.bottomRows<3>();
+  const Matrix6d I = Matrix6d::Identity();
+  StrongJacobians s;
+  s.J_T_strong = J_T * (I - PseudoInverse(J_R) * J_R);  // eq. 48
+  s.J_R_strong = J_R * (I - PseudoInverse(J_T) * J_T);  // eq. 49
+  return s;
+}
+
+Matrix6d BlockInverseFromStrongJacobians(const Matrix6d& J) {
+  const StrongJacobians s = ComputeStrongJacobians(J);
+  Matrix6d inv;
+  inv.leftCols<3>() = PseudoInverse(s.J_T_strong);
+  inv.rightCols<3>() = PseudoInverse(s.J_R_strong);
+  return inv;
+}
+
+Matrix63d AugmentedInverseJacobian(const Matrix6d& J, const Matrix32d& S_v_base, const Matrix32d& S_w_base) {
+  // S_v^+ = (S_v^T S_v)^-1 S_v^T; projector P = S_v S_v^+ and S_C = S_w S_v^+.
+  const Eigen::Matrix<double, 2, 3> S_v_pinv =
+      (S_v_base.transpose() * S_v_base).inverse() * S_v_base.transpose();
+  Eigen::Matrix<double, 6, 3> rhs;
+  rhs.topRows<3>() = S_v_base * S_v_pinv;
+  rhs.bottomRows<3>() = S_w_base * S_v_pinv;
+  // J_C# = [J~_T^+ J~_R^+] [P; S_C] = J^-1 [P; S_C] (eq. 50).
+  return J.partialPivLu().solve(rhs);
+}
+
+VelocityEllipse ComputeVelocityEllipse(const Matrix63d& JC, const Eigen::Vector3d& normal_in_base) {
+  Eigen::JacobiSVD<Matrix63d> svd(JC, Eigen::ComputeFullV);
+  VelocityEllipse e;
+  e.sigma1 = svd.singularValues()[0];
+  e.sigma2 = svd.singularValues()[1];
+  e.sigma3 = svd.singularValues()[2];
+  e.minor_axis = svd.matrixV().col(0);
+  e.major_axis = svd.matrixV().col(1);
+  // Canonical signs: minor axis with a non-negative largest component, major = normal x minor.
+  int k;
+  e.minor_axis.cwiseAbs().maxCoeff(&k);
+  if (e.minor_axis[k] < 0) e.minor_axis = -e.minor_axis;
+  const Eigen::Vector3d major = normal_in_base.normalized().cross(e.minor_axis);
+  if (major.dot(e.major_axis) < 0) e.major_axis = -e.major_axis;
+  return e;
+}
+
+}  // namespace surfcap

@@ -1,0 +1,30 @@
+// Forward kinematics and the geometric Jacobian of a RobotModel (standard DH).
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <array>
+
+#include "kinematics/robot_model.h"
+
+namespace surfcap {
+
+using Joints = Eigen::Matrix<double, 6, 1>;   ///< Joint angles q1..q6, rad.
+using Matrix6d = Eigen::Matrix<double, 6, 6>;
+
+struct LinkFrames {
+  std::array<Eigen::Isometry3d, 7> base_from_frame;  ///< DH frames 0..6 (6 = flange), m.
+  Eigen::Isometry3d base_from_tcp;                   ///< Flange composed with the tool, m.
+};
+
+/// Every DH frame and the TCP at joint angles q.
+LinkFrames ForwardKinematics(const RobotModel& robot, const Joints& q);
+
+/// base_from_tcp only.
+Eigen::Isometry3d TcpPose(const RobotModel& robot, const Joints& q);
+
+/// Geometric Jacobian at the TCP, 6x6: rows [J_T; J_R] map qdot (rad/s) to the TCP's linear
+/// velocity (m/s, rows 0-2) and angular velocity (rad/s, rows 3-5), both in base axes.
+Matrix6d GeometricJacobian(const RobotModel& robot, const Joints& q);
+
+}  // namespace surfcap

@@ -1,0 +1,60 @@
+// Closed-form inverse kinematics of UR-type arms (standard DH): all up to 8 solutions of a TCP pose.
+//
+// The derivation follows Hawkins, "Analytic inverse kinematics for the Universal Robots UR-5/UR-10
+// arms" (2013): q1 from the wrist centre p05 = p06 - d6 z6, q5 from z1 . z6, q6 from z1 . x6 and
+// z1 . y6, then a planar two-link problem for q2, q3 and q4 = q234 - q2 - q3.
+//
+// Branches (3 bits, named in outputs as e.g. "left-up-noflip"):
+//   shoulder: left  = q1 = atan2(p05y, p05x) + pi/2 + acos(d4 / r), right = the other root;
+//   elbow:    up    = the elbow lies above the shoulder-wrist line (base +z side), down otherwise;
+//   wrist:    noflip = sin q5 > 0, flip = sin q5 < 0.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "kinematics/forward_kinematics.h"
+
+namespace surfcap {
+
+enum class IkStatus {
+  kOk = 0,
+  kUnreachable,        ///< No solution: the pose is out of reach for this branch.
+  kOutsideJointLimits, ///< A solution exists but some joint has no value within its limits.
+  kShoulderSingular,   ///< Wrist centre (nearly) on the shoulder's cylinder r = |d4|: the two shoulder roots meet.
+  kElbowSingular,      ///< Arm (nearly) stretched or folded: the elbow roots meet.
+  kWristSingular,      ///< sin q5 ~ 0: only q4 + q6 is defined (q6 is set to 0's representative).
+};
+const char* IkStatusName(IkStatus s);
+
+/// A branch index 0..7: bit 0 shoulder (0 left, 1 right), bit 1 elbow (0 up, 1 down), bit 2 wrist (0 noflip, 1 flip).
+using Branch = int;
+constexpr int kBranchCount = 8;
+std::string BranchName(Branch b);
+/// Parses "left-up-noflip" etc.; returns -1 if not a branch name.
+Branch ParseBranch(const std::string& name);
+
+struct IkSolution {
+  Branch branch = 0;
+  Joints q = Joints::Zero();     ///< Within the model's joint limits when status is not kUnreachable.
+  IkStatus status = IkStatus::kUnreachable;
+  double position_error_m = 0;   ///< |FK(q) - target| of the verification.
+  double rotation_error_rad = 0; ///< Angle of FK(q)^-1 target.
+};
+
+struct IkOptions {
+  double singular_tolerance = 1e-9;  ///< Degenerate cases (|sin q5|, elbow, shoulder) below this get a status.
+  double verify_tolerance = 1e-7;    ///< A candidate whose FK misses the pose by more (m or rad) is dropped.
+};
+
+/// All solutions of base_from_tcp, one per branch that exists (ordered by branch index). Each
+/// returned solution has passed forward kinematics within verify_tolerance; singular ones come
+/// with their status and finite joint values.
+std::vector<IkSolution> InverseKinematics(const RobotModel& robot, const Eigen::Isometry3d& base_from_tcp,
+                                          const IkOptions& options = {});
+
+/// Brings every joint into [lower, upper] by multiples of 2 pi, preferring the value nearest to 0.
+/// Returns false (q unchanged for that joint) when no representative fits.
+bool WrapIntoLimits(const RobotModel& robot, Joints& q);
+
+}  // namespace surfcap

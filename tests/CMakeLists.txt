@@ -1,0 +1,22 @@
+include(GoogleTest)
+
+# One test executable per library keeps link time low; each file tests one algorithm.
+add_executable(kinematics_tests
+  kinematics/forward_kinematics_test.cc
+  kinematics/inverse_kinematics_test.cc
+  kinematics/constrained_jacobian_test.cc
+  kinematics/capability_test.cc
+  kinematics/first_principles_test.cc
+)
+target_link_libraries(kinematics_tests PRIVATE surfcap_kinematics surfcap_geometry GTest::gtest_main)
+gtest_discover_tests(kinematics_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(geometry_tests
+  geometry/surface_frame_test.cc
+  geometry/workpiece_test.cc
+  geometry/jet_fit_test.cc
+  geometry/mesh_sheets_test.cc
+  geometry/surface_analysis_test.cc
+)
+target_link_libraries(geometry_tests PRIVATE surfcap_geometry GTest::gtest_main)
+gtest_discover_tests(geometry_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,173 @@
+#include "geometry/surface_analysis.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+
+#include "geometry/workpiece.h"
+#include "test_surfaces.h"
+
+namespace surfcap {
+namespace {
+
+struct Errors {
+  double median_H = 0, p95_H = 0;          // relative to max |H| over the points compared
+  double median_K = 0, p95_K = 0;          // relative to max |K|
+  double median_normal_deg = 0, p95_normal_deg = 0;
+  int compared = 0;
+};
+
+double Percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0;
+  const size_t k = std::min(v.size() - 1, static_cast<size_t>(p * (v.size() - 1)));
+  std::nth_element(v.begin(), v.begin() + k, v.end());
+  return v[k];
+}
+
+// Errors against the closed form on points at least `margin` from the border of [-half, half]^2.
+Errors Compare(const SurfaceSamples& s, const SurfaceAnalysis& a, const test::HeightFn& f, double half,
+               double margin, double scale_m = 1) {
+  std::vector<double> eH, eK, eN, H, K;
+  for (int v = 0; v < s.VertexCount(); ++v) {
+    const Eigen::Vector3d p = s.positions_m[v] / scale_m;
+    if (std::abs(p.x()) > half - margin || std::abs(p.y()) > half - margin) continue;
+    if (a.points[v].status != SurfaceStatus::kOk) continue;
+    const SurfaceFrame exact = test::ExactFrame(f, p.x(), p.y());
+    const SurfaceFrame& got = a.points[v].frame;
+    eH.push_back(std::abs(got.mean_curvature_per_m * scale_m - exact.mean_curvature_per_m));
+    eK.push_back(std::abs(got.gauss_curvature_per_m2 * scale_m * scale_m - exact.gauss_curvature_per_m2));
+    eN.push_back(std::acos(std::min(1.0, got.normal.dot(exact.normal))) * 180 / M_PI);
+    H.push_back(std::abs(exact.mean_curvature_per_m));
+    K.push_back(std::abs(exact.gauss_curvature_per_m2));
+  }
+  Errors e;
+  e.compared = static_cast<int>(eH.size());
+  if (eH.empty()) return e;
+  const double maxH = *std::max_element(H.begin(), H.end()), maxK = *std::max_element(K.begin(), K.end());
+  e.median_H = Percentile(eH, 0.5) / maxH;
+  e.p95_H = Percentile(eH, 0.95) / maxH;
+  e.median_K = Percentile(eK, 0.5) / maxK;
+  e.p95_K = Percentile(eK, 0.95) / maxK;
+  e.median_normal_deg = Percentile(eN, 0.5);
+  e.p95_normal_deg = Percentile(eN, 0.95);
+  return e;
+}
+
+void Report(const std::string& name, const Errors& e) {
+  std::printf("%-34s n=%6d  H med %.2e p95 %.2e | K med %.2e p95 %.2e | normal med %.2e p95 %.2e deg\n",
+              name.c_str(), e.compared, e.median_H, e.p95_H, e.median_K, e.p95_K, e.median_normal_deg,
+              e.p95_normal_deg);
+}
+
+// The bar: WP2 sampled at 1 mm, d = 4: median relative error of H below 1e-4 of max |H|.
+// Measured: see the printed table; bounds are a few times the measured values.
+TEST(SurfaceAnalysis, Wp2At1mmMeetsTheBar) {
+  const test::HeightFn f = test::WorkpieceTop(Workpiece::kWp2);
+  const SurfaceSamples mesh = test::SampleHeightField(f, 0.125, 251, true);
+  const SurfaceAnalysis a = AnalyzeSurface(mesh, {});
+  const Errors e = Compare(mesh, a, f, 0.125, 0.005);
+  Report("wp2 mesh 1 mm d4", e);
+  EXPECT_GT(e.compared, 50000);
+  EXPECT_LT(e.median_H, 1e-4);
+  EXPECT_LT(e.p95_H, 1e-3);
+  EXPECT_LT(e.median_normal_deg, 1e-3);
+}
+
+// Sphere (several radii), cylinder and saddle, meshes and clouds, regular and jittered grids.
+TEST(SurfaceAnalysis, AnalyticSurfacesMeshesAndClouds) {
+  struct Case {
+    std::string name;
+    test::HeightFn f;
+    double half;
+  };
+  const std::vector<Case> cases = {
+      {"sphere r=0.05", test::SphereCap(0.05), 0.02},  {"sphere r=0.2", test::SphereCap(0.2), 0.08},
+      {"sphere r=1", test::SphereCap(1.0), 0.2},       {"cylinder r=0.1", test::Cylinder(0.1), 0.05},
+      {"saddle a=0.1", test::Saddle(0.1), 0.04},       {"wp1", test::WorkpieceTop(Workpiece::kWp1), 0.125},
+  };
+  for (const Case& c : cases) {
+    for (bool mesh : {true, false}) {
+      for (double jitter : {0.0, 0.3}) {
+        const SurfaceSamples s = test::SampleHeightField(c.f, c.half, 81, mesh, jitter);
+        const SurfaceAnalysis a = AnalyzeSurface(s, {});
+        const Errors e = Compare(s, a, c.f, c.half, 0.1 * c.half);
+        Report(c.name + (mesh ? " mesh" : " cloud") + (jitter > 0 ? " jitter" : ""), e);
+        EXPECT_GT(e.compared, 3000) << c.name;
+        // d = 4 on exact samples: the fit error is far below these bounds (see the table).
+        EXPECT_LT(e.median_H, jitter > 0 ? 1e-3 : 1e-4) << c.name;
+        EXPECT_LT(e.p95_H, jitter > 0 ? 1e-2 : 1e-3) << c.name;
+        EXPECT_LT(e.median_normal_deg, 0.01) << c.name;
+      }
+    }
+  }
+}
+
+// The closed block: the top is as accurate as the open surface up to one neighbourhood from the
+// border; the side walls never leak in.
+TEST(SurfaceAnalysis, ClosedBlockMatchesOpenTop) {
+  const test::HeightFn f = test::WorkpieceTop(Workpiece::kWp2);
+  const SurfaceSamples closed = MakeWorkpieceMesh(Workpiece::kWp2, {0.002, true});
+  const SurfaceSamples open = MakeWorkpieceMesh(Workpiece::kWp2, {0.002, false});
+  const SurfaceAnalysis ac = AnalyzeSurface(closed, {});
+  const SurfaceAnalysis ao = AnalyzeSurface(open, {});
+  const int n = WorkpieceGridSide(0.002);
+  for (int v = 0; v < n * n; ++v) {
+    ASSERT_EQ(ac.points[v].status, ao.points[v].status) << v;
+    if (ao.points[v].status != SurfaceStatus::kOk) continue;
+    EXPECT_NEAR(ac.points[v].frame.mean_curvature_per_m, ao.points[v].frame.mean_curvature_per_m, 1e-9);
+  }
+  const Errors e = Compare(closed, ac, f, 0.125, 0.008);
+  Report("wp2 closed block 2 mm", e);
+  EXPECT_LT(e.median_H, 1e-3);
+  // Walls and bottom are not selected (normals outside the 75 deg cone).
+  for (int v = n * n; v < closed.VertexCount(); ++v) {
+    EXPECT_EQ(ac.points[v].status, SurfaceStatus::kNotSelected) << v;
+  }
+  EXPECT_EQ(ac.status_counts[static_cast<int>(SurfaceStatus::kOk)], n * n);
+}
+
+// Translated, rotated and rescaled copies give the same SI curvatures; threads do not matter.
+TEST(SurfaceAnalysis, InvarianceAndDeterminism) {
+  const SurfaceSamples base = MakeWorkpieceMesh(Workpiece::kWp1, {0.005, true});
+  SurfaceAnalysisOptions opt;
+  opt.threads = 1;
+  const SurfaceAnalysis a = AnalyzeSurface(base, opt);
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  SurfaceSamples moved = base;
+  for (Eigen::Vector3d& p : moved.positions_m) p = R * p + Eigen::Vector3d(0.3, -1.2, 2.0);
+  SurfaceAnalysisOptions moved_opt = opt;
+  moved_opt.approach = R * Eigen::Vector3d::UnitZ();
+  const SurfaceAnalysis b = AnalyzeSurface(moved, moved_opt);
+  SurfaceAnalysisOptions two = opt;
+  two.threads = 2;
+  const SurfaceAnalysis c = AnalyzeSurface(base, two);
+  for (int v = 0; v < base.VertexCount(); ++v) {
+    ASSERT_EQ(a.points[v].status, b.points[v].status);
+    ASSERT_EQ(a.points[v].status, c.points[v].status);
+    if (a.points[v].status != SurfaceStatus::kOk) continue;
+    const SurfaceFrame& fa = a.points[v].frame;
+    EXPECT_NEAR(fa.mean_curvature_per_m, b.points[v].frame.mean_curvature_per_m, 1e-6);
+    EXPECT_NEAR(fa.gauss_curvature_per_m2, b.points[v].frame.gauss_curvature_per_m2, 1e-5);
+    EXPECT_GT((R * fa.normal).dot(b.points[v].frame.normal), 1 - 1e-12);
+    // Bit-identical on 2 threads.
+    EXPECT_EQ(fa.mean_curvature_per_m, c.points[v].frame.mean_curvature_per_m);
+    EXPECT_EQ(fa.S_C, c.points[v].frame.S_C);
+  }
+}
+
+TEST(SurfaceAnalysis, StatusesForDegenerateInput) {
+  SurfaceSamples cloud;
+  for (int i = 0; i < 10; ++i) cloud.positions_m.emplace_back(0.001 * i, 0, 0);  // too few for d = 4
+  cloud.positions_m.emplace_back(NAN, 0, 0);
+  const SurfaceAnalysis a = AnalyzeSurface(cloud, {});
+  EXPECT_EQ(a.points.back().status, SurfaceStatus::kNonFiniteInput);
+  for (int v = 0; v < 10; ++v) EXPECT_NE(a.points[v].status, SurfaceStatus::kOk);
+  EXPECT_EQ(a.status_counts[static_cast<int>(SurfaceStatus::kOk)], 0);
+  SurfaceAnalysisOptions bad;
+  bad.neighbours = 5;
+  EXPECT_THROW(AnalyzeSurface(cloud, bad), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace surfcap

@@ -1,0 +1,70 @@
+// Analytic test surfaces with closed-form derivatives, sampled as meshes or clouds (tests only).
+#pragma once
+
+#include <cmath>
+#include <functional>
+#include <random>
+
+#include "geometry/surface_frame.h"
+#include "geometry/surface_samples.h"
+#include "geometry/workpiece.h"
+
+namespace surfcap::test {
+
+/// z = f(x, y) with f and its partials to second order (SI).
+using HeightFn = std::function<HeightDerivatives(double x, double y)>;
+
+inline HeightFn SphereCap(double r) {
+  return [r](double x, double y) {
+    const double f = std::sqrt(r * r - x * x - y * y), f3 = f * f * f;
+    return HeightDerivatives{f, -x / f, -y / f, -(r * r - y * y) / f3, -x * y / f3, -(r * r - x * x) / f3};
+  };
+}
+inline HeightFn Cylinder(double r) {  // axis along y
+  return [r](double x, double) {
+    const double f = std::sqrt(r * r - x * x);
+    return HeightDerivatives{f, -x / f, 0, -r * r / (f * f * f), 0, 0};
+  };
+}
+inline HeightFn Saddle(double a) {
+  return [a](double x, double y) { return HeightDerivatives{(x * x - y * y) / (2 * a), x / a, -y / a, 1 / a, 0, -1 / a}; };
+}
+inline HeightFn WorkpieceTop(Workpiece w) {
+  return [w](double x, double y) { return WorkpieceHeight(w, x, y); };
+}
+inline SurfaceFrame ExactFrame(const HeightFn& f, double x, double y) {
+  const HeightDerivatives h = f(x, y);
+  return SurfaceFrameFromHeightField(x, y, h.z_m, h.fx, h.fy, h.fxx, h.fxy, h.fyy);
+}
+
+/// A grid of n x n points over [-half, half]^2 at spacing 2 half / (n - 1), optionally jittered in
+/// x, y by up to `jitter` spacings; triangulated when `mesh`.
+inline SurfaceSamples SampleHeightField(const HeightFn& f, double half, int n, bool mesh, double jitter = 0,
+                                        unsigned seed = 1) {
+  SurfaceSamples s;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const double h = 2 * half / (n - 1);
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      double x = -half + i * h, y = -half + j * h;
+      if (jitter > 0 && i > 0 && j > 0 && i < n - 1 && j < n - 1) {
+        x += jitter * h * u(rng);
+        y += jitter * h * u(rng);
+      }
+      s.positions_m.emplace_back(x, y, f(x, y).z_m);
+    }
+  }
+  if (mesh) {
+    for (int j = 0; j + 1 < n; ++j) {
+      for (int i = 0; i + 1 < n; ++i) {
+        const int a = i + j * n;
+        s.faces.push_back({a, a + 1, a + 1 + n});
+        s.faces.push_back({a, a + 1 + n, a + n});
+      }
+    }
+  }
+  return s;
+}
+
+}  // namespace surfcap::test
