@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-project(surfcap VERSION 0.1.0 LANGUAGES CXX)
+project(surfcap VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -18,13 +18,15 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CGAL REQUIRED)
 find_package(TBB REQUIRED)
 find_package(assimp REQUIRED)
+# PCL 1.13's config loads VTK 9, whose targets name MPI::MPI_C (Debian): find MPI first.
+find_package(MPI COMPONENTS C QUIET)
 find_package(PCL 1.13 REQUIRED COMPONENTS common io)
 find_package(CLI11 REQUIRED)
 
 add_subdirectory(kinematics)
 add_subdirectory(geometry)
-#add_subdirectory(pipeline)
-#add_subdirectory(tools)
+add_subdirectory(pipeline)
+add_subdirectory(tools)
 
 if(SURFCAP_TESTS)
   enable_testing()

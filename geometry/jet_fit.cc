@@ -4,7 +4,9 @@
 #include <CGAL/Monge_via_jet_fitting.h>
 #include <CGAL/Simple_cartesian.h>
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace surfcap {
@@ -46,6 +48,19 @@ JetFitResult FitJet(const std::vector<Eigen::Vector3d>& points_m, const Eigen::V
       result.status = JetFitStatus::kNonFinite;
       return result;
     }
+  }
+  // Coincident or collinear points make CGAL's preconditioning divide by zero and its SVD crash:
+  // check the spread of the neighbourhood (PCA) first.
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& p : points_m) centroid += p;
+  centroid /= static_cast<double>(points_m.size());
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for (const Eigen::Vector3d& p : points_m) covariance += (p - centroid) * (p - centroid).transpose();
+  const Eigen::Vector3d eigenvalues = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance).eigenvalues();
+  if (!(eigenvalues[2] > 0) || !(eigenvalues[1] > 1e-12 * eigenvalues[2])) {
+    result.status = JetFitStatus::kIllConditioned;
+    result.condition = std::numeric_limits<double>::infinity();
+    return result;
   }
   std::vector<Kernel::Point_3> points;
   points.reserve(points_m.size());

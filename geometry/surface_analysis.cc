@@ -38,6 +38,7 @@ void SurfaceAnalysisOptions::Check() const {
   if (neighbours > 4096) fail("neighbours must be at most 4096");
   if (max_neighbours < neighbours) fail("max_neighbours must be at least neighbours");
   if (!(radius_m >= 0) || !std::isfinite(radius_m)) fail("radius must be >= 0");
+  if (!(radius_in_spacings >= 0) || !std::isfinite(radius_in_spacings)) fail("radius in spacings must be >= 0");
   if (max_radius_points < JetCoefficientCount(jet_degree) || max_radius_points > 4096) {
     fail("max_radius_points must be between the jet's coefficient count and 4096");
   }
@@ -98,6 +99,8 @@ SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnaly
     index = std::make_unique<PointIndex>(finite_points);
     out.median_spacing_m = index->MedianSpacing();
   }
+  out.radius_m = options.radius_m > 0 ? options.radius_m : options.radius_in_spacings * out.median_spacing_m;
+  const double radius_m = out.radius_m;
   std::vector<int> finite_slot(nv, -1);
   for (size_t i = 0; i < finite_ids.size(); ++i) finite_slot[finite_ids[i]] = static_cast<int>(i);
 
@@ -128,8 +131,8 @@ SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnaly
     }
     std::vector<int> ids;
     const int slot = finite_slot[v];
-    if (options.radius_m > 0) {
-      ids = index->WithinRadius(slot, options.radius_m, options.max_radius_points);
+    if (radius_m > 0) {
+      ids = index->WithinRadius(slot, radius_m, options.max_radius_points);
       for (int& id : ids) id = finite_ids[id];
     } else if (sheets) {
       ids = MeshRingNeighbourhood(samples, *sheets, v, options.neighbours, options.max_neighbours, s.ring);
@@ -137,7 +140,7 @@ SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnaly
       ids = index->Nearest(slot, options.neighbours);
       for (int& id : ids) id = finite_ids[id];
     }
-    if (sheets && options.radius_m > 0) {
+    if (sheets && radius_m > 0) {
       // Radius search on a mesh: keep only the vertex's own sheet (no wall leaks in).
       std::vector<int> kept{ids[0]};
       for (size_t i = 1; i < ids.size(); ++i) {

@@ -32,6 +32,7 @@ struct SurfaceAnalysisOptions {
   int neighbours = 32;       ///< k: mesh rings grown until at least k points, or k nearest in a cloud.
   int max_neighbours = 96;   ///< Mesh rings are cut by distance to this many points.
   double radius_m = 0;       ///< > 0: use every point within this radius instead (clouds and meshes).
+  double radius_in_spacings = 0;  ///< > 0 and radius_m == 0: radius = this times the median point spacing.
   int max_radius_points = 256;  ///< A radius neighbourhood is evenly subsampled to this many points.
   double max_condition = 1e12;  ///< Fits with a larger condition number are ill-conditioned.
   double max_pca_ratio = 0.1;   ///< Neighbourhoods with l3/l2 above this are not a smooth patch.
@@ -57,6 +58,7 @@ struct SurfaceAnalysis {
   std::vector<SurfacePoint> points;  ///< One per input vertex, in input order.
   std::array<int, kSurfaceStatusCount> status_counts{};
   double median_spacing_m = 0;       ///< Median nearest-neighbour distance of the input.
+  double radius_m = 0;               ///< The neighbourhood radius used (0: k nearest / mesh rings).
   int sheet_count = 0, sharp_edge_count = 0, non_manifold_edge_count = 0;  ///< Meshes only.
 };
 

@@ -6,6 +6,7 @@ add_library(surfcap_kinematics
   tool_pose.cc
   constrained_jacobian.cc
   capability.cc
+  surface_point_kinematics.cc
 )
 target_include_directories(surfcap_kinematics PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(surfcap_kinematics PUBLIC Eigen3::Eigen)

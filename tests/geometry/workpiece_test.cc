@@ -8,9 +8,9 @@ namespace surfcap {
 namespace {
 
 // Derivatives of the closed forms (exact, through a Taylor type) against central differences of f:
-// h = 1e-4 m gives truncation ~ h^2 f''' ~ 1e-8 relative; tolerance 1e-6.
+// h = 1e-6 m: truncation h^2 f^(4) / 6 ~ 1e-7 (f^(4) up to ~1e5 1/m^3), rounding ~ 1e-16 / h; tolerance 1e-6.
 TEST(Workpiece, DerivativesMatchFiniteDifferences) {
-  const double h = 1e-4;
+  const double h = 1e-6;
   for (Workpiece w : {Workpiece::kWp1, Workpiece::kWp2}) {
     for (double x : {-0.11, -0.03, 0.0, 0.07}) {
       for (double y : {-0.09, 0.0, 0.04, 0.12}) {

@@ -1,0 +1,99 @@
+#include "kinematics/surface_point_kinematics.h"
+
+#include <Eigen/SVD>
+#include <stdexcept>
+
+#include "kinematics/tool_pose.h"
+
+namespace surfcap {
+
+const char* PointStatusName(PointStatus s) {
+  switch (s) {
+    case PointStatus::kOk: return "ok";
+    case PointStatus::kUnreachable: return "unreachable";
+    case PointStatus::kOutsideJointLimits: return "outside_joint_limits";
+    case PointStatus::kSingular: return "singular";
+    case PointStatus::kFitFailed: return "fit_failed";
+    case PointStatus::kNotSelected: return "not_selected";
+  }
+  return "unknown";
+}
+
+void PointKinematicsOptions::Check() const {
+  if (!(roll_reference_in_base.norm() > 0) || !roll_reference_in_base.allFinite()) {
+    throw std::invalid_argument("roll reference must be a non-zero vector");
+  }
+  if (!(singular_threshold >= 0) || !std::isfinite(singular_threshold)) {
+    throw std::invalid_argument("singular threshold must be >= 0");
+  }
+}
+
+namespace {
+
+double SmallestSingularValue(const Matrix6d& J) { return Eigen::JacobiSVD<Matrix6d>(J).singularValues()[5]; }
+
+PointStatus StatusOf(const IkSolution& s) {
+  switch (s.status) {
+    case IkStatus::kOk: return PointStatus::kOk;
+    case IkStatus::kUnreachable: return PointStatus::kUnreachable;
+    case IkStatus::kOutsideJointLimits: return PointStatus::kOutsideJointLimits;
+    default: return PointStatus::kSingular;
+  }
+}
+
+}  // namespace
+
+std::array<PointStatus, kBranchCount> BranchStatuses(const RobotModel& robot, const SurfacePointInBase& point,
+                                                     const PointKinematicsOptions& options) {
+  std::array<PointStatus, kBranchCount> out;
+  out.fill(PointStatus::kUnreachable);
+  const Eigen::Isometry3d pose = ToolPoseAtSurfacePoint(point.position_m, point.normal, options.roll_reference_in_base);
+  for (const IkSolution& s : InverseKinematics(robot, pose)) {
+    PointStatus st = StatusOf(s);
+    if (st == PointStatus::kOk && SmallestSingularValue(GeometricJacobian(robot, s.q)) < options.singular_threshold) {
+      st = PointStatus::kSingular;
+    }
+    out[s.branch] = st;
+  }
+  return out;
+}
+
+PointKinematics AnalyzeSurfacePoint(const RobotModel& robot, const SurfacePointInBase& point, Branch branch,
+                                    const PointKinematicsOptions& options) {
+  PointKinematics k;
+  k.base_from_tcp = ToolPoseAtSurfacePoint(point.position_m, point.normal, options.roll_reference_in_base);
+  const std::vector<IkSolution> solutions = InverseKinematics(robot, k.base_from_tcp);
+  const IkSolution* chosen = nullptr;
+  Matrix6d J_chosen;
+  double best_sigma = -1;
+  PointStatus best_status = PointStatus::kUnreachable;
+  for (const IkSolution& s : solutions) {
+    if (branch >= 0 && s.branch != branch) continue;
+    const Matrix6d J = GeometricJacobian(robot, s.q);
+    const double sigma = SmallestSingularValue(J);
+    PointStatus st = StatusOf(s);
+    if (st == PointStatus::kOk && sigma < options.singular_threshold) st = PointStatus::kSingular;
+    // Prefer ok, then the largest distance to singularity.
+    const bool better = !chosen || (st == PointStatus::kOk && best_status != PointStatus::kOk) ||
+                        ((st == PointStatus::kOk) == (best_status == PointStatus::kOk) && sigma > best_sigma);
+    if (better) {
+      chosen = &s;
+      J_chosen = J;
+      best_sigma = sigma;
+      best_status = st;
+    }
+  }
+  if (!chosen) return k;  // kUnreachable
+  k.branch = chosen->branch;
+  k.q = chosen->q;
+  k.sigma_min_J = best_sigma;
+  k.status = best_status;
+  if (k.status != PointStatus::kOk) return k;
+  k.JC = AugmentedInverseJacobian(J_chosen, point.S_v, point.S_w);
+  k.ellipse = ComputeVelocityEllipse(k.JC, point.normal);
+  k.capability = ComputeCapability(k.JC, k.ellipse, robot.max_speed_rad_s);
+  if (!k.JC.allFinite() || !(k.ellipse.sigma2 > 0)) k.status = PointStatus::kSingular;
+  return k;
+}
+
+}  // namespace surfcap

@@ -1,0 +1,602 @@
+#include "pipeline/analysis_job.h"
+
+#include <tbb/global_control.h>
+#include <tbb/info.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <stdexcept>
+
+#include "pipeline/colormap.h"
+#include "pipeline/errors.h"
+#include "pipeline/file_io.h"
+#include "pipeline/glyphs.h"
+#include "pipeline/ply_writer.h"
+#include "pipeline/progress.h"
+#include "pipeline/text_format.h"
+
+#ifndef SURFCAP_VERSION
+#define SURFCAP_VERSION "dev"
+#endif
+
+namespace surfcap {
+
+void GlyphOptions::Check() const {
+  if (!(spacing_m >= 0) || !(surface_scale >= 0) || !(velocity_scale >= 0) || !std::isfinite(spacing_m) ||
+      !std::isfinite(surface_scale) || !std::isfinite(velocity_scale)) {
+    throw std::invalid_argument("glyph spacing and scales must be >= 0 (0 = automatic)");
+  }
+  if (!(width_fraction > 0 && width_fraction < 1)) throw std::invalid_argument("glyph width fraction must be in (0, 1)");
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double Seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
+
+std::string BaseName(const std::string& path) {
+  const size_t slash = path.find_last_of('/');
+  std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+  const size_t dot = name.find_last_of('.');
+  if (dot != std::string::npos && dot > 0) name = name.substr(0, dot);
+  return name.empty() ? "surface" : name;
+}
+
+struct Stats {
+  double min = 0, median = 0, max = 0;
+  int count = 0;
+};
+Stats StatsOf(std::vector<double> v) {
+  Stats s;
+  s.count = static_cast<int>(v.size());
+  if (v.empty()) return s;
+  std::sort(v.begin(), v.end());
+  s.min = v.front();
+  s.max = v.back();
+  s.median = v[v.size() / 2];
+  return s;
+}
+std::string StatsJson(const Stats& s) {
+  return "{\"count\": " + std::to_string(s.count) + ", \"min\": " + JsonNumber(s.count ? s.min : NAN) +
+         ", \"median\": " + JsonNumber(s.count ? s.median : NAN) + ", \"max\": " + JsonNumber(s.count ? s.max : NAN) + "}";
+}
+
+// Per point, in base axes, the result of Phase B.
+struct PointResult {
+  PointStatus status = PointStatus::kNotSelected;
+  PointKinematics kin;
+  Eigen::Vector3d position_in_base_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d normal_in_base = Eigen::Vector3d::UnitZ();
+};
+
+PointStatus FromSurface(SurfaceStatus s) {
+  return s == SurfaceStatus::kNotSelected ? PointStatus::kNotSelected : PointStatus::kFitFailed;
+}
+
+// A coloured copy of the input (mesh or cloud) for one scalar.
+PlyMesh ScalarMesh(const SurfaceSamples& samples, const SurfaceAnalysis& analysis, double metres_per_unit,
+                   const std::vector<double>& value, const std::vector<bool>& ok, ColourMap map,
+                   const std::array<double, 2>& range, const std::vector<std::string>& comments) {
+  PlyMesh m;
+  const int n = samples.VertexCount();
+  m.positions.reserve(n);
+  for (int v = 0; v < n; ++v) {
+    m.positions.push_back((samples.positions_m[v] / metres_per_unit).cast<float>());
+    Eigen::Vector3d normal = analysis.points[v].frame.normal;
+    if (!normal.allFinite() || !(normal.norm() > 0)) normal = Eigen::Vector3d::UnitZ();
+    m.normals.push_back(normal.cast<float>());
+    if (ok[v]) {
+      m.colours.push_back(MapColour(map, (value[v] - range[0]) / (range[1] - range[0])));
+      m.quality.push_back(static_cast<float>(value[v]));
+    } else {
+      m.colours.push_back(kNeutralGrey);
+      m.quality.push_back(0.0f);
+    }
+  }
+  m.faces = samples.faces;
+  m.comments = comments;
+  return m;
+}
+
+}  // namespace
+
+JobResult RunJob(const JobOptions& options) {
+  const auto t_start = Clock::now();
+  try {
+    options.surface.Check();
+    options.glyphs.Check();
+    if (options.robot.enabled) {
+      options.robot.robot.Check();
+      options.robot.point.Check();
+    }
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(e.what());
+  }
+  JobResult result;
+  const std::string name = options.name.empty() ? BaseName(options.input) : options.name;
+  const std::string prefix = (options.output_dir.empty() ? std::string(".") : options.output_dir) + "/" + name;
+  std::map<std::string, double> stage_seconds;
+
+  // 1. Load.
+  auto t = Clock::now();
+  LoadedSurface loaded = LoadSurface(options.input, options.unit);
+  stage_seconds["load"] = Seconds(t);
+  result.warnings = loaded.warnings;
+  const SurfaceSamples& samples = loaded.samples;
+  const double metres_per_unit = MetresPerUnit(options.unit);
+  const int n = samples.VertexCount();
+  result.points = n;
+
+  // 2. Phase A.
+  t = Clock::now();
+  SurfaceAnalysis analysis;
+  {
+    Progress progress("fitting", options.quiet);
+    analysis = AnalyzeSurface(samples, options.surface, [&](long done, long total) { progress.Update(done, total); });
+  }
+  stage_seconds["surface"] = Seconds(t);
+  result.surface_counts = analysis.status_counts;
+  const int ok_surface = analysis.status_counts[static_cast<int>(SurfaceStatus::kOk)];
+  if (ok_surface == 0) {
+    const int selected = n - analysis.status_counts[static_cast<int>(SurfaceStatus::kNotSelected)];
+    if (selected == 0) {
+      throw InputError(options.input, "no point faces the approach direction (within " +
+                                          std::to_string(static_cast<int>(options.surface.cone_half_angle_deg)) +
+                                          " deg); try --select all or another --approach");
+    }
+    throw InputError(options.input, "no point could be fitted (" + std::to_string(selected) +
+                                        " selected; too few neighbours or degenerate geometry)");
+  }
+
+  // Bounding box (part frame, m): for the placement and the glyph spacing.
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
+  for (const Eigen::Vector3d& p : samples.positions_m) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+
+  // 3. Phase B.
+  std::vector<PointResult> points;
+  Eigen::Isometry3d base_from_part = options.robot.base_from_part;
+  Branch global_branch = -1;
+  std::array<int, kBranchCount> branch_reach{};
+  if (options.robot.enabled) {
+    t = Clock::now();
+    const RobotJobOptions& ro = options.robot;
+    if (ro.place_by_bottom_centre) {
+      base_from_part = Eigen::Isometry3d::Identity();
+      base_from_part.linear() = ro.base_from_part_rotation;
+      const Eigen::Vector3d bottom_centre_in_part(0.5 * (lo.x() + hi.x()), 0.5 * (lo.y() + hi.y()), lo.z());
+      base_from_part.translation() = ro.bottom_centre_in_base_m - ro.base_from_part_rotation * bottom_centre_in_part;
+    }
+    const Eigen::Matrix3d R = base_from_part.linear();
+    points.resize(n);
+    std::vector<SurfacePointInBase> in_base(n);
+    for (int v = 0; v < n; ++v) {
+      const SurfacePoint& sp = analysis.points[v];
+      points[v].status = FromSurface(sp.status);
+      if (sp.status != SurfaceStatus::kOk) continue;
+      in_base[v].position_m = base_from_part * sp.frame.position_m;
+      in_base[v].normal = R * sp.frame.normal;
+      in_base[v].S_v = R * sp.frame.S_v;
+      in_base[v].S_w = R * sp.frame.S_w;
+      points[v].position_in_base_m = in_base[v].position_m;
+      points[v].normal_in_base = in_base[v].normal;
+    }
+    const int threads = options.surface.threads > 0 ? options.surface.threads : tbb::info::default_concurrency();
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    if (ro.branch_policy == RobotJobOptions::BranchPolicy::kNamed) {
+      global_branch = ro.named_branch;
+    } else if (ro.branch_policy == RobotJobOptions::BranchPolicy::kMostReached) {
+      std::vector<std::array<PointStatus, kBranchCount>> statuses(n);
+      Progress progress("branches", options.quiet);
+      std::atomic<long> done{0};
+      std::mutex m;
+      tbb::parallel_for(tbb::blocked_range<int>(0, n, 512), [&](const tbb::blocked_range<int>& r) {
+        for (int v = r.begin(); v != r.end(); ++v) {
+          if (points[v].status == PointStatus::kNotSelected || points[v].status == PointStatus::kFitFailed) continue;
+          statuses[v] = BranchStatuses(ro.robot, in_base[v], ro.point);
+        }
+        const long now = done.fetch_add(r.size()) + r.size();
+        std::lock_guard<std::mutex> lock(m);
+        progress.Update(now, n);
+      });
+      for (int v = 0; v < n; ++v) {
+        if (points[v].status == PointStatus::kNotSelected || points[v].status == PointStatus::kFitFailed) continue;
+        for (int b = 0; b < kBranchCount; ++b) branch_reach[b] += statuses[v][b] == PointStatus::kOk;
+      }
+      global_branch = static_cast<Branch>(std::max_element(branch_reach.begin(), branch_reach.end()) - branch_reach.begin());
+    }
+    {
+      Progress progress("kinematics", options.quiet);
+      std::atomic<long> done{0};
+      std::mutex m;
+      tbb::parallel_for(tbb::blocked_range<int>(0, n, 512), [&](const tbb::blocked_range<int>& r) {
+        for (int v = r.begin(); v != r.end(); ++v) {
+          if (points[v].status == PointStatus::kNotSelected || points[v].status == PointStatus::kFitFailed) continue;
+          points[v].kin = AnalyzeSurfacePoint(ro.robot, in_base[v], global_branch, ro.point);
+          points[v].status = points[v].kin.status;
+        }
+        const long now = done.fetch_add(r.size()) + r.size();
+        std::lock_guard<std::mutex> lock(m);
+        progress.Update(now, n);
+      });
+    }
+    for (const PointResult& p : points) ++result.point_counts[static_cast<int>(p.status)];
+    stage_seconds["kinematics"] = Seconds(t);
+  }
+
+  // 4. Outputs, built in memory, then written atomically.
+  t = Clock::now();
+  std::vector<std::pair<std::string, std::string>> files;
+  const std::string unit = LengthUnitName(options.unit);
+  std::vector<bool> surface_ok(n);
+  for (int v = 0; v < n; ++v) surface_ok[v] = analysis.points[v].status == SurfaceStatus::kOk;
+  std::vector<double> H(n, 0), K(n, 0), ok_H, ok_K, ok_k1, ok_k2;
+  for (int v = 0; v < n; ++v) {
+    if (!surface_ok[v]) continue;
+    H[v] = analysis.points[v].frame.mean_curvature_per_m;
+    K[v] = analysis.points[v].frame.gauss_curvature_per_m2;
+    ok_H.push_back(H[v]);
+    ok_K.push_back(K[v]);
+    ok_k1.push_back(analysis.points[v].frame.k1_per_m);
+    ok_k2.push_back(analysis.points[v].frame.k2_per_m);
+  }
+  const std::string convention =
+      "curvature sign: H > 0 where the surface curves towards the outward normal (a valley), H < 0 on a bump";
+  {
+    const auto range = RobustRange(ColourMap::kCoolWarm, ok_H);
+    files.emplace_back(prefix + "_curvature.ply",
+                       EncodePly(ScalarMesh(samples, analysis, metres_per_unit, H, surface_ok, ColourMap::kCoolWarm, range,
+                                            {"surfcap " SURFCAP_VERSION ": mean curvature H",
+                                             "quality = H in 1/m; positions in " + unit + " (input frame)",
+                                             "colour map coolwarm, range [" + JsonNumber(range[0]) + ", " +
+                                                 JsonNumber(range[1]) + "] 1/m (98th percentile of |H|, clipped)",
+                                             convention, "grey = not analysed (see NAME_points.csv status)"})));
+    const auto krange = RobustRange(ColourMap::kCoolWarm, ok_K);
+    files.emplace_back(prefix + "_gauss.ply",
+                       EncodePly(ScalarMesh(samples, analysis, metres_per_unit, K, surface_ok, ColourMap::kCoolWarm, krange,
+                                            {"surfcap " SURFCAP_VERSION ": Gauss curvature K",
+                                             "quality = K in 1/m^2; positions in " + unit + " (input frame)",
+                                             "colour map coolwarm, range [" + JsonNumber(krange[0]) + ", " +
+                                                 JsonNumber(krange[1]) + "] 1/m^2 (98th percentile of |K|, clipped)",
+                                             "grey = not analysed"})));
+  }
+
+  // Glyph placement (shared by every glyph file so that they overlay).
+  const Eigen::Vector3d extent = hi - lo;
+  const double spacing_m = options.glyphs.spacing_m > 0 ? options.glyphs.spacing_m : extent.maxCoeff() / 20;
+  const double width_m = options.glyphs.width_fraction * spacing_m;
+  const double lift_m = 0.5 * width_m;
+  const std::vector<int> glyph_points = EvenlySpacedSubset(samples.positions_m, surface_ok, spacing_m);
+  double surface_scale = options.glyphs.surface_scale;
+  if (surface_scale == 0) {
+    std::vector<double> k;
+    for (int v : glyph_points) {
+      const auto& f = analysis.points[v].frame;
+      k.push_back(std::max(std::abs(f.k1_per_m), std::abs(f.k2_per_m)));
+    }
+    const double median_k = StatsOf(k).median;
+    surface_scale = median_k > 0 ? 0.35 * spacing_m / median_k : 1e-3;
+  }
+  {
+    PlyMesh glyphs;
+    glyphs.comments = {"surfcap " SURFCAP_VERSION ": surface velocity ellipses (paper Figs. 5-7)",
+                       "omega = S_C v for unit tangent v: semi-axes |k2| along d1 and |k1| along d2",
+                       "scale " + JsonNumber(surface_scale) + " m per 1/m; positions in " + unit};
+    for (int v : glyph_points) {
+      const SurfaceFrame& f = analysis.points[v].frame;
+      // S_C v for v = cos t d1 + sin t d2 is -k1 cos t d2 + k2 sin t d1: an ellipse in the tangent plane.
+      const Eigen::Vector3d a = -f.k1_per_m * f.d2 * surface_scale, b = f.k2_per_m * f.d1 * surface_scale;
+      AddEllipseRibbon(glyphs, f.position_m / metres_per_unit, a / metres_per_unit, b / metres_per_unit, f.normal,
+                       width_m / metres_per_unit, lift_m / metres_per_unit, {20, 20, 20, 255});
+    }
+    files.emplace_back(prefix + "_surface_ellipses.ply", EncodePly(glyphs));
+  }
+
+  std::vector<double> cap(n, 0), feed(n, 0), ok_cap, ok_feed_min, ok_feed_max, ok_sigma, ok_minor, ok_major;
+  std::vector<bool> robot_ok(n, false);
+  double velocity_scale = options.glyphs.velocity_scale;
+  double worst_verification = 0;
+  if (options.robot.enabled) {
+    for (int v = 0; v < n; ++v) {
+      if (points[v].status != PointStatus::kOk) continue;
+      robot_ok[v] = true;
+      const Capability& c = points[v].kin.capability;
+      cap[v] = c.capability_m_s;
+      feed[v] = c.feed_min_m_s;
+      ok_cap.push_back(c.capability_m_s);
+      ok_feed_min.push_back(c.feed_min_m_s);
+      ok_feed_max.push_back(c.feed_max_m_s);
+      ok_sigma.push_back(points[v].kin.sigma_min_J);
+      ok_minor.push_back(c.minor_m_s);
+      ok_major.push_back(c.major_m_s);
+    }
+    const auto crange = RobustRange(ColourMap::kViridis, ok_cap);
+    files.emplace_back(prefix + "_velocity.ply",
+                       EncodePly(ScalarMesh(samples, analysis, metres_per_unit, cap, robot_ok, ColourMap::kViridis, crange,
+                                            {"surfcap " SURFCAP_VERSION ": velocity capability (paper Fig. 10)",
+                                             "quality = mean semi-axis of the J_C# ellipse, m/s per rad/s of joint-speed 2-norm",
+                                             "colour map viridis (yellow = high), range [" + JsonNumber(crange[0]) + ", " +
+                                                 JsonNumber(crange[1]) + "] (2nd-98th percentile)",
+                                             "robot " + options.robot.robot.name + "; grey = not ok (see status)"})));
+    const auto frange = RobustRange(ColourMap::kViridis, ok_feed_min);
+    files.emplace_back(prefix + "_feed.ply",
+                       EncodePly(ScalarMesh(samples, analysis, metres_per_unit, feed, robot_ok, ColourMap::kViridis, frange,
+                                            {"surfcap " SURFCAP_VERSION ": feed safe in every tangent direction",
+                                             "quality = min over directions u of 1/||W^-1 J_C# u||_inf, m/s, W = joint speed limits",
+                                             "colour map viridis (yellow = high), range [" + JsonNumber(frange[0]) + ", " +
+                                                 JsonNumber(frange[1]) + "] m/s (2nd-98th percentile)",
+                                             "robot " + options.robot.robot.name + "; grey = not ok (see status)"})));
+    const std::vector<int> vel_points = EvenlySpacedSubset(samples.positions_m, robot_ok, spacing_m);
+    if (velocity_scale == 0) {
+      std::vector<double> major;
+      for (int v : vel_points) major.push_back(points[v].kin.capability.major_m_s);
+      const double median_major = StatsOf(major).median;
+      velocity_scale = median_major > 0 ? 0.4 * spacing_m / median_major : 0.05;
+    }
+    const Eigen::Matrix3d part_from_base = base_from_part.linear().transpose();
+    PlyMesh ellipses, verification;
+    ellipses.comments = {"surfcap " SURFCAP_VERSION ": manipulability ellipses of J_C# (paper Figs. 8-9)",
+                         "semi-axes 1/sigma_i (m/s per rad/s) times scale " + JsonNumber(velocity_scale) +
+                             " m per (m/s); positions in " + unit};
+    verification.comments = {"surfcap " SURFCAP_VERSION ": verification vectors of eq. 68 (paper Fig. 11)",
+                             "8 directions per ellipse, length 1/||J_C# u|| times scale " + JsonNumber(velocity_scale) +
+                                 "; they end on the ellipses"};
+    for (int v : vel_points) {
+      const PointKinematics& k = points[v].kin;
+      const SurfaceFrame& f = analysis.points[v].frame;
+      const Eigen::Vector3d minor = part_from_base * k.ellipse.minor_axis, major = part_from_base * k.ellipse.major_axis;
+      const Eigen::Vector3d a = minor * k.ellipse.minor_m_s() * velocity_scale;
+      const Eigen::Vector3d b = major * k.ellipse.major_m_s() * velocity_scale;
+      const Eigen::Vector3d c = f.position_m / metres_per_unit;
+      AddEllipseRibbon(ellipses, c, a / metres_per_unit, b / metres_per_unit, f.normal, width_m / metres_per_unit,
+                       lift_m / metres_per_unit, {20, 20, 20, 255});
+      for (int j = 0; j < 8; ++j) {
+        const double phi = j * M_PI / 4;
+        const Eigen::Vector3d u_base = std::cos(phi) * k.ellipse.major_axis + std::sin(phi) * k.ellipse.minor_axis;
+        const double speed = SpeedAlongDirection(k.JC, u_base);  // eq. 68
+        // Distance of the tip from the ellipse, relative: (x/a)^2 + (y/b)^2 - 1 with x, y in the axes.
+        const double x = speed * std::cos(phi) / k.ellipse.major_m_s(), y = speed * std::sin(phi) / k.ellipse.minor_m_s();
+        worst_verification = std::max(worst_verification, std::abs(x * x + y * y - 1));
+        const Eigen::Vector3d tip = c + (part_from_base * u_base) * speed * velocity_scale / metres_per_unit;
+        AddSegmentRibbon(verification, c, tip, f.normal, 0.5 * width_m / metres_per_unit, 2 * lift_m / metres_per_unit,
+                         {255, 160, 200, 255});
+      }
+    }
+    files.emplace_back(prefix + "_velocity_ellipses.ply", EncodePly(ellipses));
+    files.emplace_back(prefix + "_verification.ply", EncodePly(verification));
+  }
+
+  // The per-point table.
+  if (options.write_table) {
+    std::string csv;
+    csv.reserve(static_cast<size_t>(n) * (options.robot.enabled ? 900 : 600));
+    csv += "vertex,status,surface_status,k1,k2,H,K,part_x_m,part_y_m,part_z_m,part_nx,part_ny,part_nz,"
+           "part_d1x,part_d1y,part_d1z,part_d2x,part_d2y,part_d2z,"
+           "r_u_x,r_u_y,r_u_z,r_v_x,r_v_y,r_v_z,r_uu_x_per_m,r_uu_y_per_m,r_uu_z_per_m,r_uv_x_per_m,r_uv_y_per_m,"
+           "r_uv_z_per_m,r_vv_x_per_m,r_vv_y_per_m,r_vv_z_per_m,E,F,G,L_per_m,M_per_m,N_per_m,"
+           "W00_per_m,W01_per_m,W10_per_m,W11_per_m,Sv00,Sv01,Sv10,Sv11,Sv20,Sv21,"
+           "Svp00,Svp01,Svp02,Svp10,Svp11,Svp12,Sw00_per_m,Sw01_per_m,Sw10_per_m,Sw11_per_m,Sw20_per_m,Sw21_per_m,"
+           "SC00_per_m,SC01_per_m,SC02_per_m,SC10_per_m,SC11_per_m,SC12_per_m,SC20_per_m,SC21_per_m,SC22_per_m,"
+           "fit_condition,pca_ratio,neighbours";
+    if (options.robot.enabled) {
+      csv += ",px,py,pz,nx,ny,nz,q1,q2,q3,q4,q5,q6,branch";
+      for (int i = 0; i < 6; ++i) {
+        for (int j = 0; j < 3; ++j) csv += ",jc_" + std::to_string(i) + std::to_string(j);
+      }
+      csv += ",sigma1,sigma2,major_x,major_y,major_z,minor_x,minor_y,minor_z,capability,minor_m_s,major_m_s,"
+             "feed_min,feed_max,feed_max_x,feed_max_y,feed_max_z,sigma_min_J";
+    }
+    csv += '\n';
+    auto put = [&csv](double v) {
+      csv += ',';
+      AppendNumber(csv, v);
+    };
+    auto put3 = [&](const Eigen::Vector3d& v) {
+      for (int k = 0; k < 3; ++k) put(v[k]);
+    };
+    for (int v = 0; v < n; ++v) {
+      const SurfacePoint& sp = analysis.points[v];
+      AppendNumber(csv, static_cast<long>(v));
+      csv += ',';
+      csv += options.robot.enabled ? PointStatusName(points[v].status)
+                                   : (sp.status == SurfaceStatus::kOk ? "ok" : FromSurface(sp.status) == PointStatus::kNotSelected ? "not_selected" : "fit_failed");
+      csv += ',';
+      csv += SurfaceStatusName(sp.status);
+      const bool ok = sp.status == SurfaceStatus::kOk;
+      const SurfaceFrame& f = sp.frame;
+      const double nan = NAN;
+      put(ok ? f.k1_per_m : nan);
+      put(ok ? f.k2_per_m : nan);
+      put(ok ? f.mean_curvature_per_m : nan);
+      put(ok ? f.gauss_curvature_per_m2 : nan);
+      put3(f.position_m);
+      if (ok) {
+        put3(f.normal);
+        put3(f.d1);
+        put3(f.d2);
+        put3(f.r_u);
+        put3(f.r_v);
+        put3(f.r_uu);
+        put3(f.r_uv);
+        put3(f.r_vv);
+        for (double x : {f.E, f.F, f.G, f.L, f.M, f.N}) put(x);
+        for (int i = 0; i < 2; ++i) {
+          for (int j = 0; j < 2; ++j) put(f.weingarten(i, j));
+        }
+        for (int i = 0; i < 3; ++i) {
+          for (int j = 0; j < 2; ++j) put(f.S_v(i, j));
+        }
+        for (int i = 0; i < 2; ++i) {
+          for (int j = 0; j < 3; ++j) put(f.S_v_pinv(i, j));
+        }
+        for (int i = 0; i < 3; ++i) {
+          for (int j = 0; j < 2; ++j) put(f.S_w(i, j));
+        }
+        for (int i = 0; i < 3; ++i) {
+          for (int j = 0; j < 3; ++j) put(f.S_C(i, j));
+        }
+      } else {
+        csv.append(3 * 8 + 6 + 4 + 6 + 6 + 6 + 9, ',');
+      }
+      put(sp.fit_condition);
+      put(sp.pca_ratio);
+      csv += ',';
+      AppendNumber(csv, static_cast<long>(sp.neighbour_count));
+      if (options.robot.enabled) {
+        const PointResult& pr = points[v];
+        const PointKinematics& k = pr.kin;
+        const bool has_pose = ok;
+        if (has_pose) {
+          put3(pr.position_in_base_m);
+          put3(pr.normal_in_base);
+        } else {
+          csv.append(6, ',');
+        }
+        if (k.branch >= 0) {
+          for (int i = 0; i < 6; ++i) put(k.q[i]);
+          csv += ',';
+          csv += BranchName(k.branch);
+        } else {
+          csv.append(7, ',');
+        }
+        if (pr.status == PointStatus::kOk) {
+          for (int i = 0; i < 6; ++i) {
+            for (int j = 0; j < 3; ++j) put(k.JC(i, j));
+          }
+          put(k.ellipse.sigma1);
+          put(k.ellipse.sigma2);
+          put3(k.ellipse.major_axis);
+          put3(k.ellipse.minor_axis);
+          const Capability& c = k.capability;
+          for (double x : {c.capability_m_s, c.minor_m_s, c.major_m_s, c.feed_min_m_s, c.feed_max_m_s}) put(x);
+          put3(c.feed_max_direction);
+          put(k.sigma_min_J);
+        } else {
+          csv.append(18 + 2 + 6 + 5 + 3, ',');
+          if (k.branch >= 0) {
+            put(k.sigma_min_J);
+          } else {
+            csv += ',';
+          }
+        }
+      }
+      csv += '\n';
+    }
+    files.emplace_back(prefix + "_points.csv", std::move(csv));
+  }
+  stage_seconds["encode"] = Seconds(t);
+
+  // The summary.
+  const auto surface_stats = [&](const char* key, const std::vector<double>& v) {
+    return std::string("    ") + JsonString(key) + ": " + StatsJson(StatsOf(v));
+  };
+  std::string json = "{\n";
+  json += "  \"surfcap_version\": " + JsonString(SURFCAP_VERSION) + ",\n";
+  json += "  \"command_line\": " + JsonString(options.command_line) + ",\n";
+  json += "  \"input\": {\"file\": " + JsonString(options.input) + ", \"format\": " +
+          JsonString(InputFormatName(loaded.info.format)) + ", \"unit\": " + JsonString(unit) +
+          ", \"points\": " + std::to_string(n) + ", \"faces\": " + std::to_string(samples.faces.size()) +
+          ", \"median_spacing_m\": " + JsonNumber(analysis.median_spacing_m) + ", \"sheets\": " +
+          std::to_string(analysis.sheet_count) + ", \"sharp_edges\": " + std::to_string(analysis.sharp_edge_count) +
+          ", \"non_manifold_edges\": " + std::to_string(analysis.non_manifold_edge_count) + "},\n";
+  const SurfaceAnalysisOptions& so = options.surface;
+  json += "  \"surface_options\": {\"jet_degree\": " + std::to_string(so.jet_degree) + ", \"neighbours\": " +
+          std::to_string(so.neighbours) + ", \"radius_m\": " + JsonNumber(so.radius_m) + ", \"selection\": " +
+          JsonString(so.selection == Selection::kAll ? "all" : "cone") + ", \"cone_half_angle_deg\": " +
+          JsonNumber(so.cone_half_angle_deg) + ", \"approach\": [" + JsonNumber(so.approach.x()) + ", " +
+          JsonNumber(so.approach.y()) + ", " + JsonNumber(so.approach.z()) + "], \"sharp_edge_angle_deg\": " +
+          JsonNumber(so.sharp_edge_angle_deg) + ", \"max_condition\": " + JsonNumber(so.max_condition) +
+          ", \"max_pca_ratio\": " + JsonNumber(so.max_pca_ratio) + "},\n";
+  json += "  \"surface_status_counts\": {";
+  for (int s = 0; s < kSurfaceStatusCount; ++s) {
+    json += std::string(s ? ", " : "") + JsonString(SurfaceStatusName(static_cast<SurfaceStatus>(s))) + ": " +
+            std::to_string(analysis.status_counts[s]);
+  }
+  json += "},\n  \"surface_maps\": {\n" + surface_stats("H_per_m", ok_H) + ",\n" + surface_stats("K_per_m2", ok_K) +
+          ",\n" + surface_stats("k1_per_m", ok_k1) + ",\n" + surface_stats("k2_per_m", ok_k2) + "\n  },\n";
+  json += "  \"glyphs\": {\"spacing_m\": " + JsonNumber(spacing_m) + ", \"surface_points\": " +
+          std::to_string(glyph_points.size()) + ", \"surface_scale_m_per_per_m\": " + JsonNumber(surface_scale);
+  if (options.robot.enabled) json += ", \"velocity_scale_m_per_m_s\": " + JsonNumber(velocity_scale);
+  json += "},\n";
+  if (options.robot.enabled) {
+    const RobotModel& r = options.robot.robot;
+    json += "  \"robot\": {\"model\": " + JsonString(r.name) + ", \"tcp_in_flange_m\": [" +
+            JsonNumber(r.flange_from_tcp.translation().x()) + ", " + JsonNumber(r.flange_from_tcp.translation().y()) +
+            ", " + JsonNumber(r.flange_from_tcp.translation().z()) + "], \"max_speed_rad_s\": [";
+    for (int i = 0; i < 6; ++i) json += std::string(i ? ", " : "") + JsonNumber(r.max_speed_rad_s[i]);
+    json += "], \"base_from_part\": [";
+    for (int i = 0; i < 4; ++i) {
+      for (int j = 0; j < 4; ++j) json += std::string(i || j ? ", " : "") + JsonNumber(base_from_part.matrix()(i, j));
+    }
+    json += "], \"branch_policy\": " +
+            JsonString(options.robot.branch_policy == RobotJobOptions::BranchPolicy::kMostReached ? "most_reached"
+                       : options.robot.branch_policy == RobotJobOptions::BranchPolicy::kNamed       ? "named"
+                                                                                                 : "best_per_point");
+    if (global_branch >= 0) json += ", \"branch\": " + JsonString(BranchName(global_branch));
+    json += ", \"singular_threshold\": " + JsonNumber(options.robot.point.singular_threshold) + ", \"roll_reference\": [" +
+            JsonNumber(options.robot.point.roll_reference_in_base.x()) + ", " +
+            JsonNumber(options.robot.point.roll_reference_in_base.y()) + ", " +
+            JsonNumber(options.robot.point.roll_reference_in_base.z()) + "]";
+    if (options.robot.branch_policy == RobotJobOptions::BranchPolicy::kMostReached) {
+      json += ", \"points_reached_per_branch\": {";
+      for (int b = 0; b < kBranchCount; ++b) {
+        json += std::string(b ? ", " : "") + JsonString(BranchName(b)) + ": " + std::to_string(branch_reach[b]);
+      }
+      json += "}";
+    }
+    json += "},\n  \"status_counts\": {";
+    for (int s = 0; s < kPointStatusCount; ++s) {
+      json += std::string(s ? ", " : "") + JsonString(PointStatusName(static_cast<PointStatus>(s))) + ": " +
+              std::to_string(result.point_counts[s]);
+    }
+    json += "},\n  \"robot_maps\": {\n" + surface_stats("capability_m_s", ok_cap) + ",\n" +
+            surface_stats("minor_m_s", ok_minor) + ",\n" + surface_stats("major_m_s", ok_major) + ",\n" +
+            surface_stats("feed_min_m_s", ok_feed_min) + ",\n" + surface_stats("feed_max_m_s", ok_feed_max) + ",\n" +
+            surface_stats("sigma_min_J", ok_sigma) + "\n  },\n";
+    json += "  \"verification_worst_relative_misfit\": " + JsonNumber(worst_verification) + ",\n";
+  }
+  json += "  \"warnings\": [";
+  for (size_t i = 0; i < result.warnings.size(); ++i) json += std::string(i ? ", " : "") + JsonString(result.warnings[i]);
+  json += "],\n  \"files\": [";
+  for (size_t i = 0; i < files.size(); ++i) json += std::string(i ? ", " : "") + JsonString(files[i].first);
+  json += "],\n  \"seconds\": {";
+  stage_seconds["total_before_write"] = Seconds(t_start);
+  bool first = true;
+  for (const auto& [stage, sec] : stage_seconds) {
+    json += std::string(first ? "" : ", ") + JsonString(stage) + ": " + JsonNumber(sec);
+    first = false;
+  }
+  const double elapsed = Seconds(t_start);
+  json += "},\n  \"points_per_second\": " + JsonNumber(n / std::max(elapsed, 1e-9)) + "\n}\n";
+  files.emplace_back(prefix + "_summary.json", std::move(json));
+
+  // Never overwrite the input; then write everything or nothing.
+  for (const auto& f : files) {
+    if (SameFile(f.first, options.input)) {
+      throw SurfcapError(kExitIo, f.first + ": would overwrite the input file; choose another -o or --name");
+    }
+  }
+  EnsureDirectory(options.output_dir);
+  std::vector<std::string> written;
+  try {
+    for (const auto& f : files) {
+      AtomicWriteFile(f.first, f.second);
+      written.push_back(f.first);
+    }
+  } catch (...) {
+    RemoveFiles(written);
+    throw;
+  }
+  result.files = written;
+  result.seconds_total = Seconds(t_start);
+  return result;
+}
+
+}  // namespace surfcap

@@ -1,0 +1,135 @@
+#include "pipeline/file_io.h"
+
+#include <atomic>
+#include <cerrno>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "pipeline/errors.h"
+
+namespace surfcap {
+namespace {
+
+// Up to 8 temporaries in flight; fixed storage so that the signal handler needs no allocation.
+constexpr int kSlots = 8;
+char g_pending[kSlots][4096];
+std::atomic<bool> g_used[kSlots];
+
+int Claim(const std::string& path) {
+  if (path.size() >= sizeof(g_pending[0])) return -1;
+  for (int i = 0; i < kSlots; ++i) {
+    bool expected = false;
+    if (g_used[i].compare_exchange_strong(expected, true)) {
+      std::memcpy(g_pending[i], path.c_str(), path.size() + 1);
+      return i;
+    }
+  }
+  return -1;
+}
+
+void Release(int slot) {
+  if (slot >= 0) g_used[slot] = false;
+}
+
+void OnSignal(int) {
+  RemovePendingTemporaries();
+  _exit(kExitInterrupted);
+}
+
+}  // namespace
+
+std::string ReadWholeFile(const std::string& path) {
+  struct stat st;
+  if (::stat(path.c_str(), &st) != 0) throw InputError(path, std::string("cannot open: ") + std::strerror(errno));
+  if (S_ISDIR(st.st_mode)) throw InputError(path, "is a directory, not a file");
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) throw InputError(path, std::string("cannot open: ") + std::strerror(errno));
+  std::string data;
+  char buffer[1 << 16];
+  size_t n;
+  while ((n = std::fread(buffer, 1, sizeof buffer, f)) > 0) data.append(buffer, n);
+  const bool failed = std::ferror(f);
+  std::fclose(f);
+  if (failed) throw InputError(path, "read error");
+  return data;
+}
+
+void AtomicWriteFile(const std::string& path, const std::string& content) {
+  const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
+  const int slot = Claim(tmp);
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (fd < 0) {
+    Release(slot);
+    throw IoError(path, std::string("cannot create: ") + std::strerror(errno));
+  }
+  size_t done = 0;
+  while (done < content.size()) {
+    const ssize_t w = ::write(fd, content.data() + done, content.size() - done);
+    if (w < 0) {
+      if (errno == EINTR) continue;
+      const std::string why = std::strerror(errno);
+      ::close(fd);
+      ::unlink(tmp.c_str());
+      Release(slot);
+      throw IoError(path, "write failed: " + why);
+    }
+    done += static_cast<size_t>(w);
+  }
+  if (::close(fd) != 0 || ::rename(tmp.c_str(), path.c_str()) != 0) {
+    const std::string why = std::strerror(errno);
+    ::unlink(tmp.c_str());
+    Release(slot);
+    throw IoError(path, "write failed: " + why);
+  }
+  Release(slot);
+}
+
+void EnsureDirectory(const std::string& dir) {
+  if (dir.empty()) return;
+  std::string partial;
+  size_t pos = 0;
+  while (pos != std::string::npos) {
+    pos = dir.find('/', pos + 1);
+    partial = dir.substr(0, pos);
+    if (partial.empty()) continue;
+    struct stat st;
+    if (::stat(partial.c_str(), &st) == 0) {
+      if (!S_ISDIR(st.st_mode)) throw IoError(partial, "exists and is not a directory");
+      continue;
+    }
+    if (::mkdir(partial.c_str(), 0755) != 0 && errno != EEXIST) {
+      throw IoError(partial, std::string("cannot create directory: ") + std::strerror(errno));
+    }
+  }
+}
+
+void RemovePendingTemporaries() noexcept {
+  for (int i = 0; i < kSlots; ++i) {
+    if (g_used[i]) ::unlink(g_pending[i]);
+  }
+}
+
+void InstallInterruptCleanup() {
+  struct sigaction sa;
+  std::memset(&sa, 0, sizeof sa);
+  sa.sa_handler = OnSignal;
+  sigemptyset(&sa.sa_mask);
+  ::sigaction(SIGINT, &sa, nullptr);
+  ::sigaction(SIGTERM, &sa, nullptr);
+}
+
+bool SameFile(const std::string& a, const std::string& b) {
+  struct stat sa, sb;
+  if (::stat(a.c_str(), &sa) != 0 || ::stat(b.c_str(), &sb) != 0) return false;
+  return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+}
+
+void RemoveFiles(const std::vector<std::string>& paths) noexcept {
+  for (const std::string& p : paths) ::unlink(p.c_str());
+}
+
+}  // namespace surfcap

@@ -1,0 +1,33 @@
+// Reading inputs whole and writing outputs atomically (temporary file in the same folder, then
+// rename), so that a failed or interrupted run never leaves a half-written file behind.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace surfcap {
+
+/// The whole file. Throws SurfcapError(kExitBadInput) naming the file if it is missing, a
+/// directory or unreadable.
+std::string ReadWholeFile(const std::string& path);
+
+/// Writes `content` to `path` through "path.tmp-<pid>" and rename(2). Throws
+/// SurfcapError(kExitIo) on failure, leaving neither file.
+void AtomicWriteFile(const std::string& path, const std::string& content);
+
+/// Creates the output folder (and parents) if needed; throws SurfcapError(kExitIo).
+void EnsureDirectory(const std::string& dir);
+
+/// Removes every temporary file still being written; async-signal-safe (for SIGINT/SIGTERM).
+void RemovePendingTemporaries() noexcept;
+
+/// Installs SIGINT/SIGTERM handlers that remove pending temporaries and exit with 130.
+void InstallInterruptCleanup();
+
+/// The same file, as far as the file system can tell (device and inode).
+bool SameFile(const std::string& a, const std::string& b);
+
+/// Removes the given files, ignoring errors (used to undo a run's outputs after a failure).
+void RemoveFiles(const std::vector<std::string>& paths) noexcept;
+
+}  // namespace surfcap

@@ -1,0 +1,27 @@
+// Checks an input file's header and sizes before any library parses it: assimp 5.2.5 and PCL 1.13
+// crash (SIGSEGV) on a PLY without end_header, a truncated body or a non-PCD file, and allocate
+// gigabytes for huge counts in a tiny header (DESIGN.md).
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace surfcap {
+
+enum class InputFormat { kStlBinary, kStlAscii, kPly, kObj, kOff, kPcd, kXyz };
+const char* InputFormatName(InputFormat f);
+
+struct InputInfo {
+  InputFormat format = InputFormat::kStlBinary;
+  bool has_faces = false;          ///< A mesh (assimp) or a point cloud (PCL / XYZ reader).
+  std::int64_t vertex_count = -1;  ///< Declared count where the header gives one, else -1.
+  std::int64_t face_count = -1;
+  bool has_normals = false;        ///< Clouds: normal_x/nx fields present.
+};
+
+/// Validates the contents `data` of the file `path` and tells how to load it. Throws SurfcapError(kExitBadInput) naming the file and
+/// the problem: missing, empty, unknown extension, truncated, malformed header, counts the file is
+/// too short to hold.
+InputInfo ValidateInput(const std::string& path, const std::string& data);
+
+}  // namespace surfcap

@@ -1,0 +1,39 @@
+// Loads a workpiece: meshes through assimp (STL, PLY with faces, OBJ, OFF), point clouds through PCL
+// (PCD, PLY without faces) or surfcap's own reader (XYZ text). Every file is validated first
+// (pipeline/input_validation.h) and converted once to SI.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "geometry/surface_samples.h"
+#include "pipeline/input_validation.h"
+
+namespace surfcap {
+
+/// Length units of input files.
+enum class LengthUnit { kMillimetre, kMetre, kInch };
+/// Parses "mm", "m", "in"; throws SurfcapError(kExitUsage) otherwise.
+LengthUnit ParseLengthUnit(const std::string& s);
+const char* LengthUnitName(LengthUnit u);
+double MetresPerUnit(LengthUnit u);
+
+struct LoadedSurface {
+  SurfaceSamples samples;              ///< In metres, part frame. Meshes are welded.
+  InputInfo info;
+  std::vector<std::string> warnings;   ///< Plausibility warnings (size, duplicates, dropped faces).
+  int dropped_faces = 0;               ///< Degenerate faces removed by the weld (repeated corners).
+};
+
+/// Throws SurfcapError(kExitBadInput) with "<path>: <problem>" for any file it cannot use: missing,
+/// empty, unknown extension, malformed, truncated, no faces/points, NaN or infinite coordinates.
+LoadedSurface LoadSurface(const std::string& path, LengthUnit unit);
+
+// The two library-backed readers (each in its own translation unit; heavy headers).
+SurfaceSamples LoadMeshWithAssimp(const std::string& path, const std::string& data, const InputInfo& info);
+SurfaceSamples LoadCloudWithPcl(const std::string& path, const InputInfo& info);
+/// Plain text: one point per line, "x y z" or "x y z nx ny nz", separated by spaces, tabs or commas;
+/// '#' starts a comment.
+SurfaceSamples ParseXyz(const std::string& path, const std::string& data);
+
+}  // namespace surfcap

@@ -1,0 +1,285 @@
+// surfcap: how fast can a robot move its tool along a workpiece surface, keeping it normal?
+//
+// One program with subcommands; each Run* function parses its options, calls the libraries and
+// reports. No algorithm lives here.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "geometry/workpiece.h"
+#include "kinematics/inverse_kinematics.h"
+#include "pipeline/analysis_job.h"
+#include "pipeline/errors.h"
+#include "pipeline/file_io.h"
+#include "pipeline/robot_report.h"
+#include "pipeline/stl_writer.h"
+
+namespace surfcap {
+namespace {
+
+std::vector<double> ParseList(const std::string& text, size_t count, const std::string& what) {
+  std::vector<double> v;
+  std::string s = text;
+  for (char& c : s) {
+    if (c == ',') c = ' ';
+  }
+  std::istringstream in(s);
+  double x;
+  while (in >> x) v.push_back(x);
+  if (!in.eof() || v.size() != count) {
+    throw SurfcapError(kExitUsage, what + ": expected " + std::to_string(count) + " comma-separated numbers, got '" + text + "'");
+  }
+  for (double d : v) {
+    if (!std::isfinite(d)) throw SurfcapError(kExitUsage, what + ": values must be finite");
+  }
+  return v;
+}
+
+Eigen::Vector3d ParseVector(const std::string& text, const std::string& what) {
+  const std::vector<double> v = ParseList(text, 3, what);
+  return {v[0], v[1], v[2]};
+}
+
+// Options shared by `curvature` and `analyze`.
+struct SurfaceFlags {
+  std::string unit = "mm", preset = "cad", select = "cone", approach = "0,0,1", viewpoint;
+  double radius_mm = 0, glyph_spacing_mm = 0, surface_scale = 0;
+  bool no_table = false;
+};
+
+void AddSurfaceFlags(CLI::App* app, JobOptions& job, SurfaceFlags& f) {
+  app->add_option("INPUT", job.input, "Workpiece: mesh (.stl .ply .obj .off) or point cloud (.pcd .ply .xyz)")->required();
+  app->add_option("-o,--output", job.output_dir, "Output folder (created if needed)")->capture_default_str();
+  app->add_option("--name", job.name, "Prefix of the output files (default: the input's name)");
+  app->add_option("--unit", f.unit, "Length unit of the input: mm, m or in")->capture_default_str();
+  app->add_option("--preset", f.preset,
+                  "cad: jet degree 4 on mesh rings of >= 32 points (exact CAD tessellations); "
+                  "scan: jet degree 2 on every point within 6 median spacings, up to 128 (noisy scans)")
+      ->capture_default_str();
+  app->add_option("--jet-degree", job.surface.jet_degree, "Degree d of the fitted jet (2..4); overrides the preset");
+  app->add_option("--neighbors", job.surface.neighbours, "k: at least k points per fit (mesh rings or k nearest)");
+  app->add_option("--radius", f.radius_mm, "Use every point within this radius (input unit) instead of k neighbours");
+  app->add_option("--max-radius-points", job.surface.max_radius_points, "A radius neighbourhood is subsampled evenly to this many");
+  app->add_option("--select", f.select, "cone: only points whose normal is within --cone of --approach; all: every point")
+      ->capture_default_str();
+  app->add_option("--cone", job.surface.cone_half_angle_deg, "Half-angle of the approach cone, degrees")->capture_default_str();
+  app->add_option("--approach", f.approach, "Approach direction x,y,z in the part frame (the side the tool comes from)")
+      ->capture_default_str();
+  app->add_option("--viewpoint", f.viewpoint, "Clouds without normals: orient normals towards this point (input unit)");
+  app->add_option("--sharp-edge", job.surface.sharp_edge_angle_deg, "Mesh neighbourhoods never cross edges sharper than this, degrees")
+      ->capture_default_str();
+  app->add_option("--max-condition", job.surface.max_condition, "Fits with a larger condition number are ill-conditioned")
+      ->capture_default_str();
+  app->add_option("--glyph-spacing", f.glyph_spacing_mm, "Distance between ellipse glyphs, input unit (0: 1/20 of the part)");
+  app->add_option("--surface-scale", f.surface_scale, "Surface ellipse size: metres per 1/m of curvature (0: auto; the paper: 0.00075)");
+  app->add_flag("--no-table", f.no_table, "Do not write NAME_points.csv");
+  app->add_option("--threads", job.surface.threads, "Worker threads (0: all cores); results do not depend on it")
+      ->capture_default_str();
+  app->add_flag("-q,--quiet", job.quiet, "No progress on stderr");
+}
+
+void ApplySurfaceFlags(JobOptions& job, const SurfaceFlags& f, CLI::App* app) {
+  job.unit = ParseLengthUnit(f.unit);
+  const double m = MetresPerUnit(job.unit);
+  if (f.preset == "scan") {
+    if (app->count("--jet-degree") == 0) job.surface.jet_degree = 2;
+    if (app->count("--max-radius-points") == 0) job.surface.max_radius_points = 128;
+    job.surface.radius_in_spacings = 6;
+  } else if (f.preset != "cad") {
+    throw SurfcapError(kExitUsage, "--preset: expected cad or scan, got '" + f.preset + "'");
+  }
+  if (app->count("--jet-degree") && app->count("--neighbors") == 0) {
+    job.surface.neighbours = std::max(job.surface.neighbours, JetCoefficientCount(job.surface.jet_degree));
+  }
+  job.surface.max_neighbours = std::max(job.surface.max_neighbours, 3 * job.surface.neighbours);
+  job.surface.radius_m = f.radius_mm * m;
+  if (f.select == "all") {
+    job.surface.selection = Selection::kAll;
+  } else if (f.select != "cone") {
+    throw SurfcapError(kExitUsage, "--select: expected cone or all, got '" + f.select + "'");
+  }
+  job.surface.approach = ParseVector(f.approach, "--approach");
+  if (!f.viewpoint.empty()) {
+    job.surface.use_viewpoint = true;
+    job.surface.viewpoint_m = ParseVector(f.viewpoint, "--viewpoint") * m;
+  }
+  job.glyphs.spacing_m = f.glyph_spacing_mm * m;
+  job.glyphs.surface_scale = f.surface_scale;
+  job.write_table = !f.no_table;
+}
+
+void PrintResult(const JobResult& r, bool quiet) {
+  for (const std::string& w : r.warnings) std::fprintf(stderr, "surfcap: warning: %s\n", w.c_str());
+  (void)quiet;
+  std::printf("%d points: ", r.points);
+  bool first = true;
+  auto show = [&](const char* name, int count) {
+    if (count == 0) return;
+    std::printf("%s%d %s", first ? "" : ", ", count, name);
+    first = false;
+  };
+  if (r.point_counts[0] + r.point_counts[1] + r.point_counts[2] + r.point_counts[3] + r.point_counts[4] + r.point_counts[5] > 0) {
+    for (int s = 0; s < kPointStatusCount; ++s) show(PointStatusName(static_cast<PointStatus>(s)), r.point_counts[s]);
+  } else {
+    for (int s = 0; s < kSurfaceStatusCount; ++s) show(SurfaceStatusName(static_cast<SurfaceStatus>(s)), r.surface_counts[s]);
+  }
+  std::printf(" (%.2f s)\nwrote:\n", r.seconds_total);
+  for (const std::string& f : r.files) std::printf("  %s\n", f.c_str());
+}
+
+std::string CommandLine(int argc, char** argv) {
+  std::string s;
+  for (int i = 0; i < argc; ++i) s += std::string(i ? " " : "") + argv[i];
+  return s;
+}
+
+}  // namespace
+}  // namespace surfcap
+
+int main(int argc, char** argv) {
+  using namespace surfcap;
+  InstallInterruptCleanup();
+  CLI::App app{
+      "surfcap: at every point of a workpiece surface, how fast can a robot move its tool along the surface\n"
+      "while keeping it normal? (Hace, Mathematics 2024, 12(2), 257: surface-constrained manipulability)\n\n"
+      "Exit codes: 0 ok, 1 internal error, 2 bad command line, 3 bad input file, 4 bad configuration,\n"
+      "5 output not written, 130 interrupted.",
+      "surfcap"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("surfcap ") + SURFCAP_VERSION_STRING);
+
+  // surfcap curvature
+  JobOptions curvature_job;
+  SurfaceFlags curvature_flags;
+  CLI::App* curvature = app.add_subcommand(
+      "curvature", "Phase A: fit every point with CGAL's jet fitting; write the mesh coloured by mean curvature,\n"
+                   "the surface velocity ellipses, a per-point table and a summary");
+  AddSurfaceFlags(curvature, curvature_job, curvature_flags);
+
+  // surfcap workpiece
+  std::string wp_name, wp_output;
+  double wp_spacing_mm = 2;
+  bool wp_open = false;
+  CLI::App* workpiece = app.add_subcommand("workpiece", "Write the reference workpiece WP1 or WP2 (DESIGN.md) as a binary STL in mm");
+  workpiece->add_option("WORKPIECE", wp_name, "wp1 (monotone curvature) or wp2 (vivid curvature)")->required();
+  workpiece->add_option("--spacing", wp_spacing_mm, "Grid spacing of the top surface, mm")->capture_default_str();
+  workpiece->add_option("-o,--output", wp_output, "Output .stl file")->required();
+  workpiece->add_flag("--open", wp_open, "Only the top surface (default: a closed solid block)");
+
+  // surfcap robot
+  std::string robot_model = "ur5", robot_joints, robot_pose, robot_point, robot_normal, robot_d1 = "1,0,0", robot_branch;
+  double robot_tool_mm = kDefaultToolLength_m * 1e3, robot_k1 = 0, robot_k2 = 0;
+  bool robot_json = false, robot_list = false;
+  CLI::App* robot = app.add_subcommand(
+      "robot", "Inspect one pose of a robot: TCP pose, J, its singular values, every IK solution; with --point\n"
+               "also J_C#, the velocity ellipse and the capability figures at a surface point (base frame, SI)");
+  robot->add_option("--model", robot_model, "Built-in model: ur3 ur5 ur10 ur3e ur5e ur10e")->capture_default_str();
+  robot->add_flag("--list", robot_list, "List the built-in models and their DH tables");
+  robot->add_option("--joints", robot_joints, "q1,...,q6 in radians");
+  robot->add_option("--pose", robot_pose, "TCP pose as x,y,z,rx,ry,rz (m; rotation vector in rad, base frame)");
+  robot->add_option("--tool-mm", robot_tool_mm, "TCP offset along flange z, mm")->capture_default_str();
+  robot->add_option("--point", robot_point, "Surface point x,y,z (m, base frame)");
+  robot->add_option("--normal", robot_normal, "Outward surface normal at --point");
+  robot->add_option("--k1", robot_k1, "Principal curvature along d1, 1/m (positive where the surface curves towards n)");
+  robot->add_option("--k2", robot_k2, "Principal curvature along d2 = n x d1, 1/m");
+  robot->add_option("--d1", robot_d1, "Principal direction of k1 (projected onto the tangent plane)")->capture_default_str();
+  robot->add_option("--branch", robot_branch, "IK branch at --point, e.g. left-up-noflip (default: the best)");
+  robot->add_flag("--json", robot_json, "Print one JSON object");
+
+  try {
+    try {
+      app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+      const int rc = app.exit(e);
+      return rc == 0 ? kExitOk : kExitUsage;
+    }
+    if (curvature->parsed()) {
+      ApplySurfaceFlags(curvature_job, curvature_flags, curvature);
+      curvature_job.command_line = CommandLine(argc, argv);
+      const JobResult r = RunJob(curvature_job);
+      PrintResult(r, curvature_job.quiet);
+    } else if (workpiece->parsed()) {
+      Workpiece w;
+      try {
+        w = ParseWorkpiece(wp_name);
+      } catch (const std::invalid_argument& e) {
+        throw SurfcapError(kExitUsage, e.what());
+      }
+      WorkpieceMeshOptions options;
+      options.spacing_m = wp_spacing_mm * 1e-3;
+      options.closed = !wp_open;
+      try {
+        options.Check();
+      } catch (const std::invalid_argument& e) {
+        throw SurfcapError(kExitUsage, std::string("--spacing: ") + e.what());
+      }
+      const SurfaceSamples mesh = MakeWorkpieceMesh(w, options);
+      const std::string header = "surfcap " + WorkpieceName(w) + " spacing " + std::to_string(wp_spacing_mm) + " mm";
+      AtomicWriteFile(wp_output, EncodeBinaryStl(mesh, 1e-3, header));
+      std::printf("wrote %s: %s, %d vertices, %zu triangles, top grid %d x %d\n", wp_output.c_str(), WorkpieceName(w).c_str(),
+                  mesh.VertexCount(), mesh.faces.size(), WorkpieceGridSide(options.spacing_m),
+                  WorkpieceGridSide(options.spacing_m));
+    } else if (robot->parsed()) {
+      if (robot_list) {
+        for (const std::string& name : BuiltInRobotNames()) {
+          const RobotModel m = BuiltInRobot(name);
+          std::printf("%-6s d1 %.5f a2 %.5f a3 %.5f d4 %.5f d5 %.5f d6 %.5f (m); max speed", name.c_str(), m.d_m[0], m.a_m[1],
+                      m.a_m[2], m.d_m[3], m.d_m[4], m.d_m[5]);
+          for (double s : m.max_speed_rad_s) std::printf(" %.0f", s * 180 / M_PI);
+          std::printf(" deg/s\n");
+        }
+        return kExitOk;
+      }
+      RobotQuery query;
+      try {
+        query.robot = BuiltInRobot(robot_model);
+      } catch (const std::invalid_argument& e) {
+        throw SurfcapError(kExitUsage, std::string("--model: ") + e.what());
+      }
+      if (!std::isfinite(robot_tool_mm)) throw SurfcapError(kExitUsage, "--tool-mm must be finite");
+      query.robot.flange_from_tcp = Eigen::Isometry3d(Eigen::Translation3d(0, 0, robot_tool_mm * 1e-3));
+      const int given = !robot_joints.empty() + !robot_pose.empty() + !robot_point.empty();
+      if (given != 1) throw SurfcapError(kExitUsage, "give exactly one of --joints, --pose or --point");
+      if (!robot_joints.empty()) {
+        const std::vector<double> q = ParseList(robot_joints, 6, "--joints");
+        query.joints = Joints(q.data());
+      } else if (!robot_pose.empty()) {
+        const std::vector<double> p = ParseList(robot_pose, 6, "--pose");
+        const Eigen::Vector3d rv(p[3], p[4], p[5]);
+        Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+        if (rv.norm() > 0) T.linear() = Eigen::AngleAxisd(rv.norm(), rv.normalized()).toRotationMatrix();
+        T.translation() << p[0], p[1], p[2];
+        query.base_from_tcp = T;
+      } else {
+        if (robot_normal.empty()) throw SurfcapError(kExitUsage, "--point needs --normal (and --k1, --k2, --d1)");
+        RobotQuery::Surface s;
+        s.position_m = ParseVector(robot_point, "--point");
+        s.normal = ParseVector(robot_normal, "--normal");
+        if (!(s.normal.norm() > 0)) throw SurfcapError(kExitUsage, "--normal must not be zero");
+        s.d1 = ParseVector(robot_d1, "--d1");
+        s.k1_per_m = robot_k1;
+        s.k2_per_m = robot_k2;
+        query.surface = s;
+        if (!robot_branch.empty()) {
+          query.branch = ParseBranch(robot_branch);
+          if (query.branch < 0) throw SurfcapError(kExitUsage, "--branch: unknown branch '" + robot_branch + "' (e.g. left-up-noflip)");
+        }
+      }
+      try {
+        std::fputs(RobotReport(query, robot_json).c_str(), stdout);
+      } catch (const std::invalid_argument& e) {
+        throw SurfcapError(kExitUsage, e.what());
+      }
+    }
+    return kExitOk;
+  } catch (const SurfcapError& e) {
+    std::fflush(stdout);
+    std::fprintf(stderr, "\nsurfcap: %s\n", e.what());
+    return e.code();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "\nsurfcap: internal error: %s\n", e.what());
+    return kExitInternal;
+  }
+}
