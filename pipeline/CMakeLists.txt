@@ -11,6 +11,8 @@ add_library(surfcap_pipeline
   glyphs.cc
   analysis_job.cc
   robot_report.cc
+  json.cc
+  config.cc
 )
 target_include_directories(surfcap_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(surfcap_pipeline PRIVATE SURFCAP_VERSION="${PROJECT_VERSION}")

@@ -179,7 +179,7 @@ JobResult RunJob(const JobOptions& options) {
     std::vector<SurfacePointInBase> in_base(n);
     for (int v = 0; v < n; ++v) {
       const SurfacePoint& sp = analysis.points[v];
-      points[v].status = FromSurface(sp.status);
+      points[v].status = sp.status == SurfaceStatus::kOk ? PointStatus::kUnreachable : FromSurface(sp.status);
       if (sp.status != SurfaceStatus::kOk) continue;
       in_base[v].position_m = base_from_part * sp.frame.position_m;
       in_base[v].normal = R * sp.frame.normal;

@@ -16,7 +16,7 @@ class Progress {
     if (quiet_ || total <= 0) return;
     int percent = static_cast<int>(100.0 * done / total);
     if (!tty_) percent -= percent % 25;  // a log file gets a line every 25%
-    if (percent == last_) return;
+    if (percent <= last_) return;  // workers finish out of order: never go back
     last_ = percent;
     std::fprintf(stderr, tty_ ? "\rsurfcap: %-12s %3d%% (%ld/%ld)" : "surfcap: %-12s %3d%% (%ld/%ld)\n", stage_.c_str(),
                  percent, done, total);

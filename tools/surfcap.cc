@@ -11,6 +11,7 @@
 #include "geometry/workpiece.h"
 #include "kinematics/inverse_kinematics.h"
 #include "pipeline/analysis_job.h"
+#include "pipeline/config.h"
 #include "pipeline/errors.h"
 #include "pipeline/file_io.h"
 #include "pipeline/robot_report.h"
@@ -42,72 +43,157 @@ Eigen::Vector3d ParseVector(const std::string& text, const std::string& what) {
   return {v[0], v[1], v[2]};
 }
 
-// Options shared by `curvature` and `analyze`.
+// Options shared by `curvature` and `analyze`. Numeric options write into the job directly (CLI11
+// assigns only what is given, so a configuration file applied before parsing is overridden by flags);
+// the preset is applied by a callback that runs before the options declared after it.
 struct SurfaceFlags {
-  std::string unit = "mm", preset = "cad", select = "cone", approach = "0,0,1", viewpoint;
-  double radius_mm = 0, glyph_spacing_mm = 0, surface_scale = 0;
+  std::string unit, select, approach, viewpoint;
+  double radius = 0, glyph_spacing = 0;
   bool no_table = false;
 };
 
 void AddSurfaceFlags(CLI::App* app, JobOptions& job, SurfaceFlags& f) {
-  app->add_option("INPUT", job.input, "Workpiece: mesh (.stl .ply .obj .off) or point cloud (.pcd .ply .xyz)")->required();
+  app->add_option("INPUT", job.input, "Workpiece: mesh (.stl .ply .obj .off) or point cloud (.pcd .ply .xyz)");
   app->add_option("-o,--output", job.output_dir, "Output folder (created if needed)")->capture_default_str();
   app->add_option("--name", job.name, "Prefix of the output files (default: the input's name)");
-  app->add_option("--unit", f.unit, "Length unit of the input: mm, m or in")->capture_default_str();
-  app->add_option("--preset", f.preset,
-                  "cad: jet degree 4 on mesh rings of >= 32 points (exact CAD tessellations); "
-                  "scan: jet degree 2 on every point within 6 median spacings, up to 128 (noisy scans)")
-      ->capture_default_str();
-  app->add_option("--jet-degree", job.surface.jet_degree, "Degree d of the fitted jet (2..4); overrides the preset");
-  app->add_option("--neighbors", job.surface.neighbours, "k: at least k points per fit (mesh rings or k nearest)");
-  app->add_option("--radius", f.radius_mm, "Use every point within this radius (input unit) instead of k neighbours");
+  app->add_option("--unit", f.unit, "Length unit of the input: mm (default), m or in");
+  app->add_option_function<std::string>(
+         "--preset",
+         [&job](const std::string& p) {
+           try {
+             ApplyPreset(p, job.surface);
+           } catch (const std::invalid_argument& e) {
+             throw CLI::ValidationError("--preset", e.what());
+           }
+         },
+         "cad (default): jet degree 4 on mesh rings of >= 32 points, for exact CAD tessellations; "
+         "scan: jet degree 2 on every point within 6 median spacings (up to 128), for noisy scans");
+  app->add_option("--jet-degree", job.surface.jet_degree, "Degree d of the fitted jet, 2..4 (default 4)");
+  app->add_option("--neighbors", job.surface.neighbours, "k: at least k points per fit: mesh rings or k nearest (default 32)");
+  app->add_option("--radius", f.radius, "Use every point within this radius (input unit) instead of k neighbours");
   app->add_option("--max-radius-points", job.surface.max_radius_points, "A radius neighbourhood is subsampled evenly to this many");
-  app->add_option("--select", f.select, "cone: only points whose normal is within --cone of --approach; all: every point")
-      ->capture_default_str();
-  app->add_option("--cone", job.surface.cone_half_angle_deg, "Half-angle of the approach cone, degrees")->capture_default_str();
-  app->add_option("--approach", f.approach, "Approach direction x,y,z in the part frame (the side the tool comes from)")
-      ->capture_default_str();
-  app->add_option("--viewpoint", f.viewpoint, "Clouds without normals: orient normals towards this point (input unit)");
-  app->add_option("--sharp-edge", job.surface.sharp_edge_angle_deg, "Mesh neighbourhoods never cross edges sharper than this, degrees")
-      ->capture_default_str();
-  app->add_option("--max-condition", job.surface.max_condition, "Fits with a larger condition number are ill-conditioned")
-      ->capture_default_str();
-  app->add_option("--glyph-spacing", f.glyph_spacing_mm, "Distance between ellipse glyphs, input unit (0: 1/20 of the part)");
-  app->add_option("--surface-scale", f.surface_scale, "Surface ellipse size: metres per 1/m of curvature (0: auto; the paper: 0.00075)");
+  app->add_option("--select", f.select, "cone (default): points whose normal is within --cone of --approach; all: every point");
+  app->add_option("--cone", job.surface.cone_half_angle_deg, "Half-angle of the approach cone, degrees (default 75)");
+  app->add_option("--approach", f.approach, "Approach direction x,y,z in the part frame: the side the tool comes from (default 0,0,1)");
+  app->add_option("--viewpoint", f.viewpoint, "Clouds without normals: orient normals towards this point x,y,z (input unit)");
+  app->add_option("--sharp-edge", job.surface.sharp_edge_angle_deg, "Mesh neighbourhoods never cross edges sharper than this, degrees (default 30)");
+  app->add_option("--max-condition", job.surface.max_condition, "Fits with a larger condition number are ill-conditioned (default 1e12)");
+  app->add_option("--glyph-spacing", f.glyph_spacing, "Distance between ellipse glyphs, input unit (default: 1/20 of the part)");
+  app->add_option("--surface-scale", job.glyphs.surface_scale, "Surface ellipse size, metres per 1/m of curvature (default: automatic; the paper: 0.00075)");
   app->add_flag("--no-table", f.no_table, "Do not write NAME_points.csv");
-  app->add_option("--threads", job.surface.threads, "Worker threads (0: all cores); results do not depend on it")
-      ->capture_default_str();
+  app->add_option("--threads", job.surface.threads, "Worker threads (default 0: all cores); results do not depend on it");
   app->add_flag("-q,--quiet", job.quiet, "No progress on stderr");
 }
 
 void ApplySurfaceFlags(JobOptions& job, const SurfaceFlags& f, CLI::App* app) {
-  job.unit = ParseLengthUnit(f.unit);
-  const double m = MetresPerUnit(job.unit);
-  if (f.preset == "scan") {
-    if (app->count("--jet-degree") == 0) job.surface.jet_degree = 2;
-    if (app->count("--max-radius-points") == 0) job.surface.max_radius_points = 128;
-    job.surface.radius_in_spacings = 6;
-  } else if (f.preset != "cad") {
-    throw SurfcapError(kExitUsage, "--preset: expected cad or scan, got '" + f.preset + "'");
+  if (job.input.empty() && !(app->get_option_no_throw("--print-config") && app->count("--print-config"))) {
+    throw SurfcapError(kExitUsage, app->get_name() + ": INPUT is required (run 'surfcap " + app->get_name() + " --help')");
   }
+  if (app->count("--unit")) job.unit = ParseLengthUnit(f.unit);
+  const double m = MetresPerUnit(job.unit);
   if (app->count("--jet-degree") && app->count("--neighbors") == 0) {
     job.surface.neighbours = std::max(job.surface.neighbours, JetCoefficientCount(job.surface.jet_degree));
   }
-  job.surface.max_neighbours = std::max(job.surface.max_neighbours, 3 * job.surface.neighbours);
-  job.surface.radius_m = f.radius_mm * m;
-  if (f.select == "all") {
-    job.surface.selection = Selection::kAll;
-  } else if (f.select != "cone") {
-    throw SurfcapError(kExitUsage, "--select: expected cone or all, got '" + f.select + "'");
+  if (app->count("--neighbors")) job.surface.max_neighbours = std::max(job.surface.max_neighbours, 3 * job.surface.neighbours);
+  if (app->count("--radius")) job.surface.radius_m = f.radius * m;
+  if (app->count("--select")) {
+    if (f.select != "all" && f.select != "cone") throw SurfcapError(kExitUsage, "--select: expected cone or all, got '" + f.select + "'");
+    job.surface.selection = f.select == "all" ? Selection::kAll : Selection::kApproachCone;
   }
-  job.surface.approach = ParseVector(f.approach, "--approach");
-  if (!f.viewpoint.empty()) {
+  if (app->count("--approach")) {
+    job.surface.approach = ParseVector(f.approach, "--approach");
+    if (!(job.surface.approach.norm() > 0)) throw SurfcapError(kExitUsage, "--approach must not be zero");
+  }
+  if (app->count("--viewpoint")) {
     job.surface.use_viewpoint = true;
     job.surface.viewpoint_m = ParseVector(f.viewpoint, "--viewpoint") * m;
   }
-  job.glyphs.spacing_m = f.glyph_spacing_mm * m;
-  job.glyphs.surface_scale = f.surface_scale;
-  job.write_table = !f.no_table;
+  if (app->count("--glyph-spacing")) job.glyphs.spacing_m = f.glyph_spacing * m;
+  if (f.no_table) job.write_table = false;
+}
+
+// Robot options of `analyze` (all in the base frame; lengths in mm as robot people give them).
+struct RobotFlags {
+  std::string model, bottom_centre, translation, rpy, branch, roll_reference;
+  double tool_mm = 0;
+  bool print_config = false;
+  std::string config;
+};
+
+void AddRobotFlags(CLI::App* app, JobOptions& job, RobotFlags& f) {
+  app->add_option("--config", f.config, "JSON configuration file (see tools/example-config.json); flags override it");
+  app->add_flag("--print-config", f.print_config, "Print the effective configuration as JSON (a valid --config file) and exit");
+  app->add_option("--robot", f.model, "Built-in robot: ur3 ur5 ur10 ur3e ur5e ur10e (default ur5; a DH table goes in --config)");
+  app->add_option("--tool-mm", f.tool_mm, "TCP offset along flange z, mm (default 284.5, the paper's hammer-peening tool)");
+  app->add_option("--bottom-centre", f.bottom_centre, "Place the centre of the part's bottom face at x,y,z mm in the base frame (default 0,-525,-97)");
+  app->add_option("--translation", f.translation, "Place the part origin at x,y,z mm in the base frame (instead of --bottom-centre)");
+  app->add_option("--rotation-rpy", f.rpy, "Part orientation in the base frame: roll,pitch,yaw degrees about fixed x, y, z (default 0,0,0)");
+  app->add_option("--branch", f.branch, "IK branch: most_reached (default: one branch for the whole surface, the one reaching most points), "
+                                        "best_per_point, or a branch such as left-up-noflip");
+  app->add_option("--roll-reference", f.roll_reference, "Tool x = projection of this base-frame direction onto the tangent plane (default 1,0,0)");
+  app->add_option("--singular-threshold", job.robot.point.singular_threshold, "Points where sigma_min(J) is below this are 'singular' (default 0.01)");
+  app->add_option("--velocity-scale", job.glyphs.velocity_scale, "Velocity ellipse size, metres per (m/s per rad/s) (default: automatic; the paper: 0.05)");
+}
+
+void ApplyRobotFlags(JobOptions& job, const RobotFlags& f, CLI::App* app) {
+  if (app->count("--robot")) {
+    const Eigen::Isometry3d tool = job.robot.robot.flange_from_tcp;
+    try {
+      job.robot.robot = BuiltInRobot(f.model);
+    } catch (const std::invalid_argument& e) {
+      throw SurfcapError(kExitUsage, std::string("--robot: ") + e.what());
+    }
+    job.robot.robot.flange_from_tcp = tool;
+  }
+  if (app->count("--tool-mm")) {
+    if (!std::isfinite(f.tool_mm)) throw SurfcapError(kExitUsage, "--tool-mm must be finite");
+    job.robot.robot.flange_from_tcp = Eigen::Isometry3d(Eigen::Translation3d(0, 0, f.tool_mm * 1e-3));
+  }
+  if (app->count("--bottom-centre") && app->count("--translation")) {
+    throw SurfcapError(kExitUsage, "give --bottom-centre or --translation, not both");
+  }
+  Eigen::Matrix3d R = job.robot.place_by_bottom_centre ? job.robot.base_from_part_rotation
+                                                       : Eigen::Matrix3d(job.robot.base_from_part.linear());
+  if (app->count("--rotation-rpy")) {
+    const Eigen::Vector3d rpy = ParseVector(f.rpy, "--rotation-rpy") * (M_PI / 180);
+    R = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+         Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX())).toRotationMatrix();
+  }
+  if (app->count("--bottom-centre")) {
+    job.robot.place_by_bottom_centre = true;
+    job.robot.bottom_centre_in_base_m = ParseVector(f.bottom_centre, "--bottom-centre") * 1e-3;
+  }
+  if (app->count("--translation")) {
+    job.robot.place_by_bottom_centre = false;
+    job.robot.base_from_part.translation() = ParseVector(f.translation, "--translation") * 1e-3;
+  }
+  job.robot.base_from_part_rotation = R;
+  job.robot.base_from_part.linear() = R;
+  if (app->count("--branch")) {
+    if (f.branch == "most_reached") {
+      job.robot.branch_policy = RobotJobOptions::BranchPolicy::kMostReached;
+    } else if (f.branch == "best_per_point") {
+      job.robot.branch_policy = RobotJobOptions::BranchPolicy::kBestPerPoint;
+    } else if (ParseBranch(f.branch) >= 0) {
+      job.robot.branch_policy = RobotJobOptions::BranchPolicy::kNamed;
+      job.robot.named_branch = ParseBranch(f.branch);
+    } else {
+      throw SurfcapError(kExitUsage, "--branch: expected most_reached, best_per_point or a branch like left-up-noflip, got '" + f.branch + "'");
+    }
+  }
+  if (app->count("--roll-reference")) {
+    job.robot.point.roll_reference_in_base = ParseVector(f.roll_reference, "--roll-reference");
+  }
+}
+
+// The value of --config, found before parsing so that the flags can override the file.
+std::string FindConfigArgument(int argc, char** argv) {
+  for (int i = 1; i + 1 < argc; ++i) {
+    if (std::string(argv[i]) == "--config") return argv[i + 1];
+    if (std::string(argv[i]).rfind("--config=", 0) == 0) return std::string(argv[i]).substr(9);
+  }
+  if (argc > 1 && std::string(argv[argc - 1]).rfind("--config=", 0) == 0) return std::string(argv[argc - 1]).substr(9);
+  return "";
 }
 
 void PrintResult(const JobResult& r, bool quiet) {
@@ -158,6 +244,17 @@ int main(int argc, char** argv) {
                    "the surface velocity ellipses, a per-point table and a summary");
   AddSurfaceFlags(curvature, curvature_job, curvature_flags);
 
+  // surfcap analyze
+  JobOptions analyze_job = DefaultAnalyzeJob();
+  SurfaceFlags analyze_flags;
+  RobotFlags robot_flags;
+  CLI::App* analyze = app.add_subcommand(
+      "analyze", "The main job: Phase A, then at every point the robot's surface-constrained kinematics (IK, J_C#,\n"
+                 "velocity ellipse, capability, feed under the joint speed limits); with no options the paper's\n"
+                 "setup: UR5, 284.5 mm tool, the part's bottom-face centre at (0, -525, -97) mm");
+  AddSurfaceFlags(analyze, analyze_job, analyze_flags);
+  AddRobotFlags(analyze, analyze_job, robot_flags);
+
   // surfcap workpiece
   std::string wp_name, wp_output;
   double wp_spacing_mm = 2;
@@ -189,13 +286,28 @@ int main(int argc, char** argv) {
   robot->add_flag("--json", robot_json, "Print one JSON object");
 
   try {
+    if (argc > 1 && std::string(argv[1]) == "analyze") {
+      const std::string config = FindConfigArgument(argc, argv);
+      if (!config.empty()) ApplyConfigFile(config, analyze_job);
+    }
     try {
       app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
       const int rc = app.exit(e);
       return rc == 0 ? kExitOk : kExitUsage;
     }
-    if (curvature->parsed()) {
+    if (false) {
+    } else if (analyze->parsed()) {
+      ApplySurfaceFlags(analyze_job, analyze_flags, analyze);
+      ApplyRobotFlags(analyze_job, robot_flags, analyze);
+      if (robot_flags.print_config) {
+        std::fputs(ConfigJson(analyze_job).c_str(), stdout);
+        return kExitOk;
+      }
+      analyze_job.command_line = CommandLine(argc, argv);
+      const JobResult r = RunJob(analyze_job);
+      PrintResult(r, analyze_job.quiet);
+    } else if (curvature->parsed()) {
       ApplySurfaceFlags(curvature_job, curvature_flags, curvature);
       curvature_job.command_line = CommandLine(argc, argv);
       const JobResult r = RunJob(curvature_job);
