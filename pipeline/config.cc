@@ -1,6 +1,8 @@
 #include "pipeline/config.h"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <set>
 #include <stdexcept>
 
@@ -124,13 +126,20 @@ Eigen::Vector3d RpyDegFromRotation(const Eigen::Matrix3d& R) {
   return Eigen::Vector3d(roll, pitch, yaw) / kDeg;
 }
 
+// 12 significant digits: unit conversions (mm <-> m, deg <-> rad) print as the numbers people typed.
+std::string Rounded(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.12g", v);
+  return JsonNumber(std::strtod(buffer, nullptr) + 0.0);
+}
+
 std::string Array(const Eigen::Vector3d& v, double scale = 1) {
-  return "[" + JsonNumber(v.x() * scale) + ", " + JsonNumber(v.y() * scale) + ", " + JsonNumber(v.z() * scale) + "]";
+  return "[" + Rounded(v.x() * scale) + ", " + Rounded(v.y() * scale) + ", " + Rounded(v.z() * scale) + "]";
 }
 template <size_t N>
 std::string Array(const std::array<double, N>& v, double scale = 1) {
   std::string s = "[";
-  for (size_t i = 0; i < N; ++i) s += (i ? ", " : "") + JsonNumber(v[i] * scale);
+  for (size_t i = 0; i < N; ++i) s += (i ? ", " : "") + Rounded(v[i] * scale);
   return s + "]";
 }
 

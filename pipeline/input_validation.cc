@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -75,6 +77,16 @@ InputInfo ValidateStl(const std::string& path, const std::string& data) {
     std::memcpy(&n, data.data() + 80, 4);
     if (84 + 50 * std::uint64_t(n) == data.size()) {
       if (n == 0) throw InputError(path, "binary STL with no triangles");
+      // assimp welds NaN vertices into others silently: check every coordinate here.
+      for (std::uint32_t t = 0; t < n; ++t) {
+        float xyz[9];
+        std::memcpy(xyz, data.data() + 84 + 50 * std::uint64_t(t) + 12, sizeof xyz);
+        for (float c : xyz) {
+          if (!std::isfinite(c)) {
+            throw InputError(path, "NaN or infinite coordinates (triangle " + std::to_string(t) + ")");
+          }
+        }
+      }
       info.format = InputFormat::kStlBinary;
       info.has_faces = true;
       info.face_count = n;
@@ -89,7 +101,19 @@ InputInfo ValidateStl(const std::string& path, const std::string& data) {
     std::string token;
     while (in >> token) {
       if (token == "facet") ++facets;
-      if (token == "vertex") ++vertices;
+      if (token == "vertex") {
+        ++vertices;
+        for (int k = 0; k < 3; ++k) {
+          std::string number;
+          in >> number;
+          char* end = nullptr;
+          const double c = std::strtod(number.c_str(), &end);
+          if (number.empty() || *end != '\0' || !std::isfinite(c)) {
+            throw InputError(path, "ASCII STL vertex " + std::to_string(vertices) + " has a bad or non-finite coordinate '" +
+                                       number.substr(0, 20) + "'");
+          }
+        }
+      }
     }
     if (facets == 0) throw InputError(path, "ASCII STL with no facets");
     if (vertices != 3 * facets) {

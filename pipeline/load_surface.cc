@@ -129,8 +129,6 @@ LoadedSurface LoadSurface(const std::string& path, LengthUnit unit) {
     out.samples = ParseXyz(path, data);
   } else if (out.info.has_faces) {
     out.samples = LoadMeshWithAssimp(path, data, out.info);
-    out.dropped_faces = Weld(out.samples);
-    if (out.samples.faces.empty()) throw InputError(path, "no usable triangles (all degenerate)");
   } else {
     out.samples = LoadCloudWithPcl(path, out.info);
   }
@@ -144,6 +142,10 @@ LoadedSurface LoadSurface(const std::string& path, LengthUnit unit) {
   if (bad > 0) {
     throw InputError(path, std::to_string(bad) + " points have NaN or infinite coordinates (first: point " +
                                std::to_string(first_bad) + ")");
+  }
+  if (out.samples.IsMesh()) {
+    out.dropped_faces = Weld(out.samples);
+    if (out.samples.faces.empty()) throw InputError(path, "no usable triangles (all degenerate)");
   }
   const double scale = MetresPerUnit(unit);
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;

@@ -20,3 +20,14 @@ add_executable(geometry_tests
 )
 target_link_libraries(geometry_tests PRIVATE surfcap_geometry GTest::gtest_main)
 gtest_discover_tests(geometry_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(pipeline_tests
+  pipeline/load_surface_test.cc
+  pipeline/config_test.cc
+  pipeline/cli_test.cc
+)
+target_link_libraries(pipeline_tests PRIVATE surfcap_pipeline GTest::gtest_main)
+target_compile_definitions(pipeline_tests PRIVATE SURFCAP_BINARY="$<TARGET_FILE:surfcap>"
+  SURFCAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(pipeline_tests surfcap)
+gtest_discover_tests(pipeline_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,246 @@
+// End-to-end tests of the surfcap program: what a user runs, checked against ground truth.
+#include <gtest/gtest.h>
+
+#include <Eigen/SVD>
+#include <algorithm>
+#include <map>
+#include <sstream>
+
+#include "geometry/workpiece.h"
+#include "kinematics/constrained_jacobian.h"
+#include "kinematics/forward_kinematics.h"
+#include "test_files.h"
+
+namespace surfcap {
+namespace {
+
+const std::string kSurfcap = SURFCAP_BINARY;
+const std::string kSource = SURFCAP_SOURCE_DIR;
+
+struct Table {
+  std::map<std::string, int> column;
+  std::vector<std::vector<std::string>> rows;
+  double Num(size_t row, const std::string& name) const {
+    const std::string& cell = rows[row][column.at(name)];
+    return cell.empty() ? NAN : std::stod(cell);
+  }
+  const std::string& Str(size_t row, const std::string& name) const { return rows[row][column.at(name)]; }
+};
+
+Table ReadCsv(const std::string& path) {
+  Table t;
+  std::istringstream in(test::ReadFile(path));
+  std::string line;
+  bool header = true;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::string cell;
+    std::istringstream ls(line);
+    while (std::getline(ls, cell, ',')) cells.push_back(cell);
+    if (!line.empty() && line.back() == ',') cells.push_back("");
+    if (header) {
+      for (size_t i = 0; i < cells.size(); ++i) t.column[cells[i]] = static_cast<int>(i);
+      header = false;
+    } else {
+      EXPECT_EQ(cells.size(), t.column.size()) << line.substr(0, 80);
+      cells.resize(t.column.size());
+      t.rows.push_back(cells);
+    }
+  }
+  return t;
+}
+
+// The committed reference meshes are exactly what the generator writes.
+TEST(Cli, CommittedWorkpiecesMatchTheGenerator) {
+  test::TempDir dir;
+  for (const std::string wp : {"wp1", "wp2"}) {
+    const auto r = test::Run(kSurfcap + " workpiece " + wp + " -o " + dir.File(wp + ".stl"));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(test::ReadFile(dir.File(wp + ".stl")), test::ReadFile(kSource + "/meshes/" + wp + ".stl")) << wp;
+  }
+}
+
+// Bad input: one line on stderr naming the file and the problem, the documented exit code, no output.
+TEST(Cli, BadInputsAndOptions) {
+  test::TempDir dir;
+  test::WriteFile(dir.File("empty.stl"), "");
+  test::WriteFile(dir.File("noend.ply"), "ply\nformat ascii 1.0\nelement vertex 3\n");
+  test::WriteFile(dir.File("bad.json"), "{\"surface\": {\"neighbors\": 32}}");
+  ASSERT_EQ(test::Run(kSurfcap + " workpiece wp1 --open --spacing 10 -o " + dir.File("top.stl")).exit_code, 0);
+  struct Case {
+    std::string args;
+    int code;
+    std::string message;
+  };
+  const std::string out = dir.File("out");
+  const std::vector<Case> cases = {
+      {"curvature " + dir.File("empty.stl") + " -o " + out, 3, dir.File("empty.stl") + ": file is empty"},
+      {"analyze " + dir.File("noend.ply") + " -o " + out, 3, "no end_header"},
+      {"curvature " + dir.File("missing.obj") + " -o " + out, 3, "cannot open"},
+      {"analyze " + kSource + "/meshes/wp1.stl --config " + dir.File("bad.json") + " -o " + out, 4,
+       "unknown key 'surface.neighbors'"},
+      {"analyze " + kSource + "/meshes/wp1.stl --config " + dir.File("nothere.json") + " -o " + out, 4, "cannot open"},
+      {"curvature " + kSource + "/meshes/wp1.stl --jet-degree 7 -o " + out, 4, "jet_degree must be 2, 3 or 4"},
+      {"curvature " + kSource + "/meshes/wp1.stl --unit furlong -o " + out, 2, "unknown unit 'furlong'"},
+      {"curvature " + kSource + "/meshes/wp1.stl --bogus -o " + out, 2, "bogus"},
+      {"analyze " + kSource + "/meshes/wp1.stl --branch sideways -o " + out, 2, "--branch"},
+      {"curvature " + dir.File("top.stl") + " --approach 0,0,-1 --cone 10 -o " + out, 3,
+       "no point faces the approach direction"},
+      {"robot --model ur7 --joints 0,0,0,0,0,0", 2, "unknown robot model 'ur7'"},
+      {"robot --joints 0,0,0", 2, "expected 6 comma-separated numbers"},
+  };
+  for (const Case& c : cases) {
+    const auto r = test::Run(kSurfcap + " " + c.args + (c.args.rfind("robot", 0) == 0 ? "" : " -q"));
+    EXPECT_EQ(r.exit_code, c.code) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\n" << r.err;
+    EXPECT_EQ(test::CountEntries(out), 0) << c.args << ": something was written";
+  }
+  // The input is never overwritten.
+  test::WriteFile(dir.File("wp_curvature.ply"), test::ReadFile(kSource + "/meshes/wp1.stl"));
+  const auto r = test::Run(kSurfcap + " curvature " + dir.File("wp_curvature.ply") + " --name wp -o " + dir.path() + " -q");
+  EXPECT_NE(r.exit_code, 0);
+}
+
+TEST(Cli, RobotJsonInterface) {
+  const auto r = test::Run(kSurfcap + " robot --model ur5 --joints 0.1,-1.2,1.3,-0.5,1.1,0.3 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* key : {"\"tcp\"", "\"jacobian\"", "\"singular_values\"", "\"solutions\"", "\"branch\"", "\"status\""}) {
+    EXPECT_NE(r.out.find(key), std::string::npos) << key;
+  }
+  // The TCP of the reference pose (shared/reference-values.md), row-major: x at index 3.
+  EXPECT_NE(r.out.find("-0.8503264"), std::string::npos) << r.out;
+  // A surface point: the reference J_C# element (0, 0) of WP2 at (30, -40) mm is -5.90358898.
+  const auto s = test::Run(kSurfcap + " robot --point 0.03,-0.565,-0.066710484 --normal -0.333038544,-0.608520449,0.720269527"
+                                      " --k1 16.537253 --k2 -7.6239995 --d1 1,0,0 --json");
+  ASSERT_EQ(s.exit_code, 0) << s.err;
+  EXPECT_NE(s.out.find("\"jc\""), std::string::npos);
+  EXPECT_NE(s.out.find("\"capability_m_s\""), std::string::npos);
+}
+
+// The paper's setup end to end on coarse WP1 and WP2 (2.5 mm): every ok point's q puts the TCP on the
+// point with tool z = -n; J_C# agrees with J_C# from q and the exact surface; eq. 68 vectors end on
+// the ellipses; 1 and 2 threads write identical files.
+class AnalyzeWorkpiece : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(AnalyzeWorkpiece, EndToEndAgainstGroundTruth) {
+  const std::string wp = GetParam();
+  test::TempDir dir;
+  ASSERT_EQ(test::Run(kSurfcap + " workpiece " + wp + " --spacing 2.5 -o " + dir.File(wp + ".stl")).exit_code, 0);
+  const auto r1 = test::Run(kSurfcap + " analyze " + dir.File(wp + ".stl") + " -o " + dir.File("t1") + " --threads 1 -q");
+  ASSERT_EQ(r1.exit_code, 0) << r1.err;
+  const auto r2 = test::Run(kSurfcap + " analyze " + dir.File(wp + ".stl") + " -o " + dir.File("t2") + " --threads 2 -q");
+  ASSERT_EQ(r2.exit_code, 0) << r2.err;
+  for (const std::string suffix : {"_curvature.ply", "_gauss.ply", "_surface_ellipses.ply", "_velocity.ply", "_feed.ply",
+                                   "_velocity_ellipses.ply", "_verification.ply", "_points.csv"}) {
+    const std::string a = test::ReadFile(dir.File("t1/" + wp + suffix)), b = test::ReadFile(dir.File("t2/" + wp + suffix));
+    EXPECT_FALSE(a.empty()) << suffix;
+    EXPECT_TRUE(a == b) << suffix << " differs between 1 and 2 threads";
+  }
+  const Table t = ReadCsv(dir.File("t1/" + wp + "_points.csv"));
+  const RobotModel ur5 = BuiltInRobot("ur5");
+  const Eigen::Vector3d part_in_base(0, -0.525, -0.097);
+  const Workpiece w = ParseWorkpiece(wp);
+  int ok = 0;
+  double worst_jc = 0;
+  std::vector<double> jc_errors;
+  for (size_t i = 0; i < t.rows.size(); ++i) {
+    if (t.Str(i, "status") != "ok") continue;
+    ++ok;
+    Joints q;
+    for (int j = 0; j < 6; ++j) q[j] = t.Num(i, "q" + std::to_string(j + 1));
+    const Eigen::Isometry3d T = TcpPose(ur5, q);
+    const Eigen::Vector3d p(t.Num(i, "px"), t.Num(i, "py"), t.Num(i, "pz")), n(t.Num(i, "nx"), t.Num(i, "ny"), t.Num(i, "nz"));
+    ASSERT_LT((T.translation() - p).norm(), 1e-9) << i;
+    ASSERT_LT((T.linear().col(2) + n).norm(), 1e-9) << i;
+    const double x = t.Num(i, "part_x_m"), y = t.Num(i, "part_y_m");
+    EXPECT_NEAR((p - part_in_base).x(), x, 1e-12);
+    if (std::abs(x) > 0.11 || std::abs(y) > 0.11) continue;  // J_C# check on interior points only
+    const SurfaceFrame exact = WorkpieceSurfaceFrame(w, x, y);
+    const Matrix63d jc_exact = AugmentedInverseJacobian(GeometricJacobian(ur5, q), exact.S_v, exact.S_w);
+    Matrix63d jc;
+    for (int a = 0; a < 6; ++a) {
+      for (int b = 0; b < 3; ++b) jc(a, b) = t.Num(i, "jc_" + std::to_string(a) + std::to_string(b));
+    }
+    jc_errors.push_back((jc - jc_exact).norm() / jc_exact.norm());
+    worst_jc = std::max(worst_jc, jc_errors.back());
+    // The paper's capability is the mean of the semi-axes 1/sigma_i.
+    EXPECT_NEAR(t.Num(i, "capability"), 0.5 * (1 / t.Num(i, "sigma1") + 1 / t.Num(i, "sigma2")), 1e-12);
+    // S_C's singular values are |k1| and |k2| (the surface ellipse axes, Fig. 7).
+    Eigen::Matrix3d sc;
+    for (int a = 0; a < 3; ++a) {
+      for (int b = 0; b < 3; ++b) sc(a, b) = t.Num(i, "SC" + std::to_string(a) + std::to_string(b) + "_per_m");
+    }
+    const Eigen::Vector3d sv = Eigen::JacobiSVD<Eigen::Matrix3d>(sc).singularValues();
+    const double k1 = std::abs(t.Num(i, "k1")), k2 = std::abs(t.Num(i, "k2"));
+    EXPECT_NEAR(sv[0], std::max(k1, k2), 1e-9 * (1 + sv[0]));
+    EXPECT_NEAR(sv[1], std::min(k1, k2), 1e-9 * (1 + sv[0]));
+  }
+  // J_C# from the fit against J_C# from the exact surface at the same q: the difference is the fit's
+  // error in S_C and the normal. At 2.5 mm spacing (a neighbourhood of 3 rings, 7.5 mm, on WP2 where
+  // |H| reaches 67 1/m) the fit's H is good to 3e-5 (median) and 6e-4 (95th percentile) of max |H|;
+  // J_C#'s relative error follows the local relative error of S_C. Bounds: about twice the measured.
+  std::sort(jc_errors.begin(), jc_errors.end());
+  const double median = jc_errors[jc_errors.size() / 2], p95 = jc_errors[jc_errors.size() * 95 / 100];
+  EXPECT_LT(median, wp == "wp1" ? 5e-5 : 1e-3);  // WP1 sits on the float32 noise floor of STL
+  EXPECT_LT(p95, wp == "wp1" ? 2e-4 : 6e-3);
+  EXPECT_GT(ok, 10000);
+  const std::string summary = test::ReadFile(dir.File("t1/" + wp + "_summary.json"));
+  const size_t at = summary.find("\"verification_worst_relative_misfit\": ");
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_LT(std::stod(summary.substr(at + 39)), 1e-12) << "eq. 68 vectors must end on the ellipses";
+  std::printf("%s: %d ok points; relative J_C# difference to the exact surface: median %.3g, p95 %.3g, max %.3g\n",
+              wp.c_str(), ok, median, p95, worst_jc);
+}
+
+INSTANTIATE_TEST_SUITE_P(Paper, AnalyzeWorkpiece, ::testing::Values("wp1", "wp2"));
+
+// Placement changes move the results the way they must.
+TEST(Cli, PlacementOutOfReachAndRotation) {
+  test::TempDir dir;
+  ASSERT_EQ(test::Run(kSurfcap + " workpiece wp1 --spacing 10 -o " + dir.File("wp1.stl")).exit_code, 0);
+  const auto far = test::Run(kSurfcap + " analyze " + dir.File("wp1.stl") + " --bottom-centre 0,-3000,0 -o " + dir.File("far") + " -q");
+  ASSERT_EQ(far.exit_code, 0) << far.err;
+  const std::string summary = test::ReadFile(dir.File("far/wp1_summary.json"));
+  EXPECT_NE(summary.find("\"ok\": 0, \"unreachable\": 676"), std::string::npos) << summary;
+  const auto base = test::Run(kSurfcap + " analyze " + dir.File("wp1.stl") + " -o " + dir.File("a") + " -q");
+  const auto rotated = test::Run(kSurfcap + " analyze " + dir.File("wp1.stl") + " --rotation-rpy 0,0,30 -o " + dir.File("b") + " -q");
+  ASSERT_EQ(base.exit_code, 0);
+  ASSERT_EQ(rotated.exit_code, 0);
+  EXPECT_EQ(test::ReadFile(dir.File("a/wp1_curvature.ply")), test::ReadFile(dir.File("b/wp1_curvature.ply")));
+  EXPECT_NE(test::ReadFile(dir.File("a/wp1_velocity.ply")), test::ReadFile(dir.File("b/wp1_velocity.ply")));
+}
+
+// MeshLab (the viewer our users have) reads every file with the right counts, and re-saving with
+// colours and quality keeps them.
+TEST(Cli, MeshLabReadsEveryOutput) {
+  if (std::system("command -v meshlabserver > /dev/null && command -v xvfb-run > /dev/null") != 0) {
+    GTEST_SKIP() << "meshlabserver or xvfb-run not installed (tools/setup.sh installs them)";
+  }
+  test::TempDir dir;
+  ASSERT_EQ(test::Run(kSurfcap + " workpiece wp2 --spacing 10 -o " + dir.File("wp2.stl")).exit_code, 0);
+  ASSERT_EQ(test::Run(kSurfcap + " analyze " + dir.File("wp2.stl") + " -o " + dir.path() + " -q").exit_code, 0);
+  for (const std::string suffix : {"_curvature.ply", "_gauss.ply", "_surface_ellipses.ply", "_velocity.ply", "_feed.ply",
+                                   "_velocity_ellipses.ply", "_verification.ply"}) {
+    const std::string file = dir.File("wp2" + suffix), resaved = dir.File("resaved" + suffix);
+    const std::string original = test::ReadFile(file);
+    const size_t v = original.find("element vertex "), f = original.find("element face ");
+    const long vn = std::stol(original.substr(v + 15)), fn = std::stol(original.substr(f + 13));
+    const auto r = test::Run("xvfb-run -a -s '-screen 0 640x480x24' meshlabserver -i " + file + " -o " + resaved + " -m vc vq vn");
+    ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+    const std::string log = r.out + r.err;
+    EXPECT_NE(log.find("loaded has " + std::to_string(vn) + " vn " + std::to_string(fn) + " fn"), std::string::npos)
+        << suffix << "\n" << log;
+    // Same vertex records (x y z nx ny nz r g b a quality) after MeshLab's round trip.
+    const std::string again = test::ReadFile(resaved);
+    const size_t body1 = original.find("end_header\n") + 11, body2 = again.find("end_header\n") + 11;
+    ASSERT_NE(again.find("property uchar red"), std::string::npos);
+    ASSERT_NE(again.find("property float quality"), std::string::npos);
+    const size_t record = 32;
+    if (original.find("property float quality\nelement face") != std::string::npos) {  // no extra properties
+      EXPECT_EQ(original.compare(body1, vn * record, again, body2, vn * record), 0) << suffix;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace surfcap

@@ -1,0 +1,80 @@
+#include "pipeline/config.h"
+
+#include <gtest/gtest.h>
+
+#include "pipeline/errors.h"
+
+namespace surfcap {
+namespace {
+
+std::string ErrorOf(const std::string& text) {
+  JobOptions job = DefaultAnalyzeJob();
+  try {
+    ApplyConfig("c.json", text, job);
+  } catch (const SurfcapError& e) {
+    EXPECT_EQ(e.code(), kExitBadConfig);
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Config, AppliesEveryKeyKind) {
+  JobOptions job = DefaultAnalyzeJob();
+  ApplyConfig("c.json", R"({
+    "unit": "m", "threads": 2,
+    "surface": {"preset": "scan", "jet_degree": 3, "selection": "all", "approach": [0, 0, 2]},
+    "robot": {"model": "ur10", "tool_mm": [0, 0, 100], "max_speed_deg_s": [90, 90, 90, 90, 90, 90]},
+    "placement": {"bottom_centre_mm": [100, -600, 0], "rotation_rpy_deg": [0, 0, 90]},
+    "kinematics": {"branch": "left-down-flip", "roll_reference": [0, 1, 0], "singular_threshold": 0.02},
+    "output": {"table": false, "glyph_spacing_mm": 10, "velocity_scale": 0.05}
+  })", job);
+  EXPECT_EQ(job.unit, LengthUnit::kMetre);
+  EXPECT_EQ(job.surface.threads, 2);
+  EXPECT_EQ(job.surface.jet_degree, 3);  // after the preset's 2
+  EXPECT_EQ(job.surface.radius_in_spacings, 6);
+  EXPECT_EQ(job.surface.selection, Selection::kAll);
+  EXPECT_EQ(job.robot.robot.name, "ur10");
+  EXPECT_NEAR(job.robot.robot.flange_from_tcp.translation().z(), 0.1, 1e-15);
+  EXPECT_NEAR(job.robot.robot.max_speed_rad_s[3], M_PI / 2, 1e-15);
+  EXPECT_NEAR(job.robot.bottom_centre_in_base_m.y(), -0.6, 1e-15);
+  EXPECT_NEAR(job.robot.base_from_part_rotation(1, 0), 1, 1e-15);
+  EXPECT_EQ(job.robot.branch_policy, RobotJobOptions::BranchPolicy::kNamed);
+  EXPECT_EQ(BranchName(job.robot.named_branch), "left-down-flip");
+  EXPECT_FALSE(job.write_table);
+  EXPECT_NEAR(job.glyphs.spacing_m, 0.01, 1e-15);
+}
+
+TEST(Config, ErrorsNameTheKeyAndLine) {
+  EXPECT_NE(ErrorOf("{\"surface\": {\"jet_degre\": 4}}").find("line 1: unknown key 'surface.jet_degre'"), std::string::npos);
+  EXPECT_NE(ErrorOf("{\n\"surface\": {\"jet_degree\": 7}}").find("line 2: 'surface.jet_degree' is 7, outside [2, 4]"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("{\"robot\": {\"model\": \"ur99\"}}").find("'robot.model' is not a built-in model"), std::string::npos);
+  EXPECT_NE(ErrorOf("{\"kinematics\": {\"branch\": \"up\"}}").find("'kinematics.branch' must be"), std::string::npos);
+  EXPECT_NE(ErrorOf("{\"unit\": 5}").find("'unit' must be a string"), std::string::npos);
+  EXPECT_NE(ErrorOf("{\"surface\": {\"approach\": [0, 0]}}").find("must be an array of 3 numbers"), std::string::npos);
+  EXPECT_NE(ErrorOf("{\"surface\": {\"approach\": [0, 0, 0]}}").find("must not be the zero vector"), std::string::npos);
+  EXPECT_NE(ErrorOf("{\"a\": 1,}").find("c.json: line 1:"), std::string::npos);
+  EXPECT_NE(ErrorOf("[1, 2]").find("must be an object"), std::string::npos);
+  EXPECT_NE(ErrorOf("{\"x\": 1, \"x\": 2}").find("duplicate key 'x'"), std::string::npos);
+  EXPECT_NE(ErrorOf("{\"robot\": {\"max_speed_deg_s\": [1, 1, 1, 1, 1, 0]}}").find("joint speed limits must be > 0"),
+            std::string::npos);
+  EXPECT_EQ(ErrorOf("{}"), "");
+}
+
+// --print-config's output is a configuration that reproduces itself.
+TEST(Config, PrintedConfigRoundTrips) {
+  JobOptions job = DefaultAnalyzeJob();
+  ApplyConfig("c.json", R"({"robot": {"model": "ur3e"}, "placement": {"translation_mm": [1, 2, 3], "rotation_rpy_deg": [10, 20, 30]},
+                            "surface": {"viewpoint_mm": [0, 0, 500]}, "kinematics": {"branch": "best_per_point"}})",
+              job);
+  const std::string printed = ConfigJson(job);
+  JobOptions again = DefaultAnalyzeJob();
+  ApplyConfig("printed.json", printed, again);
+  EXPECT_EQ(ConfigJson(again), printed);
+  EXPECT_LT((again.robot.base_from_part.matrix() - job.robot.base_from_part.matrix()).norm(), 1e-12);
+  EXPECT_EQ(again.robot.robot.name, "ur3e");
+  EXPECT_EQ(again.robot.robot.d_m, job.robot.robot.d_m);
+}
+
+}  // namespace
+}  // namespace surfcap

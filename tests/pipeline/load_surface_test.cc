@@ -1,0 +1,226 @@
+#include "pipeline/load_surface.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <sstream>
+
+#include "../geometry/test_surfaces.h"
+#include "geometry/surface_analysis.h"
+#include "pipeline/errors.h"
+#include "pipeline/ply_writer.h"
+#include "pipeline/stl_writer.h"
+#include "test_files.h"
+
+namespace surfcap {
+namespace {
+
+// A 41 x 41 patch of WP1's top at 1 mm (mm in the files).
+SurfaceSamples Patch() { return test::SampleHeightField(test::WorkpieceTop(Workpiece::kWp1), 0.02, 41, true); }
+
+std::string AsciiStl(const SurfaceSamples& m) {
+  std::ostringstream s;
+  s.precision(9);  // the float value exactly, as binary STL stores it
+  s << "solid patch\n";
+  for (const auto& f : m.faces) {
+    s << " facet normal 0 0 1\n  outer loop\n";
+    for (int c = 0; c < 3; ++c) {
+      const Eigen::Vector3f p = (m.positions_m[f[c]] * 1e3).cast<float>();
+      s << "   vertex " << p.x() << " " << p.y() << " " << p.z() << "\n";
+    }
+    s << "  endloop\n endfacet\n";
+  }
+  s << "endsolid patch\n";
+  return s.str();
+}
+
+std::string Obj(const SurfaceSamples& m) {
+  std::ostringstream s;
+  s.precision(17);
+  for (const auto& p : m.positions_m) s << "v " << p.x() * 1e3 << " " << p.y() * 1e3 << " " << p.z() * 1e3 << "\n";
+  for (const auto& f : m.faces) s << "f " << f[0] + 1 << " " << f[1] + 1 << " " << f[2] + 1 << "\n";
+  return s.str();
+}
+
+std::string Off(const SurfaceSamples& m) {
+  std::ostringstream s;
+  s.precision(17);
+  s << "OFF\n" << m.positions_m.size() << " " << m.faces.size() << " 0\n";
+  for (const auto& p : m.positions_m) s << p.x() * 1e3 << " " << p.y() * 1e3 << " " << p.z() * 1e3 << "\n";
+  for (const auto& f : m.faces) s << "3 " << f[0] << " " << f[1] << " " << f[2] << "\n";
+  return s.str();
+}
+
+std::string Xyz(const SurfaceSamples& m) {
+  std::ostringstream s;
+  s.precision(17);
+  s << "# x y z in mm\n";
+  for (const auto& p : m.positions_m) s << p.x() * 1e3 << " " << p.y() * 1e3 << " " << p.z() * 1e3 << "\n";
+  return s.str();
+}
+
+std::string Pcd(const SurfaceSamples& m) {
+  std::ostringstream s;
+  s.precision(9);
+  s << "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH " << m.positions_m.size()
+    << "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " << m.positions_m.size() << "\nDATA ascii\n";
+  for (const auto& p : m.positions_m) s << p.x() * 1e3 << " " << p.y() * 1e3 << " " << p.z() * 1e3 << "\n";
+  return s.str();
+}
+
+PlyMesh AsPly(const SurfaceSamples& m, bool faces) {
+  PlyMesh ply;
+  for (const auto& p : m.positions_m) {
+    ply.positions.push_back((p * 1e3).cast<float>());
+    ply.normals.emplace_back(0, 0, 1);
+    ply.colours.push_back(kNeutralGrey);
+    ply.quality.push_back(0);
+  }
+  if (faces) ply.faces = m.faces;
+  return ply;
+}
+
+// Every supported format of the same surface loads to the same points (float precision) and gives
+// the same curvature, meshes against the binary STL and clouds against the XYZ file.
+TEST(LoadSurface, AllFormatsAgree) {
+  const SurfaceSamples patch = Patch();
+  test::TempDir dir;
+  const std::vector<std::pair<std::string, std::string>> files = {
+      {"p.stl", EncodeBinaryStl(patch, 1e-3, "binary")}, {"a.stl", AsciiStl(patch)},
+      {"p.ply", EncodePly(AsPly(patch, true))},          {"p.obj", Obj(patch)},
+      {"p.off", Off(patch)},                              {"c.ply", EncodePly(AsPly(patch, false))},
+      {"c.pcd", Pcd(patch)},                              {"c.xyz", Xyz(patch)}};
+  std::map<std::string, std::map<std::pair<long, long>, double>> H;  // file -> (x, y in 0.1 mm) -> H
+  for (const auto& [name, content] : files) {
+    test::WriteFile(dir.File(name), content);
+    const LoadedSurface s = LoadSurface(dir.File(name), LengthUnit::kMillimetre);
+    EXPECT_EQ(s.samples.VertexCount(), patch.VertexCount()) << name;
+    EXPECT_EQ(s.samples.IsMesh(), name[0] != 'c') << name;
+    if (s.samples.IsMesh()) {
+      EXPECT_EQ(s.samples.faces.size(), patch.faces.size()) << name;
+    }
+    const SurfaceAnalysis a = AnalyzeSurface(s.samples, {});
+    for (int v = 0; v < s.samples.VertexCount(); ++v) {
+      const Eigen::Vector3d& p = s.samples.positions_m[v];
+      if (std::abs(p.x()) > 0.015 || std::abs(p.y()) > 0.015) continue;  // interior
+      ASSERT_EQ(a.points[v].status, SurfaceStatus::kOk) << name;
+      H[name][{std::lround(p.x() * 1e4), std::lround(p.y() * 1e4)}] = a.points[v].frame.mean_curvature_per_m;
+    }
+  }
+  // Every file holds float32 coordinates (binary formats) or decimals read into float32 by assimp or
+  // PCL (the XYZ reader keeps doubles): rounding noise sigma ~ 2^-24 x 60 mm ~ 4e-6 mm, which a d = 4
+  // fit at h = 1 mm turns into H differences of order sigma / h^2 ~ 4e-3 1/m. Bound: 1e-3 of max |H|.
+  const double scale = 5.2;  // max |H| of WP1, 1/m
+  for (const auto& [name, values] : H) {
+    const auto& reference = name[0] == 'c' ? H["c.xyz"] : H["p.stl"];
+    double worst = 0;
+    int compared = 0;
+    for (const auto& [key, h] : values) {
+      if (!reference.count(key)) continue;
+      worst = std::max(worst, std::abs(h - reference.at(key)));
+      ++compared;
+    }
+    EXPECT_GT(compared, 850) << name;
+    EXPECT_LT(worst, 1e-3 * scale) << name;
+  }
+}
+
+TEST(LoadSurface, UnitsAreConvertedOnce) {
+  const SurfaceSamples patch = Patch();
+  test::TempDir dir;
+  test::WriteFile(dir.File("p.xyz"), Xyz(patch));
+  const LoadedSurface mm = LoadSurface(dir.File("p.xyz"), LengthUnit::kMillimetre);
+  const LoadedSurface in = LoadSurface(dir.File("p.xyz"), LengthUnit::kInch);
+  EXPECT_NEAR(in.samples.positions_m[5].x(), mm.samples.positions_m[5].x() * 25.4, 1e-12);
+  EXPECT_TRUE(mm.warnings.empty());
+  const LoadedSurface m = LoadSurface(dir.File("p.xyz"), LengthUnit::kMetre);  // 40 m across: implausible
+  ASSERT_EQ(m.warnings.size(), 1u);
+  EXPECT_NE(m.warnings[0].find("--unit mm"), std::string::npos);
+}
+
+struct BadCase {
+  std::string name, content, message;
+};
+
+std::string BinaryStlHeader(std::uint32_t triangles, size_t body_bytes) {
+  std::string s(80, ' ');
+  s.append(reinterpret_cast<const char*>(&triangles), 4);
+  s.append(body_bytes, '\0');
+  return s;
+}
+
+// Every bad input ends in SurfcapError(kExitBadInput) with a message naming the file and the problem.
+TEST(LoadSurface, BadInputsGiveClearErrors) {
+  const float nan = std::nanf("");
+  std::string nan_stl = BinaryStlHeader(1, 0);
+  const float tri[12] = {0, 0, 1, 0, 0, 0, 1, 0, 0, nan, 1, 0};
+  nan_stl.append(reinterpret_cast<const char*>(tri), sizeof tri);
+  nan_stl.append(2, '\0');
+  const std::vector<BadCase> cases = {
+      {"empty.stl", "", "file is empty"},
+      {"x.foo", "hello", "unknown extension 'foo'"},
+      {"short.stl", "solid\n", "ASCII STL with no facets"},
+      {"truncated.stl", BinaryStlHeader(1000, 500), "truncated or malformed binary STL: header declares 1000"},
+      {"zero.stl", BinaryStlHeader(0, 0), "binary STL with no triangles"},
+      {"nan.stl", nan_stl, "NaN or infinite coordinates"},
+      {"noend.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n", "no end_header"},
+      {"huge.ply",
+       "ply\nformat binary_little_endian 1.0\nelement vertex 1000000000\nproperty float x\nproperty float y\n"
+       "property float z\nend_header\n" + std::string(100, '\0'),
+       "truncated binary PLY"},
+      {"short.ply",
+       "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\nend_header\n0 0 0\n",
+       "truncated ASCII PLY"},
+      {"noxyz.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float u\nend_header\n0\n", "no 'x' property"},
+      {"bad.obj", "v 0 0 0\nv 1 0 0\nf 1 2 7\n", "face index 7 outside the 2 vertices"},
+      {"nofaces.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n", "OBJ has no faces"},
+      {"bad.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n", "truncated OFF"},
+      {"notpcd.pcd", "this is not a point cloud\n", "not a PCD file"},
+      {"short.pcd", "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 10\nHEIGHT 1\nPOINTS 10\nDATA binary\n",
+       "truncated binary PCD"},
+      {"bad.xyz", "1 2 3\n4 5\n", "line 2: expected 3 or 6 numbers"},
+      {"nan.xyz", "1 2 3\nnan 5 6\n", "NaN or infinite coordinates"},
+  };
+  test::TempDir dir;
+  for (const BadCase& c : cases) {
+    const std::string path = dir.File(c.name);
+    test::WriteFile(path, c.content);
+    try {
+      LoadSurface(path, LengthUnit::kMillimetre);
+      ADD_FAILURE() << c.name << " was accepted";
+    } catch (const SurfcapError& e) {
+      EXPECT_EQ(e.code(), kExitBadInput) << c.name;
+      const std::string what = e.what();
+      EXPECT_EQ(what.rfind(path + ": ", 0), 0u) << what;
+      EXPECT_NE(what.find(c.message), std::string::npos) << c.name << ": " << what;
+      EXPECT_EQ(what.find('\n'), std::string::npos) << "one line: " << what;
+    }
+  }
+  try {
+    LoadSurface(dir.File("missing.stl"), LengthUnit::kMillimetre);
+    ADD_FAILURE();
+  } catch (const SurfcapError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot open"), std::string::npos);
+  }
+  try {
+    LoadSurface(dir.path(), LengthUnit::kMillimetre);
+    ADD_FAILURE();
+  } catch (const SurfcapError& e) {
+    EXPECT_EQ(e.code(), kExitBadInput);
+  }
+}
+
+// STL triangle soup is welded into a shared-vertex mesh; degenerate triangles are dropped.
+TEST(LoadSurface, StlIsWelded) {
+  const SurfaceSamples patch = Patch();
+  test::TempDir dir;
+  test::WriteFile(dir.File("p.stl"), EncodeBinaryStl(patch, 1e-3, ""));
+  const LoadedSurface s = LoadSurface(dir.File("p.stl"), LengthUnit::kMillimetre);
+  EXPECT_EQ(s.samples.VertexCount(), 41 * 41);  // not 3 per triangle
+  EXPECT_EQ(s.dropped_faces, 0);
+}
+
+}  // namespace
+}  // namespace surfcap

@@ -1,0 +1,75 @@
+// Temporary folders and small files for the pipeline tests.
+#pragma once
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace surfcap::test {
+
+/// A fresh folder under /tmp, removed with its contents when the object goes.
+class TempDir {
+ public:
+  TempDir() {
+    char pattern[] = "/tmp/surfcap-test-XXXXXX";
+    path_ = ::mkdtemp(pattern);
+  }
+  ~TempDir() { std::system(("rm -rf '" + path_ + "'").c_str()); }
+  const std::string& path() const { return path_; }
+  std::string File(const std::string& name) const { return path_ + "/" + name; }
+
+ private:
+  std::string path_;
+};
+
+inline void WriteFile(const std::string& path, const std::string& content) {
+  std::ofstream out(path, std::ios::binary);
+  out << content;
+}
+
+inline std::string ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+inline bool Exists(const std::string& path) {
+  struct stat st;
+  return ::stat(path.c_str(), &st) == 0;
+}
+
+/// Number of entries in a folder (0 if it does not exist).
+inline int CountEntries(const std::string& dir) {
+  const std::string cmd = "ls -A '" + dir + "' 2>/dev/null | wc -l";
+  FILE* p = ::popen(cmd.c_str(), "r");
+  int n = 0;
+  if (p) {
+    if (std::fscanf(p, "%d", &n) != 1) n = 0;
+    ::pclose(p);
+  }
+  return n;
+}
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+/// Runs `command` through the shell, capturing stdout and stderr.
+inline CommandResult Run(const std::string& command) {
+  char pattern[] = "/tmp/surfcap-cmd-XXXXXX";
+  const std::string dir = ::mkdtemp(pattern);
+  const int status = std::system((command + " > '" + dir + "/out' 2> '" + dir + "/err'").c_str());
+  CommandResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = ReadFile(dir + "/out");
+  r.err = ReadFile(dir + "/err");
+  std::system(("rm -rf '" + dir + "'").c_str());
+  return r;
+}
+
+}  // namespace surfcap::test

@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# surfcap set-up on Debian 12: installs what is missing (as root), builds (Release), then
+#   run  [INPUT]  runs the main job (surfcap analyze) on INPUT (default meshes/wp2.stl) into out/
+#   test          runs the whole test suite (ctest)
+#   build         only builds
+# Environment: BUILD_DIR (default build), JOBS (default 2: CGAL and PCL need ~1 GB per compile).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+mode="${1:-run}"
+build_dir="${BUILD_DIR:-build}"
+jobs="${JOBS:-2}"
+
+packages=(build-essential cmake pkg-config libcgal-dev libassimp-dev libeigen3-dev libpcl-dev libtbb-dev
+  libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev meshlab xvfb xauth)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ "${#missing[@]}" -gt 0 ]; then
+  echo "surfcap setup: installing ${missing[*]}" >&2
+  if [ "$(id -u)" -ne 0 ]; then
+    echo "surfcap setup: run as root (or with sudo) to install packages" >&2
+    exit 1
+  fi
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -q
+  apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+
+mkdir -p "$build_dir"
+cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release > "$build_dir/cmake.log" 2>&1 || { cat "$build_dir/cmake.log"; exit 1; }
+cmake --build "$build_dir" -j "$jobs"
+
+case "$mode" in
+  build) ;;
+  run)
+    shift || true
+    input="${1:-meshes/wp2.stl}"
+    "$build_dir/tools/surfcap" analyze "$input" -o out
+    echo "surfcap setup: outputs are in $(pwd)/out (open the .ply files in MeshLab; out/*_summary.json has the figures)"
+    ;;
+  test)
+    cd "$build_dir"
+    ctest --output-on-failure -j "$jobs"
+    ;;
+  *)
+    echo "usage: tools/setup.sh [run [INPUT] | test | build]" >&2
+    exit 2
+    ;;
+esac
