@@ -22,6 +22,7 @@ find_package(assimp REQUIRED)
 find_package(MPI COMPONENTS C QUIET)
 find_package(PCL 1.13 REQUIRED COMPONENTS common io)
 find_package(CLI11 REQUIRED)
+find_package(ZLIB REQUIRED)
 
 add_subdirectory(kinematics)
 add_subdirectory(geometry)

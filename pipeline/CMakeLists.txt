@@ -12,10 +12,12 @@ add_library(surfcap_pipeline
   analysis_job.cc
   robot_report.cc
   json.cc
+  png_writer.cc
+  top_view.cc
   config.cc
 )
 target_include_directories(surfcap_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(surfcap_pipeline PRIVATE SURFCAP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(surfcap_pipeline PUBLIC surfcap_geometry surfcap_kinematics TBB::tbb
-  PRIVATE assimp::assimp ${PCL_LIBRARIES})
+  PRIVATE assimp::assimp ZLIB::ZLIB ${PCL_LIBRARIES})
 target_include_directories(surfcap_pipeline SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})

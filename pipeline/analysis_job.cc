@@ -19,6 +19,7 @@
 #include "pipeline/ply_writer.h"
 #include "pipeline/progress.h"
 #include "pipeline/text_format.h"
+#include "pipeline/top_view.h"
 
 #ifndef SURFCAP_VERSION
 #define SURFCAP_VERSION "dev"
@@ -61,6 +62,13 @@ Stats StatsOf(std::vector<double> v) {
   s.median = v[v.size() / 2];
   return s;
 }
+double Percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0;
+  const size_t k = std::min(v.size() - 1, static_cast<size_t>(p * (v.size() - 1)));
+  std::nth_element(v.begin(), v.begin() + k, v.end());
+  return v[k];
+}
+
 std::string StatsJson(const Stats& s) {
   return "{\"count\": " + std::to_string(s.count) + ", \"min\": " + JsonNumber(s.count ? s.min : NAN) +
          ", \"median\": " + JsonNumber(s.count ? s.median : NAN) + ", \"max\": " + JsonNumber(s.count ? s.max : NAN) + "}";
@@ -249,15 +257,18 @@ JobResult RunJob(const JobOptions& options) {
   }
   const std::string convention =
       "curvature sign: H > 0 where the surface curves towards the outward normal (a valley), H < 0 on a bump";
+  PlyMesh curvature_mesh, surface_glyphs, velocity_mesh, feed_mesh, ellipses, verification;
+  std::array<double, 2> H_range{}, cap_range{}, feed_range{};
   {
-    const auto range = RobustRange(ColourMap::kCoolWarm, ok_H);
-    files.emplace_back(prefix + "_curvature.ply",
-                       EncodePly(ScalarMesh(samples, analysis, metres_per_unit, H, surface_ok, ColourMap::kCoolWarm, range,
+    H_range = RobustRange(ColourMap::kCoolWarm, ok_H);
+    const auto& range = H_range;
+    curvature_mesh = ScalarMesh(samples, analysis, metres_per_unit, H, surface_ok, ColourMap::kCoolWarm, range,
                                             {"surfcap " SURFCAP_VERSION ": mean curvature H",
                                              "quality = H in 1/m; positions in " + unit + " (input frame)",
                                              "colour map coolwarm, range [" + JsonNumber(range[0]) + ", " +
                                                  JsonNumber(range[1]) + "] 1/m (98th percentile of |H|, clipped)",
-                                             convention, "grey = not analysed (see NAME_points.csv status)"})));
+                                             convention, "grey = not analysed (see NAME_points.csv status)"});
+    files.emplace_back(prefix + "_curvature.ply", EncodePly(curvature_mesh));
     const auto krange = RobustRange(ColourMap::kCoolWarm, ok_K);
     files.emplace_back(prefix + "_gauss.ply",
                        EncodePly(ScalarMesh(samples, analysis, metres_per_unit, K, surface_ok, ColourMap::kCoolWarm, krange,
@@ -273,7 +284,7 @@ JobResult RunJob(const JobOptions& options) {
   const double spacing_m = options.glyphs.spacing_m > 0 ? options.glyphs.spacing_m : extent.maxCoeff() / 20;
   const double width_m = options.glyphs.width_fraction * spacing_m;
   const double lift_m = 0.5 * width_m;
-  const std::vector<int> glyph_points = EvenlySpacedSubset(samples.positions_m, surface_ok, spacing_m);
+  const std::vector<int> glyph_points = EvenlySpacedSubset(samples.positions_m, surface_ok, spacing_m, options.surface.approach);
   double surface_scale = options.glyphs.surface_scale;
   if (surface_scale == 0) {
     std::vector<double> k;
@@ -281,11 +292,12 @@ JobResult RunJob(const JobOptions& options) {
       const auto& f = analysis.points[v].frame;
       k.push_back(std::max(std::abs(f.k1_per_m), std::abs(f.k2_per_m)));
     }
-    const double median_k = StatsOf(k).median;
-    surface_scale = median_k > 0 ? 0.35 * spacing_m / median_k : 1e-3;
+    // The 90th percentile of the glyphs' largest semi-axis fills 0.45 spacing: big ones barely touch.
+    const double k90 = Percentile(k, 0.9);
+    surface_scale = k90 > 0 ? 0.45 * spacing_m / k90 : 1e-3;
   }
   {
-    PlyMesh glyphs;
+    PlyMesh& glyphs = surface_glyphs;
     glyphs.comments = {"surfcap " SURFCAP_VERSION ": surface velocity ellipses (paper Figs. 5-7)",
                        "omega = S_C v for unit tangent v: semi-axes |k2| along d1 and |k1| along d2",
                        "scale " + JsonNumber(surface_scale) + " m per 1/m; positions in " + unit};
@@ -317,31 +329,32 @@ JobResult RunJob(const JobOptions& options) {
       ok_minor.push_back(c.minor_m_s);
       ok_major.push_back(c.major_m_s);
     }
-    const auto crange = RobustRange(ColourMap::kViridis, ok_cap);
-    files.emplace_back(prefix + "_velocity.ply",
-                       EncodePly(ScalarMesh(samples, analysis, metres_per_unit, cap, robot_ok, ColourMap::kViridis, crange,
+    cap_range = RobustRange(ColourMap::kViridis, ok_cap);
+    const auto& crange = cap_range;
+    velocity_mesh = ScalarMesh(samples, analysis, metres_per_unit, cap, robot_ok, ColourMap::kViridis, crange,
                                             {"surfcap " SURFCAP_VERSION ": velocity capability (paper Fig. 10)",
                                              "quality = mean semi-axis of the J_C# ellipse, m/s per rad/s of joint-speed 2-norm",
                                              "colour map viridis (yellow = high), range [" + JsonNumber(crange[0]) + ", " +
                                                  JsonNumber(crange[1]) + "] (2nd-98th percentile)",
-                                             "robot " + options.robot.robot.name + "; grey = not ok (see status)"})));
-    const auto frange = RobustRange(ColourMap::kViridis, ok_feed_min);
-    files.emplace_back(prefix + "_feed.ply",
-                       EncodePly(ScalarMesh(samples, analysis, metres_per_unit, feed, robot_ok, ColourMap::kViridis, frange,
+                                             "robot " + options.robot.robot.name + "; grey = not ok (see status)"});
+    files.emplace_back(prefix + "_velocity.ply", EncodePly(velocity_mesh));
+    feed_range = RobustRange(ColourMap::kViridis, ok_feed_min);
+    const auto& frange = feed_range;
+    feed_mesh = ScalarMesh(samples, analysis, metres_per_unit, feed, robot_ok, ColourMap::kViridis, frange,
                                             {"surfcap " SURFCAP_VERSION ": feed safe in every tangent direction",
                                              "quality = min over directions u of 1/||W^-1 J_C# u||_inf, m/s, W = joint speed limits",
                                              "colour map viridis (yellow = high), range [" + JsonNumber(frange[0]) + ", " +
                                                  JsonNumber(frange[1]) + "] m/s (2nd-98th percentile)",
-                                             "robot " + options.robot.robot.name + "; grey = not ok (see status)"})));
-    const std::vector<int> vel_points = EvenlySpacedSubset(samples.positions_m, robot_ok, spacing_m);
+                                             "robot " + options.robot.robot.name + "; grey = not ok (see status)"});
+    files.emplace_back(prefix + "_feed.ply", EncodePly(feed_mesh));
+    const std::vector<int> vel_points = EvenlySpacedSubset(samples.positions_m, robot_ok, spacing_m, options.surface.approach);
     if (velocity_scale == 0) {
       std::vector<double> major;
       for (int v : vel_points) major.push_back(points[v].kin.capability.major_m_s);
-      const double median_major = StatsOf(major).median;
-      velocity_scale = median_major > 0 ? 0.4 * spacing_m / median_major : 0.05;
+      const double major90 = Percentile(major, 0.9);
+      velocity_scale = major90 > 0 ? 0.45 * spacing_m / major90 : 0.05;
     }
     const Eigen::Matrix3d part_from_base = base_from_part.linear().transpose();
-    PlyMesh ellipses, verification;
     ellipses.comments = {"surfcap " SURFCAP_VERSION ": manipulability ellipses of J_C# (paper Figs. 8-9)",
                          "semi-axes 1/sigma_i (m/s per rad/s) times scale " + JsonNumber(velocity_scale) +
                              " m per (m/s); positions in " + unit};
@@ -371,6 +384,25 @@ JobResult RunJob(const JobOptions& options) {
     }
     files.emplace_back(prefix + "_velocity_ellipses.ply", EncodePly(ellipses));
     files.emplace_back(prefix + "_verification.ply", EncodePly(verification));
+  }
+
+  // Pictures: top views along the approach direction.
+  if (options.write_png) {
+    TopViewOptions view;
+    view.view_direction = -options.surface.approach;
+    view.map = ColourMap::kCoolWarm;
+    view.range = H_range;
+    view.caption = name + ": mean curvature H (1/m), surface velocity ellipses";
+    files.emplace_back(prefix + "_curvature.png", RenderTopView(curvature_mesh, {&surface_glyphs}, view));
+    if (options.robot.enabled) {
+      view.map = ColourMap::kViridis;
+      view.range = cap_range;
+      view.caption = name + ": velocity capability (m/s per rad/s), J_C# ellipses and eq. 68 vectors";
+      files.emplace_back(prefix + "_velocity.png", RenderTopView(velocity_mesh, {&ellipses, &verification}, view));
+      view.range = feed_range;
+      view.caption = name + ": feed safe in every direction under the joint speed limits (m/s)";
+      files.emplace_back(prefix + "_feed.png", RenderTopView(feed_mesh, {}, view));
+    }
   }
 
   // The per-point table.

@@ -9,6 +9,7 @@
 //   NAME_feed.ply              (robot) coloured by the feed safe in every direction, m/s
 //   NAME_velocity_ellipses.ply (robot) the manipulability ellipses of J_C#
 //   NAME_verification.ply      (robot) the 8 verification vectors of eq. 68 per ellipse
+//   NAME_*.png                 top views of the curvature, velocity and feed maps with colour bars
 //   NAME_points.csv            one row per input point
 //   NAME_summary.json          configuration, counts per status, ranges of every map, stage times
 #pragma once
@@ -25,7 +26,7 @@ namespace surfcap {
 
 struct GlyphOptions {
   double spacing_m = 0;        ///< Distance between glyphs; 0 = auto (1/20 of the part's largest extent).
-  double surface_scale = 0;    ///< Surface ellipse: metres per 1/m of curvature; 0 = auto (median |k| glyph = 0.35 spacing).
+  double surface_scale = 0;    ///< Surface ellipse: metres per 1/m of curvature; 0 = auto (90th percentile glyph = 0.45 spacing).
   double velocity_scale = 0;   ///< Velocity ellipse: metres per (m/s per rad/s); 0 = auto. The paper: 0.05.
   double width_fraction = 0.04;  ///< Ribbon width as a fraction of the glyph spacing.
   void Check() const;
@@ -55,6 +56,7 @@ struct JobOptions {
   GlyphOptions glyphs;
   RobotJobOptions robot;
   bool write_table = true;          ///< NAME_points.csv
+  bool write_png = true;            ///< NAME_curvature.png, NAME_velocity.png, NAME_feed.png (top views)
   bool quiet = false;               ///< No progress on stderr.
   std::string command_line;         ///< Recorded in the summary.
 };

@@ -8,15 +8,33 @@
 namespace surfcap {
 
 std::vector<int> EvenlySpacedSubset(const std::vector<Eigen::Vector3d>& positions, const std::vector<bool>& eligible,
-                                    double spacing) {
-  std::map<std::tuple<long, long, long>, std::pair<double, int>> best;
+                                    double spacing, const Eigen::Vector3d& view) {
+  const Eigen::Vector3d w = view.normalized();
+  Eigen::Vector3d e1 = Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitX().dot(w) * w;
+  if (e1.norm() < 1e-6) e1 = Eigen::Vector3d::UnitY() - Eigen::Vector3d::UnitY().dot(w) * w;
+  e1.normalize();
+  const Eigen::Vector3d e2 = w.cross(e1);
+  // The squares tile the eligible points' extent exactly (sides within a factor 1.5 of `spacing`), so
+  // that no thin column of squares holds only the border.
+  double u0 = 1e300, u1 = -1e300, v0 = 1e300, v1 = -1e300;
   for (size_t i = 0; i < positions.size(); ++i) {
     if (!eligible[i]) continue;
-    const Eigen::Vector3d c = positions[i] / spacing;
-    const std::tuple<long, long, long> key(std::lround(std::floor(c.x())), std::lround(std::floor(c.y())),
-                                           std::lround(std::floor(c.z())));
-    const Eigen::Vector3d centre(std::get<0>(key) + 0.5, std::get<1>(key) + 0.5, std::get<2>(key) + 0.5);
-    const double d = (c - centre).squaredNorm();
+    u0 = std::min(u0, positions[i].dot(e1));
+    u1 = std::max(u1, positions[i].dot(e1));
+    v0 = std::min(v0, positions[i].dot(e2));
+    v1 = std::max(v1, positions[i].dot(e2));
+  }
+  if (u0 > u1) return {};
+  const long nu = std::max(1L, std::lround((u1 - u0) / spacing)), nv = std::max(1L, std::lround((v1 - v0) / spacing));
+  const double su = std::max((u1 - u0) / nu, 1e-300), sv = std::max((v1 - v0) / nv, 1e-300);
+  // Per square: (distance to the square's centre, index).
+  std::map<std::pair<long, long>, std::pair<double, int>> best;
+  for (size_t i = 0; i < positions.size(); ++i) {
+    if (!eligible[i]) continue;
+    const double u = (positions[i].dot(e1) - u0) / su, v = (positions[i].dot(e2) - v0) / sv;
+    const std::pair<long, long> key(std::min(nu - 1, std::lround(std::floor(u))), std::min(nv - 1, std::lround(std::floor(v))));
+    const double du = u - (key.first + 0.5), dv = v - (key.second + 0.5);
+    const double d = du * du + dv * dv;
     auto it = best.find(key);
     if (it == best.end() || d < it->second.first) best[key] = {d, static_cast<int>(i)};
   }

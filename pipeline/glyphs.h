@@ -11,10 +11,11 @@
 
 namespace surfcap {
 
-/// Indices of an evenly spaced subset of `positions` (those with `eligible` true): in every cube of
-/// side `spacing` the point nearest the cube's centre. Deterministic, sorted by index.
+/// Indices of an evenly spaced subset of `positions` (those with `eligible` true), as seen along
+/// `view` (the approach direction): in every square of side `spacing` of the plane normal to `view`,
+/// the point nearest the square's centre (in projection). Deterministic, sorted by index.
 std::vector<int> EvenlySpacedSubset(const std::vector<Eigen::Vector3d>& positions, const std::vector<bool>& eligible,
-                                    double spacing);
+                                    double spacing, const Eigen::Vector3d& view = Eigen::Vector3d::UnitZ());
 
 /// Appends to `mesh` a ribbon along the ellipse centre + cos t a + sin t b (a, b: semi-axis vectors in
 /// the plane with normal n), of width `width`, lifted by `lift` along n. 48 segments.

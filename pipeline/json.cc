@@ -23,10 +23,18 @@ class Parser {
   [[noreturn]] void Fail(const std::string& what) const {
     throw std::runtime_error("line " + std::to_string(line_) + ": " + what);
   }
+  // Whitespace and // comments (to the end of the line).
   void Skip() {
-    while (i_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[i_]))) {
-      if (s_[i_] == '\n') ++line_;
-      ++i_;
+    for (;;) {
+      while (i_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[i_]))) {
+        if (s_[i_] == '\n') ++line_;
+        ++i_;
+      }
+      if (i_ + 1 < s_.size() && s_[i_] == '/' && s_[i_ + 1] == '/') {
+        while (i_ < s_.size() && s_[i_] != '\n') ++i_;
+        continue;
+      }
+      return;
     }
   }
   bool Eat(char c) {

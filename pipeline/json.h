@@ -1,5 +1,5 @@
-// A small strict JSON reader for configuration files (RFC 8259; no comments, no trailing commas),
-// with line numbers in its error messages.
+// A small strict JSON reader for configuration files (RFC 8259, no trailing commas), plus // line
+// comments so that a configuration can explain itself; line numbers in its error messages.
 #pragma once
 
 #include <map>

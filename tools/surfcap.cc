@@ -49,7 +49,7 @@ Eigen::Vector3d ParseVector(const std::string& text, const std::string& what) {
 struct SurfaceFlags {
   std::string unit, select, approach, viewpoint;
   double radius = 0, glyph_spacing = 0;
-  bool no_table = false;
+  bool no_table = false, no_png = false;
 };
 
 void AddSurfaceFlags(CLI::App* app, JobOptions& job, SurfaceFlags& f) {
@@ -81,6 +81,7 @@ void AddSurfaceFlags(CLI::App* app, JobOptions& job, SurfaceFlags& f) {
   app->add_option("--glyph-spacing", f.glyph_spacing, "Distance between ellipse glyphs, input unit (default: 1/20 of the part)");
   app->add_option("--surface-scale", job.glyphs.surface_scale, "Surface ellipse size, metres per 1/m of curvature (default: automatic; the paper: 0.00075)");
   app->add_flag("--no-table", f.no_table, "Do not write NAME_points.csv");
+  app->add_flag("--no-png", f.no_png, "Do not write the PNG top views");
   app->add_option("--threads", job.surface.threads, "Worker threads (default 0: all cores); results do not depend on it");
   app->add_flag("-q,--quiet", job.quiet, "No progress on stderr");
 }
@@ -110,6 +111,7 @@ void ApplySurfaceFlags(JobOptions& job, const SurfaceFlags& f, CLI::App* app) {
   }
   if (app->count("--glyph-spacing")) job.glyphs.spacing_m = f.glyph_spacing * m;
   if (f.no_table) job.write_table = false;
+  if (f.no_png) job.write_png = false;
 }
 
 // Robot options of `analyze` (all in the base frame; lengths in mm as robot people give them).
