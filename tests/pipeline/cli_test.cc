@@ -3,6 +3,7 @@
 
 #include <Eigen/SVD>
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <sstream>
 
@@ -184,6 +185,37 @@ TEST_P(AnalyzeWorkpiece, EndToEndAgainstGroundTruth) {
   EXPECT_LT(median, wp == "wp1" ? 5e-5 : 1e-3);  // WP1 sits on the float32 noise floor of STL
   EXPECT_LT(p95, wp == "wp1" ? 2e-4 : 6e-3);
   EXPECT_GT(ok, 10000);
+  // The paper's observations (Fig. 10), as numbers: capability falls where the surface turns fastest.
+  std::vector<double> cap, kmax;
+  size_t argmin = 0, argmax = 0;
+  for (size_t i = 0; i < t.rows.size(); ++i) {
+    if (t.Str(i, "status") != "ok") continue;
+    cap.push_back(t.Num(i, "capability"));
+    kmax.push_back(std::max(std::abs(t.Num(i, "k1")), std::abs(t.Num(i, "k2"))));
+    if (cap.size() == 1 || cap.back() < t.Num(argmin, "capability")) argmin = i;
+    if (cap.size() == 1 || cap.back() > t.Num(argmax, "capability")) argmax = i;
+  }
+  double mc = 0, mk = 0;
+  for (size_t i = 0; i < cap.size(); ++i) {
+    mc += cap[i] / cap.size();
+    mk += kmax[i] / cap.size();
+  }
+  double cov = 0, vc = 0, vk = 0;
+  for (size_t i = 0; i < cap.size(); ++i) {
+    cov += (cap[i] - mc) * (kmax[i] - mk);
+    vc += (cap[i] - mc) * (cap[i] - mc);
+    vk += (kmax[i] - mk) * (kmax[i] - mk);
+  }
+  const double correlation = cov / std::sqrt(vc * vk);
+  std::printf("%s: capability min %.4g at (%.0f, %.0f) mm, max %.4g at (%.0f, %.0f) mm, corr(capability, max|k|) %.3f\n",
+              wp.c_str(), t.Num(argmin, "capability"), 1e3 * t.Num(argmin, "part_x_m"), 1e3 * t.Num(argmin, "part_y_m"),
+              t.Num(argmax, "capability"), 1e3 * t.Num(argmax, "part_x_m"), 1e3 * t.Num(argmax, "part_y_m"), correlation);
+  EXPECT_LT(correlation, wp == "wp1" ? -0.8 : -0.6);
+  if (wp == "wp1") {
+    // Lowest on the crest of the bump (0, 50) mm, highest on the far flat edge.
+    EXPECT_LT(std::hypot(t.Num(argmin, "part_x_m"), t.Num(argmin, "part_y_m") - 0.05), 0.02);
+    EXPECT_LT(t.Num(argmax, "part_y_m"), -0.1);
+  }
   const std::string summary = test::ReadFile(dir.File("t1/" + wp + "_summary.json"));
   const size_t at = summary.find("\"verification_worst_relative_misfit\": ");
   ASSERT_NE(at, std::string::npos);

@@ -78,3 +78,16 @@ TEST(Config, PrintedConfigRoundTrips) {
 
 }  // namespace
 }  // namespace surfcap
+
+namespace surfcap {
+namespace {
+
+// The commented example documents the defaults: applying it changes nothing.
+TEST(Config, ExampleConfigStatesTheDefaults) {
+  JobOptions job = DefaultAnalyzeJob();
+  ApplyConfigFile(std::string(SURFCAP_SOURCE_DIR) + "/tools/example-config.json", job);
+  EXPECT_EQ(ConfigJson(job), ConfigJson(DefaultAnalyzeJob()));
+}
+
+}  // namespace
+}  // namespace surfcap
