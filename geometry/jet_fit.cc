@@ -7,13 +7,47 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <limits>
+
+#include <Eigen/QR>
 #include <stdexcept>
 
 namespace surfcap {
 namespace {
 
 using Kernel = CGAL::Simple_cartesian<double>;
-using MongeFitter = CGAL::Monge_via_jet_fitting<Kernel>;
+
+// CGAL's SvdTraits with fixed-maximum-size matrices (no heap allocation) and a column-pivoting
+// Householder QR least-squares solve instead of a Jacobi SVD: same solution (the system is full rank
+// once the PCA checks have passed), several times faster. The condition number is QR's estimate
+// |R00 / Rnn|, 0.2-0.8 of the SVD's (DESIGN.md). Do not solve the normal equations: that squares the
+// condition number and fails on exact grids.
+constexpr int kMaxFitPoints = 128;
+constexpr int kMaxJetCoefficients = 15;  // degree 4
+struct FixedQrTraits {
+  using FT = double;
+  struct Matrix {
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxFitPoints, kMaxJetCoefficients> m;
+    Matrix(std::size_t rows, std::size_t cols) : m(rows, cols) {}
+    void set(std::size_t i, std::size_t j, double v) { m(i, j) = v; }
+  };
+  struct Vector {
+    Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxFitPoints, 1> v;
+    explicit Vector(std::size_t n) : v(n) {}
+    void set(std::size_t i, double x) { v(i) = x; }
+    double operator()(std::size_t i) const { return v(i); }
+    double* vector() { return v.data(); }
+  };
+  static double solve(const Matrix& M, Vector& B) {
+    const Eigen::ColPivHouseholderQR<decltype(Matrix::m)> qr(M.m);
+    const auto diagonal = qr.matrixQR().diagonal().cwiseAbs();
+    const double smallest = diagonal.minCoeff();
+    B.v.head(M.m.cols()) = qr.solve(B.v);
+    return smallest > 0 ? diagonal.maxCoeff() / smallest : std::numeric_limits<double>::infinity();
+  }
+};
+
+using FastFitter = CGAL::Monge_via_jet_fitting<Kernel, Kernel, FixedQrTraits>;
+using BaselineFitter = CGAL::Monge_via_jet_fitting<Kernel>;  // CGAL's default Eigen_svd traits
 
 Eigen::Vector3d ToEigen(const Kernel::Vector_3& v) { return {v.x(), v.y(), v.z()}; }
 Eigen::Vector3d ToEigen(const Kernel::Point_3& p) { return {p.x(), p.y(), p.z()}; }
@@ -22,6 +56,11 @@ bool AllFinite(const JetFitResult& r) {
   return r.origin_m.allFinite() && r.d1.allFinite() && r.d2.allFinite() && r.normal.allFinite() &&
          std::isfinite(r.k1_per_m) && std::isfinite(r.k2_per_m) && std::isfinite(r.condition);
 }
+
+template <typename Fitter>
+void Extract(const Fitter& fitter, typename Fitter::Monge_form form, const Eigen::Vector3d& orient_towards,
+             JetFitResult& result);
+JetFitResult Classify(JetFitResult result, const JetFitOptions& options);
 
 }  // namespace
 
@@ -66,8 +105,23 @@ JetFitResult FitJet(const std::vector<Eigen::Vector3d>& points_m, const Eigen::V
   points.reserve(points_m.size());
   for (const Eigen::Vector3d& p : points_m) points.emplace_back(p.x(), p.y(), p.z());
 
-  MongeFitter fitter;
-  MongeFitter::Monge_form form = fitter(points.begin(), points.end(), options.jet_degree, 2);
+  const bool fast = options.fitter == JetFitter::kFixedQr && static_cast<int>(points.size()) <= kMaxFitPoints &&
+                    JetCoefficientCount(options.jet_degree) <= kMaxJetCoefficients;
+  if (fast) {
+    FastFitter fitter;
+    Extract(fitter, fitter(points.begin(), points.end(), options.jet_degree, 2), orient_towards, result);
+  } else {
+    BaselineFitter fitter;
+    Extract(fitter, fitter(points.begin(), points.end(), options.jet_degree, 2), orient_towards, result);
+  }
+  return Classify(result, options);
+}
+
+namespace {
+
+template <typename Fitter>
+void Extract(const Fitter& fitter, typename Fitter::Monge_form form, const Eigen::Vector3d& orient_towards,
+             JetFitResult& result) {
   form.comply_wrt_given_normal(Kernel::Vector_3(orient_towards.x(), orient_towards.y(), orient_towards.z()));
 
   result.origin_m = ToEigen(form.origin());
@@ -79,7 +133,9 @@ JetFitResult FitJet(const std::vector<Eigen::Vector3d>& points_m, const Eigen::V
   result.condition = fitter.condition_number();
   const double l2 = fitter.pca_basis(1).first, l3 = fitter.pca_basis(2).first;
   result.pca_ratio = l2 > 0 ? l3 / l2 : 1.0;
+}
 
+JetFitResult Classify(JetFitResult result, const JetFitOptions& options) {
   if (!AllFinite(result) || !std::isfinite(result.pca_ratio)) {
     result.status = JetFitStatus::kNonFinite;
   } else if (result.condition > options.max_condition) {
@@ -90,4 +146,5 @@ JetFitResult FitJet(const std::vector<Eigen::Vector3d>& points_m, const Eigen::V
   return result;
 }
 
+}  // namespace
 }  // namespace surfcap

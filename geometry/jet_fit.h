@@ -18,7 +18,15 @@ enum class JetFitStatus {
   kNonFinite,         ///< A point, or the fit's result, is NaN or infinite.
 };
 
+/// The linear algebra under CGAL's Monge_via_jet_fitting (its SvdTraits parameter).
+enum class JetFitter {
+  kFixedQr,       ///< Fixed-maximum-size matrices and column-pivoting QR (default; up to 128 points,
+                  ///< larger neighbourhoods fall back to kCgalDefault). Same results to ~1e-14.
+  kCgalDefault,   ///< CGAL's default Eigen_svd traits (Jacobi SVD, dynamic matrices): the baseline.
+};
+
 struct JetFitOptions {
+  JetFitter fitter = JetFitter::kFixedQr;
   int jet_degree = 4;             ///< Degree d of the fitted polynomial, 1..4 (CGAL supports more; 4 is ample).
   double max_condition = 1e12;    ///< Fits whose condition number (CGAL's, SVD-based) exceeds this fail.
   void Check() const;             ///< Throws std::invalid_argument on a degree outside 2..4 or a limit <= 1.
@@ -34,7 +42,7 @@ struct JetFitResult {
   Eigen::Vector3d d2 = Eigen::Vector3d::UnitY();       ///< Principal direction of k2 (d1 x d2 = normal).
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();   ///< Unit normal, on the side of the given normal.
   double k1_per_m = 0, k2_per_m = 0;                   ///< k1 >= k2, with respect to normal, 1/m.
-  double condition = 0;                                ///< Condition number of the fit's linear system.
+  double condition = 0;  ///< Condition number of the fit's linear system (kFixedQr: QR's |R00/Rnn| estimate).
   double pca_ratio = 0;  ///< Smallest over middle PCA eigenvalue of the neighbourhood: ~0 on smooth patches.
 };
 

@@ -2,6 +2,7 @@
 
 #include <Eigen/LU>
 #include <Eigen/SVD>
+#include <cmath>
 
 namespace surfcap {
 namespace {
@@ -47,19 +48,33 @@ Matrix63d AugmentedInverseJacobian(const Matrix6d& J, const Matrix32d& S_v_base,
 }
 
 VelocityEllipse ComputeVelocityEllipse(const Matrix63d& JC, const Eigen::Vector3d& normal_in_base) {
-  Eigen::JacobiSVD<Matrix63d> svd(JC, Eigen::ComputeFullV);
+  // J_C# maps the normal to zero (eq. 58), so its non-zero singular values are those of J_C#
+  // restricted to the tangent plane: B = J_C# [t1 t2] (6x2), whose Gram matrix G = B^T B is 2x2 and
+  // has a closed-form eigen-decomposition.
+  const Eigen::Vector3d n = normal_in_base.normalized();
+  Eigen::Vector3d t1 = (std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY()).cross(n);
+  t1.normalize();
+  const Eigen::Vector3d t2 = n.cross(t1);
+  const Eigen::Matrix<double, 6, 1> b1 = JC * t1, b2 = JC * t2;
+  const double a = b1.squaredNorm(), b = b1.dot(b2), c = b2.squaredNorm();
+  const double mean = 0.5 * (a + c), radius = std::hypot(0.5 * (a - c), b);
+  const double l1 = mean + radius, l2 = std::max(0.0, mean - radius);
+  // Eigenvector of l1 in (t1, t2) coordinates: the better conditioned of two equivalent forms.
+  Eigen::Vector2d v(b, l1 - a);
+  const Eigen::Vector2d w(l1 - c, b);
+  if (w.squaredNorm() > v.squaredNorm()) v = w;
+  if (!(v.squaredNorm() > 0)) v = Eigen::Vector2d(1, 0);  // a circle: any direction
+  v.normalize();
   VelocityEllipse e;
-  e.sigma1 = svd.singularValues()[0];
-  e.sigma2 = svd.singularValues()[1];
-  e.sigma3 = svd.singularValues()[2];
-  e.minor_axis = svd.matrixV().col(0);
-  e.major_axis = svd.matrixV().col(1);
+  e.sigma1 = std::sqrt(l1);
+  e.sigma2 = std::sqrt(l2);
+  e.sigma3 = (JC * n).norm();
+  e.minor_axis = v.x() * t1 + v.y() * t2;
   // Canonical signs: minor axis with a non-negative largest component, major = normal x minor.
   int k;
   e.minor_axis.cwiseAbs().maxCoeff(&k);
   if (e.minor_axis[k] < 0) e.minor_axis = -e.minor_axis;
-  const Eigen::Vector3d major = normal_in_base.normalized().cross(e.minor_axis);
-  if (major.dot(e.major_axis) < 0) e.major_axis = -e.major_axis;
+  e.major_axis = n.cross(e.minor_axis);
   return e;
 }
 

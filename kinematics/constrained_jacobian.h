@@ -33,14 +33,15 @@ Matrix63d AugmentedInverseJacobian(const Matrix6d& J, const Matrix32d& S_v_base,
 /// The ellipse {v : v^T J_C#^T J_C# v <= 1} in the tangent plane (eqs. 60-67).
 struct VelocityEllipse {
   double sigma1 = 0, sigma2 = 0;  ///< Non-zero singular values of J_C#, sigma1 >= sigma2, rad/m.
-  double sigma3 = 0;              ///< The third singular value (0 to rounding: rank 2).
+  double sigma3 = 0;              ///< |J_C# n|: 0 to rounding (rank 2).
   Eigen::Vector3d minor_axis = Eigen::Vector3d::UnitX();  ///< Unit direction of semi-axis 1/sigma1 (base).
   Eigen::Vector3d major_axis = Eigen::Vector3d::UnitY();  ///< Unit direction of semi-axis 1/sigma2 (base).
   double minor_m_s() const { return 1 / sigma1; }  ///< m/s per rad/s of joint-speed 2-norm.
   double major_m_s() const { return 1 / sigma2; }
 };
-/// SVD of J_C#. The axes' signs are fixed so that (minor, major, normal) is right-handed with
-/// `normal` the outward surface normal in base axes.
+/// The SVD of J_C# (eqs. 61-67), computed in closed form from J_C# restricted to the tangent plane
+/// (J_C# n = 0 by eq. 58). The axes' signs are fixed so that (minor, major, normal) is right-handed
+/// with `normal` the outward surface normal in base axes; sigma3 = |J_C# n|.
 VelocityEllipse ComputeVelocityEllipse(const Matrix63d& JC, const Eigen::Vector3d& normal_in_base);
 
 }  // namespace surfcap

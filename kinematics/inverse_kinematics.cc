@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace surfcap {
 
@@ -53,8 +54,116 @@ namespace {
 
 double Clamp1(double x) { return std::max(-1.0, std::min(1.0, x)); }
 
-double AngleOf(const Eigen::Matrix3d& r) {
-  return Eigen::AngleAxisd(r).angle();
+}  // namespace
+
+namespace {
+
+// What all branches share: the flange pose and the wrist centre.
+struct IkSetup {
+  bool valid = false;
+  Eigen::Isometry3d T06;
+  Eigen::Vector3d x6, y6, z6, p06;
+  double psi = 0, shoulder_c = 0;
+  bool shoulder_singular = false;
+};
+
+IkSetup Prepare(const RobotModel& robot, const Eigen::Isometry3d& base_from_tcp, const IkOptions& options) {
+  IkSetup s;
+  if (!base_from_tcp.matrix().allFinite()) return s;
+  s.T06 = base_from_tcp * robot.flange_from_tcp.inverse();
+  s.x6 = s.T06.linear().col(0);
+  s.y6 = s.T06.linear().col(1);
+  s.z6 = s.T06.linear().col(2);
+  s.p06 = s.T06.translation();
+  const Eigen::Vector3d p05 = s.p06 - robot.d_m[5] * s.z6;
+  const double r = std::hypot(p05.x(), p05.y());
+  const double d4 = robot.d_m[3];
+  if (r < std::abs(d4) - options.singular_tolerance || r == 0) return s;  // inside the shoulder's cylinder
+  s.psi = std::atan2(p05.y(), p05.x());
+  s.shoulder_c = Clamp1(d4 / r);
+  s.shoulder_singular = std::sqrt(std::max(0.0, r * r - d4 * d4)) < options.singular_tolerance;
+  s.valid = true;
+  return s;
+}
+
+// Rotation by `angle` about the unit axis x or z, written out (no Eigen::AngleAxis in the hot path).
+Eigen::Matrix3d RotZ(double a) {
+  const double c = std::cos(a), s = std::sin(a);
+  Eigen::Matrix3d r;
+  r << c, -s, 0, s, c, 0, 0, 0, 1;
+  return r;
+}
+
+std::optional<IkSolution> SolveBranch(const RobotModel& robot, const Eigen::Isometry3d& base_from_tcp, const IkSetup& k,
+                                      Branch b, const IkOptions& options) {
+  const double d1 = robot.d_m[0], a2 = robot.a_m[1], a3 = robot.a_m[2], d4 = robot.d_m[3], d5 = robot.d_m[4],
+               d6 = robot.d_m[5];
+  const double eps = options.singular_tolerance;
+  const bool right = b & 1, down = b & 2, flip = b & 4;
+  IkStatus status = k.shoulder_singular ? IkStatus::kShoulderSingular : IkStatus::kOk;
+  const double q1 = k.psi + M_PI / 2 + (right ? -1 : 1) * std::acos(k.shoulder_c);
+  const double s1 = std::sin(q1), c1 = std::cos(q1);
+  const Eigen::Vector3d z1(s1, -c1, 0);  // axis of joints 2, 3, 4 in base
+  const double c5_raw = (z1.dot(k.p06) - d4) / d6;
+  if (std::abs(c5_raw) > 1 + 1e-12) return std::nullopt;  // this shoulder root cannot orient the flange
+  const double q5 = (flip ? -1 : 1) * std::acos(Clamp1(c5_raw));
+  const double s5 = std::sin(q5), c5 = std::cos(q5);
+  double q6;
+  if (std::abs(s5) < eps) {
+    status = IkStatus::kWristSingular;  // q4 + q6 only: choose q6 = 0
+    q6 = 0;
+  } else {
+    q6 = std::atan2(-z1.dot(k.y6) / s5, z1.dot(k.x6) / s5);
+  }
+  // Frame 1 seen from the base, then R16 = Rz(q234) Rx(pi/2) Rz(q5) Rx(-pi/2) Rz(q6).
+  Eigen::Matrix3d R01;
+  R01 << c1, 0, s1, s1, 0, -c1, 0, 1, 0;
+  const Eigen::Matrix3d R16 = R01.transpose() * k.T06.linear();
+  // M = Rx(pi/2) Rz(q5) Rx(-pi/2), written out.
+  Eigen::Matrix3d M;
+  M << c5, 0, -s5, 0, 1, 0, s5, 0, c5;
+  const Eigen::Matrix3d Rz234 = R16 * RotZ(-q6) * M.transpose();
+  const double q234 = std::atan2(Rz234(1, 0), Rz234(0, 0));
+  // Planar problem in frame 1: the origin of frame 3 (the wrist's first joint).
+  const Eigen::Vector3d p16 = R01.transpose() * (k.p06 - Eigen::Vector3d(0, 0, d1));
+  const Eigen::Vector3d z6_1 = R16.col(2);
+  const double x = p16.x() - d6 * z6_1.x() - d5 * std::sin(q234);
+  const double y = p16.y() - d6 * z6_1.y() + d5 * std::cos(q234);
+  const double c3_raw = (x * x + y * y - a2 * a2 - a3 * a3) / (2 * a2 * a3);
+  if (std::abs(c3_raw) > 1 + 1e-12) return std::nullopt;
+  if (std::abs(c3_raw) > 1 - eps && status == IkStatus::kOk) status = IkStatus::kElbowSingular;
+  const double q3_abs = std::acos(Clamp1(c3_raw));
+  // Pick the sign of q3 that puts the elbow on the requested side of the shoulder-wrist line.
+  double q2 = 0, q3 = 0;
+  for (double sign : {1.0, -1.0}) {
+    const double q3c = sign * q3_abs;
+    const double q2c = std::atan2(y, x) - std::atan2(a3 * std::sin(q3c), a2 + a3 * std::cos(q3c));
+    const double ex = a2 * std::cos(q2c), ey = a2 * std::sin(q2c);
+    // In frame 1, y is base +z: "up" is above the shoulder-wrist line.
+    const double side = (x * ey - y * ex) * (x >= 0 ? 1.0 : -1.0);
+    const bool is_up = side > 0;
+    if (is_up != down || sign < 0) {
+      q2 = q2c;
+      q3 = q3c;
+      if (is_up != down) break;
+    }
+  }
+  const double q4 = q234 - q2 - q3;
+  IkSolution s;
+  s.branch = b;
+  s.q << q1, q2, q3, q4, q5, q6;
+  for (int i = 0; i < 6; ++i) s.q[i] = std::remainder(s.q[i], 2 * M_PI);
+  if (!WrapIntoLimits(robot, s.q) && status == IkStatus::kOk) status = IkStatus::kOutsideJointLimits;
+  s.status = status;
+  // Verification by forward kinematics. Rotation error: |R_fk - R|_F / sqrt(2), the angle to first order.
+  const Eigen::Isometry3d check = TcpPose(robot, s.q);
+  s.position_error_m = (check.translation() - base_from_tcp.translation()).norm();
+  s.rotation_error_rad = (check.linear() - base_from_tcp.linear()).norm() / std::sqrt(2.0);
+  if (!s.q.allFinite() || !(s.position_error_m <= options.verify_tolerance) ||
+      !(s.rotation_error_rad <= options.verify_tolerance)) {
+    return std::nullopt;
+  }
+  return s;
 }
 
 }  // namespace
@@ -62,89 +171,19 @@ double AngleOf(const Eigen::Matrix3d& r) {
 std::vector<IkSolution> InverseKinematics(const RobotModel& robot, const Eigen::Isometry3d& base_from_tcp,
                                           const IkOptions& options) {
   std::vector<IkSolution> solutions;
-  if (!base_from_tcp.matrix().allFinite()) return solutions;
-  const Eigen::Isometry3d T06 = base_from_tcp * robot.flange_from_tcp.inverse();
-  const double d1 = robot.d_m[0], a2 = robot.a_m[1], a3 = robot.a_m[2], d4 = robot.d_m[3], d5 = robot.d_m[4],
-               d6 = robot.d_m[5];
-  const Eigen::Vector3d x6 = T06.linear().col(0), y6 = T06.linear().col(1), z6 = T06.linear().col(2);
-  const Eigen::Vector3d p06 = T06.translation();
-  const Eigen::Vector3d p05 = p06 - d6 * z6;
-  const double r = std::hypot(p05.x(), p05.y());
-  const double eps = options.singular_tolerance;
-  if (r < std::abs(d4) - eps || r == 0) return solutions;  // inside the shoulder's cylinder: unreachable
-  const double psi = std::atan2(p05.y(), p05.x());
-  const double shoulder_c = Clamp1(d4 / r);
-  const bool shoulder_singular = std::sqrt(std::max(0.0, r * r - d4 * d4)) < eps;
-
+  const IkSetup setup = Prepare(robot, base_from_tcp, options);
+  if (!setup.valid) return solutions;
   for (Branch b = 0; b < kBranchCount; ++b) {
-    const bool right = b & 1, down = b & 2, flip = b & 4;
-    IkStatus status = IkStatus::kOk;
-    if (shoulder_singular) status = IkStatus::kShoulderSingular;
-    const double q1 = psi + M_PI / 2 + (right ? -1 : 1) * std::acos(shoulder_c);
-    const double s1 = std::sin(q1), c1 = std::cos(q1);
-    const Eigen::Vector3d z1(s1, -c1, 0);  // axis of joints 2, 3, 4 in base
-    const double c5_raw = (z1.dot(p06) - d4) / d6;
-    if (std::abs(c5_raw) > 1 + 1e-12) continue;  // this shoulder root cannot orient the flange
-    const double q5 = (flip ? -1 : 1) * std::acos(Clamp1(c5_raw));
-    const double s5 = std::sin(q5);
-    double q6;
-    if (std::abs(s5) < eps) {
-      status = IkStatus::kWristSingular;  // q4 + q6 only: choose q6 = 0
-      q6 = 0;
-    } else {
-      q6 = std::atan2(-z1.dot(y6) / s5, z1.dot(x6) / s5);
-    }
-    // Frame 1 seen from the base, then R16 = Rz(q234) Rx(pi/2) Rz(q5) Rx(-pi/2) Rz(q6).
-    Eigen::Matrix3d R01;
-    R01 << c1, 0, s1, s1, 0, -c1, 0, 1, 0;
-    const Eigen::Matrix3d R16 = R01.transpose() * T06.linear();
-    const Eigen::Matrix3d M = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix() *
-                              Eigen::AngleAxisd(q5, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
-                              Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
-    const Eigen::Matrix3d Rz234 =
-        R16 * Eigen::AngleAxisd(-q6, Eigen::Vector3d::UnitZ()).toRotationMatrix() * M.transpose();
-    const double q234 = std::atan2(Rz234(1, 0), Rz234(0, 0));
-    // Planar problem in frame 1: the origin of frame 3 (the wrist's first joint).
-    const Eigen::Vector3d p16 = R01.transpose() * (p06 - Eigen::Vector3d(0, 0, d1));
-    const Eigen::Vector3d z6_1 = R16.col(2);
-    const double x = p16.x() - d6 * z6_1.x() - d5 * std::sin(q234);
-    const double y = p16.y() - d6 * z6_1.y() + d5 * std::cos(q234);
-    const double c3_raw = (x * x + y * y - a2 * a2 - a3 * a3) / (2 * a2 * a3);
-    if (std::abs(c3_raw) > 1 + 1e-12) continue;
-    if (std::abs(c3_raw) > 1 - eps && status == IkStatus::kOk) status = IkStatus::kElbowSingular;
-    const double q3_abs = std::acos(Clamp1(c3_raw));
-    // Pick the sign of q3 that puts the elbow on the requested side of the shoulder-wrist line.
-    double q2 = 0, q3 = 0;
-    for (double sign : {1.0, -1.0}) {
-      const double q3c = sign * q3_abs;
-      const double q2c = std::atan2(y, x) - std::atan2(a3 * std::sin(q3c), a2 + a3 * std::cos(q3c));
-      const double ex = a2 * std::cos(q2c), ey = a2 * std::sin(q2c);
-      // In frame 1, y is base +z. "Above the line" is the side of (-y, x) rotated to point up.
-      const double side = (x * ey - y * ex) * (x >= 0 ? 1.0 : -1.0);
-      const bool is_up = side > 0;
-      if (is_up != down || sign < 0) {
-        q2 = q2c;
-        q3 = q3c;
-        if (is_up != down) break;
-      }
-    }
-    const double q4 = q234 - q2 - q3;
-    IkSolution s;
-    s.branch = b;
-    s.q << q1, q2, q3, q4, q5, q6;
-    for (int i = 0; i < 6; ++i) s.q[i] = std::remainder(s.q[i], 2 * M_PI);
-    if (!WrapIntoLimits(robot, s.q) && status == IkStatus::kOk) status = IkStatus::kOutsideJointLimits;
-    s.status = status;
-    const Eigen::Isometry3d check = TcpPose(robot, s.q);
-    s.position_error_m = (check.translation() - base_from_tcp.translation()).norm();
-    s.rotation_error_rad = AngleOf(check.linear().transpose() * base_from_tcp.linear());
-    if (!s.q.allFinite() || s.position_error_m > options.verify_tolerance ||
-        s.rotation_error_rad > options.verify_tolerance) {
-      continue;
-    }
-    solutions.push_back(s);
+    if (auto s = SolveBranch(robot, base_from_tcp, setup, b, options)) solutions.push_back(*s);
   }
   return solutions;
+}
+
+std::optional<IkSolution> InverseKinematicsOnBranch(const RobotModel& robot, const Eigen::Isometry3d& base_from_tcp,
+                                                    Branch branch, const IkOptions& options) {
+  const IkSetup setup = Prepare(robot, base_from_tcp, options);
+  if (!setup.valid || branch < 0 || branch >= kBranchCount) return std::nullopt;
+  return SolveBranch(robot, base_from_tcp, setup, branch, options);
 }
 
 }  // namespace surfcap

@@ -10,6 +10,7 @@
 //   wrist:    noflip = sin q5 > 0, flip = sin q5 < 0.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,7 +40,7 @@ struct IkSolution {
   Joints q = Joints::Zero();     ///< Within the model's joint limits when status is not kUnreachable.
   IkStatus status = IkStatus::kUnreachable;
   double position_error_m = 0;   ///< |FK(q) - target| of the verification.
-  double rotation_error_rad = 0; ///< Angle of FK(q)^-1 target.
+  double rotation_error_rad = 0; ///< |R_FK(q) - R_target|_F / sqrt(2): the rotation angle to first order.
 };
 
 struct IkOptions {
@@ -52,6 +53,10 @@ struct IkOptions {
 /// with their status and finite joint values.
 std::vector<IkSolution> InverseKinematics(const RobotModel& robot, const Eigen::Isometry3d& base_from_tcp,
                                           const IkOptions& options = {});
+
+/// The solution on one branch only (what the pipeline needs per point), or none if it does not exist.
+std::optional<IkSolution> InverseKinematicsOnBranch(const RobotModel& robot, const Eigen::Isometry3d& base_from_tcp,
+                                                    Branch branch, const IkOptions& options = {});
 
 /// Brings every joint into [lower, upper] by multiples of 2 pi, preferring the value nearest to 0.
 /// Returns false (q unchanged for that joint) when no representative fits.

@@ -1,6 +1,7 @@
 #include "kinematics/surface_point_kinematics.h"
 
-#include <Eigen/SVD>
+#include <Eigen/Eigenvalues>
+#include <cmath>
 #include <stdexcept>
 
 #include "kinematics/tool_pose.h"
@@ -30,7 +31,12 @@ void PointKinematicsOptions::Check() const {
 
 namespace {
 
-double SmallestSingularValue(const Matrix6d& J) { return Eigen::JacobiSVD<Matrix6d>(J).singularValues()[5]; }
+// sigma_min(J) = sqrt(lambda_min(J^T J)): a symmetric 6x6 eigenvalue problem, several times cheaper
+// than a Jacobi SVD and accurate to ~1e-8 absolute, ample for a threshold of order 1e-2.
+double SmallestSingularValue(const Matrix6d& J) {
+  const Eigen::SelfAdjointEigenSolver<Matrix6d> eig(J.transpose() * J, Eigen::EigenvaluesOnly);
+  return std::sqrt(std::max(0.0, eig.eigenvalues()[0]));
+}
 
 PointStatus StatusOf(const IkSolution& s) {
   switch (s.status) {
@@ -62,7 +68,12 @@ PointKinematics AnalyzeSurfacePoint(const RobotModel& robot, const SurfacePointI
                                     const PointKinematicsOptions& options) {
   PointKinematics k;
   k.base_from_tcp = ToolPoseAtSurfacePoint(point.position_m, point.normal, options.roll_reference_in_base);
-  const std::vector<IkSolution> solutions = InverseKinematics(robot, k.base_from_tcp);
+  std::vector<IkSolution> solutions;
+  if (branch >= 0) {
+    if (auto s = InverseKinematicsOnBranch(robot, k.base_from_tcp, branch)) solutions.push_back(*s);
+  } else {
+    solutions = InverseKinematics(robot, k.base_from_tcp);
+  }
   const IkSolution* chosen = nullptr;
   Matrix6d J_chosen;
   double best_sigma = -1;

@@ -31,3 +31,12 @@ target_compile_definitions(pipeline_tests PRIVATE SURFCAP_BINARY="$<TARGET_FILE:
   SURFCAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(pipeline_tests surfcap)
 gtest_discover_tests(pipeline_tests DISCOVERY_TIMEOUT 60)
+
+# Benchmarks (Google Benchmark): built, never run by ctest.
+if(SURFCAP_BENCHMARKS)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_executable(kinematics_benchmark benchmarks/kinematics_benchmark.cc)
+    target_link_libraries(kinematics_benchmark PRIVATE surfcap_kinematics surfcap_geometry benchmark::benchmark)
+  endif()
+endif()

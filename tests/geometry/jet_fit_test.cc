@@ -78,3 +78,37 @@ TEST(JetFit, DegenerateNeighbourhoodsGetStatuses) {
 
 }  // namespace
 }  // namespace surfcap
+
+namespace surfcap {
+namespace {
+
+// The fast traits (fixed-size matrices, QR) against CGAL's default (Jacobi SVD) on the same
+// neighbourhoods: the same Monge form to rounding (1e-12 relative), every degree, several surfaces.
+TEST(JetFit, FixedQrMatchesCgalDefault) {
+  double worst_k = 0, worst_n = 0;
+  for (const auto& f : {test::SphereCap(0.1), test::Cylinder(0.05), test::Saddle(0.1), test::WorkpieceTop(Workpiece::kWp2)}) {
+    for (int degree : {2, 3, 4}) {
+      for (int rings : {2, 3, 5}) {  // 25, 49, 121 points
+        const auto pts = Patch(f, 0.004, -0.003, 0.002, rings);
+        JetFitOptions fast, baseline;
+        fast.jet_degree = baseline.jet_degree = degree;
+        baseline.fitter = JetFitter::kCgalDefault;
+        const JetFitResult a = FitJet(pts, Eigen::Vector3d::UnitZ(), fast), b = FitJet(pts, Eigen::Vector3d::UnitZ(), baseline);
+        ASSERT_EQ(a.status, JetFitStatus::kOk);
+        ASSERT_EQ(b.status, JetFitStatus::kOk);
+        const double scale = std::abs(b.k1_per_m) + std::abs(b.k2_per_m) + 1e-3;
+        worst_k = std::max({worst_k, std::abs(a.k1_per_m - b.k1_per_m) / scale, std::abs(a.k2_per_m - b.k2_per_m) / scale});
+        worst_n = std::max(worst_n, (a.normal - b.normal).norm());
+        // QR's condition estimate is within a small factor of the SVD's (DESIGN.md: 0.2-0.8).
+        EXPECT_GT(a.condition, 0.05 * b.condition);
+        EXPECT_LT(a.condition, 2 * b.condition);
+      }
+    }
+  }
+  EXPECT_LT(worst_k, 1e-12);
+  EXPECT_LT(worst_n, 1e-12);
+  RecordProperty("worst_relative_curvature_difference", std::to_string(worst_k));
+}
+
+}  // namespace
+}  // namespace surfcap
