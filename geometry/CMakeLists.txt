@@ -5,6 +5,7 @@ add_library(surfcap_geometry
   mesh_sheets.cc
   point_neighbours.cc
   jet_fit.cc
+  native_jet_fit.cc
   surface_analysis.cc
 )
 target_include_directories(surfcap_geometry PUBLIC ${PROJECT_SOURCE_DIR})

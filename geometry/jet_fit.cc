@@ -1,5 +1,6 @@
 // The only translation unit that includes CGAL's jet fitting (about 30 s and 1 GB to compile).
 #include "geometry/jet_fit.h"
+#include "geometry/native_jet_fit.h"
 
 #include <CGAL/Monge_via_jet_fitting.h>
 #include <CGAL/Simple_cartesian.h>
@@ -75,6 +76,9 @@ void JetFitOptions::Check() const {
 
 JetFitResult FitJet(const std::vector<Eigen::Vector3d>& points_m, const Eigen::Vector3d& orient_towards,
                     const JetFitOptions& options) {
+  if (options.fitter == JetFitter::kNative && static_cast<int>(points_m.size()) <= kNativeJetMaxPoints) {
+    return FitJetNative(points_m, orient_towards, options);
+  }
   JetFitResult result;
   // CGAL_precondition is compiled out in Release: check the count ourselves.
   if (static_cast<int>(points_m.size()) < JetCoefficientCount(options.jet_degree)) {

@@ -23,6 +23,7 @@ enum class JetFitter {
   kFixedQr,       ///< Fixed-maximum-size matrices and column-pivoting QR (default; up to 128 points,
                   ///< larger neighbourhoods fall back to kCgalDefault). Same results to ~1e-14.
   kCgalDefault,   ///< CGAL's default Eigen_svd traits (Jacobi SVD, dynamic matrices): the baseline.
+  kNative,        ///< surfcap's fixed-size re-implementation of the same fit (geometry/native_jet_fit.h).
 };
 
 struct JetFitOptions {

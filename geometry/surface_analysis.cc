@@ -6,6 +6,7 @@
 #include <tbb/parallel_for.h>
 
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <memory>
 #include <mutex>
@@ -56,7 +57,11 @@ namespace {
 struct Scratch {
   RingScratch ring;
   std::vector<Eigen::Vector3d> points;
+  double neighbourhood_s = 0, fit_s = 0;
 };
+
+using Clock = std::chrono::steady_clock;
+double Since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 }  // namespace
 
@@ -107,6 +112,7 @@ SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnaly
   JetFitOptions fit_options;
   fit_options.jet_degree = options.jet_degree;
   fit_options.max_condition = options.max_condition;
+  fit_options.fitter = options.fitter;
 
   tbb::enumerable_thread_specific<Scratch> scratch;
   std::atomic<long> done{0};
@@ -129,6 +135,7 @@ SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnaly
     if (options.selection == Selection::kApproachCone && has_prior && prior_normal.dot(approach) < cos_cone) {
       return;  // kNotSelected
     }
+    const auto t_neighbours = Clock::now();
     std::vector<int> ids;
     const int slot = finite_slot[v];
     if (radius_m > 0) {
@@ -149,6 +156,13 @@ SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnaly
       ids.swap(kept);
     }
     point.neighbour_count = static_cast<int>(ids.size());
+    const auto t_fit = Clock::now();
+    s.neighbourhood_s += std::chrono::duration<double>(t_fit - t_neighbours).count();
+    struct AddFitTime {
+      Scratch& s;
+      Clock::time_point t;
+      ~AddFitTime() { s.fit_s += Since(t); }
+    } add_fit_time{s, t_fit};
     s.points.clear();
     for (int id : ids) s.points.push_back(samples.positions_m[id]);
 
@@ -190,6 +204,10 @@ SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnaly
     }
   });
   for (const SurfacePoint& p : out.points) ++out.status_counts[static_cast<int>(p.status)];
+  for (const Scratch& s : scratch) {
+    out.neighbourhood_cpu_s += s.neighbourhood_s;
+    out.fit_cpu_s += s.fit_s;
+  }
   return out;
 }
 

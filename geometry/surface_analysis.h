@@ -43,6 +43,7 @@ struct SurfaceAnalysisOptions {
   Eigen::Vector3d viewpoint_m = Eigen::Vector3d::Zero();
   double sharp_edge_angle_deg = 30;  ///< Mesh neighbourhoods never cross edges sharper than this.
   int threads = 0;                   ///< 0: all cores. The result does not depend on it.
+  JetFitter fitter = JetFitter::kFixedQr;  ///< The linear algebra under CGAL's jet fit (kCgalDefault: the baseline).
   void Check() const;                ///< Throws std::invalid_argument naming the bad field.
 };
 
@@ -60,6 +61,8 @@ struct SurfaceAnalysis {
   double median_spacing_m = 0;       ///< Median nearest-neighbour distance of the input.
   double radius_m = 0;               ///< The neighbourhood radius used (0: k nearest / mesh rings).
   int sheet_count = 0, sharp_edge_count = 0, non_manifold_edge_count = 0;  ///< Meshes only.
+  double neighbourhood_cpu_s = 0;    ///< CPU time spent gathering neighbourhoods, summed over threads.
+  double fit_cpu_s = 0;              ///< CPU time spent in the jet fits and the surface records.
 };
 
 /// Called with (points done, points total) from worker threads, serialised; may be empty.

@@ -155,6 +155,7 @@ std::optional<IkSolution> SolveBranch(const RobotModel& robot, const Eigen::Isom
   for (int i = 0; i < 6; ++i) s.q[i] = std::remainder(s.q[i], 2 * M_PI);
   if (!WrapIntoLimits(robot, s.q) && status == IkStatus::kOk) status = IkStatus::kOutsideJointLimits;
   s.status = status;
+  if (!options.verify) return s.q.allFinite() ? std::optional<IkSolution>(s) : std::nullopt;
   // Verification by forward kinematics. Rotation error: |R_fk - R|_F / sqrt(2), the angle to first order.
   const Eigen::Isometry3d check = TcpPose(robot, s.q);
   s.position_error_m = (check.translation() - base_from_tcp.translation()).norm();

@@ -46,6 +46,7 @@ struct IkSolution {
 struct IkOptions {
   double singular_tolerance = 1e-9;  ///< Degenerate cases (|sin q5|, elbow, shoulder) below this get a status.
   double verify_tolerance = 1e-7;    ///< A candidate whose FK misses the pose by more (m or rad) is dropped.
+  bool verify = true;                ///< false: skip the FK verification (for counting branches only).
 };
 
 /// All solutions of base_from_tcp, one per branch that exists (ordered by branch index). Each

@@ -54,25 +54,22 @@ std::array<PointStatus, kBranchCount> BranchStatuses(const RobotModel& robot, co
   std::array<PointStatus, kBranchCount> out;
   out.fill(PointStatus::kUnreachable);
   const Eigen::Isometry3d pose = ToolPoseAtSurfacePoint(point.position_m, point.normal, options.roll_reference_in_base);
-  for (const IkSolution& s : InverseKinematics(robot, pose)) {
-    PointStatus st = StatusOf(s);
-    if (st == PointStatus::kOk && SmallestSingularValue(GeometricJacobian(robot, s.q)) < options.singular_threshold) {
-      st = PointStatus::kSingular;
-    }
-    out[s.branch] = st;
-  }
+  IkOptions fast;
+  fast.verify = false;  // counting only: AnalyzeSurfacePoint verifies the solution it uses
+  for (const IkSolution& s : InverseKinematics(robot, pose, fast)) out[s.branch] = StatusOf(s);
   return out;
 }
 
 PointKinematics AnalyzeSurfacePoint(const RobotModel& robot, const SurfacePointInBase& point, Branch branch,
                                     const PointKinematicsOptions& options) {
   PointKinematics k;
-  k.base_from_tcp = ToolPoseAtSurfacePoint(point.position_m, point.normal, options.roll_reference_in_base);
+  const Eigen::Isometry3d base_from_tcp =
+      ToolPoseAtSurfacePoint(point.position_m, point.normal, options.roll_reference_in_base);
   std::vector<IkSolution> solutions;
   if (branch >= 0) {
-    if (auto s = InverseKinematicsOnBranch(robot, k.base_from_tcp, branch)) solutions.push_back(*s);
+    if (auto s = InverseKinematicsOnBranch(robot, base_from_tcp, branch)) solutions.push_back(*s);
   } else {
-    solutions = InverseKinematics(robot, k.base_from_tcp);
+    solutions = InverseKinematics(robot, base_from_tcp);
   }
   const IkSolution* chosen = nullptr;
   Matrix6d J_chosen;

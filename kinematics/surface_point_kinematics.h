@@ -38,15 +38,15 @@ struct PointKinematics {
   PointStatus status = PointStatus::kUnreachable;
   Branch branch = -1;
   Joints q = Joints::Zero();
-  Eigen::Isometry3d base_from_tcp = Eigen::Isometry3d::Identity();
   double sigma_min_J = 0;
   Matrix63d JC = Matrix63d::Zero();  ///< Valid when status is kOk.
   VelocityEllipse ellipse;
   Capability capability;
 };
 
-/// IK status of every branch at the tool pose of `point` (kUnreachable where a branch has no solution),
-/// used to pick the branch that reaches most points.
+/// IK status of every branch at the tool pose of `point` (kUnreachable where a branch has no solution;
+/// kOk where IK finds a solution within the joint limits away from its exact degeneracies), used to
+/// pick the branch that reaches most points. Cheap: no FK verification, no Jacobian.
 std::array<PointStatus, kBranchCount> BranchStatuses(const RobotModel& robot, const SurfacePointInBase& point,
                                                      const PointKinematicsOptions& options);
 

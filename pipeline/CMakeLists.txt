@@ -14,6 +14,7 @@ add_library(surfcap_pipeline
   json.cc
   png_writer.cc
   top_view.cc
+  benchmark.cc
   config.cc
 )
 target_include_directories(surfcap_pipeline PUBLIC ${PROJECT_SOURCE_DIR})

@@ -5,6 +5,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -78,9 +79,13 @@ std::string StatsJson(const Stats& s) {
 struct PointResult {
   PointStatus status = PointStatus::kNotSelected;
   PointKinematics kin;
-  Eigen::Vector3d position_in_base_m = Eigen::Vector3d::Zero();
-  Eigen::Vector3d normal_in_base = Eigen::Vector3d::UnitZ();
 };
+
+// The surface record of an ok point, moved into the base frame.
+SurfacePointInBase InBase(const SurfaceFrame& f, const Eigen::Isometry3d& base_from_part) {
+  const Eigen::Matrix3d R = base_from_part.linear();
+  return {base_from_part * f.position_m, R * f.normal, R * f.S_v, R * f.S_w};
+}
 
 PointStatus FromSurface(SurfaceStatus s) {
   return s == SurfaceStatus::kNotSelected ? PointStatus::kNotSelected : PointStatus::kFitFailed;
@@ -182,33 +187,25 @@ JobResult RunJob(const JobOptions& options) {
       const Eigen::Vector3d bottom_centre_in_part(0.5 * (lo.x() + hi.x()), 0.5 * (lo.y() + hi.y()), lo.z());
       base_from_part.translation() = ro.bottom_centre_in_base_m - ro.base_from_part_rotation * bottom_centre_in_part;
     }
-    const Eigen::Matrix3d R = base_from_part.linear();
     points.resize(n);
-    std::vector<SurfacePointInBase> in_base(n);
     for (int v = 0; v < n; ++v) {
       const SurfacePoint& sp = analysis.points[v];
       points[v].status = sp.status == SurfaceStatus::kOk ? PointStatus::kUnreachable : FromSurface(sp.status);
-      if (sp.status != SurfaceStatus::kOk) continue;
-      in_base[v].position_m = base_from_part * sp.frame.position_m;
-      in_base[v].normal = R * sp.frame.normal;
-      in_base[v].S_v = R * sp.frame.S_v;
-      in_base[v].S_w = R * sp.frame.S_w;
-      points[v].position_in_base_m = in_base[v].position_m;
-      points[v].normal_in_base = in_base[v].normal;
     }
     const int threads = options.surface.threads > 0 ? options.surface.threads : tbb::info::default_concurrency();
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
     if (ro.branch_policy == RobotJobOptions::BranchPolicy::kNamed) {
       global_branch = ro.named_branch;
     } else if (ro.branch_policy == RobotJobOptions::BranchPolicy::kMostReached) {
-      std::vector<std::array<PointStatus, kBranchCount>> statuses(n);
+      std::vector<std::uint8_t> reached(n, 0);  // bit b: branch b reaches the point
       Progress progress("branches", options.quiet);
       std::atomic<long> done{0};
       std::mutex m;
       tbb::parallel_for(tbb::blocked_range<int>(0, n, 512), [&](const tbb::blocked_range<int>& r) {
         for (int v = r.begin(); v != r.end(); ++v) {
           if (points[v].status == PointStatus::kNotSelected || points[v].status == PointStatus::kFitFailed) continue;
-          statuses[v] = BranchStatuses(ro.robot, in_base[v], ro.point);
+          const auto st = BranchStatuses(ro.robot, InBase(analysis.points[v].frame, base_from_part), ro.point);
+          for (int b = 0; b < kBranchCount; ++b) reached[v] |= (st[b] == PointStatus::kOk) << b;
         }
         const long now = done.fetch_add(r.size()) + r.size();
         std::lock_guard<std::mutex> lock(m);
@@ -216,7 +213,7 @@ JobResult RunJob(const JobOptions& options) {
       });
       for (int v = 0; v < n; ++v) {
         if (points[v].status == PointStatus::kNotSelected || points[v].status == PointStatus::kFitFailed) continue;
-        for (int b = 0; b < kBranchCount; ++b) branch_reach[b] += statuses[v][b] == PointStatus::kOk;
+        for (int b = 0; b < kBranchCount; ++b) branch_reach[b] += (reached[v] >> b) & 1;
       }
       global_branch = static_cast<Branch>(std::max_element(branch_reach.begin(), branch_reach.end()) - branch_reach.begin());
     }
@@ -227,7 +224,7 @@ JobResult RunJob(const JobOptions& options) {
       tbb::parallel_for(tbb::blocked_range<int>(0, n, 512), [&](const tbb::blocked_range<int>& r) {
         for (int v = r.begin(); v != r.end(); ++v) {
           if (points[v].status == PointStatus::kNotSelected || points[v].status == PointStatus::kFitFailed) continue;
-          points[v].kin = AnalyzeSurfacePoint(ro.robot, in_base[v], global_branch, ro.point);
+          points[v].kin = AnalyzeSurfacePoint(ro.robot, InBase(analysis.points[v].frame, base_from_part), global_branch, ro.point);
           points[v].status = points[v].kin.status;
         }
         const long now = done.fetch_add(r.size()) + r.size();
@@ -486,8 +483,8 @@ JobResult RunJob(const JobOptions& options) {
         const PointKinematics& k = pr.kin;
         const bool has_pose = ok;
         if (has_pose) {
-          put3(pr.position_in_base_m);
-          put3(pr.normal_in_base);
+          put3(base_from_part * f.position_m);
+          put3(base_from_part.linear() * f.normal);
         } else {
           csv.append(6, ',');
         }
@@ -615,6 +612,7 @@ JobResult RunJob(const JobOptions& options) {
       throw SurfcapError(kExitIo, f.first + ": would overwrite the input file; choose another -o or --name");
     }
   }
+  t = Clock::now();
   EnsureDirectory(options.output_dir);
   std::vector<std::string> written;
   try {
@@ -627,6 +625,10 @@ JobResult RunJob(const JobOptions& options) {
     throw;
   }
   result.files = written;
+  stage_seconds["write"] = Seconds(t);
+  result.stage_seconds = stage_seconds;
+  const double surface_cpu = analysis.neighbourhood_cpu_s + analysis.fit_cpu_s;
+  result.neighbourhood_share = surface_cpu > 0 ? analysis.neighbourhood_cpu_s / surface_cpu : 0;
   result.seconds_total = Seconds(t_start);
   return result;
 }

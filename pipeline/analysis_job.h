@@ -14,6 +14,7 @@
 //   NAME_summary.json          configuration, counts per status, ranges of every map, stage times
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -68,6 +69,8 @@ struct JobResult {
   std::array<int, kPointStatusCount> point_counts{};
   int points = 0;
   double seconds_total = 0;
+  std::map<std::string, double> stage_seconds;  ///< Wall time: load, surface, kinematics, encode, write.
+  double neighbourhood_share = 0;               ///< Of the surface stage's CPU time, the part in neighbourhoods.
 };
 
 /// Runs the job; throws SurfcapError (bad input, bad configuration, I/O) and leaves no output behind

@@ -193,6 +193,12 @@ void ApplyConfig(const std::string& path, const std::string& text, JobOptions& j
       }
     }
     sec->Integer("jet_degree", so.jet_degree, 2, 4);
+    if (sec->String("fitter", s)) {
+      if (s == "cgal") so.fitter = JetFitter::kFixedQr;
+      else if (s == "cgal-default") so.fitter = JetFitter::kCgalDefault;
+      else if (s == "native") so.fitter = JetFitter::kNative;
+      else sec->Fail(*sec->Get("fitter"), "must be \"cgal\", \"cgal-default\" or \"native\"", "fitter");
+    }
     sec->Integer("neighbours", so.neighbours, 6, 4096);
     sec->Integer("max_neighbours", so.max_neighbours, 6, 8192);
     double mm;
@@ -337,7 +343,9 @@ std::string ConfigJson(const JobOptions& job) {
   std::string j = "{\n";
   j += "  \"unit\": " + JsonString(LengthUnitName(job.unit)) + ",\n";
   j += "  \"threads\": " + std::to_string(so.threads) + ",\n";
-  j += "  \"surface\": {\n    \"jet_degree\": " + std::to_string(so.jet_degree) + ",\n    \"neighbours\": " +
+  const char* fitter = so.fitter == JetFitter::kFixedQr ? "cgal" : so.fitter == JetFitter::kNative ? "native" : "cgal-default";
+  j += "  \"surface\": {\n    \"jet_degree\": " + std::to_string(so.jet_degree) + ",\n    \"fitter\": " +
+       JsonString(fitter) + ",\n    \"neighbours\": " +
        std::to_string(so.neighbours) + ",\n    \"max_neighbours\": " + std::to_string(so.max_neighbours) +
        ",\n    \"radius_mm\": " + JsonNumber(so.radius_m * 1e3) + ",\n    \"radius_in_spacings\": " +
        JsonNumber(so.radius_in_spacings) + ",\n    \"max_radius_points\": " + std::to_string(so.max_radius_points) +

@@ -15,6 +15,7 @@ add_executable(geometry_tests
   geometry/surface_frame_test.cc
   geometry/workpiece_test.cc
   geometry/jet_fit_test.cc
+  geometry/native_jet_fit_test.cc
   geometry/mesh_sheets_test.cc
   geometry/surface_analysis_test.cc
 )

@@ -4,6 +4,7 @@
 // reports. No algorithm lives here.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -11,6 +12,7 @@
 #include "geometry/workpiece.h"
 #include "kinematics/inverse_kinematics.h"
 #include "pipeline/analysis_job.h"
+#include "pipeline/benchmark.h"
 #include "pipeline/config.h"
 #include "pipeline/errors.h"
 #include "pipeline/file_io.h"
@@ -69,6 +71,16 @@ void AddSurfaceFlags(CLI::App* app, JobOptions& job, SurfaceFlags& f) {
          "cad (default): jet degree 4 on mesh rings of >= 32 points, for exact CAD tessellations; "
          "scan: jet degree 2 on every point within 6 median spacings (up to 128), for noisy scans");
   app->add_option("--jet-degree", job.surface.jet_degree, "Degree d of the fitted jet, 2..4 (default 4)");
+  app->add_option_function<std::string>(
+         "--fitter",
+         [&job](const std::string& f) {
+           if (f == "cgal") job.surface.fitter = JetFitter::kFixedQr;
+           else if (f == "cgal-default") job.surface.fitter = JetFitter::kCgalDefault;
+           else if (f == "native") job.surface.fitter = JetFitter::kNative;
+           else throw CLI::ValidationError("--fitter", "expected cgal, cgal-default or native");
+         },
+         "cgal (default): CGAL's Monge_via_jet_fitting on fixed-size QR traits; cgal-default: with CGAL's own SVD "
+         "traits (slow, the reference); native: surfcap's fixed-size re-implementation (same results to ~1e-13, faster)");
   app->add_option("--neighbors", job.surface.neighbours, "k: at least k points per fit: mesh rings or k nearest (default 32)");
   app->add_option("--radius", f.radius, "Use every point within this radius (input unit) instead of k neighbours");
   app->add_option("--max-radius-points", job.surface.max_radius_points, "A radius neighbourhood is subsampled evenly to this many");
@@ -287,6 +299,25 @@ int main(int argc, char** argv) {
   robot->add_option("--branch", robot_branch, "IK branch at --point, e.g. left-up-noflip (default: the best)");
   robot->add_flag("--json", robot_json, "Print one JSON object");
 
+  // surfcap bench
+  BenchOptions bench_options;
+  std::string bench_sizes = "10000,100000,1000000", bench_table = "none";
+  int bench_threads = -1;
+  bool bench_no_baseline = false;
+  CLI::App* bench = app.add_subcommand(
+      "bench", "Time the pipeline per stage on WP2 at about 1e4, 1e5 and 1e6 vertices, for 1 and all threads, against\n"
+               "the same pipeline on CGAL's default jet-fit traits (the baseline), and compare their results");
+  bench->add_option("--sizes", bench_sizes, "Approximate vertex counts, comma-separated")->capture_default_str();
+  bench->add_option("--jet-degree", bench_options.jet_degree, "Jet degree d")->capture_default_str();
+  bench->add_option("--neighbors", bench_options.neighbours, "k")->capture_default_str();
+  bench->add_option("--threads", bench_threads, "Only this thread count (default: 1 and all cores)");
+  bench->add_option("--table", bench_table, "none or csv: write the per-point table in the timed runs")->capture_default_str();
+  bench->add_flag("--no-baseline", bench_no_baseline, "Skip the baseline runs");
+  bool bench_no_native = false;
+  bench->add_flag("--no-native", bench_no_native, "Skip the native-fitter runs");
+  bench->add_option("--json", bench_options.json_path, "Also write the figures as JSON to this file");
+  bench->add_flag("-q,--quiet", bench_options.quiet, "No progress on stderr");
+
   try {
     if (argc > 1 && std::string(argv[1]) == "analyze") {
       const std::string config = FindConfigArgument(argc, argv);
@@ -299,6 +330,18 @@ int main(int argc, char** argv) {
       return rc == 0 ? kExitOk : kExitUsage;
     }
     if (false) {
+    } else if (bench->parsed()) {
+      bench_options.sizes.clear();
+      for (double s : ParseList(bench_sizes, std::count(bench_sizes.begin(), bench_sizes.end(), ',') + 1, "--sizes")) {
+        if (!(s >= 9 && s <= 1e8)) throw SurfcapError(kExitUsage, "--sizes: each between 9 and 1e8");
+        bench_options.sizes.push_back(static_cast<long>(s));
+      }
+      if (bench_threads >= 0) bench_options.threads = {bench_threads};
+      if (bench_table != "none" && bench_table != "csv") throw SurfcapError(kExitUsage, "--table: none or csv");
+      bench_options.table = bench_table == "csv";
+      bench_options.baseline = !bench_no_baseline;
+      bench_options.native = !bench_no_native;
+      std::fputs(RunBenchmark(bench_options).c_str(), stdout);
     } else if (analyze->parsed()) {
       ApplySurfaceFlags(analyze_job, analyze_flags, analyze);
       ApplyRobotFlags(analyze_job, robot_flags, analyze);

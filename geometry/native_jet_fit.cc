@@ -1,0 +1,147 @@
+#include "geometry/native_jet_fit.h"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/QR>
+#include <cmath>
+#include <limits>
+
+namespace surfcap {
+
+JetFitResult FitJetNative(const std::vector<Eigen::Vector3d>& points_m, const Eigen::Vector3d& orient_towards,
+                          const JetFitOptions& options) {
+  JetFitResult result;
+  const int n = static_cast<int>(points_m.size());
+  const int d = options.jet_degree;
+  const int coefficients = JetCoefficientCount(d);
+  if (n < coefficients) {
+    result.status = JetFitStatus::kTooFewNeighbours;
+    return result;
+  }
+  if (n > kNativeJetMaxPoints || d < 2 || d > 4) {
+    result.status = JetFitStatus::kIllConditioned;
+    return result;
+  }
+  for (const Eigen::Vector3d& p : points_m) {
+    if (!p.allFinite()) {
+      result.status = JetFitStatus::kNonFinite;
+      return result;
+    }
+  }
+  // PCA of the neighbourhood (covariance normalised by n, as CGAL's compute_PCA).
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& p : points_m) mean += p;
+  mean /= n;
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for (const Eigen::Vector3d& p : points_m) covariance += (p - mean) * (p - mean).transpose();
+  covariance /= n;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> pca(covariance);
+  const Eigen::Vector3d eigenvalues = pca.eigenvalues();  // ascending
+  if (!(eigenvalues[2] > 0) || !(eigenvalues[1] > 1e-12 * eigenvalues[2])) {
+    result.status = JetFitStatus::kIllConditioned;
+    result.condition = std::numeric_limits<double>::infinity();
+    return result;
+  }
+  result.pca_ratio = eigenvalues[0] / eigenvalues[1];
+  // Fitting frame: u = largest axis, v = middle, w = smallest, made direct by flipping u.
+  Eigen::Matrix3d world_to_fitting;
+  Eigen::Vector3d u = pca.eigenvectors().col(2), v = pca.eigenvectors().col(1), w = pca.eigenvectors().col(0);
+  if (u.cross(v).dot(w) < 0) u = -u;
+  world_to_fitting.row(0) = u;
+  world_to_fitting.row(1) = v;
+  world_to_fitting.row(2) = w;
+
+  // Points in the fitting frame, origin at the first point; preconditioning.
+  Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::ColMajor, kNativeJetMaxPoints, 3> local(n, 3);
+  double precond = 0;
+  for (int i = 0; i < n; ++i) {
+    local.row(i) = (world_to_fitting * (points_m[i] - points_m[0])).transpose();
+    precond += std::abs(local(i, 0)) + std::abs(local(i, 1));
+  }
+  precond /= 2 * n;
+  if (!(precond > 0)) {
+    result.status = JetFitStatus::kIllConditioned;
+    return result;
+  }
+  // Vandermonde matrix of the scaled monomials, without std::pow.
+  static constexpr double kInverseFactorial[5] = {1, 1, 0.5, 1.0 / 6, 1.0 / 24};
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kNativeJetMaxPoints, 15> M(n, coefficients);
+  Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kNativeJetMaxPoints, 1> Z(n);
+  for (int r = 0; r < n; ++r) {
+    const double x = local(r, 0) / precond, y = local(r, 1) / precond;
+    double xp[5] = {1, x, x * x, x * x * x, x * x * x * x}, yp[5] = {1, y, y * y, y * y * y, y * y * y * y};
+    Z(r) = local(r, 2);
+    for (int k = 0; k <= d; ++k) {
+      for (int i = 0; i <= k; ++i) {
+        M(r, k * (k + 1) / 2 + i) = xp[k - i] * yp[i] * kInverseFactorial[i] * kInverseFactorial[k - i];
+      }
+    }
+  }
+  const Eigen::ColPivHouseholderQR<decltype(M)> qr(M);
+  const auto diagonal = qr.matrixQR().diagonal().cwiseAbs();
+  const double smallest = diagonal.minCoeff();
+  result.condition = smallest > 0 ? diagonal.maxCoeff() / smallest : std::numeric_limits<double>::infinity();
+  Eigen::Matrix<double, 15, 1> A = Eigen::Matrix<double, 15, 1>::Zero();
+  A.head(coefficients) = qr.solve(Z);
+  double scale = 1;
+  for (int k = 0; k <= 2; ++k) {  // only orders 0..2 enter a Monge form of degree 2
+    for (int i = 0; i <= k; ++i) A[k * (k + 1) / 2 + i] /= scale;
+    scale *= precond;
+  }
+  // Monge basis: normal (-A1, -A2, 1), Weingarten map in the orthonormal basis of the tangent plane.
+  const Eigen::Vector3d Xu(1, 0, A[1]), Xv(0, 1, A[2]);
+  Eigen::Vector3d normal(-A[1], -A[2], 1);
+  const double norm2 = normal.squaredNorm();
+  normal /= std::sqrt(norm2);
+  const double e = 1 + A[1] * A[1], f = A[1] * A[2], g = 1 + A[2] * A[2], l = A[3], m = A[4], nn = A[5];
+  const double denominator = std::sqrt(norm2) * norm2;
+  Eigen::Matrix2d W;
+  W << (g * l - f * m) / denominator, (g * m - f * nn) / denominator, (e * m - f * l) / denominator,
+      (e * nn - f * m) / denominator;
+  const Eigen::Vector3d Y = Xu.normalized();
+  const Eigen::Vector3d Zt = (Xv - Xu.dot(Xv) * Xu / Xu.squaredNorm()).normalized();
+  // Change of basis (Xu, Xv) -> (Y, Zt): columns of C are Y and Zt in (Xu, Xv) coordinates.
+  Eigen::Matrix2d C;
+  C << 1 / Xu.norm(), -Xu.dot(Xv) / (Xu.squaredNorm() * (Xv - Xu.dot(Xv) * Xu / Xu.squaredNorm()).norm()), 0,
+      1 / (Xv - Xu.dot(Xv) * Xu / Xu.squaredNorm()).norm();
+  Eigen::Matrix2d S = C.inverse() * W * C;
+  const double s01 = 0.5 * (S(0, 1) + S(1, 0));  // symmetric in an orthonormal basis, to rounding
+  const double mid = 0.5 * (S(0, 0) + S(1, 1)), rad = std::hypot(0.5 * (S(0, 0) - S(1, 1)), s01);
+  const double k_max = mid + rad, k_min = mid - rad;
+  Eigen::Vector2d e_max(s01, k_max - S(0, 0));
+  const Eigen::Vector2d alt(k_max - S(1, 1), s01);
+  if (alt.squaredNorm() > e_max.squaredNorm()) e_max = alt;
+  if (!(e_max.squaredNorm() > 0)) e_max = Eigen::Vector2d(1, 0);  // umbilic: any direction
+  e_max.normalize();
+  Eigen::Vector3d d_max = e_max.x() * Y + e_max.y() * Zt;
+  Eigen::Vector3d d_min = -e_max.y() * Y + e_max.x() * Zt;
+  if (d_max.cross(d_min).dot(normal) < 0) d_max = -d_max;  // direct frame (CGAL flips d_max)
+
+  const Eigen::Matrix3d fitting_to_world = world_to_fitting.transpose();
+  result.origin_m = points_m[0] + fitting_to_world * Eigen::Vector3d(0, 0, A[0]);
+  result.d1 = fitting_to_world * d_max;
+  result.d2 = fitting_to_world * d_min;
+  result.normal = fitting_to_world * normal;
+  result.k1_per_m = k_max;
+  result.k2_per_m = k_min;
+  // comply_wrt_given_normal: flip the normal, swap the directions, negate and swap the curvatures.
+  if (orient_towards.dot(result.normal) < 0) {
+    result.normal = -result.normal;
+    std::swap(result.d1, result.d2);
+    const double k1 = result.k1_per_m;
+    result.k1_per_m = -result.k2_per_m;
+    result.k2_per_m = -k1;
+  }
+  const bool finite = result.origin_m.allFinite() && result.d1.allFinite() && result.d2.allFinite() &&
+                      result.normal.allFinite() && std::isfinite(result.k1_per_m) && std::isfinite(result.k2_per_m) &&
+                      std::isfinite(result.condition);
+  if (!finite) {
+    result.status = JetFitStatus::kNonFinite;
+  } else if (result.condition > options.max_condition) {
+    result.status = JetFitStatus::kIllConditioned;
+  } else {
+    result.status = JetFitStatus::kOk;
+  }
+  return result;
+}
+
+}  // namespace surfcap

@@ -1,0 +1,246 @@
+#include "pipeline/benchmark.h"
+
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <thread>
+
+#include "geometry/surface_analysis.h"
+#include "geometry/workpiece.h"
+#include "pipeline/analysis_job.h"
+#include "pipeline/errors.h"
+#include "pipeline/file_io.h"
+#include "pipeline/load_surface.h"
+#include "pipeline/stl_writer.h"
+#include "pipeline/text_format.h"
+
+namespace surfcap {
+namespace {
+
+struct RunFigures {
+  bool ok = false;
+  double load = 0, neighbourhoods = 0, fit = 0, kinematics = 0, write = 0, total = 0;
+  long peak_kb = 0;
+  long points = 0;
+};
+
+// Runs `work` in a child process and returns what it printed and its peak memory. Every run that
+// uses TBB happens in a child: a process that forks after TBB has started its workers leaves the
+// child without them (it would silently run on one thread).
+template <typename Work>
+std::string InChild(Work work, long& peak_kb) {
+  int fd[2];
+  if (::pipe(fd) != 0) throw SurfcapError(kExitInternal, "bench: pipe failed");
+  std::fflush(nullptr);
+  const pid_t pid = ::fork();
+  if (pid < 0) throw SurfcapError(kExitInternal, "bench: fork failed");
+  if (pid == 0) {
+    ::close(fd[0]);
+    std::string line;
+    try {
+      line = work();
+    } catch (const std::exception& e) {
+      line = std::string("error ") + e.what() + "\n";
+    }
+    if (::write(fd[1], line.data(), line.size()) < 0) _exit(3);
+    _exit(0);
+  }
+  ::close(fd[1]);
+  std::string out;
+  char buffer[512];
+  ssize_t n;
+  while ((n = ::read(fd[0], buffer, sizeof buffer)) > 0) out.append(buffer, n);
+  ::close(fd[0]);
+  int status = 0;
+  struct rusage usage {};
+  ::wait4(pid, &status, 0, &usage);
+  if (out.rfind("error", 0) == 0 || out.empty()) throw SurfcapError(kExitInternal, "bench: child failed: " + out);
+  peak_kb = usage.ru_maxrss;
+  return out;
+}
+
+// Runs `job` in a child process; the child reports its stage times through a pipe.
+RunFigures TimedRun(const JobOptions& job) {
+  RunFigures f;
+  const std::string out = InChild([&job]() -> std::string {
+    std::string line;
+    {
+      const auto t0 = std::chrono::steady_clock::now();
+      const JobResult r = RunJob(job);
+      const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const auto& s = r.stage_seconds;
+      const double surface = s.at("surface");
+      char buffer[512];
+      std::snprintf(buffer, sizeof buffer, "%.9g %.9g %.9g %.9g %.9g %.9g %d\n", s.at("load"),
+                    surface * r.neighbourhood_share, surface * (1 - r.neighbourhood_share),
+                    s.count("kinematics") ? s.at("kinematics") : 0.0, s.at("encode") + s.at("write"), total, r.points);
+      line = buffer;
+    }
+    return line;
+  }, f.peak_kb);
+  std::istringstream in(out);
+  in >> f.load >> f.neighbourhoods >> f.fit >> f.kinematics >> f.write >> f.total >> f.points;
+  f.ok = static_cast<bool>(in);
+  return f;
+}
+
+struct Accuracy {
+  double k = 0, normal = 0;
+  double native_k = 0, native_normal = 0;
+  long compared = 0;
+};
+Accuracy Compare(const SurfaceAnalysis& a, const SurfaceAnalysis& b);
+
+// Both fitters on the same samples and neighbourhoods: the largest relative difference in k1, k2
+// (relative to |k1| + |k2| + 1 1/m) and in the normal.
+Accuracy CompareFits(const SurfaceSamples& samples, const SurfaceAnalysisOptions& base) {
+  SurfaceAnalysisOptions fast = base, baseline = base;
+  fast.fitter = JetFitter::kFixedQr;
+  baseline.fitter = JetFitter::kCgalDefault;
+  const SurfaceAnalysis b = AnalyzeSurface(samples, baseline);
+  Accuracy acc = Compare(AnalyzeSurface(samples, fast), b);
+  SurfaceAnalysisOptions native = base;
+  native.fitter = JetFitter::kNative;
+  const Accuracy n = Compare(AnalyzeSurface(samples, native), b);
+  acc.native_k = n.k;
+  acc.native_normal = n.normal;
+  return acc;
+}
+
+Accuracy Compare(const SurfaceAnalysis& a, const SurfaceAnalysis& b) {
+  Accuracy acc;
+  for (size_t v = 0; v < a.points.size(); ++v) {
+    if (a.points[v].status != SurfaceStatus::kOk || b.points[v].status != SurfaceStatus::kOk) continue;
+    const SurfaceFrame &fa = a.points[v].frame, &fb = b.points[v].frame;
+    // Relative to |k1| + |k2| + 1 1/m: on near-flat patches (radius of curvature beyond 1 m) the curvature is
+    // rounding noise of the fit and only its absolute difference means anything.
+    const double scale = std::abs(fb.k1_per_m) + std::abs(fb.k2_per_m) + 1;
+    acc.k = std::max({acc.k, std::abs(fa.k1_per_m - fb.k1_per_m) / scale, std::abs(fa.k2_per_m - fb.k2_per_m) / scale});
+    acc.normal = std::max(acc.normal, (fa.normal - fb.normal).norm());
+    ++acc.compared;
+  }
+  return acc;
+}
+
+std::string Fixed(double v, int decimals) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.*f", decimals, v);
+  return b;
+}
+
+}  // namespace
+
+std::string RunBenchmark(const BenchOptions& options) {
+  char pattern[] = "/tmp/surfcap-bench-XXXXXX";
+  const char* dir_c = ::mkdtemp(pattern);
+  if (!dir_c) throw SurfcapError(kExitIo, "bench: cannot create a temporary folder");
+  const std::string dir = dir_c;
+  const int all = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));  // not TBB: see InChild
+  std::ostringstream table;
+  std::string json = "{\n  \"machine_threads\": " + std::to_string(all) + ",\n  \"jet_degree\": " +
+                     std::to_string(options.jet_degree) + ", \"neighbours\": " + std::to_string(options.neighbours) +
+                     ",\n  \"runs\": [";
+  table << "surfcap bench: WP2 closed block, jet degree " << options.jet_degree << ", k = " << options.neighbours
+        << ", UR5, every PLY written, table " << (options.table ? "on" : "off") << "\n";
+  table << "fit       threads vertices   load  neigh    fit   kin  write  total | us/pt: neigh    fit    kin  total |"
+           "  peak MB  B/vertex\n";
+  bool first_run = true;
+  std::ostringstream ratios;
+  for (long size : options.sizes) {
+    const int n = std::max(3, static_cast<int>(std::lround(std::sqrt(static_cast<double>(size)))));
+    WorkpieceMeshOptions mesh_options;
+    mesh_options.spacing_m = 2 * kWorkpieceHalfWidth_m / (n - 1);
+    const SurfaceSamples mesh = MakeWorkpieceMesh(Workpiece::kWp2, mesh_options);
+    const std::string input = dir + "/wp2_" + std::to_string(size) + ".stl";
+    AtomicWriteFile(input, EncodeBinaryStl(mesh, 1e-3, "surfcap bench"));
+    for (int threads : options.threads) {
+      RunFigures fast, base, native;
+      for (int variant = 0; variant < 3; ++variant) {
+        const bool baseline = variant == 1;
+        if (baseline && !options.baseline) continue;
+        if (variant == 2 && !options.native) continue;
+        JobOptions job;
+        job.input = input;
+        job.output_dir = dir + "/out";
+        job.quiet = true;
+        job.write_png = false;
+        job.write_table = options.table;
+        job.surface.jet_degree = options.jet_degree;
+        job.surface.neighbours = options.neighbours;
+        job.surface.max_neighbours = std::max(job.surface.max_neighbours, 3 * options.neighbours);
+        job.surface.threads = threads;
+        job.surface.fitter = variant == 0 ? JetFitter::kFixedQr : variant == 1 ? JetFitter::kCgalDefault : JetFitter::kNative;
+        const char* label = variant == 0 ? "cgal-qr   " : variant == 1 ? "baseline  " : "native    ";
+        job.robot.enabled = true;
+        job.robot.robot = BuiltInRobot("ur5");
+        if (!options.quiet) {
+          std::fprintf(stderr, "surfcap bench: %ld vertices, %d threads, %s fit...\n", static_cast<long>(mesh.VertexCount()),
+                       threads ? threads : all, label);
+        }
+        const RunFigures f = TimedRun(job);
+        (variant == 0 ? fast : variant == 1 ? base : native) = f;
+        const double per = 1e6 / std::max(1L, f.points);
+        table << label << std::to_string(threads ? threads : all) << "       "
+              << f.points << std::string(std::max(1, 10 - static_cast<int>(std::to_string(f.points).size())), ' ')
+              << Fixed(f.load, 2) << "  " << Fixed(f.neighbourhoods, 2) << "  " << Fixed(f.fit, 2) << "  "
+              << Fixed(f.kinematics, 2) << "  " << Fixed(f.write, 2) << "  " << Fixed(f.total, 2) << " |        "
+              << Fixed(f.neighbourhoods * per, 2) << "  " << Fixed(f.fit * per, 2) << "  " << Fixed(f.kinematics * per, 2)
+              << "  " << Fixed(f.total * per, 2) << " |  " << Fixed(f.peak_kb / 1024.0, 0) << "  "
+              << Fixed(f.peak_kb * 1024.0 / std::max(1L, f.points), 0) << "\n";
+        json += std::string(first_run ? "\n" : ",\n") + "    {\"vertices\": " + std::to_string(f.points) +
+                ", \"threads\": " + std::to_string(threads ? threads : all) + ", \"fit\": " +
+                JsonString(variant == 0 ? "cgal_fixed_qr" : variant == 1 ? "cgal_default" : "native") + ", \"seconds\": {\"load\": " + JsonNumber(f.load) +
+                ", \"neighbourhoods\": " + JsonNumber(f.neighbourhoods) + ", \"fit\": " + JsonNumber(f.fit) +
+                ", \"kinematics\": " + JsonNumber(f.kinematics) + ", \"write\": " + JsonNumber(f.write) +
+                ", \"total\": " + JsonNumber(f.total) + "}, \"us_per_point\": " + JsonNumber(f.total * per) +
+                ", \"points_per_second\": " + JsonNumber(f.points / std::max(f.total, 1e-9)) +
+                ", \"peak_rss_kb\": " + std::to_string(f.peak_kb) + "}";
+        first_run = false;
+      }
+      if (options.baseline && fast.ok && base.ok) {
+        ratios << "  " << fast.points << " vertices, " << (threads ? threads : all) << " threads: fit "
+               << Fixed(base.fit / fast.fit, 2) << "x, end to end " << Fixed(base.total / fast.total, 2) << "x faster than the baseline";
+        if (native.ok) {
+          ratios << "; native fit " << Fixed(base.fit / native.fit, 2) << "x, end to end " << Fixed(base.total / native.total, 2) << "x";
+        }
+        ratios << "\n";
+      }
+    }
+    if (options.baseline) {
+      SurfaceAnalysisOptions so;
+      so.jet_degree = options.jet_degree;
+      so.neighbours = options.neighbours;
+      so.max_neighbours = std::max(so.max_neighbours, 3 * options.neighbours);
+      long peak = 0, vertices = 0;
+      Accuracy acc;
+      std::istringstream in(InChild([&]() {
+        const LoadedSurface loaded = LoadSurface(input, LengthUnit::kMillimetre);
+        const Accuracy a = CompareFits(loaded.samples, so);
+        char buffer[128];
+        std::snprintf(buffer, sizeof buffer, "%.17g %.17g %.17g %.17g %ld %d\n", a.k, a.normal, a.native_k, a.native_normal,
+                      a.compared, loaded.samples.VertexCount());
+        return std::string(buffer);
+      }, peak));
+      in >> acc.k >> acc.normal >> acc.native_k >> acc.native_normal >> acc.compared >> vertices;
+      ratios << "  " << vertices << " vertices: fixed-QR vs baseline, largest relative difference in k1, k2: "
+             << acc.k << ", in the normal: " << acc.normal << "; native vs baseline: " << acc.native_k << ", " << acc.native_normal
+             << " (" << acc.compared << " points)\n";
+      json += ",\n    {\"vertices\": " + std::to_string(vertices) +
+              ", \"accuracy\": {\"max_relative_k_difference\": " + JsonNumber(acc.k) + ", \"max_normal_difference\": " +
+              JsonNumber(acc.normal) + ", \"native_max_relative_k_difference\": " + JsonNumber(acc.native_k) +
+              ", \"native_max_normal_difference\": " + JsonNumber(acc.native_normal) + ", \"points\": " + std::to_string(acc.compared) + "}}";
+    }
+    ::unlink(input.c_str());
+  }
+  json += "\n  ]\n}\n";
+  std::system(("rm -rf '" + dir + "'").c_str());
+  if (!options.json_path.empty()) AtomicWriteFile(options.json_path, json);
+  return table.str() + (options.baseline ? "ratios (same machine, same run):\n" + ratios.str() : "");
+}
+
+}  // namespace surfcap

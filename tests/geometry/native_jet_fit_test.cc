@@ -1,0 +1,79 @@
+#include "geometry/native_jet_fit.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "test_surfaces.h"
+
+namespace surfcap {
+namespace {
+
+// The native fitter reproduces CGAL's Monge form (default traits, the reference) on every test
+// surface, degree and neighbourhood size: k1, k2, normal and origin to 1e-12 (relative to the
+// curvature scale and the neighbourhood size), principal directions up to sign (an umbilic's are
+// arbitrary, so only where |k1 - k2| is not tiny).
+TEST(NativeJetFit, ReproducesCgal) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> jitter(-0.3, 0.3);
+  double worst_k = 0, worst_n = 0, worst_d = 0;
+  int compared = 0;
+  for (const auto& f : {test::SphereCap(0.1), test::Cylinder(0.05), test::Saddle(0.1), test::WorkpieceTop(Workpiece::kWp1),
+                        test::WorkpieceTop(Workpiece::kWp2)}) {
+    for (int degree : {2, 3, 4}) {
+      for (int rings : {2, 3, 5}) {
+        for (int trial = 0; trial < 5; ++trial) {
+          const double h = 0.002, x0 = 0.01 * trial - 0.02, y0 = -0.004 * trial;
+          std::vector<Eigen::Vector3d> pts{{x0, y0, f(x0, y0).z_m}};
+          for (int j = -rings; j <= rings; ++j) {
+            for (int i = -rings; i <= rings; ++i) {
+              if (i == 0 && j == 0) continue;
+              const double x = x0 + (i + jitter(rng)) * h, y = y0 + (j + jitter(rng)) * h;
+              pts.emplace_back(x, y, f(x, y).z_m);
+            }
+          }
+          JetFitOptions native, cgal;
+          native.jet_degree = cgal.jet_degree = degree;
+          native.fitter = JetFitter::kNative;
+          cgal.fitter = JetFitter::kCgalDefault;
+          const Eigen::Vector3d orient(0, 0, trial % 2 ? 1.0 : -1.0);
+          const JetFitResult a = FitJet(pts, orient, native), b = FitJet(pts, orient, cgal);
+          ASSERT_EQ(a.status, JetFitStatus::kOk);
+          ASSERT_EQ(b.status, JetFitStatus::kOk);
+          const double scale = std::abs(b.k1_per_m) + std::abs(b.k2_per_m) + 1;
+          worst_k = std::max({worst_k, std::abs(a.k1_per_m - b.k1_per_m) / scale, std::abs(a.k2_per_m - b.k2_per_m) / scale});
+          worst_n = std::max({worst_n, (a.normal - b.normal).norm(), (a.origin_m - b.origin_m).norm() / h});
+          if (std::abs(b.k1_per_m - b.k2_per_m) > 1e-3 * scale) {
+            worst_d = std::max({worst_d, 1 - std::abs(a.d1.dot(b.d1)), 1 - std::abs(a.d2.dot(b.d2))});
+          }
+          EXPECT_NEAR(a.d1.cross(a.d2).dot(a.normal), 1, 1e-12);
+          // CGAL forms the covariance as E[x^2] - E[x]^2 (cancellation): agreement ~1e-12 absolute.
+          EXPECT_NEAR(a.pca_ratio, b.pca_ratio, 1e-10);
+          ++compared;
+        }
+      }
+    }
+  }
+  EXPECT_LT(worst_k, 1e-12);
+  EXPECT_LT(worst_n, 1e-12);
+  EXPECT_LT(worst_d, 1e-12);
+  EXPECT_EQ(compared, 5 * 3 * 3 * 5);
+  std::printf("native vs CGAL over %d fits: curvature %.2g, normal/origin %.2g, directions %.2g\n", compared, worst_k,
+              worst_n, worst_d);
+}
+
+TEST(NativeJetFit, DegenerateInputs) {
+  JetFitOptions o;
+  o.fitter = JetFitter::kNative;
+  std::vector<Eigen::Vector3d> same(30, Eigen::Vector3d(0.1, 0.2, 0.3));
+  EXPECT_EQ(FitJet(same, Eigen::Vector3d::UnitZ(), o).status, JetFitStatus::kIllConditioned);
+  std::vector<Eigen::Vector3d> few(10, Eigen::Vector3d::Zero());
+  EXPECT_EQ(FitJet(few, Eigen::Vector3d::UnitZ(), o).status, JetFitStatus::kTooFewNeighbours);
+  std::vector<Eigen::Vector3d> nan(20, Eigen::Vector3d::Zero());
+  for (int i = 0; i < 20; ++i) nan[i] = Eigen::Vector3d(0.001 * (i % 5), 0.001 * (i / 5), 0);
+  nan[4].z() = NAN;
+  EXPECT_EQ(FitJet(nan, Eigen::Vector3d::UnitZ(), o).status, JetFitStatus::kNonFinite);
+}
+
+}  // namespace
+}  // namespace surfcap
