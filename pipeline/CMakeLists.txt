@@ -3,6 +3,7 @@ add_library(surfcap_pipeline
   file_io.cc
   input_validation.cc
   load_surface.cc
+  isolated_parse.cc
   load_mesh_assimp.cc
   load_cloud_pcl.cc
   colormap.cc

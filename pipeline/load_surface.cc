@@ -7,6 +7,7 @@
 
 #include "pipeline/errors.h"
 #include "pipeline/file_io.h"
+#include "pipeline/isolated_parse.h"
 
 namespace surfcap {
 
@@ -128,9 +129,9 @@ LoadedSurface LoadSurface(const std::string& path, LengthUnit unit) {
   if (out.info.format == InputFormat::kXyz) {
     out.samples = ParseXyz(path, data);
   } else if (out.info.has_faces) {
-    out.samples = LoadMeshWithAssimp(path, data, out.info);
+    out.samples = ParseIsolated(path, data.size(), "assimp", [&] { return LoadMeshWithAssimp(path, data, out.info); });
   } else {
-    out.samples = LoadCloudWithPcl(path, out.info);
+    out.samples = ParseIsolated(path, data.size(), "PCL", [&] { return LoadCloudWithPcl(path, out.info); });
   }
   if (out.samples.positions_m.empty()) throw InputError(path, "no points");
   int bad = 0, first_bad = -1;

@@ -26,6 +26,7 @@ add_executable(pipeline_tests
   pipeline/load_surface_test.cc
   pipeline/config_test.cc
   pipeline/cli_test.cc
+  pipeline/isolated_parse_test.cc
 )
 target_link_libraries(pipeline_tests PRIVATE surfcap_pipeline GTest::gtest_main)
 target_compile_definitions(pipeline_tests PRIVATE SURFCAP_BINARY="$<TARGET_FILE:surfcap>"
