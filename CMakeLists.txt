@@ -11,6 +11,15 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 add_compile_options(-Wall -Wextra)
 
 option(SURFCAP_TESTS "Build the tests" ON)
+option(SURFCAP_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SURFCAP_FUZZ "Build the libFuzzer targets (clang; implies the sanitizers)" OFF)
+if(SURFCAP_SANITIZE OR SURFCAP_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(SURFCAP_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 option(SURFCAP_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" ON)
 
 # Every dependency is a Debian package (see tools/setup.sh).
@@ -28,6 +37,10 @@ add_subdirectory(kinematics)
 add_subdirectory(geometry)
 add_subdirectory(pipeline)
 add_subdirectory(tools)
+
+if(SURFCAP_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 if(SURFCAP_TESTS)
   enable_testing()

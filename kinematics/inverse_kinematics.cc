@@ -94,18 +94,21 @@ Eigen::Matrix3d RotZ(double a) {
   return r;
 }
 
-std::optional<IkSolution> SolveBranch(const RobotModel& robot, const Eigen::Isometry3d& base_from_tcp, const IkSetup& k,
-                                      Branch b, const IkOptions& options) {
+// Both elbow solutions of one (shoulder, wrist) pair: everything but q2 and q3 is shared.
+// out[0] is elbow up, out[1] elbow down (empty when that branch does not exist or fails verification).
+void SolveShoulderWrist(const RobotModel& robot, const Eigen::Isometry3d& base_from_tcp, const IkSetup& k, bool right,
+                        bool flip, const IkOptions& options, std::optional<IkSolution> out[2], int only_elbow = -1) {
+  out[0].reset();
+  out[1].reset();
   const double d1 = robot.d_m[0], a2 = robot.a_m[1], a3 = robot.a_m[2], d4 = robot.d_m[3], d5 = robot.d_m[4],
                d6 = robot.d_m[5];
   const double eps = options.singular_tolerance;
-  const bool right = b & 1, down = b & 2, flip = b & 4;
   IkStatus status = k.shoulder_singular ? IkStatus::kShoulderSingular : IkStatus::kOk;
   const double q1 = k.psi + M_PI / 2 + (right ? -1 : 1) * std::acos(k.shoulder_c);
   const double s1 = std::sin(q1), c1 = std::cos(q1);
   const Eigen::Vector3d z1(s1, -c1, 0);  // axis of joints 2, 3, 4 in base
   const double c5_raw = (z1.dot(k.p06) - d4) / d6;
-  if (std::abs(c5_raw) > 1 + 1e-12) return std::nullopt;  // this shoulder root cannot orient the flange
+  if (std::abs(c5_raw) > 1 + 1e-12) return;  // this shoulder root cannot orient the flange
   const double q5 = (flip ? -1 : 1) * std::acos(Clamp1(c5_raw));
   const double s5 = std::sin(q5), c5 = std::cos(q5);
   double q6;
@@ -130,41 +133,42 @@ std::optional<IkSolution> SolveBranch(const RobotModel& robot, const Eigen::Isom
   const double x = p16.x() - d6 * z6_1.x() - d5 * std::sin(q234);
   const double y = p16.y() - d6 * z6_1.y() + d5 * std::cos(q234);
   const double c3_raw = (x * x + y * y - a2 * a2 - a3 * a3) / (2 * a2 * a3);
-  if (std::abs(c3_raw) > 1 + 1e-12) return std::nullopt;
+  if (std::abs(c3_raw) > 1 + 1e-12) return;
   if (std::abs(c3_raw) > 1 - eps && status == IkStatus::kOk) status = IkStatus::kElbowSingular;
   const double q3_abs = std::acos(Clamp1(c3_raw));
-  // Pick the sign of q3 that puts the elbow on the requested side of the shoulder-wrist line.
-  double q2 = 0, q3 = 0;
-  for (double sign : {1.0, -1.0}) {
-    const double q3c = sign * q3_abs;
-    const double q2c = std::atan2(y, x) - std::atan2(a3 * std::sin(q3c), a2 + a3 * std::cos(q3c));
-    const double ex = a2 * std::cos(q2c), ey = a2 * std::sin(q2c);
-    // In frame 1, y is base +z: "up" is above the shoulder-wrist line.
-    const double side = (x * ey - y * ex) * (x >= 0 ? 1.0 : -1.0);
-    const bool is_up = side > 0;
-    if (is_up != down || sign < 0) {
-      q2 = q2c;
-      q3 = q3c;
-      if (is_up != down) break;
+  // The two signs of q3; each goes to the elbow side (up: above the shoulder-wrist line, base +z being
+  // frame 1's y) that it produces. When both land on one side (only at the singularity), the +q3 root
+  // is up and the -q3 root down.
+  double q2s[2], q3s[2];
+  bool up[2];
+  for (int j = 0; j < 2; ++j) {
+    const double q3c = (j == 0 ? 1 : -1) * q3_abs;
+    q3s[j] = q3c;
+    q2s[j] = std::atan2(y, x) - std::atan2(a3 * std::sin(q3c), a2 + a3 * std::cos(q3c));
+    const double ex = a2 * std::cos(q2s[j]), ey = a2 * std::sin(q2s[j]);
+    up[j] = (x * ey - y * ex) * (x >= 0 ? 1.0 : -1.0) > 0;
+  }
+  const int up_index = up[0] != up[1] ? (up[0] ? 0 : 1) : 0;
+  for (int elbow = 0; elbow < 2; ++elbow) {  // 0 up, 1 down
+    if (only_elbow >= 0 && elbow != only_elbow) continue;
+    const int j = elbow == 0 ? up_index : 1 - up_index;
+    IkSolution s;
+    s.branch = (right ? 1 : 0) | (elbow ? 2 : 0) | (flip ? 4 : 0);
+    s.q << q1, q2s[j], q3s[j], q234 - q2s[j] - q3s[j], q5, q6;
+    for (int i = 0; i < 6; ++i) s.q[i] = std::remainder(s.q[i], 2 * M_PI);
+    IkStatus st = status;
+    if (!WrapIntoLimits(robot, s.q) && st == IkStatus::kOk) st = IkStatus::kOutsideJointLimits;
+    s.status = st;
+    if (!s.q.allFinite()) continue;
+    if (options.verify) {
+      // Verification by forward kinematics. Rotation error: |R_fk - R|_F / sqrt(2), the angle to first order.
+      const Eigen::Isometry3d check = TcpPose(robot, s.q);
+      s.position_error_m = (check.translation() - base_from_tcp.translation()).norm();
+      s.rotation_error_rad = (check.linear() - base_from_tcp.linear()).norm() / std::sqrt(2.0);
+      if (!(s.position_error_m <= options.verify_tolerance) || !(s.rotation_error_rad <= options.verify_tolerance)) continue;
     }
+    out[elbow] = s;
   }
-  const double q4 = q234 - q2 - q3;
-  IkSolution s;
-  s.branch = b;
-  s.q << q1, q2, q3, q4, q5, q6;
-  for (int i = 0; i < 6; ++i) s.q[i] = std::remainder(s.q[i], 2 * M_PI);
-  if (!WrapIntoLimits(robot, s.q) && status == IkStatus::kOk) status = IkStatus::kOutsideJointLimits;
-  s.status = status;
-  if (!options.verify) return s.q.allFinite() ? std::optional<IkSolution>(s) : std::nullopt;
-  // Verification by forward kinematics. Rotation error: |R_fk - R|_F / sqrt(2), the angle to first order.
-  const Eigen::Isometry3d check = TcpPose(robot, s.q);
-  s.position_error_m = (check.translation() - base_from_tcp.translation()).norm();
-  s.rotation_error_rad = (check.linear() - base_from_tcp.linear()).norm() / std::sqrt(2.0);
-  if (!s.q.allFinite() || !(s.position_error_m <= options.verify_tolerance) ||
-      !(s.rotation_error_rad <= options.verify_tolerance)) {
-    return std::nullopt;
-  }
-  return s;
 }
 
 }  // namespace
@@ -174,8 +178,11 @@ std::vector<IkSolution> InverseKinematics(const RobotModel& robot, const Eigen::
   std::vector<IkSolution> solutions;
   const IkSetup setup = Prepare(robot, base_from_tcp, options);
   if (!setup.valid) return solutions;
-  for (Branch b = 0; b < kBranchCount; ++b) {
-    if (auto s = SolveBranch(robot, base_from_tcp, setup, b, options)) solutions.push_back(*s);
+  std::optional<IkSolution> pair[kBranchCount / 2][2];
+  for (int p = 0; p < kBranchCount / 2; ++p) SolveShoulderWrist(robot, base_from_tcp, setup, p & 1, p & 2, options, pair[p]);
+  for (Branch b = 0; b < kBranchCount; ++b) {  // ordered by branch index: bit 0 shoulder, 1 elbow, 2 wrist
+    const auto& s = pair[(b & 1) | ((b & 4) >> 1)][(b & 2) >> 1];
+    if (s) solutions.push_back(*s);
   }
   return solutions;
 }
@@ -184,7 +191,9 @@ std::optional<IkSolution> InverseKinematicsOnBranch(const RobotModel& robot, con
                                                     Branch branch, const IkOptions& options) {
   const IkSetup setup = Prepare(robot, base_from_tcp, options);
   if (!setup.valid || branch < 0 || branch >= kBranchCount) return std::nullopt;
-  return SolveBranch(robot, base_from_tcp, setup, branch, options);
+  std::optional<IkSolution> pair[2];
+  SolveShoulderWrist(robot, base_from_tcp, setup, branch & 1, branch & 4, options, pair, (branch & 2) >> 1);
+  return pair[(branch & 2) >> 1];
 }
 
 }  // namespace surfcap

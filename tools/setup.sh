@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # surfcap set-up on Debian 12: installs what is missing (as root), builds (Release), then
 #   run  [INPUT]  runs the main job (surfcap analyze) on INPUT (default meshes/wp2.stl) into out/
-#   test          runs the whole test suite (ctest)
+#   test          runs the whole test suite (ctest), then again under ASan + UBSan (build folder BUILD_DIR-asan)
 #   build         only builds
 # Environment: BUILD_DIR (default build), JOBS (default 2: CGAL and PCL need ~1 GB per compile).
 set -euo pipefail
@@ -42,8 +42,15 @@ case "$mode" in
     echo "surfcap setup: outputs are in $(pwd)/out (open the .ply files in MeshLab; out/*_summary.json has the figures)"
     ;;
   test)
-    cd "$build_dir"
-    ctest --output-on-failure -j "$jobs"
+    (cd "$build_dir" && ctest --output-on-failure -j "$jobs")
+    # The same suite under AddressSanitizer and UndefinedBehaviorSanitizer, in a second build folder.
+    asan_dir="${build_dir}-asan"
+    mkdir -p "$asan_dir"
+    cmake -S . -B "$asan_dir" -DCMAKE_BUILD_TYPE=Release -DSURFCAP_SANITIZE=ON -DSURFCAP_BENCHMARKS=OFF \
+      > "$asan_dir/cmake.log" 2>&1 || { cat "$asan_dir/cmake.log"; exit 1; }
+    cmake --build "$asan_dir" -j "$jobs"
+    (cd "$asan_dir" && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+      ctest --output-on-failure -j "$jobs")
     ;;
   *)
     echo "usage: tools/setup.sh [run [INPUT] | test | build]" >&2

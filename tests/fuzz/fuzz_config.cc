@@ -1,0 +1,16 @@
+// The configuration file: JSON reader and every key's checks.
+#include <cstdint>
+#include <string>
+
+#include "pipeline/config.h"
+#include "pipeline/errors.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
+  surfcap::JobOptions job = surfcap::DefaultAnalyzeJob();
+  try {
+    surfcap::ApplyConfig("f.json", std::string(reinterpret_cast<const char*>(data), size), job);
+    (void)surfcap::ConfigJson(job);
+  } catch (const surfcap::SurfcapError&) {
+  }
+  return 0;
+}

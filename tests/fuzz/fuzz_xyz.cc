@@ -1,0 +1,14 @@
+// surfcap's own XYZ reader.
+#include <cstdint>
+#include <string>
+
+#include "pipeline/errors.h"
+#include "pipeline/load_surface.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
+  try {
+    surfcap::ParseXyz("f.xyz", std::string(reinterpret_cast<const char*>(data), size));
+  } catch (const surfcap::SurfcapError&) {
+  }
+  return 0;
+}
