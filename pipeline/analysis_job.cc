@@ -238,7 +238,7 @@ JobResult RunJob(const JobOptions& options) {
 
   // 4. Outputs, built in memory, then written atomically.
   t = Clock::now();
-  std::vector<std::pair<std::string, std::string>> files;
+  OutputSet files(options.output_dir, options.input);
   const std::string unit = LengthUnitName(options.unit);
   std::vector<bool> surface_ok(n);
   for (int v = 0; v < n; ++v) surface_ok[v] = analysis.points[v].status == SurfaceStatus::kOk;
@@ -265,9 +265,9 @@ JobResult RunJob(const JobOptions& options) {
                                              "colour map coolwarm, range [" + JsonNumber(range[0]) + ", " +
                                                  JsonNumber(range[1]) + "] 1/m (98th percentile of |H|, clipped)",
                                              convention, "grey = not analysed (see NAME_points.csv status)"});
-    files.emplace_back(prefix + "_curvature.ply", EncodePly(curvature_mesh));
+    files.Add(prefix + "_curvature.ply", EncodePly(curvature_mesh));
     const auto krange = RobustRange(ColourMap::kCoolWarm, ok_K);
-    files.emplace_back(prefix + "_gauss.ply",
+    files.Add(prefix + "_gauss.ply",
                        EncodePly(ScalarMesh(samples, analysis, metres_per_unit, K, surface_ok, ColourMap::kCoolWarm, krange,
                                             {"surfcap " SURFCAP_VERSION ": Gauss curvature K",
                                              "quality = K in 1/m^2; positions in " + unit + " (input frame)",
@@ -305,7 +305,7 @@ JobResult RunJob(const JobOptions& options) {
       AddEllipseRibbon(glyphs, f.position_m / metres_per_unit, a / metres_per_unit, b / metres_per_unit, f.normal,
                        width_m / metres_per_unit, lift_m / metres_per_unit, {20, 20, 20, 255});
     }
-    files.emplace_back(prefix + "_surface_ellipses.ply", EncodePly(glyphs));
+    files.Add(prefix + "_surface_ellipses.ply", EncodePly(glyphs));
   }
 
   std::vector<double> cap(n, 0), feed(n, 0), ok_cap, ok_feed_min, ok_feed_max, ok_sigma, ok_minor, ok_major;
@@ -334,7 +334,7 @@ JobResult RunJob(const JobOptions& options) {
                                              "colour map viridis (yellow = high), range [" + JsonNumber(crange[0]) + ", " +
                                                  JsonNumber(crange[1]) + "] (2nd-98th percentile)",
                                              "robot " + options.robot.robot.name + "; grey = not ok (see status)"});
-    files.emplace_back(prefix + "_velocity.ply", EncodePly(velocity_mesh));
+    files.Add(prefix + "_velocity.ply", EncodePly(velocity_mesh));
     feed_range = RobustRange(ColourMap::kViridis, ok_feed_min);
     const auto& frange = feed_range;
     feed_mesh = ScalarMesh(samples, analysis, metres_per_unit, feed, robot_ok, ColourMap::kViridis, frange,
@@ -343,7 +343,7 @@ JobResult RunJob(const JobOptions& options) {
                                              "colour map viridis (yellow = high), range [" + JsonNumber(frange[0]) + ", " +
                                                  JsonNumber(frange[1]) + "] m/s (2nd-98th percentile)",
                                              "robot " + options.robot.robot.name + "; grey = not ok (see status)"});
-    files.emplace_back(prefix + "_feed.ply", EncodePly(feed_mesh));
+    files.Add(prefix + "_feed.ply", EncodePly(feed_mesh));
     const std::vector<int> vel_points = EvenlySpacedSubset(samples.positions_m, robot_ok, spacing_m, options.surface.approach);
     if (velocity_scale == 0) {
       std::vector<double> major;
@@ -379,8 +379,8 @@ JobResult RunJob(const JobOptions& options) {
                          {255, 160, 200, 255});
       }
     }
-    files.emplace_back(prefix + "_velocity_ellipses.ply", EncodePly(ellipses));
-    files.emplace_back(prefix + "_verification.ply", EncodePly(verification));
+    files.Add(prefix + "_velocity_ellipses.ply", EncodePly(ellipses));
+    files.Add(prefix + "_verification.ply", EncodePly(verification));
   }
 
   // Pictures: top views along the approach direction.
@@ -390,17 +390,20 @@ JobResult RunJob(const JobOptions& options) {
     view.map = ColourMap::kCoolWarm;
     view.range = H_range;
     view.caption = name + ": mean curvature H (1/m), surface velocity ellipses";
-    files.emplace_back(prefix + "_curvature.png", RenderTopView(curvature_mesh, {&surface_glyphs}, view));
+    files.Add(prefix + "_curvature.png", RenderTopView(curvature_mesh, {&surface_glyphs}, view));
     if (options.robot.enabled) {
       view.map = ColourMap::kViridis;
       view.range = cap_range;
       view.caption = name + ": velocity capability (m/s per rad/s), J_C# ellipses and eq. 68 vectors";
-      files.emplace_back(prefix + "_velocity.png", RenderTopView(velocity_mesh, {&ellipses, &verification}, view));
+      files.Add(prefix + "_velocity.png", RenderTopView(velocity_mesh, {&ellipses, &verification}, view));
       view.range = feed_range;
       view.caption = name + ": feed safe in every direction under the joint speed limits (m/s)";
-      files.emplace_back(prefix + "_feed.png", RenderTopView(feed_mesh, {}, view));
+      files.Add(prefix + "_feed.png", RenderTopView(feed_mesh, {}, view));
     }
   }
+
+  // The coloured meshes are not needed any more: free them before the table is built.
+  curvature_mesh = velocity_mesh = feed_mesh = surface_glyphs = ellipses = verification = PlyMesh();
 
   // The per-point table.
   if (options.write_table) {
@@ -518,7 +521,7 @@ JobResult RunJob(const JobOptions& options) {
       }
       csv += '\n';
     }
-    files.emplace_back(prefix + "_points.csv", std::move(csv));
+    files.Add(prefix + "_points.csv", std::move(csv));
   }
   stage_seconds["encode"] = Seconds(t);
 
@@ -594,7 +597,7 @@ JobResult RunJob(const JobOptions& options) {
   json += "  \"warnings\": [";
   for (size_t i = 0; i < result.warnings.size(); ++i) json += std::string(i ? ", " : "") + JsonString(result.warnings[i]);
   json += "],\n  \"files\": [";
-  for (size_t i = 0; i < files.size(); ++i) json += std::string(i ? ", " : "") + JsonString(files[i].first);
+  for (size_t i = 0; i < files.paths().size(); ++i) json += std::string(i ? ", " : "") + JsonString(files.paths()[i]);
   json += "],\n  \"seconds\": {";
   stage_seconds["total_before_write"] = Seconds(t_start);
   bool first = true;
@@ -604,26 +607,11 @@ JobResult RunJob(const JobOptions& options) {
   }
   const double elapsed = Seconds(t_start);
   json += "},\n  \"points_per_second\": " + JsonNumber(n / std::max(elapsed, 1e-9)) + "\n}\n";
-  files.emplace_back(prefix + "_summary.json", std::move(json));
+  files.Add(prefix + "_summary.json", std::move(json));
 
-  // Never overwrite the input; then write everything or nothing.
-  for (const auto& f : files) {
-    if (SameFile(f.first, options.input)) {
-      throw SurfcapError(kExitIo, f.first + ": would overwrite the input file; choose another -o or --name");
-    }
-  }
   t = Clock::now();
-  EnsureDirectory(options.output_dir);
-  std::vector<std::string> written;
-  try {
-    for (const auto& f : files) {
-      AtomicWriteFile(f.first, f.second);
-      written.push_back(f.first);
-    }
-  } catch (...) {
-    RemoveFiles(written);
-    throw;
-  }
+  files.Commit();
+  const std::vector<std::string> written = files.paths();
   result.files = written;
   stage_seconds["write"] = Seconds(t);
   result.stage_seconds = stage_seconds;

@@ -15,7 +15,7 @@ namespace surfcap {
 namespace {
 
 // Up to 8 temporaries in flight; fixed storage so that the signal handler needs no allocation.
-constexpr int kSlots = 8;
+constexpr int kSlots = 64;
 char g_pending[kSlots][4096];
 std::atomic<bool> g_used[kSlots];
 
@@ -130,6 +130,73 @@ bool SameFile(const std::string& a, const std::string& b) {
 
 void RemoveFiles(const std::vector<std::string>& paths) noexcept {
   for (const std::string& p : paths) ::unlink(p.c_str());
+}
+
+namespace {
+
+void WriteFd(int fd, const std::string& path, const std::string& tmp, const std::string& content) {
+  size_t done = 0;
+  while (done < content.size()) {
+    const ssize_t w = ::write(fd, content.data() + done, content.size() - done);
+    if (w < 0) {
+      if (errno == EINTR) continue;
+      const std::string why = std::strerror(errno);
+      ::close(fd);
+      ::unlink(tmp.c_str());
+      throw IoError(path, "write failed: " + why);
+    }
+    done += static_cast<size_t>(w);
+  }
+  if (::close(fd) != 0) {
+    const std::string why = std::strerror(errno);
+    ::unlink(tmp.c_str());
+    throw IoError(path, "write failed: " + why);
+  }
+}
+
+}  // namespace
+
+void OutputSet::Add(const std::string& path, const std::string& content) {
+  if (SameFile(path, input_)) throw IoError(path, "would overwrite the input file; choose another -o or --name");
+  if (paths_.empty()) EnsureDirectory(dir_);
+  const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
+  const int slot = Claim(tmp);
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (fd < 0) {
+    Release(slot);
+    throw IoError(path, std::string("cannot create: ") + std::strerror(errno));
+  }
+  try {
+    WriteFd(fd, path, tmp, content);
+  } catch (...) {
+    Release(slot);
+    throw;
+  }
+  paths_.push_back(path);
+  temporaries_.push_back(tmp);
+  slots_.push_back(slot);
+}
+
+void OutputSet::Commit() {
+  std::vector<std::string> renamed;
+  for (size_t i = 0; i < paths_.size(); ++i) {
+    if (::rename(temporaries_[i].c_str(), paths_[i].c_str()) != 0) {
+      const std::string why = std::strerror(errno);
+      RemoveFiles(renamed);
+      throw IoError(paths_[i], "cannot rename into place: " + why);
+    }
+    renamed.push_back(paths_[i]);
+    Release(slots_[i]);
+    slots_[i] = -1;
+  }
+  committed_ = true;
+}
+
+OutputSet::~OutputSet() {
+  for (size_t i = 0; i < temporaries_.size(); ++i) {
+    if (slots_[i] >= 0 || !committed_) ::unlink(temporaries_[i].c_str());
+    Release(slots_[i]);
+  }
 }
 
 }  // namespace surfcap

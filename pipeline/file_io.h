@@ -30,4 +30,25 @@ bool SameFile(const std::string& a, const std::string& b);
 /// Removes the given files, ignoring errors (used to undo a run's outputs after a failure).
 void RemoveFiles(const std::vector<std::string>& paths) noexcept;
 
+/// A run's outputs, all or nothing: Add() writes each file's content at once to a temporary file
+/// beside it (so that large outputs do not pile up in memory), Commit() renames them all. Without a
+/// Commit (an exception, Ctrl-C) every temporary is removed, and a failed Commit removes what it had
+/// renamed. An output that would overwrite `input` is refused.
+class OutputSet {
+ public:
+  OutputSet(std::string dir, std::string input) : dir_(std::move(dir)), input_(std::move(input)) {}
+  ~OutputSet();
+  OutputSet(const OutputSet&) = delete;
+  OutputSet& operator=(const OutputSet&) = delete;
+  void Add(const std::string& path, const std::string& content);  ///< Throws SurfcapError(kExitIo).
+  void Commit();                                                 ///< Throws SurfcapError(kExitIo).
+  const std::vector<std::string>& paths() const { return paths_; }
+
+ private:
+  std::string dir_, input_;
+  std::vector<std::string> paths_, temporaries_;
+  std::vector<int> slots_;
+  bool committed_ = false;
+};
+
 }  // namespace surfcap

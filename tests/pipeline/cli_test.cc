@@ -276,3 +276,20 @@ TEST(Cli, MeshLabReadsEveryOutput) {
 
 }  // namespace
 }  // namespace surfcap
+
+namespace surfcap {
+namespace {
+
+// Ctrl-C in the middle of a run: exit code 130, no output and no temporary file left behind.
+TEST(Cli, InterruptLeavesNothingBehind) {
+  test::TempDir dir;
+  ASSERT_EQ(test::Run(kSurfcap + " workpiece wp2 --spacing 0.5 -o " + dir.File("big.stl")).exit_code, 0);
+  const std::string out = dir.File("out");
+  const auto r = test::Run("(" + kSurfcap + " analyze " + dir.File("big.stl") + " -o " + out +
+                           " -q & pid=$!; sleep 2; kill -INT $pid; wait $pid; echo rc=$?)");
+  EXPECT_NE(r.out.find("rc=130"), std::string::npos) << r.out << r.err;
+  EXPECT_EQ(test::CountEntries(out), 0) << test::Run("ls -la " + out).out;
+}
+
+}  // namespace
+}  // namespace surfcap
