@@ -53,8 +53,16 @@ MeshSheets ComputeMeshSheets(const SurfaceSamples& mesh, const MeshSheetsOptions
     face_normals[f] = usable[f] ? Eigen::Vector3d(c / norm) : Eigen::Vector3d::Zero();
   }
 
-  // Edges as (min vertex, max vertex, face), sorted so that the faces of an edge are adjacent.
+  // Edges as (min vertex, max vertex, face), sorted so that the faces of an edge are adjacent; the
+  // face's direction along the edge (a -> b with a < b) is kept apart to detect inconsistent winding.
   std::vector<std::tuple<int, int, int>> edges;
+  auto forward = [&mesh](int f, int a, int b) {
+    const auto& t = mesh.faces[f];
+    for (int c = 0; c < 3; ++c) {
+      if (t[c] == a && t[(c + 1) % 3] == b) return true;
+    }
+    return false;
+  };
   edges.reserve(3 * static_cast<size_t>(nf));
   for (int f = 0; f < nf; ++f) {
     if (!usable[f]) continue;
@@ -76,6 +84,8 @@ MeshSheets ComputeMeshSheets(const SurfaceSamples& mesh, const MeshSheetsOptions
     }
     if (j - i == 2) {
       const int f = std::get<2>(edges[i]), g = std::get<2>(edges[i + 1]);
+      const int a = std::get<0>(edges[i]), b = std::get<1>(edges[i]);
+      if (forward(f, a, b) == forward(g, a, b)) ++out.inconsistent_edge_count;
       if (face_normals[f].dot(face_normals[g]) >= cos_sharp) {
         parent[FindRoot(parent, f)] = FindRoot(parent, g);
       } else {

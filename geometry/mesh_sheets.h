@@ -29,6 +29,7 @@ struct MeshSheets {
   int sheet_count = 0;
   int sharp_edge_count = 0;
   int non_manifold_edge_count = 0;  ///< Edges shared by more than two faces (treated as sharp).
+  int inconsistent_edge_count = 0;  ///< Edges whose two faces run them the same way (opposite orientation).
 };
 
 MeshSheets ComputeMeshSheets(const SurfaceSamples& mesh, const MeshSheetsOptions& options);

@@ -98,6 +98,7 @@ SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnaly
     out.sheet_count = sheets->sheet_count;
     out.sharp_edge_count = sheets->sharp_edge_count;
     out.non_manifold_edge_count = sheets->non_manifold_edge_count;
+    out.inconsistent_edge_count = sheets->inconsistent_edge_count;
   }
   std::unique_ptr<PointIndex> index;
   if (!finite_points.empty()) {

@@ -154,6 +154,15 @@ JobResult RunJob(const JobOptions& options) {
   }
   stage_seconds["surface"] = Seconds(t);
   result.surface_counts = analysis.status_counts;
+  if (analysis.inconsistent_edge_count > 0) {
+    result.warnings.push_back(std::to_string(analysis.inconsistent_edge_count) +
+                              " edges join faces of opposite orientation: the mesh is not consistently oriented, so "
+                              "the outward side is ambiguous there (faces facing away from the approach are not analysed)");
+  }
+  if (analysis.non_manifold_edge_count > 0) {
+    result.warnings.push_back(std::to_string(analysis.non_manifold_edge_count) +
+                              " non-manifold edges (shared by more than two faces) are treated as sharp");
+  }
   const int ok_surface = analysis.status_counts[static_cast<int>(SurfaceStatus::kOk)];
   if (ok_surface == 0) {
     const int selected = n - analysis.status_counts[static_cast<int>(SurfaceStatus::kNotSelected)];
@@ -537,7 +546,8 @@ JobResult RunJob(const JobOptions& options) {
           ", \"points\": " + std::to_string(n) + ", \"faces\": " + std::to_string(samples.faces.size()) +
           ", \"median_spacing_m\": " + JsonNumber(analysis.median_spacing_m) + ", \"sheets\": " +
           std::to_string(analysis.sheet_count) + ", \"sharp_edges\": " + std::to_string(analysis.sharp_edge_count) +
-          ", \"non_manifold_edges\": " + std::to_string(analysis.non_manifold_edge_count) + "},\n";
+          ", \"non_manifold_edges\": " + std::to_string(analysis.non_manifold_edge_count) +
+          ", \"inconsistently_oriented_edges\": " + std::to_string(analysis.inconsistent_edge_count) + "},\n";
   const SurfaceAnalysisOptions& so = options.surface;
   json += "  \"surface_options\": {\"jet_degree\": " + std::to_string(so.jet_degree) + ", \"neighbours\": " +
           std::to_string(so.neighbours) + ", \"radius_m\": " + JsonNumber(so.radius_m) + ", \"selection\": " +
