@@ -97,7 +97,9 @@ TEST(HardInputs, HolesBordersAndIsolatedVertices) {
   m.faces = kept;
   m.positions_m.emplace_back(0.5, 0.5, 0.5);  // referenced by no face
   const Outcome o = RunOn("holes", Obj(m));
-  EXPECT_EQ(o.result.points, 41 * 41);  // assimp keeps only the vertices that faces use: the isolated one goes
+  // assimp keeps only the vertices that faces use: the isolated one and those inside the hole go.
+  EXPECT_LT(o.result.points, 41 * 41);
+  EXPECT_EQ(o.status.at("ok"), o.result.points);  // the border of the hole is fitted like any other
   EXPECT_GT(o.status.at("ok"), 41 * 41 - 60);
 }
 
