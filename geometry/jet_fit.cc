@@ -1,16 +1,16 @@
 // The only translation unit that includes CGAL's jet fitting (about 30 s and 1 GB to compile).
 #include "geometry/jet_fit.h"
-#include "geometry/native_jet_fit.h"
 
 #include <CGAL/Monge_via_jet_fitting.h>
 #include <CGAL/Simple_cartesian.h>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/QR>
 #include <cmath>
 #include <limits>
-
-#include <Eigen/QR>
 #include <stdexcept>
+
+#include "geometry/native_jet_fit.h"
 
 namespace surfcap {
 namespace {
@@ -27,7 +27,8 @@ constexpr int kMaxJetCoefficients = 15;  // degree 4
 struct FixedQrTraits {
   using FT = double;
   struct Matrix {
-    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxFitPoints, kMaxJetCoefficients> m;
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxFitPoints, kMaxJetCoefficients>
+        m;
     Matrix(std::size_t rows, std::size_t cols) : m(rows, cols) {}
     void set(std::size_t i, std::size_t j, double v) { m(i, j) = v; }
   };
@@ -99,7 +100,8 @@ JetFitResult FitJet(const std::vector<Eigen::Vector3d>& points_m, const Eigen::V
   centroid /= static_cast<double>(points_m.size());
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
   for (const Eigen::Vector3d& p : points_m) covariance += (p - centroid) * (p - centroid).transpose();
-  const Eigen::Vector3d eigenvalues = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance).eigenvalues();
+  const Eigen::Vector3d eigenvalues =
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance).eigenvalues();
   if (!(eigenvalues[2] > 0) || !(eigenvalues[1] > 1e-12 * eigenvalues[2])) {
     result.status = JetFitStatus::kIllConditioned;
     result.condition = std::numeric_limits<double>::infinity();
@@ -109,7 +111,8 @@ JetFitResult FitJet(const std::vector<Eigen::Vector3d>& points_m, const Eigen::V
   points.reserve(points_m.size());
   for (const Eigen::Vector3d& p : points_m) points.emplace_back(p.x(), p.y(), p.z());
 
-  const bool fast = options.fitter == JetFitter::kFixedQr && static_cast<int>(points.size()) <= kMaxFitPoints &&
+  const bool fast = options.fitter == JetFitter::kFixedQr &&
+                    static_cast<int>(points.size()) <= kMaxFitPoints &&
                     JetCoefficientCount(options.jet_degree) <= kMaxJetCoefficients;
   if (fast) {
     FastFitter fitter;

@@ -20,17 +20,17 @@ enum class JetFitStatus {
 
 /// The linear algebra under CGAL's Monge_via_jet_fitting (its SvdTraits parameter).
 enum class JetFitter {
-  kFixedQr,       ///< Fixed-maximum-size matrices and column-pivoting QR (default; up to 128 points,
-                  ///< larger neighbourhoods fall back to kCgalDefault). Same results to ~1e-14.
-  kCgalDefault,   ///< CGAL's default Eigen_svd traits (Jacobi SVD, dynamic matrices): the baseline.
-  kNative,        ///< surfcap's fixed-size re-implementation of the same fit (geometry/native_jet_fit.h).
+  kFixedQr,      ///< Fixed-maximum-size matrices and column-pivoting QR (default; up to 128 points,
+                 ///< larger neighbourhoods fall back to kCgalDefault). Same results to ~1e-14.
+  kCgalDefault,  ///< CGAL's default Eigen_svd traits (Jacobi SVD, dynamic matrices): the baseline.
+  kNative,       ///< surfcap's fixed-size re-implementation of the same fit (geometry/native_jet_fit.h).
 };
 
 struct JetFitOptions {
   JetFitter fitter = JetFitter::kFixedQr;
-  int jet_degree = 4;             ///< Degree d of the fitted polynomial, 1..4 (CGAL supports more; 4 is ample).
-  double max_condition = 1e12;    ///< Fits whose condition number (CGAL's, SVD-based) exceeds this fail.
-  void Check() const;             ///< Throws std::invalid_argument on a degree outside 2..4 or a limit <= 1.
+  int jet_degree = 4;           ///< Degree d of the fitted polynomial, 1..4 (CGAL supports more; 4 is ample).
+  double max_condition = 1e12;  ///< Fits whose condition number (CGAL's, SVD-based) exceeds this fail.
+  void Check() const;           ///< Throws std::invalid_argument on a degree outside 2..4 or a limit <= 1.
 };
 
 /// Minimum number of points a jet of degree d needs.

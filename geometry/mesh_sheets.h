@@ -15,14 +15,14 @@
 namespace surfcap {
 
 struct MeshSheetsOptions {
-  double sharp_edge_angle_deg = 30;                 ///< Edges whose face normals differ by more are sharp.
+  double sharp_edge_angle_deg = 30;  ///< Edges whose face normals differ by more are sharp.
   Eigen::Vector3d approach = Eigen::Vector3d::UnitZ();  ///< Part-frame direction the tool comes from.
   void Check() const;  ///< Throws std::invalid_argument: angle outside (0, 180], approach zero.
 };
 
 struct MeshSheets {
-  std::vector<int> face_sheet;     ///< #F sheet id per face; -1 for a degenerate (zero-area) face.
-  std::vector<int> vertex_sheet;   ///< #V sheet each vertex is analysed on; -1 if it has no usable face.
+  std::vector<int> face_sheet;    ///< #F sheet id per face; -1 for a degenerate (zero-area) face.
+  std::vector<int> vertex_sheet;  ///< #V sheet each vertex is analysed on; -1 if it has no usable face.
   std::vector<Eigen::Vector3d> vertex_normals;  ///< #V angle-weighted outward normal over that sheet.
   std::vector<int> vertex_face_offsets;         ///< #V + 1 CSR offsets into vertex_faces.
   std::vector<int> vertex_faces;                ///< Faces incident to each vertex.

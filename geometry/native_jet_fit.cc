@@ -64,7 +64,8 @@ JetFitResult FitJetNative(const std::vector<Eigen::Vector3d>& points_m, const Ei
   }
   // Vandermonde matrix of the scaled monomials, without std::pow.
   static constexpr double kInverseFactorial[5] = {1, 1, 0.5, 1.0 / 6, 1.0 / 24};
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kNativeJetMaxPoints, 15> M(n, coefficients);
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kNativeJetMaxPoints, 15> M(
+      n, coefficients);
   Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kNativeJetMaxPoints, 1> Z(n);
   for (int r = 0; r < n; ++r) {
     const double x = local(r, 0) / precond, y = local(r, 1) / precond;
@@ -132,8 +133,8 @@ JetFitResult FitJetNative(const std::vector<Eigen::Vector3d>& points_m, const Ei
     result.k2_per_m = -k1;
   }
   const bool finite = result.origin_m.allFinite() && result.d1.allFinite() && result.d2.allFinite() &&
-                      result.normal.allFinite() && std::isfinite(result.k1_per_m) && std::isfinite(result.k2_per_m) &&
-                      std::isfinite(result.condition);
+                      result.normal.allFinite() && std::isfinite(result.k1_per_m) &&
+                      std::isfinite(result.k2_per_m) && std::isfinite(result.condition);
   if (!finite) {
     result.status = JetFitStatus::kNonFinite;
   } else if (result.condition > options.max_condition) {

@@ -20,11 +20,16 @@ namespace surfcap {
 
 const char* SurfaceStatusName(SurfaceStatus s) {
   switch (s) {
-    case SurfaceStatus::kOk: return "ok";
-    case SurfaceStatus::kNotSelected: return "not_selected";
-    case SurfaceStatus::kTooFewNeighbours: return "too_few_neighbours";
-    case SurfaceStatus::kIllConditioned: return "ill_conditioned";
-    case SurfaceStatus::kNonFiniteInput: return "non_finite_input";
+    case SurfaceStatus::kOk:
+      return "ok";
+    case SurfaceStatus::kNotSelected:
+      return "not_selected";
+    case SurfaceStatus::kTooFewNeighbours:
+      return "too_few_neighbours";
+    case SurfaceStatus::kIllConditioned:
+      return "ill_conditioned";
+    case SurfaceStatus::kNonFiniteInput:
+      return "non_finite_input";
   }
   return "unknown";
 }
@@ -39,7 +44,8 @@ void SurfaceAnalysisOptions::Check() const {
   if (neighbours > 4096) fail("neighbours must be at most 4096");
   if (max_neighbours < neighbours) fail("max_neighbours must be at least neighbours");
   if (!(radius_m >= 0) || !std::isfinite(radius_m)) fail("radius must be >= 0");
-  if (!(radius_in_spacings >= 0) || !std::isfinite(radius_in_spacings)) fail("radius in spacings must be >= 0");
+  if (!(radius_in_spacings >= 0) || !std::isfinite(radius_in_spacings))
+    fail("radius in spacings must be >= 0");
   if (max_radius_points < JetCoefficientCount(jet_degree) || max_radius_points > 4096) {
     fail("max_radius_points must be between the jet's coefficient count and 4096");
   }
@@ -48,7 +54,8 @@ void SurfaceAnalysisOptions::Check() const {
   if (!(cone_half_angle_deg > 0 && cone_half_angle_deg <= 180)) fail("cone half-angle must be in (0, 180]");
   if (!(approach.norm() > 0) || !approach.allFinite()) fail("approach must be a non-zero vector");
   if (!viewpoint_m.allFinite()) fail("viewpoint must be finite");
-  if (!(sharp_edge_angle_deg > 0 && sharp_edge_angle_deg <= 180)) fail("sharp-edge angle must be in (0, 180]");
+  if (!(sharp_edge_angle_deg > 0 && sharp_edge_angle_deg <= 180))
+    fail("sharp-edge angle must be in (0, 180]");
   if (threads < 0) fail("threads must be >= 0");
 }
 
@@ -69,7 +76,8 @@ SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnaly
                                const ProgressFn& progress) {
   options.Check();
   const int nv = samples.VertexCount();
-  const bool has_file_normals = samples.normals.size() == samples.positions_m.size() && !samples.normals.empty();
+  const bool has_file_normals =
+      samples.normals.size() == samples.positions_m.size() && !samples.normals.empty();
   SurfaceAnalysis out;
   out.points.resize(nv);
 
@@ -177,10 +185,17 @@ SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnaly
     point.fit_condition = fit.condition;
     point.pca_ratio = fit.pca_ratio;
     switch (fit.status) {
-      case JetFitStatus::kTooFewNeighbours: point.status = SurfaceStatus::kTooFewNeighbours; return;
-      case JetFitStatus::kIllConditioned: point.status = SurfaceStatus::kIllConditioned; return;
-      case JetFitStatus::kNonFinite: point.status = SurfaceStatus::kNonFiniteInput; return;
-      case JetFitStatus::kOk: break;
+      case JetFitStatus::kTooFewNeighbours:
+        point.status = SurfaceStatus::kTooFewNeighbours;
+        return;
+      case JetFitStatus::kIllConditioned:
+        point.status = SurfaceStatus::kIllConditioned;
+        return;
+      case JetFitStatus::kNonFinite:
+        point.status = SurfaceStatus::kNonFiniteInput;
+        return;
+      case JetFitStatus::kOk:
+        break;
     }
     if (fit.pca_ratio > options.max_pca_ratio) {
       point.status = SurfaceStatus::kIllConditioned;
@@ -189,8 +204,8 @@ SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnaly
     if (options.selection == Selection::kApproachCone && !has_prior && fit.normal.dot(approach) < cos_cone) {
       return;  // a cloud point whose fitted normal faces away
     }
-    point.frame = SurfaceFrameFromMonge(samples.positions_m[v], fit.d1, fit.d2, fit.normal, fit.k1_per_m,
-                                        fit.k2_per_m);
+    point.frame =
+        SurfaceFrameFromMonge(samples.positions_m[v], fit.d1, fit.d2, fit.normal, fit.k1_per_m, fit.k2_per_m);
     point.status = SurfaceStatus::kOk;
   };
 

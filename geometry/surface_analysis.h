@@ -16,10 +16,10 @@ namespace surfcap {
 
 enum class SurfaceStatus {
   kOk = 0,
-  kNotSelected,        ///< Outside the analysed surface (normal outside the approach cone).
-  kTooFewNeighbours,   ///< The neighbourhood has fewer points than the jet needs.
-  kIllConditioned,     ///< The fit's condition number, or the neighbourhood's PCA ratio, is too high.
-  kNonFiniteInput,     ///< The point or the fit's result is NaN or infinite.
+  kNotSelected,       ///< Outside the analysed surface (normal outside the approach cone).
+  kTooFewNeighbours,  ///< The neighbourhood has fewer points than the jet needs.
+  kIllConditioned,    ///< The fit's condition number, or the neighbourhood's PCA ratio, is too high.
+  kNonFiniteInput,    ///< The point or the fit's result is NaN or infinite.
 };
 constexpr int kSurfaceStatusCount = 5;
 /// Stable snake_case name used in every output ("ok", "not_selected", ...).
@@ -28,14 +28,14 @@ const char* SurfaceStatusName(SurfaceStatus s);
 enum class Selection { kApproachCone, kAll };
 
 struct SurfaceAnalysisOptions {
-  int jet_degree = 4;        ///< Jet degree d (2..4): 4 on CAD meshes, 2 on noisy scans.
-  int neighbours = 32;       ///< k: mesh rings grown until at least k points, or k nearest in a cloud.
-  int max_neighbours = 96;   ///< Mesh rings are cut by distance to this many points.
-  double radius_m = 0;       ///< > 0: use every point within this radius instead (clouds and meshes).
+  int jet_degree = 4;             ///< Jet degree d (2..4): 4 on CAD meshes, 2 on noisy scans.
+  int neighbours = 32;            ///< k: mesh rings grown until at least k points, or k nearest in a cloud.
+  int max_neighbours = 96;        ///< Mesh rings are cut by distance to this many points.
+  double radius_m = 0;            ///< > 0: use every point within this radius instead (clouds and meshes).
   double radius_in_spacings = 0;  ///< > 0 and radius_m == 0: radius = this times the median point spacing.
-  int max_radius_points = 256;  ///< A radius neighbourhood is evenly subsampled to this many points.
-  double max_condition = 1e12;  ///< Fits with a larger condition number are ill-conditioned.
-  double max_pca_ratio = 0.1;   ///< Neighbourhoods with l3/l2 above this are not a smooth patch.
+  int max_radius_points = 256;    ///< A radius neighbourhood is evenly subsampled to this many points.
+  double max_condition = 1e12;    ///< Fits with a larger condition number are ill-conditioned.
+  double max_pca_ratio = 0.1;     ///< Neighbourhoods with l3/l2 above this are not a smooth patch.
   Selection selection = Selection::kApproachCone;
   double cone_half_angle_deg = 75;  ///< Analysed: outward normal within this angle of `approach`.
   Eigen::Vector3d approach = Eigen::Vector3d::UnitZ();  ///< Part frame: the side the tool comes from.
@@ -43,27 +43,28 @@ struct SurfaceAnalysisOptions {
   Eigen::Vector3d viewpoint_m = Eigen::Vector3d::Zero();
   double sharp_edge_angle_deg = 30;  ///< Mesh neighbourhoods never cross edges sharper than this.
   int threads = 0;                   ///< 0: all cores. The result does not depend on it.
-  JetFitter fitter = JetFitter::kFixedQr;  ///< The linear algebra under CGAL's jet fit (kCgalDefault: the baseline).
-  void Check() const;                ///< Throws std::invalid_argument naming the bad field.
+  JetFitter fitter =
+      JetFitter::kFixedQr;  ///< The linear algebra under CGAL's jet fit (kCgalDefault: the baseline).
+  void Check() const;       ///< Throws std::invalid_argument naming the bad field.
 };
 
 struct SurfacePoint {
   SurfaceStatus status = SurfaceStatus::kNotSelected;
-  SurfaceFrame frame;              ///< Valid when status == kOk (position and normal always set).
-  double fit_condition = 0;        ///< The jet fit's condition number.
-  double pca_ratio = 0;            ///< l3 / l2 of the neighbourhood.
+  SurfaceFrame frame;        ///< Valid when status == kOk (position and normal always set).
+  double fit_condition = 0;  ///< The jet fit's condition number.
+  double pca_ratio = 0;      ///< l3 / l2 of the neighbourhood.
   int neighbour_count = 0;
 };
 
 struct SurfaceAnalysis {
   std::vector<SurfacePoint> points;  ///< One per input vertex, in input order.
   std::array<int, kSurfaceStatusCount> status_counts{};
-  double median_spacing_m = 0;       ///< Median nearest-neighbour distance of the input.
-  double radius_m = 0;               ///< The neighbourhood radius used (0: k nearest / mesh rings).
+  double median_spacing_m = 0;  ///< Median nearest-neighbour distance of the input.
+  double radius_m = 0;          ///< The neighbourhood radius used (0: k nearest / mesh rings).
   int sheet_count = 0, sharp_edge_count = 0, non_manifold_edge_count = 0;  ///< Meshes only.
-  int inconsistent_edge_count = 0;   ///< Meshes: edges between faces of opposite orientation.
-  double neighbourhood_cpu_s = 0;    ///< CPU time spent gathering neighbourhoods, summed over threads.
-  double fit_cpu_s = 0;              ///< CPU time spent in the jet fits and the surface records.
+  int inconsistent_edge_count = 0;  ///< Meshes: edges between faces of opposite orientation.
+  double neighbourhood_cpu_s = 0;   ///< CPU time spent gathering neighbourhoods, summed over threads.
+  double fit_cpu_s = 0;             ///< CPU time spent in the jet fits and the surface records.
 };
 
 /// Called with (points done, points total) from worker threads, serialised; may be empty.

@@ -32,20 +32,20 @@ SurfaceFrame SurfaceFrameFromDerivatives(const Eigen::Vector3d& position_m, cons
   Eigen::Matrix2d first, second;
   first << s.E, s.F, s.F, s.G;
   second << s.L, s.M, s.M, s.N;
-  s.weingarten = first.inverse() * second;  // eq. 17
-  s.gauss_curvature_per_m2 = (s.L * s.N - s.M * s.M) / det_I;                              // eq. 20
-  s.mean_curvature_per_m = (s.E * s.N + s.G * s.L - 2 * s.F * s.M) / (2 * det_I);          // eq. 21
-  const double disc = std::sqrt(std::max(0.0, s.mean_curvature_per_m * s.mean_curvature_per_m -
-                                                  s.gauss_curvature_per_m2));
+  s.weingarten = first.inverse() * second;                                         // eq. 17
+  s.gauss_curvature_per_m2 = (s.L * s.N - s.M * s.M) / det_I;                      // eq. 20
+  s.mean_curvature_per_m = (s.E * s.N + s.G * s.L - 2 * s.F * s.M) / (2 * det_I);  // eq. 21
+  const double disc =
+      std::sqrt(std::max(0.0, s.mean_curvature_per_m * s.mean_curvature_per_m - s.gauss_curvature_per_m2));
   s.k1_per_m = s.mean_curvature_per_m + disc;
   s.k2_per_m = s.mean_curvature_per_m - disc;
 
-  s.S_v << r_u, r_v;                                                   // eq. 32
+  s.S_v << r_u, r_v;                                                       // eq. 32
   s.S_v_pinv = (s.S_v.transpose() * s.S_v).inverse() * s.S_v.transpose();  // left pseudo-inverse
   Eigen::Matrix2d A;
-  A << 0, 1, -1, 0;                                                   // eq. 39
-  s.S_w = s.S_v * (A * second) / std::sqrt(det_I);                    // eq. 40
-  s.S_C = s.S_w * s.S_v_pinv;                                         // eq. 46
+  A << 0, 1, -1, 0;                                 // eq. 39
+  s.S_w = s.S_v * (A * second) / std::sqrt(det_I);  // eq. 40
+  s.S_C = s.S_w * s.S_v_pinv;                       // eq. 46
 
   // Principal directions: W is self-adjoint in the metric I, so solve the symmetric generalized
   // problem II a = k I a; the tangent vector S_v a is then a principal direction.

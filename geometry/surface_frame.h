@@ -30,14 +30,16 @@ struct SurfaceFrame {
   Eigen::Vector3d r_u = Eigen::Vector3d::UnitX(), r_v = Eigen::Vector3d::UnitY();
   Eigen::Vector3d r_uu = Eigen::Vector3d::Zero(), r_uv = Eigen::Vector3d::Zero(),
                   r_vv = Eigen::Vector3d::Zero();
-  double E = 1, F = 0, G = 1;  ///< First fundamental form (eq. 11), dimensionless.
-  double L = 0, M = 0, N = 0;  ///< Second fundamental form (eq. 14), 1/m.
+  double E = 1, F = 0, G = 1;                            ///< First fundamental form (eq. 11), dimensionless.
+  double L = 0, M = 0, N = 0;                            ///< Second fundamental form (eq. 14), 1/m.
   Eigen::Matrix2d weingarten = Eigen::Matrix2d::Zero();  ///< W = I^-1 II (eq. 17), 1/m.
 
   Eigen::Matrix<double, 3, 2> S_v = Eigen::Matrix<double, 3, 2>::Zero();       ///< [r_u r_v] (eq. 32).
   Eigen::Matrix<double, 2, 3> S_v_pinv = Eigen::Matrix<double, 2, 3>::Zero();  ///< (S_v^T S_v)^-1 S_v^T.
-  Eigen::Matrix<double, 3, 2> S_w = Eigen::Matrix<double, 3, 2>::Zero();  ///< S_v A II / sqrt(EG-F^2) (eq. 40), 1/m.
-  Eigen::Matrix3d S_C = Eigen::Matrix3d::Zero();  ///< S_w S_v^+ (eq. 46): tangent velocity -> angular velocity, 1/m.
+  Eigen::Matrix<double, 3, 2> S_w =
+      Eigen::Matrix<double, 3, 2>::Zero();  ///< S_v A II / sqrt(EG-F^2) (eq. 40), 1/m.
+  Eigen::Matrix3d S_C =
+      Eigen::Matrix3d::Zero();  ///< S_w S_v^+ (eq. 46): tangent velocity -> angular velocity, 1/m.
 };
 
 /// Builds the full record from the derivatives of any regular parametrisation r(u, v) at a point.

@@ -20,11 +20,11 @@ double FeedAlongDirection(const Matrix63d& JC, const std::array<double, 6>& max_
                           const Eigen::Vector3d& u);
 
 struct Capability {
-  double capability_m_s = 0;   ///< The paper's velocity capability: mean of the two semi-axes (Fig. 10).
-  double minor_m_s = 0;        ///< Smallest semi-axis 1/sigma1.
-  double major_m_s = 0;        ///< Largest semi-axis 1/sigma2.
-  double feed_min_m_s = 0;     ///< Feed safe in every tangent direction under the joint speed limits.
-  double feed_max_m_s = 0;     ///< Best feed over all tangent directions under the limits...
+  double capability_m_s = 0;  ///< The paper's velocity capability: mean of the two semi-axes (Fig. 10).
+  double minor_m_s = 0;       ///< Smallest semi-axis 1/sigma1.
+  double major_m_s = 0;       ///< Largest semi-axis 1/sigma2.
+  double feed_min_m_s = 0;    ///< Feed safe in every tangent direction under the joint speed limits.
+  double feed_max_m_s = 0;    ///< Best feed over all tangent directions under the limits...
   Eigen::Vector3d feed_max_direction = Eigen::Vector3d::UnitX();  ///< ...and its unit direction (base).
 };
 

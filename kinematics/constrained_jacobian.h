@@ -36,7 +36,7 @@ struct VelocityEllipse {
   double sigma3 = 0;              ///< |J_C# n|: 0 to rounding (rank 2).
   Eigen::Vector3d minor_axis = Eigen::Vector3d::UnitX();  ///< Unit direction of semi-axis 1/sigma1 (base).
   Eigen::Vector3d major_axis = Eigen::Vector3d::UnitY();  ///< Unit direction of semi-axis 1/sigma2 (base).
-  double minor_m_s() const { return 1 / sigma1; }  ///< m/s per rad/s of joint-speed 2-norm.
+  double minor_m_s() const { return 1 / sigma1; }         ///< m/s per rad/s of joint-speed 2-norm.
   double major_m_s() const { return 1 / sigma2; }
 };
 /// The SVD of J_C# (eqs. 61-67), computed in closed form from J_C# restricted to the tangent plane

@@ -9,7 +9,7 @@
 
 namespace surfcap {
 
-using Joints = Eigen::Matrix<double, 6, 1>;   ///< Joint angles q1..q6, rad.
+using Joints = Eigen::Matrix<double, 6, 1>;  ///< Joint angles q1..q6, rad.
 using Matrix6d = Eigen::Matrix<double, 6, 6>;
 
 struct LinkFrames {

@@ -8,18 +8,25 @@ namespace surfcap {
 
 const char* IkStatusName(IkStatus s) {
   switch (s) {
-    case IkStatus::kOk: return "ok";
-    case IkStatus::kUnreachable: return "unreachable";
-    case IkStatus::kOutsideJointLimits: return "outside_joint_limits";
-    case IkStatus::kShoulderSingular: return "shoulder_singular";
-    case IkStatus::kElbowSingular: return "elbow_singular";
-    case IkStatus::kWristSingular: return "wrist_singular";
+    case IkStatus::kOk:
+      return "ok";
+    case IkStatus::kUnreachable:
+      return "unreachable";
+    case IkStatus::kOutsideJointLimits:
+      return "outside_joint_limits";
+    case IkStatus::kShoulderSingular:
+      return "shoulder_singular";
+    case IkStatus::kElbowSingular:
+      return "elbow_singular";
+    case IkStatus::kWristSingular:
+      return "wrist_singular";
   }
   return "unknown";
 }
 
 std::string BranchName(Branch b) {
-  return std::string((b & 1) ? "right" : "left") + ((b & 2) ? "-down" : "-up") + ((b & 4) ? "-flip" : "-noflip");
+  return std::string((b & 1) ? "right" : "left") + ((b & 2) ? "-down" : "-up") +
+         ((b & 4) ? "-flip" : "-noflip");
 }
 
 Branch ParseBranch(const std::string& name) {
@@ -96,8 +103,9 @@ Eigen::Matrix3d RotZ(double a) {
 
 // Both elbow solutions of one (shoulder, wrist) pair: everything but q2 and q3 is shared.
 // out[0] is elbow up, out[1] elbow down (empty when that branch does not exist or fails verification).
-void SolveShoulderWrist(const RobotModel& robot, const Eigen::Isometry3d& base_from_tcp, const IkSetup& k, bool right,
-                        bool flip, const IkOptions& options, std::optional<IkSolution> out[2], int only_elbow = -1) {
+void SolveShoulderWrist(const RobotModel& robot, const Eigen::Isometry3d& base_from_tcp, const IkSetup& k,
+                        bool right, bool flip, const IkOptions& options, std::optional<IkSolution> out[2],
+                        int only_elbow = -1) {
   out[0].reset();
   out[1].reset();
   const double d1 = robot.d_m[0], a2 = robot.a_m[1], a3 = robot.a_m[2], d4 = robot.d_m[3], d5 = robot.d_m[4],
@@ -165,7 +173,9 @@ void SolveShoulderWrist(const RobotModel& robot, const Eigen::Isometry3d& base_f
       const Eigen::Isometry3d check = TcpPose(robot, s.q);
       s.position_error_m = (check.translation() - base_from_tcp.translation()).norm();
       s.rotation_error_rad = (check.linear() - base_from_tcp.linear()).norm() / std::sqrt(2.0);
-      if (!(s.position_error_m <= options.verify_tolerance) || !(s.rotation_error_rad <= options.verify_tolerance)) continue;
+      if (!(s.position_error_m <= options.verify_tolerance) ||
+          !(s.rotation_error_rad <= options.verify_tolerance))
+        continue;
     }
     out[elbow] = s;
   }
@@ -179,7 +189,8 @@ std::vector<IkSolution> InverseKinematics(const RobotModel& robot, const Eigen::
   const IkSetup setup = Prepare(robot, base_from_tcp, options);
   if (!setup.valid) return solutions;
   std::optional<IkSolution> pair[kBranchCount / 2][2];
-  for (int p = 0; p < kBranchCount / 2; ++p) SolveShoulderWrist(robot, base_from_tcp, setup, p & 1, p & 2, options, pair[p]);
+  for (int p = 0; p < kBranchCount / 2; ++p)
+    SolveShoulderWrist(robot, base_from_tcp, setup, p & 1, p & 2, options, pair[p]);
   for (Branch b = 0; b < kBranchCount; ++b) {  // ordered by branch index: bit 0 shoulder, 1 elbow, 2 wrist
     const auto& s = pair[(b & 1) | ((b & 4) >> 1)][(b & 2) >> 1];
     if (s) solutions.push_back(*s);
@@ -187,8 +198,9 @@ std::vector<IkSolution> InverseKinematics(const RobotModel& robot, const Eigen::
   return solutions;
 }
 
-std::optional<IkSolution> InverseKinematicsOnBranch(const RobotModel& robot, const Eigen::Isometry3d& base_from_tcp,
-                                                    Branch branch, const IkOptions& options) {
+std::optional<IkSolution> InverseKinematicsOnBranch(const RobotModel& robot,
+                                                    const Eigen::Isometry3d& base_from_tcp, Branch branch,
+                                                    const IkOptions& options) {
   const IkSetup setup = Prepare(robot, base_from_tcp, options);
   if (!setup.valid || branch < 0 || branch >= kBranchCount) return std::nullopt;
   std::optional<IkSolution> pair[2];

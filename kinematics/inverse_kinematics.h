@@ -20,15 +20,17 @@ namespace surfcap {
 
 enum class IkStatus {
   kOk = 0,
-  kUnreachable,        ///< No solution: the pose is out of reach for this branch.
-  kOutsideJointLimits, ///< A solution exists but some joint has no value within its limits.
-  kShoulderSingular,   ///< Wrist centre (nearly) on the shoulder's cylinder r = |d4|: the two shoulder roots meet.
-  kElbowSingular,      ///< Arm (nearly) stretched or folded: the elbow roots meet.
-  kWristSingular,      ///< sin q5 ~ 0: only q4 + q6 is defined (q6 is set to 0's representative).
+  kUnreachable,         ///< No solution: the pose is out of reach for this branch.
+  kOutsideJointLimits,  ///< A solution exists but some joint has no value within its limits.
+  kShoulderSingular,    ///< Wrist centre (nearly) on the shoulder's cylinder r = |d4|: the two shoulder roots
+                        ///< meet.
+  kElbowSingular,       ///< Arm (nearly) stretched or folded: the elbow roots meet.
+  kWristSingular,       ///< sin q5 ~ 0: only q4 + q6 is defined (q6 is set to 0's representative).
 };
 const char* IkStatusName(IkStatus s);
 
-/// A branch index 0..7: bit 0 shoulder (0 left, 1 right), bit 1 elbow (0 up, 1 down), bit 2 wrist (0 noflip, 1 flip).
+/// A branch index 0..7: bit 0 shoulder (0 left, 1 right), bit 1 elbow (0 up, 1 down), bit 2 wrist (0 noflip,
+/// 1 flip).
 using Branch = int;
 constexpr int kBranchCount = 8;
 std::string BranchName(Branch b);
@@ -37,16 +39,17 @@ Branch ParseBranch(const std::string& name);
 
 struct IkSolution {
   Branch branch = 0;
-  Joints q = Joints::Zero();     ///< Within the model's joint limits when status is not kUnreachable.
+  Joints q = Joints::Zero();  ///< Within the model's joint limits when status is not kUnreachable.
   IkStatus status = IkStatus::kUnreachable;
-  double position_error_m = 0;   ///< |FK(q) - target| of the verification.
-  double rotation_error_rad = 0; ///< |R_FK(q) - R_target|_F / sqrt(2): the rotation angle to first order.
+  double position_error_m = 0;    ///< |FK(q) - target| of the verification.
+  double rotation_error_rad = 0;  ///< |R_FK(q) - R_target|_F / sqrt(2): the rotation angle to first order.
 };
 
 struct IkOptions {
-  double singular_tolerance = 1e-9;  ///< Degenerate cases (|sin q5|, elbow, shoulder) below this get a status.
-  double verify_tolerance = 1e-7;    ///< A candidate whose FK misses the pose by more (m or rad) is dropped.
-  bool verify = true;                ///< false: skip the FK verification (for counting branches only).
+  double singular_tolerance =
+      1e-9;                        ///< Degenerate cases (|sin q5|, elbow, shoulder) below this get a status.
+  double verify_tolerance = 1e-7;  ///< A candidate whose FK misses the pose by more (m or rad) is dropped.
+  bool verify = true;              ///< false: skip the FK verification (for counting branches only).
 };
 
 /// All solutions of base_from_tcp, one per branch that exists (ordered by branch index). Each
@@ -56,8 +59,9 @@ std::vector<IkSolution> InverseKinematics(const RobotModel& robot, const Eigen::
                                           const IkOptions& options = {});
 
 /// The solution on one branch only (what the pipeline needs per point), or none if it does not exist.
-std::optional<IkSolution> InverseKinematicsOnBranch(const RobotModel& robot, const Eigen::Isometry3d& base_from_tcp,
-                                                    Branch branch, const IkOptions& options = {});
+std::optional<IkSolution> InverseKinematicsOnBranch(const RobotModel& robot,
+                                                    const Eigen::Isometry3d& base_from_tcp, Branch branch,
+                                                    const IkOptions& options = {});
 
 /// Brings every joint into [lower, upper] by multiples of 2 pi, preferring the value nearest to 0.
 /// Returns false (q unchanged for that joint) when no representative fits.

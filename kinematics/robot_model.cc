@@ -29,13 +29,17 @@ void RobotModel::Check() const {
     throw std::invalid_argument("robot '" + name + "': " + what);
   };
   for (int i = 0; i < 6; ++i) {
-    if (!std::isfinite(d_m[i]) || !std::isfinite(a_m[i]) || !std::isfinite(alpha_rad[i])) fail("non-finite DH value");
-    if (!(max_speed_rad_s[i] > 0) || !std::isfinite(max_speed_rad_s[i])) fail("joint speed limits must be > 0");
-    if (!(lower_limit_rad[i] < upper_limit_rad[i])) fail("each lower joint limit must be below the upper one");
+    if (!std::isfinite(d_m[i]) || !std::isfinite(a_m[i]) || !std::isfinite(alpha_rad[i]))
+      fail("non-finite DH value");
+    if (!(max_speed_rad_s[i] > 0) || !std::isfinite(max_speed_rad_s[i]))
+      fail("joint speed limits must be > 0");
+    if (!(lower_limit_rad[i] < upper_limit_rad[i]))
+      fail("each lower joint limit must be below the upper one");
   }
   const double expected_alpha[6] = {M_PI / 2, 0, 0, M_PI / 2, -M_PI / 2, 0};
   for (int i = 0; i < 6; ++i) {
-    if (std::abs(alpha_rad[i] - expected_alpha[i]) > 1e-12) fail("alpha must be [pi/2, 0, 0, pi/2, -pi/2, 0]");
+    if (std::abs(alpha_rad[i] - expected_alpha[i]) > 1e-12)
+      fail("alpha must be [pi/2, 0, 0, pi/2, -pi/2, 0]");
   }
   if (a_m[0] != 0 || d_m[1] != 0 || d_m[2] != 0 || a_m[3] != 0 || a_m[4] != 0 || a_m[5] != 0) {
     fail("a1, d2, d3, a4, a5 and a6 must be 0 (UR structure)");

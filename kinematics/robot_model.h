@@ -14,11 +14,11 @@ namespace surfcap {
 
 struct RobotModel {
   std::string name;
-  std::array<double, 6> d_m{};         ///< DH offsets along z, m.
-  std::array<double, 6> a_m{};         ///< DH lengths along x, m.
-  std::array<double, 6> alpha_rad{};   ///< DH twists, rad.
-  std::array<double, 6> max_speed_rad_s{};   ///< Joint speed limits, rad/s.
-  std::array<double, 6> lower_limit_rad{};   ///< Joint position limits, rad.
+  std::array<double, 6> d_m{};              ///< DH offsets along z, m.
+  std::array<double, 6> a_m{};              ///< DH lengths along x, m.
+  std::array<double, 6> alpha_rad{};        ///< DH twists, rad.
+  std::array<double, 6> max_speed_rad_s{};  ///< Joint speed limits, rad/s.
+  std::array<double, 6> lower_limit_rad{};  ///< Joint position limits, rad.
   std::array<double, 6> upper_limit_rad{};
   Eigen::Isometry3d flange_from_tcp = Eigen::Isometry3d::Identity();  ///< Tool centre point, m.
 

@@ -10,12 +10,18 @@ namespace surfcap {
 
 const char* PointStatusName(PointStatus s) {
   switch (s) {
-    case PointStatus::kOk: return "ok";
-    case PointStatus::kUnreachable: return "unreachable";
-    case PointStatus::kOutsideJointLimits: return "outside_joint_limits";
-    case PointStatus::kSingular: return "singular";
-    case PointStatus::kFitFailed: return "fit_failed";
-    case PointStatus::kNotSelected: return "not_selected";
+    case PointStatus::kOk:
+      return "ok";
+    case PointStatus::kUnreachable:
+      return "unreachable";
+    case PointStatus::kOutsideJointLimits:
+      return "outside_joint_limits";
+    case PointStatus::kSingular:
+      return "singular";
+    case PointStatus::kFitFailed:
+      return "fit_failed";
+    case PointStatus::kNotSelected:
+      return "not_selected";
   }
   return "unknown";
 }
@@ -40,10 +46,14 @@ double SmallestSingularValue(const Matrix6d& J) {
 
 PointStatus StatusOf(const IkSolution& s) {
   switch (s.status) {
-    case IkStatus::kOk: return PointStatus::kOk;
-    case IkStatus::kUnreachable: return PointStatus::kUnreachable;
-    case IkStatus::kOutsideJointLimits: return PointStatus::kOutsideJointLimits;
-    default: return PointStatus::kSingular;
+    case IkStatus::kOk:
+      return PointStatus::kOk;
+    case IkStatus::kUnreachable:
+      return PointStatus::kUnreachable;
+    case IkStatus::kOutsideJointLimits:
+      return PointStatus::kOutsideJointLimits;
+    default:
+      return PointStatus::kSingular;
   }
 }
 
@@ -53,7 +63,8 @@ std::array<PointStatus, kBranchCount> BranchStatuses(const RobotModel& robot, co
                                                      const PointKinematicsOptions& options) {
   std::array<PointStatus, kBranchCount> out;
   out.fill(PointStatus::kUnreachable);
-  const Eigen::Isometry3d pose = ToolPoseAtSurfacePoint(point.position_m, point.normal, options.roll_reference_in_base);
+  const Eigen::Isometry3d pose =
+      ToolPoseAtSurfacePoint(point.position_m, point.normal, options.roll_reference_in_base);
   IkOptions fast;
   fast.verify = false;  // counting only: AnalyzeSurfacePoint verifies the solution it uses
   for (const IkSolution& s : InverseKinematics(robot, pose, fast)) out[s.branch] = StatusOf(s);

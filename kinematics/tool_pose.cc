@@ -7,8 +7,9 @@ Eigen::Isometry3d ToolPoseAtSurfacePoint(const Eigen::Vector3d& position_in_base
                                          const Eigen::Vector3d& roll_reference_in_base) {
   const Eigen::Vector3d z = -normal_in_base.normalized();
   Eigen::Vector3d x = Eigen::Vector3d::Zero();
-  for (const Eigen::Vector3d& ref : {Eigen::Vector3d(roll_reference_in_base), Eigen::Vector3d(Eigen::Vector3d::UnitY()),
-                                     Eigen::Vector3d(Eigen::Vector3d::UnitX())}) {
+  for (const Eigen::Vector3d& ref :
+       {Eigen::Vector3d(roll_reference_in_base), Eigen::Vector3d(Eigen::Vector3d::UnitY()),
+        Eigen::Vector3d(Eigen::Vector3d::UnitX())}) {
     const Eigen::Vector3d r = ref.normalized();
     x = r - r.dot(z) * z;
     if (x.norm() > 1e-6) break;

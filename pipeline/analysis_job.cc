@@ -5,10 +5,10 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
-#include <cstdint>
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <mutex>
 #include <stdexcept>
@@ -33,13 +33,16 @@ void GlyphOptions::Check() const {
       !std::isfinite(surface_scale) || !std::isfinite(velocity_scale)) {
     throw std::invalid_argument("glyph spacing and scales must be >= 0 (0 = automatic)");
   }
-  if (!(width_fraction > 0 && width_fraction < 1)) throw std::invalid_argument("glyph width fraction must be in (0, 1)");
+  if (!(width_fraction > 0 && width_fraction < 1))
+    throw std::invalid_argument("glyph width fraction must be in (0, 1)");
 }
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double Seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
+double Seconds(Clock::time_point since) {
+  return std::chrono::duration<double>(Clock::now() - since).count();
+}
 
 std::string BaseName(const std::string& path) {
   const size_t slash = path.find_last_of('/');
@@ -72,7 +75,8 @@ double Percentile(std::vector<double> v, double p) {
 
 std::string StatsJson(const Stats& s) {
   return "{\"count\": " + std::to_string(s.count) + ", \"min\": " + JsonNumber(s.count ? s.min : NAN) +
-         ", \"median\": " + JsonNumber(s.count ? s.median : NAN) + ", \"max\": " + JsonNumber(s.count ? s.max : NAN) + "}";
+         ", \"median\": " + JsonNumber(s.count ? s.median : NAN) +
+         ", \"max\": " + JsonNumber(s.count ? s.max : NAN) + "}";
 }
 
 // Per point, in base axes, the result of Phase B.
@@ -132,7 +136,8 @@ JobResult RunJob(const JobOptions& options) {
   }
   JobResult result;
   const std::string name = options.name.empty() ? BaseName(options.input) : options.name;
-  const std::string prefix = (options.output_dir.empty() ? std::string(".") : options.output_dir) + "/" + name;
+  const std::string prefix =
+      (options.output_dir.empty() ? std::string(".") : options.output_dir) + "/" + name;
   std::map<std::string, double> stage_seconds;
 
   // 1. Load.
@@ -150,14 +155,16 @@ JobResult RunJob(const JobOptions& options) {
   SurfaceAnalysis analysis;
   {
     Progress progress("fitting", options.quiet);
-    analysis = AnalyzeSurface(samples, options.surface, [&](long done, long total) { progress.Update(done, total); });
+    analysis = AnalyzeSurface(samples, options.surface,
+                              [&](long done, long total) { progress.Update(done, total); });
   }
   stage_seconds["surface"] = Seconds(t);
   result.surface_counts = analysis.status_counts;
   if (analysis.inconsistent_edge_count > 0) {
-    result.warnings.push_back(std::to_string(analysis.inconsistent_edge_count) +
-                              " edges join faces of opposite orientation: the mesh is not consistently oriented, so "
-                              "the outward side is ambiguous there (faces facing away from the approach are not analysed)");
+    result.warnings.push_back(
+        std::to_string(analysis.inconsistent_edge_count) +
+        " edges join faces of opposite orientation: the mesh is not consistently oriented, so "
+        "the outward side is ambiguous there (faces facing away from the approach are not analysed)");
   }
   if (analysis.non_manifold_edge_count > 0) {
     result.warnings.push_back(std::to_string(analysis.non_manifold_edge_count) +
@@ -167,9 +174,10 @@ JobResult RunJob(const JobOptions& options) {
   if (ok_surface == 0) {
     const int selected = n - analysis.status_counts[static_cast<int>(SurfaceStatus::kNotSelected)];
     if (selected == 0) {
-      throw InputError(options.input, "no point faces the approach direction (within " +
-                                          std::to_string(static_cast<int>(options.surface.cone_half_angle_deg)) +
-                                          " deg); try --select all or another --approach");
+      throw InputError(options.input,
+                       "no point faces the approach direction (within " +
+                           std::to_string(static_cast<int>(options.surface.cone_half_angle_deg)) +
+                           " deg); try --select all or another --approach");
     }
     throw InputError(options.input, "no point could be fitted (" + std::to_string(selected) +
                                         " selected; too few neighbours or degenerate geometry)");
@@ -194,14 +202,16 @@ JobResult RunJob(const JobOptions& options) {
       base_from_part = Eigen::Isometry3d::Identity();
       base_from_part.linear() = ro.base_from_part_rotation;
       const Eigen::Vector3d bottom_centre_in_part(0.5 * (lo.x() + hi.x()), 0.5 * (lo.y() + hi.y()), lo.z());
-      base_from_part.translation() = ro.bottom_centre_in_base_m - ro.base_from_part_rotation * bottom_centre_in_part;
+      base_from_part.translation() =
+          ro.bottom_centre_in_base_m - ro.base_from_part_rotation * bottom_centre_in_part;
     }
     points.resize(n);
     for (int v = 0; v < n; ++v) {
       const SurfacePoint& sp = analysis.points[v];
       points[v].status = sp.status == SurfaceStatus::kOk ? PointStatus::kUnreachable : FromSurface(sp.status);
     }
-    const int threads = options.surface.threads > 0 ? options.surface.threads : tbb::info::default_concurrency();
+    const int threads =
+        options.surface.threads > 0 ? options.surface.threads : tbb::info::default_concurrency();
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
     if (ro.branch_policy == RobotJobOptions::BranchPolicy::kNamed) {
       global_branch = ro.named_branch;
@@ -212,8 +222,10 @@ JobResult RunJob(const JobOptions& options) {
       std::mutex m;
       tbb::parallel_for(tbb::blocked_range<int>(0, n, 512), [&](const tbb::blocked_range<int>& r) {
         for (int v = r.begin(); v != r.end(); ++v) {
-          if (points[v].status == PointStatus::kNotSelected || points[v].status == PointStatus::kFitFailed) continue;
-          const auto st = BranchStatuses(ro.robot, InBase(analysis.points[v].frame, base_from_part), ro.point);
+          if (points[v].status == PointStatus::kNotSelected || points[v].status == PointStatus::kFitFailed)
+            continue;
+          const auto st =
+              BranchStatuses(ro.robot, InBase(analysis.points[v].frame, base_from_part), ro.point);
           for (int b = 0; b < kBranchCount; ++b) reached[v] |= (st[b] == PointStatus::kOk) << b;
         }
         const long now = done.fetch_add(r.size()) + r.size();
@@ -221,10 +233,12 @@ JobResult RunJob(const JobOptions& options) {
         progress.Update(now, n);
       });
       for (int v = 0; v < n; ++v) {
-        if (points[v].status == PointStatus::kNotSelected || points[v].status == PointStatus::kFitFailed) continue;
+        if (points[v].status == PointStatus::kNotSelected || points[v].status == PointStatus::kFitFailed)
+          continue;
         for (int b = 0; b < kBranchCount; ++b) branch_reach[b] += (reached[v] >> b) & 1;
       }
-      global_branch = static_cast<Branch>(std::max_element(branch_reach.begin(), branch_reach.end()) - branch_reach.begin());
+      global_branch = static_cast<Branch>(std::max_element(branch_reach.begin(), branch_reach.end()) -
+                                          branch_reach.begin());
     }
     {
       Progress progress("kinematics", options.quiet);
@@ -232,8 +246,10 @@ JobResult RunJob(const JobOptions& options) {
       std::mutex m;
       tbb::parallel_for(tbb::blocked_range<int>(0, n, 512), [&](const tbb::blocked_range<int>& r) {
         for (int v = r.begin(); v != r.end(); ++v) {
-          if (points[v].status == PointStatus::kNotSelected || points[v].status == PointStatus::kFitFailed) continue;
-          points[v].kin = AnalyzeSurfacePoint(ro.robot, InBase(analysis.points[v].frame, base_from_part), global_branch, ro.point);
+          if (points[v].status == PointStatus::kNotSelected || points[v].status == PointStatus::kFitFailed)
+            continue;
+          points[v].kin = AnalyzeSurfacePoint(ro.robot, InBase(analysis.points[v].frame, base_from_part),
+                                              global_branch, ro.point);
           points[v].status = points[v].kin.status;
         }
         const long now = done.fetch_add(r.size()) + r.size();
@@ -268,21 +284,23 @@ JobResult RunJob(const JobOptions& options) {
   {
     H_range = RobustRange(ColourMap::kCoolWarm, ok_H);
     const auto& range = H_range;
-    curvature_mesh = ScalarMesh(samples, analysis, metres_per_unit, H, surface_ok, ColourMap::kCoolWarm, range,
-                                            {"surfcap " SURFCAP_VERSION ": mean curvature H",
-                                             "quality = H in 1/m; positions in " + unit + " (input frame)",
-                                             "colour map coolwarm, range [" + JsonNumber(range[0]) + ", " +
-                                                 JsonNumber(range[1]) + "] 1/m (98th percentile of |H|, clipped)",
-                                             convention, "grey = not analysed (see NAME_points.csv status)"});
+    curvature_mesh =
+        ScalarMesh(samples, analysis, metres_per_unit, H, surface_ok, ColourMap::kCoolWarm, range,
+                   {"surfcap " SURFCAP_VERSION ": mean curvature H",
+                    "quality = H in 1/m; positions in " + unit + " (input frame)",
+                    "colour map coolwarm, range [" + JsonNumber(range[0]) + ", " + JsonNumber(range[1]) +
+                        "] 1/m (98th percentile of |H|, clipped)",
+                    convention, "grey = not analysed (see NAME_points.csv status)"});
     files.Add(prefix + "_curvature.ply", EncodePly(curvature_mesh));
     const auto krange = RobustRange(ColourMap::kCoolWarm, ok_K);
-    files.Add(prefix + "_gauss.ply",
-                       EncodePly(ScalarMesh(samples, analysis, metres_per_unit, K, surface_ok, ColourMap::kCoolWarm, krange,
-                                            {"surfcap " SURFCAP_VERSION ": Gauss curvature K",
-                                             "quality = K in 1/m^2; positions in " + unit + " (input frame)",
-                                             "colour map coolwarm, range [" + JsonNumber(krange[0]) + ", " +
-                                                 JsonNumber(krange[1]) + "] 1/m^2 (98th percentile of |K|, clipped)",
-                                             "grey = not analysed"})));
+    files.Add(
+        prefix + "_gauss.ply",
+        EncodePly(ScalarMesh(samples, analysis, metres_per_unit, K, surface_ok, ColourMap::kCoolWarm, krange,
+                             {"surfcap " SURFCAP_VERSION ": Gauss curvature K",
+                              "quality = K in 1/m^2; positions in " + unit + " (input frame)",
+                              "colour map coolwarm, range [" + JsonNumber(krange[0]) + ", " +
+                                  JsonNumber(krange[1]) + "] 1/m^2 (98th percentile of |K|, clipped)",
+                              "grey = not analysed"})));
   }
 
   // Glyph placement (shared by every glyph file so that they overlay).
@@ -290,7 +308,8 @@ JobResult RunJob(const JobOptions& options) {
   const double spacing_m = options.glyphs.spacing_m > 0 ? options.glyphs.spacing_m : extent.maxCoeff() / 20;
   const double width_m = options.glyphs.width_fraction * spacing_m;
   const double lift_m = 0.5 * width_m;
-  const std::vector<int> glyph_points = EvenlySpacedSubset(samples.positions_m, surface_ok, spacing_m, options.surface.approach);
+  const std::vector<int> glyph_points =
+      EvenlySpacedSubset(samples.positions_m, surface_ok, spacing_m, options.surface.approach);
   double surface_scale = options.glyphs.surface_scale;
   if (surface_scale == 0) {
     std::vector<double> k;
@@ -311,8 +330,8 @@ JobResult RunJob(const JobOptions& options) {
       const SurfaceFrame& f = analysis.points[v].frame;
       // S_C v for v = cos t d1 + sin t d2 is -k1 cos t d2 + k2 sin t d1: an ellipse in the tangent plane.
       const Eigen::Vector3d a = -f.k1_per_m * f.d2 * surface_scale, b = f.k2_per_m * f.d1 * surface_scale;
-      AddEllipseRibbon(glyphs, f.position_m / metres_per_unit, a / metres_per_unit, b / metres_per_unit, f.normal,
-                       width_m / metres_per_unit, lift_m / metres_per_unit, {20, 20, 20, 255});
+      AddEllipseRibbon(glyphs, f.position_m / metres_per_unit, a / metres_per_unit, b / metres_per_unit,
+                       f.normal, width_m / metres_per_unit, lift_m / metres_per_unit, {20, 20, 20, 255});
     }
     files.Add(prefix + "_surface_ellipses.ply", EncodePly(glyphs));
   }
@@ -337,23 +356,26 @@ JobResult RunJob(const JobOptions& options) {
     }
     cap_range = RobustRange(ColourMap::kViridis, ok_cap);
     const auto& crange = cap_range;
-    velocity_mesh = ScalarMesh(samples, analysis, metres_per_unit, cap, robot_ok, ColourMap::kViridis, crange,
-                                            {"surfcap " SURFCAP_VERSION ": velocity capability (paper Fig. 10)",
-                                             "quality = mean semi-axis of the J_C# ellipse, m/s per rad/s of joint-speed 2-norm",
-                                             "colour map viridis (yellow = high), range [" + JsonNumber(crange[0]) + ", " +
-                                                 JsonNumber(crange[1]) + "] (2nd-98th percentile)",
-                                             "robot " + options.robot.robot.name + "; grey = not ok (see status)"});
+    velocity_mesh =
+        ScalarMesh(samples, analysis, metres_per_unit, cap, robot_ok, ColourMap::kViridis, crange,
+                   {"surfcap " SURFCAP_VERSION ": velocity capability (paper Fig. 10)",
+                    "quality = mean semi-axis of the J_C# ellipse, m/s per rad/s of joint-speed 2-norm",
+                    "colour map viridis (yellow = high), range [" + JsonNumber(crange[0]) + ", " +
+                        JsonNumber(crange[1]) + "] (2nd-98th percentile)",
+                    "robot " + options.robot.robot.name + "; grey = not ok (see status)"});
     files.Add(prefix + "_velocity.ply", EncodePly(velocity_mesh));
     feed_range = RobustRange(ColourMap::kViridis, ok_feed_min);
     const auto& frange = feed_range;
-    feed_mesh = ScalarMesh(samples, analysis, metres_per_unit, feed, robot_ok, ColourMap::kViridis, frange,
-                                            {"surfcap " SURFCAP_VERSION ": feed safe in every tangent direction",
-                                             "quality = min over directions u of 1/||W^-1 J_C# u||_inf, m/s, W = joint speed limits",
-                                             "colour map viridis (yellow = high), range [" + JsonNumber(frange[0]) + ", " +
-                                                 JsonNumber(frange[1]) + "] m/s (2nd-98th percentile)",
-                                             "robot " + options.robot.robot.name + "; grey = not ok (see status)"});
+    feed_mesh =
+        ScalarMesh(samples, analysis, metres_per_unit, feed, robot_ok, ColourMap::kViridis, frange,
+                   {"surfcap " SURFCAP_VERSION ": feed safe in every tangent direction",
+                    "quality = min over directions u of 1/||W^-1 J_C# u||_inf, m/s, W = joint speed limits",
+                    "colour map viridis (yellow = high), range [" + JsonNumber(frange[0]) + ", " +
+                        JsonNumber(frange[1]) + "] m/s (2nd-98th percentile)",
+                    "robot " + options.robot.robot.name + "; grey = not ok (see status)"});
     files.Add(prefix + "_feed.ply", EncodePly(feed_mesh));
-    const std::vector<int> vel_points = EvenlySpacedSubset(samples.positions_m, robot_ok, spacing_m, options.surface.approach);
+    const std::vector<int> vel_points =
+        EvenlySpacedSubset(samples.positions_m, robot_ok, spacing_m, options.surface.approach);
     if (velocity_scale == 0) {
       std::vector<double> major;
       for (int v : vel_points) major.push_back(points[v].kin.capability.major_m_s);
@@ -365,27 +387,30 @@ JobResult RunJob(const JobOptions& options) {
                          "semi-axes 1/sigma_i (m/s per rad/s) times scale " + JsonNumber(velocity_scale) +
                              " m per (m/s); positions in " + unit};
     verification.comments = {"surfcap " SURFCAP_VERSION ": verification vectors of eq. 68 (paper Fig. 11)",
-                             "8 directions per ellipse, length 1/||J_C# u|| times scale " + JsonNumber(velocity_scale) +
-                                 "; they end on the ellipses"};
+                             "8 directions per ellipse, length 1/||J_C# u|| times scale " +
+                                 JsonNumber(velocity_scale) + "; they end on the ellipses"};
     for (int v : vel_points) {
       const PointKinematics& k = points[v].kin;
       const SurfaceFrame& f = analysis.points[v].frame;
-      const Eigen::Vector3d minor = part_from_base * k.ellipse.minor_axis, major = part_from_base * k.ellipse.major_axis;
+      const Eigen::Vector3d minor = part_from_base * k.ellipse.minor_axis,
+                            major = part_from_base * k.ellipse.major_axis;
       const Eigen::Vector3d a = minor * k.ellipse.minor_m_s() * velocity_scale;
       const Eigen::Vector3d b = major * k.ellipse.major_m_s() * velocity_scale;
       const Eigen::Vector3d c = f.position_m / metres_per_unit;
-      AddEllipseRibbon(ellipses, c, a / metres_per_unit, b / metres_per_unit, f.normal, width_m / metres_per_unit,
-                       lift_m / metres_per_unit, {20, 20, 20, 255});
+      AddEllipseRibbon(ellipses, c, a / metres_per_unit, b / metres_per_unit, f.normal,
+                       width_m / metres_per_unit, lift_m / metres_per_unit, {20, 20, 20, 255});
       for (int j = 0; j < 8; ++j) {
         const double phi = j * M_PI / 4;
-        const Eigen::Vector3d u_base = std::cos(phi) * k.ellipse.major_axis + std::sin(phi) * k.ellipse.minor_axis;
+        const Eigen::Vector3d u_base =
+            std::cos(phi) * k.ellipse.major_axis + std::sin(phi) * k.ellipse.minor_axis;
         const double speed = SpeedAlongDirection(k.JC, u_base);  // eq. 68
         // Distance of the tip from the ellipse, relative: (x/a)^2 + (y/b)^2 - 1 with x, y in the axes.
-        const double x = speed * std::cos(phi) / k.ellipse.major_m_s(), y = speed * std::sin(phi) / k.ellipse.minor_m_s();
+        const double x = speed * std::cos(phi) / k.ellipse.major_m_s(),
+                     y = speed * std::sin(phi) / k.ellipse.minor_m_s();
         worst_verification = std::max(worst_verification, std::abs(x * x + y * y - 1));
         const Eigen::Vector3d tip = c + (part_from_base * u_base) * speed * velocity_scale / metres_per_unit;
-        AddSegmentRibbon(verification, c, tip, f.normal, 0.5 * width_m / metres_per_unit, 2 * lift_m / metres_per_unit,
-                         {255, 160, 200, 255});
+        AddSegmentRibbon(verification, c, tip, f.normal, 0.5 * width_m / metres_per_unit,
+                         2 * lift_m / metres_per_unit, {255, 160, 200, 255});
       }
     }
     files.Add(prefix + "_velocity_ellipses.ply", EncodePly(ellipses));
@@ -418,21 +443,25 @@ JobResult RunJob(const JobOptions& options) {
   if (options.write_table) {
     std::string csv;
     csv.reserve(static_cast<size_t>(n) * (options.robot.enabled ? 900 : 600));
-    csv += "vertex,status,surface_status,k1,k2,H,K,part_x_m,part_y_m,part_z_m,part_nx,part_ny,part_nz,"
-           "part_d1x,part_d1y,part_d1z,part_d2x,part_d2y,part_d2z,"
-           "r_u_x,r_u_y,r_u_z,r_v_x,r_v_y,r_v_z,r_uu_x_per_m,r_uu_y_per_m,r_uu_z_per_m,r_uv_x_per_m,r_uv_y_per_m,"
-           "r_uv_z_per_m,r_vv_x_per_m,r_vv_y_per_m,r_vv_z_per_m,E,F,G,L_per_m,M_per_m,N_per_m,"
-           "W00_per_m,W01_per_m,W10_per_m,W11_per_m,Sv00,Sv01,Sv10,Sv11,Sv20,Sv21,"
-           "Svp00,Svp01,Svp02,Svp10,Svp11,Svp12,Sw00_per_m,Sw01_per_m,Sw10_per_m,Sw11_per_m,Sw20_per_m,Sw21_per_m,"
-           "SC00_per_m,SC01_per_m,SC02_per_m,SC10_per_m,SC11_per_m,SC12_per_m,SC20_per_m,SC21_per_m,SC22_per_m,"
-           "fit_condition,pca_ratio,neighbours";
+    csv +=
+        "vertex,status,surface_status,k1,k2,H,K,part_x_m,part_y_m,part_z_m,part_nx,part_ny,part_nz,"
+        "part_d1x,part_d1y,part_d1z,part_d2x,part_d2y,part_d2z,"
+        "r_u_x,r_u_y,r_u_z,r_v_x,r_v_y,r_v_z,r_uu_x_per_m,r_uu_y_per_m,r_uu_z_per_m,r_uv_x_per_m,r_uv_y_per_"
+        "m,"
+        "r_uv_z_per_m,r_vv_x_per_m,r_vv_y_per_m,r_vv_z_per_m,E,F,G,L_per_m,M_per_m,N_per_m,"
+        "W00_per_m,W01_per_m,W10_per_m,W11_per_m,Sv00,Sv01,Sv10,Sv11,Sv20,Sv21,"
+        "Svp00,Svp01,Svp02,Svp10,Svp11,Svp12,Sw00_per_m,Sw01_per_m,Sw10_per_m,Sw11_per_m,Sw20_per_m,Sw21_per_"
+        "m,"
+        "SC00_per_m,SC01_per_m,SC02_per_m,SC10_per_m,SC11_per_m,SC12_per_m,SC20_per_m,SC21_per_m,SC22_per_m,"
+        "fit_condition,pca_ratio,neighbours";
     if (options.robot.enabled) {
       csv += ",px,py,pz,nx,ny,nz,q1,q2,q3,q4,q5,q6,branch";
       for (int i = 0; i < 6; ++i) {
         for (int j = 0; j < 3; ++j) csv += ",jc_" + std::to_string(i) + std::to_string(j);
       }
-      csv += ",sigma1,sigma2,major_x,major_y,major_z,minor_x,minor_y,minor_z,capability,minor_m_s,major_m_s,"
-             "feed_min,feed_max,feed_max_x,feed_max_y,feed_max_z,sigma_min_J";
+      csv +=
+          ",sigma1,sigma2,major_x,major_y,major_z,minor_x,minor_y,minor_z,capability,minor_m_s,major_m_s,"
+          "feed_min,feed_max,feed_max_x,feed_max_y,feed_max_z,sigma_min_J";
     }
     csv += '\n';
     auto put = [&csv](double v) {
@@ -447,7 +476,9 @@ JobResult RunJob(const JobOptions& options) {
       AppendNumber(csv, static_cast<long>(v));
       csv += ',';
       csv += options.robot.enabled ? PointStatusName(points[v].status)
-                                   : (sp.status == SurfaceStatus::kOk ? "ok" : FromSurface(sp.status) == PointStatus::kNotSelected ? "not_selected" : "fit_failed");
+                                   : (sp.status == SurfaceStatus::kOk                       ? "ok"
+                                      : FromSurface(sp.status) == PointStatus::kNotSelected ? "not_selected"
+                                                                                            : "fit_failed");
       csv += ',';
       csv += SurfaceStatusName(sp.status);
       const bool ok = sp.status == SurfaceStatus::kOk;
@@ -516,7 +547,8 @@ JobResult RunJob(const JobOptions& options) {
           put3(k.ellipse.major_axis);
           put3(k.ellipse.minor_axis);
           const Capability& c = k.capability;
-          for (double x : {c.capability_m_s, c.minor_m_s, c.major_m_s, c.feed_min_m_s, c.feed_max_m_s}) put(x);
+          for (double x : {c.capability_m_s, c.minor_m_s, c.major_m_s, c.feed_min_m_s, c.feed_max_m_s})
+            put(x);
           put3(c.feed_max_direction);
           put(k.sigma_min_J);
         } else {
@@ -541,55 +573,65 @@ JobResult RunJob(const JobOptions& options) {
   std::string json = "{\n";
   json += "  \"surfcap_version\": " + JsonString(SURFCAP_VERSION) + ",\n";
   json += "  \"command_line\": " + JsonString(options.command_line) + ",\n";
-  json += "  \"input\": {\"file\": " + JsonString(options.input) + ", \"format\": " +
-          JsonString(InputFormatName(loaded.info.format)) + ", \"unit\": " + JsonString(unit) +
-          ", \"points\": " + std::to_string(n) + ", \"faces\": " + std::to_string(samples.faces.size()) +
-          ", \"median_spacing_m\": " + JsonNumber(analysis.median_spacing_m) + ", \"sheets\": " +
-          std::to_string(analysis.sheet_count) + ", \"sharp_edges\": " + std::to_string(analysis.sharp_edge_count) +
+  json += "  \"input\": {\"file\": " + JsonString(options.input) +
+          ", \"format\": " + JsonString(InputFormatName(loaded.info.format)) +
+          ", \"unit\": " + JsonString(unit) + ", \"points\": " + std::to_string(n) +
+          ", \"faces\": " + std::to_string(samples.faces.size()) +
+          ", \"median_spacing_m\": " + JsonNumber(analysis.median_spacing_m) +
+          ", \"sheets\": " + std::to_string(analysis.sheet_count) +
+          ", \"sharp_edges\": " + std::to_string(analysis.sharp_edge_count) +
           ", \"non_manifold_edges\": " + std::to_string(analysis.non_manifold_edge_count) +
           ", \"inconsistently_oriented_edges\": " + std::to_string(analysis.inconsistent_edge_count) + "},\n";
   const SurfaceAnalysisOptions& so = options.surface;
-  json += "  \"surface_options\": {\"jet_degree\": " + std::to_string(so.jet_degree) + ", \"neighbours\": " +
-          std::to_string(so.neighbours) + ", \"radius_m\": " + JsonNumber(so.radius_m) + ", \"selection\": " +
-          JsonString(so.selection == Selection::kAll ? "all" : "cone") + ", \"cone_half_angle_deg\": " +
-          JsonNumber(so.cone_half_angle_deg) + ", \"approach\": [" + JsonNumber(so.approach.x()) + ", " +
-          JsonNumber(so.approach.y()) + ", " + JsonNumber(so.approach.z()) + "], \"sharp_edge_angle_deg\": " +
-          JsonNumber(so.sharp_edge_angle_deg) + ", \"max_condition\": " + JsonNumber(so.max_condition) +
-          ", \"max_pca_ratio\": " + JsonNumber(so.max_pca_ratio) + "},\n";
+  json +=
+      "  \"surface_options\": {\"jet_degree\": " + std::to_string(so.jet_degree) +
+      ", \"neighbours\": " + std::to_string(so.neighbours) + ", \"radius_m\": " + JsonNumber(so.radius_m) +
+      ", \"selection\": " + JsonString(so.selection == Selection::kAll ? "all" : "cone") +
+      ", \"cone_half_angle_deg\": " + JsonNumber(so.cone_half_angle_deg) + ", \"approach\": [" +
+      JsonNumber(so.approach.x()) + ", " + JsonNumber(so.approach.y()) + ", " + JsonNumber(so.approach.z()) +
+      "], \"sharp_edge_angle_deg\": " + JsonNumber(so.sharp_edge_angle_deg) +
+      ", \"max_condition\": " + JsonNumber(so.max_condition) +
+      ", \"max_pca_ratio\": " + JsonNumber(so.max_pca_ratio) + "},\n";
   json += "  \"surface_status_counts\": {";
   for (int s = 0; s < kSurfaceStatusCount; ++s) {
     json += std::string(s ? ", " : "") + JsonString(SurfaceStatusName(static_cast<SurfaceStatus>(s))) + ": " +
             std::to_string(analysis.status_counts[s]);
   }
-  json += "},\n  \"surface_maps\": {\n" + surface_stats("H_per_m", ok_H) + ",\n" + surface_stats("K_per_m2", ok_K) +
-          ",\n" + surface_stats("k1_per_m", ok_k1) + ",\n" + surface_stats("k2_per_m", ok_k2) + "\n  },\n";
-  json += "  \"glyphs\": {\"spacing_m\": " + JsonNumber(spacing_m) + ", \"surface_points\": " +
-          std::to_string(glyph_points.size()) + ", \"surface_scale_m_per_per_m\": " + JsonNumber(surface_scale);
+  json += "},\n  \"surface_maps\": {\n" + surface_stats("H_per_m", ok_H) + ",\n" +
+          surface_stats("K_per_m2", ok_K) + ",\n" + surface_stats("k1_per_m", ok_k1) + ",\n" +
+          surface_stats("k2_per_m", ok_k2) + "\n  },\n";
+  json += "  \"glyphs\": {\"spacing_m\": " + JsonNumber(spacing_m) +
+          ", \"surface_points\": " + std::to_string(glyph_points.size()) +
+          ", \"surface_scale_m_per_per_m\": " + JsonNumber(surface_scale);
   if (options.robot.enabled) json += ", \"velocity_scale_m_per_m_s\": " + JsonNumber(velocity_scale);
   json += "},\n";
   if (options.robot.enabled) {
     const RobotModel& r = options.robot.robot;
     json += "  \"robot\": {\"model\": " + JsonString(r.name) + ", \"tcp_in_flange_m\": [" +
-            JsonNumber(r.flange_from_tcp.translation().x()) + ", " + JsonNumber(r.flange_from_tcp.translation().y()) +
-            ", " + JsonNumber(r.flange_from_tcp.translation().z()) + "], \"max_speed_rad_s\": [";
+            JsonNumber(r.flange_from_tcp.translation().x()) + ", " +
+            JsonNumber(r.flange_from_tcp.translation().y()) + ", " +
+            JsonNumber(r.flange_from_tcp.translation().z()) + "], \"max_speed_rad_s\": [";
     for (int i = 0; i < 6; ++i) json += std::string(i ? ", " : "") + JsonNumber(r.max_speed_rad_s[i]);
     json += "], \"base_from_part\": [";
     for (int i = 0; i < 4; ++i) {
-      for (int j = 0; j < 4; ++j) json += std::string(i || j ? ", " : "") + JsonNumber(base_from_part.matrix()(i, j));
+      for (int j = 0; j < 4; ++j)
+        json += std::string(i || j ? ", " : "") + JsonNumber(base_from_part.matrix()(i, j));
     }
-    json += "], \"branch_policy\": " +
-            JsonString(options.robot.branch_policy == RobotJobOptions::BranchPolicy::kMostReached ? "most_reached"
-                       : options.robot.branch_policy == RobotJobOptions::BranchPolicy::kNamed       ? "named"
-                                                                                                 : "best_per_point");
+    json +=
+        "], \"branch_policy\": " +
+        JsonString(options.robot.branch_policy == RobotJobOptions::BranchPolicy::kMostReached ? "most_reached"
+                   : options.robot.branch_policy == RobotJobOptions::BranchPolicy::kNamed     ? "named"
+                                                                                          : "best_per_point");
     if (global_branch >= 0) json += ", \"branch\": " + JsonString(BranchName(global_branch));
-    json += ", \"singular_threshold\": " + JsonNumber(options.robot.point.singular_threshold) + ", \"roll_reference\": [" +
-            JsonNumber(options.robot.point.roll_reference_in_base.x()) + ", " +
+    json += ", \"singular_threshold\": " + JsonNumber(options.robot.point.singular_threshold) +
+            ", \"roll_reference\": [" + JsonNumber(options.robot.point.roll_reference_in_base.x()) + ", " +
             JsonNumber(options.robot.point.roll_reference_in_base.y()) + ", " +
             JsonNumber(options.robot.point.roll_reference_in_base.z()) + "]";
     if (options.robot.branch_policy == RobotJobOptions::BranchPolicy::kMostReached) {
       json += ", \"points_reached_per_branch\": {";
       for (int b = 0; b < kBranchCount; ++b) {
-        json += std::string(b ? ", " : "") + JsonString(BranchName(b)) + ": " + std::to_string(branch_reach[b]);
+        json +=
+            std::string(b ? ", " : "") + JsonString(BranchName(b)) + ": " + std::to_string(branch_reach[b]);
       }
       json += "}";
     }
@@ -600,14 +642,16 @@ JobResult RunJob(const JobOptions& options) {
     }
     json += "},\n  \"robot_maps\": {\n" + surface_stats("capability_m_s", ok_cap) + ",\n" +
             surface_stats("minor_m_s", ok_minor) + ",\n" + surface_stats("major_m_s", ok_major) + ",\n" +
-            surface_stats("feed_min_m_s", ok_feed_min) + ",\n" + surface_stats("feed_max_m_s", ok_feed_max) + ",\n" +
-            surface_stats("sigma_min_J", ok_sigma) + "\n  },\n";
+            surface_stats("feed_min_m_s", ok_feed_min) + ",\n" + surface_stats("feed_max_m_s", ok_feed_max) +
+            ",\n" + surface_stats("sigma_min_J", ok_sigma) + "\n  },\n";
     json += "  \"verification_worst_relative_misfit\": " + JsonNumber(worst_verification) + ",\n";
   }
   json += "  \"warnings\": [";
-  for (size_t i = 0; i < result.warnings.size(); ++i) json += std::string(i ? ", " : "") + JsonString(result.warnings[i]);
+  for (size_t i = 0; i < result.warnings.size(); ++i)
+    json += std::string(i ? ", " : "") + JsonString(result.warnings[i]);
   json += "],\n  \"files\": [";
-  for (size_t i = 0; i < files.paths().size(); ++i) json += std::string(i ? ", " : "") + JsonString(files.paths()[i]);
+  for (size_t i = 0; i < files.paths().size(); ++i)
+    json += std::string(i ? ", " : "") + JsonString(files.paths()[i]);
   json += "],\n  \"seconds\": {";
   stage_seconds["total_before_write"] = Seconds(t_start);
   bool first = true;

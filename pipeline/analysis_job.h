@@ -26,9 +26,10 @@
 namespace surfcap {
 
 struct GlyphOptions {
-  double spacing_m = 0;        ///< Distance between glyphs; 0 = auto (1/20 of the part's largest extent).
-  double surface_scale = 0;    ///< Surface ellipse: metres per 1/m of curvature; 0 = auto (90th percentile glyph = 0.45 spacing).
-  double velocity_scale = 0;   ///< Velocity ellipse: metres per (m/s per rad/s); 0 = auto. The paper: 0.05.
+  double spacing_m = 0;  ///< Distance between glyphs; 0 = auto (1/20 of the part's largest extent).
+  double surface_scale =
+      0;  ///< Surface ellipse: metres per 1/m of curvature; 0 = auto (90th percentile glyph = 0.45 spacing).
+  double velocity_scale = 0;     ///< Velocity ellipse: metres per (m/s per rad/s); 0 = auto. The paper: 0.05.
   double width_fraction = 0.04;  ///< Ribbon width as a fraction of the glyph spacing.
   void Check() const;
 };
@@ -36,7 +37,7 @@ struct GlyphOptions {
 /// Where the robot is and how it works the part (Phase B).
 struct RobotJobOptions {
   bool enabled = false;
-  RobotModel robot;                 ///< Default: UR5 with the paper's 284.5 mm tool.
+  RobotModel robot;  ///< Default: UR5 with the paper's 284.5 mm tool.
   /// base_from_part: by default the bottom-face centre of the part's bounding box at
   /// bottom_centre_in_base_m (the paper: (0, -525, -97) mm) with the part's axes parallel to the base's.
   bool place_by_bottom_centre = true;
@@ -45,32 +46,32 @@ struct RobotJobOptions {
   Eigen::Isometry3d base_from_part = Eigen::Isometry3d::Identity();  ///< Used when !place_by_bottom_centre.
   enum class BranchPolicy { kMostReached, kNamed, kBestPerPoint } branch_policy = BranchPolicy::kMostReached;
   Branch named_branch = 0;
-  PointKinematicsOptions point;     ///< Roll reference (base axes) and singularity threshold.
+  PointKinematicsOptions point;  ///< Roll reference (base axes) and singularity threshold.
 };
 
 struct JobOptions {
   std::string input;
   std::string output_dir = "surfcap-out";
-  std::string name;                 ///< Output prefix; default: the input's file name without extension.
+  std::string name;  ///< Output prefix; default: the input's file name without extension.
   LengthUnit unit = LengthUnit::kMillimetre;
   SurfaceAnalysisOptions surface;
   GlyphOptions glyphs;
   RobotJobOptions robot;
-  bool write_table = true;          ///< NAME_points.csv
-  bool write_png = true;            ///< NAME_curvature.png, NAME_velocity.png, NAME_feed.png (top views)
-  bool quiet = false;               ///< No progress on stderr.
-  std::string command_line;         ///< Recorded in the summary.
+  bool write_table = true;   ///< NAME_points.csv
+  bool write_png = true;     ///< NAME_curvature.png, NAME_velocity.png, NAME_feed.png (top views)
+  bool quiet = false;        ///< No progress on stderr.
+  std::string command_line;  ///< Recorded in the summary.
 };
 
 struct JobResult {
-  std::vector<std::string> files;   ///< Written, in order.
+  std::vector<std::string> files;  ///< Written, in order.
   std::vector<std::string> warnings;
   std::array<int, kSurfaceStatusCount> surface_counts{};
   std::array<int, kPointStatusCount> point_counts{};
   int points = 0;
   double seconds_total = 0;
   std::map<std::string, double> stage_seconds;  ///< Wall time: load, surface, kinematics, encode, write.
-  double neighbourhood_share = 0;               ///< Of the surface stage's CPU time, the part in neighbourhoods.
+  double neighbourhood_share = 0;  ///< Of the surface stage's CPU time, the part in neighbourhoods.
 };
 
 /// Runs the job; throws SurfcapError (bad input, bad configuration, I/O) and leaves no output behind

@@ -59,7 +59,8 @@ std::string InChild(Work work, long& peak_kb) {
   int status = 0;
   struct rusage usage {};
   ::wait4(pid, &status, 0, &usage);
-  if (out.rfind("error", 0) == 0 || out.empty()) throw SurfcapError(kExitInternal, "bench: child failed: " + out);
+  if (out.rfind("error", 0) == 0 || out.empty())
+    throw SurfcapError(kExitInternal, "bench: child failed: " + out);
   peak_kb = usage.ru_maxrss;
   return out;
 }
@@ -67,22 +68,25 @@ std::string InChild(Work work, long& peak_kb) {
 // Runs `job` in a child process; the child reports its stage times through a pipe.
 RunFigures TimedRun(const JobOptions& job) {
   RunFigures f;
-  const std::string out = InChild([&job]() -> std::string {
-    std::string line;
-    {
-      const auto t0 = std::chrono::steady_clock::now();
-      const JobResult r = RunJob(job);
-      const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      const auto& s = r.stage_seconds;
-      const double surface = s.at("surface");
-      char buffer[512];
-      std::snprintf(buffer, sizeof buffer, "%.9g %.9g %.9g %.9g %.9g %.9g %d\n", s.at("load"),
-                    surface * r.neighbourhood_share, surface * (1 - r.neighbourhood_share),
-                    s.count("kinematics") ? s.at("kinematics") : 0.0, s.at("encode") + s.at("write"), total, r.points);
-      line = buffer;
-    }
-    return line;
-  }, f.peak_kb);
+  const std::string out = InChild(
+      [&job]() -> std::string {
+        std::string line;
+        {
+          const auto t0 = std::chrono::steady_clock::now();
+          const JobResult r = RunJob(job);
+          const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+          const auto& s = r.stage_seconds;
+          const double surface = s.at("surface");
+          char buffer[512];
+          std::snprintf(buffer, sizeof buffer, "%.9g %.9g %.9g %.9g %.9g %.9g %d\n", s.at("load"),
+                        surface * r.neighbourhood_share, surface * (1 - r.neighbourhood_share),
+                        s.count("kinematics") ? s.at("kinematics") : 0.0, s.at("encode") + s.at("write"),
+                        total, r.points);
+          line = buffer;
+        }
+        return line;
+      },
+      f.peak_kb);
   std::istringstream in(out);
   in >> f.load >> f.neighbourhoods >> f.fit >> f.kinematics >> f.write >> f.total >> f.points;
   f.ok = static_cast<bool>(in);
@@ -120,7 +124,8 @@ Accuracy Compare(const SurfaceAnalysis& a, const SurfaceAnalysis& b) {
     // Relative to |k1| + |k2| + 1 1/m: on near-flat patches (radius of curvature beyond 1 m) the curvature is
     // rounding noise of the fit and only its absolute difference means anything.
     const double scale = std::abs(fb.k1_per_m) + std::abs(fb.k2_per_m) + 1;
-    acc.k = std::max({acc.k, std::abs(fa.k1_per_m - fb.k1_per_m) / scale, std::abs(fa.k2_per_m - fb.k2_per_m) / scale});
+    acc.k = std::max(
+        {acc.k, std::abs(fa.k1_per_m - fb.k1_per_m) / scale, std::abs(fa.k2_per_m - fb.k2_per_m) / scale});
     acc.normal = std::max(acc.normal, (fa.normal - fb.normal).norm());
     ++acc.compared;
   }
@@ -140,14 +145,17 @@ std::string RunBenchmark(const BenchOptions& options) {
   const char* dir_c = ::mkdtemp(pattern);
   if (!dir_c) throw SurfcapError(kExitIo, "bench: cannot create a temporary folder");
   const std::string dir = dir_c;
-  const int all = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));  // not TBB: see InChild
+  const int all =
+      static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));  // not TBB: see InChild
   std::ostringstream table;
-  std::string json = "{\n  \"machine_threads\": " + std::to_string(all) + ",\n  \"jet_degree\": " +
-                     std::to_string(options.jet_degree) + ", \"neighbours\": " + std::to_string(options.neighbours) +
-                     ",\n  \"runs\": [";
-  table << "surfcap bench: WP2 closed block, jet degree " << options.jet_degree << ", k = " << options.neighbours
-        << ", UR5, every PLY written, table " << (options.table ? "on" : "off") << "\n";
-  table << "fit       threads vertices   load  neigh    fit   kin  write  total | us/pt: neigh    fit    kin  total |"
+  std::string json = "{\n  \"machine_threads\": " + std::to_string(all) +
+                     ",\n  \"jet_degree\": " + std::to_string(options.jet_degree) +
+                     ", \"neighbours\": " + std::to_string(options.neighbours) + ",\n  \"runs\": [";
+  table << "surfcap bench: WP2 closed block, jet degree " << options.jet_degree
+        << ", k = " << options.neighbours << ", UR5, every PLY written, table "
+        << (options.table ? "on" : "off") << "\n";
+  table << "fit       threads vertices   load  neigh    fit   kin  write  total | us/pt: neigh    fit    kin "
+           " total |"
            "  peak MB  B/vertex\n";
   bool first_run = true;
   std::ostringstream ratios;
@@ -174,27 +182,33 @@ std::string RunBenchmark(const BenchOptions& options) {
         job.surface.neighbours = options.neighbours;
         job.surface.max_neighbours = std::max(job.surface.max_neighbours, 3 * options.neighbours);
         job.surface.threads = threads;
-        job.surface.fitter = variant == 0 ? JetFitter::kFixedQr : variant == 1 ? JetFitter::kCgalDefault : JetFitter::kNative;
+        job.surface.fitter = variant == 0   ? JetFitter::kFixedQr
+                             : variant == 1 ? JetFitter::kCgalDefault
+                                            : JetFitter::kNative;
         const char* label = variant == 0 ? "cgal-qr   " : variant == 1 ? "baseline  " : "native    ";
         job.robot.enabled = true;
         job.robot.robot = BuiltInRobot("ur5");
         if (!options.quiet) {
-          std::fprintf(stderr, "surfcap bench: %ld vertices, %d threads, %s fit...\n", static_cast<long>(mesh.VertexCount()),
-                       threads ? threads : all, label);
+          std::fprintf(stderr, "surfcap bench: %ld vertices, %d threads, %s fit...\n",
+                       static_cast<long>(mesh.VertexCount()), threads ? threads : all, label);
         }
         const RunFigures f = TimedRun(job);
         (variant == 0 ? fast : variant == 1 ? base : native) = f;
         const double per = 1e6 / std::max(1L, f.points);
-        table << label << std::to_string(threads ? threads : all) << "       "
-              << f.points << std::string(std::max(1, 10 - static_cast<int>(std::to_string(f.points).size())), ' ')
+        table << label << std::to_string(threads ? threads : all) << "       " << f.points
+              << std::string(std::max(1, 10 - static_cast<int>(std::to_string(f.points).size())), ' ')
               << Fixed(f.load, 2) << "  " << Fixed(f.neighbourhoods, 2) << "  " << Fixed(f.fit, 2) << "  "
-              << Fixed(f.kinematics, 2) << "  " << Fixed(f.write, 2) << "  " << Fixed(f.total, 2) << " |        "
-              << Fixed(f.neighbourhoods * per, 2) << "  " << Fixed(f.fit * per, 2) << "  " << Fixed(f.kinematics * per, 2)
-              << "  " << Fixed(f.total * per, 2) << " |  " << Fixed(f.peak_kb / 1024.0, 0) << "  "
-              << Fixed(f.peak_kb * 1024.0 / std::max(1L, f.points), 0) << "\n";
+              << Fixed(f.kinematics, 2) << "  " << Fixed(f.write, 2) << "  " << Fixed(f.total, 2)
+              << " |        " << Fixed(f.neighbourhoods * per, 2) << "  " << Fixed(f.fit * per, 2) << "  "
+              << Fixed(f.kinematics * per, 2) << "  " << Fixed(f.total * per, 2) << " |  "
+              << Fixed(f.peak_kb / 1024.0, 0) << "  " << Fixed(f.peak_kb * 1024.0 / std::max(1L, f.points), 0)
+              << "\n";
         json += std::string(first_run ? "\n" : ",\n") + "    {\"vertices\": " + std::to_string(f.points) +
                 ", \"threads\": " + std::to_string(threads ? threads : all) + ", \"fit\": " +
-                JsonString(variant == 0 ? "cgal_fixed_qr" : variant == 1 ? "cgal_default" : "native") + ", \"seconds\": {\"load\": " + JsonNumber(f.load) +
+                JsonString(variant == 0   ? "cgal_fixed_qr"
+                           : variant == 1 ? "cgal_default"
+                                          : "native") +
+                ", \"seconds\": {\"load\": " + JsonNumber(f.load) +
                 ", \"neighbourhoods\": " + JsonNumber(f.neighbourhoods) + ", \"fit\": " + JsonNumber(f.fit) +
                 ", \"kinematics\": " + JsonNumber(f.kinematics) + ", \"write\": " + JsonNumber(f.write) +
                 ", \"total\": " + JsonNumber(f.total) + "}, \"us_per_point\": " + JsonNumber(f.total * per) +
@@ -204,9 +218,11 @@ std::string RunBenchmark(const BenchOptions& options) {
       }
       if (options.baseline && fast.ok && base.ok) {
         ratios << "  " << fast.points << " vertices, " << (threads ? threads : all) << " threads: fit "
-               << Fixed(base.fit / fast.fit, 2) << "x, end to end " << Fixed(base.total / fast.total, 2) << "x faster than the baseline";
+               << Fixed(base.fit / fast.fit, 2) << "x, end to end " << Fixed(base.total / fast.total, 2)
+               << "x faster than the baseline";
         if (native.ok) {
-          ratios << "; native fit " << Fixed(base.fit / native.fit, 2) << "x, end to end " << Fixed(base.total / native.total, 2) << "x";
+          ratios << "; native fit " << Fixed(base.fit / native.fit, 2) << "x, end to end "
+                 << Fixed(base.total / native.total, 2) << "x";
         }
         ratios << "\n";
       }
@@ -218,22 +234,27 @@ std::string RunBenchmark(const BenchOptions& options) {
       so.max_neighbours = std::max(so.max_neighbours, 3 * options.neighbours);
       long peak = 0, vertices = 0;
       Accuracy acc;
-      std::istringstream in(InChild([&]() {
-        const LoadedSurface loaded = LoadSurface(input, LengthUnit::kMillimetre);
-        const Accuracy a = CompareFits(loaded.samples, so);
-        char buffer[128];
-        std::snprintf(buffer, sizeof buffer, "%.17g %.17g %.17g %.17g %ld %d\n", a.k, a.normal, a.native_k, a.native_normal,
-                      a.compared, loaded.samples.VertexCount());
-        return std::string(buffer);
-      }, peak));
+      std::istringstream in(InChild(
+          [&]() {
+            const LoadedSurface loaded = LoadSurface(input, LengthUnit::kMillimetre);
+            const Accuracy a = CompareFits(loaded.samples, so);
+            char buffer[128];
+            std::snprintf(buffer, sizeof buffer, "%.17g %.17g %.17g %.17g %ld %d\n", a.k, a.normal,
+                          a.native_k, a.native_normal, a.compared, loaded.samples.VertexCount());
+            return std::string(buffer);
+          },
+          peak));
       in >> acc.k >> acc.normal >> acc.native_k >> acc.native_normal >> acc.compared >> vertices;
-      ratios << "  " << vertices << " vertices: fixed-QR vs baseline, largest relative difference in k1, k2: "
-             << acc.k << ", in the normal: " << acc.normal << "; native vs baseline: " << acc.native_k << ", " << acc.native_normal
-             << " (" << acc.compared << " points)\n";
+      ratios << "  " << vertices
+             << " vertices: fixed-QR vs baseline, largest relative difference in k1, k2: " << acc.k
+             << ", in the normal: " << acc.normal << "; native vs baseline: " << acc.native_k << ", "
+             << acc.native_normal << " (" << acc.compared << " points)\n";
       json += ",\n    {\"vertices\": " + std::to_string(vertices) +
-              ", \"accuracy\": {\"max_relative_k_difference\": " + JsonNumber(acc.k) + ", \"max_normal_difference\": " +
-              JsonNumber(acc.normal) + ", \"native_max_relative_k_difference\": " + JsonNumber(acc.native_k) +
-              ", \"native_max_normal_difference\": " + JsonNumber(acc.native_normal) + ", \"points\": " + std::to_string(acc.compared) + "}}";
+              ", \"accuracy\": {\"max_relative_k_difference\": " + JsonNumber(acc.k) +
+              ", \"max_normal_difference\": " + JsonNumber(acc.normal) +
+              ", \"native_max_relative_k_difference\": " + JsonNumber(acc.native_k) +
+              ", \"native_max_normal_difference\": " + JsonNumber(acc.native_normal) +
+              ", \"points\": " + std::to_string(acc.compared) + "}}";
     }
     ::unlink(input.c_str());
   }

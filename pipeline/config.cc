@@ -19,8 +19,10 @@ constexpr double kDeg = M_PI / 180;
 // Walks one JSON object, remembering which keys were used so that the rest can be reported.
 class Section {
  public:
-  Section(const std::string& file, const std::string& path, const JsonValue& v) : file_(file), path_(path), v_(v) {
-    if (v.type != JsonValue::Type::kObject) Fail(v, "must be an object, not " + std::string(JsonTypeName(v.type)));
+  Section(const std::string& file, const std::string& path, const JsonValue& v)
+      : file_(file), path_(path), v_(v) {
+    if (v.type != JsonValue::Type::kObject)
+      Fail(v, "must be an object, not " + std::string(JsonTypeName(v.type)));
   }
   /// Throws for the first key that no Get() asked for.
   void Finish() const {
@@ -44,7 +46,8 @@ class Section {
     return nullptr;
   }
   [[noreturn]] void Fail(const JsonValue& at, const std::string& what, const std::string& key = "") const {
-    throw ConfigError(file_ + ": line " + std::to_string(at.line) + ": '" + (key.empty() ? path_ : Name(key)) + "' " + what);
+    throw ConfigError(file_ + ": line " + std::to_string(at.line) + ": '" +
+                      (key.empty() ? path_ : Name(key)) + "' " + what);
   }
   std::string Name(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
   const std::string& file() const { return file_; }
@@ -54,7 +57,8 @@ class Section {
     if (!v) return false;
     if (v->type != JsonValue::Type::kNumber) Fail(*v, "must be a number", key);
     if (!(v->number >= lo && v->number <= hi)) {
-      Fail(*v, "is " + JsonNumber(v->number) + ", outside [" + JsonNumber(lo) + ", " + JsonNumber(hi) + "]", key);
+      Fail(*v, "is " + JsonNumber(v->number) + ", outside [" + JsonNumber(lo) + ", " + JsonNumber(hi) + "]",
+           key);
     }
     out = v->number;
     return true;
@@ -179,7 +183,8 @@ void ApplyConfig(const std::string& path, const std::string& text, JobOptions& j
   Section root(path, "", doc);
   std::string s;
   if (root.String("unit", s)) {
-    if (s != "mm" && s != "m" && s != "in") root.Fail(*root.Get("unit"), "must be \"mm\", \"m\" or \"in\"", "unit");
+    if (s != "mm" && s != "m" && s != "in")
+      root.Fail(*root.Get("unit"), "must be \"mm\", \"m\" or \"in\"", "unit");
     job.unit = ParseLengthUnit(s);
   }
   root.Integer("threads", job.surface.threads, 0, 1024);
@@ -194,10 +199,14 @@ void ApplyConfig(const std::string& path, const std::string& text, JobOptions& j
     }
     sec->Integer("jet_degree", so.jet_degree, 2, 4);
     if (sec->String("fitter", s)) {
-      if (s == "cgal") so.fitter = JetFitter::kFixedQr;
-      else if (s == "cgal-default") so.fitter = JetFitter::kCgalDefault;
-      else if (s == "native") so.fitter = JetFitter::kNative;
-      else sec->Fail(*sec->Get("fitter"), "must be \"cgal\", \"cgal-default\" or \"native\"", "fitter");
+      if (s == "cgal")
+        so.fitter = JetFitter::kFixedQr;
+      else if (s == "cgal-default")
+        so.fitter = JetFitter::kCgalDefault;
+      else if (s == "native")
+        so.fitter = JetFitter::kNative;
+      else
+        sec->Fail(*sec->Get("fitter"), "must be \"cgal\", \"cgal-default\" or \"native\"", "fitter");
     }
     sec->Integer("neighbours", so.neighbours, 6, 4096);
     sec->Integer("max_neighbours", so.max_neighbours, 6, 8192);
@@ -206,7 +215,8 @@ void ApplyConfig(const std::string& path, const std::string& text, JobOptions& j
     sec->Number("radius_in_spacings", so.radius_in_spacings, 0, 1000);
     sec->Integer("max_radius_points", so.max_radius_points, 6, 4096);
     if (sec->String("selection", s)) {
-      if (s != "cone" && s != "all") sec->Fail(*sec->Get("selection"), "must be \"cone\" or \"all\"", "selection");
+      if (s != "cone" && s != "all")
+        sec->Fail(*sec->Get("selection"), "must be \"cone\" or \"all\"", "selection");
       so.selection = s == "all" ? Selection::kAll : Selection::kApproachCone;
     }
     sec->Number("cone_half_angle_deg", so.cone_half_angle_deg, 1e-6, 180);
@@ -235,7 +245,8 @@ void ApplyConfig(const std::string& path, const std::string& text, JobOptions& j
     if (auto dh = sec->Child("dh")) {
       std::vector<double> d, a, alpha;
       if (!dh->Numbers("d_m", d, 6) || !dh->Numbers("a_m", a, 6)) {
-        throw ConfigError(path + ": 'robot.dh' needs d_m and a_m, 6 numbers each (alpha_deg defaults to the UR's)");
+        throw ConfigError(path +
+                          ": 'robot.dh' needs d_m and a_m, 6 numbers each (alpha_deg defaults to the UR's)");
       }
       std::vector<double> alpha_deg{90, 0, 0, 90, -90, 0};
       dh->Numbers("alpha_deg", alpha_deg, 6);
@@ -259,7 +270,8 @@ void ApplyConfig(const std::string& path, const std::string& text, JobOptions& j
     if (sec->Numbers("upper_limit_deg", v, 6)) {
       for (int i = 0; i < 6; ++i) r.upper_limit_rad[i] = v[i] * kDeg;
     }
-    Eigen::Vector3d t = r.flange_from_tcp.translation() * 1e3, rpy = RpyDegFromRotation(r.flange_from_tcp.linear());
+    Eigen::Vector3d t = r.flange_from_tcp.translation() * 1e3,
+                    rpy = RpyDegFromRotation(r.flange_from_tcp.linear());
     const bool t_given = sec->Vector3("tool_mm", t), r_given = sec->Vector3("tool_rpy_deg", rpy);
     if (t_given || r_given) {
       r.flange_from_tcp = Eigen::Isometry3d::Identity();
@@ -276,7 +288,8 @@ void ApplyConfig(const std::string& path, const std::string& text, JobOptions& j
   if (auto sec = root.Child("placement")) {
     RobotJobOptions& ro = job.robot;
     Eigen::Vector3d v;
-    Eigen::Vector3d rpy = RpyDegFromRotation(ro.place_by_bottom_centre ? ro.base_from_part_rotation : Eigen::Matrix3d(ro.base_from_part.linear()));
+    Eigen::Vector3d rpy = RpyDegFromRotation(
+        ro.place_by_bottom_centre ? ro.base_from_part_rotation : Eigen::Matrix3d(ro.base_from_part.linear()));
     const bool by_centre = sec->Vector3("bottom_centre_mm", v);
     Eigen::Vector3d translation;
     const bool by_translation = sec->Vector3("translation_mm", translation);
@@ -307,7 +320,8 @@ void ApplyConfig(const std::string& path, const std::string& text, JobOptions& j
         job.robot.branch_policy = RobotJobOptions::BranchPolicy::kNamed;
         job.robot.named_branch = ParseBranch(s);
       } else {
-        sec->Fail(*sec->Get("branch"), "must be most_reached, best_per_point or a branch like left-up-noflip", "branch");
+        sec->Fail(*sec->Get("branch"), "must be most_reached, best_per_point or a branch like left-up-noflip",
+                  "branch");
       }
     }
     sec->Vector3("roll_reference", job.robot.point.roll_reference_in_base, true);
@@ -343,39 +357,51 @@ std::string ConfigJson(const JobOptions& job) {
   std::string j = "{\n";
   j += "  \"unit\": " + JsonString(LengthUnitName(job.unit)) + ",\n";
   j += "  \"threads\": " + std::to_string(so.threads) + ",\n";
-  const char* fitter = so.fitter == JetFitter::kFixedQr ? "cgal" : so.fitter == JetFitter::kNative ? "native" : "cgal-default";
-  j += "  \"surface\": {\n    \"jet_degree\": " + std::to_string(so.jet_degree) + ",\n    \"fitter\": " +
-       JsonString(fitter) + ",\n    \"neighbours\": " +
-       std::to_string(so.neighbours) + ",\n    \"max_neighbours\": " + std::to_string(so.max_neighbours) +
-       ",\n    \"radius_mm\": " + JsonNumber(so.radius_m * 1e3) + ",\n    \"radius_in_spacings\": " +
-       JsonNumber(so.radius_in_spacings) + ",\n    \"max_radius_points\": " + std::to_string(so.max_radius_points) +
+  const char* fitter = so.fitter == JetFitter::kFixedQr  ? "cgal"
+                       : so.fitter == JetFitter::kNative ? "native"
+                                                         : "cgal-default";
+  j += "  \"surface\": {\n    \"jet_degree\": " + std::to_string(so.jet_degree) +
+       ",\n    \"fitter\": " + JsonString(fitter) +
+       ",\n    \"neighbours\": " + std::to_string(so.neighbours) +
+       ",\n    \"max_neighbours\": " + std::to_string(so.max_neighbours) +
+       ",\n    \"radius_mm\": " + JsonNumber(so.radius_m * 1e3) +
+       ",\n    \"radius_in_spacings\": " + JsonNumber(so.radius_in_spacings) +
+       ",\n    \"max_radius_points\": " + std::to_string(so.max_radius_points) +
        ",\n    \"selection\": " + JsonString(so.selection == Selection::kAll ? "all" : "cone") +
-       ",\n    \"cone_half_angle_deg\": " + JsonNumber(so.cone_half_angle_deg) + ",\n    \"approach\": " + Array(so.approach);
+       ",\n    \"cone_half_angle_deg\": " + JsonNumber(so.cone_half_angle_deg) +
+       ",\n    \"approach\": " + Array(so.approach);
   if (so.use_viewpoint) j += ",\n    \"viewpoint_mm\": " + Array(so.viewpoint_m, 1e3);
-  j += ",\n    \"sharp_edge_angle_deg\": " + JsonNumber(so.sharp_edge_angle_deg) + ",\n    \"max_condition\": " +
-       JsonNumber(so.max_condition) + ",\n    \"max_pca_ratio\": " + JsonNumber(so.max_pca_ratio) + "\n  },\n";
-  j += "  \"robot\": {\n    \"dh\": {\"name\": " + JsonString(r.name) + ", \"d_m\": " + Array(r.d_m) + ", \"a_m\": " +
-       Array(r.a_m) + ", \"alpha_deg\": " + Array(r.alpha_rad, 1 / kDeg) + "},\n    \"max_speed_deg_s\": " +
-       Array(r.max_speed_rad_s, 1 / kDeg) + ",\n    \"lower_limit_deg\": " + Array(r.lower_limit_rad, 1 / kDeg) +
-       ",\n    \"upper_limit_deg\": " + Array(r.upper_limit_rad, 1 / kDeg) + ",\n    \"tool_mm\": " +
-       Array(Eigen::Vector3d(r.flange_from_tcp.translation()), 1e3) + ",\n    \"tool_rpy_deg\": " +
-       Array(RpyDegFromRotation(r.flange_from_tcp.linear())) + "\n  },\n";
+  j += ",\n    \"sharp_edge_angle_deg\": " + JsonNumber(so.sharp_edge_angle_deg) +
+       ",\n    \"max_condition\": " + JsonNumber(so.max_condition) +
+       ",\n    \"max_pca_ratio\": " + JsonNumber(so.max_pca_ratio) + "\n  },\n";
+  j += "  \"robot\": {\n    \"dh\": {\"name\": " + JsonString(r.name) + ", \"d_m\": " + Array(r.d_m) +
+       ", \"a_m\": " + Array(r.a_m) + ", \"alpha_deg\": " + Array(r.alpha_rad, 1 / kDeg) +
+       "},\n    \"max_speed_deg_s\": " + Array(r.max_speed_rad_s, 1 / kDeg) +
+       ",\n    \"lower_limit_deg\": " + Array(r.lower_limit_rad, 1 / kDeg) +
+       ",\n    \"upper_limit_deg\": " + Array(r.upper_limit_rad, 1 / kDeg) +
+       ",\n    \"tool_mm\": " + Array(Eigen::Vector3d(r.flange_from_tcp.translation()), 1e3) +
+       ",\n    \"tool_rpy_deg\": " + Array(RpyDegFromRotation(r.flange_from_tcp.linear())) + "\n  },\n";
   const RobotJobOptions& ro = job.robot;
   if (ro.place_by_bottom_centre) {
     j += "  \"placement\": {\"bottom_centre_mm\": " + Array(ro.bottom_centre_in_base_m, 1e3) +
          ", \"rotation_rpy_deg\": " + Array(RpyDegFromRotation(ro.base_from_part_rotation)) + "},\n";
   } else {
-    j += "  \"placement\": {\"translation_mm\": " + Array(Eigen::Vector3d(ro.base_from_part.translation()), 1e3) +
+    j += "  \"placement\": {\"translation_mm\": " +
+         Array(Eigen::Vector3d(ro.base_from_part.translation()), 1e3) +
          ", \"rotation_rpy_deg\": " + Array(RpyDegFromRotation(ro.base_from_part.linear())) + "},\n";
   }
-  std::string branch = ro.branch_policy == RobotJobOptions::BranchPolicy::kMostReached   ? "most_reached"
-                       : ro.branch_policy == RobotJobOptions::BranchPolicy::kBestPerPoint ? "best_per_point"
-                                                                                          : BranchName(ro.named_branch);
-  j += "  \"kinematics\": {\"branch\": " + JsonString(branch) + ", \"roll_reference\": " +
-       Array(ro.point.roll_reference_in_base) + ", \"singular_threshold\": " + JsonNumber(ro.point.singular_threshold) + "},\n";
-  j += "  \"output\": {\"table\": " + std::string(job.write_table ? "true" : "false") + ", \"name\": " + JsonString(job.name) +
-       ", \"glyph_spacing_mm\": " + JsonNumber(job.glyphs.spacing_m * 1e3) + ", \"surface_scale\": " +
-       JsonNumber(job.glyphs.surface_scale) + ", \"velocity_scale\": " + JsonNumber(job.glyphs.velocity_scale) +
+  std::string branch = ro.branch_policy == RobotJobOptions::BranchPolicy::kMostReached ? "most_reached"
+                       : ro.branch_policy == RobotJobOptions::BranchPolicy::kBestPerPoint
+                           ? "best_per_point"
+                           : BranchName(ro.named_branch);
+  j += "  \"kinematics\": {\"branch\": " + JsonString(branch) +
+       ", \"roll_reference\": " + Array(ro.point.roll_reference_in_base) +
+       ", \"singular_threshold\": " + JsonNumber(ro.point.singular_threshold) + "},\n";
+  j += "  \"output\": {\"table\": " + std::string(job.write_table ? "true" : "false") +
+       ", \"name\": " + JsonString(job.name) +
+       ", \"glyph_spacing_mm\": " + JsonNumber(job.glyphs.spacing_m * 1e3) +
+       ", \"surface_scale\": " + JsonNumber(job.glyphs.surface_scale) +
+       ", \"velocity_scale\": " + JsonNumber(job.glyphs.velocity_scale) +
        ", \"glyph_width_fraction\": " + JsonNumber(job.glyphs.width_fraction) + "}\n}\n";
   return j;
 }

@@ -8,12 +8,12 @@ namespace surfcap {
 
 enum ExitCode : int {
   kExitOk = 0,
-  kExitInternal = 1,     ///< A bug: an unexpected exception.
-  kExitUsage = 2,        ///< Bad command line: unknown option, bad value.
-  kExitBadInput = 3,     ///< The input file is missing, unreadable, malformed or unusable.
-  kExitBadConfig = 4,    ///< The configuration file or an option value is invalid.
-  kExitIo = 5,           ///< An output could not be written.
-  kExitInterrupted = 130 ///< Ctrl-C (SIGINT) or SIGTERM: nothing partial is left behind.
+  kExitInternal = 1,      ///< A bug: an unexpected exception.
+  kExitUsage = 2,         ///< Bad command line: unknown option, bad value.
+  kExitBadInput = 3,      ///< The input file is missing, unreadable, malformed or unusable.
+  kExitBadConfig = 4,     ///< The configuration file or an option value is invalid.
+  kExitIo = 5,            ///< An output could not be written.
+  kExitInterrupted = 130  ///< Ctrl-C (SIGINT) or SIGTERM: nothing partial is left behind.
 };
 
 /// Base of every error surfcap reports as one line "surfcap: <message>" with an exit code.

@@ -1,13 +1,14 @@
 #include "pipeline/file_io.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <atomic>
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include "pipeline/errors.h"
 
@@ -44,7 +45,8 @@ void OnSignal(int) {
 
 std::string ReadWholeFile(const std::string& path) {
   struct stat st;
-  if (::stat(path.c_str(), &st) != 0) throw InputError(path, std::string("cannot open: ") + std::strerror(errno));
+  if (::stat(path.c_str(), &st) != 0)
+    throw InputError(path, std::string("cannot open: ") + std::strerror(errno));
   if (S_ISDIR(st.st_mode)) throw InputError(path, "is a directory, not a file");
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (!f) throw InputError(path, std::string("cannot open: ") + std::strerror(errno));
@@ -157,7 +159,8 @@ void WriteFd(int fd, const std::string& path, const std::string& tmp, const std:
 }  // namespace
 
 void OutputSet::Add(const std::string& path, const std::string& content) {
-  if (SameFile(path, input_)) throw IoError(path, "would overwrite the input file; choose another -o or --name");
+  if (SameFile(path, input_))
+    throw IoError(path, "would overwrite the input file; choose another -o or --name");
   if (paths_.empty()) EnsureDirectory(dir_);
   const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
   const int slot = Claim(tmp);

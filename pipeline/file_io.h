@@ -41,7 +41,7 @@ class OutputSet {
   OutputSet(const OutputSet&) = delete;
   OutputSet& operator=(const OutputSet&) = delete;
   void Add(const std::string& path, const std::string& content);  ///< Throws SurfcapError(kExitIo).
-  void Commit();                                                 ///< Throws SurfcapError(kExitIo).
+  void Commit();                                                  ///< Throws SurfcapError(kExitIo).
   const std::vector<std::string>& paths() const { return paths_; }
 
  private:

@@ -1,14 +1,15 @@
 #include "pipeline/glyphs.h"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <tuple>
 
 namespace surfcap {
 
-std::vector<int> EvenlySpacedSubset(const std::vector<Eigen::Vector3d>& positions, const std::vector<bool>& eligible,
-                                    double spacing, const Eigen::Vector3d& view) {
+std::vector<int> EvenlySpacedSubset(const std::vector<Eigen::Vector3d>& positions,
+                                    const std::vector<bool>& eligible, double spacing,
+                                    const Eigen::Vector3d& view) {
   const Eigen::Vector3d w = view.normalized();
   Eigen::Vector3d e1 = Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitX().dot(w) * w;
   if (e1.norm() < 1e-6) e1 = Eigen::Vector3d::UnitY() - Eigen::Vector3d::UnitY().dot(w) * w;
@@ -25,14 +26,16 @@ std::vector<int> EvenlySpacedSubset(const std::vector<Eigen::Vector3d>& position
     v1 = std::max(v1, positions[i].dot(e2));
   }
   if (u0 > u1) return {};
-  const long nu = std::max(1L, std::lround((u1 - u0) / spacing)), nv = std::max(1L, std::lround((v1 - v0) / spacing));
+  const long nu = std::max(1L, std::lround((u1 - u0) / spacing)),
+             nv = std::max(1L, std::lround((v1 - v0) / spacing));
   const double su = std::max((u1 - u0) / nu, 1e-300), sv = std::max((v1 - v0) / nv, 1e-300);
   // Per square: (distance to the square's centre, index).
   std::map<std::pair<long, long>, std::pair<double, int>> best;
   for (size_t i = 0; i < positions.size(); ++i) {
     if (!eligible[i]) continue;
     const double u = (positions[i].dot(e1) - u0) / su, v = (positions[i].dot(e2) - v0) / sv;
-    const std::pair<long, long> key(std::min(nu - 1, std::lround(std::floor(u))), std::min(nv - 1, std::lround(std::floor(v))));
+    const std::pair<long, long> key(std::min(nu - 1, std::lround(std::floor(u))),
+                                    std::min(nv - 1, std::lround(std::floor(v))));
     const double du = u - (key.first + 0.5), dv = v - (key.second + 0.5);
     const double d = du * du + dv * dv;
     auto it = best.find(key);
@@ -56,8 +59,9 @@ void AddVertex(PlyMesh& m, const Eigen::Vector3d& p, const Eigen::Vector3d& n, c
 
 }  // namespace
 
-void AddEllipseRibbon(PlyMesh& mesh, const Eigen::Vector3d& centre, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                      const Eigen::Vector3d& n, double width, double lift, const Rgba& colour) {
+void AddEllipseRibbon(PlyMesh& mesh, const Eigen::Vector3d& centre, const Eigen::Vector3d& a,
+                      const Eigen::Vector3d& b, const Eigen::Vector3d& n, double width, double lift,
+                      const Rgba& colour) {
   constexpr int kSegments = 48;
   const int first = static_cast<int>(mesh.positions.size());
   const Eigen::Vector3d c = centre + lift * n;
@@ -77,8 +81,8 @@ void AddEllipseRibbon(PlyMesh& mesh, const Eigen::Vector3d& centre, const Eigen:
   }
 }
 
-void AddSegmentRibbon(PlyMesh& mesh, const Eigen::Vector3d& from, const Eigen::Vector3d& to, const Eigen::Vector3d& n,
-                      double width, double lift, const Rgba& colour) {
+void AddSegmentRibbon(PlyMesh& mesh, const Eigen::Vector3d& from, const Eigen::Vector3d& to,
+                      const Eigen::Vector3d& n, double width, double lift, const Rgba& colour) {
   const Eigen::Vector3d dir = to - from;
   if (!(dir.norm() > 0)) return;
   const Eigen::Vector3d side = dir.cross(n).normalized() * (0.5 * width);

@@ -1,18 +1,19 @@
 #include "pipeline/input_validation.h"
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
-#include <sys/stat.h>
 #include <vector>
 
 #include "pipeline/errors.h"
-#include <limits>
 
 namespace surfcap {
 namespace {
@@ -63,9 +64,9 @@ bool LooksBinary(const std::string& data, size_t limit = 4096) {
 
 int PlyTypeSize(const std::string& t) {
   static const std::map<std::string, int> sizes = {
-      {"char", 1},  {"int8", 1},    {"uchar", 1},  {"uint8", 1},  {"short", 2},   {"int16", 2},
-      {"ushort", 2}, {"uint16", 2}, {"int", 4},    {"int32", 4},  {"uint", 4},    {"uint32", 4},
-      {"float", 4}, {"float32", 4}, {"double", 8}, {"float64", 8}};
+      {"char", 1},   {"int8", 1},    {"uchar", 1},  {"uint8", 1},  {"short", 2}, {"int16", 2},
+      {"ushort", 2}, {"uint16", 2},  {"int", 4},    {"int32", 4},  {"uint", 4},  {"uint32", 4},
+      {"float", 4},  {"float32", 4}, {"double", 8}, {"float64", 8}};
   auto it = sizes.find(t);
   return it == sizes.end() ? 0 : it->second;
 }
@@ -109,8 +110,8 @@ InputInfo ValidateStl(const std::string& path, const std::string& data) {
           char* end = nullptr;
           const double c = std::strtod(number.c_str(), &end);
           if (number.empty() || *end != '\0' || !std::isfinite(c)) {
-            throw InputError(path, "ASCII STL vertex " + std::to_string(vertices) + " has a bad or non-finite coordinate '" +
-                                       number.substr(0, 20) + "'");
+            throw InputError(path, "ASCII STL vertex " + std::to_string(vertices) +
+                                       " has a bad or non-finite coordinate '" + number.substr(0, 20) + "'");
           }
         }
       }
@@ -129,8 +130,8 @@ InputInfo ValidateStl(const std::string& path, const std::string& data) {
     std::uint32_t n;
     std::memcpy(&n, data.data() + 80, 4);
     throw InputError(path, "truncated or malformed binary STL: header declares " + std::to_string(n) +
-                               " triangles (" + std::to_string(84 + 50 * std::uint64_t(n)) + " bytes), file has " +
-                               std::to_string(data.size()) + " bytes");
+                               " triangles (" + std::to_string(84 + 50 * std::uint64_t(n)) +
+                               " bytes), file has " + std::to_string(data.size()) + " bytes");
   }
   throw InputError(path, "not an STL file (too short for binary, no 'solid' for ASCII)");
 }
@@ -140,7 +141,8 @@ InputInfo ValidatePly(const std::string& path, const std::string& data) {
     throw InputError(path, "not a PLY file (no 'ply' magic line)");
   }
   const size_t header_end = data.find("end_header");
-  if (header_end == std::string::npos || header_end > (1 << 20)) throw InputError(path, "PLY header has no end_header");
+  if (header_end == std::string::npos || header_end > (1 << 20))
+    throw InputError(path, "PLY header has no end_header");
   size_t body = data.find('\n', header_end);
   if (body == std::string::npos) throw InputError(path, "PLY header has no line break after end_header");
   ++body;
@@ -167,7 +169,8 @@ InputInfo ValidatePly(const std::string& path, const std::string& data) {
       Element e;
       std::string count;
       ls >> e.name >> count;
-      if (!ParseCount(count, e.count)) throw InputError(path, "PLY element '" + e.name + "' has a bad count '" + count + "'");
+      if (!ParseCount(count, e.count))
+        throw InputError(path, "PLY element '" + e.name + "' has a bad count '" + count + "'");
       elements.push_back(e);
     } else if (key == "property") {
       if (elements.empty()) throw InputError(path, "PLY property before any element");
@@ -212,7 +215,8 @@ InputInfo ValidatePly(const std::string& path, const std::string& data) {
       throw InputError(path, std::string("PLY vertex element has no '") + axis + "' property");
     }
   }
-  info.has_normals = std::find(vertex->properties.begin(), vertex->properties.end(), "nx") != vertex->properties.end();
+  info.has_normals =
+      std::find(vertex->properties.begin(), vertex->properties.end(), "nx") != vertex->properties.end();
   info.vertex_count = vertex->count;
   if (vertex->count == 0) throw InputError(path, "PLY has no vertices");
   const std::int64_t available = static_cast<std::int64_t>(data.size() - body);
@@ -221,8 +225,8 @@ InputInfo ValidatePly(const std::string& path, const std::string& data) {
     for (const Element& e : elements) records += e.count;
     const std::int64_t lines = CountLines(data, body);
     if (lines < records) {
-      throw InputError(path, "truncated ASCII PLY: header declares " + std::to_string(records) + " records, body has " +
-                                 std::to_string(lines) + " lines");
+      throw InputError(path, "truncated ASCII PLY: header declares " + std::to_string(records) +
+                                 " records, body has " + std::to_string(lines) + " lines");
     }
   } else {
     std::int64_t minimum = 0;
@@ -254,11 +258,13 @@ InputInfo ValidateObj(const std::string& path, const std::string& data) {
         const long long idx = std::atoll(corner.c_str());
         const long long resolved = idx < 0 ? v + idx + 1 : idx;
         if (idx == 0 || resolved < 1 || resolved > v) {
-          throw InputError(path, "OBJ line " + std::to_string(line_no) + ": face index " + corner.substr(0, 20) +
-                                     " outside the " + std::to_string(v) + " vertices defined so far");
+          throw InputError(path, "OBJ line " + std::to_string(line_no) + ": face index " +
+                                     corner.substr(0, 20) + " outside the " + std::to_string(v) +
+                                     " vertices defined so far");
         }
       }
-      if (corners < 3) throw InputError(path, "OBJ line " + std::to_string(line_no) + ": face with fewer than 3 corners");
+      if (corners < 3)
+        throw InputError(path, "OBJ line " + std::to_string(line_no) + ": face with fewer than 3 corners");
     }
   }
   if (v == 0) throw InputError(path, "OBJ has no vertices");
@@ -272,7 +278,8 @@ InputInfo ValidateObj(const std::string& path, const std::string& data) {
 }
 
 InputInfo ValidateOff(const std::string& path, const std::string& data) {
-  if (LooksBinary(data, data.size())) throw InputError(path, "OFF file contains binary data (binary OFF is not supported)");
+  if (LooksBinary(data, data.size()))
+    throw InputError(path, "OFF file contains binary data (binary OFF is not supported)");
   std::istringstream in(data);
   std::string magic;
   in >> magic;
@@ -280,19 +287,24 @@ InputInfo ValidateOff(const std::string& path, const std::string& data) {
   std::string sv, sf, se;
   in >> sv >> sf >> se;
   std::int64_t nv, nf, ne;
-  if (!ParseCount(sv, nv) || !ParseCount(sf, nf) || !ParseCount(se, ne)) throw InputError(path, "OFF header has bad counts");
+  if (!ParseCount(sv, nv) || !ParseCount(sf, nf) || !ParseCount(se, ne))
+    throw InputError(path, "OFF header has bad counts");
   if (nv == 0) throw InputError(path, "OFF has no vertices");
   double x;
   for (std::int64_t i = 0; i < 3 * nv; ++i) {
-    if (!(in >> x)) throw InputError(path, "truncated OFF: fewer than the " + std::to_string(nv) + " vertices declared");
+    if (!(in >> x))
+      throw InputError(path, "truncated OFF: fewer than the " + std::to_string(nv) + " vertices declared");
   }
   for (std::int64_t i = 0; i < nf; ++i) {
     long long k;
-    if (!(in >> k) || k < 3 || k > 1000) throw InputError(path, "truncated or malformed OFF face " + std::to_string(i));
+    if (!(in >> k) || k < 3 || k > 1000)
+      throw InputError(path, "truncated or malformed OFF face " + std::to_string(i));
     for (long long j = 0; j < k; ++j) {
       long long idx;
       if (!(in >> idx)) throw InputError(path, "truncated OFF face " + std::to_string(i));
-      if (idx < 0 || idx >= nv) throw InputError(path, "OFF face " + std::to_string(i) + " has vertex index " + std::to_string(idx) + " out of range");
+      if (idx < 0 || idx >= nv)
+        throw InputError(path, "OFF face " + std::to_string(i) + " has vertex index " + std::to_string(idx) +
+                                   " out of range");
     }
     in.ignore(std::numeric_limits<std::streamsize>::max(), '\n');  // optional colour
   }
@@ -332,29 +344,35 @@ InputInfo ValidatePcd(const std::string& path, const std::string& data) {
   }
   const auto& names = fields["FIELDS"];
   for (const char* axis : {"x", "y", "z"}) {
-    if (std::find(names.begin(), names.end(), axis) == names.end()) throw InputError(path, std::string("PCD has no '") + axis + "' field");
+    if (std::find(names.begin(), names.end(), axis) == names.end())
+      throw InputError(path, std::string("PCD has no '") + axis + "' field");
   }
   if (fields["SIZE"].size() != names.size() || fields["TYPE"].size() != names.size() ||
       (!fields["COUNT"].empty() && fields["COUNT"].size() != names.size())) {
     throw InputError(path, "PCD header's FIELDS, SIZE, TYPE and COUNT lines disagree in length");
   }
   std::int64_t points;
-  if (!ParseCount(fields["POINTS"][0], points) || points == 0) throw InputError(path, "PCD has no points or a bad POINTS count");
+  if (!ParseCount(fields["POINTS"][0], points) || points == 0)
+    throw InputError(path, "PCD has no points or a bad POINTS count");
   std::int64_t row = 0;
   for (size_t i = 0; i < names.size(); ++i) {
     std::int64_t s, c = 1;
-    if (!ParseCount(fields["SIZE"][i], s) || (s != 1 && s != 2 && s != 4 && s != 8)) throw InputError(path, "PCD has a bad SIZE");
-    if (!fields["COUNT"].empty() && (!ParseCount(fields["COUNT"][i], c) || c == 0)) throw InputError(path, "PCD has a bad COUNT");
+    if (!ParseCount(fields["SIZE"][i], s) || (s != 1 && s != 2 && s != 4 && s != 8))
+      throw InputError(path, "PCD has a bad SIZE");
+    if (!fields["COUNT"].empty() && (!ParseCount(fields["COUNT"][i], c) || c == 0))
+      throw InputError(path, "PCD has a bad COUNT");
     row += s * c;
   }
   const std::string mode = fields["DATA"].empty() ? "" : fields["DATA"][0];
   const std::int64_t available = static_cast<std::int64_t>(data.size()) - static_cast<std::int64_t>(consumed);
   if (mode == "ascii") {
-    if (CountLines(data, consumed) < points) throw InputError(path, "truncated ASCII PCD: fewer lines than POINTS " + std::to_string(points));
+    if (CountLines(data, consumed) < points)
+      throw InputError(path, "truncated ASCII PCD: fewer lines than POINTS " + std::to_string(points));
   } else if (mode == "binary") {
     if (available < points * row) {
-      throw InputError(path, "truncated binary PCD: " + std::to_string(points) + " points need " + std::to_string(points * row) +
-                                 " bytes, file has " + std::to_string(available));
+      throw InputError(path, "truncated binary PCD: " + std::to_string(points) + " points need " +
+                                 std::to_string(points * row) + " bytes, file has " +
+                                 std::to_string(available));
     }
   } else if (mode == "binary_compressed") {
     if (available < 8) throw InputError(path, "truncated compressed PCD");
@@ -378,13 +396,20 @@ InputInfo ValidatePcd(const std::string& path, const std::string& data) {
 
 const char* InputFormatName(InputFormat f) {
   switch (f) {
-    case InputFormat::kStlBinary: return "binary STL";
-    case InputFormat::kStlAscii: return "ASCII STL";
-    case InputFormat::kPly: return "PLY";
-    case InputFormat::kObj: return "OBJ";
-    case InputFormat::kOff: return "OFF";
-    case InputFormat::kPcd: return "PCD";
-    case InputFormat::kXyz: return "XYZ";
+    case InputFormat::kStlBinary:
+      return "binary STL";
+    case InputFormat::kStlAscii:
+      return "ASCII STL";
+    case InputFormat::kPly:
+      return "PLY";
+    case InputFormat::kObj:
+      return "OBJ";
+    case InputFormat::kOff:
+      return "OFF";
+    case InputFormat::kPcd:
+      return "PCD";
+    case InputFormat::kXyz:
+      return "XYZ";
   }
   return "unknown";
 }
@@ -392,7 +417,8 @@ const char* InputFormatName(InputFormat f) {
 InputInfo ValidateInput(const std::string& path, const std::string& data) {
   const std::string ext = Extension(path);
   static const char* kKnown = "stl, ply, obj, off, pcd, xyz";
-  if (ext != "stl" && ext != "ply" && ext != "obj" && ext != "off" && ext != "pcd" && ext != "xyz" && ext != "txt") {
+  if (ext != "stl" && ext != "ply" && ext != "obj" && ext != "off" && ext != "pcd" && ext != "xyz" &&
+      ext != "txt") {
     throw InputError(path, "unknown extension '" + ext + "' (supported: " + kKnown + ")");
   }
   if (data.empty()) throw InputError(path, "file is empty");

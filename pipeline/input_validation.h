@@ -16,12 +16,12 @@ struct InputInfo {
   bool has_faces = false;          ///< A mesh (assimp) or a point cloud (PCL / XYZ reader).
   std::int64_t vertex_count = -1;  ///< Declared count where the header gives one, else -1.
   std::int64_t face_count = -1;
-  bool has_normals = false;        ///< Clouds: normal_x/nx fields present.
+  bool has_normals = false;  ///< Clouds: normal_x/nx fields present.
 };
 
-/// Validates the contents `data` of the file `path` and tells how to load it. Throws SurfcapError(kExitBadInput) naming the file and
-/// the problem: missing, empty, unknown extension, truncated, malformed header, counts the file is
-/// too short to hold.
+/// Validates the contents `data` of the file `path` and tells how to load it. Throws
+/// SurfcapError(kExitBadInput) naming the file and the problem: missing, empty, unknown extension, truncated,
+/// malformed header, counts the file is too short to hold.
 InputInfo ValidateInput(const std::string& path, const std::string& data);
 
 }  // namespace surfcap

@@ -49,7 +49,8 @@ void WriteAll(int fd, const void* data, size_t n) {
 // Wire format: 'S', then #V, #F, #N as int64, then the doubles and ints; or 'E' and a message.
 void Send(int fd, const SurfaceSamples& s) {
   const std::int64_t counts[3] = {static_cast<std::int64_t>(s.positions_m.size()),
-                                  static_cast<std::int64_t>(s.faces.size()), static_cast<std::int64_t>(s.normals.size())};
+                                  static_cast<std::int64_t>(s.faces.size()),
+                                  static_cast<std::int64_t>(s.normals.size())};
   WriteAll(fd, "S", 1);
   WriteAll(fd, counts, sizeof counts);
   for (const Eigen::Vector3d& p : s.positions_m) WriteAll(fd, p.data(), 3 * sizeof(double));
@@ -122,9 +123,10 @@ SurfaceSamples ParseIsolated(const std::string& path, size_t input_bytes, const 
   }
   if (WIFSIGNALED(status)) {
     const int sig = WTERMSIG(status);
-    if (sig == SIGALRM) throw InputError(path, parser + " did not finish within " + std::to_string(seconds) + " s");
-    throw InputError(path, "malformed file: " + parser + " crashed on it (signal " + std::to_string(sig) + ", " +
-                               strsignal(sig) + ")");
+    if (sig == SIGALRM)
+      throw InputError(path, parser + " did not finish within " + std::to_string(seconds) + " s");
+    throw InputError(path, "malformed file: " + parser + " crashed on it (signal " + std::to_string(sig) +
+                               ", " + strsignal(sig) + ")");
   }
   if (WIFEXITED(status) && WEXITSTATUS(status) == 4) {
     throw InputError(path, parser + " needed more than " + std::to_string(extra_mb) + " MB for this file");
@@ -135,7 +137,8 @@ SurfaceSamples ParseIsolated(const std::string& path, size_t input_bytes, const 
   if (reply[0] == 'E') throw SurfcapError(kExitBadInput, reply.substr(1));
   if (reply[0] == 'X') throw InputError(path, parser + " failed: " + reply.substr(1));
   std::int64_t counts[3];
-  if (reply.size() < 1 + sizeof counts) throw SurfcapError(kExitInternal, path + ": truncated reply from the parser");
+  if (reply.size() < 1 + sizeof counts)
+    throw SurfcapError(kExitInternal, path + ": truncated reply from the parser");
   std::memcpy(counts, reply.data() + 1, sizeof counts);
   const size_t expected = 1 + sizeof counts + counts[0] * 24 + counts[1] * 12 + counts[2] * 24;
   if (counts[0] < 0 || counts[1] < 0 || counts[2] < 0 || reply.size() != expected) {

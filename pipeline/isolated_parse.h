@@ -10,15 +10,16 @@
 namespace surfcap {
 
 struct IsolationLimits {
-  double seconds = 0;       ///< 0: 30 s + 2 s per MB of input.
-  long megabytes = 0;       ///< Extra address space for the parser; 0: 1024 MB + 64 x the input's size.
+  double seconds = 0;  ///< 0: 30 s + 2 s per MB of input.
+  long megabytes = 0;  ///< Extra address space for the parser; 0: 1024 MB + 64 x the input's size.
 };
 
 /// Calls `parse` in a forked child and returns its result. A SurfcapError thrown by `parse` comes
 /// back as itself; a crash, a time-out or running out of the memory limit throws
 /// SurfcapError(kExitBadInput) "<path>: ..." naming what happened and `parser`.
 SurfaceSamples ParseIsolated(const std::string& path, size_t input_bytes, const std::string& parser,
-                             const std::function<SurfaceSamples()>& parse, const IsolationLimits& limits = {});
+                             const std::function<SurfaceSamples()>& parse,
+                             const IsolationLimits& limits = {});
 
 /// False in AddressSanitizer builds, where an address-space limit cannot be used.
 bool ParserMemoryLimitEnforced();

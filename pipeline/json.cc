@@ -94,8 +94,8 @@ class Parser {
     } else if (c == '-' || std::isdigit(static_cast<unsigned char>(c))) {
       v.type = JsonValue::Type::kNumber;
       size_t j = i_ + (c == '-');
-      while (j < s_.size() && (std::isdigit(static_cast<unsigned char>(s_[j])) || s_[j] == '.' || s_[j] == 'e' ||
-                               s_[j] == 'E' || s_[j] == '+' || s_[j] == '-')) {
+      while (j < s_.size() && (std::isdigit(static_cast<unsigned char>(s_[j])) || s_[j] == '.' ||
+                               s_[j] == 'e' || s_[j] == 'E' || s_[j] == '+' || s_[j] == '-')) {
         ++j;
       }
       const auto r = std::from_chars(s_.data() + i_, s_.data() + j, v.number);
@@ -116,14 +116,30 @@ class Parser {
         if (i_ >= s_.size()) Fail("unterminated string");
         const char e = s_[i_++];
         switch (e) {
-          case '"': out += '"'; break;
-          case '\\': out += '\\'; break;
-          case '/': out += '/'; break;
-          case 'n': out += '\n'; break;
-          case 't': out += '\t'; break;
-          case 'r': out += '\r'; break;
-          case 'b': out += '\b'; break;
-          case 'f': out += '\f'; break;
+          case '"':
+            out += '"';
+            break;
+          case '\\':
+            out += '\\';
+            break;
+          case '/':
+            out += '/';
+            break;
+          case 'n':
+            out += '\n';
+            break;
+          case 't':
+            out += '\t';
+            break;
+          case 'r':
+            out += '\r';
+            break;
+          case 'b':
+            out += '\b';
+            break;
+          case 'f':
+            out += '\f';
+            break;
           case 'u': {
             if (i_ + 4 > s_.size()) Fail("bad \\u escape");
             unsigned code = 0;
@@ -142,7 +158,8 @@ class Parser {
             }
             break;
           }
-          default: Fail("bad escape in a string");
+          default:
+            Fail("bad escape in a string");
         }
       } else {
         out += c;
@@ -167,12 +184,18 @@ JsonValue ParseJson(const std::string& text) {
 
 const char* JsonTypeName(JsonValue::Type t) {
   switch (t) {
-    case JsonValue::Type::kNull: return "null";
-    case JsonValue::Type::kBool: return "a boolean";
-    case JsonValue::Type::kNumber: return "a number";
-    case JsonValue::Type::kString: return "a string";
-    case JsonValue::Type::kArray: return "an array";
-    case JsonValue::Type::kObject: return "an object";
+    case JsonValue::Type::kNull:
+      return "null";
+    case JsonValue::Type::kBool:
+      return "a boolean";
+    case JsonValue::Type::kNumber:
+      return "a number";
+    case JsonValue::Type::kString:
+      return "a string";
+    case JsonValue::Type::kArray:
+      return "an array";
+    case JsonValue::Type::kObject:
+      return "an object";
   }
   return "?";
 }

@@ -1,7 +1,8 @@
 // The only translation unit that includes assimp.
-#include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+
+#include <assimp/Importer.hpp>
 
 #include "pipeline/errors.h"
 #include "pipeline/load_surface.h"
@@ -12,14 +13,21 @@ SurfaceSamples LoadMeshWithAssimp(const std::string& path, const std::string& da
   Assimp::Importer importer;
   // STL is a triangle soup: JoinIdenticalVertices welds it only together with DropNormals (DESIGN.md).
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-  const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_DropNormals |
-                         aiProcess_SortByPType;
+  const unsigned flags =
+      aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_DropNormals | aiProcess_SortByPType;
   const char* hint = "stl";
   switch (info.format) {
-    case InputFormat::kPly: hint = "ply"; break;
-    case InputFormat::kObj: hint = "obj"; break;
-    case InputFormat::kOff: hint = "off"; break;
-    default: break;
+    case InputFormat::kPly:
+      hint = "ply";
+      break;
+    case InputFormat::kObj:
+      hint = "obj";
+      break;
+    case InputFormat::kOff:
+      hint = "off";
+      break;
+    default:
+      break;
   }
   const aiScene* scene = importer.ReadFileFromMemory(data.data(), data.size(), flags, hint);
   if (!scene || !scene->mRootNode) {
@@ -39,7 +47,8 @@ SurfaceSamples LoadMeshWithAssimp(const std::string& path, const std::string& da
       bool ok = true;
       for (int c = 0; c < 3; ++c) ok = ok && face.mIndices[c] < mesh->mNumVertices;
       if (!ok) throw InputError(path, "a face refers to a vertex that does not exist");
-      s.faces.push_back({offset + static_cast<int>(face.mIndices[0]), offset + static_cast<int>(face.mIndices[1]),
+      s.faces.push_back({offset + static_cast<int>(face.mIndices[0]),
+                         offset + static_cast<int>(face.mIndices[1]),
                          offset + static_cast<int>(face.mIndices[2])});
     }
   }

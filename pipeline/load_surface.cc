@@ -20,18 +20,24 @@ LengthUnit ParseLengthUnit(const std::string& s) {
 
 const char* LengthUnitName(LengthUnit u) {
   switch (u) {
-    case LengthUnit::kMillimetre: return "mm";
-    case LengthUnit::kMetre: return "m";
-    case LengthUnit::kInch: return "in";
+    case LengthUnit::kMillimetre:
+      return "mm";
+    case LengthUnit::kMetre:
+      return "m";
+    case LengthUnit::kInch:
+      return "in";
   }
   return "?";
 }
 
 double MetresPerUnit(LengthUnit u) {
   switch (u) {
-    case LengthUnit::kMillimetre: return 1e-3;
-    case LengthUnit::kMetre: return 1.0;
-    case LengthUnit::kInch: return 0.0254;
+    case LengthUnit::kMillimetre:
+      return 1e-3;
+    case LengthUnit::kMetre:
+      return 1.0;
+    case LengthUnit::kInch:
+      return 0.0254;
   }
   return 1.0;
 }
@@ -65,7 +71,7 @@ SurfaceSamples ParseXyz(const std::string& path, const std::string& data) {
       }
       const char* first = line.data() + i;
       const auto [ptr, ec] = std::from_chars(first, line.data() + line.size(), v[n]);
-      if (ec != std::errc() ) {
+      if (ec != std::errc()) {
         // from_chars rejects "nan"/"inf" spellings with a sign or case it does not know; treat as bad.
         bad = true;
         break;
@@ -75,7 +81,8 @@ SurfaceSamples ParseXyz(const std::string& path, const std::string& data) {
     }
     if (n == 0 && !bad) continue;
     if (bad || (n != 3 && n != 6)) {
-      throw InputError(path, "line " + std::to_string(line_no) + ": expected 3 or 6 numbers (x y z [nx ny nz])");
+      throw InputError(path,
+                       "line " + std::to_string(line_no) + ": expected 3 or 6 numbers (x y z [nx ny nz])");
     }
     if (!normals_known) {
       normals_known = true;
@@ -129,7 +136,8 @@ LoadedSurface LoadSurface(const std::string& path, LengthUnit unit) {
   if (out.info.format == InputFormat::kXyz) {
     out.samples = ParseXyz(path, data);
   } else if (out.info.has_faces) {
-    out.samples = ParseIsolated(path, data.size(), "assimp", [&] { return LoadMeshWithAssimp(path, data, out.info); });
+    out.samples =
+        ParseIsolated(path, data.size(), "assimp", [&] { return LoadMeshWithAssimp(path, data, out.info); });
   } else {
     out.samples = ParseIsolated(path, data.size(), "PCL", [&] { return LoadCloudWithPcl(path, out.info); });
   }
@@ -163,10 +171,12 @@ LoadedSurface LoadSurface(const std::string& path, LengthUnit unit) {
     out.warnings.push_back("the part is only " + std::to_string(size_m / scale) + " " + LengthUnitName(unit) +
                            " across: is the file in metres? (--unit m)");
   } else if (size_m > 20) {
-    out.warnings.push_back("the part is " + std::to_string(size_m) + " m across: is the file in mm? (--unit mm)");
+    out.warnings.push_back("the part is " + std::to_string(size_m) +
+                           " m across: is the file in mm? (--unit mm)");
   }
   if (out.dropped_faces > 0) {
-    out.warnings.push_back(std::to_string(out.dropped_faces) + " degenerate faces (repeated corners) were dropped");
+    out.warnings.push_back(std::to_string(out.dropped_faces) +
+                           " degenerate faces (repeated corners) were dropped");
   }
   return out;
 }

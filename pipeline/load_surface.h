@@ -20,10 +20,10 @@ const char* LengthUnitName(LengthUnit u);
 double MetresPerUnit(LengthUnit u);
 
 struct LoadedSurface {
-  SurfaceSamples samples;              ///< In metres, part frame. Meshes are welded.
+  SurfaceSamples samples;  ///< In metres, part frame. Meshes are welded.
   InputInfo info;
-  std::vector<std::string> warnings;   ///< Plausibility warnings (size, duplicates, dropped faces).
-  int dropped_faces = 0;               ///< Degenerate faces removed by the weld (repeated corners).
+  std::vector<std::string> warnings;  ///< Plausibility warnings (size, duplicates, dropped faces).
+  int dropped_faces = 0;              ///< Degenerate faces removed by the weld (repeated corners).
 };
 
 /// Throws SurfcapError(kExitBadInput) with "<path>: <problem>" for any file it cannot use: missing,

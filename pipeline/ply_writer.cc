@@ -23,7 +23,8 @@ std::string EncodePly(const PlyMesh& m) {
     throw std::invalid_argument("EncodePly: per-vertex arrays differ in size");
   }
   for (const auto& e : m.extra) {
-    if (e.second.size() != n) throw std::invalid_argument("EncodePly: extra property '" + e.first + "' has the wrong size");
+    if (e.second.size() != n)
+      throw std::invalid_argument("EncodePly: extra property '" + e.first + "' has the wrong size");
   }
   std::string out = "ply\nformat binary_little_endian 1.0\n";
   for (const std::string& c : m.comments) out += "comment " + c + "\n";
@@ -47,7 +48,8 @@ std::string EncodePly(const PlyMesh& m) {
   for (const auto& f : m.faces) {
     Put(out, static_cast<unsigned char>(3));
     for (int k = 0; k < 3; ++k) {
-      if (f[k] < 0 || static_cast<size_t>(f[k]) >= n) throw std::invalid_argument("EncodePly: face index out of range");
+      if (f[k] < 0 || static_cast<size_t>(f[k]) >= n)
+        throw std::invalid_argument("EncodePly: face index out of range");
       Put(out, static_cast<int>(f[k]));
     }
   }

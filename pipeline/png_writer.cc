@@ -1,8 +1,9 @@
 #include "pipeline/png_writer.h"
 
+#include <zlib.h>
+
 #include <array>
 #include <stdexcept>
-#include <zlib.h>
 
 namespace surfcap {
 namespace {
@@ -18,7 +19,8 @@ std::uint32_t Crc32(const std::string& data, size_t from) {
     return t;
   }();
   std::uint32_t c = 0xFFFFFFFFu;
-  for (size_t i = from; i < data.size(); ++i) c = table[(c ^ static_cast<std::uint8_t>(data[i])) & 0xFF] ^ (c >> 8);
+  for (size_t i = from; i < data.size(); ++i)
+    c = table[(c ^ static_cast<std::uint8_t>(data[i])) & 0xFF] ^ (c >> 8);
   return c ^ 0xFFFFFFFFu;
 }
 
@@ -56,7 +58,8 @@ std::string EncodePng(int width, int height, const std::vector<std::uint8_t>& rg
   }
   uLongf size = compressBound(raw.size());
   std::string z(size, '\0');
-  if (compress2(reinterpret_cast<Bytef*>(&z[0]), &size, reinterpret_cast<const Bytef*>(raw.data()), raw.size(), 6) != Z_OK) {
+  if (compress2(reinterpret_cast<Bytef*>(&z[0]), &size, reinterpret_cast<const Bytef*>(raw.data()),
+                raw.size(), 6) != Z_OK) {
     throw std::runtime_error("EncodePng: zlib failed");
   }
   z.resize(size);

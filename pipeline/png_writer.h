@@ -9,6 +9,7 @@ namespace surfcap {
 
 /// `rgb` holds width * height * 3 bytes, row by row from the top. `text` goes into a tEXt chunk
 /// ("Description").
-std::string EncodePng(int width, int height, const std::vector<std::uint8_t>& rgb, const std::string& text = "");
+std::string EncodePng(int width, int height, const std::vector<std::uint8_t>& rgb,
+                      const std::string& text = "");
 
 }  // namespace surfcap

@@ -1,10 +1,11 @@
 // Progress on stderr for long runs: "surfcap: fitting  42%" on one line, redrawn at most 100 times.
 #pragma once
 
+#include <unistd.h>
+
 #include <chrono>
 #include <cstdio>
 #include <string>
-#include <unistd.h>
 
 namespace surfcap {
 
@@ -16,10 +17,10 @@ class Progress {
     if (quiet_ || total <= 0) return;
     int percent = static_cast<int>(100.0 * done / total);
     if (!tty_) percent -= percent % 25;  // a log file gets a line every 25%
-    if (percent <= last_) return;  // workers finish out of order: never go back
+    if (percent <= last_) return;        // workers finish out of order: never go back
     last_ = percent;
-    std::fprintf(stderr, tty_ ? "\rsurfcap: %-12s %3d%% (%ld/%ld)" : "surfcap: %-12s %3d%% (%ld/%ld)\n", stage_.c_str(),
-                 percent, done, total);
+    std::fprintf(stderr, tty_ ? "\rsurfcap: %-12s %3d%% (%ld/%ld)" : "surfcap: %-12s %3d%% (%ld/%ld)\n",
+                 stage_.c_str(), percent, done, total);
     std::fflush(stderr);
   }
   void Done() {

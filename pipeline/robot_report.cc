@@ -83,7 +83,8 @@ std::string RobotReport(const RobotQuery& query, bool json) {
 
   std::string out;
   if (json) {
-    out = "{\"model\": " + JsonString(robot.name) + ", \"tcp_in_flange_m\": " + JsonMatrix(robot.flange_from_tcp.translation().transpose()) +
+    out = "{\"model\": " + JsonString(robot.name) +
+          ", \"tcp_in_flange_m\": " + JsonMatrix(robot.flange_from_tcp.translation().transpose()) +
           ",\n \"tcp\": " + JsonMatrix(pose.matrix());
     if (have_q) {
       out += ",\n \"q\": " + JsonMatrix(q.transpose()) + ",\n \"jacobian\": " + JsonMatrix(J) +
@@ -91,26 +92,30 @@ std::string RobotReport(const RobotQuery& query, bool json) {
     }
     out += ",\n \"solutions\": [";
     for (size_t i = 0; i < solutions.size(); ++i) {
-      out += std::string(i ? ",\n   " : "\n   ") + "{\"branch\": " + JsonString(BranchName(solutions[i].branch)) +
-             ", \"q\": " + JsonMatrix(solutions[i].q.transpose()) + ", \"status\": " +
-             JsonString(IkStatusName(solutions[i].status)) + ", \"position_error_m\": " +
-             JsonNumber(solutions[i].position_error_m) + "}";
+      out += std::string(i ? ",\n   " : "\n   ") +
+             "{\"branch\": " + JsonString(BranchName(solutions[i].branch)) +
+             ", \"q\": " + JsonMatrix(solutions[i].q.transpose()) +
+             ", \"status\": " + JsonString(IkStatusName(solutions[i].status)) +
+             ", \"position_error_m\": " + JsonNumber(solutions[i].position_error_m) + "}";
     }
     out += "]";
     if (point) {
-      out += ",\n \"surface_point\": {\"status\": " + JsonString(PointStatusName(kin.status)) + ", \"branch\": " +
-             (kin.branch >= 0 ? JsonString(BranchName(kin.branch)) : std::string("null")) + ", \"sigma_min_J\": " +
-             JsonNumber(kin.sigma_min_J);
+      out += ",\n \"surface_point\": {\"status\": " + JsonString(PointStatusName(kin.status)) +
+             ", \"branch\": " + (kin.branch >= 0 ? JsonString(BranchName(kin.branch)) : std::string("null")) +
+             ", \"sigma_min_J\": " + JsonNumber(kin.sigma_min_J);
       if (kin.status == PointStatus::kOk) {
         const Capability& c = kin.capability;
-        out += ",\n   \"jc\": " + JsonMatrix(kin.JC) + ",\n   \"ellipse\": {\"sigma1\": " + JsonNumber(kin.ellipse.sigma1) +
-               ", \"sigma2\": " + JsonNumber(kin.ellipse.sigma2) + ", \"minor_m_s\": " + JsonNumber(kin.ellipse.minor_m_s()) +
-               ", \"major_m_s\": " + JsonNumber(kin.ellipse.major_m_s()) + ", \"minor_axis\": " +
-               JsonMatrix(kin.ellipse.minor_axis.transpose()) + ", \"major_axis\": " +
-               JsonMatrix(kin.ellipse.major_axis.transpose()) + "},\n   \"capability\": {\"capability_m_s\": " +
-               JsonNumber(c.capability_m_s) + ", \"feed_min_m_s\": " + JsonNumber(c.feed_min_m_s) +
-               ", \"feed_max_m_s\": " + JsonNumber(c.feed_max_m_s) + ", \"feed_max_direction\": " +
-               JsonMatrix(c.feed_max_direction.transpose()) + "}";
+        out += ",\n   \"jc\": " + JsonMatrix(kin.JC) +
+               ",\n   \"ellipse\": {\"sigma1\": " + JsonNumber(kin.ellipse.sigma1) +
+               ", \"sigma2\": " + JsonNumber(kin.ellipse.sigma2) +
+               ", \"minor_m_s\": " + JsonNumber(kin.ellipse.minor_m_s()) +
+               ", \"major_m_s\": " + JsonNumber(kin.ellipse.major_m_s()) +
+               ", \"minor_axis\": " + JsonMatrix(kin.ellipse.minor_axis.transpose()) +
+               ", \"major_axis\": " + JsonMatrix(kin.ellipse.major_axis.transpose()) +
+               "},\n   \"capability\": {\"capability_m_s\": " + JsonNumber(c.capability_m_s) +
+               ", \"feed_min_m_s\": " + JsonNumber(c.feed_min_m_s) +
+               ", \"feed_max_m_s\": " + JsonNumber(c.feed_max_m_s) +
+               ", \"feed_max_direction\": " + JsonMatrix(c.feed_max_direction.transpose()) + "}";
       }
       out += "}";
     }
@@ -119,7 +124,8 @@ std::string RobotReport(const RobotQuery& query, bool json) {
   }
   std::ostringstream t;
   t.precision(9);
-  t << "robot " << robot.name << ", TCP " << robot.flange_from_tcp.translation().transpose() << " m from the flange\n";
+  t << "robot " << robot.name << ", TCP " << robot.flange_from_tcp.translation().transpose()
+    << " m from the flange\n";
   t << "base_from_tcp (m):\n" << TextMatrix(pose.matrix(), "  ");
   if (have_q) {
     t << "q (rad): " << q.transpose() << "\n";
@@ -132,16 +138,18 @@ std::string RobotReport(const RobotQuery& query, bool json) {
   }
   if (point) {
     t << "surface point: " << PointStatusName(kin.status);
-    if (kin.branch >= 0) t << " on branch " << BranchName(kin.branch) << ", sigma_min(J) = " << kin.sigma_min_J;
+    if (kin.branch >= 0)
+      t << " on branch " << BranchName(kin.branch) << ", sigma_min(J) = " << kin.sigma_min_J;
     t << "\n";
     if (kin.status == PointStatus::kOk) {
       t << "J_C# (rad/m, rows joints, columns base x y z):\n" << TextMatrix(kin.JC, "  ");
-      t << "ellipse semi-axes: minor " << kin.ellipse.minor_m_s() << " along [" << kin.ellipse.minor_axis.transpose()
-        << "], major " << kin.ellipse.major_m_s() << " along [" << kin.ellipse.major_axis.transpose()
-        << "] (m/s per rad/s)\n";
-      t << "velocity capability " << kin.capability.capability_m_s << " m/s per rad/s; feed under joint limits: min "
-        << kin.capability.feed_min_m_s << " m/s, max " << kin.capability.feed_max_m_s << " m/s along ["
-        << kin.capability.feed_max_direction.transpose() << "]\n";
+      t << "ellipse semi-axes: minor " << kin.ellipse.minor_m_s() << " along ["
+        << kin.ellipse.minor_axis.transpose() << "], major " << kin.ellipse.major_m_s() << " along ["
+        << kin.ellipse.major_axis.transpose() << "] (m/s per rad/s)\n";
+      t << "velocity capability " << kin.capability.capability_m_s
+        << " m/s per rad/s; feed under joint limits: min " << kin.capability.feed_min_m_s << " m/s, max "
+        << kin.capability.feed_max_m_s << " m/s along [" << kin.capability.feed_max_direction.transpose()
+        << "]\n";
     }
   }
   return t.str();

@@ -12,7 +12,7 @@ namespace surfcap {
 
 struct RobotQuery {
   RobotModel robot;
-  std::optional<Joints> joints;                 ///< Either joints...
+  std::optional<Joints> joints;                    ///< Either joints...
   std::optional<Eigen::Isometry3d> base_from_tcp;  ///< ...or a TCP pose.
   /// A surface point: position, outward normal, k1, k2 (1/m), d1 (base axes). The tool pose is then
   /// the one at that point (z = -n), and J_C#, the ellipse and the capability figures are reported.

@@ -12,7 +12,8 @@ std::string EncodeBinaryStl(const SurfaceSamples& mesh, double metres_per_unit, 
   out.append(reinterpret_cast<const char*>(&n), 4);
   auto put = [&out](float v) { out.append(reinterpret_cast<const char*>(&v), 4); };
   for (const auto& f : mesh.faces) {
-    const Eigen::Vector3d a = mesh.positions_m[f[0]] / metres_per_unit, b = mesh.positions_m[f[1]] / metres_per_unit,
+    const Eigen::Vector3d a = mesh.positions_m[f[0]] / metres_per_unit,
+                          b = mesh.positions_m[f[1]] / metres_per_unit,
                           c = mesh.positions_m[f[2]] / metres_per_unit;
     Eigen::Vector3d normal = (b - a).cross(c - a);
     if (normal.norm() > 0) normal.normalize();

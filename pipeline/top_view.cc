@@ -36,8 +36,11 @@ struct Image {
   int w, h;
   std::vector<std::uint8_t> rgb;
   std::vector<float> depth;
-  Image(int w_, int h_) : w(w_), h(h_), rgb(static_cast<size_t>(w_) * h_ * 3, 255),
-                          depth(static_cast<size_t>(w_) * h_, -std::numeric_limits<float>::infinity()) {}
+  Image(int w_, int h_)
+      : w(w_),
+        h(h_),
+        rgb(static_cast<size_t>(w_) * h_ * 3, 255),
+        depth(static_cast<size_t>(w_) * h_, -std::numeric_limits<float>::infinity()) {}
   void Set(int x, int y, const std::array<double, 3>& c) {
     if (x < 0 || y < 0 || x >= w || y >= h) return;
     for (int k = 0; k < 3; ++k) {
@@ -68,7 +71,8 @@ struct Projector {
   int margin = 20, size = 900;
   Eigen::Vector3d Project(const Eigen::Vector3f& p) const {
     const Eigen::Vector3d q = p.cast<double>();
-    return {margin + (q.dot(e1) - u0) * scale, margin + size - (q.dot(e2) - v0) * scale, q.dot(towards_viewer)};
+    return {margin + (q.dot(e1) - u0) * scale, margin + size - (q.dot(e2) - v0) * scale,
+            q.dot(towards_viewer)};
   }
 };
 
@@ -91,9 +95,10 @@ void FillTriangle(Image& img, const Eigen::Vector3d& a, const Eigen::Vector3d& b
       float& d = img.depth[static_cast<size_t>(y) * img.w + x];
       if (z < d) continue;
       d = z;
-      img.Set(x, y, {w0 * colour[0][0] + w1 * colour[1][0] + w2 * colour[2][0],
-                     w0 * colour[0][1] + w1 * colour[1][1] + w2 * colour[2][1],
-                     w0 * colour[0][2] + w1 * colour[1][2] + w2 * colour[2][2]});
+      img.Set(x, y,
+              {w0 * colour[0][0] + w1 * colour[1][0] + w2 * colour[2][0],
+               w0 * colour[0][1] + w1 * colour[1][1] + w2 * colour[2][1],
+               w0 * colour[0][2] + w1 * colour[1][2] + w2 * colour[2][2]});
     }
   }
 }
@@ -103,13 +108,15 @@ void Draw(Image& img, const Projector& pr, const PlyMesh& m, bool shade) {
   std::vector<std::array<double, 3>> c(m.positions.size());
   for (size_t i = 0; i < m.positions.size(); ++i) {
     p[i] = pr.Project(m.positions[i]);
-    const double light = shade ? 0.55 + 0.45 * std::abs(m.normals[i].cast<double>().dot(pr.towards_viewer)) : 1.0;
+    const double light =
+        shade ? 0.55 + 0.45 * std::abs(m.normals[i].cast<double>().dot(pr.towards_viewer)) : 1.0;
     for (int k = 0; k < 3; ++k) c[i][k] = m.colours[i][k] * light;
   }
   if (m.faces.empty()) {
     for (size_t i = 0; i < p.size(); ++i) {
       for (int dy = -1; dy <= 1; ++dy) {
-        for (int dx = -1; dx <= 1; ++dx) img.Set(static_cast<int>(p[i].x()) + dx, static_cast<int>(p[i].y()) + dy, c[i]);
+        for (int dx = -1; dx <= 1; ++dx)
+          img.Set(static_cast<int>(p[i].x()) + dx, static_cast<int>(p[i].y()) + dy, c[i]);
       }
     }
     return;

@@ -11,11 +11,11 @@
 namespace surfcap {
 
 struct TopViewOptions {
-  int size_px = 900;                             ///< Image width of the map area.
+  int size_px = 900;                                           ///< Image width of the map area.
   Eigen::Vector3d view_direction = -Eigen::Vector3d::UnitZ();  ///< Looking along this (part frame).
-  ColourMap map = ColourMap::kCoolWarm;          ///< For the colour bar.
-  std::array<double, 2> range{0, 1};            ///< Colour bar range (the mesh's colours already encode it).
-  std::string caption;                           ///< In the PNG's tEXt chunk.
+  ColourMap map = ColourMap::kCoolWarm;                        ///< For the colour bar.
+  std::array<double, 2> range{0, 1};  ///< Colour bar range (the mesh's colours already encode it).
+  std::string caption;                ///< In the PNG's tEXt chunk.
 };
 
 /// Renders `surface` (faces with per-vertex colours; a cloud is drawn as 3 px dots) and the overlays

@@ -35,7 +35,8 @@ void BM_SurfacePointKinematics(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations());
 }
-// -1: best branch per point (all 8 branches' J and sigma_min); 1: one named branch (the pipeline's default path).
+// -1: best branch per point (all 8 branches' J and sigma_min); 1: one named branch (the pipeline's default
+// path).
 BENCHMARK(BM_SurfacePointKinematics)->Arg(1)->Arg(-1);
 
 void BM_InverseKinematics(benchmark::State& state) {

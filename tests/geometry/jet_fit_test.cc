@@ -24,7 +24,8 @@ std::vector<Eigen::Vector3d> Patch(const test::HeightFn& f, double x0, double y0
 TEST(JetFit, AnalyticSurfaces) {
   JetFitOptions opt;
   for (double r : {0.02, 0.2, 2.0}) {
-    for (const auto& [f, name] : {std::pair{test::SphereCap(r), "sphere"}, std::pair{test::Cylinder(r), "cylinder"}}) {
+    for (const auto& [f, name] :
+         {std::pair{test::SphereCap(r), "sphere"}, std::pair{test::Cylinder(r), "cylinder"}}) {
       const double x0 = 0.2 * r, y0 = -0.1 * r;
       const SurfaceFrame exact = test::ExactFrame(f, x0, y0);
       const JetFitResult fit = FitJet(Patch(f, x0, y0, r / 50, 2), Eigen::Vector3d::UnitZ(), opt);
@@ -86,18 +87,21 @@ namespace {
 // neighbourhoods: the same Monge form to rounding (1e-12 relative), every degree, several surfaces.
 TEST(JetFit, FixedQrMatchesCgalDefault) {
   double worst_k = 0, worst_n = 0;
-  for (const auto& f : {test::SphereCap(0.1), test::Cylinder(0.05), test::Saddle(0.1), test::WorkpieceTop(Workpiece::kWp2)}) {
+  for (const auto& f :
+       {test::SphereCap(0.1), test::Cylinder(0.05), test::Saddle(0.1), test::WorkpieceTop(Workpiece::kWp2)}) {
     for (int degree : {2, 3, 4}) {
       for (int rings : {2, 3, 5}) {  // 25, 49, 121 points
         const auto pts = Patch(f, 0.004, -0.003, 0.002, rings);
         JetFitOptions fast, baseline;
         fast.jet_degree = baseline.jet_degree = degree;
         baseline.fitter = JetFitter::kCgalDefault;
-        const JetFitResult a = FitJet(pts, Eigen::Vector3d::UnitZ(), fast), b = FitJet(pts, Eigen::Vector3d::UnitZ(), baseline);
+        const JetFitResult a = FitJet(pts, Eigen::Vector3d::UnitZ(), fast),
+                           b = FitJet(pts, Eigen::Vector3d::UnitZ(), baseline);
         ASSERT_EQ(a.status, JetFitStatus::kOk);
         ASSERT_EQ(b.status, JetFitStatus::kOk);
         const double scale = std::abs(b.k1_per_m) + std::abs(b.k2_per_m) + 1e-3;
-        worst_k = std::max({worst_k, std::abs(a.k1_per_m - b.k1_per_m) / scale, std::abs(a.k2_per_m - b.k2_per_m) / scale});
+        worst_k = std::max(
+            {worst_k, std::abs(a.k1_per_m - b.k1_per_m) / scale, std::abs(a.k2_per_m - b.k2_per_m) / scale});
         worst_n = std::max(worst_n, (a.normal - b.normal).norm());
         // QR's condition estimate is within a small factor of the SVD's (DESIGN.md: 0.2-0.8).
         EXPECT_GT(a.condition, 0.05 * b.condition);

@@ -18,8 +18,8 @@ TEST(NativeJetFit, ReproducesCgal) {
   std::uniform_real_distribution<double> jitter(-0.3, 0.3);
   double worst_k = 0, worst_n = 0, worst_d = 0;
   int compared = 0;
-  for (const auto& f : {test::SphereCap(0.1), test::Cylinder(0.05), test::Saddle(0.1), test::WorkpieceTop(Workpiece::kWp1),
-                        test::WorkpieceTop(Workpiece::kWp2)}) {
+  for (const auto& f : {test::SphereCap(0.1), test::Cylinder(0.05), test::Saddle(0.1),
+                        test::WorkpieceTop(Workpiece::kWp1), test::WorkpieceTop(Workpiece::kWp2)}) {
     for (int degree : {2, 3, 4}) {
       for (int rings : {2, 3, 5}) {
         for (int trial = 0; trial < 5; ++trial) {
@@ -41,7 +41,8 @@ TEST(NativeJetFit, ReproducesCgal) {
           ASSERT_EQ(a.status, JetFitStatus::kOk);
           ASSERT_EQ(b.status, JetFitStatus::kOk);
           const double scale = std::abs(b.k1_per_m) + std::abs(b.k2_per_m) + 1;
-          worst_k = std::max({worst_k, std::abs(a.k1_per_m - b.k1_per_m) / scale, std::abs(a.k2_per_m - b.k2_per_m) / scale});
+          worst_k = std::max({worst_k, std::abs(a.k1_per_m - b.k1_per_m) / scale,
+                              std::abs(a.k2_per_m - b.k2_per_m) / scale});
           worst_n = std::max({worst_n, (a.normal - b.normal).norm(), (a.origin_m - b.origin_m).norm() / h});
           if (std::abs(b.k1_per_m - b.k2_per_m) > 1e-3 * scale) {
             worst_d = std::max({worst_d, 1 - std::abs(a.d1.dot(b.d1)), 1 - std::abs(a.d2.dot(b.d2))});
@@ -58,8 +59,8 @@ TEST(NativeJetFit, ReproducesCgal) {
   EXPECT_LT(worst_n, 1e-12);
   EXPECT_LT(worst_d, 1e-12);
   EXPECT_EQ(compared, 5 * 3 * 3 * 5);
-  std::printf("native vs CGAL over %d fits: curvature %.2g, normal/origin %.2g, directions %.2g\n", compared, worst_k,
-              worst_n, worst_d);
+  std::printf("native vs CGAL over %d fits: curvature %.2g, normal/origin %.2g, directions %.2g\n", compared,
+              worst_k, worst_n, worst_d);
 }
 
 TEST(NativeJetFit, DegenerateInputs) {

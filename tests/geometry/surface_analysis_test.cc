@@ -12,8 +12,8 @@ namespace surfcap {
 namespace {
 
 struct Errors {
-  double median_H = 0, p95_H = 0;          // relative to max |H| over the points compared
-  double median_K = 0, p95_K = 0;          // relative to max |K|
+  double median_H = 0, p95_H = 0;  // relative to max |H| over the points compared
+  double median_K = 0, p95_K = 0;  // relative to max |K|
   double median_normal_deg = 0, p95_normal_deg = 0;
   int compared = 0;
 };
@@ -82,9 +82,9 @@ TEST(SurfaceAnalysis, AnalyticSurfacesMeshesAndClouds) {
     double half;
   };
   const std::vector<Case> cases = {
-      {"sphere r=0.05", test::SphereCap(0.05), 0.02},  {"sphere r=0.2", test::SphereCap(0.2), 0.08},
-      {"sphere r=1", test::SphereCap(1.0), 0.2},       {"cylinder r=0.1", test::Cylinder(0.1), 0.05},
-      {"saddle a=0.1", test::Saddle(0.1), 0.04},       {"wp1", test::WorkpieceTop(Workpiece::kWp1), 0.125},
+      {"sphere r=0.05", test::SphereCap(0.05), 0.02}, {"sphere r=0.2", test::SphereCap(0.2), 0.08},
+      {"sphere r=1", test::SphereCap(1.0), 0.2},      {"cylinder r=0.1", test::Cylinder(0.1), 0.05},
+      {"saddle a=0.1", test::Saddle(0.1), 0.04},      {"wp1", test::WorkpieceTop(Workpiece::kWp1), 0.125},
   };
   for (const Case& c : cases) {
     for (bool mesh : {true, false}) {

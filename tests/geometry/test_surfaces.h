@@ -27,7 +27,9 @@ inline HeightFn Cylinder(double r) {  // axis along y
   };
 }
 inline HeightFn Saddle(double a) {
-  return [a](double x, double y) { return HeightDerivatives{(x * x - y * y) / (2 * a), x / a, -y / a, 1 / a, 0, -1 / a}; };
+  return [a](double x, double y) {
+    return HeightDerivatives{(x * x - y * y) / (2 * a), x / a, -y / a, 1 / a, 0, -1 / a};
+  };
 }
 inline HeightFn WorkpieceTop(Workpiece w) {
   return [w](double x, double y) { return WorkpieceHeight(w, x, y); };

@@ -29,7 +29,9 @@ struct Fixture {
       if (Eigen::JacobiSVD<Matrix6d>(J).singularValues()[5] > 0.05) return J;
     }
   }
-  Eigen::Vector3d RandomVector(double scale) { return scale * Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng)); }
+  Eigen::Vector3d RandomVector(double scale) {
+    return scale * Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng));
+  }
   SurfaceFrame RandomSurface() {
     return SurfaceFrameFromDerivatives(RandomVector(0.3), RandomVector(1), RandomVector(1), RandomVector(30),
                                        RandomVector(30), RandomVector(30));
@@ -68,7 +70,8 @@ TEST(ConstrainedJacobian, Eqs55To59AndRank) {
     const Matrix63d JC = AugmentedInverseJacobian(J, s.S_v, s.S_w);
     // Eq. 55 literally, from the pseudo-inverses of the strong Jacobians.
     const Matrix6d block = BlockInverseFromStrongJacobians(J);
-    const Matrix63d literal = block.leftCols<3>() * s.S_v * s.S_v_pinv + block.rightCols<3>() * s.S_w * s.S_v_pinv;
+    const Matrix63d literal =
+        block.leftCols<3>() * s.S_v * s.S_v_pinv + block.rightCols<3>() * s.S_w * s.S_v_pinv;
     EXPECT_LT((JC - literal).norm(), 1e-9 * JC.norm());
     // Eq. 58: the normal component of v is mapped to zero.
     EXPECT_LT((JC * s.normal).norm(), 1e-9 * JC.norm());
@@ -114,10 +117,10 @@ TEST(ConstrainedJacobian, ReferenceValueWp2) {
   q << 1.316423215592, -0.663598431189, 0.892092775746, -1.047996034452, -1.400784043508, 2.945301714679;
   Matrix63d expected;
   expected << -5.90358898e+00, 2.16220046e+00, -9.02966823e-01,  //
-      -4.64038210e+00, -6.86269467e+00, -7.94357657e+00,          //
-      9.27109016e+00, 8.49906100e+00, 1.14672112e+01,             //
-      -4.95915191e+00, -7.51178166e+00, -8.63935132e+00,          //
-      1.13277110e+01, -4.20624391e+00, 1.68406259e+00,            //
+      -4.64038210e+00, -6.86269467e+00, -7.94357657e+00,         //
+      9.27109016e+00, 8.49906100e+00, 1.14672112e+01,            //
+      -4.95915191e+00, -7.51178166e+00, -8.63935132e+00,         //
+      1.13277110e+01, -4.20624391e+00, 1.68406259e+00,           //
       -4.19660436e+00, 2.55145480e+00, 2.15171411e-01;
   // The part frame is only translated (origin at (0, -525, -97) mm), so the part's S_v and S_w are
   // already in base axes.

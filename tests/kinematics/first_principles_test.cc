@@ -44,8 +44,9 @@ TEST(FirstPrinciples, JointRatesMatchAugmentedInverseJacobian) {
   int checked = 0;
   double worst = 0;
   for (Workpiece w : {Workpiece::kWp1, Workpiece::kWp2}) {
-    for (const Eigen::Vector2d& xy_mm : {Eigen::Vector2d(0, 0), Eigen::Vector2d(30, -40), Eigen::Vector2d(-60, 20),
-                                         Eigen::Vector2d(80, 60), Eigen::Vector2d(-90, -100)}) {
+    for (const Eigen::Vector2d& xy_mm :
+         {Eigen::Vector2d(0, 0), Eigen::Vector2d(30, -40), Eigen::Vector2d(-60, 20), Eigen::Vector2d(80, 60),
+          Eigen::Vector2d(-90, -100)}) {
       const double x = xy_mm.x() * 1e-3, y = xy_mm.y() * 1e-3;
       const SurfaceFrame s = WorkpieceSurfaceFrame(w, x, y);
       const Eigen::Isometry3d pose0 = ToolPoseAtSurfacePoint(s.position_m + kPartOriginInBase_m, s.normal);
@@ -57,7 +58,8 @@ TEST(FirstPrinciples, JointRatesMatchAugmentedInverseJacobian) {
         for (int k = 0; k < 4; ++k) {
           const double phi = k * M_PI / 4 + 0.1;
           const Eigen::Vector3d u = std::cos(phi) * s.d1 + std::sin(phi) * s.d2;
-          const Eigen::Vector2d step = h * s.S_v_pinv * u;  // parameter step whose image is h u to first order
+          const Eigen::Vector2d step =
+              h * s.S_v_pinv * u;  // parameter step whose image is h u to first order
           const Joints qp = SameBranch(ur5, PoseAt(w, x + step.x(), y + step.y(), pose0.linear(), s.normal),
                                        sol.branch, sol.q);
           const Joints qm = SameBranch(ur5, PoseAt(w, x - step.x(), y - step.y(), pose0.linear(), s.normal),

@@ -56,8 +56,9 @@ TEST(ForwardKinematics, UpperArmUp) {
   q[1] = -M_PI / 2;
   const LinkFrames f = ForwardKinematics(m, q);
   EXPECT_LT((f.base_from_frame[2].translation() - Eigen::Vector3d(0, 0, m.d_m[0] - m.a_m[1])).norm(), 1e-12);
-  EXPECT_LT((f.base_from_frame[3].translation() -
-             Eigen::Vector3d(0, 0, m.d_m[0] - m.a_m[1] - m.a_m[2])).norm(), 1e-12);
+  EXPECT_LT(
+      (f.base_from_frame[3].translation() - Eigen::Vector3d(0, 0, m.d_m[0] - m.a_m[1] - m.a_m[2])).norm(),
+      1e-12);
 }
 
 Eigen::Vector3d RotationVector(const Eigen::Matrix3d& r) {

@@ -57,7 +57,8 @@ TEST(Cli, CommittedWorkpiecesMatchTheGenerator) {
   for (const std::string wp : {"wp1", "wp2"}) {
     const auto r = test::Run(kSurfcap + " workpiece " + wp + " -o " + dir.File(wp + ".stl"));
     ASSERT_EQ(r.exit_code, 0) << r.err;
-    EXPECT_EQ(test::ReadFile(dir.File(wp + ".stl")), test::ReadFile(kSource + "/meshes/" + wp + ".stl")) << wp;
+    EXPECT_EQ(test::ReadFile(dir.File(wp + ".stl")), test::ReadFile(kSource + "/meshes/" + wp + ".stl"))
+        << wp;
   }
 }
 
@@ -67,7 +68,8 @@ TEST(Cli, BadInputsAndOptions) {
   test::WriteFile(dir.File("empty.stl"), "");
   test::WriteFile(dir.File("noend.ply"), "ply\nformat ascii 1.0\nelement vertex 3\n");
   test::WriteFile(dir.File("bad.json"), "{\"surface\": {\"neighbors\": 32}}");
-  ASSERT_EQ(test::Run(kSurfcap + " workpiece wp1 --open --spacing 10 -o " + dir.File("top.stl")).exit_code, 0);
+  ASSERT_EQ(test::Run(kSurfcap + " workpiece wp1 --open --spacing 10 -o " + dir.File("top.stl")).exit_code,
+            0);
   struct Case {
     std::string args;
     int code;
@@ -80,8 +82,10 @@ TEST(Cli, BadInputsAndOptions) {
       {"curvature " + dir.File("missing.obj") + " -o " + out, 3, "cannot open"},
       {"analyze " + kSource + "/meshes/wp1.stl --config " + dir.File("bad.json") + " -o " + out, 4,
        "unknown key 'surface.neighbors'"},
-      {"analyze " + kSource + "/meshes/wp1.stl --config " + dir.File("nothere.json") + " -o " + out, 4, "cannot open"},
-      {"curvature " + kSource + "/meshes/wp1.stl --jet-degree 7 -o " + out, 4, "jet_degree must be 2, 3 or 4"},
+      {"analyze " + kSource + "/meshes/wp1.stl --config " + dir.File("nothere.json") + " -o " + out, 4,
+       "cannot open"},
+      {"curvature " + kSource + "/meshes/wp1.stl --jet-degree 7 -o " + out, 4,
+       "jet_degree must be 2, 3 or 4"},
       {"curvature " + kSource + "/meshes/wp1.stl --unit furlong -o " + out, 2, "unknown unit 'furlong'"},
       {"curvature " + kSource + "/meshes/wp1.stl --bogus -o " + out, 2, "bogus"},
       {"analyze " + kSource + "/meshes/wp1.stl --branch sideways -o " + out, 2, "--branch"},
@@ -98,21 +102,25 @@ TEST(Cli, BadInputsAndOptions) {
   }
   // The input is never overwritten.
   test::WriteFile(dir.File("wp_curvature.ply"), test::ReadFile(kSource + "/meshes/wp1.stl"));
-  const auto r = test::Run(kSurfcap + " curvature " + dir.File("wp_curvature.ply") + " --name wp -o " + dir.path() + " -q");
+  const auto r = test::Run(kSurfcap + " curvature " + dir.File("wp_curvature.ply") + " --name wp -o " +
+                           dir.path() + " -q");
   EXPECT_NE(r.exit_code, 0);
 }
 
 TEST(Cli, RobotJsonInterface) {
   const auto r = test::Run(kSurfcap + " robot --model ur5 --joints 0.1,-1.2,1.3,-0.5,1.1,0.3 --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* key : {"\"tcp\"", "\"jacobian\"", "\"singular_values\"", "\"solutions\"", "\"branch\"", "\"status\""}) {
+  for (const char* key :
+       {"\"tcp\"", "\"jacobian\"", "\"singular_values\"", "\"solutions\"", "\"branch\"", "\"status\""}) {
     EXPECT_NE(r.out.find(key), std::string::npos) << key;
   }
   // The TCP of the reference pose (shared/reference-values.md), row-major: x at index 3.
   EXPECT_NE(r.out.find("-0.8503264"), std::string::npos) << r.out;
   // A surface point: the reference J_C# element (0, 0) of WP2 at (30, -40) mm is -5.90358898.
-  const auto s = test::Run(kSurfcap + " robot --point 0.03,-0.565,-0.066710484 --normal -0.333038544,-0.608520449,0.720269527"
-                                      " --k1 16.537253 --k2 -7.6239995 --d1 1,0,0 --json");
+  const auto s =
+      test::Run(kSurfcap +
+                " robot --point 0.03,-0.565,-0.066710484 --normal -0.333038544,-0.608520449,0.720269527"
+                " --k1 16.537253 --k2 -7.6239995 --d1 1,0,0 --json");
   ASSERT_EQ(s.exit_code, 0) << s.err;
   EXPECT_NE(s.out.find("\"jc\""), std::string::npos);
   EXPECT_NE(s.out.find("\"capability_m_s\""), std::string::npos);
@@ -126,14 +134,19 @@ class AnalyzeWorkpiece : public ::testing::TestWithParam<std::string> {};
 TEST_P(AnalyzeWorkpiece, EndToEndAgainstGroundTruth) {
   const std::string wp = GetParam();
   test::TempDir dir;
-  ASSERT_EQ(test::Run(kSurfcap + " workpiece " + wp + " --spacing 2.5 -o " + dir.File(wp + ".stl")).exit_code, 0);
-  const auto r1 = test::Run(kSurfcap + " analyze " + dir.File(wp + ".stl") + " -o " + dir.File("t1") + " --threads 1 -q");
+  ASSERT_EQ(test::Run(kSurfcap + " workpiece " + wp + " --spacing 2.5 -o " + dir.File(wp + ".stl")).exit_code,
+            0);
+  const auto r1 =
+      test::Run(kSurfcap + " analyze " + dir.File(wp + ".stl") + " -o " + dir.File("t1") + " --threads 1 -q");
   ASSERT_EQ(r1.exit_code, 0) << r1.err;
-  const auto r2 = test::Run(kSurfcap + " analyze " + dir.File(wp + ".stl") + " -o " + dir.File("t2") + " --threads 2 -q");
+  const auto r2 =
+      test::Run(kSurfcap + " analyze " + dir.File(wp + ".stl") + " -o " + dir.File("t2") + " --threads 2 -q");
   ASSERT_EQ(r2.exit_code, 0) << r2.err;
-  for (const std::string suffix : {"_curvature.ply", "_gauss.ply", "_surface_ellipses.ply", "_velocity.ply", "_feed.ply",
-                                   "_velocity_ellipses.ply", "_verification.ply", "_points.csv"}) {
-    const std::string a = test::ReadFile(dir.File("t1/" + wp + suffix)), b = test::ReadFile(dir.File("t2/" + wp + suffix));
+  for (const std::string suffix :
+       {"_curvature.ply", "_gauss.ply", "_surface_ellipses.ply", "_velocity.ply", "_feed.ply",
+        "_velocity_ellipses.ply", "_verification.ply", "_points.csv"}) {
+    const std::string a = test::ReadFile(dir.File("t1/" + wp + suffix)),
+                      b = test::ReadFile(dir.File("t2/" + wp + suffix));
     EXPECT_FALSE(a.empty()) << suffix;
     EXPECT_TRUE(a == b) << suffix << " differs between 1 and 2 threads";
   }
@@ -150,7 +163,8 @@ TEST_P(AnalyzeWorkpiece, EndToEndAgainstGroundTruth) {
     Joints q;
     for (int j = 0; j < 6; ++j) q[j] = t.Num(i, "q" + std::to_string(j + 1));
     const Eigen::Isometry3d T = TcpPose(ur5, q);
-    const Eigen::Vector3d p(t.Num(i, "px"), t.Num(i, "py"), t.Num(i, "pz")), n(t.Num(i, "nx"), t.Num(i, "ny"), t.Num(i, "nz"));
+    const Eigen::Vector3d p(t.Num(i, "px"), t.Num(i, "py"), t.Num(i, "pz")),
+        n(t.Num(i, "nx"), t.Num(i, "ny"), t.Num(i, "nz"));
     ASSERT_LT((T.translation() - p).norm(), 1e-9) << i;
     ASSERT_LT((T.linear().col(2) + n).norm(), 1e-9) << i;
     const double x = t.Num(i, "part_x_m"), y = t.Num(i, "part_y_m");
@@ -169,7 +183,8 @@ TEST_P(AnalyzeWorkpiece, EndToEndAgainstGroundTruth) {
     // S_C's singular values are |k1| and |k2| (the surface ellipse axes, Fig. 7).
     Eigen::Matrix3d sc;
     for (int a = 0; a < 3; ++a) {
-      for (int b = 0; b < 3; ++b) sc(a, b) = t.Num(i, "SC" + std::to_string(a) + std::to_string(b) + "_per_m");
+      for (int b = 0; b < 3; ++b)
+        sc(a, b) = t.Num(i, "SC" + std::to_string(a) + std::to_string(b) + "_per_m");
     }
     const Eigen::Vector3d sv = Eigen::JacobiSVD<Eigen::Matrix3d>(sc).singularValues();
     const double k1 = std::abs(t.Num(i, "k1")), k2 = std::abs(t.Num(i, "k2"));
@@ -207,9 +222,12 @@ TEST_P(AnalyzeWorkpiece, EndToEndAgainstGroundTruth) {
     vk += (kmax[i] - mk) * (kmax[i] - mk);
   }
   const double correlation = cov / std::sqrt(vc * vk);
-  std::printf("%s: capability min %.4g at (%.0f, %.0f) mm, max %.4g at (%.0f, %.0f) mm, corr(capability, max|k|) %.3f\n",
-              wp.c_str(), t.Num(argmin, "capability"), 1e3 * t.Num(argmin, "part_x_m"), 1e3 * t.Num(argmin, "part_y_m"),
-              t.Num(argmax, "capability"), 1e3 * t.Num(argmax, "part_x_m"), 1e3 * t.Num(argmax, "part_y_m"), correlation);
+  std::printf(
+      "%s: capability min %.4g at (%.0f, %.0f) mm, max %.4g at (%.0f, %.0f) mm, corr(capability, max|k|) "
+      "%.3f\n",
+      wp.c_str(), t.Num(argmin, "capability"), 1e3 * t.Num(argmin, "part_x_m"),
+      1e3 * t.Num(argmin, "part_y_m"), t.Num(argmax, "capability"), 1e3 * t.Num(argmax, "part_x_m"),
+      1e3 * t.Num(argmax, "part_y_m"), correlation);
   EXPECT_LT(correlation, wp == "wp1" ? -0.8 : -0.6);
   if (wp == "wp1") {
     // Lowest on the crest of the bump (0, 50) mm, highest on the far flat edge.
@@ -220,8 +238,9 @@ TEST_P(AnalyzeWorkpiece, EndToEndAgainstGroundTruth) {
   const size_t at = summary.find("\"verification_worst_relative_misfit\": ");
   ASSERT_NE(at, std::string::npos);
   EXPECT_LT(std::stod(summary.substr(at + 39)), 1e-12) << "eq. 68 vectors must end on the ellipses";
-  std::printf("%s: %d ok points; relative J_C# difference to the exact surface: median %.3g, p95 %.3g, max %.3g\n",
-              wp.c_str(), ok, median, p95, worst_jc);
+  std::printf(
+      "%s: %d ok points; relative J_C# difference to the exact surface: median %.3g, p95 %.3g, max %.3g\n",
+      wp.c_str(), ok, median, p95, worst_jc);
 }
 
 INSTANTIATE_TEST_SUITE_P(Paper, AnalyzeWorkpiece, ::testing::Values("wp1", "wp2"));
@@ -230,12 +249,14 @@ INSTANTIATE_TEST_SUITE_P(Paper, AnalyzeWorkpiece, ::testing::Values("wp1", "wp2"
 TEST(Cli, PlacementOutOfReachAndRotation) {
   test::TempDir dir;
   ASSERT_EQ(test::Run(kSurfcap + " workpiece wp1 --spacing 10 -o " + dir.File("wp1.stl")).exit_code, 0);
-  const auto far = test::Run(kSurfcap + " analyze " + dir.File("wp1.stl") + " --bottom-centre 0,-3000,0 -o " + dir.File("far") + " -q");
+  const auto far = test::Run(kSurfcap + " analyze " + dir.File("wp1.stl") + " --bottom-centre 0,-3000,0 -o " +
+                             dir.File("far") + " -q");
   ASSERT_EQ(far.exit_code, 0) << far.err;
   const std::string summary = test::ReadFile(dir.File("far/wp1_summary.json"));
   EXPECT_NE(summary.find("\"ok\": 0, \"unreachable\": 676"), std::string::npos) << summary;
   const auto base = test::Run(kSurfcap + " analyze " + dir.File("wp1.stl") + " -o " + dir.File("a") + " -q");
-  const auto rotated = test::Run(kSurfcap + " analyze " + dir.File("wp1.stl") + " --rotation-rpy 0,0,30 -o " + dir.File("b") + " -q");
+  const auto rotated = test::Run(kSurfcap + " analyze " + dir.File("wp1.stl") + " --rotation-rpy 0,0,30 -o " +
+                                 dir.File("b") + " -q");
   ASSERT_EQ(base.exit_code, 0);
   ASSERT_EQ(rotated.exit_code, 0);
   EXPECT_EQ(test::ReadFile(dir.File("a/wp1_curvature.ply")), test::ReadFile(dir.File("b/wp1_curvature.ply")));
@@ -250,18 +271,22 @@ TEST(Cli, MeshLabReadsEveryOutput) {
   }
   test::TempDir dir;
   ASSERT_EQ(test::Run(kSurfcap + " workpiece wp2 --spacing 10 -o " + dir.File("wp2.stl")).exit_code, 0);
-  ASSERT_EQ(test::Run(kSurfcap + " analyze " + dir.File("wp2.stl") + " -o " + dir.path() + " -q").exit_code, 0);
-  for (const std::string suffix : {"_curvature.ply", "_gauss.ply", "_surface_ellipses.ply", "_velocity.ply", "_feed.ply",
-                                   "_velocity_ellipses.ply", "_verification.ply"}) {
+  ASSERT_EQ(test::Run(kSurfcap + " analyze " + dir.File("wp2.stl") + " -o " + dir.path() + " -q").exit_code,
+            0);
+  for (const std::string suffix : {"_curvature.ply", "_gauss.ply", "_surface_ellipses.ply", "_velocity.ply",
+                                   "_feed.ply", "_velocity_ellipses.ply", "_verification.ply"}) {
     const std::string file = dir.File("wp2" + suffix), resaved = dir.File("resaved" + suffix);
     const std::string original = test::ReadFile(file);
     const size_t v = original.find("element vertex "), f = original.find("element face ");
     const long vn = std::stol(original.substr(v + 15)), fn = std::stol(original.substr(f + 13));
-    const auto r = test::Run("xvfb-run -a -s '-screen 0 640x480x24' meshlabserver -i " + file + " -o " + resaved + " -m vc vq vn");
+    const auto r = test::Run("xvfb-run -a -s '-screen 0 640x480x24' meshlabserver -i " + file + " -o " +
+                             resaved + " -m vc vq vn");
     ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
     const std::string log = r.out + r.err;
-    EXPECT_NE(log.find("loaded has " + std::to_string(vn) + " vn " + std::to_string(fn) + " fn"), std::string::npos)
-        << suffix << "\n" << log;
+    EXPECT_NE(log.find("loaded has " + std::to_string(vn) + " vn " + std::to_string(fn) + " fn"),
+              std::string::npos)
+        << suffix << "\n"
+        << log;
     // Same vertex records (x y z nx ny nz r g b a quality) after MeshLab's round trip.
     const std::string again = test::ReadFile(resaved);
     const size_t body1 = original.find("end_header\n") + 11, body2 = again.find("end_header\n") + 11;

@@ -27,7 +27,8 @@ TEST(Config, AppliesEveryKeyKind) {
     "placement": {"bottom_centre_mm": [100, -600, 0], "rotation_rpy_deg": [0, 0, 90]},
     "kinematics": {"branch": "left-down-flip", "roll_reference": [0, 1, 0], "singular_threshold": 0.02},
     "output": {"table": false, "glyph_spacing_mm": 10, "velocity_scale": 0.05}
-  })", job);
+  })",
+              job);
   EXPECT_EQ(job.unit, LengthUnit::kMetre);
   EXPECT_EQ(job.surface.threads, 2);
   EXPECT_EQ(job.surface.jet_degree, 3);  // after the preset's 2
@@ -45,18 +46,25 @@ TEST(Config, AppliesEveryKeyKind) {
 }
 
 TEST(Config, ErrorsNameTheKeyAndLine) {
-  EXPECT_NE(ErrorOf("{\"surface\": {\"jet_degre\": 4}}").find("line 1: unknown key 'surface.jet_degre'"), std::string::npos);
-  EXPECT_NE(ErrorOf("{\n\"surface\": {\"jet_degree\": 7}}").find("line 2: 'surface.jet_degree' is 7, outside [2, 4]"),
+  EXPECT_NE(ErrorOf("{\"surface\": {\"jet_degre\": 4}}").find("line 1: unknown key 'surface.jet_degre'"),
             std::string::npos);
-  EXPECT_NE(ErrorOf("{\"robot\": {\"model\": \"ur99\"}}").find("'robot.model' is not a built-in model"), std::string::npos);
-  EXPECT_NE(ErrorOf("{\"kinematics\": {\"branch\": \"up\"}}").find("'kinematics.branch' must be"), std::string::npos);
+  EXPECT_NE(ErrorOf("{\n\"surface\": {\"jet_degree\": 7}}")
+                .find("line 2: 'surface.jet_degree' is 7, outside [2, 4]"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("{\"robot\": {\"model\": \"ur99\"}}").find("'robot.model' is not a built-in model"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("{\"kinematics\": {\"branch\": \"up\"}}").find("'kinematics.branch' must be"),
+            std::string::npos);
   EXPECT_NE(ErrorOf("{\"unit\": 5}").find("'unit' must be a string"), std::string::npos);
-  EXPECT_NE(ErrorOf("{\"surface\": {\"approach\": [0, 0]}}").find("must be an array of 3 numbers"), std::string::npos);
-  EXPECT_NE(ErrorOf("{\"surface\": {\"approach\": [0, 0, 0]}}").find("must not be the zero vector"), std::string::npos);
+  EXPECT_NE(ErrorOf("{\"surface\": {\"approach\": [0, 0]}}").find("must be an array of 3 numbers"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("{\"surface\": {\"approach\": [0, 0, 0]}}").find("must not be the zero vector"),
+            std::string::npos);
   EXPECT_NE(ErrorOf("{\"a\": 1,}").find("c.json: line 1:"), std::string::npos);
   EXPECT_NE(ErrorOf("[1, 2]").find("must be an object"), std::string::npos);
   EXPECT_NE(ErrorOf("{\"x\": 1, \"x\": 2}").find("duplicate key 'x'"), std::string::npos);
-  EXPECT_NE(ErrorOf("{\"robot\": {\"max_speed_deg_s\": [1, 1, 1, 1, 1, 0]}}").find("joint speed limits must be > 0"),
+  EXPECT_NE(ErrorOf("{\"robot\": {\"max_speed_deg_s\": [1, 1, 1, 1, 1, 0]}}")
+                .find("joint speed limits must be > 0"),
             std::string::npos);
   EXPECT_EQ(ErrorOf("{}"), "");
 }
@@ -64,9 +72,11 @@ TEST(Config, ErrorsNameTheKeyAndLine) {
 // --print-config's output is a configuration that reproduces itself.
 TEST(Config, PrintedConfigRoundTrips) {
   JobOptions job = DefaultAnalyzeJob();
-  ApplyConfig("c.json", R"({"robot": {"model": "ur3e"}, "placement": {"translation_mm": [1, 2, 3], "rotation_rpy_deg": [10, 20, 30]},
+  ApplyConfig(
+      "c.json",
+      R"({"robot": {"model": "ur3e"}, "placement": {"translation_mm": [1, 2, 3], "rotation_rpy_deg": [10, 20, 30]},
                             "surface": {"viewpoint_mm": [0, 0, 500]}, "kinematics": {"branch": "best_per_point"}})",
-              job);
+      job);
   const std::string printed = ConfigJson(job);
   JobOptions again = DefaultAnalyzeJob();
   ApplyConfig("printed.json", printed, again);

@@ -17,7 +17,8 @@ namespace {
 std::string Obj(const SurfaceSamples& m, double scale = 1e3) {
   std::ostringstream s;
   s.precision(17);
-  for (const auto& p : m.positions_m) s << "v " << p.x() * scale << " " << p.y() * scale << " " << p.z() * scale << "\n";
+  for (const auto& p : m.positions_m)
+    s << "v " << p.x() * scale << " " << p.y() * scale << " " << p.z() * scale << "\n";
   for (const auto& f : m.faces) s << "f " << f[0] + 1 << " " << f[1] + 1 << " " << f[2] + 1 << "\n";
   return s.str();
 }
@@ -81,7 +82,7 @@ TEST(HardInputs, ZeroAreaSliverAndNonManifoldFaces) {
   const int n = m.VertexCount();
   m.positions_m.emplace_back(0.0005, 0.0005, m.positions_m[20 * 41 + 20].z());  // a sliver's far corner
   m.faces.push_back({20 * 41 + 20, 20 * 41 + 21, 20 * 41 + 22});                // collinear: zero area
-  m.faces.push_back({20 * 41 + 20, 20 * 41 + 21, n});                           // sliver, and a third face on an edge
+  m.faces.push_back({20 * 41 + 20, 20 * 41 + 21, n});  // sliver, and a third face on an edge
   const Outcome o = RunOn("slivers", Obj(m));
   EXPECT_TRUE(Warned(o, "non-manifold")) << o.result.warnings.size();
   EXPECT_GT(o.status.at("ok"), n - 20);  // all but the few points next to the fin
@@ -108,14 +109,15 @@ TEST(HardInputs, InconsistentOrientationIsReported) {
   for (size_t i = 0; i < m.faces.size() / 2; ++i) std::swap(m.faces[i][1], m.faces[i][2]);  // flip one half
   const Outcome o = RunOn("flipped", Obj(m));
   EXPECT_TRUE(Warned(o, "not consistently oriented"));
-  EXPECT_GT(o.status.at("ok"), 41 * 10);                 // the half facing the approach is analysed
-  EXPECT_GT(o.status.at("not_selected"), 41 * 10);       // the other half faces away
+  EXPECT_GT(o.status.at("ok"), 41 * 10);            // the half facing the approach is analysed
+  EXPECT_GT(o.status.at("not_selected"), 41 * 10);  // the other half faces away
 }
 
 TEST(HardInputs, CollinearAndTooSmallClouds) {
   std::string line_cloud, tiny;
   for (int i = 0; i < 40; ++i) line_cloud += std::to_string(i) + " " + std::to_string(2 * i) + " 10\n";
-  for (int i = 0; i < 8; ++i) tiny += std::to_string(i % 3) + " " + std::to_string(i / 3) + " " + std::to_string(i * i % 5) + "\n";
+  for (int i = 0; i < 8; ++i)
+    tiny += std::to_string(i % 3) + " " + std::to_string(i / 3) + " " + std::to_string(i * i % 5) + "\n";
   for (const auto& [name, content] : {std::pair{"line", line_cloud}, std::pair{"tiny", tiny}}) {
     test::TempDir dir;
     test::WriteFile(dir.File(std::string(name) + ".xyz"), content);

@@ -39,23 +39,30 @@ TEST(IsolatedParse, CrashHangAndMemoryBecomeErrors) {
             std::string::npos);
   IsolationLimits quick;
   quick.seconds = 1;
-  EXPECT_NE(ErrorOf([]() -> SurfaceSamples {
-              for (volatile long i = 0;; i = i + 1) {
-              }
-            }, quick).find("did not finish within 1 s"),
+  EXPECT_NE(ErrorOf(
+                []() -> SurfaceSamples {
+                  for (volatile long i = 0;; i = i + 1) {
+                  }
+                },
+                quick)
+                .find("did not finish within 1 s"),
             std::string::npos);
   IsolationLimits small;
   small.megabytes = 64;
   if (ParserMemoryLimitEnforced()) {
-    EXPECT_NE(ErrorOf([]() -> SurfaceSamples {
-              std::vector<std::vector<char>> hog;
-              for (int i = 0; i < 1000; ++i) hog.emplace_back(1 << 20, 'x');
-              return {};
-            }, small).find("needed more than 64 MB"),
-            std::string::npos);
+    EXPECT_NE(ErrorOf(
+                  []() -> SurfaceSamples {
+                    std::vector<std::vector<char>> hog;
+                    for (int i = 0; i < 1000; ++i) hog.emplace_back(1 << 20, 'x');
+                    return {};
+                  },
+                  small)
+                  .find("needed more than 64 MB"),
+              std::string::npos);
   }
   // A parser's own clear error passes through unchanged.
-  EXPECT_EQ(ErrorOf([]() -> SurfaceSamples { throw InputError("f.ply", "no triangles"); }), "f.ply: no triangles");
+  EXPECT_EQ(ErrorOf([]() -> SurfaceSamples { throw InputError("f.ply", "no triangles"); }),
+            "f.ply: no triangles");
 }
 
 }  // namespace

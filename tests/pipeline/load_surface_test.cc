@@ -18,7 +18,9 @@ namespace surfcap {
 namespace {
 
 // A 41 x 41 patch of WP1's top at 1 mm (mm in the files).
-SurfaceSamples Patch() { return test::SampleHeightField(test::WorkpieceTop(Workpiece::kWp1), 0.02, 41, true); }
+SurfaceSamples Patch() {
+  return test::SampleHeightField(test::WorkpieceTop(Workpiece::kWp1), 0.02, 41, true);
+}
 
 std::string AsciiStl(const SurfaceSamples& m) {
   std::ostringstream s;
@@ -39,7 +41,8 @@ std::string AsciiStl(const SurfaceSamples& m) {
 std::string Obj(const SurfaceSamples& m) {
   std::ostringstream s;
   s.precision(17);
-  for (const auto& p : m.positions_m) s << "v " << p.x() * 1e3 << " " << p.y() * 1e3 << " " << p.z() * 1e3 << "\n";
+  for (const auto& p : m.positions_m)
+    s << "v " << p.x() * 1e3 << " " << p.y() * 1e3 << " " << p.z() * 1e3 << "\n";
   for (const auto& f : m.faces) s << "f " << f[0] + 1 << " " << f[1] + 1 << " " << f[2] + 1 << "\n";
   return s.str();
 }
@@ -64,8 +67,9 @@ std::string Xyz(const SurfaceSamples& m) {
 std::string Pcd(const SurfaceSamples& m) {
   std::ostringstream s;
   s.precision(9);
-  s << "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH " << m.positions_m.size()
-    << "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " << m.positions_m.size() << "\nDATA ascii\n";
+  s << "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH "
+    << m.positions_m.size() << "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " << m.positions_m.size()
+    << "\nDATA ascii\n";
   for (const auto& p : m.positions_m) s << p.x() * 1e3 << " " << p.y() * 1e3 << " " << p.z() * 1e3 << "\n";
   return s.str();
 }
@@ -88,10 +92,14 @@ TEST(LoadSurface, AllFormatsAgree) {
   const SurfaceSamples patch = Patch();
   test::TempDir dir;
   const std::vector<std::pair<std::string, std::string>> files = {
-      {"p.stl", EncodeBinaryStl(patch, 1e-3, "binary")}, {"a.stl", AsciiStl(patch)},
-      {"p.ply", EncodePly(AsPly(patch, true))},          {"p.obj", Obj(patch)},
-      {"p.off", Off(patch)},                              {"c.ply", EncodePly(AsPly(patch, false))},
-      {"c.pcd", Pcd(patch)},                              {"c.xyz", Xyz(patch)}};
+      {"p.stl", EncodeBinaryStl(patch, 1e-3, "binary")},
+      {"a.stl", AsciiStl(patch)},
+      {"p.ply", EncodePly(AsPly(patch, true))},
+      {"p.obj", Obj(patch)},
+      {"p.off", Off(patch)},
+      {"c.ply", EncodePly(AsPly(patch, false))},
+      {"c.pcd", Pcd(patch)},
+      {"c.xyz", Xyz(patch)}};
   std::map<std::string, std::map<std::pair<long, long>, double>> H;  // file -> (x, y in 0.1 mm) -> H
   for (const auto& [name, content] : files) {
     test::WriteFile(dir.File(name), content);
@@ -162,23 +170,30 @@ TEST(LoadSurface, BadInputsGiveClearErrors) {
       {"empty.stl", "", "file is empty"},
       {"x.foo", "hello", "unknown extension 'foo'"},
       {"short.stl", "solid\n", "ASCII STL with no facets"},
-      {"truncated.stl", BinaryStlHeader(1000, 500), "truncated or malformed binary STL: header declares 1000"},
+      {"truncated.stl", BinaryStlHeader(1000, 500),
+       "truncated or malformed binary STL: header declares 1000"},
       {"zero.stl", BinaryStlHeader(0, 0), "binary STL with no triangles"},
       {"nan.stl", nan_stl, "NaN or infinite coordinates"},
-      {"noend.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n", "no end_header"},
+      {"noend.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n",
+       "no end_header"},
       {"huge.ply",
        "ply\nformat binary_little_endian 1.0\nelement vertex 1000000000\nproperty float x\nproperty float y\n"
-       "property float z\nend_header\n" + std::string(100, '\0'),
+       "property float z\nend_header\n" +
+           std::string(100, '\0'),
        "truncated binary PLY"},
       {"short.ply",
-       "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\nend_header\n0 0 0\n",
+       "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float "
+       "z\nend_header\n0 0 0\n",
        "truncated ASCII PLY"},
-      {"noxyz.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float u\nend_header\n0\n", "no 'x' property"},
+      {"noxyz.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float u\nend_header\n0\n",
+       "no 'x' property"},
       {"bad.obj", "v 0 0 0\nv 1 0 0\nf 1 2 7\n", "face index 7 outside the 2 vertices"},
       {"nofaces.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n", "OBJ has no faces"},
       {"bad.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n", "truncated OFF"},
       {"notpcd.pcd", "this is not a point cloud\n", "not a PCD file"},
-      {"short.pcd", "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 10\nHEIGHT 1\nPOINTS 10\nDATA binary\n",
+      {"short.pcd",
+       "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 10\nHEIGHT 1\nPOINTS 10\nDATA "
+       "binary\n",
        "truncated binary PCD"},
       {"bad.xyz", "1 2 3\n4 5\n", "line 2: expected 3 or 6 numbers"},
       {"nan.xyz", "1 2 3\nnan 5 6\n", "NaN or infinite coordinates"},
