@@ -120,6 +120,34 @@ PlyMesh ScalarMesh(const SurfaceSamples& samples, const SurfaceAnalysis& analysi
   return m;
 }
 
+// One coloured copy of the input for one scalar, with its colour range (robust percentiles of the ok
+// values) and the comment lines that tell a MeshLab user what they see.
+struct ScalarMap {
+  PlyMesh mesh;
+  std::array<double, 2> range{};
+};
+ScalarMap MakeScalarMap(const SurfaceSamples& samples, const SurfaceAnalysis& analysis, double metres_per_unit,
+                        const std::vector<double>& value, const std::vector<bool>& ok, ColourMap map,
+                        const std::string& title, const std::string& quality, const std::string& value_unit,
+                        const std::string& positions_unit, const std::vector<std::string>& notes) {
+  std::vector<double> ok_values;
+  for (size_t v = 0; v < value.size(); ++v) {
+    if (ok[v]) ok_values.push_back(value[v]);
+  }
+  ScalarMap s;
+  s.range = RobustRange(map, ok_values);
+  std::vector<std::string> comments = {
+      std::string("surfcap " SURFCAP_VERSION ": ") + title,
+      "quality = " + quality + "; positions in " + positions_unit + " (input frame)",
+      std::string("colour map ") + ColourMapName(map) + ", range [" + JsonNumber(s.range[0]) + ", " +
+          JsonNumber(s.range[1]) + "] " + value_unit +
+          (map == ColourMap::kCoolWarm ? " (98th percentile of |value|, clipped)"
+                                       : " (2nd-98th percentile, clipped; yellow = high)")};
+  comments.insert(comments.end(), notes.begin(), notes.end());
+  s.mesh = ScalarMesh(samples, analysis, metres_per_unit, value, ok, map, s.range, comments);
+  return s;
+}
+
 }  // namespace
 
 JobResult RunJob(const JobOptions& options) {
@@ -282,25 +310,16 @@ JobResult RunJob(const JobOptions& options) {
   PlyMesh curvature_mesh, surface_glyphs, velocity_mesh, feed_mesh, ellipses, verification;
   std::array<double, 2> H_range{}, cap_range{}, feed_range{};
   {
-    H_range = RobustRange(ColourMap::kCoolWarm, ok_H);
-    const auto& range = H_range;
-    curvature_mesh =
-        ScalarMesh(samples, analysis, metres_per_unit, H, surface_ok, ColourMap::kCoolWarm, range,
-                   {"surfcap " SURFCAP_VERSION ": mean curvature H",
-                    "quality = H in 1/m; positions in " + unit + " (input frame)",
-                    "colour map coolwarm, range [" + JsonNumber(range[0]) + ", " + JsonNumber(range[1]) +
-                        "] 1/m (98th percentile of |H|, clipped)",
-                    convention, "grey = not analysed (see NAME_points.csv status)"});
+    ScalarMap h = MakeScalarMap(samples, analysis, metres_per_unit, H, surface_ok, ColourMap::kCoolWarm,
+                                "mean curvature H", "H in 1/m", "1/m", unit,
+                                {convention, "grey = not analysed (see NAME_points.csv status)"});
+    H_range = h.range;
+    curvature_mesh = std::move(h.mesh);
     files.Add(prefix + "_curvature.ply", EncodePly(curvature_mesh));
-    const auto krange = RobustRange(ColourMap::kCoolWarm, ok_K);
-    files.Add(
-        prefix + "_gauss.ply",
-        EncodePly(ScalarMesh(samples, analysis, metres_per_unit, K, surface_ok, ColourMap::kCoolWarm, krange,
-                             {"surfcap " SURFCAP_VERSION ": Gauss curvature K",
-                              "quality = K in 1/m^2; positions in " + unit + " (input frame)",
-                              "colour map coolwarm, range [" + JsonNumber(krange[0]) + ", " +
-                                  JsonNumber(krange[1]) + "] 1/m^2 (98th percentile of |K|, clipped)",
-                              "grey = not analysed"})));
+    files.Add(prefix + "_gauss.ply",
+              EncodePly(MakeScalarMap(samples, analysis, metres_per_unit, K, surface_ok, ColourMap::kCoolWarm,
+                                      "Gauss curvature K", "K in 1/m^2", "1/m^2", unit, {"grey = not analysed"})
+                            .mesh));
   }
 
   // Glyph placement (shared by every glyph file so that they overlay).
@@ -354,25 +373,20 @@ JobResult RunJob(const JobOptions& options) {
       ok_minor.push_back(c.minor_m_s);
       ok_major.push_back(c.major_m_s);
     }
-    cap_range = RobustRange(ColourMap::kViridis, ok_cap);
-    const auto& crange = cap_range;
-    velocity_mesh =
-        ScalarMesh(samples, analysis, metres_per_unit, cap, robot_ok, ColourMap::kViridis, crange,
-                   {"surfcap " SURFCAP_VERSION ": velocity capability (paper Fig. 10)",
-                    "quality = mean semi-axis of the J_C# ellipse, m/s per rad/s of joint-speed 2-norm",
-                    "colour map viridis (yellow = high), range [" + JsonNumber(crange[0]) + ", " +
-                        JsonNumber(crange[1]) + "] (2nd-98th percentile)",
-                    "robot " + options.robot.robot.name + "; grey = not ok (see status)"});
+    const std::string robot_note = "robot " + options.robot.robot.name + "; grey = not ok (see status)";
+    ScalarMap c = MakeScalarMap(samples, analysis, metres_per_unit, cap, robot_ok, ColourMap::kViridis,
+                                "velocity capability (paper Fig. 10)",
+                                "mean semi-axis of the J_C# ellipse, m/s per rad/s of joint-speed 2-norm",
+                                "m/s per rad/s", unit, {robot_note});
+    cap_range = c.range;
+    velocity_mesh = std::move(c.mesh);
     files.Add(prefix + "_velocity.ply", EncodePly(velocity_mesh));
-    feed_range = RobustRange(ColourMap::kViridis, ok_feed_min);
-    const auto& frange = feed_range;
-    feed_mesh =
-        ScalarMesh(samples, analysis, metres_per_unit, feed, robot_ok, ColourMap::kViridis, frange,
-                   {"surfcap " SURFCAP_VERSION ": feed safe in every tangent direction",
-                    "quality = min over directions u of 1/||W^-1 J_C# u||_inf, m/s, W = joint speed limits",
-                    "colour map viridis (yellow = high), range [" + JsonNumber(frange[0]) + ", " +
-                        JsonNumber(frange[1]) + "] m/s (2nd-98th percentile)",
-                    "robot " + options.robot.robot.name + "; grey = not ok (see status)"});
+    ScalarMap f = MakeScalarMap(samples, analysis, metres_per_unit, feed, robot_ok, ColourMap::kViridis,
+                                "feed safe in every tangent direction",
+                                "min over directions u of 1/||W^-1 J_C# u||_inf, m/s, W = joint speed limits", "m/s",
+                                unit, {robot_note});
+    feed_range = f.range;
+    feed_mesh = std::move(f.mesh);
     files.Add(prefix + "_feed.ply", EncodePly(feed_mesh));
     const std::vector<int> vel_points =
         EvenlySpacedSubset(samples.positions_m, robot_ok, spacing_m, options.surface.approach);

@@ -61,33 +61,9 @@ std::string ReadWholeFile(const std::string& path) {
 }
 
 void AtomicWriteFile(const std::string& path, const std::string& content) {
-  const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
-  const int slot = Claim(tmp);
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (fd < 0) {
-    Release(slot);
-    throw IoError(path, std::string("cannot create: ") + std::strerror(errno));
-  }
-  size_t done = 0;
-  while (done < content.size()) {
-    const ssize_t w = ::write(fd, content.data() + done, content.size() - done);
-    if (w < 0) {
-      if (errno == EINTR) continue;
-      const std::string why = std::strerror(errno);
-      ::close(fd);
-      ::unlink(tmp.c_str());
-      Release(slot);
-      throw IoError(path, "write failed: " + why);
-    }
-    done += static_cast<size_t>(w);
-  }
-  if (::close(fd) != 0 || ::rename(tmp.c_str(), path.c_str()) != 0) {
-    const std::string why = std::strerror(errno);
-    ::unlink(tmp.c_str());
-    Release(slot);
-    throw IoError(path, "write failed: " + why);
-  }
-  Release(slot);
+  OutputSet one("", "");
+  one.Add(path, content);
+  one.Commit();
 }
 
 void EnsureDirectory(const std::string& dir) {
