@@ -162,6 +162,8 @@ JobResult RunJob(const JobOptions& options) {
   } catch (const std::invalid_argument& e) {
     throw ConfigError(e.what());
   }
+  const int threads = options.surface.threads > 0 ? options.surface.threads : tbb::info::default_concurrency();
+  tbb::global_control thread_limit(tbb::global_control::max_allowed_parallelism, threads);
   JobResult result;
   const std::string name = options.name.empty() ? BaseName(options.input) : options.name;
   const std::string prefix =
@@ -454,9 +456,10 @@ JobResult RunJob(const JobOptions& options) {
   curvature_mesh = velocity_mesh = feed_mesh = surface_glyphs = ellipses = verification = PlyMesh();
 
   // The per-point table.
+  double table_mb = 0;
   if (options.write_table) {
+    const auto t_table = Clock::now();
     std::string csv;
-    csv.reserve(static_cast<size_t>(n) * (options.robot.enabled ? 900 : 600));
     csv +=
         "vertex,status,surface_status,k1,k2,H,K,part_x_m,part_y_m,part_z_m,part_nx,part_ny,part_nz,"
         "part_d1x,part_d1y,part_d1z,part_d2x,part_d2y,part_d2z,"
@@ -478,6 +481,15 @@ JobResult RunJob(const JobOptions& options) {
           "feed_min,feed_max,feed_max_x,feed_max_y,feed_max_z,sigma_min_J";
     }
     csv += '\n';
+    // Rows are formatted in parallel, in blocks that keep their order: deterministic, and fast enough
+    // to write the table at several hundred MB/s.
+    constexpr int kRowsPerBlock = 2048;
+    const int blocks = (n + kRowsPerBlock - 1) / kRowsPerBlock;
+    std::vector<std::string> parts(blocks + 1);
+    parts[0] = std::move(csv);
+    tbb::parallel_for(0, blocks, [&](int block) {
+    std::string& csv = parts[block + 1];
+    csv.reserve(static_cast<size_t>(kRowsPerBlock) * (options.robot.enabled ? 2200 : 1400));
     auto put = [&csv](double v) {
       csv += ',';
       AppendNumber(csv, v);
@@ -485,7 +497,7 @@ JobResult RunJob(const JobOptions& options) {
     auto put3 = [&](const Eigen::Vector3d& v) {
       for (int k = 0; k < 3; ++k) put(v[k]);
     };
-    for (int v = 0; v < n; ++v) {
+    for (int v = block * kRowsPerBlock; v < std::min(n, (block + 1) * kRowsPerBlock); ++v) {
       const SurfacePoint& sp = analysis.points[v];
       AppendNumber(csv, static_cast<long>(v));
       csv += ',';
@@ -576,7 +588,10 @@ JobResult RunJob(const JobOptions& options) {
       }
       csv += '\n';
     }
-    files.Add(prefix + "_points.csv", std::move(csv));
+    });
+    for (const std::string& p : parts) table_mb += p.size() / 1e6;
+    files.Add(prefix + "_points.csv", parts);
+    stage_seconds["table"] = Seconds(t_table);  // formatting and writing NAME_points.csv (part of "encode")
   }
   stage_seconds["encode"] = Seconds(t);
 
@@ -674,7 +689,12 @@ JobResult RunJob(const JobOptions& options) {
     first = false;
   }
   const double elapsed = Seconds(t_start);
-  json += "},\n  \"points_per_second\": " + JsonNumber(n / std::max(elapsed, 1e-9)) + "\n}\n";
+  json += "},\n  \"points_per_second\": " + JsonNumber(n / std::max(elapsed, 1e-9));
+  if (options.write_table) {
+    json += ",\n  \"table_mb\": " + JsonNumber(table_mb) + ", \"table_mb_per_s\": " +
+            JsonNumber(table_mb / std::max(stage_seconds["table"], 1e-9));
+  }
+  json += "\n}\n";
   files.Add(prefix + "_summary.json", std::move(json));
 
   t = Clock::now();

@@ -112,18 +112,20 @@ void RemoveFiles(const std::vector<std::string>& paths) noexcept {
 
 namespace {
 
-void WriteFd(int fd, const std::string& path, const std::string& tmp, const std::string& content) {
-  size_t done = 0;
-  while (done < content.size()) {
-    const ssize_t w = ::write(fd, content.data() + done, content.size() - done);
-    if (w < 0) {
-      if (errno == EINTR) continue;
-      const std::string why = std::strerror(errno);
-      ::close(fd);
-      ::unlink(tmp.c_str());
-      throw IoError(path, "write failed: " + why);
+void WriteFd(int fd, const std::string& path, const std::string& tmp, const std::vector<const std::string*>& parts) {
+  for (const std::string* content : parts) {
+    size_t done = 0;
+    while (done < content->size()) {
+      const ssize_t w = ::write(fd, content->data() + done, content->size() - done);
+      if (w < 0) {
+        if (errno == EINTR) continue;
+        const std::string why = std::strerror(errno);
+        ::close(fd);
+        ::unlink(tmp.c_str());
+        throw IoError(path, "write failed: " + why);
+      }
+      done += static_cast<size_t>(w);
     }
-    done += static_cast<size_t>(w);
   }
   if (::close(fd) != 0) {
     const std::string why = std::strerror(errno);
@@ -134,7 +136,15 @@ void WriteFd(int fd, const std::string& path, const std::string& tmp, const std:
 
 }  // namespace
 
-void OutputSet::Add(const std::string& path, const std::string& content) {
+void OutputSet::Add(const std::string& path, const std::string& content) { AddParts(path, {&content}); }
+
+void OutputSet::Add(const std::string& path, const std::vector<std::string>& parts) {
+  std::vector<const std::string*> pointers;
+  for (const std::string& p : parts) pointers.push_back(&p);
+  AddParts(path, pointers);
+}
+
+void OutputSet::AddParts(const std::string& path, const std::vector<const std::string*>& parts) {
   if (SameFile(path, input_))
     throw IoError(path, "would overwrite the input file; choose another -o or --name");
   if (paths_.empty()) EnsureDirectory(dir_);
@@ -146,7 +156,7 @@ void OutputSet::Add(const std::string& path, const std::string& content) {
     throw IoError(path, std::string("cannot create: ") + std::strerror(errno));
   }
   try {
-    WriteFd(fd, path, tmp, content);
+    WriteFd(fd, path, tmp, parts);
   } catch (...) {
     Release(slot);
     throw;

@@ -41,10 +41,13 @@ class OutputSet {
   OutputSet(const OutputSet&) = delete;
   OutputSet& operator=(const OutputSet&) = delete;
   void Add(const std::string& path, const std::string& content);  ///< Throws SurfcapError(kExitIo).
+  /// The same, for content in consecutive parts (written in order, never concatenated in memory).
+  void Add(const std::string& path, const std::vector<std::string>& parts);
   void Commit();                                                  ///< Throws SurfcapError(kExitIo).
   const std::vector<std::string>& paths() const { return paths_; }
 
  private:
+  void AddParts(const std::string& path, const std::vector<const std::string*>& parts);
   std::string dir_, input_;
   std::vector<std::string> paths_, temporaries_;
   std::vector<int> slots_;

@@ -51,11 +51,13 @@ void Send(int fd, const SurfaceSamples& s) {
   const std::int64_t counts[3] = {static_cast<std::int64_t>(s.positions_m.size()),
                                   static_cast<std::int64_t>(s.faces.size()),
                                   static_cast<std::int64_t>(s.normals.size())};
-  WriteAll(fd, "S", 1);
-  WriteAll(fd, counts, sizeof counts);
-  for (const Eigen::Vector3d& p : s.positions_m) WriteAll(fd, p.data(), 3 * sizeof(double));
-  for (const auto& f : s.faces) WriteAll(fd, f.data(), 3 * sizeof(int));
-  for (const Eigen::Vector3d& n : s.normals) WriteAll(fd, n.data(), 3 * sizeof(double));
+  std::string buffer("S");
+  buffer.reserve(1 + sizeof counts + 24 * (counts[0] + counts[2]) + 12 * counts[1]);
+  buffer.append(reinterpret_cast<const char*>(counts), sizeof counts);
+  for (const Eigen::Vector3d& p : s.positions_m) buffer.append(reinterpret_cast<const char*>(p.data()), 24);
+  for (const auto& f : s.faces) buffer.append(reinterpret_cast<const char*>(f.data()), 12);
+  for (const Eigen::Vector3d& n : s.normals) buffer.append(reinterpret_cast<const char*>(n.data()), 24);
+  WriteAll(fd, buffer.data(), buffer.size());
 }
 
 long VirtualMemoryMegabytes() {
