@@ -134,7 +134,8 @@ SurfaceSamples ParseIsolated(const std::string& path, size_t input_bytes, const 
     throw InputError(path, parser + " needed more than " + std::to_string(extra_mb) + " MB for this file");
   }
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || reply.empty()) {
-    throw InputError(path, "malformed file: " + parser + " failed on it");
+    throw InputError(path, "malformed file: " + parser + " failed on it (exit code " +
+                               std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")");
   }
   if (reply[0] == 'E') throw SurfcapError(kExitBadInput, reply.substr(1));
   if (reply[0] == 'X') throw InputError(path, parser + " failed: " + reply.substr(1));
