@@ -126,10 +126,11 @@ struct ScalarMap {
   PlyMesh mesh;
   std::array<double, 2> range{};
 };
-ScalarMap MakeScalarMap(const SurfaceSamples& samples, const SurfaceAnalysis& analysis, double metres_per_unit,
-                        const std::vector<double>& value, const std::vector<bool>& ok, ColourMap map,
-                        const std::string& title, const std::string& quality, const std::string& value_unit,
-                        const std::string& positions_unit, const std::vector<std::string>& notes) {
+ScalarMap MakeScalarMap(const SurfaceSamples& samples, const SurfaceAnalysis& analysis,
+                        double metres_per_unit, const std::vector<double>& value, const std::vector<bool>& ok,
+                        ColourMap map, const std::string& title, const std::string& quality,
+                        const std::string& value_unit, const std::string& positions_unit,
+                        const std::vector<std::string>& notes) {
   std::vector<double> ok_values;
   for (size_t v = 0; v < value.size(); ++v) {
     if (ok[v]) ok_values.push_back(value[v]);
@@ -162,7 +163,8 @@ JobResult RunJob(const JobOptions& options) {
   } catch (const std::invalid_argument& e) {
     throw ConfigError(e.what());
   }
-  const int threads = options.surface.threads > 0 ? options.surface.threads : tbb::info::default_concurrency();
+  const int threads =
+      options.surface.threads > 0 ? options.surface.threads : tbb::info::default_concurrency();
   tbb::global_control thread_limit(tbb::global_control::max_allowed_parallelism, threads);
   JobResult result;
   const std::string name = options.name.empty() ? BaseName(options.input) : options.name;
@@ -318,10 +320,11 @@ JobResult RunJob(const JobOptions& options) {
     H_range = h.range;
     curvature_mesh = std::move(h.mesh);
     files.Add(prefix + "_curvature.ply", EncodePly(curvature_mesh));
-    files.Add(prefix + "_gauss.ply",
-              EncodePly(MakeScalarMap(samples, analysis, metres_per_unit, K, surface_ok, ColourMap::kCoolWarm,
-                                      "Gauss curvature K", "K in 1/m^2", "1/m^2", unit, {"grey = not analysed"})
-                            .mesh));
+    files.Add(
+        prefix + "_gauss.ply",
+        EncodePly(MakeScalarMap(samples, analysis, metres_per_unit, K, surface_ok, ColourMap::kCoolWarm,
+                                "Gauss curvature K", "K in 1/m^2", "1/m^2", unit, {"grey = not analysed"})
+                      .mesh));
   }
 
   // Glyph placement (shared by every glyph file so that they overlay).
@@ -385,8 +388,8 @@ JobResult RunJob(const JobOptions& options) {
     files.Add(prefix + "_velocity.ply", EncodePly(velocity_mesh));
     ScalarMap f = MakeScalarMap(samples, analysis, metres_per_unit, feed, robot_ok, ColourMap::kViridis,
                                 "feed safe in every tangent direction",
-                                "min over directions u of 1/||W^-1 J_C# u||_inf, m/s, W = joint speed limits", "m/s",
-                                unit, {robot_note});
+                                "min over directions u of 1/||W^-1 J_C# u||_inf, m/s, W = joint speed limits",
+                                "m/s", unit, {robot_note});
     feed_range = f.range;
     feed_mesh = std::move(f.mesh);
     files.Add(prefix + "_feed.ply", EncodePly(feed_mesh));
@@ -488,106 +491,106 @@ JobResult RunJob(const JobOptions& options) {
     std::vector<std::string> parts(blocks + 1);
     parts[0] = std::move(csv);
     tbb::parallel_for(0, blocks, [&](int block) {
-    std::string& csv = parts[block + 1];
-    csv.reserve(static_cast<size_t>(kRowsPerBlock) * (options.robot.enabled ? 2200 : 1400));
-    auto put = [&csv](double v) {
-      csv += ',';
-      AppendNumber(csv, v);
-    };
-    auto put3 = [&](const Eigen::Vector3d& v) {
-      for (int k = 0; k < 3; ++k) put(v[k]);
-    };
-    for (int v = block * kRowsPerBlock; v < std::min(n, (block + 1) * kRowsPerBlock); ++v) {
-      const SurfacePoint& sp = analysis.points[v];
-      AppendNumber(csv, static_cast<long>(v));
-      csv += ',';
-      csv += options.robot.enabled ? PointStatusName(points[v].status)
-                                   : (sp.status == SurfaceStatus::kOk                       ? "ok"
-                                      : FromSurface(sp.status) == PointStatus::kNotSelected ? "not_selected"
-                                                                                            : "fit_failed");
-      csv += ',';
-      csv += SurfaceStatusName(sp.status);
-      const bool ok = sp.status == SurfaceStatus::kOk;
-      const SurfaceFrame& f = sp.frame;
-      const double nan = NAN;
-      put(ok ? f.k1_per_m : nan);
-      put(ok ? f.k2_per_m : nan);
-      put(ok ? f.mean_curvature_per_m : nan);
-      put(ok ? f.gauss_curvature_per_m2 : nan);
-      put3(f.position_m);
-      if (ok) {
-        put3(f.normal);
-        put3(f.d1);
-        put3(f.d2);
-        put3(f.r_u);
-        put3(f.r_v);
-        put3(f.r_uu);
-        put3(f.r_uv);
-        put3(f.r_vv);
-        for (double x : {f.E, f.F, f.G, f.L, f.M, f.N}) put(x);
-        for (int i = 0; i < 2; ++i) {
-          for (int j = 0; j < 2; ++j) put(f.weingarten(i, j));
-        }
-        for (int i = 0; i < 3; ++i) {
-          for (int j = 0; j < 2; ++j) put(f.S_v(i, j));
-        }
-        for (int i = 0; i < 2; ++i) {
-          for (int j = 0; j < 3; ++j) put(f.S_v_pinv(i, j));
-        }
-        for (int i = 0; i < 3; ++i) {
-          for (int j = 0; j < 2; ++j) put(f.S_w(i, j));
-        }
-        for (int i = 0; i < 3; ++i) {
-          for (int j = 0; j < 3; ++j) put(f.S_C(i, j));
-        }
-      } else {
-        csv.append(3 * 8 + 6 + 4 + 6 + 6 + 6 + 9, ',');
-      }
-      put(sp.fit_condition);
-      put(sp.pca_ratio);
-      csv += ',';
-      AppendNumber(csv, static_cast<long>(sp.neighbour_count));
-      if (options.robot.enabled) {
-        const PointResult& pr = points[v];
-        const PointKinematics& k = pr.kin;
-        const bool has_pose = ok;
-        if (has_pose) {
-          put3(base_from_part * f.position_m);
-          put3(base_from_part.linear() * f.normal);
-        } else {
-          csv.append(6, ',');
-        }
-        if (k.branch >= 0) {
-          for (int i = 0; i < 6; ++i) put(k.q[i]);
-          csv += ',';
-          csv += BranchName(k.branch);
-        } else {
-          csv.append(7, ',');
-        }
-        if (pr.status == PointStatus::kOk) {
-          for (int i = 0; i < 6; ++i) {
-            for (int j = 0; j < 3; ++j) put(k.JC(i, j));
+      std::string& csv = parts[block + 1];
+      csv.reserve(static_cast<size_t>(kRowsPerBlock) * (options.robot.enabled ? 2200 : 1400));
+      auto put = [&csv](double v) {
+        csv += ',';
+        AppendNumber(csv, v);
+      };
+      auto put3 = [&](const Eigen::Vector3d& v) {
+        for (int k = 0; k < 3; ++k) put(v[k]);
+      };
+      for (int v = block * kRowsPerBlock; v < std::min(n, (block + 1) * kRowsPerBlock); ++v) {
+        const SurfacePoint& sp = analysis.points[v];
+        AppendNumber(csv, static_cast<long>(v));
+        csv += ',';
+        csv += options.robot.enabled ? PointStatusName(points[v].status)
+                                     : (sp.status == SurfaceStatus::kOk                       ? "ok"
+                                        : FromSurface(sp.status) == PointStatus::kNotSelected ? "not_selected"
+                                                                                              : "fit_failed");
+        csv += ',';
+        csv += SurfaceStatusName(sp.status);
+        const bool ok = sp.status == SurfaceStatus::kOk;
+        const SurfaceFrame& f = sp.frame;
+        const double nan = NAN;
+        put(ok ? f.k1_per_m : nan);
+        put(ok ? f.k2_per_m : nan);
+        put(ok ? f.mean_curvature_per_m : nan);
+        put(ok ? f.gauss_curvature_per_m2 : nan);
+        put3(f.position_m);
+        if (ok) {
+          put3(f.normal);
+          put3(f.d1);
+          put3(f.d2);
+          put3(f.r_u);
+          put3(f.r_v);
+          put3(f.r_uu);
+          put3(f.r_uv);
+          put3(f.r_vv);
+          for (double x : {f.E, f.F, f.G, f.L, f.M, f.N}) put(x);
+          for (int i = 0; i < 2; ++i) {
+            for (int j = 0; j < 2; ++j) put(f.weingarten(i, j));
           }
-          put(k.ellipse.sigma1);
-          put(k.ellipse.sigma2);
-          put3(k.ellipse.major_axis);
-          put3(k.ellipse.minor_axis);
-          const Capability& c = k.capability;
-          for (double x : {c.capability_m_s, c.minor_m_s, c.major_m_s, c.feed_min_m_s, c.feed_max_m_s})
-            put(x);
-          put3(c.feed_max_direction);
-          put(k.sigma_min_J);
+          for (int i = 0; i < 3; ++i) {
+            for (int j = 0; j < 2; ++j) put(f.S_v(i, j));
+          }
+          for (int i = 0; i < 2; ++i) {
+            for (int j = 0; j < 3; ++j) put(f.S_v_pinv(i, j));
+          }
+          for (int i = 0; i < 3; ++i) {
+            for (int j = 0; j < 2; ++j) put(f.S_w(i, j));
+          }
+          for (int i = 0; i < 3; ++i) {
+            for (int j = 0; j < 3; ++j) put(f.S_C(i, j));
+          }
         } else {
-          csv.append(18 + 2 + 6 + 5 + 3, ',');
+          csv.append(3 * 8 + 6 + 4 + 6 + 6 + 6 + 9, ',');
+        }
+        put(sp.fit_condition);
+        put(sp.pca_ratio);
+        csv += ',';
+        AppendNumber(csv, static_cast<long>(sp.neighbour_count));
+        if (options.robot.enabled) {
+          const PointResult& pr = points[v];
+          const PointKinematics& k = pr.kin;
+          const bool has_pose = ok;
+          if (has_pose) {
+            put3(base_from_part * f.position_m);
+            put3(base_from_part.linear() * f.normal);
+          } else {
+            csv.append(6, ',');
+          }
           if (k.branch >= 0) {
+            for (int i = 0; i < 6; ++i) put(k.q[i]);
+            csv += ',';
+            csv += BranchName(k.branch);
+          } else {
+            csv.append(7, ',');
+          }
+          if (pr.status == PointStatus::kOk) {
+            for (int i = 0; i < 6; ++i) {
+              for (int j = 0; j < 3; ++j) put(k.JC(i, j));
+            }
+            put(k.ellipse.sigma1);
+            put(k.ellipse.sigma2);
+            put3(k.ellipse.major_axis);
+            put3(k.ellipse.minor_axis);
+            const Capability& c = k.capability;
+            for (double x : {c.capability_m_s, c.minor_m_s, c.major_m_s, c.feed_min_m_s, c.feed_max_m_s})
+              put(x);
+            put3(c.feed_max_direction);
             put(k.sigma_min_J);
           } else {
-            csv += ',';
+            csv.append(18 + 2 + 6 + 5 + 3, ',');
+            if (k.branch >= 0) {
+              put(k.sigma_min_J);
+            } else {
+              csv += ',';
+            }
           }
         }
+        csv += '\n';
       }
-      csv += '\n';
-    }
     });
     for (const std::string& p : parts) table_mb += p.size() / 1e6;
     files.Add(prefix + "_points.csv", parts);
@@ -691,8 +694,8 @@ JobResult RunJob(const JobOptions& options) {
   const double elapsed = Seconds(t_start);
   json += "},\n  \"points_per_second\": " + JsonNumber(n / std::max(elapsed, 1e-9));
   if (options.write_table) {
-    json += ",\n  \"table_mb\": " + JsonNumber(table_mb) + ", \"table_mb_per_s\": " +
-            JsonNumber(table_mb / std::max(stage_seconds["table"], 1e-9));
+    json += ",\n  \"table_mb\": " + JsonNumber(table_mb) +
+            ", \"table_mb_per_s\": " + JsonNumber(table_mb / std::max(stage_seconds["table"], 1e-9));
   }
   json += "\n}\n";
   files.Add(prefix + "_summary.json", std::move(json));

@@ -112,7 +112,8 @@ void RemoveFiles(const std::vector<std::string>& paths) noexcept {
 
 namespace {
 
-void WriteFd(int fd, const std::string& path, const std::string& tmp, const std::vector<const std::string*>& parts) {
+void WriteFd(int fd, const std::string& path, const std::string& tmp,
+             const std::vector<const std::string*>& parts) {
   for (const std::string* content : parts) {
     size_t done = 0;
     while (done < content->size()) {

@@ -43,7 +43,7 @@ class OutputSet {
   void Add(const std::string& path, const std::string& content);  ///< Throws SurfcapError(kExitIo).
   /// The same, for content in consecutive parts (written in order, never concatenated in memory).
   void Add(const std::string& path, const std::vector<std::string>& parts);
-  void Commit();                                                  ///< Throws SurfcapError(kExitIo).
+  void Commit();  ///< Throws SurfcapError(kExitIo).
   const std::vector<std::string>& paths() const { return paths_; }
 
  private:

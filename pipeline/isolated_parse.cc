@@ -75,7 +75,7 @@ long VirtualMemoryMegabytes() {
 SurfaceSamples ParseIsolated(const std::string& path, size_t input_bytes, const std::string& parser,
                              const std::function<SurfaceSamples()>& parse, const IsolationLimits& limits) {
   const double mb = static_cast<double>(input_bytes) / (1 << 20);
-  const unsigned seconds = static_cast<unsigned>(limits.seconds > 0 ? limits.seconds : 30 + 2 * mb);
+  const unsigned seconds = static_cast<unsigned>(limits.seconds > 0 ? limits.seconds : 5 + 2 * mb);
   const long extra_mb = limits.megabytes > 0 ? limits.megabytes : static_cast<long>(1024 + 64 * mb);
   int fd[2];
   if (::pipe(fd) != 0) throw SurfcapError(kExitInternal, "cannot create a pipe for the parser");
@@ -88,8 +88,10 @@ SurfaceSamples ParseIsolated(const std::string& path, size_t input_bytes, const 
   }
   if (pid == 0) {
     ::close(fd[0]);
-    ::signal(SIGINT, SIG_DFL);  // the parent cleans up
-    ::signal(SIGTERM, SIG_DFL);
+    // Default dispositions: the parent cleans up on Ctrl-C, and a crash must kill the child with its
+    // signal (not run a handler inherited from the parent, such as a sanitizer's or a fuzzer's).
+    for (int sig : {SIGINT, SIGTERM, SIGSEGV, SIGBUS, SIGILL, SIGFPE, SIGABRT, SIGALRM})
+      ::signal(sig, SIG_DFL);
     if (ParserMemoryLimitEnforced()) {
       struct rlimit as;
       as.rlim_cur = as.rlim_max = static_cast<rlim_t>(VirtualMemoryMegabytes() + extra_mb) << 20;
