@@ -5,6 +5,7 @@
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -57,6 +58,15 @@ void SurfaceAnalysisOptions::Check() const {
   if (!(sharp_edge_angle_deg > 0 && sharp_edge_angle_deg <= 180))
     fail("sharp-edge angle must be in (0, 180]");
   if (threads < 0) fail("threads must be >= 0");
+}
+
+SurfaceAnalysisOptions ScanPreset(SurfaceAnalysisOptions base) {
+  base.jet_degree = 2;
+  base.neighbours = std::max(6, std::min(base.neighbours, 32));
+  base.radius_m = 0;
+  base.radius_in_spacings = 20;
+  base.max_radius_points = 128;
+  return base;
 }
 
 namespace {

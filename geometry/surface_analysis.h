@@ -48,6 +48,12 @@ struct SurfaceAnalysisOptions {
   void Check() const;       ///< Throws std::invalid_argument naming the bad field.
 };
 
+/// The preset for noisy scans (measured in tests/geometry/surface_analysis_test.cc, NoisyScanPreset:
+/// a sphere of radius 50 mm at 0.25 mm spacing with 0.05 mm noise has a median H error of ~4 %, where
+/// every fit of up to 128 nearest neighbours is more than 10 % wrong): jet degree 2 on every point
+/// within 20 median spacings, subsampled evenly to 128.
+SurfaceAnalysisOptions ScanPreset(SurfaceAnalysisOptions base = {});
+
 struct SurfacePoint {
   SurfaceStatus status = SurfaceStatus::kNotSelected;
   SurfaceFrame frame;        ///< Valid when status == kOk (position and normal always set).

@@ -157,10 +157,7 @@ void ApplyPreset(const std::string& preset, SurfaceAnalysisOptions& s) {
     s.radius_in_spacings = 0;
     s.max_radius_points = 256;
   } else if (preset == "scan") {
-    s.jet_degree = 2;
-    s.radius_m = 0;
-    s.radius_in_spacings = 6;
-    s.max_radius_points = 128;
+    s = ScanPreset(s);
   } else {
     throw std::invalid_argument("unknown preset '" + preset + "' (expected cad or scan)");
   }

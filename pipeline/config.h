@@ -20,7 +20,7 @@ void ApplyConfigFile(const std::string& path, JobOptions& job);
 std::string ConfigJson(const JobOptions& job);
 
 /// Sets the surface options of a preset: "cad" (jet degree 4, mesh rings of >= 32 points) or "scan"
-/// (jet degree 2, all points within 6 median spacings, up to 128). Throws std::invalid_argument.
+/// (jet degree 2, all points within 20 median spacings, up to 128). Throws std::invalid_argument.
 void ApplyPreset(const std::string& preset, SurfaceAnalysisOptions& surface);
 
 /// The default job of `surfcap analyze`: the paper's UR5, 284.5 mm tool and placement.

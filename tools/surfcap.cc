@@ -70,7 +70,7 @@ void AddSurfaceFlags(CLI::App* app, JobOptions& job, SurfaceFlags& f) {
         }
       },
       "cad (default): jet degree 4 on mesh rings of >= 32 points, for exact CAD tessellations; "
-      "scan: jet degree 2 on every point within 6 median spacings (up to 128), for noisy scans");
+      "scan: jet degree 2 on every point within 20 median spacings (up to 128), for noisy scans");
   app->add_option("--jet-degree", job.surface.jet_degree, "Degree d of the fitted jet, 2..4 (default 4)");
   app->add_option_function<std::string>(
       "--fitter",

@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <random>
 
 #include "geometry/workpiece.h"
 #include "test_surfaces.h"
@@ -167,6 +168,52 @@ TEST(SurfaceAnalysis, StatusesForDegenerateInput) {
   SurfaceAnalysisOptions bad;
   bad.neighbours = 5;
   EXPECT_THROW(AnalyzeSurface(cloud, bad), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace surfcap
+
+namespace surfcap {
+namespace {
+
+// A noisy scan: a sphere of radius 50 mm (H = -20 1/m) sampled at 0.25 mm with 0.05 mm Gaussian
+// noise along z, fitted with d = 2 on every point within a radius, subsampled to 128. DESIGN.md: the
+// median H error is about 14 sigma / (h^2 k^1.5) for spacing h and k points, so widening the radius
+// at a fixed k (h grows with it) cuts the error as 1/r^2, until the bias of the quadric, ~(r/R)^2,
+// takes over. Measured median relative errors are printed; the scan preset must be within 10 %.
+TEST(SurfaceAnalysis, NoisyScanPreset) {
+  const double R = 0.05, h = 0.00025, sigma = 0.00005;
+  std::mt19937 rng(11);
+  std::normal_distribution<double> noise(0, sigma);
+  SurfaceSamples cloud;
+  const int n = 81;  // 20 mm square
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      const double x = (i - n / 2) * h, y = (j - n / 2) * h;
+      cloud.positions_m.emplace_back(x, y, std::sqrt(R * R - x * x - y * y) + noise(rng));
+    }
+  }
+  for (double spacings : {6.0, 10.0, 20.0}) {
+    SurfaceAnalysisOptions o = ScanPreset();
+    o.radius_in_spacings = spacings;
+    const SurfaceAnalysis a = AnalyzeSurface(cloud, o);
+    std::vector<double> err;
+    for (int v = 0; v < cloud.VertexCount(); ++v) {
+      const Eigen::Vector3d& p = cloud.positions_m[v];
+      if (std::abs(p.x()) > 0.005 || std::abs(p.y()) > 0.005 || a.points[v].status != SurfaceStatus::kOk)
+        continue;
+      err.push_back(std::abs(a.points[v].frame.mean_curvature_per_m + 1 / R) * R);
+    }
+    std::sort(err.begin(), err.end());
+    const double median = err[err.size() / 2];
+    std::printf("noisy sphere, d = 2, radius %.0f spacings (%.1f mm), 128 points: median |dH|/|H| = %.3f\n",
+                spacings, spacings * h * 1e3, median);
+    if (spacings == ScanPreset().radius_in_spacings) {
+      EXPECT_LT(median, 0.08);  // measured 0.04
+    } else if (spacings == 6) {
+      EXPECT_GT(median, 0.3);  // what 6 spacings (~113 points, like 128 nearest neighbours) gives
+    }
+  }
 }
 
 }  // namespace

@@ -32,7 +32,7 @@ TEST(Config, AppliesEveryKeyKind) {
   EXPECT_EQ(job.unit, LengthUnit::kMetre);
   EXPECT_EQ(job.surface.threads, 2);
   EXPECT_EQ(job.surface.jet_degree, 3);  // after the preset's 2
-  EXPECT_EQ(job.surface.radius_in_spacings, 6);
+  EXPECT_EQ(job.surface.radius_in_spacings, ScanPreset().radius_in_spacings);
   EXPECT_EQ(job.surface.selection, Selection::kAll);
   EXPECT_EQ(job.robot.robot.name, "ur10");
   EXPECT_NEAR(job.robot.robot.flange_from_tcp.translation().z(), 0.1, 1e-15);
