@@ -24,6 +24,11 @@ SurfaceSamples LoadCloudWithPcl(const std::string& path, const InputInfo& info) 
     rc = reader.read(path, blob, origin, orientation, version);
   }
   if (rc < 0) throw InputError(path, "cannot parse the point cloud");
+  // PCL's conversion indexes element 0 of an empty cloud (undefined behaviour, found by fuzzing).
+  if (blob.width == 0 || blob.height == 0 || blob.data.empty() ||
+      blob.data.size() < static_cast<size_t>(blob.width) * blob.height * blob.point_step) {
+    throw InputError(path, "no points");
+  }
   pcl::PointCloud<pcl::PointXYZ> xyz;
   pcl::fromPCLPointCloud2(blob, xyz);
   SurfaceSamples s;
