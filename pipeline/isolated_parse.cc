@@ -1,5 +1,6 @@
 #include "pipeline/isolated_parse.h"
 
+#include <fcntl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -90,8 +91,15 @@ SurfaceSamples ParseIsolated(const std::string& path, size_t input_bytes, const 
     ::close(fd[0]);
     // Default dispositions: the parent cleans up on Ctrl-C, and a crash must kill the child with its
     // signal (not run a handler inherited from the parent, such as a sanitizer's or a fuzzer's).
-    for (int sig : {SIGINT, SIGTERM, SIGSEGV, SIGBUS, SIGILL, SIGFPE, SIGABRT, SIGALRM})
+    for (int sig : {SIGINT, SIGTERM, SIGSEGV, SIGBUS, SIGILL, SIGFPE, SIGABRT, SIGALRM}) {
       ::signal(sig, SIG_DFL);
+    }
+    // The libraries talk on stderr ("[pcl::PCDReader::readHeader] ..."): the user gets surfcap's one
+    // line instead. (Sanitizer builds keep stderr, so that a report from the child is not lost.)
+    if (ParserMemoryLimitEnforced()) {
+      const int null = ::open("/dev/null", O_WRONLY);
+      if (null >= 0) ::dup2(null, 2);
+    }
     if (ParserMemoryLimitEnforced()) {
       struct rlimit as;
       as.rlim_cur = as.rlim_max = static_cast<rlim_t>(VirtualMemoryMegabytes() + extra_mb) << 20;

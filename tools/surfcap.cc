@@ -502,10 +502,10 @@ int main(int argc, char** argv) {
     return kExitOk;
   } catch (const SurfcapError& e) {
     std::fflush(stdout);
-    std::fprintf(stderr, "\nsurfcap: %s\n", e.what());
+    std::fprintf(stderr, "surfcap: %s\n", e.what());
     return e.code();
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "\nsurfcap: internal error: %s\n", e.what());
+    std::fprintf(stderr, "surfcap: internal error: %s\n", e.what());
     return kExitInternal;
   }
 }

@@ -99,6 +99,10 @@ TEST(Cli, BadInputsAndOptions) {
     EXPECT_EQ(r.exit_code, c.code) << c.args << "\n" << r.err;
     EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\n" << r.err;
     EXPECT_EQ(test::CountEntries(out), 0) << c.args << ": something was written";
+    if (c.code >= 3) {  // bad input or configuration: exactly one line, surfcap's
+      EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << c.args << "\n" << r.err;
+      EXPECT_EQ(r.err.rfind("surfcap: ", 0), 0u) << r.err;
+    }
   }
   // The input is never overwritten.
   test::WriteFile(dir.File("wp_curvature.ply"), test::ReadFile(kSource + "/meshes/wp1.stl"));
