@@ -111,7 +111,11 @@ TEST(JetFit, FixedQrMatchesCgalDefault) {
   }
   EXPECT_LT(worst_k, 1e-12);
   EXPECT_LT(worst_n, 1e-12);
-  RecordProperty("worst_relative_curvature_difference", std::to_string(worst_k));
+  {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.3g", worst_k);
+    RecordProperty("worst_relative_curvature_difference", b);
+  }
 }
 
 }  // namespace

@@ -76,7 +76,11 @@ TEST(FirstPrinciples, JointRatesMatchAugmentedInverseJacobian) {
     }
   }
   EXPECT_GT(checked, 40);
-  RecordProperty("worst_relative_error", std::to_string(worst));
+  {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.3g", worst);
+    RecordProperty("worst_relative_error", b);
+  }
 }
 
 }  // namespace

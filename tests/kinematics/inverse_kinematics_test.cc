@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <random>
 
 namespace surfcap {
@@ -52,8 +53,16 @@ TEST(InverseKinematics, RoundTripTenThousandPerModel) {
       }
     }
     EXPECT_EQ(found, regular) << name;
-    RecordProperty(name + "_worst_position_m", std::to_string(worst_p));
-    RecordProperty(name + "_worst_rotation_rad", std::to_string(worst_r));
+    {
+      char b[32];
+      std::snprintf(b, sizeof b, "%.3g", worst_p);
+      RecordProperty(name + "_worst_position_m", b);
+    }
+    {
+      char b[32];
+      std::snprintf(b, sizeof b, "%.3g", worst_r);
+      RecordProperty(name + "_worst_rotation_rad", b);
+    }
   }
 }
 
