@@ -4,6 +4,7 @@ add_library(surfcap_geometry
   workpiece.cc
   mesh_sheets.cc
   point_neighbours.cc
+  neighbourhood_check.cc
   jet_fit.cc
   native_jet_fit.cc
   surface_analysis.cc

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "geometry/native_jet_fit.h"
+#include "geometry/neighbourhood_check.h"
 
 namespace surfcap {
 namespace {
@@ -80,33 +81,9 @@ JetFitResult FitJet(const std::vector<Eigen::Vector3d>& points_m, const Eigen::V
   if (options.fitter == JetFitter::kNative && static_cast<int>(points_m.size()) <= kNativeJetMaxPoints) {
     return FitJetNative(points_m, orient_towards, options);
   }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> pca;
+  if (auto failure = CheckNeighbourhood(points_m, options.jet_degree, pca)) return *failure;
   JetFitResult result;
-  // CGAL_precondition is compiled out in Release: check the count ourselves.
-  if (static_cast<int>(points_m.size()) < JetCoefficientCount(options.jet_degree)) {
-    result.status = JetFitStatus::kTooFewNeighbours;
-    return result;
-  }
-  // One NaN crashes Eigen's SVD inside CGAL: refuse before calling it.
-  for (const Eigen::Vector3d& p : points_m) {
-    if (!p.allFinite()) {
-      result.status = JetFitStatus::kNonFinite;
-      return result;
-    }
-  }
-  // Coincident or collinear points make CGAL's preconditioning divide by zero and its SVD crash:
-  // check the spread of the neighbourhood (PCA) first.
-  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-  for (const Eigen::Vector3d& p : points_m) centroid += p;
-  centroid /= static_cast<double>(points_m.size());
-  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-  for (const Eigen::Vector3d& p : points_m) covariance += (p - centroid) * (p - centroid).transpose();
-  const Eigen::Vector3d eigenvalues =
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance).eigenvalues();
-  if (!(eigenvalues[2] > 0) || !(eigenvalues[1] > 1e-12 * eigenvalues[2])) {
-    result.status = JetFitStatus::kIllConditioned;
-    result.condition = std::numeric_limits<double>::infinity();
-    return result;
-  }
   std::vector<Kernel::Point_3> points;
   points.reserve(points_m.size());
   for (const Eigen::Vector3d& p : points_m) points.emplace_back(p.x(), p.y(), p.z());

@@ -5,42 +5,23 @@
 #include <cmath>
 #include <limits>
 
+#include "geometry/neighbourhood_check.h"
+
 namespace surfcap {
 
 JetFitResult FitJetNative(const std::vector<Eigen::Vector3d>& points_m, const Eigen::Vector3d& orient_towards,
                           const JetFitOptions& options) {
-  JetFitResult result;
   const int n = static_cast<int>(points_m.size());
   const int d = options.jet_degree;
   const int coefficients = JetCoefficientCount(d);
-  if (n < coefficients) {
-    result.status = JetFitStatus::kTooFewNeighbours;
-    return result;
-  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> pca;
+  if (auto failure = CheckNeighbourhood(points_m, d, pca)) return *failure;
+  JetFitResult result;
   if (n > kNativeJetMaxPoints || d < 2 || d > 4) {
     result.status = JetFitStatus::kIllConditioned;
     return result;
   }
-  for (const Eigen::Vector3d& p : points_m) {
-    if (!p.allFinite()) {
-      result.status = JetFitStatus::kNonFinite;
-      return result;
-    }
-  }
-  // PCA of the neighbourhood (covariance normalised by n, as CGAL's compute_PCA).
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (const Eigen::Vector3d& p : points_m) mean += p;
-  mean /= n;
-  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-  for (const Eigen::Vector3d& p : points_m) covariance += (p - mean) * (p - mean).transpose();
-  covariance /= n;
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> pca(covariance);
   const Eigen::Vector3d eigenvalues = pca.eigenvalues();  // ascending
-  if (!(eigenvalues[2] > 0) || !(eigenvalues[1] > 1e-12 * eigenvalues[2])) {
-    result.status = JetFitStatus::kIllConditioned;
-    result.condition = std::numeric_limits<double>::infinity();
-    return result;
-  }
   result.pca_ratio = eigenvalues[0] / eigenvalues[1];
   // Fitting frame: u = largest axis, v = middle, w = smallest, made direct by flipping u.
   Eigen::Matrix3d world_to_fitting;

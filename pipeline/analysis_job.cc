@@ -242,9 +242,6 @@ JobResult RunJob(const JobOptions& options) {
       const SurfacePoint& sp = analysis.points[v];
       points[v].status = sp.status == SurfaceStatus::kOk ? PointStatus::kUnreachable : FromSurface(sp.status);
     }
-    const int threads =
-        options.surface.threads > 0 ? options.surface.threads : tbb::info::default_concurrency();
-    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
     if (ro.branch_policy == RobotJobOptions::BranchPolicy::kNamed) {
       global_branch = ro.named_branch;
     } else if (ro.branch_policy == RobotJobOptions::BranchPolicy::kMostReached) {

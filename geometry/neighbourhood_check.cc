@@ -1,0 +1,37 @@
+#include "geometry/neighbourhood_check.h"
+
+#include <limits>
+
+namespace surfcap {
+
+std::optional<JetFitResult> CheckNeighbourhood(const std::vector<Eigen::Vector3d>& points_m, int jet_degree,
+                                               Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>& pca) {
+  JetFitResult failure;
+  // CGAL_precondition is compiled out in Release: check the count ourselves.
+  if (static_cast<int>(points_m.size()) < JetCoefficientCount(jet_degree)) {
+    failure.status = JetFitStatus::kTooFewNeighbours;
+    return failure;
+  }
+  for (const Eigen::Vector3d& p : points_m) {
+    if (!p.allFinite()) {
+      failure.status = JetFitStatus::kNonFinite;
+      return failure;
+    }
+  }
+  const double n = static_cast<double>(points_m.size());
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& p : points_m) mean += p;
+  mean /= n;
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for (const Eigen::Vector3d& p : points_m) covariance += (p - mean) * (p - mean).transpose();
+  pca.compute(covariance / n);
+  const Eigen::Vector3d& eigenvalues = pca.eigenvalues();  // ascending
+  if (!(eigenvalues[2] > 0) || !(eigenvalues[1] > 1e-12 * eigenvalues[2])) {
+    failure.status = JetFitStatus::kIllConditioned;
+    failure.condition = std::numeric_limits<double>::infinity();
+    return failure;
+  }
+  return std::nullopt;
+}
+
+}  // namespace surfcap

@@ -1,0 +1,19 @@
+// The checks every jet fit makes before it solves anything: enough points for the jet's
+// coefficients, finite coordinates, and a neighbourhood that is neither coincident nor collinear
+// (CGAL's preconditioning divides by zero on those and Eigen's SVD then crashes; DESIGN.md).
+#pragma once
+
+#include <Eigen/Eigenvalues>
+#include <optional>
+#include <vector>
+
+#include "geometry/jet_fit.h"
+
+namespace surfcap {
+
+/// The failure as a result with its status, or nothing when the fit may go on. `pca` receives the
+/// neighbourhood's covariance (normalised by the count) decomposed, eigenvalues ascending.
+std::optional<JetFitResult> CheckNeighbourhood(const std::vector<Eigen::Vector3d>& points_m, int jet_degree,
+                                               Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>& pca);
+
+}  // namespace surfcap
