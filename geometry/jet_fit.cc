@@ -55,15 +55,10 @@ using BaselineFitter = CGAL::Monge_via_jet_fitting<Kernel>;  // CGAL's default E
 Eigen::Vector3d ToEigen(const Kernel::Vector_3& v) { return {v.x(), v.y(), v.z()}; }
 Eigen::Vector3d ToEigen(const Kernel::Point_3& p) { return {p.x(), p.y(), p.z()}; }
 
-bool AllFinite(const JetFitResult& r) {
-  return r.origin_m.allFinite() && r.d1.allFinite() && r.d2.allFinite() && r.normal.allFinite() &&
-         std::isfinite(r.k1_per_m) && std::isfinite(r.k2_per_m) && std::isfinite(r.condition);
-}
 
 template <typename Fitter>
 void Extract(const Fitter& fitter, typename Fitter::Monge_form form, const Eigen::Vector3d& orient_towards,
              JetFitResult& result);
-JetFitResult Classify(JetFitResult result, const JetFitOptions& options);
 
 }  // namespace
 
@@ -98,7 +93,7 @@ JetFitResult FitJet(const std::vector<Eigen::Vector3d>& points_m, const Eigen::V
     BaselineFitter fitter;
     Extract(fitter, fitter(points.begin(), points.end(), options.jet_degree, 2), orient_towards, result);
   }
-  return Classify(result, options);
+  return ClassifyFit(result, options);
 }
 
 namespace {
@@ -117,17 +112,6 @@ void Extract(const Fitter& fitter, typename Fitter::Monge_form form, const Eigen
   result.condition = fitter.condition_number();
   const double l2 = fitter.pca_basis(1).first, l3 = fitter.pca_basis(2).first;
   result.pca_ratio = l2 > 0 ? l3 / l2 : 1.0;
-}
-
-JetFitResult Classify(JetFitResult result, const JetFitOptions& options) {
-  if (!AllFinite(result) || !std::isfinite(result.pca_ratio)) {
-    result.status = JetFitStatus::kNonFinite;
-  } else if (result.condition > options.max_condition) {
-    result.status = JetFitStatus::kIllConditioned;
-  } else {
-    result.status = JetFitStatus::kOk;
-  }
-  return result;
 }
 
 }  // namespace

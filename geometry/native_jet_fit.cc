@@ -113,17 +113,7 @@ JetFitResult FitJetNative(const std::vector<Eigen::Vector3d>& points_m, const Ei
     result.k1_per_m = -result.k2_per_m;
     result.k2_per_m = -k1;
   }
-  const bool finite = result.origin_m.allFinite() && result.d1.allFinite() && result.d2.allFinite() &&
-                      result.normal.allFinite() && std::isfinite(result.k1_per_m) &&
-                      std::isfinite(result.k2_per_m) && std::isfinite(result.condition);
-  if (!finite) {
-    result.status = JetFitStatus::kNonFinite;
-  } else if (result.condition > options.max_condition) {
-    result.status = JetFitStatus::kIllConditioned;
-  } else {
-    result.status = JetFitStatus::kOk;
-  }
-  return result;
+  return ClassifyFit(result, options);
 }
 
 }  // namespace surfcap

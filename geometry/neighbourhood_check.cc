@@ -1,5 +1,6 @@
 #include "geometry/neighbourhood_check.h"
 
+#include <cmath>
 #include <limits>
 
 namespace surfcap {
@@ -32,6 +33,21 @@ std::optional<JetFitResult> CheckNeighbourhood(const std::vector<Eigen::Vector3d
     return failure;
   }
   return std::nullopt;
+}
+
+JetFitResult ClassifyFit(JetFitResult result, const JetFitOptions& options) {
+  const bool finite = result.origin_m.allFinite() && result.d1.allFinite() && result.d2.allFinite() &&
+                      result.normal.allFinite() && std::isfinite(result.k1_per_m) &&
+                      std::isfinite(result.k2_per_m) && std::isfinite(result.condition) &&
+                      std::isfinite(result.pca_ratio);
+  if (!finite) {
+    result.status = JetFitStatus::kNonFinite;
+  } else if (result.condition > options.max_condition) {
+    result.status = JetFitStatus::kIllConditioned;
+  } else {
+    result.status = JetFitStatus::kOk;
+  }
+  return result;
 }
 
 }  // namespace surfcap

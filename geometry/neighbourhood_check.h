@@ -16,4 +16,8 @@ namespace surfcap {
 std::optional<JetFitResult> CheckNeighbourhood(const std::vector<Eigen::Vector3d>& points_m, int jet_degree,
                                                Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>& pca);
 
+/// The status of a finished fit: kNonFinite if any result is NaN or infinite, kIllConditioned above
+/// the condition limit, else kOk. Shared by both fitters.
+JetFitResult ClassifyFit(JetFitResult result, const JetFitOptions& options);
+
 }  // namespace surfcap
