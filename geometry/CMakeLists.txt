@@ -1,6 +1,7 @@
 # geometry: surfaces, neighbourhoods and the jet fit. Knows nothing of files.
 add_library(surfcap_geometry
   surface_frame.cc
+  weld_vertices.cc
   workpiece.cc
   mesh_sheets.cc
   point_neighbours.cc

@@ -1,8 +1,10 @@
 # pipeline: the only part of surfcap that reads and writes files (and the only user of assimp and PCL).
 add_library(surfcap_pipeline
   file_io.cc
+  huge_pages.cc
   input_validation.cc
   load_surface.cc
+  stl_reader.cc
   isolated_parse.cc
   load_mesh_assimp.cc
   load_cloud_pcl.cc

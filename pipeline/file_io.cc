@@ -50,9 +50,13 @@ std::string ReadWholeFile(const std::string& path) {
   if (S_ISDIR(st.st_mode)) throw InputError(path, "is a directory, not a file");
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (!f) throw InputError(path, std::string("cannot open: ") + std::strerror(errno));
-  std::string data;
+  // Read straight into a string of the file's size (no growth, no copies); a file that grows while
+  // it is read is still read to its end.
+  std::string data(static_cast<size_t>(st.st_size), '\0');
+  size_t got = 0, n;
+  while (got < data.size() && (n = std::fread(&data[got], 1, data.size() - got, f)) > 0) got += n;
+  data.resize(got);
   char buffer[1 << 16];
-  size_t n;
   while ((n = std::fread(buffer, 1, sizeof buffer, f)) > 0) data.append(buffer, n);
   const bool failed = std::ferror(f);
   std::fclose(f);

@@ -2,12 +2,12 @@
 
 #include <charconv>
 #include <cmath>
-#include <map>
-#include <tuple>
 
+#include "geometry/weld_vertices.h"
 #include "pipeline/errors.h"
 #include "pipeline/file_io.h"
 #include "pipeline/isolated_parse.h"
+#include "pipeline/stl_reader.h"
 
 namespace surfcap {
 
@@ -97,44 +97,14 @@ SurfaceSamples ParseXyz(const std::string& path, const std::string& data) {
   return s;
 }
 
-namespace {
-
-// Welds exactly coincident vertices (across assimp's meshes too) and drops faces that repeat a corner.
-int Weld(SurfaceSamples& s) {
-  std::map<std::tuple<double, double, double>, int> seen;
-  std::vector<int> remap(s.positions_m.size());
-  std::vector<Eigen::Vector3d> kept;
-  for (size_t i = 0; i < s.positions_m.size(); ++i) {
-    const Eigen::Vector3d& p = s.positions_m[i];
-    auto [it, inserted] = seen.emplace(std::make_tuple(p.x(), p.y(), p.z()), static_cast<int>(kept.size()));
-    if (inserted) kept.push_back(p);
-    remap[i] = it->second;
-  }
-  int dropped = 0;
-  std::vector<std::array<int, 3>> faces;
-  faces.reserve(s.faces.size());
-  for (auto f : s.faces) {
-    for (int& v : f) v = remap[v];
-    if (f[0] == f[1] || f[1] == f[2] || f[0] == f[2]) {
-      ++dropped;
-      continue;
-    }
-    faces.push_back(f);
-  }
-  s.positions_m.swap(kept);
-  s.faces.swap(faces);
-  if (!s.normals.empty()) s.normals.clear();  // mesh normals come from the faces
-  return dropped;
-}
-
-}  // namespace
-
 LoadedSurface LoadSurface(const std::string& path, LengthUnit unit) {
   const std::string data = ReadWholeFile(path);
   LoadedSurface out;
   out.info = ValidateInput(path, data);
   if (out.info.format == InputFormat::kXyz) {
     out.samples = ParseXyz(path, data);
+  } else if (out.info.format == InputFormat::kStlBinary) {
+    out.samples = ReadBinaryStl(path, data);  // fully validated already; no library involved
   } else if (out.info.has_faces) {
     out.samples =
         ParseIsolated(path, data.size(), "assimp", [&] { return LoadMeshWithAssimp(path, data, out.info); });
@@ -153,7 +123,9 @@ LoadedSurface LoadSurface(const std::string& path, LengthUnit unit) {
                                std::to_string(first_bad) + ")");
   }
   if (out.samples.IsMesh()) {
-    out.dropped_faces = Weld(out.samples);
+    // Exact weld: STL is a triangle soup, and assimp's meshes of one file share no vertices.
+    out.dropped_faces = WeldIdenticalVertices(out.samples).dropped_faces;
+    out.samples.normals.clear();  // mesh normals come from the faces
     if (out.samples.faces.empty()) throw InputError(path, "no usable triangles (all degenerate)");
   }
   const double scale = MetresPerUnit(unit);

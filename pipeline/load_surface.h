@@ -1,5 +1,6 @@
-// Loads a workpiece: meshes through assimp (STL, PLY with faces, OBJ, OFF), point clouds through PCL
-// (PCD, PLY without faces) or surfcap's own reader (XYZ text). Every file is validated first
+// Loads a workpiece: binary STL through surfcap's own reader (pipeline/stl_reader.h), other meshes
+// through assimp (ASCII STL, PLY with faces, OBJ, OFF), point clouds through PCL (PCD, PLY without
+// faces) or surfcap's own reader (XYZ text). Every file is validated first
 // (pipeline/input_validation.h); assimp and PCL then parse it in a child process
 // (pipeline/isolated_parse.h), so a file that still crashes them is refused, not fatal. Converted once to SI.
 #pragma once

@@ -17,6 +17,7 @@ add_executable(geometry_tests
   geometry/jet_fit_test.cc
   geometry/native_jet_fit_test.cc
   geometry/mesh_sheets_test.cc
+  geometry/weld_vertices_test.cc
   geometry/surface_analysis_test.cc
 )
 target_link_libraries(geometry_tests PRIVATE surfcap_geometry GTest::gtest_main)

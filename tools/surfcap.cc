@@ -15,6 +15,7 @@
 #include "pipeline/config.h"
 #include "pipeline/errors.h"
 #include "pipeline/file_io.h"
+#include "pipeline/huge_pages.h"
 #include "pipeline/robot_report.h"
 #include "pipeline/stl_writer.h"
 
@@ -287,6 +288,7 @@ std::string CommandLine(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   using namespace surfcap;
+  RestartWithHugePagesIfUseful(argv);  // before any allocation that matters (pipeline/huge_pages.h)
   InstallInterruptCleanup();
   CLI::App app{
       "surfcap: at every point of a workpiece surface, how fast can a robot move its tool along the surface\n"

@@ -11,7 +11,11 @@
 #include "geometry/surface_analysis.h"
 #include "pipeline/errors.h"
 #include "pipeline/ply_writer.h"
+#include "pipeline/stl_reader.h"
 #include "pipeline/stl_writer.h"
+#include "geometry/weld_vertices.h"
+#include "pipeline/file_io.h"
+#include <set>
 #include "test_files.h"
 
 namespace surfcap {
@@ -235,6 +239,48 @@ TEST(LoadSurface, StlIsWelded) {
   const LoadedSurface s = LoadSurface(dir.File("p.stl"), LengthUnit::kMillimetre);
   EXPECT_EQ(s.samples.VertexCount(), 41 * 41);  // not 3 per triangle
   EXPECT_EQ(s.dropped_faces, 0);
+}
+
+// surfcap's own binary STL reader gives the mesh that assimp gives (same vertices, same oriented faces),
+// on the committed WP2 mesh (16,377 vertices, 32,750 triangles).
+TEST(LoadSurface, OwnBinaryStlReaderAgreesWithAssimp) {
+  const std::string path = std::string(SURFCAP_SOURCE_DIR) + "/meshes/wp2.stl";
+  const std::string data = ReadWholeFile(path);
+  const InputInfo info = ValidateInput(path, data);
+  ASSERT_EQ(info.format, InputFormat::kStlBinary);
+  SurfaceSamples own = ReadBinaryStl(path, data);
+  EXPECT_EQ(own.faces.size(), static_cast<size_t>(info.face_count));
+  WeldIdenticalVertices(own);
+  SurfaceSamples theirs = LoadMeshWithAssimp(path, data, info);
+  WeldIdenticalVertices(theirs);  // assimp's separate meshes share no vertex
+  ASSERT_EQ(own.VertexCount(), theirs.VertexCount());
+  ASSERT_EQ(own.faces.size(), theirs.faces.size());
+  using Corner = std::array<double, 3>;
+  auto corner = [](const SurfaceSamples& s, int v) {
+    return Corner{s.positions_m[v].x(), s.positions_m[v].y(), s.positions_m[v].z()};
+  };
+  // Faces as corner coordinates, rotated so that the smallest corner comes first (orientation kept).
+  auto faces = [&](const SurfaceSamples& s) {
+    std::set<std::array<Corner, 3>> out;
+    for (const auto& f : s.faces) {
+      std::array<Corner, 3> c = {corner(s, f[0]), corner(s, f[1]), corner(s, f[2])};
+      while (!(c[0] <= c[1] && c[0] <= c[2])) std::rotate(c.begin(), c.begin() + 1, c.end());
+      out.insert(c);
+    }
+    return out;
+  };
+  EXPECT_TRUE(faces(own) == faces(theirs));
+  std::set<Corner> a, b;
+  for (int v = 0; v < own.VertexCount(); ++v) a.insert(corner(own, v));
+  for (int v = 0; v < theirs.VertexCount(); ++v) b.insert(corner(theirs, v));
+  EXPECT_TRUE(a == b);
+}
+
+TEST(LoadSurface, OwnBinaryStlReaderRefusesIncompleteData) {
+  std::string data(84, '\0');
+  data[80] = 2;  // two triangles declared, none present
+  EXPECT_THROW(ReadBinaryStl("x.stl", data), SurfcapError);
+  EXPECT_THROW(ReadBinaryStl("x.stl", "short"), SurfcapError);
 }
 
 }  // namespace

@@ -1,0 +1,34 @@
+#include "pipeline/stl_reader.h"
+
+#include <cstdint>
+#include <cstring>
+
+#include "pipeline/errors.h"
+
+namespace surfcap {
+
+SurfaceSamples ReadBinaryStl(const std::string& path, const std::string& data) {
+  constexpr size_t kHeader = 84, kRecord = 50;
+  std::uint32_t n = 0;
+  if (data.size() >= kHeader) std::memcpy(&n, data.data() + 80, 4);
+  if (data.size() < kHeader || data.size() != kHeader + kRecord * std::uint64_t(n) || n == 0) {
+    throw InputError(path, "not a complete binary STL");
+  }
+  if (n > static_cast<std::uint32_t>(INT32_MAX / 3)) throw InputError(path, "too many triangles");
+  SurfaceSamples s;
+  s.positions_m.resize(3 * size_t(n));
+  s.faces.resize(n);
+  const char* record = data.data() + kHeader;
+  for (std::uint32_t t = 0; t < n; ++t, record += kRecord) {
+    float xyz[9];
+    std::memcpy(xyz, record + 12, sizeof xyz);  // after the facet normal
+    for (int c = 0; c < 3; ++c) {
+      s.positions_m[3 * size_t(t) + c] = Eigen::Vector3d(xyz[3 * c], xyz[3 * c + 1], xyz[3 * c + 2]);
+    }
+    const int first = 3 * static_cast<int>(t);
+    s.faces[t] = {first, first + 1, first + 2};
+  }
+  return s;
+}
+
+}  // namespace surfcap
