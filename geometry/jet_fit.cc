@@ -6,6 +6,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/QR>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -49,7 +50,76 @@ struct FixedQrTraits {
   }
 };
 
-using FastFitter = CGAL::Monge_via_jet_fitting<Kernel, Kernel, FixedQrTraits>;
+// CGAL's Monge_via_jet_fitting on FixedQrTraits with one step done without std::pow. CGAL's
+// fill_matrix evaluates every entry x^(k-i) y^i / ((k-i)! i! p^k) with three std::pow calls (1,440
+// calls per fit at d = 4, k = 32, half of the fit's time once the solve is QR: issue 6's profile); this
+// fills the same matrix from running products, which differ from pow's results in the last bit at
+// most. Every other step is CGAL's own, called in CGAL's order: compute_PCA, solve_linear_system (the
+// traits' QR and the preconditioning undone), compute_Monge_basis and compute_Monge_coefficients.
+class FastFitter : public CGAL::Monge_via_jet_fitting<Kernel, Kernel, FixedQrTraits> {
+  using Base = CGAL::Monge_via_jet_fitting<Kernel, Kernel, FixedQrTraits>;
+
+ public:
+  /// As Base::operator(): the Monge form of degree dprime of a jet of degree d fitted to [begin, end).
+  Monge_form operator()(std::vector<Kernel::Point_3>::const_iterator begin,
+                        std::vector<Kernel::Point_3>::const_iterator end, std::size_t d, std::size_t dprime) {
+    this->deg = static_cast<int>(d);
+    this->deg_monge = static_cast<int>(dprime);
+    this->nb_d_jet_coeff = static_cast<int>((d + 1) * (d + 2) / 2);
+    this->nb_input_pts = static_cast<int>(end - begin);
+    Monge_form monge_form;
+    monge_form.set_up(dprime);
+    LAMatrix M(this->nb_input_pts, this->nb_d_jet_coeff);
+    LAVector Z(this->nb_input_pts);
+    this->compute_PCA(begin, end);
+    FillMatrix(begin, end, d, M, Z);
+    this->solve_linear_system(M, Z);
+    this->compute_Monge_basis(Z.vector(), monge_form);
+    if (dprime >= 3) this->compute_Monge_coefficients(Z.vector(), dprime, monge_form);
+    return monge_form;
+  }
+
+ private:
+  // Base::fill_matrix with the same transform, the same preconditioning and the same monomial
+  // order (column k(k+1)/2 + i holds x^(k-i) y^i / ((k-i)! i! p^k)), powers by multiplication.
+  void FillMatrix(std::vector<Kernel::Point_3>::const_iterator begin,
+                  std::vector<Kernel::Point_3>::const_iterator end, std::size_t d, LAMatrix& M, LAVector& Z) {
+    constexpr int kMaxDegree = 4;
+    const Kernel::Point_3 point0 = *begin;
+    this->translate_p0 = Aff_transformation(CGAL::TRANSLATION, Kernel::Point_3(0, 0, 0) - point0);
+    const Aff_transformation world_to_fitting = this->change_world2fitting * this->translate_p0;
+    std::array<Kernel::Point_3, kMaxFitPoints> local;
+    double precond = 0;
+    int n = 0;
+    for (auto it = begin; it != end; ++it, ++n) {
+      local[n] = world_to_fitting(*it);
+      precond += std::abs(local[n].x()) + std::abs(local[n].y());
+    }
+    precond /= 2 * this->nb_input_pts;
+    this->preconditionning = precond;
+    double p_pow[kMaxDegree + 1], fact[kMaxDegree + 1];
+    p_pow[0] = fact[0] = 1;
+    for (int k = 1; k <= kMaxDegree; ++k) {
+      p_pow[k] = p_pow[k - 1] * precond;
+      fact[k] = fact[k - 1] * k;
+    }
+    for (int row = 0; row < n; ++row) {
+      const double x = local[row].x(), y = local[row].y();
+      Z.set(row, local[row].z());
+      double x_pow[kMaxDegree + 1], y_pow[kMaxDegree + 1];
+      x_pow[0] = y_pow[0] = 1;
+      for (std::size_t k = 1; k <= d; ++k) {
+        x_pow[k] = x_pow[k - 1] * x;
+        y_pow[k] = y_pow[k - 1] * y;
+      }
+      for (std::size_t k = 0; k <= d; ++k) {
+        for (std::size_t i = 0; i <= k; ++i) {
+          M.set(row, k * (k + 1) / 2 + i, x_pow[k - i] * y_pow[i] / (fact[i] * fact[k - i] * p_pow[k]));
+        }
+      }
+    }
+  }
+};
 using BaselineFitter = CGAL::Monge_via_jet_fitting<Kernel>;  // CGAL's default Eigen_svd traits
 
 Eigen::Vector3d ToEigen(const Kernel::Vector_3& v) { return {v.x(), v.y(), v.z()}; }
@@ -84,8 +154,7 @@ JetFitResult FitJet(const std::vector<Eigen::Vector3d>& points_m, const Eigen::V
   for (const Eigen::Vector3d& p : points_m) points.emplace_back(p.x(), p.y(), p.z());
 
   const bool fast = options.fitter == JetFitter::kFixedQr &&
-                    static_cast<int>(points.size()) <= kMaxFitPoints &&
-                    JetCoefficientCount(options.jet_degree) <= kMaxJetCoefficients;
+                    static_cast<int>(points.size()) <= kMaxFitPoints && options.jet_degree <= 4;
   if (fast) {
     FastFitter fitter;
     Extract(fitter, fitter(points.begin(), points.end(), options.jet_degree, 2), orient_towards, result);

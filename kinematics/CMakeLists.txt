@@ -5,6 +5,7 @@ add_library(surfcap_kinematics
   inverse_kinematics.cc
   tool_pose.cc
   constrained_jacobian.cc
+  smallest_singular_value.cc
   capability.cc
   surface_point_kinematics.cc
 )

@@ -34,7 +34,10 @@ Eigen::Isometry3d TcpPose(const RobotModel& robot, const Joints& q) {
 }
 
 Matrix6d GeometricJacobian(const RobotModel& robot, const Joints& q) {
-  const LinkFrames f = ForwardKinematics(robot, q);
+  return GeometricJacobian(ForwardKinematics(robot, q));
+}
+
+Matrix6d GeometricJacobian(const LinkFrames& f) {
   const Eigen::Vector3d p = f.base_from_tcp.translation();
   Matrix6d J;
   for (int i = 0; i < 6; ++i) {

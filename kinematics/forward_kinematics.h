@@ -26,5 +26,7 @@ Eigen::Isometry3d TcpPose(const RobotModel& robot, const Joints& q);
 /// Geometric Jacobian at the TCP, 6x6: rows [J_T; J_R] map qdot (rad/s) to the TCP's linear
 /// velocity (m/s, rows 0-2) and angular velocity (rad/s, rows 3-5), both in base axes.
 Matrix6d GeometricJacobian(const RobotModel& robot, const Joints& q);
+/// The same from frames already computed (no second forward kinematics).
+Matrix6d GeometricJacobian(const LinkFrames& frames);
 
 }  // namespace surfcap

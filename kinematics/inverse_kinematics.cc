@@ -36,12 +36,32 @@ Branch ParseBranch(const std::string& name) {
   return -1;
 }
 
+namespace {
+
+// x - 2 pi round(x / 2 pi): in [-pi, pi], as std::remainder(x, 2 pi) but several times cheaper (glibc's
+// remainder is exact for any x; joint angles here are within a few turns, where this is within 1 ulp).
+double WrapToPi(double x) {
+  constexpr double kTwoPi = 2 * M_PI;
+  return x - kTwoPi * std::nearbyint(x * (1 / kTwoPi));
+}
+
+}  // namespace
+
+bool PoseMatches(const Eigen::Isometry3d& actual, const Eigen::Isometry3d& target, double tolerance,
+                 double* position_error_m, double* rotation_error_rad) {
+  const double p = (actual.translation() - target.translation()).norm();
+  const double r = (actual.linear() - target.linear()).norm() / std::sqrt(2.0);
+  if (position_error_m) *position_error_m = p;
+  if (rotation_error_rad) *rotation_error_rad = r;
+  return p <= tolerance && r <= tolerance;
+}
+
 bool WrapIntoLimits(const RobotModel& robot, Joints& q) {
   bool all = true;
   for (int i = 0; i < 6; ++i) {
     const double lo = robot.lower_limit_rad[i], hi = robot.upper_limit_rad[i];
     // Nearest representative to 0 first, then walk outwards.
-    double base = std::remainder(q[i], 2 * M_PI);  // in [-pi, pi]
+    const double base = WrapToPi(q[i]);
     bool found = false;
     for (int k = 0; k <= 4 && !found; ++k) {
       for (double candidate : {base + 2 * M_PI * k, base - 2 * M_PI * k}) {
@@ -163,18 +183,14 @@ void SolveShoulderWrist(const RobotModel& robot, const Eigen::Isometry3d& base_f
     IkSolution s;
     s.branch = (right ? 1 : 0) | (elbow ? 2 : 0) | (flip ? 4 : 0);
     s.q << q1, q2s[j], q3s[j], q234 - q2s[j] - q3s[j], q5, q6;
-    for (int i = 0; i < 6; ++i) s.q[i] = std::remainder(s.q[i], 2 * M_PI);
+    for (int i = 0; i < 6; ++i) s.q[i] = WrapToPi(s.q[i]);
     IkStatus st = status;
     if (!WrapIntoLimits(robot, s.q) && st == IkStatus::kOk) st = IkStatus::kOutsideJointLimits;
     s.status = st;
     if (!s.q.allFinite()) continue;
     if (options.verify) {
-      // Verification by forward kinematics. Rotation error: |R_fk - R|_F / sqrt(2), the angle to first order.
-      const Eigen::Isometry3d check = TcpPose(robot, s.q);
-      s.position_error_m = (check.translation() - base_from_tcp.translation()).norm();
-      s.rotation_error_rad = (check.linear() - base_from_tcp.linear()).norm() / std::sqrt(2.0);
-      if (!(s.position_error_m <= options.verify_tolerance) ||
-          !(s.rotation_error_rad <= options.verify_tolerance))
+      if (!PoseMatches(TcpPose(robot, s.q), base_from_tcp, options.verify_tolerance, &s.position_error_m,
+                       &s.rotation_error_rad))
         continue;
     }
     out[elbow] = s;

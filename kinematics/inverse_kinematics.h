@@ -63,6 +63,12 @@ std::optional<IkSolution> InverseKinematicsOnBranch(const RobotModel& robot,
                                                     const Eigen::Isometry3d& base_from_tcp, Branch branch,
                                                     const IkOptions& options = {});
 
+/// True when `actual` is `target` within `tolerance`: position error in m, rotation error
+/// |R_actual - R_target|_F / sqrt(2) in rad (the rotation angle to first order). The verification
+/// InverseKinematics applies to every candidate.
+bool PoseMatches(const Eigen::Isometry3d& actual, const Eigen::Isometry3d& target, double tolerance,
+                 double* position_error_m = nullptr, double* rotation_error_rad = nullptr);
+
 /// Brings every joint into [lower, upper] by multiples of 2 pi, preferring the value nearest to 0.
 /// Returns false (q unchanged for that joint) when no representative fits.
 bool WrapIntoLimits(const RobotModel& robot, Joints& q);

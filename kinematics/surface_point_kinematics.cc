@@ -1,9 +1,9 @@
 #include "kinematics/surface_point_kinematics.h"
 
-#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <stdexcept>
 
+#include "kinematics/smallest_singular_value.h"
 #include "kinematics/tool_pose.h"
 
 namespace surfcap {
@@ -37,13 +37,6 @@ void PointKinematicsOptions::Check() const {
 
 namespace {
 
-// sigma_min(J) = sqrt(lambda_min(J^T J)): a symmetric 6x6 eigenvalue problem, several times cheaper
-// than a Jacobi SVD and accurate to ~1e-8 absolute, ample for a threshold of order 1e-2.
-double SmallestSingularValue(const Matrix6d& J) {
-  const Eigen::SelfAdjointEigenSolver<Matrix6d> eig(J.transpose() * J, Eigen::EigenvaluesOnly);
-  return std::sqrt(std::max(0.0, eig.eigenvalues()[0]));
-}
-
 PointStatus StatusOf(const IkSolution& s) {
   switch (s.status) {
     case IkStatus::kOk:
@@ -76,19 +69,27 @@ PointKinematics AnalyzeSurfacePoint(const RobotModel& robot, const SurfacePointI
   PointKinematics k;
   const Eigen::Isometry3d base_from_tcp =
       ToolPoseAtSurfacePoint(point.position_m, point.normal, options.roll_reference_in_base);
+  // Candidates unverified: their forward kinematics is computed once below, for the verification
+  // and for J together.
+  IkOptions ik;
+  ik.verify = false;
   std::vector<IkSolution> solutions;
   if (branch >= 0) {
-    if (auto s = InverseKinematicsOnBranch(robot, base_from_tcp, branch)) solutions.push_back(*s);
+    if (auto s = InverseKinematicsOnBranch(robot, base_from_tcp, branch, ik)) solutions.push_back(*s);
   } else {
-    solutions = InverseKinematics(robot, base_from_tcp);
+    solutions = InverseKinematics(robot, base_from_tcp, ik);
   }
   const IkSolution* chosen = nullptr;
   Matrix6d J_chosen;
   double best_sigma = -1;
   PointStatus best_status = PointStatus::kUnreachable;
-  for (const IkSolution& s : solutions) {
+  for (IkSolution& s : solutions) {
     if (branch >= 0 && s.branch != branch) continue;
-    const Matrix6d J = GeometricJacobian(robot, s.q);
+    const LinkFrames frames = ForwardKinematics(robot, s.q);
+    if (!PoseMatches(frames.base_from_tcp, base_from_tcp, IkOptions().verify_tolerance, &s.position_error_m,
+                     &s.rotation_error_rad))
+      continue;  // as InverseKinematics with verification: a candidate that misses the pose does not exist
+    const Matrix6d J = GeometricJacobian(frames);
     const double sigma = SmallestSingularValue(J);
     PointStatus st = StatusOf(s);
     if (st == PointStatus::kOk && sigma < options.singular_threshold) st = PointStatus::kSingular;

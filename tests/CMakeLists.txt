@@ -6,6 +6,7 @@ add_executable(kinematics_tests
   kinematics/inverse_kinematics_test.cc
   kinematics/constrained_jacobian_test.cc
   kinematics/capability_test.cc
+  kinematics/smallest_singular_value_test.cc
   kinematics/first_principles_test.cc
 )
 target_link_libraries(kinematics_tests PRIVATE surfcap_kinematics surfcap_geometry GTest::gtest_main)
