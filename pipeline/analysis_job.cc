@@ -3,12 +3,15 @@
 #include <tbb/global_control.h>
 #include <tbb/info.h>
 #include <tbb/parallel_for.h>
+#include <tbb/task_group.h>
 
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <deque>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <stdexcept>
@@ -60,10 +63,12 @@ Stats StatsOf(std::vector<double> v) {
   Stats s;
   s.count = static_cast<int>(v.size());
   if (v.empty()) return s;
-  std::sort(v.begin(), v.end());
-  s.min = v.front();
-  s.max = v.back();
+  // The element a full sort would put at size / 2, in O(n) (the summary has ten of these at 10^6 points).
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
   s.median = v[v.size() / 2];
+  const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+  s.min = *lo;
+  s.max = *hi;
   return s;
 }
 double Percentile(std::vector<double> v, double p) {
@@ -149,6 +154,39 @@ ScalarMap MakeScalarMap(const SurfaceSamples& samples, const SurfaceAnalysis& an
   return s;
 }
 
+// Encodes output files on TBB's threads, a few at a time, and hands them to the OutputSet in the
+// order they were asked for: the same files in the same order whatever the thread count. At most
+// `max_pending` encoded files are held in memory at once (each PLY of a 10^6-vertex part is ~60 MB).
+class ParallelEncoder {
+ public:
+  ParallelEncoder(OutputSet& files, int max_pending) : files_(files), max_pending_(std::max(1, max_pending)) {}
+  ~ParallelEncoder() {
+    try {
+      tasks_.wait();  // never leave a task running on meshes that are going away
+    } catch (...) {
+    }
+  }
+  /// `encode` runs later on another thread: what it reads must stay unchanged until Flush().
+  void Run(const std::string& path, std::function<std::string()> encode) {
+    if (static_cast<int>(pending_.size()) >= max_pending_) Flush();
+    pending_.emplace_back(path, std::string());
+    std::string* out = &pending_.back().second;
+    tasks_.run([out, encode = std::move(encode)] { *out = encode(); });
+  }
+  /// Waits for every pending file (rethrowing what an encoder threw) and adds them in order.
+  void Flush() {
+    tasks_.wait();
+    for (const auto& [path, content] : pending_) files_.Add(path, content);
+    pending_.clear();
+  }
+
+ private:
+  OutputSet& files_;
+  int max_pending_;
+  std::deque<std::pair<std::string, std::string>> pending_;  // a deque: Run keeps pointers into it
+  tbb::task_group tasks_;
+};
+
 }  // namespace
 
 JobResult RunJob(const JobOptions& options) {
@@ -227,6 +265,7 @@ JobResult RunJob(const JobOptions& options) {
   Eigen::Isometry3d base_from_part = options.robot.base_from_part;
   Branch global_branch = -1;
   std::array<int, kBranchCount> branch_reach{};
+  int branch_sample_points = 0;  // most_reached: how many points branch_reach counts
   if (options.robot.enabled) {
     t = Clock::now();
     const RobotJobOptions& ro = options.robot;
@@ -245,26 +284,30 @@ JobResult RunJob(const JobOptions& options) {
     if (ro.branch_policy == RobotJobOptions::BranchPolicy::kNamed) {
       global_branch = ro.named_branch;
     } else if (ro.branch_policy == RobotJobOptions::BranchPolicy::kMostReached) {
-      std::vector<std::uint8_t> reached(n, 0);  // bit b: branch b reaches the point
-      Progress progress("branches", options.quiet);
-      std::atomic<long> done{0};
-      std::mutex m;
-      tbb::parallel_for(tbb::blocked_range<int>(0, n, 512), [&](const tbb::blocked_range<int>& r) {
-        for (int v = r.begin(); v != r.end(); ++v) {
-          if (points[v].status == PointStatus::kNotSelected || points[v].status == PointStatus::kFitFailed)
-            continue;
-          const auto st =
-              BranchStatuses(ro.robot, InBase(analysis.points[v].frame, base_from_part), ro.point);
-          for (int b = 0; b < kBranchCount; ++b) reached[v] |= (st[b] == PointStatus::kOk) << b;
-        }
-        const long now = done.fetch_add(r.size()) + r.size();
-        std::lock_guard<std::mutex> lock(m);
-        progress.Update(now, n);
-      });
+      // The analysable points, then an even stride through them (RobotJobOptions::branch_sample_points).
+      std::vector<int> candidates;
       for (int v = 0; v < n; ++v) {
-        if (points[v].status == PointStatus::kNotSelected || points[v].status == PointStatus::kFitFailed)
-          continue;
-        for (int b = 0; b < kBranchCount; ++b) branch_reach[b] += (reached[v] >> b) & 1;
+        if (points[v].status == PointStatus::kUnreachable) candidates.push_back(v);  // = surface ok
+      }
+      const size_t limit = ro.branch_sample_points > 0 ? static_cast<size_t>(ro.branch_sample_points) : 0;
+      if (limit > 0 && candidates.size() > limit) {
+        std::vector<int> sample(limit);
+        for (size_t i = 0; i < limit; ++i) sample[i] = candidates[i * candidates.size() / limit];
+        candidates.swap(sample);
+      }
+      branch_sample_points = static_cast<int>(candidates.size());
+      std::vector<std::uint8_t> reached(candidates.size(), 0);  // bit b: branch b reaches the point
+      tbb::parallel_for(tbb::blocked_range<size_t>(0, candidates.size(), 256),
+                        [&](const tbb::blocked_range<size_t>& r) {
+                          for (size_t i = r.begin(); i != r.end(); ++i) {
+                            const int v = candidates[i];
+                            const auto st = BranchStatuses(
+                                ro.robot, InBase(analysis.points[v].frame, base_from_part), ro.point);
+                            for (int b = 0; b < kBranchCount; ++b) reached[i] |= (st[b] == PointStatus::kOk) << b;
+                          }
+                        });
+      for (std::uint8_t bits : reached) {
+        for (int b = 0; b < kBranchCount; ++b) branch_reach[b] += (bits >> b) & 1;
       }
       global_branch = static_cast<Branch>(std::max_element(branch_reach.begin(), branch_reach.end()) -
                                           branch_reach.begin());
@@ -308,7 +351,8 @@ JobResult RunJob(const JobOptions& options) {
   }
   const std::string convention =
       "curvature sign: H > 0 where the surface curves towards the outward normal (a valley), H < 0 on a bump";
-  PlyMesh curvature_mesh, surface_glyphs, velocity_mesh, feed_mesh, ellipses, verification;
+  ParallelEncoder encoder(files, threads);
+  PlyMesh curvature_mesh, gauss_mesh, surface_glyphs, velocity_mesh, feed_mesh, ellipses, verification;
   std::array<double, 2> H_range{}, cap_range{}, feed_range{};
   {
     ScalarMap h = MakeScalarMap(samples, analysis, metres_per_unit, H, surface_ok, ColourMap::kCoolWarm,
@@ -316,12 +360,11 @@ JobResult RunJob(const JobOptions& options) {
                                 {convention, "grey = not analysed (see NAME_points.csv status)"});
     H_range = h.range;
     curvature_mesh = std::move(h.mesh);
-    files.Add(prefix + "_curvature.ply", EncodePly(curvature_mesh));
-    files.Add(
-        prefix + "_gauss.ply",
-        EncodePly(MakeScalarMap(samples, analysis, metres_per_unit, K, surface_ok, ColourMap::kCoolWarm,
-                                "Gauss curvature K", "K in 1/m^2", "1/m^2", unit, {"grey = not analysed"})
-                      .mesh));
+    encoder.Run(prefix + "_curvature.ply", [&] { return EncodePly(curvature_mesh); });
+    gauss_mesh = MakeScalarMap(samples, analysis, metres_per_unit, K, surface_ok, ColourMap::kCoolWarm,
+                               "Gauss curvature K", "K in 1/m^2", "1/m^2", unit, {"grey = not analysed"})
+                     .mesh;
+    encoder.Run(prefix + "_gauss.ply", [&] { return EncodePly(gauss_mesh); });
   }
 
   // Glyph placement (shared by every glyph file so that they overlay).
@@ -354,7 +397,7 @@ JobResult RunJob(const JobOptions& options) {
       AddEllipseRibbon(glyphs, f.position_m / metres_per_unit, a / metres_per_unit, b / metres_per_unit,
                        f.normal, width_m / metres_per_unit, lift_m / metres_per_unit, {20, 20, 20, 255});
     }
-    files.Add(prefix + "_surface_ellipses.ply", EncodePly(glyphs));
+    encoder.Run(prefix + "_surface_ellipses.ply", [&] { return EncodePly(surface_glyphs); });
   }
 
   std::vector<double> cap(n, 0), feed(n, 0), ok_cap, ok_feed_min, ok_feed_max, ok_sigma, ok_minor, ok_major;
@@ -382,14 +425,14 @@ JobResult RunJob(const JobOptions& options) {
                                 "m/s per rad/s", unit, {robot_note});
     cap_range = c.range;
     velocity_mesh = std::move(c.mesh);
-    files.Add(prefix + "_velocity.ply", EncodePly(velocity_mesh));
+    encoder.Run(prefix + "_velocity.ply", [&] { return EncodePly(velocity_mesh); });
     ScalarMap f = MakeScalarMap(samples, analysis, metres_per_unit, feed, robot_ok, ColourMap::kViridis,
                                 "feed safe in every tangent direction",
                                 "min over directions u of 1/||W^-1 J_C# u||_inf, m/s, W = joint speed limits",
                                 "m/s", unit, {robot_note});
     feed_range = f.range;
     feed_mesh = std::move(f.mesh);
-    files.Add(prefix + "_feed.ply", EncodePly(feed_mesh));
+    encoder.Run(prefix + "_feed.ply", [&] { return EncodePly(feed_mesh); });
     const std::vector<int> vel_points =
         EvenlySpacedSubset(samples.positions_m, robot_ok, spacing_m, options.surface.approach);
     if (velocity_scale == 0) {
@@ -429,8 +472,8 @@ JobResult RunJob(const JobOptions& options) {
                          2 * lift_m / metres_per_unit, {255, 160, 200, 255});
       }
     }
-    files.Add(prefix + "_velocity_ellipses.ply", EncodePly(ellipses));
-    files.Add(prefix + "_verification.ply", EncodePly(verification));
+    encoder.Run(prefix + "_velocity_ellipses.ply", [&] { return EncodePly(ellipses); });
+    encoder.Run(prefix + "_verification.ply", [&] { return EncodePly(verification); });
   }
 
   // Pictures: top views along the approach direction.
@@ -440,20 +483,23 @@ JobResult RunJob(const JobOptions& options) {
     view.map = ColourMap::kCoolWarm;
     view.range = H_range;
     view.caption = name + ": mean curvature H (1/m), surface velocity ellipses";
-    files.Add(prefix + "_curvature.png", RenderTopView(curvature_mesh, {&surface_glyphs}, view));
+    encoder.Run(prefix + "_curvature.png",
+                [&, view] { return RenderTopView(curvature_mesh, {&surface_glyphs}, view); });
     if (options.robot.enabled) {
       view.map = ColourMap::kViridis;
       view.range = cap_range;
       view.caption = name + ": velocity capability (m/s per rad/s), J_C# ellipses and eq. 68 vectors";
-      files.Add(prefix + "_velocity.png", RenderTopView(velocity_mesh, {&ellipses, &verification}, view));
+      encoder.Run(prefix + "_velocity.png",
+                  [&, view] { return RenderTopView(velocity_mesh, {&ellipses, &verification}, view); });
       view.range = feed_range;
       view.caption = name + ": feed safe in every direction under the joint speed limits (m/s)";
-      files.Add(prefix + "_feed.png", RenderTopView(feed_mesh, {}, view));
+      encoder.Run(prefix + "_feed.png", [&, view] { return RenderTopView(feed_mesh, {}, view); });
     }
   }
 
   // The coloured meshes are not needed any more: free them before the table is built.
-  curvature_mesh = velocity_mesh = feed_mesh = surface_glyphs = ellipses = verification = PlyMesh();
+  encoder.Flush();
+  curvature_mesh = gauss_mesh = velocity_mesh = feed_mesh = surface_glyphs = ellipses = verification = PlyMesh();
 
   // The per-point table.
   double table_mb = 0;
@@ -662,7 +708,7 @@ JobResult RunJob(const JobOptions& options) {
         json +=
             std::string(b ? ", " : "") + JsonString(BranchName(b)) + ": " + std::to_string(branch_reach[b]);
       }
-      json += "}";
+      json += "}, \"branch_sample_points\": " + std::to_string(branch_sample_points);
     }
     json += "},\n  \"status_counts\": {";
     for (int s = 0; s < kPointStatusCount; ++s) {

@@ -46,6 +46,11 @@ struct RobotJobOptions {
   Eigen::Isometry3d base_from_part = Eigen::Isometry3d::Identity();  ///< Used when !place_by_bottom_centre.
   enum class BranchPolicy { kMostReached, kNamed, kBestPerPoint } branch_policy = BranchPolicy::kMostReached;
   Branch named_branch = 0;
+  /// most_reached counts the points each branch reaches on at most this many of the analysable points,
+  /// taken at an even stride through them (0: all). The stride sample decides the branch as the full
+  /// count would unless two branches reach nearly equally many points; it costs 8 IK solutions per
+  /// sampled point (~2 us), so at 10^6 points counting them all would take as long as Phase B itself.
+  int branch_sample_points = 20000;
   PointKinematicsOptions point;  ///< Roll reference (base axes) and singularity threshold.
 };
 

@@ -323,6 +323,7 @@ void ApplyConfig(const std::string& path, const std::string& text, JobOptions& j
     }
     sec->Vector3("roll_reference", job.robot.point.roll_reference_in_base, true);
     sec->Number("singular_threshold", job.robot.point.singular_threshold, 0, 10);
+    sec->Integer("branch_sample_points", job.robot.branch_sample_points, 0, 1 << 30);
     sec->Finish();
   }
   if (auto sec = root.Child("output")) {
@@ -393,7 +394,8 @@ std::string ConfigJson(const JobOptions& job) {
                            : BranchName(ro.named_branch);
   j += "  \"kinematics\": {\"branch\": " + JsonString(branch) +
        ", \"roll_reference\": " + Array(ro.point.roll_reference_in_base) +
-       ", \"singular_threshold\": " + JsonNumber(ro.point.singular_threshold) + "},\n";
+       ", \"singular_threshold\": " + JsonNumber(ro.point.singular_threshold) +
+       ", \"branch_sample_points\": " + std::to_string(ro.branch_sample_points) + "},\n";
   j += "  \"output\": {\"table\": " + std::string(job.write_table ? "true" : "false") +
        ", \"name\": " + JsonString(job.name) +
        ", \"glyph_spacing_mm\": " + JsonNumber(job.glyphs.spacing_m * 1e3) +

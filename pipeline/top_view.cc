@@ -76,20 +76,52 @@ struct Projector {
   }
 };
 
+// Fills the pixels whose centres lie in the triangle (barycentric colour, depth test). The barycentric
+// weights are affine in the pixel centre: evaluated as w = A x + B y + C, with the bounding box
+// limited to the pixel centres it contains (a dense mesh has about one triangle per pixel).
 void FillTriangle(Image& img, const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
                   const std::array<std::array<double, 3>, 3>& colour) {
-  const int x0 = std::max(0, static_cast<int>(std::floor(std::min({a.x(), b.x(), c.x()}))));
-  const int x1 = std::min(img.w - 1, static_cast<int>(std::ceil(std::max({a.x(), b.x(), c.x()}))));
-  const int y0 = std::max(0, static_cast<int>(std::floor(std::min({a.y(), b.y(), c.y()}))));
-  const int y1 = std::min(img.h - 1, static_cast<int>(std::ceil(std::max({a.y(), b.y(), c.y()}))));
   const double area = (b.x() - a.x()) * (c.y() - a.y()) - (c.x() - a.x()) * (b.y() - a.y());
-  if (std::abs(area) < 1e-12) return;
+  if (!(std::abs(area) >= 1e-12)) return;
+  const double lo_x = std::min({a.x(), b.x(), c.x()}), hi_x = std::max({a.x(), b.x(), c.x()});
+  const double lo_y = std::min({a.y(), b.y(), c.y()}), hi_y = std::max({a.y(), b.y(), c.y()});
+  // Pixel x has its centre at x + 0.5 (a margin of 1e-9 px keeps centres on an edge, as below).
+  const int x0 = std::max(0, static_cast<int>(std::ceil(lo_x - 0.5 - 1e-9)));
+  const int x1 = std::min(img.w - 1, static_cast<int>(std::floor(hi_x - 0.5 + 1e-9)));
+  const int y0 = std::max(0, static_cast<int>(std::ceil(lo_y - 0.5 - 1e-9)));
+  const int y1 = std::min(img.h - 1, static_cast<int>(std::floor(hi_y - 0.5 + 1e-9)));
+  if (x0 > x1 || y0 > y1) return;
+  const double inv = 1 / area;
+  // w0 = ((b - p) x (c - p)) / area and w1 = ((c - p) x (a - p)) / area, expanded in p = (px, py).
+  const double A0 = (b.y() - c.y()) * inv, B0 = (c.x() - b.x()) * inv,
+               C0 = (b.x() * c.y() - c.x() * b.y()) * inv;
+  const double A1 = (c.y() - a.y()) * inv, B1 = (a.x() - c.x()) * inv,
+               C1 = (c.x() * a.y() - a.x() * c.y()) * inv;
+  const double A[3] = {A0, A1, -A0 - A1};
   for (int y = y0; y <= y1; ++y) {
-    for (int x = x0; x <= x1; ++x) {
-      const double px = x + 0.5, py = y + 0.5;
-      const double w0 = ((b.x() - px) * (c.y() - py) - (c.x() - px) * (b.y() - py)) / area;
-      const double w1 = ((c.x() - px) * (a.y() - py) - (a.x() - px) * (c.y() - py)) / area;
-      const double w2 = 1 - w0 - w1;
+    const double py = y + 0.5;
+    // On this row each weight is affine in px: w_i = A_i px + R_i >= -1e-9 bounds px on one side. The
+    // span of pixel centres inside the triangle is the intersection (long thin triangles, such as a
+    // fan-triangulated bottom seen edge-on, would otherwise cost their whole bounding box).
+    const double R[3] = {B0 * py + C0, B1 * py + C1, 1 - (B0 + B1) * py - C0 - C1};
+    double lo = x0 + 0.5, hi = x1 + 0.5;
+    for (int i = 0; i < 3; ++i) {
+      if (A[i] > 0) {
+        lo = std::max(lo, (-1e-9 - R[i]) / A[i]);
+      } else if (A[i] < 0) {
+        hi = std::min(hi, (-1e-9 - R[i]) / A[i]);
+      } else if (R[i] < -1e-9) {
+        hi = lo - 1;  // this row is outside
+      }
+    }
+    if (!(lo <= hi)) continue;
+    // Pixel centres x + 0.5 in [lo, hi], widened by one pixel each side against rounding: the test
+    // below decides.
+    const int xs = std::max(x0, static_cast<int>(std::ceil(lo - 0.5)) - 1);
+    const int xe = std::min(x1, static_cast<int>(std::floor(hi - 0.5)) + 1);
+    for (int x = xs; x <= xe; ++x) {
+      const double px = x + 0.5;
+      const double w0 = A0 * px + B0 * py + C0, w1 = A1 * px + B1 * py + C1, w2 = 1 - w0 - w1;
       if (w0 < -1e-9 || w1 < -1e-9 || w2 < -1e-9) continue;
       const float z = static_cast<float>(w0 * a.z() + w1 * b.z() + w2 * c.z());
       float& d = img.depth[static_cast<size_t>(y) * img.w + x];

@@ -27,6 +27,7 @@ gtest_discover_tests(geometry_tests DISCOVERY_TIMEOUT 60)
 add_executable(pipeline_tests
   pipeline/load_surface_test.cc
   pipeline/config_test.cc
+  pipeline/analysis_job_test.cc
   pipeline/cli_test.cc
   pipeline/isolated_parse_test.cc
   pipeline/hard_inputs_test.cc

@@ -1,0 +1,36 @@
+#include "pipeline/analysis_job.h"
+
+#include <gtest/gtest.h>
+
+#include "pipeline/config.h"
+#include "pipeline/file_io.h"
+#include "test_files.h"
+
+namespace surfcap {
+namespace {
+
+// The most_reached branch counted on a stride sample picks the branch the full count picks, and every
+// per-point result is the same (the sample only decides the branch).
+TEST(AnalysisJob, BranchSampleChoosesTheBranchOfTheFullCount) {
+  for (const char* part : {"wp1", "wp2"}) {
+    std::string csv[2];
+    std::array<int, kPointStatusCount> counts[2];
+    for (int sampled = 0; sampled < 2; ++sampled) {
+      test::TempDir dir;
+      JobOptions job = DefaultAnalyzeJob();
+      job.input = std::string(SURFCAP_SOURCE_DIR) + "/meshes/" + part + ".stl";
+      job.output_dir = dir.path();
+      job.write_png = false;
+      job.quiet = true;
+      job.robot.branch_sample_points = sampled ? 500 : 0;  // 500 of 15,876 points, or all
+      const JobResult r = RunJob(job);
+      counts[sampled] = r.point_counts;
+      csv[sampled] = ReadWholeFile(dir.path() + "/" + part + "_points.csv");
+    }
+    EXPECT_EQ(counts[0], counts[1]) << part;
+    EXPECT_TRUE(csv[0] == csv[1]) << part;  // same branch, so the same table byte for byte
+  }
+}
+
+}  // namespace
+}  // namespace surfcap
