@@ -63,16 +63,28 @@ MeshSheets ComputeMeshSheets(const SurfaceSamples& mesh, const MeshSheetsOptions
     }
     return false;
   };
-  edges.reserve(3 * static_cast<size_t>(nf));
+  // The order of std::sort on the tuples, in O(#F): bucketed by min vertex (counting sort), then each
+  // bucket (a few edges) sorted.
+  std::vector<int> bucket_start(static_cast<size_t>(nv) + 1, 0);
   for (int f = 0; f < nf; ++f) {
     if (!usable[f]) continue;
     const auto& t = mesh.faces[f];
-    for (int c = 0; c < 3; ++c) {
-      const int a = t[c], b = t[(c + 1) % 3];
-      edges.emplace_back(std::min(a, b), std::max(a, b), f);
+    for (int c = 0; c < 3; ++c) ++bucket_start[std::min(t[c], t[(c + 1) % 3]) + 1];
+  }
+  for (int v = 0; v < nv; ++v) bucket_start[v + 1] += bucket_start[v];
+  edges.resize(bucket_start[nv]);
+  {
+    std::vector<int> next(bucket_start.begin(), bucket_start.end() - 1);
+    for (int f = 0; f < nf; ++f) {
+      if (!usable[f]) continue;
+      const auto& t = mesh.faces[f];
+      for (int c = 0; c < 3; ++c) {
+        const int a = t[c], b = t[(c + 1) % 3];
+        edges[next[std::min(a, b)]++] = {std::min(a, b), std::max(a, b), f};
+      }
     }
   }
-  std::sort(edges.begin(), edges.end());
+  for (int v = 0; v < nv; ++v) std::sort(edges.begin() + bucket_start[v], edges.begin() + bucket_start[v + 1]);
   std::vector<int> parent(nf);
   std::iota(parent.begin(), parent.end(), 0);
   const double cos_sharp = std::cos(options.sharp_edge_angle_deg * M_PI / 180.0);

@@ -107,6 +107,9 @@ PlyMesh ScalarMesh(const SurfaceSamples& samples, const SurfaceAnalysis& analysi
   PlyMesh m;
   const int n = samples.VertexCount();
   m.positions.reserve(n);
+  m.normals.reserve(n);
+  m.colours.reserve(n);
+  m.quality.reserve(n);
   for (int v = 0; v < n; ++v) {
     m.positions.push_back((samples.positions_m[v] / metres_per_unit).cast<float>());
     Eigen::Vector3d normal = analysis.points[v].frame.normal;
