@@ -4,6 +4,7 @@
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 
 #include <algorithm>
 #include <atomic>
@@ -107,21 +108,29 @@ SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnaly
 
   const Eigen::Vector3d approach = options.approach.normalized();
   const double cos_cone = std::cos(options.cone_half_angle_deg * M_PI / 180.0);
+  const int threads = options.threads > 0 ? options.threads : tbb::info::default_concurrency();
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+  // The mesh's sheets and the kd-tree are independent serial builds: side by side.
   std::optional<MeshSheets> sheets;
-  if (samples.IsMesh()) {
-    MeshSheetsOptions sheet_options;
-    sheet_options.sharp_edge_angle_deg = options.sharp_edge_angle_deg;
-    sheet_options.approach = approach;
-    sheets = ComputeMeshSheets(samples, sheet_options);
+  std::unique_ptr<PointIndex> index;
+  tbb::parallel_invoke(
+      [&] {
+        if (!samples.IsMesh()) return;
+        MeshSheetsOptions sheet_options;
+        sheet_options.sharp_edge_angle_deg = options.sharp_edge_angle_deg;
+        sheet_options.approach = approach;
+        sheets = ComputeMeshSheets(samples, sheet_options);
+      },
+      [&] {
+        if (finite_points.empty()) return;
+        index = std::make_unique<PointIndex>(finite_points);
+        out.median_spacing_m = index->MedianSpacing();
+      });
+  if (sheets) {
     out.sheet_count = sheets->sheet_count;
     out.sharp_edge_count = sheets->sharp_edge_count;
     out.non_manifold_edge_count = sheets->non_manifold_edge_count;
     out.inconsistent_edge_count = sheets->inconsistent_edge_count;
-  }
-  std::unique_ptr<PointIndex> index;
-  if (!finite_points.empty()) {
-    index = std::make_unique<PointIndex>(finite_points);
-    out.median_spacing_m = index->MedianSpacing();
   }
   out.radius_m = options.radius_m > 0 ? options.radius_m : options.radius_in_spacings * out.median_spacing_m;
   const double radius_m = out.radius_m;
@@ -136,8 +145,6 @@ SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnaly
   tbb::enumerable_thread_specific<Scratch> scratch;
   std::atomic<long> done{0};
   std::mutex progress_mutex;
-  const int threads = options.threads > 0 ? options.threads : tbb::info::default_concurrency();
-  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
 
   auto analyse = [&](int v, Scratch& s) {
     SurfacePoint& point = out.points[v];

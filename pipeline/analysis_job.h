@@ -50,7 +50,7 @@ struct RobotJobOptions {
   /// taken at an even stride through them (0: all). The stride sample decides the branch as the full
   /// count would unless two branches reach nearly equally many points; it costs 8 IK solutions per
   /// sampled point (~2 us), so at 10^6 points counting them all would take as long as Phase B itself.
-  int branch_sample_points = 20000;
+  int branch_sample_points = 5000;
   PointKinematicsOptions point;  ///< Roll reference (base axes) and singularity threshold.
 };
 

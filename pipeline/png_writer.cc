@@ -49,17 +49,20 @@ std::string EncodePng(int width, int height, const std::vector<std::uint8_t>& rg
   header += std::string("\x08\x02\x00\x00\x00", 5);  // 8 bits, RGB, deflate, no filter, no interlace
   Chunk(png, "IHDR", header);
   if (!text.empty()) Chunk(png, "tEXt", std::string("Description") + '\0' + text);
-  // Raw scanlines (filter byte 0), in zlib stored blocks of at most 65535 bytes.
+  // Scanlines with PNG's "Sub" filter (type 1: each byte minus the same channel of the pixel to its
+  // left): colour maps and flat backgrounds become runs of small numbers, which deflate's fastest
+  // level packs better than level 6 packs the unfiltered bytes.
   std::string raw;
   raw.reserve(static_cast<size_t>(height) * (width * 3 + 1));
   for (int y = 0; y < height; ++y) {
-    raw += '\0';
-    raw.append(reinterpret_cast<const char*>(rgb.data()) + static_cast<size_t>(y) * width * 3, width * 3);
+    raw += '\1';
+    const std::uint8_t* row = rgb.data() + static_cast<size_t>(y) * width * 3;
+    for (int i = 0; i < width * 3; ++i) raw += static_cast<char>(row[i] - (i >= 3 ? row[i - 3] : 0));
   }
   uLongf size = compressBound(raw.size());
   std::string z(size, '\0');
   if (compress2(reinterpret_cast<Bytef*>(&z[0]), &size, reinterpret_cast<const Bytef*>(raw.data()),
-                raw.size(), 6) != Z_OK) {
+                raw.size(), Z_BEST_SPEED) != Z_OK) {  // 3-4x faster than level 6; files ~20 % larger
     throw std::runtime_error("EncodePng: zlib failed");
   }
   z.resize(size);

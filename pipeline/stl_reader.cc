@@ -3,6 +3,8 @@
 #include <cstdint>
 #include <cstring>
 
+#include <tbb/parallel_for.h>
+
 #include "pipeline/errors.h"
 
 namespace surfcap {
@@ -18,16 +20,17 @@ SurfaceSamples ReadBinaryStl(const std::string& path, const std::string& data) {
   SurfaceSamples s;
   s.positions_m.resize(3 * size_t(n));
   s.faces.resize(n);
-  const char* record = data.data() + kHeader;
-  for (std::uint32_t t = 0; t < n; ++t, record += kRecord) {
-    float xyz[9];
-    std::memcpy(xyz, record + 12, sizeof xyz);  // after the facet normal
-    for (int c = 0; c < 3; ++c) {
-      s.positions_m[3 * size_t(t) + c] = Eigen::Vector3d(xyz[3 * c], xyz[3 * c + 1], xyz[3 * c + 2]);
+  tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, n, 1 << 14), [&](const auto& range) {
+    for (std::uint32_t t = range.begin(); t != range.end(); ++t) {
+      float xyz[9];
+      std::memcpy(xyz, data.data() + kHeader + kRecord * size_t(t) + 12, sizeof xyz);  // after the normal
+      for (int c = 0; c < 3; ++c) {
+        s.positions_m[3 * size_t(t) + c] = Eigen::Vector3d(xyz[3 * c], xyz[3 * c + 1], xyz[3 * c + 2]);
+      }
+      const int first = 3 * static_cast<int>(t);
+      s.faces[t] = {first, first + 1, first + 2};
     }
-    const int first = 3 * static_cast<int>(t);
-    s.faces[t] = {first, first + 1, first + 2};
-  }
+  });
   return s;
 }
 
