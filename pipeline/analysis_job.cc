@@ -530,14 +530,12 @@ JobResult RunJob(const JobOptions& options) {
           "feed_min,feed_max,feed_max_x,feed_max_y,feed_max_z,sigma_min_J";
     }
     csv += '\n';
-    // Rows are formatted in parallel, in blocks that keep their order: deterministic, and fast enough
-    // to write the table at several hundred MB/s.
-    constexpr int kRowsPerBlock = 2048;
+    // Rows are formatted in parallel, in blocks that keep their order (deterministic), a round of
+    // blocks at a time, each round written before the next is formatted: the table (~2 KB per row)
+    // never sits in memory whole.
+    constexpr int kRowsPerBlock = 2048, kBlocksPerRound = 16;
     const int blocks = (n + kRowsPerBlock - 1) / kRowsPerBlock;
-    std::vector<std::string> parts(blocks + 1);
-    parts[0] = std::move(csv);
-    tbb::parallel_for(0, blocks, [&](int block) {
-      std::string& csv = parts[block + 1];
+    auto format_block = [&](int block, std::string& csv) {
       csv.reserve(static_cast<size_t>(kRowsPerBlock) * (options.robot.enabled ? 2200 : 1400));
       auto put = [&csv](double v) {
         csv += ',';
@@ -637,9 +635,27 @@ JobResult RunJob(const JobOptions& options) {
         }
         csv += '\n';
       }
+    };
+    std::vector<std::string> round;
+    size_t in_round = 0;
+    int next_block = -1;  // -1: the header first
+    files.Add(prefix + "_points.csv", [&]() -> const std::string* {
+      if (next_block < 0) {
+        next_block = 0;
+        table_mb += csv.size() / 1e6;
+        return &csv;
+      }
+      if (in_round == round.size()) {
+        if (next_block >= blocks) return nullptr;
+        round.assign(std::min(kBlocksPerRound, blocks - next_block), std::string());
+        tbb::parallel_for(0, static_cast<int>(round.size()),
+                          [&](int i) { format_block(next_block + i, round[i]); });
+        next_block += static_cast<int>(round.size());
+        in_round = 0;
+      }
+      table_mb += round[in_round].size() / 1e6;
+      return &round[in_round++];
     });
-    for (const std::string& p : parts) table_mb += p.size() / 1e6;
-    files.Add(prefix + "_points.csv", parts);
     stage_seconds["table"] = Seconds(t_table);  // formatting and writing NAME_points.csv (part of "encode")
   }
   stage_seconds["encode"] = Seconds(t);

@@ -116,21 +116,25 @@ void RemoveFiles(const std::vector<std::string>& paths) noexcept {
 
 namespace {
 
+// Writes everything `next` produces to fd and closes it; on any failure closes fd, removes tmp, throws.
 void WriteFd(int fd, const std::string& path, const std::string& tmp,
-             const std::vector<const std::string*>& parts) {
-  for (const std::string* content : parts) {
-    size_t done = 0;
-    while (done < content->size()) {
-      const ssize_t w = ::write(fd, content->data() + done, content->size() - done);
-      if (w < 0) {
-        if (errno == EINTR) continue;
-        const std::string why = std::strerror(errno);
-        ::close(fd);
-        ::unlink(tmp.c_str());
-        throw IoError(path, "write failed: " + why);
+             const std::function<const std::string*()>& next) {
+  try {
+    while (const std::string* piece = next()) {
+      size_t done = 0;
+      while (done < piece->size()) {
+        const ssize_t w = ::write(fd, piece->data() + done, piece->size() - done);
+        if (w < 0) {
+          if (errno == EINTR) continue;
+          throw IoError(path, std::string("write failed: ") + std::strerror(errno));
+        }
+        done += static_cast<size_t>(w);
       }
-      done += static_cast<size_t>(w);
     }
+  } catch (...) {
+    ::close(fd);
+    ::unlink(tmp.c_str());
+    throw;
   }
   if (::close(fd) != 0) {
     const std::string why = std::strerror(errno);
@@ -141,15 +145,16 @@ void WriteFd(int fd, const std::string& path, const std::string& tmp,
 
 }  // namespace
 
-void OutputSet::Add(const std::string& path, const std::string& content) { AddParts(path, {&content}); }
-
-void OutputSet::Add(const std::string& path, const std::vector<std::string>& parts) {
-  std::vector<const std::string*> pointers;
-  for (const std::string& p : parts) pointers.push_back(&p);
-  AddParts(path, pointers);
+void OutputSet::Add(const std::string& path, const std::string& content) {
+  bool given = false;
+  Add(path, [&]() -> const std::string* {
+    if (given) return nullptr;
+    given = true;
+    return &content;
+  });
 }
 
-void OutputSet::AddParts(const std::string& path, const std::vector<const std::string*>& parts) {
+void OutputSet::Add(const std::string& path, const std::function<const std::string*()>& next) {
   if (SameFile(path, input_))
     throw IoError(path, "would overwrite the input file; choose another -o or --name");
   if (paths_.empty()) EnsureDirectory(dir_);
@@ -161,7 +166,7 @@ void OutputSet::AddParts(const std::string& path, const std::vector<const std::s
     throw IoError(path, std::string("cannot create: ") + std::strerror(errno));
   }
   try {
-    WriteFd(fd, path, tmp, parts);
+    WriteFd(fd, path, tmp, next);
   } catch (...) {
     Release(slot);
     throw;

@@ -2,6 +2,7 @@
 // rename), so that a failed or interrupted run never leaves a half-written file behind.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -41,13 +42,15 @@ class OutputSet {
   OutputSet(const OutputSet&) = delete;
   OutputSet& operator=(const OutputSet&) = delete;
   void Add(const std::string& path, const std::string& content);  ///< Throws SurfcapError(kExitIo).
-  /// The same, for content in consecutive parts (written in order, never concatenated in memory).
-  void Add(const std::string& path, const std::vector<std::string>& parts);
+  /// The same, for content produced piece by piece (a table too large to hold in memory): `next`
+  /// returns the next piece, or nullptr when there is no more; each piece is written before the next
+  /// is asked for (so it need only live until then). An exception from `next` removes the temporary
+  /// and propagates.
+  void Add(const std::string& path, const std::function<const std::string*()>& next);
   void Commit();  ///< Throws SurfcapError(kExitIo).
   const std::vector<std::string>& paths() const { return paths_; }
 
  private:
-  void AddParts(const std::string& path, const std::vector<const std::string*>& parts);
   std::string dir_, input_;
   std::vector<std::string> paths_, temporaries_;
   std::vector<int> slots_;
