@@ -89,6 +89,8 @@ SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnaly
   const int nv = samples.VertexCount();
   const bool has_file_normals =
       samples.normals.size() == samples.positions_m.size() && !samples.normals.empty();
+  const int threads = options.threads > 0 ? options.threads : tbb::info::default_concurrency();
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
   SurfaceAnalysis out;
   out.points.resize(nv);
 
@@ -108,8 +110,6 @@ SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnaly
 
   const Eigen::Vector3d approach = options.approach.normalized();
   const double cos_cone = std::cos(options.cone_half_angle_deg * M_PI / 180.0);
-  const int threads = options.threads > 0 ? options.threads : tbb::info::default_concurrency();
-  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
   // The mesh's sheets and the kd-tree are independent serial builds: side by side.
   std::optional<MeshSheets> sheets;
   std::unique_ptr<PointIndex> index;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "geometry/jet_fit.h"
+#include "geometry/parallel_touch_allocator.h"
 #include "geometry/surface_frame.h"
 #include "geometry/surface_samples.h"
 
@@ -63,7 +64,7 @@ struct SurfacePoint {
 };
 
 struct SurfaceAnalysis {
-  std::vector<SurfacePoint> points;  ///< One per input vertex, in input order.
+  ParallelTouchVector<SurfacePoint> points;  ///< One per input vertex, in input order.
   std::array<int, kSurfaceStatusCount> status_counts{};
   double median_spacing_m = 0;  ///< Median nearest-neighbour distance of the input.
   double radius_m = 0;          ///< The neighbourhood radius used (0: k nearest / mesh rings).

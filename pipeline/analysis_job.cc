@@ -264,7 +264,7 @@ JobResult RunJob(const JobOptions& options) {
   }
 
   // 3. Phase B.
-  std::vector<PointResult> points;
+  ParallelTouchVector<PointResult> points;
   Eigen::Isometry3d base_from_part = options.robot.base_from_part;
   Branch global_branch = -1;
   std::array<int, kBranchCount> branch_reach{};
