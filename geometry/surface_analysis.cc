@@ -83,6 +83,11 @@ double Since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 
 }  // namespace
 
+SurfaceFrame FullFrame(const SurfacePoint& point) {
+  const MongeFrame& m = point.frame;
+  return SurfaceFrameFromMonge(m.position_m, m.d1, m.d2, m.normal, m.k1_per_m, m.k2_per_m);
+}
+
 SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnalysisOptions& options,
                                const ProgressFn& progress) {
   options.Check();
@@ -221,8 +226,19 @@ SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnaly
     if (options.selection == Selection::kApproachCone && !has_prior && fit.normal.dot(approach) < cos_cone) {
       return;  // a cloud point whose fitted normal faces away
     }
-    point.frame =
-        SurfaceFrameFromMonge(samples.positions_m[v], fit.d1, fit.d2, fit.normal, fit.k1_per_m, fit.k2_per_m);
+    MongeFrame& m = point.frame;
+    m.normal = fit.normal;
+    m.d1 = fit.d1;
+    m.d2 = fit.d2;
+    m.k1_per_m = fit.k1_per_m;
+    m.k2_per_m = fit.k2_per_m;
+    const SurfaceFrame full = FullFrame(point);
+    m.d1 = full.d1;  // = the fit's, which has k1 >= k2 already
+    m.d2 = full.d2;
+    m.k1_per_m = full.k1_per_m;
+    m.k2_per_m = full.k2_per_m;
+    m.mean_curvature_per_m = full.mean_curvature_per_m;
+    m.gauss_curvature_per_m2 = full.gauss_curvature_per_m2;
     point.status = SurfaceStatus::kOk;
   };
 

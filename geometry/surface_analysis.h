@@ -55,13 +55,29 @@ struct SurfaceAnalysisOptions {
 /// within 20 median spacings, subsampled evenly to 128.
 SurfaceAnalysisOptions ScanPreset(SurfaceAnalysisOptions base = {});
 
+/// What the fit determines at a point (128 bytes). The full record of eqs. 8-46 (derivatives, S_v, S_w,
+/// S_C) is rebuilt from it by FullFrame: SurfaceFrameFromMonge is cheap and deterministic, and storing
+/// SurfaceFrame itself (480 bytes) cost 0.35 GB more at 10^6 points.
+struct MongeFrame {
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();  ///< The input point, m.
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();     ///< The fit's outward unit normal.
+  Eigen::Vector3d d1 = Eigen::Vector3d::UnitX();         ///< Principal direction of k1 (d1 x d2 = normal).
+  Eigen::Vector3d d2 = Eigen::Vector3d::UnitY();         ///< Principal direction of k2.
+  double k1_per_m = 0, k2_per_m = 0;                     ///< k1 >= k2, 1/m.
+  double mean_curvature_per_m = 0;                       ///< H of FullFrame (eq. 21), 1/m.
+  double gauss_curvature_per_m2 = 0;                     ///< K of FullFrame (eq. 20), 1/m^2.
+};
+
 struct SurfacePoint {
   SurfaceStatus status = SurfaceStatus::kNotSelected;
-  SurfaceFrame frame;        ///< Valid when status == kOk (position and normal always set).
+  MongeFrame frame;          ///< Valid when status == kOk (position always set).
   double fit_condition = 0;  ///< The jet fit's condition number.
   double pca_ratio = 0;      ///< l3 / l2 of the neighbourhood.
   int neighbour_count = 0;
 };
+
+/// The full surface record (eqs. 8-46) of a point, from its Monge frame: meaningful when status == kOk.
+SurfaceFrame FullFrame(const SurfacePoint& point);
 
 struct SurfaceAnalysis {
   ParallelTouchVector<SurfacePoint> points;  ///< One per input vertex, in input order.

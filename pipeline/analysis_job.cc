@@ -305,7 +305,7 @@ JobResult RunJob(const JobOptions& options) {
                           for (size_t i = r.begin(); i != r.end(); ++i) {
                             const int v = candidates[i];
                             const auto st = BranchStatuses(
-                                ro.robot, InBase(analysis.points[v].frame, base_from_part), ro.point);
+                                ro.robot, InBase(FullFrame(analysis.points[v]), base_from_part), ro.point);
                             for (int b = 0; b < kBranchCount; ++b) reached[i] |= (st[b] == PointStatus::kOk) << b;
                           }
                         });
@@ -323,7 +323,7 @@ JobResult RunJob(const JobOptions& options) {
         for (int v = r.begin(); v != r.end(); ++v) {
           if (points[v].status == PointStatus::kNotSelected || points[v].status == PointStatus::kFitFailed)
             continue;
-          points[v].kin = AnalyzeSurfacePoint(ro.robot, InBase(analysis.points[v].frame, base_from_part),
+          points[v].kin = AnalyzeSurfacePoint(ro.robot, InBase(FullFrame(analysis.points[v]), base_from_part),
                                               global_branch, ro.point);
           points[v].status = points[v].kin.status;
         }
@@ -394,7 +394,7 @@ JobResult RunJob(const JobOptions& options) {
                        "omega = S_C v for unit tangent v: semi-axes |k2| along d1 and |k1| along d2",
                        "scale " + JsonNumber(surface_scale) + " m per 1/m; positions in " + unit};
     for (int v : glyph_points) {
-      const SurfaceFrame& f = analysis.points[v].frame;
+      const MongeFrame& f = analysis.points[v].frame;
       // S_C v for v = cos t d1 + sin t d2 is -k1 cos t d2 + k2 sin t d1: an ellipse in the tangent plane.
       const Eigen::Vector3d a = -f.k1_per_m * f.d2 * surface_scale, b = f.k2_per_m * f.d1 * surface_scale;
       AddEllipseRibbon(glyphs, f.position_m / metres_per_unit, a / metres_per_unit, b / metres_per_unit,
@@ -402,6 +402,19 @@ JobResult RunJob(const JobOptions& options) {
     }
     encoder.Run(prefix + "_surface_ellipses.ply", [&] { return EncodePly(surface_glyphs); });
   }
+  // Pictures are top views along the approach direction, each rendered as soon as its meshes exist,
+  // so that the meshes can go before the next ones are built (at 10^6 vertices each is ~56 MB).
+  TopViewOptions view;
+  view.view_direction = -options.surface.approach;
+  if (options.write_png) {
+    view.map = ColourMap::kCoolWarm;
+    view.range = H_range;
+    view.caption = name + ": mean curvature H (1/m), surface velocity ellipses";
+    encoder.Run(prefix + "_curvature.png",
+                [&, view] { return RenderTopView(curvature_mesh, {&surface_glyphs}, view); });
+  }
+  encoder.Flush();
+  curvature_mesh = gauss_mesh = surface_glyphs = PlyMesh();
 
   std::vector<double> cap(n, 0), feed(n, 0), ok_cap, ok_feed_min, ok_feed_max, ok_sigma, ok_minor, ok_major;
   std::vector<bool> robot_ok(n, false);
@@ -453,7 +466,7 @@ JobResult RunJob(const JobOptions& options) {
                                  JsonNumber(velocity_scale) + "; they end on the ellipses"};
     for (int v : vel_points) {
       const PointKinematics& k = points[v].kin;
-      const SurfaceFrame& f = analysis.points[v].frame;
+      const MongeFrame& f = analysis.points[v].frame;
       const Eigen::Vector3d minor = part_from_base * k.ellipse.minor_axis,
                             major = part_from_base * k.ellipse.major_axis;
       const Eigen::Vector3d a = minor * k.ellipse.minor_m_s() * velocity_scale;
@@ -479,15 +492,7 @@ JobResult RunJob(const JobOptions& options) {
     encoder.Run(prefix + "_verification.ply", [&] { return EncodePly(verification); });
   }
 
-  // Pictures: top views along the approach direction.
   if (options.write_png) {
-    TopViewOptions view;
-    view.view_direction = -options.surface.approach;
-    view.map = ColourMap::kCoolWarm;
-    view.range = H_range;
-    view.caption = name + ": mean curvature H (1/m), surface velocity ellipses";
-    encoder.Run(prefix + "_curvature.png",
-                [&, view] { return RenderTopView(curvature_mesh, {&surface_glyphs}, view); });
     if (options.robot.enabled) {
       view.map = ColourMap::kViridis;
       view.range = cap_range;
@@ -502,7 +507,7 @@ JobResult RunJob(const JobOptions& options) {
 
   // The coloured meshes are not needed any more: free them before the table is built.
   encoder.Flush();
-  curvature_mesh = gauss_mesh = velocity_mesh = feed_mesh = surface_glyphs = ellipses = verification = PlyMesh();
+  velocity_mesh = feed_mesh = ellipses = verification = PlyMesh();
 
   // The per-point table.
   double table_mb = 0;
@@ -555,7 +560,7 @@ JobResult RunJob(const JobOptions& options) {
         csv += ',';
         csv += SurfaceStatusName(sp.status);
         const bool ok = sp.status == SurfaceStatus::kOk;
-        const SurfaceFrame& f = sp.frame;
+        const SurfaceFrame f = FullFrame(sp);  // rebuilt per row (SurfacePoint keeps the Monge frame only)
         const double nan = NAN;
         put(ok ? f.k1_per_m : nan);
         put(ok ? f.k2_per_m : nan);

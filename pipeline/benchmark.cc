@@ -120,7 +120,7 @@ Accuracy Compare(const SurfaceAnalysis& a, const SurfaceAnalysis& b) {
   Accuracy acc;
   for (size_t v = 0; v < a.points.size(); ++v) {
     if (a.points[v].status != SurfaceStatus::kOk || b.points[v].status != SurfaceStatus::kOk) continue;
-    const SurfaceFrame &fa = a.points[v].frame, &fb = b.points[v].frame;
+    const MongeFrame &fa = a.points[v].frame, &fb = b.points[v].frame;
     // Relative to |k1| + |k2| + 1 1/m: on near-flat patches (radius of curvature beyond 1 m) the curvature is
     // rounding noise of the fit and only its absolute difference means anything.
     const double scale = std::abs(fb.k1_per_m) + std::abs(fb.k2_per_m) + 1;

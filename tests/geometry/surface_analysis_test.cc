@@ -35,7 +35,7 @@ Errors Compare(const SurfaceSamples& s, const SurfaceAnalysis& a, const test::He
     if (std::abs(p.x()) > half - margin || std::abs(p.y()) > half - margin) continue;
     if (a.points[v].status != SurfaceStatus::kOk) continue;
     const SurfaceFrame exact = test::ExactFrame(f, p.x(), p.y());
-    const SurfaceFrame& got = a.points[v].frame;
+    const SurfaceFrame got = FullFrame(a.points[v]);
     eH.push_back(std::abs(got.mean_curvature_per_m * scale_m - exact.mean_curvature_per_m));
     eK.push_back(std::abs(got.gauss_curvature_per_m2 * scale_m * scale_m - exact.gauss_curvature_per_m2));
     eN.push_back(std::acos(std::min(1.0, got.normal.dot(exact.normal))) * 180 / M_PI);
@@ -147,13 +147,13 @@ TEST(SurfaceAnalysis, InvarianceAndDeterminism) {
     ASSERT_EQ(a.points[v].status, b.points[v].status);
     ASSERT_EQ(a.points[v].status, c.points[v].status);
     if (a.points[v].status != SurfaceStatus::kOk) continue;
-    const SurfaceFrame& fa = a.points[v].frame;
+    const MongeFrame& fa = a.points[v].frame;
     EXPECT_NEAR(fa.mean_curvature_per_m, b.points[v].frame.mean_curvature_per_m, 1e-6);
     EXPECT_NEAR(fa.gauss_curvature_per_m2, b.points[v].frame.gauss_curvature_per_m2, 1e-5);
     EXPECT_GT((R * fa.normal).dot(b.points[v].frame.normal), 1 - 1e-12);
     // Bit-identical on 2 threads.
     EXPECT_EQ(fa.mean_curvature_per_m, c.points[v].frame.mean_curvature_per_m);
-    EXPECT_EQ(fa.S_C, c.points[v].frame.S_C);
+    EXPECT_EQ(FullFrame(a.points[v]).S_C, FullFrame(c.points[v]).S_C);
   }
 }
 
