@@ -94,6 +94,7 @@ SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnaly
   const int nv = samples.VertexCount();
   const bool has_file_normals =
       samples.normals.size() == samples.positions_m.size() && !samples.normals.empty();
+  const auto t_setup = Clock::now();
   const int threads = options.threads > 0 ? options.threads : tbb::info::default_concurrency();
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
   SurfaceAnalysis out;
@@ -242,6 +243,7 @@ SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnaly
     point.status = SurfaceStatus::kOk;
   };
 
+  out.setup_s = Since(t_setup);
   constexpr int kGrain = 256;
   tbb::parallel_for(tbb::blocked_range<int>(0, nv, kGrain), [&](const tbb::blocked_range<int>& r) {
     Scratch& s = scratch.local();

@@ -121,13 +121,16 @@ Eigen::Matrix3d RotZ(double a) {
   return r;
 }
 
-// Both elbow solutions of one (shoulder, wrist) pair: everything but q2 and q3 is shared.
-// out[0] is elbow up, out[1] elbow down (empty when that branch does not exist or fails verification).
-void SolveShoulderWrist(const RobotModel& robot, const Eigen::Isometry3d& base_from_tcp, const IkSetup& k,
-                        bool right, bool flip, const IkOptions& options, std::optional<IkSolution> out[2],
-                        int only_elbow = -1) {
-  out[0].reset();
-  out[1].reset();
+// What one (shoulder, wrist) pair determines before the elbow: q1, q5, q6, q234 and the planar
+// two-link problem (x, y) of the elbow, with the pair's status. Not reachable: no elbow solution.
+struct ArmPlane {
+  bool reachable = false;
+  IkStatus status = IkStatus::kOk;
+  double q1 = 0, q5 = 0, q6 = 0, q234 = 0, x = 0, y = 0, q3_abs = 0;
+};
+
+ArmPlane SolveArmPlane(const RobotModel& robot, const IkSetup& k, bool right, bool flip, const IkOptions& options) {
+  ArmPlane plane;
   const double d1 = robot.d_m[0], a2 = robot.a_m[1], a3 = robot.a_m[2], d4 = robot.d_m[3], d5 = robot.d_m[4],
                d6 = robot.d_m[5];
   const double eps = options.singular_tolerance;
@@ -136,7 +139,7 @@ void SolveShoulderWrist(const RobotModel& robot, const Eigen::Isometry3d& base_f
   const double s1 = std::sin(q1), c1 = std::cos(q1);
   const Eigen::Vector3d z1(s1, -c1, 0);  // axis of joints 2, 3, 4 in base
   const double c5_raw = (z1.dot(k.p06) - d4) / d6;
-  if (std::abs(c5_raw) > 1 + 1e-12) return;  // this shoulder root cannot orient the flange
+  if (std::abs(c5_raw) > 1 + 1e-12) return plane;  // this shoulder root cannot orient the flange
   const double q5 = (flip ? -1 : 1) * std::acos(Clamp1(c5_raw));
   const double s5 = std::sin(q5), c5 = std::cos(q5);
   double q6;
@@ -161,9 +164,33 @@ void SolveShoulderWrist(const RobotModel& robot, const Eigen::Isometry3d& base_f
   const double x = p16.x() - d6 * z6_1.x() - d5 * std::sin(q234);
   const double y = p16.y() - d6 * z6_1.y() + d5 * std::cos(q234);
   const double c3_raw = (x * x + y * y - a2 * a2 - a3 * a3) / (2 * a2 * a3);
-  if (std::abs(c3_raw) > 1 + 1e-12) return;
+  if (std::abs(c3_raw) > 1 + 1e-12) return plane;
   if (std::abs(c3_raw) > 1 - eps && status == IkStatus::kOk) status = IkStatus::kElbowSingular;
-  const double q3_abs = std::acos(Clamp1(c3_raw));
+  plane.reachable = true;
+  plane.status = status;
+  plane.q1 = q1;
+  plane.q5 = q5;
+  plane.q6 = q6;
+  plane.q234 = q234;
+  plane.x = x;
+  plane.y = y;
+  plane.q3_abs = std::acos(Clamp1(c3_raw));
+  return plane;
+}
+
+// Both elbow solutions of one (shoulder, wrist) pair: everything but q2 and q3 is shared.
+// out[0] is elbow up, out[1] elbow down (empty when that branch does not exist or fails verification).
+void SolveShoulderWrist(const RobotModel& robot, const Eigen::Isometry3d& base_from_tcp, const IkSetup& k,
+                        bool right, bool flip, const IkOptions& options, std::optional<IkSolution> out[2],
+                        int only_elbow = -1) {
+  out[0].reset();
+  out[1].reset();
+  const ArmPlane plane = SolveArmPlane(robot, k, right, flip, options);
+  if (!plane.reachable) return;
+  const double a2 = robot.a_m[1], a3 = robot.a_m[2];
+  const double q1 = plane.q1, q5 = plane.q5, q6 = plane.q6, q234 = plane.q234, x = plane.x, y = plane.y,
+               q3_abs = plane.q3_abs;
+  const IkStatus status = plane.status;
   // The two signs of q3; each goes to the elbow side (up: above the shoulder-wrist line, base +z being
   // frame 1's y) that it produces. When both land on one side (only at the singularity), the +q3 root
   // is up and the -q3 root down.
@@ -212,6 +239,29 @@ std::vector<IkSolution> InverseKinematics(const RobotModel& robot, const Eigen::
     if (s) solutions.push_back(*s);
   }
   return solutions;
+}
+
+std::array<IkStatus, kBranchCount> BranchIkStatuses(const RobotModel& robot, const Eigen::Isometry3d& base_from_tcp,
+                                                    const IkOptions& options) {
+  std::array<IkStatus, kBranchCount> out;
+  out.fill(IkStatus::kUnreachable);
+  bool full_turns = true;
+  for (int i = 0; i < 6; ++i) full_turns = full_turns && robot.upper_limit_rad[i] - robot.lower_limit_rad[i] >= 2 * M_PI;
+  if (!full_turns) {  // limits can exclude one elbow root and not the other: solve everything
+    IkOptions unverified = options;
+    unverified.verify = false;
+    for (const IkSolution& s : InverseKinematics(robot, base_from_tcp, unverified)) out[s.branch] = s.status;
+    return out;
+  }
+  const IkSetup setup = Prepare(robot, base_from_tcp, options);
+  if (!setup.valid) return out;
+  for (int p = 0; p < kBranchCount / 2; ++p) {
+    const bool right = p & 1, flip = p & 2;
+    const ArmPlane plane = SolveArmPlane(robot, setup, right, flip, options);
+    if (!plane.reachable) continue;
+    for (int elbow = 0; elbow < 2; ++elbow) out[(right ? 1 : 0) | (elbow ? 2 : 0) | (flip ? 4 : 0)] = plane.status;
+  }
+  return out;
 }
 
 std::optional<IkSolution> InverseKinematicsOnBranch(const RobotModel& robot,

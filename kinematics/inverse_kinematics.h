@@ -10,6 +10,7 @@
 //   wrist:    noflip = sin q5 > 0, flip = sin q5 < 0.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -61,6 +62,13 @@ std::vector<IkSolution> InverseKinematics(const RobotModel& robot, const Eigen::
 /// The solution on one branch only (what the pipeline needs per point), or none if it does not exist.
 std::optional<IkSolution> InverseKinematicsOnBranch(const RobotModel& robot,
                                                     const Eigen::Isometry3d& base_from_tcp, Branch branch,
+                                                    const IkOptions& options = {});
+
+/// The status InverseKinematics without verification gives every branch (kUnreachable where it has no
+/// solution), without computing joint values where they cannot matter: when every joint's range spans
+/// a full turn (the UR default, +-360 deg), no representative can fall outside the limits and both
+/// elbow roots of a (shoulder, wrist) pair share its status. Half the cost of InverseKinematics.
+std::array<IkStatus, kBranchCount> BranchIkStatuses(const RobotModel& robot, const Eigen::Isometry3d& base_from_tcp,
                                                     const IkOptions& options = {});
 
 /// True when `actual` is `target` within `tolerance`: position error in m, rotation error

@@ -37,8 +37,8 @@ void PointKinematicsOptions::Check() const {
 
 namespace {
 
-PointStatus StatusOf(const IkSolution& s) {
-  switch (s.status) {
+PointStatus StatusOf(IkStatus s) {
+  switch (s) {
     case IkStatus::kOk:
       return PointStatus::kOk;
     case IkStatus::kUnreachable:
@@ -58,9 +58,9 @@ std::array<PointStatus, kBranchCount> BranchStatuses(const RobotModel& robot, co
   out.fill(PointStatus::kUnreachable);
   const Eigen::Isometry3d pose =
       ToolPoseAtSurfacePoint(point.position_m, point.normal, options.roll_reference_in_base);
-  IkOptions fast;
-  fast.verify = false;  // counting only: AnalyzeSurfacePoint verifies the solution it uses
-  for (const IkSolution& s : InverseKinematics(robot, pose, fast)) out[s.branch] = StatusOf(s);
+  const std::array<IkStatus, kBranchCount> ik = BranchIkStatuses(robot, pose);  // no verification:
+  for (int b = 0; b < kBranchCount; ++b) out[b] = StatusOf(ik[b]);  // counting only: AnalyzeSurfacePoint
+                                                                      // verifies the solution it uses
   return out;
 }
 
@@ -91,7 +91,7 @@ PointKinematics AnalyzeSurfacePoint(const RobotModel& robot, const SurfacePointI
       continue;  // as InverseKinematics with verification: a candidate that misses the pose does not exist
     const Matrix6d J = GeometricJacobian(frames);
     const double sigma = SmallestSingularValue(J);
-    PointStatus st = StatusOf(s);
+    PointStatus st = StatusOf(s.status);
     if (st == PointStatus::kOk && sigma < options.singular_threshold) st = PointStatus::kSingular;
     // Prefer ok, then the largest distance to singularity.
     const bool better = !chosen || (st == PointStatus::kOk && best_status != PointStatus::kOk) ||

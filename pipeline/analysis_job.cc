@@ -12,8 +12,10 @@
 #include <cstdint>
 #include <deque>
 #include <functional>
+#include <iterator>
 #include <map>
 #include <mutex>
+#include <random>
 #include <stdexcept>
 
 #include "pipeline/colormap.h"
@@ -96,6 +98,11 @@ SurfacePointInBase InBase(const SurfaceFrame& f, const Eigen::Isometry3d& base_f
   return {base_from_part * f.position_m, R * f.normal, R * f.S_v, R * f.S_w};
 }
 
+// Position and normal only (what the IK branch count needs), without rebuilding the full frame.
+SurfacePointInBase PoseInBase(const MongeFrame& m, const Eigen::Isometry3d& base_from_part) {
+  return {base_from_part * m.position_m, base_from_part.linear() * m.normal, Matrix32d::Zero(), Matrix32d::Zero()};
+}
+
 PointStatus FromSurface(SurfaceStatus s) {
   return s == SurfaceStatus::kNotSelected ? PointStatus::kNotSelected : PointStatus::kFitFailed;
 }
@@ -106,23 +113,25 @@ PlyMesh ScalarMesh(const SurfaceSamples& samples, const SurfaceAnalysis& analysi
                    const std::array<double, 2>& range, const std::vector<std::string>& comments) {
   PlyMesh m;
   const int n = samples.VertexCount();
-  m.positions.reserve(n);
-  m.normals.reserve(n);
-  m.colours.reserve(n);
-  m.quality.reserve(n);
-  for (int v = 0; v < n; ++v) {
-    m.positions.push_back((samples.positions_m[v] / metres_per_unit).cast<float>());
-    Eigen::Vector3d normal = analysis.points[v].frame.normal;
-    if (!normal.allFinite() || !(normal.norm() > 0)) normal = Eigen::Vector3d::UnitZ();
-    m.normals.push_back(normal.cast<float>());
-    if (ok[v]) {
-      m.colours.push_back(MapColour(map, (value[v] - range[0]) / (range[1] - range[0])));
-      m.quality.push_back(static_cast<float>(value[v]));
-    } else {
-      m.colours.push_back(kNeutralGrey);
-      m.quality.push_back(0.0f);
+  m.positions.resize(n);
+  m.normals.resize(n);
+  m.colours.resize(n);
+  m.quality.resize(n);
+  tbb::parallel_for(tbb::blocked_range<int>(0, n, 1 << 14), [&](const tbb::blocked_range<int>& r) {
+    for (int v = r.begin(); v != r.end(); ++v) {
+      m.positions[v] = (samples.positions_m[v] / metres_per_unit).cast<float>();
+      Eigen::Vector3d normal = analysis.points[v].frame.normal;
+      if (!normal.allFinite() || !(normal.norm() > 0)) normal = Eigen::Vector3d::UnitZ();
+      m.normals[v] = normal.cast<float>();
+      if (ok[v]) {
+        m.colours[v] = MapColour(map, (value[v] - range[0]) / (range[1] - range[0]));
+        m.quality[v] = static_cast<float>(value[v]);
+      } else {
+        m.colours[v] = kNeutralGrey;
+        m.quality[v] = 0.0f;
+      }
     }
-  }
+  });
   m.faces = samples.faces;
   m.comments = comments;
   return m;
@@ -287,15 +296,18 @@ JobResult RunJob(const JobOptions& options) {
     if (ro.branch_policy == RobotJobOptions::BranchPolicy::kNamed) {
       global_branch = ro.named_branch;
     } else if (ro.branch_policy == RobotJobOptions::BranchPolicy::kMostReached) {
-      // The analysable points, then an even stride through them (RobotJobOptions::branch_sample_points).
+      const auto t_branches = Clock::now();
+      // The analysable points, or a random sample of them (RobotJobOptions::branch_sample_points).
       std::vector<int> candidates;
       for (int v = 0; v < n; ++v) {
         if (points[v].status == PointStatus::kUnreachable) candidates.push_back(v);  // = surface ok
       }
       const size_t limit = ro.branch_sample_points > 0 ? static_cast<size_t>(ro.branch_sample_points) : 0;
       if (limit > 0 && candidates.size() > limit) {
-        std::vector<int> sample(limit);
-        for (size_t i = 0; i < limit; ++i) sample[i] = candidates[i * candidates.size() / limit];
+        std::vector<int> sample;
+        sample.reserve(limit);
+        std::mt19937 rng(20240110);  // fixed: the same sample, and so the same branch, every run
+        std::sample(candidates.begin(), candidates.end(), std::back_inserter(sample), limit, rng);
         candidates.swap(sample);
       }
       branch_sample_points = static_cast<int>(candidates.size());
@@ -305,7 +317,7 @@ JobResult RunJob(const JobOptions& options) {
                           for (size_t i = r.begin(); i != r.end(); ++i) {
                             const int v = candidates[i];
                             const auto st = BranchStatuses(
-                                ro.robot, InBase(FullFrame(analysis.points[v]), base_from_part), ro.point);
+                                ro.robot, PoseInBase(analysis.points[v].frame, base_from_part), ro.point);
                             for (int b = 0; b < kBranchCount; ++b) reached[i] |= (st[b] == PointStatus::kOk) << b;
                           }
                         });
@@ -314,6 +326,7 @@ JobResult RunJob(const JobOptions& options) {
       }
       global_branch = static_cast<Branch>(std::max_element(branch_reach.begin(), branch_reach.end()) -
                                           branch_reach.begin());
+      stage_seconds["branches"] = Seconds(t_branches);  // choosing the branch (part of "kinematics")
     }
     {
       Progress progress("kinematics", options.quiet);
@@ -775,6 +788,7 @@ JobResult RunJob(const JobOptions& options) {
   result.stage_seconds = stage_seconds;
   const double surface_cpu = analysis.neighbourhood_cpu_s + analysis.fit_cpu_s;
   result.neighbourhood_share = surface_cpu > 0 ? analysis.neighbourhood_cpu_s / surface_cpu : 0;
+  result.surface_setup_s = analysis.setup_s;
   result.seconds_total = Seconds(t_start);
   return result;
 }

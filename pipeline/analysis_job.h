@@ -46,11 +46,13 @@ struct RobotJobOptions {
   Eigen::Isometry3d base_from_part = Eigen::Isometry3d::Identity();  ///< Used when !place_by_bottom_centre.
   enum class BranchPolicy { kMostReached, kNamed, kBestPerPoint } branch_policy = BranchPolicy::kMostReached;
   Branch named_branch = 0;
-  /// most_reached counts the points each branch reaches on at most this many of the analysable points,
-  /// taken at an even stride through them (0: all). The stride sample decides the branch as the full
-  /// count would unless two branches reach nearly equally many points; it costs 8 IK solutions per
-  /// sampled point (~2 us), so at 10^6 points counting them all would take as long as Phase B itself.
-  int branch_sample_points = 5000;
+  /// most_reached counts the points each branch reaches on every analysable point (0, the default:
+  /// exact), or on a uniform random sample of this many (fixed seed: the same sample every run). The
+  /// count costs 8 IK solutions per point (~2 us, about as much as the rest of Phase B); a sample
+  /// picks the full count's branch unless two branches reach nearly the same share of the surface.
+  /// (An even stride was tried and aliased with grid-ordered meshes: on a 1001 x 1001 WP2 it missed
+  /// the 4.4 % that left-up-noflip cannot reach.)
+  int branch_sample_points = 0;
   PointKinematicsOptions point;  ///< Roll reference (base axes) and singularity threshold.
 };
 
@@ -76,7 +78,8 @@ struct JobResult {
   int points = 0;
   double seconds_total = 0;
   std::map<std::string, double> stage_seconds;  ///< Wall time: load, surface, kinematics, encode, write.
-  double neighbourhood_share = 0;  ///< Of the surface stage's CPU time, the part in neighbourhoods.
+  double neighbourhood_share = 0;  ///< Of the surface stage's per-point CPU time, the part in neighbourhoods.
+  double surface_setup_s = 0;      ///< Of the surface stage, the wall time building sheets and kd-tree.
 };
 
 /// Runs the job; throws SurfcapError (bad input, bad configuration, I/O) and leaves no output behind

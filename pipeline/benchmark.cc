@@ -24,7 +24,7 @@ namespace {
 
 struct RunFigures {
   bool ok = false;
-  double load = 0, neighbourhoods = 0, fit = 0, kinematics = 0, write = 0, total = 0;
+  double load = 0, neighbourhoods = 0, fit = 0, branches = 0, kinematics = 0, write = 0, total = 0;
   long peak_kb = 0;
   long points = 0;
 };
@@ -76,19 +76,21 @@ RunFigures TimedRun(const JobOptions& job) {
           const JobResult r = RunJob(job);
           const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
           const auto& s = r.stage_seconds;
-          const double surface = s.at("surface");
+          // Neighbourhoods: building the sheets and the kd-tree, then each point's share of gathering.
+          const double setup = r.surface_setup_s, per_point = s.at("surface") - setup;
           char buffer[512];
-          std::snprintf(buffer, sizeof buffer, "%.9g %.9g %.9g %.9g %.9g %.9g %d\n", s.at("load"),
-                        surface * r.neighbourhood_share, surface * (1 - r.neighbourhood_share),
-                        s.count("kinematics") ? s.at("kinematics") : 0.0, s.at("encode") + s.at("write"),
-                        total, r.points);
+          const double branches = s.count("branches") ? s.at("branches") : 0.0;
+          std::snprintf(buffer, sizeof buffer, "%.9g %.9g %.9g %.9g %.9g %.9g %.9g %d\n", s.at("load"),
+                        setup + per_point * r.neighbourhood_share, per_point * (1 - r.neighbourhood_share),
+                        branches, (s.count("kinematics") ? s.at("kinematics") : 0.0) - branches,
+                        s.at("encode") + s.at("write"), total, r.points);
           line = buffer;
         }
         return line;
       },
       f.peak_kb);
   std::istringstream in(out);
-  in >> f.load >> f.neighbourhoods >> f.fit >> f.kinematics >> f.write >> f.total >> f.points;
+  in >> f.load >> f.neighbourhoods >> f.fit >> f.branches >> f.kinematics >> f.write >> f.total >> f.points;
   f.ok = static_cast<bool>(in);
   return f;
 }
@@ -132,6 +134,29 @@ Accuracy Compare(const SurfaceAnalysis& a, const SurfaceAnalysis& b) {
   return acc;
 }
 
+constexpr const char* kLabels[3] = {"cgal-qr   ", "baseline  ", "native    "};
+
+// The timed job: WP2 through the whole pipeline with fit `variant` (0 fixed-QR, 1 baseline, 2 native).
+JobOptions BenchJob(const std::string& input, const std::string& dir, const BenchOptions& options, int threads,
+                    int variant) {
+  JobOptions job;
+  job.input = input;
+  job.output_dir = dir + "/out";
+  job.quiet = true;
+  job.write_png = false;
+  job.write_table = options.table;
+  job.surface.jet_degree = options.jet_degree;
+  job.surface.neighbours = options.neighbours;
+  job.surface.max_neighbours = std::max(job.surface.max_neighbours, 3 * options.neighbours);
+  job.surface.threads = threads;
+  job.surface.fitter = variant == 0   ? JetFitter::kFixedQr
+                       : variant == 1 ? JetFitter::kCgalDefault
+                                      : JetFitter::kNative;
+  job.robot.enabled = true;
+  job.robot.robot = BuiltInRobot("ur5");
+  return job;
+}
+
 std::string Fixed(double v, int decimals) {
   char b[32];
   std::snprintf(b, sizeof b, "%.*f", decimals, v);
@@ -154,9 +179,10 @@ std::string RunBenchmark(const BenchOptions& options) {
   table << "surfcap bench: WP2 closed block, jet degree " << options.jet_degree
         << ", k = " << options.neighbours << ", UR5, every PLY written, table "
         << (options.table ? "on" : "off") << "\n";
-  table << "fit       threads vertices   load  neigh    fit   kin  write  total | us/pt: neigh    fit    kin "
-           " total |"
-           "  peak MB  B/vertex\n";
+  // kin: Phase B per point (tool pose, IK, J, sigma_min, J_C#, ellipse, capability); branch: choosing
+  // the most_reached branch (8 IK solutions per point).
+  table << "fit       threads vertices   load  neigh    fit branch   kin  write  total | us/pt: neigh    fit "
+           "branch    kin  total |  peak MB  B/vertex\n";
   bool first_run = true;
   std::ostringstream ratios;
   for (long size : options.sizes) {
@@ -167,39 +193,34 @@ std::string RunBenchmark(const BenchOptions& options) {
     const std::string input = dir + "/wp2_" + std::to_string(size) + ".stl";
     AtomicWriteFile(input, EncodeBinaryStl(mesh, 1e-3, "surfcap bench"));
     for (int threads : options.threads) {
-      RunFigures fast, base, native;
-      for (int variant = 0; variant < 3; ++variant) {
-        const bool baseline = variant == 1;
-        if (baseline && !options.baseline) continue;
-        if (variant == 2 && !options.native) continue;
-        JobOptions job;
-        job.input = input;
-        job.output_dir = dir + "/out";
-        job.quiet = true;
-        job.write_png = false;
-        job.write_table = options.table;
-        job.surface.jet_degree = options.jet_degree;
-        job.surface.neighbours = options.neighbours;
-        job.surface.max_neighbours = std::max(job.surface.max_neighbours, 3 * options.neighbours);
-        job.surface.threads = threads;
-        job.surface.fitter = variant == 0   ? JetFitter::kFixedQr
-                             : variant == 1 ? JetFitter::kCgalDefault
-                                            : JetFitter::kNative;
-        const char* label = variant == 0 ? "cgal-qr   " : variant == 1 ? "baseline  " : "native    ";
-        job.robot.enabled = true;
-        job.robot.robot = BuiltInRobot("ur5");
-        if (!options.quiet) {
-          std::fprintf(stderr, "surfcap bench: %ld vertices, %d threads, %s fit...\n",
-                       static_cast<long>(mesh.VertexCount()), threads ? threads : all, label);
+      RunFigures best[3];
+      // Rounds of the three fits interleaved; each configuration keeps its fastest run (the least
+      // disturbed by whatever else the machine is doing).
+      for (int round = 0; round < std::max(1, options.repeat); ++round) {
+        for (int variant = 0; variant < 3; ++variant) {
+          if (variant == 1 && !options.baseline) continue;
+          if (variant == 2 && !options.native) continue;
+          const RunFigures f = TimedRun(BenchJob(input, dir, options, threads, variant));
+          if (!options.quiet) {
+            std::fprintf(stderr, "surfcap bench: %ld vertices, %d threads, %s fit, round %d: %.2f s\n",
+                         static_cast<long>(mesh.VertexCount()), threads ? threads : all, kLabels[variant],
+                         round + 1, f.total);
+          }
+          if (f.ok && (!best[variant].ok || f.total < best[variant].total)) best[variant] = f;
         }
-        const RunFigures f = TimedRun(job);
-        (variant == 0 ? fast : variant == 1 ? base : native) = f;
+      }
+      const RunFigures &fast = best[0], &base = best[1], &native = best[2];
+      for (int variant = 0; variant < 3; ++variant) {
+        if (!best[variant].ok) continue;
+        const RunFigures& f = best[variant];
+        const char* label = kLabels[variant];
         const double per = 1e6 / std::max(1L, f.points);
         table << label << std::to_string(threads ? threads : all) << "       " << f.points
               << std::string(std::max(1, 10 - static_cast<int>(std::to_string(f.points).size())), ' ')
-              << Fixed(f.load, 2) << "  " << Fixed(f.neighbourhoods, 2) << "  " << Fixed(f.fit, 2) << "  "
-              << Fixed(f.kinematics, 2) << "  " << Fixed(f.write, 2) << "  " << Fixed(f.total, 2)
-              << " |        " << Fixed(f.neighbourhoods * per, 2) << "  " << Fixed(f.fit * per, 2) << "  "
+              << Fixed(f.load, 2) << "  " << Fixed(f.neighbourhoods, 2) << "  " << Fixed(f.fit, 2) << "   "
+              << Fixed(f.branches, 2) << "  " << Fixed(f.kinematics, 2) << "  " << Fixed(f.write, 2) << "  "
+              << Fixed(f.total, 2) << " |        " << Fixed(f.neighbourhoods * per, 2) << "  "
+              << Fixed(f.fit * per, 2) << "   " << Fixed(f.branches * per, 2) << "  "
               << Fixed(f.kinematics * per, 2) << "  " << Fixed(f.total * per, 2) << " |  "
               << Fixed(f.peak_kb / 1024.0, 0) << "  " << Fixed(f.peak_kb * 1024.0 / std::max(1L, f.points), 0)
               << "\n";
@@ -210,6 +231,7 @@ std::string RunBenchmark(const BenchOptions& options) {
                                           : "native") +
                 ", \"seconds\": {\"load\": " + JsonNumber(f.load) +
                 ", \"neighbourhoods\": " + JsonNumber(f.neighbourhoods) + ", \"fit\": " + JsonNumber(f.fit) +
+                ", \"branches\": " + JsonNumber(f.branches) +
                 ", \"kinematics\": " + JsonNumber(f.kinematics) + ", \"write\": " + JsonNumber(f.write) +
                 ", \"total\": " + JsonNumber(f.total) + "}, \"us_per_point\": " + JsonNumber(f.total * per) +
                 ", \"points_per_second\": " + JsonNumber(f.points / std::max(f.total, 1e-9)) +

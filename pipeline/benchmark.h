@@ -16,6 +16,7 @@ struct BenchOptions {
   bool table = false;                 ///< Write NAME_points.csv in the timed runs.
   bool baseline = true;               ///< Also time CGAL's default traits.
   bool native = true;                 ///< Also time the native fitter.
+  int repeat = 1;                     ///< Rounds; each configuration reports its fastest run.
   std::string json_path;              ///< Write the results here too (empty: no).
   bool quiet = false;
 };

@@ -1,5 +1,8 @@
 #include "pipeline/ply_writer.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <cstring>
 #include <stdexcept>
 
@@ -8,11 +11,10 @@ namespace {
 
 static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "the PLY writer assumes a little-endian host");
 
-template <typename T>
-void Put(std::string& out, T value) {
-  char bytes[sizeof(T)];
-  std::memcpy(bytes, &value, sizeof(T));
-  out.append(bytes, sizeof(T));
+// Copies `bytes` bytes to p and advances it.
+void Put(char*& p, const void* data, size_t bytes) {
+  std::memcpy(p, data, bytes);
+  p += bytes;
 }
 
 }  // namespace
@@ -36,23 +38,35 @@ std::string EncodePly(const PlyMesh& m) {
   for (const auto& e : m.extra) out += "property float " + e.first + "\n";
   out += "element face " + std::to_string(m.faces.size()) + "\n";
   out += "property list uchar int vertex_indices\nend_header\n";
-  const size_t record = 7 * 4 + 4 + 4 * m.extra.size();
-  out.reserve(out.size() + n * record + m.faces.size() * 13);
-  for (size_t i = 0; i < n; ++i) {
-    for (int k = 0; k < 3; ++k) Put(out, m.positions[i][k]);
-    for (int k = 0; k < 3; ++k) Put(out, m.normals[i][k]);
-    for (int k = 0; k < 4; ++k) Put(out, m.colours[i][k]);
-    Put(out, m.quality[i]);
-    for (const auto& e : m.extra) Put(out, e.second[i]);
-  }
+  // Fixed-size records at known offsets: the body is written in place, in parallel.
+  const size_t record = 7 * 4 + 4 + 4 * m.extra.size(), face_record = 13;
+  const size_t header = out.size(), faces_at = header + n * record;
   for (const auto& f : m.faces) {
-    Put(out, static_cast<unsigned char>(3));
     for (int k = 0; k < 3; ++k) {
       if (f[k] < 0 || static_cast<size_t>(f[k]) >= n)
         throw std::invalid_argument("EncodePly: face index out of range");
-      Put(out, static_cast<int>(f[k]));
     }
   }
+  out.resize(faces_at + m.faces.size() * face_record);
+  char* body = &out[0];
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 1 << 14), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t i = r.begin(); i != r.end(); ++i) {
+      char* p = body + header + i * record;
+      Put(p, m.positions[i].data(), 12);
+      Put(p, m.normals[i].data(), 12);
+      Put(p, m.colours[i].data(), 4);
+      Put(p, &m.quality[i], 4);
+      for (const auto& e : m.extra) Put(p, &e.second[i], 4);
+    }
+  });
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, m.faces.size(), 1 << 15), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t f = r.begin(); f != r.end(); ++f) {
+      char* p = body + faces_at + f * face_record;
+      *p++ = 3;
+      const int corners[3] = {m.faces[f][0], m.faces[f][1], m.faces[f][2]};
+      Put(p, corners, 12);
+    }
+  });
   return out;
 }
 

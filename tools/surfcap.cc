@@ -380,6 +380,10 @@ int main(int argc, char** argv) {
   bench->add_flag("--no-baseline", bench_no_baseline, "Skip the baseline runs");
   bool bench_no_native = false;
   bench->add_flag("--no-native", bench_no_native, "Skip the native-fitter runs");
+  bench->add_option("--repeat", bench_options.repeat,
+                    "Rounds of every configuration (interleaved); the fastest run of each is reported")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
   bench->add_option("--json", bench_options.json_path, "Also write the figures as JSON to this file");
   bench->add_flag("-q,--quiet", bench_options.quiet, "No progress on stderr");
 

@@ -149,5 +149,46 @@ TEST(InverseKinematics, NarrowJointLimitsAreRespectedOrFlagged) {
   }
 }
 
+// BranchIkStatuses (status only, no joint values where limits span full turns) gives exactly the status
+// InverseKinematics without verification gives every branch: on random poses of every model, on
+// poses near the singularities and out of reach, with the default limits and with narrow ones (where
+// it falls back to solving everything).
+TEST(InverseKinematics, BranchStatusesEqualFullSolutions) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI), offset(-0.4, 0.4);
+  for (const std::string& name : BuiltInRobotNames()) {
+    for (bool narrow : {false, true}) {
+      RobotModel m = BuiltInRobot(name);
+      if (narrow) {
+        for (int i = 0; i < 6; ++i) {
+          m.lower_limit_rad[i] = -2.5;
+          m.upper_limit_rad[i] = 2.0;
+        }
+      }
+      IkOptions unverified;
+      unverified.verify = false;
+      int compared = 0;
+      for (int trial = 0; trial < 3000; ++trial) {
+        Joints q;
+        for (int i = 0; i < 6; ++i) q[i] = angle(rng);
+        if (trial % 3 == 1) q[4] = 1e-10;  // wrist singular
+        if (trial % 3 == 2) q[2] = 1e-10;  // elbow stretched
+        Eigen::Isometry3d T = TcpPose(m, q);
+        if (trial % 7 == 0) T.translation() += Eigen::Vector3d(offset(rng), offset(rng), offset(rng)) * 3;
+        std::array<IkStatus, kBranchCount> expected;
+        expected.fill(IkStatus::kUnreachable);
+        for (const IkSolution& s : InverseKinematics(m, T, unverified)) expected[s.branch] = s.status;
+        const std::array<IkStatus, kBranchCount> got = BranchIkStatuses(m, T);
+        for (int b = 0; b < kBranchCount; ++b) {
+          ASSERT_EQ(got[b], expected[b]) << name << (narrow ? " narrow" : "") << " trial " << trial << " "
+                                         << BranchName(b);
+          ++compared;
+        }
+      }
+      EXPECT_EQ(compared, 3000 * kBranchCount);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace surfcap
