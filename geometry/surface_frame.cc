@@ -6,9 +6,12 @@
 
 namespace surfcap {
 
-SurfaceFrame SurfaceFrameFromDerivatives(const Eigen::Vector3d& position_m, const Eigen::Vector3d& r_u,
-                                         const Eigen::Vector3d& r_v, const Eigen::Vector3d& r_uu,
-                                         const Eigen::Vector3d& r_uv, const Eigen::Vector3d& r_vv) {
+namespace {
+
+// Everything of eqs. 8-46 but the principal directions (which SurfaceFrameFromMonge knows already).
+SurfaceFrame FrameWithoutDirections(const Eigen::Vector3d& position_m, const Eigen::Vector3d& r_u,
+                                    const Eigen::Vector3d& r_v, const Eigen::Vector3d& r_uu,
+                                    const Eigen::Vector3d& r_uv, const Eigen::Vector3d& r_vv) {
   SurfaceFrame s;
   s.position_m = position_m;
   s.r_u = r_u;
@@ -46,7 +49,18 @@ SurfaceFrame SurfaceFrameFromDerivatives(const Eigen::Vector3d& position_m, cons
   A << 0, 1, -1, 0;                                 // eq. 39
   s.S_w = s.S_v * (A * second) / std::sqrt(det_I);  // eq. 40
   s.S_C = s.S_w * s.S_v_pinv;                       // eq. 46
+  return s;
+}
 
+}  // namespace
+
+SurfaceFrame SurfaceFrameFromDerivatives(const Eigen::Vector3d& position_m, const Eigen::Vector3d& r_u,
+                                         const Eigen::Vector3d& r_v, const Eigen::Vector3d& r_uu,
+                                         const Eigen::Vector3d& r_uv, const Eigen::Vector3d& r_vv) {
+  SurfaceFrame s = FrameWithoutDirections(position_m, r_u, r_v, r_uu, r_uv, r_vv);
+  Eigen::Matrix2d first, second;
+  first << s.E, s.F, s.F, s.G;
+  second << s.L, s.M, s.M, s.N;
   // Principal directions: W is self-adjoint in the metric I, so solve the symmetric generalized
   // problem II a = k I a; the tangent vector S_v a is then a principal direction.
   Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix2d> eig(second, first);
@@ -68,9 +82,9 @@ SurfaceFrame SurfaceFrameFromHeightField(double x_m, double y_m, double z_m, dou
 SurfaceFrame SurfaceFrameFromMonge(const Eigen::Vector3d& position_m, const Eigen::Vector3d& d1,
                                    const Eigen::Vector3d& d2, const Eigen::Vector3d& normal, double k1_per_m,
                                    double k2_per_m) {
-  SurfaceFrame s = SurfaceFrameFromDerivatives(position_m, d1, d2, k1_per_m * normal, Eigen::Vector3d::Zero(),
-                                               k2_per_m * normal);
-  // With an umbilic (k1 == k2) the eigen-solver's directions are arbitrary; keep the fit's.
+  SurfaceFrame s = FrameWithoutDirections(position_m, d1, d2, k1_per_m * normal, Eigen::Vector3d::Zero(),
+                                          k2_per_m * normal);
+  // The principal directions are the fit's (an eigen-solver's would be arbitrary at an umbilic).
   s.d1 = d1;
   s.d2 = d2;
   s.k1_per_m = std::max(k1_per_m, k2_per_m);
