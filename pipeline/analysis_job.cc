@@ -107,11 +107,11 @@ PointStatus FromSurface(SurfaceStatus s) {
   return s == SurfaceStatus::kNotSelected ? PointStatus::kNotSelected : PointStatus::kFitFailed;
 }
 
-// A coloured copy of the input (mesh or cloud) for one scalar.
-PlyMesh ScalarMesh(const SurfaceSamples& samples, const SurfaceAnalysis& analysis, double metres_per_unit,
-                   const std::vector<double>& value, const std::vector<bool>& ok, ColourMap map,
-                   const std::array<double, 2>& range, const std::vector<std::string>& comments) {
-  PlyMesh m;
+// A coloured copy of the input (mesh or cloud) for one scalar, written into m (whose storage is reused:
+// fresh memory is slow to touch on virtual machines).
+void FillScalarMesh(PlyMesh& m, const SurfaceSamples& samples, const SurfaceAnalysis& analysis,
+                    double metres_per_unit, const std::vector<double>& value, const std::vector<bool>& ok,
+                    ColourMap map, const std::array<double, 2>& range, const std::vector<std::string>& comments) {
   const int n = samples.VertexCount();
   m.positions.resize(n);
   m.normals.resize(n);
@@ -134,36 +134,31 @@ PlyMesh ScalarMesh(const SurfaceSamples& samples, const SurfaceAnalysis& analysi
   });
   m.faces = samples.faces;
   m.comments = comments;
-  return m;
 }
 
-// One coloured copy of the input for one scalar, with its colour range (robust percentiles of the ok
-// values) and the comment lines that tell a MeshLab user what they see.
-struct ScalarMap {
-  PlyMesh mesh;
-  std::array<double, 2> range{};
-};
-ScalarMap MakeScalarMap(const SurfaceSamples& samples, const SurfaceAnalysis& analysis,
-                        double metres_per_unit, const std::vector<double>& value, const std::vector<bool>& ok,
-                        ColourMap map, const std::string& title, const std::string& quality,
-                        const std::string& value_unit, const std::string& positions_unit,
-                        const std::vector<std::string>& notes) {
+// One coloured copy of the input for one scalar, into `mesh`, with the comment lines that tell a
+// MeshLab user what they see; returns its colour range (robust percentiles of the ok values).
+std::array<double, 2> MakeScalarMap(PlyMesh& mesh, const SurfaceSamples& samples, const SurfaceAnalysis& analysis,
+                                    double metres_per_unit, const std::vector<double>& value,
+                                    const std::vector<bool>& ok, ColourMap map, const std::string& title,
+                                    const std::string& quality, const std::string& value_unit,
+                                    const std::string& positions_unit, const std::vector<std::string>& notes) {
   std::vector<double> ok_values;
+  ok_values.reserve(value.size());
   for (size_t v = 0; v < value.size(); ++v) {
     if (ok[v]) ok_values.push_back(value[v]);
   }
-  ScalarMap s;
-  s.range = RobustRange(map, ok_values);
+  const std::array<double, 2> range = RobustRange(map, ok_values);
   std::vector<std::string> comments = {
       std::string("surfcap " SURFCAP_VERSION ": ") + title,
       "quality = " + quality + "; positions in " + positions_unit + " (input frame)",
-      std::string("colour map ") + ColourMapName(map) + ", range [" + JsonNumber(s.range[0]) + ", " +
-          JsonNumber(s.range[1]) + "] " + value_unit +
+      std::string("colour map ") + ColourMapName(map) + ", range [" + JsonNumber(range[0]) + ", " +
+          JsonNumber(range[1]) + "] " + value_unit +
           (map == ColourMap::kCoolWarm ? " (98th percentile of |value|, clipped)"
                                        : " (2nd-98th percentile, clipped; yellow = high)")};
   comments.insert(comments.end(), notes.begin(), notes.end());
-  s.mesh = ScalarMesh(samples, analysis, metres_per_unit, value, ok, map, s.range, comments);
-  return s;
+  FillScalarMesh(mesh, samples, analysis, metres_per_unit, value, ok, map, range, comments);
+  return range;
 }
 
 // Encodes output files on TBB's threads, a few at a time, and hands them to the OutputSet in the
@@ -178,17 +173,27 @@ class ParallelEncoder {
     } catch (...) {
     }
   }
-  /// `encode` runs later on another thread: what it reads must stay unchanged until Flush().
-  void Run(const std::string& path, std::function<std::string()> encode) {
+  /// `encode` fills its string later, on another thread: what it reads must stay unchanged until
+  /// Flush(). The string is one that an earlier file used (cleared, its memory kept) when there is one.
+  void Run(const std::string& path, std::function<void(std::string&)> encode) {
     if (static_cast<int>(pending_.size()) >= max_pending_) Flush();
-    pending_.emplace_back(path, std::string());
+    std::string buffer;
+    if (!spare_.empty()) {
+      buffer = std::move(spare_.back());
+      spare_.pop_back();
+      buffer.clear();
+    }
+    pending_.emplace_back(path, std::move(buffer));
     std::string* out = &pending_.back().second;
-    tasks_.run([out, encode = std::move(encode)] { *out = encode(); });
+    tasks_.run([out, encode = std::move(encode)] { encode(*out); });
   }
   /// Waits for every pending file (rethrowing what an encoder threw) and adds them in order.
   void Flush() {
     tasks_.wait();
-    for (const auto& [path, content] : pending_) files_.Add(path, content);
+    for (auto& [path, content] : pending_) {
+      files_.Add(path, content);
+      spare_.push_back(std::move(content));
+    }
     pending_.clear();
   }
 
@@ -196,6 +201,7 @@ class ParallelEncoder {
   OutputSet& files_;
   int max_pending_;
   std::deque<std::pair<std::string, std::string>> pending_;  // a deque: Run keeps pointers into it
+  std::vector<std::string> spare_;                           // written files' buffers, for reuse
   tbb::task_group tasks_;
 };
 
@@ -356,6 +362,7 @@ JobResult RunJob(const JobOptions& options) {
   std::vector<bool> surface_ok(n);
   for (int v = 0; v < n; ++v) surface_ok[v] = analysis.points[v].status == SurfaceStatus::kOk;
   std::vector<double> H(n, 0), K(n, 0), ok_H, ok_K, ok_k1, ok_k2;
+  for (std::vector<double>* v : {&ok_H, &ok_K, &ok_k1, &ok_k2}) v->reserve(ok_surface);
   for (int v = 0; v < n; ++v) {
     if (!surface_ok[v]) continue;
     H[v] = analysis.points[v].frame.mean_curvature_per_m;
@@ -371,16 +378,13 @@ JobResult RunJob(const JobOptions& options) {
   PlyMesh curvature_mesh, gauss_mesh, surface_glyphs, velocity_mesh, feed_mesh, ellipses, verification;
   std::array<double, 2> H_range{}, cap_range{}, feed_range{};
   {
-    ScalarMap h = MakeScalarMap(samples, analysis, metres_per_unit, H, surface_ok, ColourMap::kCoolWarm,
-                                "mean curvature H", "H in 1/m", "1/m", unit,
-                                {convention, "grey = not analysed (see NAME_points.csv status)"});
-    H_range = h.range;
-    curvature_mesh = std::move(h.mesh);
-    encoder.Run(prefix + "_curvature.ply", [&] { return EncodePly(curvature_mesh); });
-    gauss_mesh = MakeScalarMap(samples, analysis, metres_per_unit, K, surface_ok, ColourMap::kCoolWarm,
-                               "Gauss curvature K", "K in 1/m^2", "1/m^2", unit, {"grey = not analysed"})
-                     .mesh;
-    encoder.Run(prefix + "_gauss.ply", [&] { return EncodePly(gauss_mesh); });
+    H_range = MakeScalarMap(curvature_mesh, samples, analysis, metres_per_unit, H, surface_ok,
+                            ColourMap::kCoolWarm, "mean curvature H", "H in 1/m", "1/m", unit,
+                            {convention, "grey = not analysed (see NAME_points.csv status)"});
+    encoder.Run(prefix + "_curvature.ply", [&](std::string& out) { EncodePly(curvature_mesh, out); });
+    MakeScalarMap(gauss_mesh, samples, analysis, metres_per_unit, K, surface_ok, ColourMap::kCoolWarm,
+                  "Gauss curvature K", "K in 1/m^2", "1/m^2", unit, {"grey = not analysed"});
+    encoder.Run(prefix + "_gauss.ply", [&](std::string& out) { EncodePly(gauss_mesh, out); });
   }
 
   // Glyph placement (shared by every glyph file so that they overlay).
@@ -413,7 +417,7 @@ JobResult RunJob(const JobOptions& options) {
       AddEllipseRibbon(glyphs, f.position_m / metres_per_unit, a / metres_per_unit, b / metres_per_unit,
                        f.normal, width_m / metres_per_unit, lift_m / metres_per_unit, {20, 20, 20, 255});
     }
-    encoder.Run(prefix + "_surface_ellipses.ply", [&] { return EncodePly(surface_glyphs); });
+    encoder.Run(prefix + "_surface_ellipses.ply", [&](std::string& out) { EncodePly(surface_glyphs, out); });
   }
   // Pictures are top views along the approach direction, each rendered as soon as its meshes exist,
   // so that the meshes can go before the next ones are built (at 10^6 vertices each is ~56 MB).
@@ -424,16 +428,22 @@ JobResult RunJob(const JobOptions& options) {
     view.range = H_range;
     view.caption = name + ": mean curvature H (1/m), surface velocity ellipses";
     encoder.Run(prefix + "_curvature.png",
-                [&, view] { return RenderTopView(curvature_mesh, {&surface_glyphs}, view); });
+                [&, view](std::string& out) { out = RenderTopView(curvature_mesh, {&surface_glyphs}, view); });
   }
   encoder.Flush();
-  curvature_mesh = gauss_mesh = surface_glyphs = PlyMesh();
+  surface_glyphs = PlyMesh();
+  // The velocity and feed maps reuse the curvature and Gauss meshes' storage.
+  velocity_mesh = std::move(curvature_mesh);
+  feed_mesh = std::move(gauss_mesh);
 
   std::vector<double> cap(n, 0), feed(n, 0), ok_cap, ok_feed_min, ok_feed_max, ok_sigma, ok_minor, ok_major;
   std::vector<bool> robot_ok(n, false);
   double velocity_scale = options.glyphs.velocity_scale;
   double worst_verification = 0;
   if (options.robot.enabled) {
+    const int ok_robot = result.point_counts[static_cast<int>(PointStatus::kOk)];
+    for (std::vector<double>* v : {&ok_cap, &ok_feed_min, &ok_feed_max, &ok_sigma, &ok_minor, &ok_major})
+      v->reserve(ok_robot);
     for (int v = 0; v < n; ++v) {
       if (points[v].status != PointStatus::kOk) continue;
       robot_ok[v] = true;
@@ -448,20 +458,16 @@ JobResult RunJob(const JobOptions& options) {
       ok_major.push_back(c.major_m_s);
     }
     const std::string robot_note = "robot " + options.robot.robot.name + "; grey = not ok (see status)";
-    ScalarMap c = MakeScalarMap(samples, analysis, metres_per_unit, cap, robot_ok, ColourMap::kViridis,
-                                "velocity capability (paper Fig. 10)",
-                                "mean semi-axis of the J_C# ellipse, m/s per rad/s of joint-speed 2-norm",
-                                "m/s per rad/s", unit, {robot_note});
-    cap_range = c.range;
-    velocity_mesh = std::move(c.mesh);
-    encoder.Run(prefix + "_velocity.ply", [&] { return EncodePly(velocity_mesh); });
-    ScalarMap f = MakeScalarMap(samples, analysis, metres_per_unit, feed, robot_ok, ColourMap::kViridis,
-                                "feed safe in every tangent direction",
-                                "min over directions u of 1/||W^-1 J_C# u||_inf, m/s, W = joint speed limits",
-                                "m/s", unit, {robot_note});
-    feed_range = f.range;
-    feed_mesh = std::move(f.mesh);
-    encoder.Run(prefix + "_feed.ply", [&] { return EncodePly(feed_mesh); });
+    cap_range = MakeScalarMap(velocity_mesh, samples, analysis, metres_per_unit, cap, robot_ok,
+                              ColourMap::kViridis, "velocity capability (paper Fig. 10)",
+                              "mean semi-axis of the J_C# ellipse, m/s per rad/s of joint-speed 2-norm",
+                              "m/s per rad/s", unit, {robot_note});
+    encoder.Run(prefix + "_velocity.ply", [&](std::string& out) { EncodePly(velocity_mesh, out); });
+    feed_range = MakeScalarMap(feed_mesh, samples, analysis, metres_per_unit, feed, robot_ok, ColourMap::kViridis,
+                               "feed safe in every tangent direction",
+                               "min over directions u of 1/||W^-1 J_C# u||_inf, m/s, W = joint speed limits",
+                               "m/s", unit, {robot_note});
+    encoder.Run(prefix + "_feed.ply", [&](std::string& out) { EncodePly(feed_mesh, out); });
     const std::vector<int> vel_points =
         EvenlySpacedSubset(samples.positions_m, robot_ok, spacing_m, options.surface.approach);
     if (velocity_scale == 0) {
@@ -501,8 +507,8 @@ JobResult RunJob(const JobOptions& options) {
                          2 * lift_m / metres_per_unit, {255, 160, 200, 255});
       }
     }
-    encoder.Run(prefix + "_velocity_ellipses.ply", [&] { return EncodePly(ellipses); });
-    encoder.Run(prefix + "_verification.ply", [&] { return EncodePly(verification); });
+    encoder.Run(prefix + "_velocity_ellipses.ply", [&](std::string& out) { EncodePly(ellipses, out); });
+    encoder.Run(prefix + "_verification.ply", [&](std::string& out) { EncodePly(verification, out); });
   }
 
   if (options.write_png) {
@@ -511,10 +517,11 @@ JobResult RunJob(const JobOptions& options) {
       view.range = cap_range;
       view.caption = name + ": velocity capability (m/s per rad/s), J_C# ellipses and eq. 68 vectors";
       encoder.Run(prefix + "_velocity.png",
-                  [&, view] { return RenderTopView(velocity_mesh, {&ellipses, &verification}, view); });
+                  [&, view](std::string& out) { out = RenderTopView(velocity_mesh, {&ellipses, &verification}, view); });
       view.range = feed_range;
       view.caption = name + ": feed safe in every direction under the joint speed limits (m/s)";
-      encoder.Run(prefix + "_feed.png", [&, view] { return RenderTopView(feed_mesh, {}, view); });
+      encoder.Run(prefix + "_feed.png",
+                  [&, view](std::string& out) { out = RenderTopView(feed_mesh, {}, view); });
     }
   }
 

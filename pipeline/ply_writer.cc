@@ -20,6 +20,12 @@ void Put(char*& p, const void* data, size_t bytes) {
 }  // namespace
 
 std::string EncodePly(const PlyMesh& m) {
+  std::string out;
+  EncodePly(m, out);
+  return out;
+}
+
+void EncodePly(const PlyMesh& m, std::string& out) {
   const size_t n = m.positions.size();
   if (m.normals.size() != n || m.colours.size() != n || m.quality.size() != n) {
     throw std::invalid_argument("EncodePly: per-vertex arrays differ in size");
@@ -28,7 +34,7 @@ std::string EncodePly(const PlyMesh& m) {
     if (e.second.size() != n)
       throw std::invalid_argument("EncodePly: extra property '" + e.first + "' has the wrong size");
   }
-  std::string out = "ply\nformat binary_little_endian 1.0\n";
+  out.assign("ply\nformat binary_little_endian 1.0\n");
   for (const std::string& c : m.comments) out += "comment " + c + "\n";
   out += "element vertex " + std::to_string(n) + "\n";
   out += "property float x\nproperty float y\nproperty float z\n";
@@ -67,7 +73,6 @@ std::string EncodePly(const PlyMesh& m) {
       Put(p, corners, 12);
     }
   });
-  return out;
 }
 
 }  // namespace surfcap

@@ -25,5 +25,7 @@ struct PlyMesh {
 
 /// The file's bytes. Throws std::invalid_argument on inconsistent sizes.
 std::string EncodePly(const PlyMesh& mesh);
+/// The same into `out` (replacing its content; its memory is reused).
+void EncodePly(const PlyMesh& mesh, std::string& out);
 
 }  // namespace surfcap
