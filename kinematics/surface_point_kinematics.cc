@@ -1,6 +1,7 @@
 #include "kinematics/surface_point_kinematics.h"
 
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "kinematics/smallest_singular_value.h"
@@ -73,17 +74,27 @@ PointKinematics AnalyzeSurfacePoint(const RobotModel& robot, const SurfacePointI
   // and for J together.
   IkOptions ik;
   ik.verify = false;
-  std::vector<IkSolution> solutions;
+  std::vector<IkSolution> solutions;  // every branch's (best_per_point only)
+  std::optional<IkSolution> one;       // the named branch's: no heap allocation per point
+  IkSolution* first = nullptr;
+  IkSolution* last = nullptr;
   if (branch >= 0) {
-    if (auto s = InverseKinematicsOnBranch(robot, base_from_tcp, branch, ik)) solutions.push_back(*s);
+    one = InverseKinematicsOnBranch(robot, base_from_tcp, branch, ik);
+    if (one) {
+      first = &*one;
+      last = first + 1;
+    }
   } else {
     solutions = InverseKinematics(robot, base_from_tcp, ik);
+    first = solutions.data();
+    last = first + solutions.size();
   }
   const IkSolution* chosen = nullptr;
   Matrix6d J_chosen;
   double best_sigma = -1;
   PointStatus best_status = PointStatus::kUnreachable;
-  for (IkSolution& s : solutions) {
+  for (IkSolution* candidate = first; candidate != last; ++candidate) {
+    IkSolution& s = *candidate;
     if (branch >= 0 && s.branch != branch) continue;
     const LinkFrames frames = ForwardKinematics(robot, s.q);
     if (!PoseMatches(frames.base_from_tcp, base_from_tcp, IkOptions().verify_tolerance, &s.position_error_m,
