@@ -130,7 +130,7 @@ struct ArmPlane {
 };
 
 ArmPlane SolveArmPlane(const RobotModel& robot, const IkSetup& k, bool right, bool flip, const IkOptions& options) {
-  ArmPlane plane;
+  const ArmPlane unreachable;
   const double d1 = robot.d_m[0], a2 = robot.a_m[1], a3 = robot.a_m[2], d4 = robot.d_m[3], d5 = robot.d_m[4],
                d6 = robot.d_m[5];
   const double eps = options.singular_tolerance;
@@ -139,7 +139,7 @@ ArmPlane SolveArmPlane(const RobotModel& robot, const IkSetup& k, bool right, bo
   const double s1 = std::sin(q1), c1 = std::cos(q1);
   const Eigen::Vector3d z1(s1, -c1, 0);  // axis of joints 2, 3, 4 in base
   const double c5_raw = (z1.dot(k.p06) - d4) / d6;
-  if (std::abs(c5_raw) > 1 + 1e-12) return plane;  // this shoulder root cannot orient the flange
+  if (std::abs(c5_raw) > 1 + 1e-12) return unreachable;  // this shoulder root cannot orient the flange
   const double q5 = (flip ? -1 : 1) * std::acos(Clamp1(c5_raw));
   const double s5 = std::sin(q5), c5 = std::cos(q5);
   double q6;
@@ -164,18 +164,9 @@ ArmPlane SolveArmPlane(const RobotModel& robot, const IkSetup& k, bool right, bo
   const double x = p16.x() - d6 * z6_1.x() - d5 * std::sin(q234);
   const double y = p16.y() - d6 * z6_1.y() + d5 * std::cos(q234);
   const double c3_raw = (x * x + y * y - a2 * a2 - a3 * a3) / (2 * a2 * a3);
-  if (std::abs(c3_raw) > 1 + 1e-12) return plane;
+  if (std::abs(c3_raw) > 1 + 1e-12) return unreachable;
   if (std::abs(c3_raw) > 1 - eps && status == IkStatus::kOk) status = IkStatus::kElbowSingular;
-  plane.reachable = true;
-  plane.status = status;
-  plane.q1 = q1;
-  plane.q5 = q5;
-  plane.q6 = q6;
-  plane.q234 = q234;
-  plane.x = x;
-  plane.y = y;
-  plane.q3_abs = std::acos(Clamp1(c3_raw));
-  return plane;
+  return {true, status, q1, q5, q6, q234, x, y, std::acos(Clamp1(c3_raw))};
 }
 
 // Both elbow solutions of one (shoulder, wrist) pair: everything but q2 and q3 is shared.
