@@ -10,13 +10,13 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <deque>
 #include <functional>
 #include <iterator>
 #include <map>
 #include <mutex>
 #include <random>
 #include <stdexcept>
+#include <utility>
 
 #include "pipeline/colormap.h"
 #include "pipeline/errors.h"
@@ -161,47 +161,53 @@ std::array<double, 2> MakeScalarMap(PlyMesh& mesh, const SurfaceSamples& samples
   return range;
 }
 
-// Encodes output files on TBB's threads, a few at a time, and hands them to the OutputSet in the
-// order they were asked for: the same files in the same order whatever the thread count. At most
-// `max_pending` encoded files are held in memory at once (each PLY of a 10^6-vertex part is ~60 MB).
-class ParallelEncoder {
+// Writes output files on TBB's threads, a few at a time (two files written side by side fill the
+// page cache twice as fast as one), each through a small buffer of its own. Their order in the
+// OutputSet is the order they were asked for, whatever the thread count. What a writer reads must
+// stay unchanged until Flush().
+class ParallelWriter {
  public:
-  ParallelEncoder(OutputSet& files, int max_pending) : files_(files), max_pending_(std::max(1, max_pending)) {}
-  ~ParallelEncoder() {
+  ParallelWriter(OutputSet& files, int max_pending) : files_(files), max_pending_(std::max(1, max_pending)) {}
+  ~ParallelWriter() {
     try {
       tasks_.wait();  // never leave a task running on meshes that are going away
     } catch (...) {
     }
   }
-  /// `encode` fills its string later, on another thread: what it reads must stay unchanged until
-  /// Flush(). The string is one that an earlier file used (cleared, its memory kept) when there is one.
-  void Run(const std::string& path, std::function<void(std::string&)> encode) {
-    if (static_cast<int>(pending_.size()) >= max_pending_) Flush();
-    std::string buffer;
-    if (!spare_.empty()) {
-      buffer = std::move(spare_.back());
-      spare_.pop_back();
-      buffer.clear();
-    }
-    pending_.emplace_back(path, std::move(buffer));
-    std::string* out = &pending_.back().second;
-    tasks_.run([out, encode = std::move(encode)] { encode(*out); });
+  /// `mesh` as a binary PLY at `path`.
+  void Ply(const std::string& path, const PlyMesh& mesh) {
+    Run(path, [&mesh](std::string& buffer, const std::function<void(const std::function<const std::string*()>&)>& write) {
+      PlyPieces pieces(mesh);
+      write([&]() -> const std::string* { return pieces.Next(buffer) ? &buffer : nullptr; });
+    });
   }
-  /// Waits for every pending file (rethrowing what an encoder threw) and adds them in order.
+  /// What `make` returns, at `path`.
+  void File(const std::string& path, std::function<std::string()> make) {
+    Run(path, [make = std::move(make)](std::string& buffer, const auto& write) {
+      buffer = make();
+      bool given = false;
+      write([&]() -> const std::string* { return std::exchange(given, true) ? nullptr : &buffer; });
+    });
+  }
+  /// Waits for every pending file (rethrowing what a writer threw).
   void Flush() {
     tasks_.wait();
-    for (auto& [path, content] : pending_) {
-      files_.Add(path, content);
-      spare_.push_back(std::move(content));
-    }
-    pending_.clear();
+    running_ = 0;
   }
 
  private:
+  using Sink = std::function<void(const std::function<const std::string*()>&)>;
+  void Run(const std::string& path, std::function<void(std::string&, const Sink&)> produce) {
+    if (running_ >= max_pending_) Flush();
+    const int index = files_.Open(path);
+    std::string* buffer = &buffers_[running_++];
+    tasks_.run([this, index, buffer, produce = std::move(produce)] {
+      produce(*buffer, [&](const std::function<const std::string*()>& next) { files_.Write(index, next); });
+    });
+  }
   OutputSet& files_;
-  int max_pending_;
-  std::deque<std::pair<std::string, std::string>> pending_;  // a deque: Run keeps pointers into it
-  std::vector<std::string> spare_;                           // written files' buffers, for reuse
+  int max_pending_, running_ = 0;
+  std::vector<std::string> buffers_{static_cast<size_t>(max_pending_)};  // one per file in flight, reused
   tbb::task_group tasks_;
 };
 
@@ -374,17 +380,17 @@ JobResult RunJob(const JobOptions& options) {
   }
   const std::string convention =
       "curvature sign: H > 0 where the surface curves towards the outward normal (a valley), H < 0 on a bump";
-  ParallelEncoder encoder(files, threads);
+  ParallelWriter writer(files, threads);
   PlyMesh curvature_mesh, gauss_mesh, surface_glyphs, velocity_mesh, feed_mesh, ellipses, verification;
   std::array<double, 2> H_range{}, cap_range{}, feed_range{};
   {
     H_range = MakeScalarMap(curvature_mesh, samples, analysis, metres_per_unit, H, surface_ok,
                             ColourMap::kCoolWarm, "mean curvature H", "H in 1/m", "1/m", unit,
                             {convention, "grey = not analysed (see NAME_points.csv status)"});
-    encoder.Run(prefix + "_curvature.ply", [&](std::string& out) { EncodePly(curvature_mesh, out); });
+    writer.Ply(prefix + "_curvature.ply", curvature_mesh);
     MakeScalarMap(gauss_mesh, samples, analysis, metres_per_unit, K, surface_ok, ColourMap::kCoolWarm,
                   "Gauss curvature K", "K in 1/m^2", "1/m^2", unit, {"grey = not analysed"});
-    encoder.Run(prefix + "_gauss.ply", [&](std::string& out) { EncodePly(gauss_mesh, out); });
+    writer.Ply(prefix + "_gauss.ply", gauss_mesh);
   }
 
   // Glyph placement (shared by every glyph file so that they overlay).
@@ -417,7 +423,7 @@ JobResult RunJob(const JobOptions& options) {
       AddEllipseRibbon(glyphs, f.position_m / metres_per_unit, a / metres_per_unit, b / metres_per_unit,
                        f.normal, width_m / metres_per_unit, lift_m / metres_per_unit, {20, 20, 20, 255});
     }
-    encoder.Run(prefix + "_surface_ellipses.ply", [&](std::string& out) { EncodePly(surface_glyphs, out); });
+    writer.Ply(prefix + "_surface_ellipses.ply", surface_glyphs);
   }
   // Pictures are top views along the approach direction, each rendered as soon as its meshes exist,
   // so that the meshes can go before the next ones are built (at 10^6 vertices each is ~56 MB).
@@ -427,10 +433,10 @@ JobResult RunJob(const JobOptions& options) {
     view.map = ColourMap::kCoolWarm;
     view.range = H_range;
     view.caption = name + ": mean curvature H (1/m), surface velocity ellipses";
-    encoder.Run(prefix + "_curvature.png",
-                [&, view](std::string& out) { out = RenderTopView(curvature_mesh, {&surface_glyphs}, view); });
+    writer.File(prefix + "_curvature.png",
+                [&, view] { return RenderTopView(curvature_mesh, {&surface_glyphs}, view); });
   }
-  encoder.Flush();
+  writer.Flush();
   surface_glyphs = PlyMesh();
   // The velocity and feed maps reuse the curvature and Gauss meshes' storage.
   velocity_mesh = std::move(curvature_mesh);
@@ -462,12 +468,12 @@ JobResult RunJob(const JobOptions& options) {
                               ColourMap::kViridis, "velocity capability (paper Fig. 10)",
                               "mean semi-axis of the J_C# ellipse, m/s per rad/s of joint-speed 2-norm",
                               "m/s per rad/s", unit, {robot_note});
-    encoder.Run(prefix + "_velocity.ply", [&](std::string& out) { EncodePly(velocity_mesh, out); });
+    writer.Ply(prefix + "_velocity.ply", velocity_mesh);
     feed_range = MakeScalarMap(feed_mesh, samples, analysis, metres_per_unit, feed, robot_ok, ColourMap::kViridis,
                                "feed safe in every tangent direction",
                                "min over directions u of 1/||W^-1 J_C# u||_inf, m/s, W = joint speed limits",
                                "m/s", unit, {robot_note});
-    encoder.Run(prefix + "_feed.ply", [&](std::string& out) { EncodePly(feed_mesh, out); });
+    writer.Ply(prefix + "_feed.ply", feed_mesh);
     const std::vector<int> vel_points =
         EvenlySpacedSubset(samples.positions_m, robot_ok, spacing_m, options.surface.approach);
     if (velocity_scale == 0) {
@@ -507,8 +513,8 @@ JobResult RunJob(const JobOptions& options) {
                          2 * lift_m / metres_per_unit, {255, 160, 200, 255});
       }
     }
-    encoder.Run(prefix + "_velocity_ellipses.ply", [&](std::string& out) { EncodePly(ellipses, out); });
-    encoder.Run(prefix + "_verification.ply", [&](std::string& out) { EncodePly(verification, out); });
+    writer.Ply(prefix + "_velocity_ellipses.ply", ellipses);
+    writer.Ply(prefix + "_verification.ply", verification);
   }
 
   if (options.write_png) {
@@ -516,17 +522,16 @@ JobResult RunJob(const JobOptions& options) {
       view.map = ColourMap::kViridis;
       view.range = cap_range;
       view.caption = name + ": velocity capability (m/s per rad/s), J_C# ellipses and eq. 68 vectors";
-      encoder.Run(prefix + "_velocity.png",
-                  [&, view](std::string& out) { out = RenderTopView(velocity_mesh, {&ellipses, &verification}, view); });
+      writer.File(prefix + "_velocity.png",
+                  [&, view] { return RenderTopView(velocity_mesh, {&ellipses, &verification}, view); });
       view.range = feed_range;
       view.caption = name + ": feed safe in every direction under the joint speed limits (m/s)";
-      encoder.Run(prefix + "_feed.png",
-                  [&, view](std::string& out) { out = RenderTopView(feed_mesh, {}, view); });
+      writer.File(prefix + "_feed.png", [&, view] { return RenderTopView(feed_mesh, {}, view); });
     }
   }
 
   // The coloured meshes are not needed any more: free them before the table is built.
-  encoder.Flush();
+  writer.Flush();
   velocity_mesh = feed_mesh = ellipses = verification = PlyMesh();
 
   // The per-point table.

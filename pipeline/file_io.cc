@@ -9,13 +9,14 @@
 #include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <stdexcept>
 
 #include "pipeline/errors.h"
 
 namespace surfcap {
 namespace {
 
-// Up to 8 temporaries in flight; fixed storage so that the signal handler needs no allocation.
+// Up to 64 temporaries in flight; fixed storage so that the signal handler needs no allocation.
 constexpr int kSlots = 64;
 char g_pending[kSlots][4096];
 std::atomic<bool> g_used[kSlots];
@@ -145,56 +146,85 @@ void WriteFd(int fd, const std::string& path, const std::string& tmp,
 
 }  // namespace
 
-void OutputSet::Add(const std::string& path, const std::string& content) {
+void OutputSet::Add(const std::string& path, const std::string& content) { Write(Open(path), content); }
+
+void OutputSet::Add(const std::string& path, const std::function<const std::string*()>& next) {
+  Write(Open(path), next);
+}
+
+int OutputSet::Open(const std::string& path) {
+  if (SameFile(path, input_))
+    throw IoError(path, "would overwrite the input file; choose another -o or --name");
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (paths_.empty()) EnsureDirectory(dir_);
+  Pending p;
+  p.tmp = path + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(paths_.size());
+  p.slot = Claim(p.tmp);
+  p.fd = ::open(p.tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (p.fd < 0) {
+    Release(p.slot);
+    throw IoError(path, std::string("cannot create: ") + std::strerror(errno));
+  }
+  paths_.push_back(path);
+  pending_.push_back(std::move(p));
+  return static_cast<int>(paths_.size()) - 1;
+}
+
+void OutputSet::Write(int index, const std::string& content) {
   bool given = false;
-  Add(path, [&]() -> const std::string* {
+  Write(index, [&]() -> const std::string* {
     if (given) return nullptr;
     given = true;
     return &content;
   });
 }
 
-void OutputSet::Add(const std::string& path, const std::function<const std::string*()>& next) {
-  if (SameFile(path, input_))
-    throw IoError(path, "would overwrite the input file; choose another -o or --name");
-  if (paths_.empty()) EnsureDirectory(dir_);
-  const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
-  const int slot = Claim(tmp);
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (fd < 0) {
-    Release(slot);
-    throw IoError(path, std::string("cannot create: ") + std::strerror(errno));
+void OutputSet::Write(int index, const std::function<const std::string*()>& next) {
+  Pending* p;
+  std::string path;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (index < 0 || index >= static_cast<int>(pending_.size()) || pending_[index].fd < 0)
+      throw std::logic_error("OutputSet::Write: output " + std::to_string(index) + " is not open");
+    p = &pending_[index];
+    path = paths_[index];
   }
+  const int fd = p->fd;
+  p->fd = -1;
   try {
-    WriteFd(fd, path, tmp, next);
+    WriteFd(fd, path, p->tmp, next);  // on failure: closes, removes the temporary, throws
   } catch (...) {
-    Release(slot);
+    Release(p->slot);
+    p->slot = -1;
     throw;
   }
-  paths_.push_back(path);
-  temporaries_.push_back(tmp);
-  slots_.push_back(slot);
+  p->written = true;
 }
 
 void OutputSet::Commit() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (size_t i = 0; i < paths_.size(); ++i) {
+    if (!pending_[i].written) throw std::logic_error("OutputSet::Commit: " + paths_[i] + " was not written");
+  }
   std::vector<std::string> renamed;
   for (size_t i = 0; i < paths_.size(); ++i) {
-    if (::rename(temporaries_[i].c_str(), paths_[i].c_str()) != 0) {
+    if (::rename(pending_[i].tmp.c_str(), paths_[i].c_str()) != 0) {
       const std::string why = std::strerror(errno);
       RemoveFiles(renamed);
       throw IoError(paths_[i], "cannot rename into place: " + why);
     }
     renamed.push_back(paths_[i]);
-    Release(slots_[i]);
-    slots_[i] = -1;
+    Release(pending_[i].slot);
+    pending_[i].slot = -1;
   }
   committed_ = true;
 }
 
 OutputSet::~OutputSet() {
-  for (size_t i = 0; i < temporaries_.size(); ++i) {
-    if (slots_[i] >= 0 || !committed_) ::unlink(temporaries_[i].c_str());
-    Release(slots_[i]);
+  for (Pending& p : pending_) {
+    if (p.fd >= 0) ::close(p.fd);
+    if (p.slot >= 0 || !committed_) ::unlink(p.tmp.c_str());
+    Release(p.slot);
   }
 }
 

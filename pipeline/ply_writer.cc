@@ -3,6 +3,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <cstring>
 #include <stdexcept>
 
@@ -20,13 +21,16 @@ void Put(char*& p, const void* data, size_t bytes) {
 }  // namespace
 
 std::string EncodePly(const PlyMesh& m) {
-  std::string out;
-  EncodePly(m, out);
+  std::string out, piece;
+  PlyPieces pieces(m);
+  out.reserve(pieces.FileBytes());
+  while (pieces.Next(piece)) out += piece;
   return out;
 }
 
-void EncodePly(const PlyMesh& m, std::string& out) {
-  const size_t n = m.positions.size();
+PlyPieces::PlyPieces(const PlyMesh& m, size_t piece_bytes)
+    : mesh_(m), vertex_count_(m.positions.size()), face_count_(m.faces.size()) {
+  const size_t n = vertex_count_;
   if (m.normals.size() != n || m.colours.size() != n || m.quality.size() != n) {
     throw std::invalid_argument("EncodePly: per-vertex arrays differ in size");
   }
@@ -34,45 +38,68 @@ void EncodePly(const PlyMesh& m, std::string& out) {
     if (e.second.size() != n)
       throw std::invalid_argument("EncodePly: extra property '" + e.first + "' has the wrong size");
   }
-  out.assign("ply\nformat binary_little_endian 1.0\n");
-  for (const std::string& c : m.comments) out += "comment " + c + "\n";
-  out += "element vertex " + std::to_string(n) + "\n";
-  out += "property float x\nproperty float y\nproperty float z\n";
-  out += "property float nx\nproperty float ny\nproperty float nz\n";
-  out += "property uchar red\nproperty uchar green\nproperty uchar blue\nproperty uchar alpha\n";
-  out += "property float quality\n";
-  for (const auto& e : m.extra) out += "property float " + e.first + "\n";
-  out += "element face " + std::to_string(m.faces.size()) + "\n";
-  out += "property list uchar int vertex_indices\nend_header\n";
-  // Fixed-size records at known offsets: the body is written in place, in parallel.
-  const size_t record = 7 * 4 + 4 + 4 * m.extra.size(), face_record = 13;
-  const size_t header = out.size(), faces_at = header + n * record;
   for (const auto& f : m.faces) {
     for (int k = 0; k < 3; ++k) {
       if (f[k] < 0 || static_cast<size_t>(f[k]) >= n)
         throw std::invalid_argument("EncodePly: face index out of range");
     }
   }
-  out.resize(faces_at + m.faces.size() * face_record);
-  char* body = &out[0];
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 1 << 14), [&](const tbb::blocked_range<size_t>& r) {
-    for (size_t i = r.begin(); i != r.end(); ++i) {
-      char* p = body + header + i * record;
-      Put(p, m.positions[i].data(), 12);
-      Put(p, m.normals[i].data(), 12);
-      Put(p, m.colours[i].data(), 4);
-      Put(p, &m.quality[i], 4);
-      for (const auto& e : m.extra) Put(p, &e.second[i], 4);
-    }
-  });
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, m.faces.size(), 1 << 15), [&](const tbb::blocked_range<size_t>& r) {
-    for (size_t f = r.begin(); f != r.end(); ++f) {
-      char* p = body + faces_at + f * face_record;
-      *p++ = 3;
-      const int corners[3] = {m.faces[f][0], m.faces[f][1], m.faces[f][2]};
-      Put(p, corners, 12);
-    }
-  });
+  header_ = "ply\nformat binary_little_endian 1.0\n";
+  for (const std::string& c : m.comments) header_ += "comment " + c + "\n";
+  header_ += "element vertex " + std::to_string(n) + "\n";
+  header_ += "property float x\nproperty float y\nproperty float z\n";
+  header_ += "property float nx\nproperty float ny\nproperty float nz\n";
+  header_ += "property uchar red\nproperty uchar green\nproperty uchar blue\nproperty uchar alpha\n";
+  header_ += "property float quality\n";
+  for (const auto& e : m.extra) header_ += "property float " + e.first + "\n";
+  header_ += "element face " + std::to_string(m.faces.size()) + "\n";
+  header_ += "property list uchar int vertex_indices\nend_header\n";
+  vertex_bytes_ = 7 * 4 + 4 + 4 * m.extra.size();
+  vertices_per_piece_ = std::max<size_t>(1, piece_bytes / vertex_bytes_);
+  faces_per_piece_ = std::max<size_t>(1, piece_bytes / kFaceBytes);
+}
+
+bool PlyPieces::Next(std::string& out) {
+  if (!header_done_) {
+    header_done_ = true;
+    out.assign(header_);
+    return true;
+  }
+  const PlyMesh& m = mesh_;
+  // Fixed-size records: each piece is filled in place, in parallel.
+  if (next_vertex_ < vertex_count_) {
+    const size_t begin = next_vertex_, end = std::min(vertex_count_, begin + vertices_per_piece_);
+    next_vertex_ = end;
+    out.resize((end - begin) * vertex_bytes_);
+    char* body = &out[0];
+    tbb::parallel_for(tbb::blocked_range<size_t>(begin, end, 1 << 14), [&](const tbb::blocked_range<size_t>& r) {
+      for (size_t i = r.begin(); i != r.end(); ++i) {
+        char* p = body + (i - begin) * vertex_bytes_;
+        Put(p, m.positions[i].data(), 12);
+        Put(p, m.normals[i].data(), 12);
+        Put(p, m.colours[i].data(), 4);
+        Put(p, &m.quality[i], 4);
+        for (const auto& e : m.extra) Put(p, &e.second[i], 4);
+      }
+    });
+    return true;
+  }
+  if (next_face_ < face_count_) {
+    const size_t begin = next_face_, end = std::min(face_count_, begin + faces_per_piece_);
+    next_face_ = end;
+    out.resize((end - begin) * kFaceBytes);
+    char* body = &out[0];
+    tbb::parallel_for(tbb::blocked_range<size_t>(begin, end, 1 << 15), [&](const tbb::blocked_range<size_t>& r) {
+      for (size_t f = r.begin(); f != r.end(); ++f) {
+        char* p = body + (f - begin) * kFaceBytes;
+        *p++ = 3;
+        const int corners[3] = {m.faces[f][0], m.faces[f][1], m.faces[f][2]};
+        Put(p, corners, 12);
+      }
+    });
+    return true;
+  }
+  return false;
 }
 
 }  // namespace surfcap

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -25,7 +26,26 @@ struct PlyMesh {
 
 /// The file's bytes. Throws std::invalid_argument on inconsistent sizes.
 std::string EncodePly(const PlyMesh& mesh);
-/// The same into `out` (replacing its content; its memory is reused).
-void EncodePly(const PlyMesh& mesh, std::string& out);
+
+/// The same bytes a piece at a time, so that a large mesh is written through a small buffer (at
+/// 10^6 vertices the file is ~58 MB): the header, then runs of whole vertex records, then runs of
+/// whole face records, each at most about `piece_bytes` long. The mesh must not change while it is
+/// encoded. The constructor checks the mesh (std::invalid_argument, as EncodePly).
+class PlyPieces {
+ public:
+  explicit PlyPieces(const PlyMesh& mesh, size_t piece_bytes = size_t{4} << 20);
+  /// Replaces `out`'s content (its memory is reused) by the next piece; false when there is none.
+  bool Next(std::string& out);
+  size_t FileBytes() const { return header_.size() + vertex_count_ * vertex_bytes_ + face_count_ * kFaceBytes; }
+
+ private:
+  static constexpr size_t kFaceBytes = 13;  // uchar 3, int i j k
+  const PlyMesh& mesh_;
+  std::string header_;
+  size_t vertex_count_, face_count_, vertex_bytes_;
+  size_t vertices_per_piece_, faces_per_piece_;
+  size_t next_vertex_ = 0, next_face_ = 0;
+  bool header_done_ = false;
+};
 
 }  // namespace surfcap
