@@ -1,5 +1,9 @@
 #include "geometry/mesh_sheets.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -41,17 +45,21 @@ MeshSheets ComputeMeshSheets(const SurfaceSamples& mesh, const MeshSheetsOptions
   const int nv = mesh.VertexCount();
   const int nf = static_cast<int>(mesh.faces.size());
   MeshSheets out;
-
+  // The passes over faces, buckets and vertices that do real arithmetic run in parallel; the counting
+  // sorts and the union of faces into sheets stay serial (they are a few ms each, and in serial order
+  // they need no atomics and no re-sorting). The result does not depend on the thread count.
   std::vector<Eigen::Vector3d> face_normals(nf);
-  std::vector<bool> usable(nf);
-  for (int f = 0; f < nf; ++f) {
-    const auto& t = mesh.faces[f];
-    const Eigen::Vector3d c = (mesh.positions_m[t[1]] - mesh.positions_m[t[0]])
-                                  .cross(mesh.positions_m[t[2]] - mesh.positions_m[t[0]]);
-    const double norm = c.norm();
-    usable[f] = t[0] != t[1] && t[1] != t[2] && t[0] != t[2] && norm > 0 && std::isfinite(norm);
-    face_normals[f] = usable[f] ? Eigen::Vector3d(c / norm) : Eigen::Vector3d::Zero();
-  }
+  std::vector<char> usable(nf);
+  tbb::parallel_for(tbb::blocked_range<int>(0, nf, 1 << 14), [&](const tbb::blocked_range<int>& r) {
+    for (int f = r.begin(); f != r.end(); ++f) {
+      const auto& t = mesh.faces[f];
+      const Eigen::Vector3d c = (mesh.positions_m[t[1]] - mesh.positions_m[t[0]])
+                                    .cross(mesh.positions_m[t[2]] - mesh.positions_m[t[0]]);
+      const double norm = c.norm();
+      usable[f] = t[0] != t[1] && t[1] != t[2] && t[0] != t[2] && norm > 0 && std::isfinite(norm);
+      face_normals[f] = usable[f] ? Eigen::Vector3d(c / norm) : Eigen::Vector3d::Zero();
+    }
+  });
 
   // Edges as (min vertex, max vertex, face), sorted so that the faces of an edge are adjacent; the
   // face's direction along the edge (a -> b with a < b) is kept apart to detect inconsistent winding.
@@ -84,29 +92,53 @@ MeshSheets ComputeMeshSheets(const SurfaceSamples& mesh, const MeshSheetsOptions
       }
     }
   }
-  for (int v = 0; v < nv; ++v) std::sort(edges.begin() + bucket_start[v], edges.begin() + bucket_start[v + 1]);
+  // Per bucket: sort it, then classify its edges; `joins` marks the first edge of each smooth
+  // two-face edge.
+  const double cos_sharp = std::cos(options.sharp_edge_angle_deg * M_PI / 180.0);
+  std::vector<char> joins(edges.size(), 0);
+  struct Counts {
+    int sharp = 0, non_manifold = 0, inconsistent = 0;
+  };
+  const Counts counts = tbb::parallel_reduce(
+      tbb::blocked_range<int>(0, nv, 1 << 12), Counts{},
+      [&](const tbb::blocked_range<int>& r, Counts c) {
+        for (int v = r.begin(); v != r.end(); ++v) {
+          const size_t begin = bucket_start[v], end = bucket_start[v + 1];
+          std::sort(edges.begin() + begin, edges.begin() + end);
+          for (size_t i = begin; i < end;) {
+            size_t j = i;
+            while (j < end && std::get<1>(edges[j]) == std::get<1>(edges[i])) ++j;
+            if (j - i == 2) {
+              const int f = std::get<2>(edges[i]), g = std::get<2>(edges[i + 1]);
+              const int a = std::get<0>(edges[i]), b = std::get<1>(edges[i]);
+              if (forward(f, a, b) == forward(g, a, b)) ++c.inconsistent;
+              if (face_normals[f].dot(face_normals[g]) >= cos_sharp) {
+                joins[i] = 1;
+              } else {
+                ++c.sharp;
+              }
+            } else if (j - i > 2) {
+              ++c.non_manifold;
+            }
+            i = j;
+          }
+        }
+        return c;
+      },
+      [](Counts a, const Counts& b) {
+        a.sharp += b.sharp;
+        a.non_manifold += b.non_manifold;
+        a.inconsistent += b.inconsistent;
+        return a;
+      });
+  out.sharp_edge_count = counts.sharp;
+  out.non_manifold_edge_count = counts.non_manifold;
+  out.inconsistent_edge_count = counts.inconsistent;
+  // The sheets: components of faces joined across smooth edges (the union order does not change them).
   std::vector<int> parent(nf);
   std::iota(parent.begin(), parent.end(), 0);
-  const double cos_sharp = std::cos(options.sharp_edge_angle_deg * M_PI / 180.0);
-  for (size_t i = 0; i < edges.size();) {
-    size_t j = i;
-    while (j < edges.size() && std::get<0>(edges[j]) == std::get<0>(edges[i]) &&
-           std::get<1>(edges[j]) == std::get<1>(edges[i])) {
-      ++j;
-    }
-    if (j - i == 2) {
-      const int f = std::get<2>(edges[i]), g = std::get<2>(edges[i + 1]);
-      const int a = std::get<0>(edges[i]), b = std::get<1>(edges[i]);
-      if (forward(f, a, b) == forward(g, a, b)) ++out.inconsistent_edge_count;
-      if (face_normals[f].dot(face_normals[g]) >= cos_sharp) {
-        parent[FindRoot(parent, f)] = FindRoot(parent, g);
-      } else {
-        ++out.sharp_edge_count;
-      }
-    } else if (j - i > 2) {
-      ++out.non_manifold_edge_count;
-    }
-    i = j;
+  for (size_t i = 0; i < edges.size(); ++i) {
+    if (joins[i]) parent[FindRoot(parent, std::get<2>(edges[i]))] = FindRoot(parent, std::get<2>(edges[i + 1]));
   }
   // Sheet ids numbered in order of first face: deterministic.
   out.face_sheet.assign(nf, -1);
@@ -118,7 +150,7 @@ MeshSheets ComputeMeshSheets(const SurfaceSamples& mesh, const MeshSheetsOptions
     out.face_sheet[f] = root_id[r];
   }
 
-  // Vertex -> faces (CSR).
+  // Vertex -> faces (CSR), each vertex's faces in increasing order.
   out.vertex_face_offsets.assign(nv + 1, 0);
   for (int f = 0; f < nf; ++f) {
     if (!usable[f]) continue;
@@ -126,44 +158,48 @@ MeshSheets ComputeMeshSheets(const SurfaceSamples& mesh, const MeshSheetsOptions
   }
   for (int v = 0; v < nv; ++v) out.vertex_face_offsets[v + 1] += out.vertex_face_offsets[v];
   out.vertex_faces.resize(out.vertex_face_offsets[nv]);
-  std::vector<int> fill(out.vertex_face_offsets.begin(), out.vertex_face_offsets.end() - 1);
-  for (int f = 0; f < nf; ++f) {
-    if (!usable[f]) continue;
-    for (int v : mesh.faces[f]) out.vertex_faces[fill[v]++] = f;
+  {
+    std::vector<int> fill(out.vertex_face_offsets.begin(), out.vertex_face_offsets.end() - 1);
+    for (int f = 0; f < nf; ++f) {
+      if (!usable[f]) continue;
+      for (int v : mesh.faces[f]) out.vertex_faces[fill[v]++] = f;
+    }
   }
 
   // Each vertex: angle-weighted normal per incident sheet; keep the sheet facing the approach most.
   const Eigen::Vector3d approach = options.approach.normalized();
   out.vertex_sheet.assign(nv, -1);
   out.vertex_normals.assign(nv, Eigen::Vector3d::Zero());
-  std::vector<std::pair<int, Eigen::Vector3d>> per_sheet;
-  for (int v = 0; v < nv; ++v) {
-    per_sheet.clear();
-    for (int k = out.vertex_face_offsets[v]; k < out.vertex_face_offsets[v + 1]; ++k) {
-      const int f = out.vertex_faces[k];
-      const auto& t = mesh.faces[f];
-      const int corner = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
-      const Eigen::Vector3d weighted = CornerAngle(mesh, t, corner) * face_normals[f];
-      auto it = std::find_if(per_sheet.begin(), per_sheet.end(),
-                             [&](const auto& s) { return s.first == out.face_sheet[f]; });
-      if (it == per_sheet.end()) {
-        per_sheet.emplace_back(out.face_sheet[f], weighted);
-      } else {
-        it->second += weighted;
+  tbb::parallel_for(tbb::blocked_range<int>(0, nv, 1 << 12), [&](const tbb::blocked_range<int>& r) {
+    std::vector<std::pair<int, Eigen::Vector3d>> per_sheet;
+    for (int v = r.begin(); v != r.end(); ++v) {
+      per_sheet.clear();
+      for (int k = out.vertex_face_offsets[v]; k < out.vertex_face_offsets[v + 1]; ++k) {
+        const int f = out.vertex_faces[k];
+        const auto& t = mesh.faces[f];
+        const int corner = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
+        const Eigen::Vector3d weighted = CornerAngle(mesh, t, corner) * face_normals[f];
+        auto it = std::find_if(per_sheet.begin(), per_sheet.end(),
+                               [&](const auto& s) { return s.first == out.face_sheet[f]; });
+        if (it == per_sheet.end()) {
+          per_sheet.emplace_back(out.face_sheet[f], weighted);
+        } else {
+          it->second += weighted;
+        }
+      }
+      double best = -2;
+      for (const auto& [sheet, sum] : per_sheet) {
+        const double norm = sum.norm();
+        if (!(norm > 0)) continue;
+        const double facing = sum.dot(approach) / norm;
+        if (facing > best) {
+          best = facing;
+          out.vertex_sheet[v] = sheet;
+          out.vertex_normals[v] = sum / norm;
+        }
       }
     }
-    double best = -2;
-    for (const auto& [sheet, sum] : per_sheet) {
-      const double norm = sum.norm();
-      if (!(norm > 0)) continue;
-      const double facing = sum.dot(approach) / norm;
-      if (facing > best) {
-        best = facing;
-        out.vertex_sheet[v] = sheet;
-        out.vertex_normals[v] = sum / norm;
-      }
-    }
-  }
+  });
   return out;
 }
 

@@ -1,5 +1,7 @@
 #include "geometry/weld_vertices.h"
 
+#include <algorithm>
+#include <array>
 #include <cstdint>
 #include <cstring>
 
@@ -38,9 +40,23 @@ WeldResult WeldIdenticalVertices(SurfaceSamples& s) {
   std::vector<Eigen::Vector3d> kept;
   std::vector<Eigen::Vector3d> kept_normals;
   const bool with_normals = s.normals.size() == n;
+  // The table is far larger than the caches: each corner's first probe is a cache miss. Hashing a
+  // few corners ahead and prefetching their slots lets those misses overlap.
+  constexpr size_t kAhead = 16;
+  std::array<size_t, kAhead> ahead;
+  for (size_t i = 0; i < std::min(n, kAhead); ++i) {
+    ahead[i] = Hash(s.positions_m[i]) & mask;
+    __builtin_prefetch(&slot[ahead[i]]);
+  }
+  kept.reserve(n / 4);
   for (size_t i = 0; i < n; ++i) {
     const Eigen::Vector3d& p = s.positions_m[i];
-    size_t h = Hash(p) & mask;
+    size_t h = ahead[i % kAhead];
+    if (i + kAhead < n) {
+      const size_t next = Hash(s.positions_m[i + kAhead]) & mask;
+      ahead[i % kAhead] = next;
+      __builtin_prefetch(&slot[next]);
+    }
     while (slot[h] >= 0 && !Same(kept[slot[h]], p)) h = (h + 1) & mask;
     if (slot[h] < 0) {
       slot[h] = static_cast<int>(kept.size());

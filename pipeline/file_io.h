@@ -14,7 +14,7 @@ namespace surfcap {
 /// directory or unreadable.
 std::string ReadWholeFile(const std::string& path);
 
-/// Writes `content` to `path` through "path.tmp-<pid>" and rename(2). Throws
+/// Writes `content` to `path` through "path.tmp-<pid>-<n>" and rename(2). Throws
 /// SurfcapError(kExitIo) on failure, leaving neither file.
 void AtomicWriteFile(const std::string& path, const std::string& content);
 

@@ -1,6 +1,10 @@
 #include "geometry/mesh_sheets.h"
 
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include <algorithm>
+#include <random>
 
 #include "geometry/workpiece.h"
 
@@ -52,6 +56,43 @@ TEST(MeshSheets, DegenerateAndNonManifoldFaces) {
   EXPECT_EQ(s.face_sheet[3], -1);
   EXPECT_EQ(s.non_manifold_edge_count, 1);
   EXPECT_THROW(ComputeMeshSheets(m, {0.0, Eigen::Vector3d::UnitZ()}), std::invalid_argument);
+}
+
+// The passes that run in parallel give the serial result: the same sheets, counts, normals (to the
+// bit) and incidence lists on 1 and on 2 threads, on a block whose faces come in random order and
+// whose winding is broken at one face.
+TEST(MeshSheets, SameResultOnAnyThreadCount) {
+  SurfaceSamples m = MakeWorkpieceMesh(Workpiece::kWp2, {0.004, true});
+  std::mt19937 rng(7);
+  std::shuffle(m.faces.begin(), m.faces.end(), rng);
+  const int n = WorkpieceGridSide(0.004);
+  const int centre = n / 2 + (n / 2) * n;
+  const auto flipped = std::find_if(m.faces.begin(), m.faces.end(), [&](const std::array<int, 3>& f) {
+    return std::find(f.begin(), f.end(), centre) != f.end();
+  });
+  std::swap((*flipped)[0], (*flipped)[1]);
+  MeshSheets serial;
+  {
+    tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+    serial = ComputeMeshSheets(m, {});
+  }
+  tbb::global_control two(tbb::global_control::max_allowed_parallelism, 2);
+  const MeshSheets parallel = ComputeMeshSheets(m, {});
+  EXPECT_EQ(serial.sheet_count, 7);  // top, 4 walls, bottom, and the flipped face (its normal points in)
+  EXPECT_EQ(serial.inconsistent_edge_count, 3);  // the flipped top face's three edges
+  EXPECT_GT(serial.sharp_edge_count, 0);
+  EXPECT_EQ(parallel.sheet_count, serial.sheet_count);
+  EXPECT_EQ(parallel.sharp_edge_count, serial.sharp_edge_count);
+  EXPECT_EQ(parallel.inconsistent_edge_count, serial.inconsistent_edge_count);
+  EXPECT_EQ(parallel.non_manifold_edge_count, serial.non_manifold_edge_count);
+  EXPECT_EQ(parallel.face_sheet, serial.face_sheet);
+  EXPECT_EQ(parallel.vertex_sheet, serial.vertex_sheet);
+  EXPECT_EQ(parallel.vertex_face_offsets, serial.vertex_face_offsets);
+  EXPECT_EQ(parallel.vertex_faces, serial.vertex_faces);
+  ASSERT_EQ(parallel.vertex_normals.size(), serial.vertex_normals.size());
+  for (size_t v = 0; v < serial.vertex_normals.size(); ++v) {
+    ASSERT_EQ(parallel.vertex_normals[v], serial.vertex_normals[v]) << v;
+  }
 }
 
 }  // namespace
