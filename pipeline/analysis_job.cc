@@ -3,6 +3,7 @@
 #include <tbb/global_control.h>
 #include <tbb/info.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 #include <tbb/task_group.h>
 
 #include <algorithm>
@@ -18,6 +19,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "geometry/parallel_touch_allocator.h"
 #include "pipeline/colormap.h"
 #include "pipeline/errors.h"
 #include "pipeline/file_io.h"
@@ -57,11 +59,15 @@ std::string BaseName(const std::string& path) {
   return name.empty() ? "surface" : name;
 }
 
+// Per-point value lists (8 MB each at 10^6 points, a dozen of them): first touched in parallel.
+using Values = std::vector<double, ParallelTouchAllocator<double>>;
+
 struct Stats {
   double min = 0, median = 0, max = 0;
   int count = 0;
 };
-Stats StatsOf(std::vector<double> v) {
+/// Reorders v.
+Stats StatsOf(Values& v) {
   Stats s;
   s.count = static_cast<int>(v.size());
   if (v.empty()) return s;
@@ -73,6 +79,37 @@ Stats StatsOf(std::vector<double> v) {
   s.max = *hi;
   return s;
 }
+// value(v) at every point v with ok[v], 0 elsewhere; in parallel.
+template <typename Value>
+Values MapValues(const std::vector<bool>& ok, const Value& value) {
+  Values out(ok.size());
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, ok.size(), 1 << 14), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t v = r.begin(); v != r.end(); ++v) out[v] = ok[v] ? value(static_cast<int>(v)) : 0.0;
+  });
+  return out;
+}
+
+// value(v) at the points v with ok[v], in index order; gathered in parallel (blocks counted, then
+// filled from their offsets).
+template <typename Value>
+Values OkValues(const std::vector<bool>& ok, const Value& value) {
+  constexpr size_t kBlock = 1 << 15;
+  const size_t n = ok.size(), blocks = (n + kBlock - 1) / kBlock;
+  std::vector<size_t> start(blocks + 1, 0);
+  tbb::parallel_for(size_t(0), blocks, [&](size_t b) {
+    for (size_t v = b * kBlock; v < std::min(n, (b + 1) * kBlock); ++v) start[b + 1] += ok[v];
+  });
+  for (size_t b = 0; b < blocks; ++b) start[b + 1] += start[b];
+  Values out(start[blocks]);
+  tbb::parallel_for(size_t(0), blocks, [&](size_t b) {
+    size_t at = start[b];
+    for (size_t v = b * kBlock; v < std::min(n, (b + 1) * kBlock); ++v) {
+      if (ok[v]) out[at++] = value(static_cast<int>(v));
+    }
+  });
+  return out;
+}
+
 double Percentile(std::vector<double> v, double p) {
   if (v.empty()) return 0;
   const size_t k = std::min(v.size() - 1, static_cast<size_t>(p * (v.size() - 1)));
@@ -110,7 +147,7 @@ PointStatus FromSurface(SurfaceStatus s) {
 // A coloured copy of the input (mesh or cloud) for one scalar, written into m (whose storage is reused:
 // fresh memory is slow to touch on virtual machines).
 void FillScalarMesh(PlyMesh& m, const SurfaceSamples& samples, const SurfaceAnalysis& analysis,
-                    double metres_per_unit, const std::vector<double>& value, const std::vector<bool>& ok,
+                    double metres_per_unit, const Values& value, const std::vector<bool>& ok,
                     ColourMap map, const std::array<double, 2>& range, const std::vector<std::string>& comments) {
   const int n = samples.VertexCount();
   m.positions.resize(n);
@@ -137,18 +174,14 @@ void FillScalarMesh(PlyMesh& m, const SurfaceSamples& samples, const SurfaceAnal
 }
 
 // One coloured copy of the input for one scalar, into `mesh`, with the comment lines that tell a
-// MeshLab user what they see; returns its colour range (robust percentiles of the ok values).
+// MeshLab user what they see; returns its colour range (robust percentiles of `ok_values`, the
+// values where ok, which it reorders and overwrites).
 std::array<double, 2> MakeScalarMap(PlyMesh& mesh, const SurfaceSamples& samples, const SurfaceAnalysis& analysis,
-                                    double metres_per_unit, const std::vector<double>& value,
-                                    const std::vector<bool>& ok, ColourMap map, const std::string& title,
+                                    double metres_per_unit, const Values& value, const std::vector<bool>& ok,
+                                    Values& ok_values, ColourMap map, const std::string& title,
                                     const std::string& quality, const std::string& value_unit,
                                     const std::string& positions_unit, const std::vector<std::string>& notes) {
-  std::vector<double> ok_values;
-  ok_values.reserve(value.size());
-  for (size_t v = 0; v < value.size(); ++v) {
-    if (ok[v]) ok_values.push_back(value[v]);
-  }
-  const std::array<double, 2> range = RobustRange(map, ok_values);
+  const std::array<double, 2> range = RobustRange(map, ok_values.data(), ok_values.size());
   std::vector<std::string> comments = {
       std::string("surfcap " SURFCAP_VERSION ": ") + title,
       "quality = " + quality + "; positions in " + positions_unit + " (input frame)",
@@ -367,28 +400,32 @@ JobResult RunJob(const JobOptions& options) {
   const std::string unit = LengthUnitName(options.unit);
   std::vector<bool> surface_ok(n);
   for (int v = 0; v < n; ++v) surface_ok[v] = analysis.points[v].status == SurfaceStatus::kOk;
-  std::vector<double> H(n, 0), K(n, 0), ok_H, ok_K, ok_k1, ok_k2;
-  for (std::vector<double>* v : {&ok_H, &ok_K, &ok_k1, &ok_k2}) v->reserve(ok_surface);
-  for (int v = 0; v < n; ++v) {
-    if (!surface_ok[v]) continue;
-    H[v] = analysis.points[v].frame.mean_curvature_per_m;
-    K[v] = analysis.points[v].frame.gauss_curvature_per_m2;
-    ok_H.push_back(H[v]);
-    ok_K.push_back(K[v]);
-    ok_k1.push_back(analysis.points[v].frame.k1_per_m);
-    ok_k2.push_back(analysis.points[v].frame.k2_per_m);
-  }
+  const auto frame = [&](int v) -> const MongeFrame& { return analysis.points[v].frame; };
+  const Values H = MapValues(surface_ok, [&](int v) { return frame(v).mean_curvature_per_m; });
+  const Values K = MapValues(surface_ok, [&](int v) { return frame(v).gauss_curvature_per_m2; });
+  Values ok_H = OkValues(surface_ok, [&](int v) { return H[v]; });
+  Values ok_K = OkValues(surface_ok, [&](int v) { return K[v]; });
+  Stats H_stats, K_stats, k1_stats, k2_stats;
+  tbb::parallel_invoke([&] { H_stats = StatsOf(ok_H); }, [&] { K_stats = StatsOf(ok_K); },
+                       [&] {
+                         Values k1 = OkValues(surface_ok, [&](int v) { return frame(v).k1_per_m; });
+                         k1_stats = StatsOf(k1);
+                       },
+                       [&] {
+                         Values k2 = OkValues(surface_ok, [&](int v) { return frame(v).k2_per_m; });
+                         k2_stats = StatsOf(k2);
+                       });
   const std::string convention =
       "curvature sign: H > 0 where the surface curves towards the outward normal (a valley), H < 0 on a bump";
   ParallelWriter writer(files, threads);
   PlyMesh curvature_mesh, gauss_mesh, surface_glyphs, velocity_mesh, feed_mesh, ellipses, verification;
   std::array<double, 2> H_range{}, cap_range{}, feed_range{};
   {
-    H_range = MakeScalarMap(curvature_mesh, samples, analysis, metres_per_unit, H, surface_ok,
+    H_range = MakeScalarMap(curvature_mesh, samples, analysis, metres_per_unit, H, surface_ok, ok_H,
                             ColourMap::kCoolWarm, "mean curvature H", "H in 1/m", "1/m", unit,
                             {convention, "grey = not analysed (see NAME_points.csv status)"});
     writer.Ply(prefix + "_curvature.ply", curvature_mesh);
-    MakeScalarMap(gauss_mesh, samples, analysis, metres_per_unit, K, surface_ok, ColourMap::kCoolWarm,
+    MakeScalarMap(gauss_mesh, samples, analysis, metres_per_unit, K, surface_ok, ok_K, ColourMap::kCoolWarm,
                   "Gauss curvature K", "K in 1/m^2", "1/m^2", unit, {"grey = not analysed"});
     writer.Ply(prefix + "_gauss.ply", gauss_mesh);
   }
@@ -442,34 +479,34 @@ JobResult RunJob(const JobOptions& options) {
   velocity_mesh = std::move(curvature_mesh);
   feed_mesh = std::move(gauss_mesh);
 
-  std::vector<double> cap(n, 0), feed(n, 0), ok_cap, ok_feed_min, ok_feed_max, ok_sigma, ok_minor, ok_major;
   std::vector<bool> robot_ok(n, false);
+  Stats cap_stats, minor_stats, major_stats, feed_min_stats, feed_max_stats, sigma_stats;
   double velocity_scale = options.glyphs.velocity_scale;
   double worst_verification = 0;
   if (options.robot.enabled) {
-    const int ok_robot = result.point_counts[static_cast<int>(PointStatus::kOk)];
-    for (std::vector<double>* v : {&ok_cap, &ok_feed_min, &ok_feed_max, &ok_sigma, &ok_minor, &ok_major})
-      v->reserve(ok_robot);
-    for (int v = 0; v < n; ++v) {
-      if (points[v].status != PointStatus::kOk) continue;
-      robot_ok[v] = true;
-      const Capability& c = points[v].kin.capability;
-      cap[v] = c.capability_m_s;
-      feed[v] = c.feed_min_m_s;
-      ok_cap.push_back(c.capability_m_s);
-      ok_feed_min.push_back(c.feed_min_m_s);
-      ok_feed_max.push_back(c.feed_max_m_s);
-      ok_sigma.push_back(points[v].kin.sigma_min_J);
-      ok_minor.push_back(c.minor_m_s);
-      ok_major.push_back(c.major_m_s);
-    }
+    for (int v = 0; v < n; ++v) robot_ok[v] = points[v].status == PointStatus::kOk;
+    const auto capability = [&](int v) -> const Capability& { return points[v].kin.capability; };
+    const Values cap = MapValues(robot_ok, [&](int v) { return capability(v).capability_m_s; });
+    const Values feed = MapValues(robot_ok, [&](int v) { return capability(v).feed_min_m_s; });
+    Values ok_cap = OkValues(robot_ok, [&](int v) { return cap[v]; });
+    Values ok_feed_min = OkValues(robot_ok, [&](int v) { return feed[v]; });
+    const auto stats_of = [&](const auto& value) {
+      Values ok_values = OkValues(robot_ok, value);
+      return StatsOf(ok_values);
+    };
+    tbb::parallel_invoke([&] { cap_stats = StatsOf(ok_cap); }, [&] { feed_min_stats = StatsOf(ok_feed_min); },
+                         [&] { minor_stats = stats_of([&](int v) { return capability(v).minor_m_s; }); },
+                         [&] { major_stats = stats_of([&](int v) { return capability(v).major_m_s; }); },
+                         [&] { feed_max_stats = stats_of([&](int v) { return capability(v).feed_max_m_s; }); },
+                         [&] { sigma_stats = stats_of([&](int v) { return points[v].kin.sigma_min_J; }); });
     const std::string robot_note = "robot " + options.robot.robot.name + "; grey = not ok (see status)";
-    cap_range = MakeScalarMap(velocity_mesh, samples, analysis, metres_per_unit, cap, robot_ok,
+    cap_range = MakeScalarMap(velocity_mesh, samples, analysis, metres_per_unit, cap, robot_ok, ok_cap,
                               ColourMap::kViridis, "velocity capability (paper Fig. 10)",
                               "mean semi-axis of the J_C# ellipse, m/s per rad/s of joint-speed 2-norm",
                               "m/s per rad/s", unit, {robot_note});
     writer.Ply(prefix + "_velocity.ply", velocity_mesh);
-    feed_range = MakeScalarMap(feed_mesh, samples, analysis, metres_per_unit, feed, robot_ok, ColourMap::kViridis,
+    feed_range = MakeScalarMap(feed_mesh, samples, analysis, metres_per_unit, feed, robot_ok, ok_feed_min,
+                               ColourMap::kViridis,
                                "feed safe in every tangent direction",
                                "min over directions u of 1/||W^-1 J_C# u||_inf, m/s, W = joint speed limits",
                                "m/s", unit, {robot_note});
@@ -691,8 +728,8 @@ JobResult RunJob(const JobOptions& options) {
   stage_seconds["encode"] = Seconds(t);
 
   // The summary.
-  const auto surface_stats = [&](const char* key, const std::vector<double>& v) {
-    return std::string("    ") + JsonString(key) + ": " + StatsJson(StatsOf(v));
+  const auto surface_stats = [&](const char* key, const Stats& stats) {
+    return std::string("    ") + JsonString(key) + ": " + StatsJson(stats);
   };
   std::string json = "{\n";
   json += "  \"surfcap_version\": " + JsonString(SURFCAP_VERSION) + ",\n";
@@ -721,9 +758,9 @@ JobResult RunJob(const JobOptions& options) {
     json += std::string(s ? ", " : "") + JsonString(SurfaceStatusName(static_cast<SurfaceStatus>(s))) + ": " +
             std::to_string(analysis.status_counts[s]);
   }
-  json += "},\n  \"surface_maps\": {\n" + surface_stats("H_per_m", ok_H) + ",\n" +
-          surface_stats("K_per_m2", ok_K) + ",\n" + surface_stats("k1_per_m", ok_k1) + ",\n" +
-          surface_stats("k2_per_m", ok_k2) + "\n  },\n";
+  json += "},\n  \"surface_maps\": {\n" + surface_stats("H_per_m", H_stats) + ",\n" +
+          surface_stats("K_per_m2", K_stats) + ",\n" + surface_stats("k1_per_m", k1_stats) + ",\n" +
+          surface_stats("k2_per_m", k2_stats) + "\n  },\n";
   json += "  \"glyphs\": {\"spacing_m\": " + JsonNumber(spacing_m) +
           ", \"surface_points\": " + std::to_string(glyph_points.size()) +
           ", \"surface_scale_m_per_per_m\": " + JsonNumber(surface_scale);
@@ -764,10 +801,11 @@ JobResult RunJob(const JobOptions& options) {
       json += std::string(s ? ", " : "") + JsonString(PointStatusName(static_cast<PointStatus>(s))) + ": " +
               std::to_string(result.point_counts[s]);
     }
-    json += "},\n  \"robot_maps\": {\n" + surface_stats("capability_m_s", ok_cap) + ",\n" +
-            surface_stats("minor_m_s", ok_minor) + ",\n" + surface_stats("major_m_s", ok_major) + ",\n" +
-            surface_stats("feed_min_m_s", ok_feed_min) + ",\n" + surface_stats("feed_max_m_s", ok_feed_max) +
-            ",\n" + surface_stats("sigma_min_J", ok_sigma) + "\n  },\n";
+    json += "},\n  \"robot_maps\": {\n" + surface_stats("capability_m_s", cap_stats) + ",\n" +
+            surface_stats("minor_m_s", minor_stats) + ",\n" + surface_stats("major_m_s", major_stats) + ",\n" +
+            surface_stats("feed_min_m_s", feed_min_stats) + ",\n" +
+            surface_stats("feed_max_m_s", feed_max_stats) + ",\n" + surface_stats("sigma_min_J", sigma_stats) +
+            "\n  },\n";
     json += "  \"verification_worst_relative_misfit\": " + JsonNumber(worst_verification) + ",\n";
   }
   json += "  \"warnings\": [";

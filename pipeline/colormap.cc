@@ -45,14 +45,18 @@ Rgba MapColour(ColourMap m, double t) {
 }
 
 std::array<double, 2> RobustRange(ColourMap m, std::vector<double> values, double percentile) {
-  if (values.empty()) return {-1, 1};
+  return RobustRange(m, values.data(), values.size(), percentile);
+}
+
+std::array<double, 2> RobustRange(ColourMap m, double* values, size_t count, double percentile) {
+  if (count == 0) return {-1, 1};
   auto at = [&](double p) {
-    const size_t k = std::min(values.size() - 1, static_cast<size_t>(p * (values.size() - 1) + 0.5));
-    std::nth_element(values.begin(), values.begin() + k, values.end());
+    const size_t k = std::min(count - 1, static_cast<size_t>(p * (count - 1) + 0.5));
+    std::nth_element(values, values + k, values + count);
     return values[k];
   };
   if (m == ColourMap::kCoolWarm) {
-    for (double& v : values) v = std::abs(v);
+    for (size_t i = 0; i < count; ++i) values[i] = std::abs(values[i]);
     double r = at(percentile);
     if (!(r > 0)) r = 1;
     return {-r, r};

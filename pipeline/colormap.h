@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -22,5 +23,7 @@ Rgba MapColour(ColourMap m, double t);
 /// The value range to colour: for kCoolWarm [-r, r] with r the `percentile` of |v|; for kViridis
 /// [p(1 - percentile), p(percentile)]. Robust to a few extreme points. Values must be finite.
 std::array<double, 2> RobustRange(ColourMap m, std::vector<double> values, double percentile = 0.98);
+/// The same on `count` values at `values`, in place: reorders them and may overwrite them.
+std::array<double, 2> RobustRange(ColourMap m, double* values, size_t count, double percentile = 0.98);
 
 }  // namespace surfcap
