@@ -8,7 +8,8 @@
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
-#include <tuple>
+
+#include "geometry/parallel_touch_allocator.h"
 
 namespace surfcap {
 namespace {
@@ -45,10 +46,11 @@ MeshSheets ComputeMeshSheets(const SurfaceSamples& mesh, const MeshSheetsOptions
   const int nv = mesh.VertexCount();
   const int nf = static_cast<int>(mesh.faces.size());
   MeshSheets out;
-  // The passes over faces, buckets and vertices that do real arithmetic run in parallel; the counting
-  // sorts and the union of faces into sheets stay serial (they are a few ms each, and in serial order
-  // they need no atomics and no re-sorting). The result does not depend on the thread count.
-  std::vector<Eigen::Vector3d> face_normals(nf);
+  // The passes that do arithmetic run in parallel; the two counting sorts and the union of faces
+  // into sheets stay serial (in serial order they need no atomics). The result does not depend on
+  // the thread count.
+
+  ParallelTouchVector<Eigen::Vector3d> face_normals(nf);
   std::vector<char> usable(nf);
   tbb::parallel_for(tbb::blocked_range<int>(0, nf, 1 << 14), [&](const tbb::blocked_range<int>& r) {
     for (int f = r.begin(); f != r.end(); ++f) {
@@ -61,96 +63,7 @@ MeshSheets ComputeMeshSheets(const SurfaceSamples& mesh, const MeshSheetsOptions
     }
   });
 
-  // Edges as (min vertex, max vertex, face), sorted so that the faces of an edge are adjacent; the
-  // face's direction along the edge (a -> b with a < b) is kept apart to detect inconsistent winding.
-  std::vector<std::tuple<int, int, int>> edges;
-  auto forward = [&mesh](int f, int a, int b) {
-    const auto& t = mesh.faces[f];
-    for (int c = 0; c < 3; ++c) {
-      if (t[c] == a && t[(c + 1) % 3] == b) return true;
-    }
-    return false;
-  };
-  // The order of std::sort on the tuples, in O(#F): bucketed by min vertex (counting sort), then each
-  // bucket (a few edges) sorted.
-  std::vector<int> bucket_start(static_cast<size_t>(nv) + 1, 0);
-  for (int f = 0; f < nf; ++f) {
-    if (!usable[f]) continue;
-    const auto& t = mesh.faces[f];
-    for (int c = 0; c < 3; ++c) ++bucket_start[std::min(t[c], t[(c + 1) % 3]) + 1];
-  }
-  for (int v = 0; v < nv; ++v) bucket_start[v + 1] += bucket_start[v];
-  edges.resize(bucket_start[nv]);
-  {
-    std::vector<int> next(bucket_start.begin(), bucket_start.end() - 1);
-    for (int f = 0; f < nf; ++f) {
-      if (!usable[f]) continue;
-      const auto& t = mesh.faces[f];
-      for (int c = 0; c < 3; ++c) {
-        const int a = t[c], b = t[(c + 1) % 3];
-        edges[next[std::min(a, b)]++] = {std::min(a, b), std::max(a, b), f};
-      }
-    }
-  }
-  // Per bucket: sort it, then classify its edges; `joins` marks the first edge of each smooth
-  // two-face edge.
-  const double cos_sharp = std::cos(options.sharp_edge_angle_deg * M_PI / 180.0);
-  std::vector<char> joins(edges.size(), 0);
-  struct Counts {
-    int sharp = 0, non_manifold = 0, inconsistent = 0;
-  };
-  const Counts counts = tbb::parallel_reduce(
-      tbb::blocked_range<int>(0, nv, 1 << 12), Counts{},
-      [&](const tbb::blocked_range<int>& r, Counts c) {
-        for (int v = r.begin(); v != r.end(); ++v) {
-          const size_t begin = bucket_start[v], end = bucket_start[v + 1];
-          std::sort(edges.begin() + begin, edges.begin() + end);
-          for (size_t i = begin; i < end;) {
-            size_t j = i;
-            while (j < end && std::get<1>(edges[j]) == std::get<1>(edges[i])) ++j;
-            if (j - i == 2) {
-              const int f = std::get<2>(edges[i]), g = std::get<2>(edges[i + 1]);
-              const int a = std::get<0>(edges[i]), b = std::get<1>(edges[i]);
-              if (forward(f, a, b) == forward(g, a, b)) ++c.inconsistent;
-              if (face_normals[f].dot(face_normals[g]) >= cos_sharp) {
-                joins[i] = 1;
-              } else {
-                ++c.sharp;
-              }
-            } else if (j - i > 2) {
-              ++c.non_manifold;
-            }
-            i = j;
-          }
-        }
-        return c;
-      },
-      [](Counts a, const Counts& b) {
-        a.sharp += b.sharp;
-        a.non_manifold += b.non_manifold;
-        a.inconsistent += b.inconsistent;
-        return a;
-      });
-  out.sharp_edge_count = counts.sharp;
-  out.non_manifold_edge_count = counts.non_manifold;
-  out.inconsistent_edge_count = counts.inconsistent;
-  // The sheets: components of faces joined across smooth edges (the union order does not change them).
-  std::vector<int> parent(nf);
-  std::iota(parent.begin(), parent.end(), 0);
-  for (size_t i = 0; i < edges.size(); ++i) {
-    if (joins[i]) parent[FindRoot(parent, std::get<2>(edges[i]))] = FindRoot(parent, std::get<2>(edges[i + 1]));
-  }
-  // Sheet ids numbered in order of first face: deterministic.
-  out.face_sheet.assign(nf, -1);
-  std::vector<int> root_id(nf, -1);
-  for (int f = 0; f < nf; ++f) {
-    if (!usable[f]) continue;
-    const int r = FindRoot(parent, f);
-    if (root_id[r] < 0) root_id[r] = out.sheet_count++;
-    out.face_sheet[f] = root_id[r];
-  }
-
-  // Vertex -> faces (CSR), each vertex's faces in increasing order.
+  // Vertex -> usable faces (CSR), each vertex's faces in increasing order.
   out.vertex_face_offsets.assign(nv + 1, 0);
   for (int f = 0; f < nf; ++f) {
     if (!usable[f]) continue;
@@ -164,6 +77,85 @@ MeshSheets ComputeMeshSheets(const SurfaceSamples& mesh, const MeshSheetsOptions
       if (!usable[f]) continue;
       for (int v : mesh.faces[f]) out.vertex_faces[fill[v]++] = f;
     }
+  }
+
+  // The faces of an edge a-b are the usable faces incident to both a and b (in a triangle any two
+  // corners are joined by an edge). Each edge is classified once, from its first face; `across`
+  // holds, for that face's corner c, the face joined to it across the edge t[c] -> t[c+1] when the
+  // edge is smooth and has exactly two faces, else -1.
+  const double cos_sharp = std::cos(options.sharp_edge_angle_deg * M_PI / 180.0);
+  ParallelTouchVector<int> across(3 * static_cast<size_t>(nf));
+  struct Counts {
+    int sharp = 0, non_manifold = 0, inconsistent = 0;
+  };
+  const Counts counts = tbb::parallel_reduce(
+      tbb::blocked_range<int>(0, nf, 1 << 12), Counts{},
+      [&](const tbb::blocked_range<int>& r, Counts n) {
+        for (int f = r.begin(); f != r.end(); ++f) {
+          for (int c = 0; c < 3; ++c) across[3 * size_t(f) + c] = -1;
+          if (!usable[f]) continue;
+          const auto& t = mesh.faces[f];
+          for (int c = 0; c < 3; ++c) {
+            const int a = t[c], b = t[(c + 1) % 3];
+            const int* pa = out.vertex_faces.data() + out.vertex_face_offsets[a];
+            const int* ea = out.vertex_faces.data() + out.vertex_face_offsets[a + 1];
+            const int* pb = out.vertex_faces.data() + out.vertex_face_offsets[b];
+            const int* eb = out.vertex_faces.data() + out.vertex_face_offsets[b + 1];
+            int shared = 0, first = -1, other = -1;
+            while (pa != ea && pb != eb) {  // both lists ascending
+              if (*pa < *pb) {
+                ++pa;
+              } else if (*pb < *pa) {
+                ++pb;
+              } else {
+                if (shared++ == 0) first = *pa;
+                if (*pa != f) other = *pa;
+                ++pa;
+                ++pb;
+              }
+            }
+            if (first != f) continue;  // classified from its first face
+            if (shared == 2) {
+              const auto& u = mesh.faces[other];
+              bool same_direction = false;  // does `other` also run a -> b?
+              for (int k = 0; k < 3; ++k) same_direction |= u[k] == a && u[(k + 1) % 3] == b;
+              if (same_direction) ++n.inconsistent;
+              if (face_normals[f].dot(face_normals[other]) >= cos_sharp) {
+                across[3 * size_t(f) + c] = other;
+              } else {
+                ++n.sharp;
+              }
+            } else if (shared > 2) {
+              ++n.non_manifold;
+            }
+          }
+        }
+        return n;
+      },
+      [](Counts a, const Counts& b) {
+        a.sharp += b.sharp;
+        a.non_manifold += b.non_manifold;
+        a.inconsistent += b.inconsistent;
+        return a;
+      });
+  out.sharp_edge_count = counts.sharp;
+  out.non_manifold_edge_count = counts.non_manifold;
+  out.inconsistent_edge_count = counts.inconsistent;
+
+  // The sheets: components of faces joined across smooth edges (the union order does not change them).
+  std::vector<int> parent(nf);
+  std::iota(parent.begin(), parent.end(), 0);
+  for (size_t i = 0; i < across.size(); ++i) {
+    if (across[i] >= 0) parent[FindRoot(parent, static_cast<int>(i / 3))] = FindRoot(parent, across[i]);
+  }
+  // Sheet ids numbered in order of first face: deterministic.
+  out.face_sheet.assign(nf, -1);
+  std::vector<int> root_id(nf, -1);
+  for (int f = 0; f < nf; ++f) {
+    if (!usable[f]) continue;
+    const int r = FindRoot(parent, f);
+    if (root_id[r] < 0) root_id[r] = out.sheet_count++;
+    out.face_sheet[f] = root_id[r];
   }
 
   // Each vertex: angle-weighted normal per incident sheet; keep the sheet facing the approach most.

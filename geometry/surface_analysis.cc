@@ -4,7 +4,6 @@
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
-#include <tbb/parallel_invoke.h>
 
 #include <algorithm>
 #include <atomic>
@@ -116,22 +115,20 @@ SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnaly
 
   const Eigen::Vector3d approach = options.approach.normalized();
   const double cos_cone = std::cos(options.cone_half_angle_deg * M_PI / 180.0);
-  // The mesh's sheets and the kd-tree are independent serial builds: side by side.
+  // The mesh's sheets (built in parallel), then the kd-tree. Side by side they took 30 % longer at
+  // 10^6 vertices on 2 threads than one after the other (both are mostly first touches of memory).
   std::optional<MeshSheets> sheets;
   std::unique_ptr<PointIndex> index;
-  tbb::parallel_invoke(
-      [&] {
-        if (!samples.IsMesh()) return;
-        MeshSheetsOptions sheet_options;
-        sheet_options.sharp_edge_angle_deg = options.sharp_edge_angle_deg;
-        sheet_options.approach = approach;
-        sheets = ComputeMeshSheets(samples, sheet_options);
-      },
-      [&] {
-        if (finite_points.empty()) return;
-        index = std::make_unique<PointIndex>(finite_points);
-        out.median_spacing_m = index->MedianSpacing();
-      });
+  if (samples.IsMesh()) {
+    MeshSheetsOptions sheet_options;
+    sheet_options.sharp_edge_angle_deg = options.sharp_edge_angle_deg;
+    sheet_options.approach = approach;
+    sheets = ComputeMeshSheets(samples, sheet_options);
+  }
+  if (!finite_points.empty()) {
+    index = std::make_unique<PointIndex>(finite_points);
+    out.median_spacing_m = index->MedianSpacing();
+  }
   if (sheets) {
     out.sheet_count = sheets->sheet_count;
     out.sharp_edge_count = sheets->sharp_edge_count;
