@@ -4,6 +4,7 @@
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
+#include <tbb/task_group.h>
 
 #include <algorithm>
 #include <atomic>
@@ -117,17 +118,27 @@ SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnaly
   const double cos_cone = std::cos(options.cone_half_angle_deg * M_PI / 180.0);
   // The mesh's sheets (built in parallel), then the kd-tree. Side by side they took 30 % longer at
   // 10^6 vertices on 2 threads than one after the other (both are mostly first touches of memory).
+  // On a mesh fitted on ring neighbourhoods the tree only measures the median spacing for the
+  // summary: it is then built on one thread while the others start fitting.
   std::optional<MeshSheets> sheets;
-  std::unique_ptr<PointIndex> index;
   if (samples.IsMesh()) {
     MeshSheetsOptions sheet_options;
     sheet_options.sharp_edge_angle_deg = options.sharp_edge_angle_deg;
     sheet_options.approach = approach;
     sheets = ComputeMeshSheets(samples, sheet_options);
   }
-  if (!finite_points.empty()) {
+  const bool rings_only = sheets && options.radius_m <= 0 && options.radius_in_spacings <= 0;
+  std::unique_ptr<PointIndex> index;
+  auto build_index = [&] {
+    if (finite_points.empty()) return;
     index = std::make_unique<PointIndex>(finite_points);
     out.median_spacing_m = index->MedianSpacing();
+  };
+  tbb::task_group spacing_task;
+  if (rings_only) {
+    spacing_task.run(build_index);
+  } else {
+    build_index();
   }
   if (sheets) {
     out.sheet_count = sheets->sheet_count;
@@ -135,7 +146,9 @@ SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnaly
     out.non_manifold_edge_count = sheets->non_manifold_edge_count;
     out.inconsistent_edge_count = sheets->inconsistent_edge_count;
   }
-  out.radius_m = options.radius_m > 0 ? options.radius_m : options.radius_in_spacings * out.median_spacing_m;
+  out.radius_m = options.radius_m > 0 ? options.radius_m
+                 : rings_only         ? 0.0  // (the spacing may still be being measured)
+                                      : options.radius_in_spacings * out.median_spacing_m;
   const double radius_m = out.radius_m;
   std::vector<int> finite_slot(nv, -1);
   for (size_t i = 0; i < finite_ids.size(); ++i) finite_slot[finite_ids[i]] = static_cast<int>(i);
@@ -251,6 +264,7 @@ SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnaly
       progress(now, nv);
     }
   });
+  spacing_task.wait();
   for (const SurfacePoint& p : out.points) ++out.status_counts[static_cast<int>(p.status)];
   for (const Scratch& s : scratch) {
     out.neighbourhood_cpu_s += s.neighbourhood_s;
