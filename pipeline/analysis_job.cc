@@ -209,17 +209,16 @@ class ParallelWriter {
   }
   /// `mesh` as a binary PLY at `path`.
   void Ply(const std::string& path, const PlyMesh& mesh) {
-    Run(path, [&mesh](std::string& buffer, const std::function<void(const std::function<const std::string*()>&)>& write) {
+    Run(path, [&mesh](OutputSet& files, int index, std::string& buffer) {
       PlyPieces pieces(mesh);
-      write([&]() -> const std::string* { return pieces.Next(buffer) ? &buffer : nullptr; });
+      files.Write(index, [&]() -> const std::string* { return pieces.Next(buffer) ? &buffer : nullptr; });
     });
   }
   /// What `make` returns, at `path`.
   void File(const std::string& path, std::function<std::string()> make) {
-    Run(path, [make = std::move(make)](std::string& buffer, const auto& write) {
+    Run(path, [make = std::move(make)](OutputSet& files, int index, std::string& buffer) {
       buffer = make();
-      bool given = false;
-      write([&]() -> const std::string* { return std::exchange(given, true) ? nullptr : &buffer; });
+      files.Write(index, buffer);
     });
   }
   /// Waits for every pending file (rethrowing what a writer threw).
@@ -229,14 +228,13 @@ class ParallelWriter {
   }
 
  private:
-  using Sink = std::function<void(const std::function<const std::string*()>&)>;
-  void Run(const std::string& path, std::function<void(std::string&, const Sink&)> produce) {
+  // Writes output `index` of `files`, using `buffer` (its memory kept from file to file) as it likes.
+  using Job = std::function<void(OutputSet& files, int index, std::string& buffer)>;
+  void Run(const std::string& path, Job job) {
     if (running_ >= max_pending_) Flush();
     const int index = files_.Open(path);
     std::string* buffer = &buffers_[running_++];
-    tasks_.run([this, index, buffer, produce = std::move(produce)] {
-      produce(*buffer, [&](const std::function<const std::string*()>& next) { files_.Write(index, next); });
-    });
+    tasks_.run([this, index, buffer, job = std::move(job)] { job(files_, index, *buffer); });
   }
   OutputSet& files_;
   int max_pending_, running_ = 0;

@@ -4,6 +4,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -135,6 +137,7 @@ Accuracy Compare(const SurfaceAnalysis& a, const SurfaceAnalysis& b) {
 }
 
 constexpr const char* kLabels[3] = {"cgal-qr   ", "baseline  ", "native    "};
+constexpr const char* kNames[3] = {"cgal-qr", "baseline", "native"};
 
 // The timed job: WP2 through the whole pipeline with fit `variant` (0 fixed-QR, 1 baseline, 2 native).
 JobOptions BenchJob(const std::string& input, const std::string& dir, const BenchOptions& options, int threads,
@@ -192,11 +195,15 @@ std::string RunBenchmark(const BenchOptions& options) {
     const SurfaceSamples mesh = MakeWorkpieceMesh(Workpiece::kWp2, mesh_options);
     const std::string input = dir + "/wp2_" + std::to_string(size) + ".stl";
     AtomicWriteFile(input, EncodeBinaryStl(mesh, 1e-3, "surfcap bench"));
-    for (int threads : options.threads) {
-      RunFigures best[3];
-      // Rounds of the three fits interleaved; each configuration keeps its fastest run (the least
-      // disturbed by whatever else the machine is doing).
-      for (int round = 0; round < std::max(1, options.repeat); ++round) {
+    // Rounds of every configuration (thread counts and fits) interleaved, so that a slow spell of
+    // the machine hits them alike; each configuration keeps its fastest run (the least disturbed),
+    // and the ratio of N threads to 1 is also taken round by round (its median is printed).
+    const size_t thread_counts = options.threads.size();
+    std::vector<std::array<RunFigures, 3>> best(thread_counts);
+    std::vector<std::array<std::vector<double>, 3>> round_totals(thread_counts);
+    for (int round = 0; round < std::max(1, options.repeat); ++round) {
+      for (size_t t = 0; t < thread_counts; ++t) {
+        const int threads = options.threads[t];
         for (int variant = 0; variant < 3; ++variant) {
           if (variant == 1 && !options.baseline) continue;
           if (variant == 2 && !options.native) continue;
@@ -206,13 +213,17 @@ std::string RunBenchmark(const BenchOptions& options) {
                          static_cast<long>(mesh.VertexCount()), threads ? threads : all, kLabels[variant],
                          round + 1, f.total);
           }
-          if (f.ok && (!best[variant].ok || f.total < best[variant].total)) best[variant] = f;
+          if (f.ok) round_totals[t][variant].push_back(f.total);
+          if (f.ok && (!best[t][variant].ok || f.total < best[t][variant].total)) best[t][variant] = f;
         }
       }
-      const RunFigures &fast = best[0], &base = best[1], &native = best[2];
+    }
+    for (size_t t = 0; t < thread_counts; ++t) {
+      const int threads = options.threads[t];
+      const RunFigures &fast = best[t][0], &base = best[t][1], &native = best[t][2];
       for (int variant = 0; variant < 3; ++variant) {
-        if (!best[variant].ok) continue;
-        const RunFigures& f = best[variant];
+        if (!best[t][variant].ok) continue;
+        const RunFigures& f = best[t][variant];
         const char* label = kLabels[variant];
         const double per = 1e6 / std::max(1L, f.points);
         table << label << std::to_string(threads ? threads : all) << "       " << f.points
@@ -247,6 +258,21 @@ std::string RunBenchmark(const BenchOptions& options) {
                  << Fixed(base.total / native.total, 2) << "x";
         }
         ratios << "\n";
+      }
+      const int one = static_cast<int>(std::find(options.threads.begin(), options.threads.end(), 1) -
+                                       options.threads.begin());
+      if ((threads ? threads : all) != 1 && one < static_cast<int>(thread_counts)) {
+        for (int variant = 0; variant < 3; ++variant) {
+          const std::vector<double>&a = round_totals[one][variant], &b = round_totals[t][variant];
+          if (a.empty() || a.size() != b.size() || !best[t][variant].ok) continue;
+          std::vector<double> r;
+          for (size_t i = 0; i < a.size(); ++i) r.push_back(a[i] / b[i]);
+          std::sort(r.begin(), r.end());
+          const double median = r.size() % 2 ? r[r.size() / 2] : 0.5 * (r[r.size() / 2 - 1] + r[r.size() / 2]);
+          ratios << "  " << best[t][variant].points << " vertices, " << (threads ? threads : all) << " threads vs 1, "
+                 << kNames[variant] << " fit, end to end: " << Fixed(best[one][variant].total / best[t][variant].total, 2)
+                 << "x (fastest runs), " << Fixed(median, 2) << "x (median of " << r.size() << " rounds' ratios)\n";
+        }
       }
     }
     if (options.baseline) {
@@ -283,7 +309,7 @@ std::string RunBenchmark(const BenchOptions& options) {
   json += "\n  ]\n}\n";
   std::system(("rm -rf '" + dir + "'").c_str());
   if (!options.json_path.empty()) AtomicWriteFile(options.json_path, json);
-  return table.str() + (options.baseline ? "ratios (same machine, same run):\n" + ratios.str() : "");
+  return table.str() + (ratios.str().empty() ? "" : "ratios (same machine, same run):\n" + ratios.str());
 }
 
 }  // namespace surfcap

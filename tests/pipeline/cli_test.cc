@@ -6,10 +6,12 @@
 #include <cmath>
 #include <map>
 #include <sstream>
+#include <thread>
 
 #include "geometry/workpiece.h"
 #include "kinematics/constrained_jacobian.h"
 #include "kinematics/forward_kinematics.h"
+#include "pipeline/json.h"
 #include "test_files.h"
 
 namespace surfcap {
@@ -49,6 +51,61 @@ Table ReadCsv(const std::string& path) {
     }
   }
   return t;
+}
+
+const JsonValue& Member(const JsonValue& object, const std::string& key) {
+  for (const auto& [k, v] : object.object) {
+    if (k == key) return v;
+  }
+  throw std::runtime_error("no key " + key);
+}
+
+// `surfcap bench` on a small part: every configuration (3 fits x 1 and 2 threads) runs and reports
+// stage times that add up, the ratio lines, and fits that agree with the baseline. (Times are only
+// checked to be there and consistent, never against a speed.)
+TEST(Cli, BenchReportsEveryConfiguration) {
+  test::TempDir dir;
+  const std::string json_path = dir.File("bench.json");
+  const test::CommandResult r =
+      test::Run(kSurfcap + " bench --sizes 3000 --repeat 2 -q --json " + json_path);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  for (const char* fit : {"cgal-qr   1", "baseline  1", "native    1"}) EXPECT_NE(r.out.find(fit), std::string::npos) << fit;
+  EXPECT_NE(r.out.find("x faster than the baseline; native fit "), std::string::npos) << r.out;
+  if (cores > 1) {
+    EXPECT_NE(r.out.find(" threads vs 1, native fit, end to end: "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("(median of 2 rounds' ratios)"), std::string::npos) << r.out;
+  }
+  const JsonValue bench = ParseJson(test::ReadFile(json_path));
+  const JsonValue& runs = Member(bench, "runs");
+  int timed = 0;
+  for (const JsonValue& run : runs.array) {
+    if (run.object.front().first != "vertices") continue;
+    if (run.object.size() > 1 && run.object[1].first == "accuracy") {
+      const JsonValue& a = Member(run, "accuracy");
+      EXPECT_LT(Member(a, "max_relative_k_difference").number, 1e-9);
+      EXPECT_LT(Member(a, "native_max_relative_k_difference").number, 1e-9);
+      EXPECT_LT(Member(a, "max_normal_difference").number, 1e-9);
+      EXPECT_GT(Member(a, "points").number, 2000);
+      continue;
+    }
+    ++timed;
+    const double threads = Member(run, "threads").number;
+    EXPECT_TRUE(threads == 1 || threads == cores) << threads;
+    EXPECT_GT(Member(run, "vertices").number, 2900);
+    const JsonValue& seconds = Member(run, "seconds");
+    double stages = 0;
+    for (const char* stage : {"load", "neighbourhoods", "fit", "branches", "kinematics", "write"}) {
+      EXPECT_GE(Member(seconds, stage).number, 0) << stage;
+      stages += Member(seconds, stage).number;
+    }
+    const double total = Member(seconds, "total").number;
+    EXPECT_GT(total, 0);
+    EXPECT_LE(stages, total * 1.001);
+    EXPECT_GT(stages, 0.5 * total);  // the stages are most of the job
+    EXPECT_GT(Member(run, "peak_rss_kb").number, 1000);
+  }
+  EXPECT_EQ(timed, 6);
 }
 
 // The committed reference meshes are exactly what the generator writes.
