@@ -33,9 +33,15 @@ struct RunFigures {
 
 // Runs `work` in a child process and returns what it printed and its peak memory. Every run that
 // uses TBB happens in a child: a process that forks after TBB has started its workers leaves the
-// child without them (it would silently run on one thread).
+// child without them (it would silently run on one thread). Started and finished apart, several
+// children can run side by side.
+struct Child {
+  pid_t pid = -1;
+  int fd = -1;  // what the child prints
+};
+
 template <typename Work>
-std::string InChild(Work work, long& peak_kb) {
+Child StartChild(Work work) {
   int fd[2];
   if (::pipe(fd) != 0) throw SurfcapError(kExitInternal, "bench: pipe failed");
   std::fflush(nullptr);
@@ -53,48 +59,80 @@ std::string InChild(Work work, long& peak_kb) {
     _exit(0);
   }
   ::close(fd[1]);
+  return {pid, fd[0]};
+}
+
+std::string FinishChild(const Child& child, long& peak_kb) {
   std::string out;
   char buffer[512];
   ssize_t n;
-  while ((n = ::read(fd[0], buffer, sizeof buffer)) > 0) out.append(buffer, n);
-  ::close(fd[0]);
+  while ((n = ::read(child.fd, buffer, sizeof buffer)) > 0) out.append(buffer, n);
+  ::close(child.fd);
   int status = 0;
   struct rusage usage {};
-  ::wait4(pid, &status, 0, &usage);
+  ::wait4(child.pid, &status, 0, &usage);
   if (out.rfind("error", 0) == 0 || out.empty())
     throw SurfcapError(kExitInternal, "bench: child failed: " + out);
   peak_kb = usage.ru_maxrss;
   return out;
 }
 
+template <typename Work>
+std::string InChild(Work work, long& peak_kb) {
+  return FinishChild(StartChild(work), peak_kb);
+}
+
 // Runs `job` in a child process; the child reports its stage times through a pipe.
-RunFigures TimedRun(const JobOptions& job) {
+// The child's side: runs `job` and prints its stage times.
+std::string JobFigures(const JobOptions& job) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const JobResult r = RunJob(job);
+  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const auto& s = r.stage_seconds;
+  // Neighbourhoods: building the sheets and the kd-tree, then each point's share of gathering.
+  const double setup = r.surface_setup_s, per_point = s.at("surface") - setup;
+  char buffer[512];
+  const double branches = s.count("branches") ? s.at("branches") : 0.0;
+  std::snprintf(buffer, sizeof buffer, "%.9g %.9g %.9g %.9g %.9g %.9g %.9g %d\n", s.at("load"),
+                setup + per_point * r.neighbourhood_share, per_point * (1 - r.neighbourhood_share), branches,
+                (s.count("kinematics") ? s.at("kinematics") : 0.0) - branches, s.at("encode") + s.at("write"),
+                total, r.points);
+  return buffer;
+}
+
+RunFigures ParseFigures(const std::string& out, long peak_kb) {
   RunFigures f;
-  const std::string out = InChild(
-      [&job]() -> std::string {
-        std::string line;
-        {
-          const auto t0 = std::chrono::steady_clock::now();
-          const JobResult r = RunJob(job);
-          const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-          const auto& s = r.stage_seconds;
-          // Neighbourhoods: building the sheets and the kd-tree, then each point's share of gathering.
-          const double setup = r.surface_setup_s, per_point = s.at("surface") - setup;
-          char buffer[512];
-          const double branches = s.count("branches") ? s.at("branches") : 0.0;
-          std::snprintf(buffer, sizeof buffer, "%.9g %.9g %.9g %.9g %.9g %.9g %.9g %d\n", s.at("load"),
-                        setup + per_point * r.neighbourhood_share, per_point * (1 - r.neighbourhood_share),
-                        branches, (s.count("kinematics") ? s.at("kinematics") : 0.0) - branches,
-                        s.at("encode") + s.at("write"), total, r.points);
-          line = buffer;
-        }
-        return line;
-      },
-      f.peak_kb);
   std::istringstream in(out);
   in >> f.load >> f.neighbourhoods >> f.fit >> f.branches >> f.kinematics >> f.write >> f.total >> f.points;
   f.ok = static_cast<bool>(in);
+  f.peak_kb = peak_kb;
   return f;
+}
+
+// Runs `job` in a child process; the child reports its stage times through a pipe.
+RunFigures TimedRun(const JobOptions& job) {
+  long peak_kb = 0;
+  const std::string out = InChild([&job] { return JobFigures(job); }, peak_kb);
+  return ParseFigures(out, peak_kb);
+}
+
+// `copies` one-thread runs of `job` side by side (each writing its own folder): their mean time.
+// Against one such run alone this is what the machine gives `copies` threads of independent work,
+// the ceiling for what they can give one job.
+double SideBySideSeconds(JobOptions job, int copies) {
+  std::vector<Child> children;
+  const std::string dir = job.output_dir;
+  job.surface.threads = 1;
+  for (int c = 0; c < copies; ++c) {
+    job.output_dir = dir + "-copy" + std::to_string(c);
+    children.push_back(StartChild([job] { return JobFigures(job); }));
+  }
+  double sum = 0;
+  for (const Child& child : children) {
+    long peak_kb = 0;
+    sum += ParseFigures(FinishChild(child, peak_kb), peak_kb).total;
+  }
+  return sum / copies;
 }
 
 struct Accuracy {
@@ -188,6 +226,7 @@ std::string RunBenchmark(const BenchOptions& options) {
            "branch    kin  total |  peak MB  B/vertex\n";
   bool first_run = true;
   std::ostringstream ratios;
+  std::string json_side_by_side;
   for (long size : options.sizes) {
     const int n = std::max(3, static_cast<int>(std::lround(std::sqrt(static_cast<double>(size)))));
     WorkpieceMeshOptions mesh_options;
@@ -201,6 +240,13 @@ std::string RunBenchmark(const BenchOptions& options) {
     const size_t thread_counts = options.threads.size();
     std::vector<std::array<RunFigures, 3>> best(thread_counts);
     std::vector<std::array<std::vector<double>, 3>> round_totals(thread_counts);
+    // And `all` one-thread runs of the default fit side by side: what this machine gives `all`
+    // threads of independent work (two virtual cores need not give twice one).
+    const int one = static_cast<int>(std::find(options.threads.begin(), options.threads.end(), 1) -
+                                     options.threads.begin());
+    const bool side_by_side = all > 1 && all <= 8 && one < static_cast<int>(thread_counts) &&
+                              std::find(options.threads.begin(), options.threads.end(), 0) != options.threads.end();
+    std::vector<double> side_by_side_totals;
     for (int round = 0; round < std::max(1, options.repeat); ++round) {
       for (size_t t = 0; t < thread_counts; ++t) {
         const int threads = options.threads[t];
@@ -215,6 +261,13 @@ std::string RunBenchmark(const BenchOptions& options) {
           }
           if (f.ok) round_totals[t][variant].push_back(f.total);
           if (f.ok && (!best[t][variant].ok || f.total < best[t][variant].total)) best[t][variant] = f;
+        }
+      }
+      if (side_by_side) {
+        side_by_side_totals.push_back(SideBySideSeconds(BenchJob(input, dir, options, 1, 0), all));
+        if (!options.quiet) {
+          std::fprintf(stderr, "surfcap bench: %ld vertices, %d one-thread runs side by side, round %d: %.2f s\n",
+                       static_cast<long>(mesh.VertexCount()), all, round + 1, side_by_side_totals.back());
         }
       }
     }
@@ -259,8 +312,6 @@ std::string RunBenchmark(const BenchOptions& options) {
         }
         ratios << "\n";
       }
-      const int one = static_cast<int>(std::find(options.threads.begin(), options.threads.end(), 1) -
-                                       options.threads.begin());
       if ((threads ? threads : all) != 1 && one < static_cast<int>(thread_counts)) {
         for (int variant = 0; variant < 3; ++variant) {
           const std::vector<double>&a = round_totals[one][variant], &b = round_totals[t][variant];
@@ -272,6 +323,23 @@ std::string RunBenchmark(const BenchOptions& options) {
           ratios << "  " << best[t][variant].points << " vertices, " << (threads ? threads : all) << " threads vs 1, "
                  << kNames[variant] << " fit, end to end: " << Fixed(best[one][variant].total / best[t][variant].total, 2)
                  << "x (fastest runs), " << Fixed(median, 2) << "x (median of " << r.size() << " rounds' ratios)\n";
+        }
+        const std::vector<double>& alone = round_totals[one][0];
+        if (threads == 0 && side_by_side && alone.size() == side_by_side_totals.size() && !alone.empty()) {
+          std::vector<double> r;
+          for (size_t i = 0; i < alone.size(); ++i) r.push_back(all * alone[i] / side_by_side_totals[i]);
+          std::sort(r.begin(), r.end());
+          const double median = r.size() % 2 ? r[r.size() / 2] : 0.5 * (r[r.size() / 2 - 1] + r[r.size() / 2]);
+          const double fastest = *std::min_element(side_by_side_totals.begin(), side_by_side_totals.end());
+          ratios << "  " << best[one][0].points << " vertices, " << all
+                 << " one-thread cgal-qr runs side by side: " << Fixed(fastest, 2) << " s each (alone "
+                 << Fixed(best[one][0].total, 2) << " s): the machine gives " << all << " threads "
+                 << Fixed(all * best[one][0].total / fastest, 2) << "x one (fastest runs), " << Fixed(median, 2)
+                 << "x (median of " << r.size() << " rounds)\n";
+          json_side_by_side += std::string(json_side_by_side.empty() ? "" : ",\n") + "    {\"vertices\": " +
+                               std::to_string(best[one][0].points) + ", \"copies\": " + std::to_string(all) +
+                               ", \"seconds_each\": " + JsonNumber(fastest) +
+                               ", \"seconds_alone\": " + JsonNumber(best[one][0].total) + "}";
         }
       }
     }
@@ -306,7 +374,7 @@ std::string RunBenchmark(const BenchOptions& options) {
     }
     ::unlink(input.c_str());
   }
-  json += "\n  ]\n}\n";
+  json += "\n  ],\n  \"side_by_side\": [" + (json_side_by_side.empty() ? "" : "\n" + json_side_by_side + "\n  ") + "]\n}\n";
   std::system(("rm -rf '" + dir + "'").c_str());
   if (!options.json_path.empty()) AtomicWriteFile(options.json_path, json);
   return table.str() + (ratios.str().empty() ? "" : "ratios (same machine, same run):\n" + ratios.str());
