@@ -9,8 +9,6 @@
 namespace surfcap {
 namespace {
 
-double Reference(const Matrix6d& J) { return Eigen::JacobiSVD<Matrix6d>(J).singularValues()[5]; }
-
 Matrix6d RandomOrthogonal(std::mt19937& rng) {
   std::normal_distribution<double> n;
   Matrix6d m;
