@@ -237,13 +237,11 @@ SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnaly
     if (options.selection == Selection::kApproachCone && !has_prior && fit.normal.dot(approach) < cos_cone) {
       return;  // a cloud point whose fitted normal faces away
     }
+    // The frame FullFrame rebuilds later, from exactly these values.
+    const SurfaceFrame full =
+        SurfaceFrameFromMonge(point.frame.position_m, fit.d1, fit.d2, fit.normal, fit.k1_per_m, fit.k2_per_m);
     MongeFrame& m = point.frame;
     m.normal = fit.normal;
-    m.d1 = fit.d1;
-    m.d2 = fit.d2;
-    m.k1_per_m = fit.k1_per_m;
-    m.k2_per_m = fit.k2_per_m;
-    const SurfaceFrame full = FullFrame(point);
     m.d1 = full.d1;  // = the fit's, which has k1 >= k2 already
     m.d2 = full.d2;
     m.k1_per_m = full.k1_per_m;

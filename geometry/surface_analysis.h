@@ -86,7 +86,8 @@ struct SurfaceAnalysis {
   double radius_m = 0;          ///< The neighbourhood radius used (0: k nearest / mesh rings).
   int sheet_count = 0, sharp_edge_count = 0, non_manifold_edge_count = 0;  ///< Meshes only.
   int inconsistent_edge_count = 0;  ///< Meshes: edges between faces of opposite orientation.
-  double setup_s = 0;  ///< Wall time building the neighbourhood structures (mesh sheets, kd-tree) first.
+  double setup_s = 0;  ///< Wall time building the neighbourhood structures before the fits start (mesh
+                       ///< sheets, and the kd-tree unless it is built beside the fits).
   double neighbourhood_cpu_s = 0;   ///< CPU time spent gathering neighbourhoods, summed over threads.
   double fit_cpu_s = 0;             ///< CPU time spent in the jet fits and the surface records.
 };

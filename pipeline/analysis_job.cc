@@ -110,6 +110,13 @@ Values OkValues(const std::vector<bool>& ok, const Value& value) {
   return out;
 }
 
+// The statistics of value(v) over the points v with ok[v].
+template <typename Value>
+Stats OkStats(const std::vector<bool>& ok, const Value& value) {
+  Values values = OkValues(ok, value);
+  return StatsOf(values);
+}
+
 double Percentile(std::vector<double> v, double p) {
   if (v.empty()) return 0;
   const size_t k = std::min(v.size() - 1, static_cast<size_t>(p * (v.size() - 1)));
@@ -401,18 +408,14 @@ JobResult RunJob(const JobOptions& options) {
   const auto frame = [&](int v) -> const MongeFrame& { return analysis.points[v].frame; };
   const Values H = MapValues(surface_ok, [&](int v) { return frame(v).mean_curvature_per_m; });
   const Values K = MapValues(surface_ok, [&](int v) { return frame(v).gauss_curvature_per_m2; });
+  // The ok values of H and K give the summary's statistics first (StatsOf reorders them), then
+  // their maps' colour ranges (which overwrite them).
   Values ok_H = OkValues(surface_ok, [&](int v) { return H[v]; });
   Values ok_K = OkValues(surface_ok, [&](int v) { return K[v]; });
   Stats H_stats, K_stats, k1_stats, k2_stats;
   tbb::parallel_invoke([&] { H_stats = StatsOf(ok_H); }, [&] { K_stats = StatsOf(ok_K); },
-                       [&] {
-                         Values k1 = OkValues(surface_ok, [&](int v) { return frame(v).k1_per_m; });
-                         k1_stats = StatsOf(k1);
-                       },
-                       [&] {
-                         Values k2 = OkValues(surface_ok, [&](int v) { return frame(v).k2_per_m; });
-                         k2_stats = StatsOf(k2);
-                       });
+                       [&] { k1_stats = OkStats(surface_ok, [&](int v) { return frame(v).k1_per_m; }); },
+                       [&] { k2_stats = OkStats(surface_ok, [&](int v) { return frame(v).k2_per_m; }); });
   const std::string convention =
       "curvature sign: H > 0 where the surface curves towards the outward normal (a valley), H < 0 on a bump";
   ParallelWriter writer(files, threads);
@@ -486,17 +489,14 @@ JobResult RunJob(const JobOptions& options) {
     const auto capability = [&](int v) -> const Capability& { return points[v].kin.capability; };
     const Values cap = MapValues(robot_ok, [&](int v) { return capability(v).capability_m_s; });
     const Values feed = MapValues(robot_ok, [&](int v) { return capability(v).feed_min_m_s; });
+    // As for H and K: statistics first, then the colour ranges.
     Values ok_cap = OkValues(robot_ok, [&](int v) { return cap[v]; });
     Values ok_feed_min = OkValues(robot_ok, [&](int v) { return feed[v]; });
-    const auto stats_of = [&](const auto& value) {
-      Values ok_values = OkValues(robot_ok, value);
-      return StatsOf(ok_values);
-    };
     tbb::parallel_invoke([&] { cap_stats = StatsOf(ok_cap); }, [&] { feed_min_stats = StatsOf(ok_feed_min); },
-                         [&] { minor_stats = stats_of([&](int v) { return capability(v).minor_m_s; }); },
-                         [&] { major_stats = stats_of([&](int v) { return capability(v).major_m_s; }); },
-                         [&] { feed_max_stats = stats_of([&](int v) { return capability(v).feed_max_m_s; }); },
-                         [&] { sigma_stats = stats_of([&](int v) { return points[v].kin.sigma_min_J; }); });
+                         [&] { minor_stats = OkStats(robot_ok, [&](int v) { return capability(v).minor_m_s; }); },
+                         [&] { major_stats = OkStats(robot_ok, [&](int v) { return capability(v).major_m_s; }); },
+                         [&] { feed_max_stats = OkStats(robot_ok, [&](int v) { return capability(v).feed_max_m_s; }); },
+                         [&] { sigma_stats = OkStats(robot_ok, [&](int v) { return points[v].kin.sigma_min_J; }); });
     const std::string robot_note = "robot " + options.robot.robot.name + "; grey = not ok (see status)";
     cap_range = MakeScalarMap(velocity_mesh, samples, analysis, metres_per_unit, cap, robot_ok, ok_cap,
                               ColourMap::kViridis, "velocity capability (paper Fig. 10)",

@@ -18,6 +18,20 @@ void Put(char*& p, const void* data, size_t bytes) {
   p += bytes;
 }
 
+// The next run of at most `per_piece` records of `record_bytes` each, from `next` up to `count`, into
+// `out` (its memory reused), filled in place and in parallel by write(record index, destination).
+template <typename Write>
+void FillRecords(std::string& out, size_t& next, size_t count, size_t per_piece, size_t record_bytes,
+                 const Write& write) {
+  const size_t begin = next, end = std::min(count, begin + per_piece);
+  next = end;
+  out.resize((end - begin) * record_bytes);
+  char* body = &out[0];
+  tbb::parallel_for(tbb::blocked_range<size_t>(begin, end, 1 << 14), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t i = r.begin(); i != r.end(); ++i) write(i, body + (i - begin) * record_bytes);
+  });
+}
+
 }  // namespace
 
 std::string EncodePly(const PlyMesh& m) {
@@ -66,36 +80,21 @@ bool PlyPieces::Next(std::string& out) {
     return true;
   }
   const PlyMesh& m = mesh_;
-  // Fixed-size records: each piece is filled in place, in parallel.
   if (next_vertex_ < vertex_count_) {
-    const size_t begin = next_vertex_, end = std::min(vertex_count_, begin + vertices_per_piece_);
-    next_vertex_ = end;
-    out.resize((end - begin) * vertex_bytes_);
-    char* body = &out[0];
-    tbb::parallel_for(tbb::blocked_range<size_t>(begin, end, 1 << 14), [&](const tbb::blocked_range<size_t>& r) {
-      for (size_t i = r.begin(); i != r.end(); ++i) {
-        char* p = body + (i - begin) * vertex_bytes_;
-        Put(p, m.positions[i].data(), 12);
-        Put(p, m.normals[i].data(), 12);
-        Put(p, m.colours[i].data(), 4);
-        Put(p, &m.quality[i], 4);
-        for (const auto& e : m.extra) Put(p, &e.second[i], 4);
-      }
+    FillRecords(out, next_vertex_, vertex_count_, vertices_per_piece_, vertex_bytes_, [&](size_t i, char* p) {
+      Put(p, m.positions[i].data(), 12);
+      Put(p, m.normals[i].data(), 12);
+      Put(p, m.colours[i].data(), 4);
+      Put(p, &m.quality[i], 4);
+      for (const auto& e : m.extra) Put(p, &e.second[i], 4);
     });
     return true;
   }
   if (next_face_ < face_count_) {
-    const size_t begin = next_face_, end = std::min(face_count_, begin + faces_per_piece_);
-    next_face_ = end;
-    out.resize((end - begin) * kFaceBytes);
-    char* body = &out[0];
-    tbb::parallel_for(tbb::blocked_range<size_t>(begin, end, 1 << 15), [&](const tbb::blocked_range<size_t>& r) {
-      for (size_t f = r.begin(); f != r.end(); ++f) {
-        char* p = body + (f - begin) * kFaceBytes;
-        *p++ = 3;
-        const int corners[3] = {m.faces[f][0], m.faces[f][1], m.faces[f][2]};
-        Put(p, corners, 12);
-      }
+    FillRecords(out, next_face_, face_count_, faces_per_piece_, kFaceBytes, [&](size_t f, char* p) {
+      *p++ = 3;
+      const int corners[3] = {m.faces[f][0], m.faces[f][1], m.faces[f][2]};
+      Put(p, corners, 12);
     });
     return true;
   }
