@@ -10,7 +10,9 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <stdexcept>
 #include <thread>
+#include <vector>
 
 #include "geometry/surface_analysis.h"
 #include "geometry/workpiece.h"
@@ -31,15 +33,16 @@ struct RunFigures {
   long points = 0;
 };
 
-// Runs `work` in a child process and returns what it printed and its peak memory. Every run that
-// uses TBB happens in a child: a process that forks after TBB has started its workers leaves the
-// child without them (it would silently run on one thread). Started and finished apart, several
-// children can run side by side.
+// A child process and the pipe it prints on. Started and finished apart, several children can run
+// side by side.
 struct Child {
   pid_t pid = -1;
   int fd = -1;  // what the child prints
 };
 
+// Runs `work` in a forked child (for the untimed accuracy comparison). Every run that uses TBB
+// happens in a child: a process that forks after TBB has started its workers leaves the child
+// without them (it would silently run on one thread).
 template <typename Work>
 Child StartChild(Work work) {
   int fd[2];
@@ -62,6 +65,31 @@ Child StartChild(Work work) {
   return {pid, fd[0]};
 }
 
+// Starts surfcap itself (/proc/self/exe) with `args`, its standard output into the pipe. A timed
+// run is a new process rather than a fork: a forked child would inherit this process's heap, and
+// its first writes to that memory would be copy-on-write faults that no user's run pays.
+Child StartProcess(const std::vector<std::string>& args) {
+  std::vector<char*> argv;
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  int fd[2];
+  if (::pipe(fd) != 0) throw SurfcapError(kExitInternal, "bench: pipe failed");
+  std::fflush(nullptr);
+  const pid_t pid = ::fork();
+  if (pid < 0) throw SurfcapError(kExitInternal, "bench: fork failed");
+  if (pid == 0) {
+    ::close(fd[0]);
+    if (::dup2(fd[1], STDOUT_FILENO) < 0) _exit(127);
+    ::close(fd[1]);
+    ::execv("/proc/self/exe", argv.data());
+    const char message[] = "error bench: cannot start /proc/self/exe\n";
+    if (::write(STDOUT_FILENO, message, sizeof message - 1) < 0) _exit(127);
+    _exit(127);
+  }
+  ::close(fd[1]);
+  return {pid, fd[0]};
+}
+
 std::string FinishChild(const Child& child, long& peak_kb) {
   std::string out;
   char buffer[512];
@@ -72,7 +100,7 @@ std::string FinishChild(const Child& child, long& peak_kb) {
   struct rusage usage {};
   ::wait4(child.pid, &status, 0, &usage);
   if (out.rfind("error", 0) == 0 || out.empty())
-    throw SurfcapError(kExitInternal, "bench: child failed: " + out);
+    throw SurfcapError(kExitInternal, "bench: child failed: " + (out.empty() ? "it printed nothing" : out));
   peak_kb = usage.ru_maxrss;
   return out;
 }
@@ -82,8 +110,7 @@ std::string InChild(Work work, long& peak_kb) {
   return FinishChild(StartChild(work), peak_kb);
 }
 
-// Runs `job` in a child process; the child reports its stage times through a pipe.
-// The child's side: runs `job` and prints its stage times.
+// The timed run's side: runs `job` and returns its stage times as one line.
 std::string JobFigures(const JobOptions& job) {
   const auto t0 = std::chrono::steady_clock::now();
   const JobResult r = RunJob(job);
@@ -109,23 +136,34 @@ RunFigures ParseFigures(const std::string& out, long peak_kb) {
   return f;
 }
 
-// Runs `job` in a child process; the child reports its stage times through a pipe.
-RunFigures TimedRun(const JobOptions& job) {
+// The command line of one timed run (RunBenchmarkJob in a new surfcap process).
+std::vector<std::string> JobCommand(const std::string& input, const std::string& output_dir,
+                                    const BenchOptions& options, int threads, int variant) {
+  return {"surfcap",     "bench",
+          "--run-one",   input,
+          "--run-output", output_dir,
+          "--run-fit",   std::to_string(variant),
+          "--threads",   std::to_string(threads),
+          "--jet-degree", std::to_string(options.jet_degree),
+          "--neighbors", std::to_string(options.neighbours),
+          "--table",     options.table ? "csv" : "none",
+          "--quiet"};
+}
+
+RunFigures TimedRun(const std::vector<std::string>& command) {
   long peak_kb = 0;
-  const std::string out = InChild([&job] { return JobFigures(job); }, peak_kb);
+  const std::string out = FinishChild(StartProcess(command), peak_kb);
   return ParseFigures(out, peak_kb);
 }
 
-// `copies` one-thread runs of `job` side by side (each writing its own folder): their mean time.
-// Against one such run alone this is what the machine gives `copies` threads of independent work,
-// the ceiling for what they can give one job.
-double SideBySideSeconds(JobOptions job, int copies) {
+// `copies` one-thread runs of the default fit side by side (each writing its own folder): their mean
+// time. Against one such run alone this is what the machine gives `copies` threads of independent
+// work, the ceiling for what they can give one job.
+double SideBySideSeconds(const std::string& input, const std::string& output_dir, const BenchOptions& options,
+                         int copies) {
   std::vector<Child> children;
-  const std::string dir = job.output_dir;
-  job.surface.threads = 1;
   for (int c = 0; c < copies; ++c) {
-    job.output_dir = dir + "-copy" + std::to_string(c);
-    children.push_back(StartChild([job] { return JobFigures(job); }));
+    children.push_back(StartProcess(JobCommand(input, output_dir + "-copy" + std::to_string(c), options, 1, 0)));
   }
   double sum = 0;
   for (const Child& child : children) {
@@ -178,11 +216,11 @@ constexpr const char* kLabels[3] = {"cgal-qr   ", "baseline  ", "native    "};
 constexpr const char* kNames[3] = {"cgal-qr", "baseline", "native"};
 
 // The timed job: WP2 through the whole pipeline with fit `variant` (0 fixed-QR, 1 baseline, 2 native).
-JobOptions BenchJob(const std::string& input, const std::string& dir, const BenchOptions& options, int threads,
-                    int variant) {
+JobOptions BenchJob(const std::string& input, const std::string& output_dir, const BenchOptions& options,
+                    int threads, int variant) {
   JobOptions job;
   job.input = input;
-  job.output_dir = dir + "/out";
+  job.output_dir = output_dir;
   job.quiet = true;
   job.write_png = false;
   job.write_table = options.table;
@@ -253,7 +291,7 @@ std::string RunBenchmark(const BenchOptions& options) {
         for (int variant = 0; variant < 3; ++variant) {
           if (variant == 1 && !options.baseline) continue;
           if (variant == 2 && !options.native) continue;
-          const RunFigures f = TimedRun(BenchJob(input, dir, options, threads, variant));
+          const RunFigures f = TimedRun(JobCommand(input, dir + "/out", options, threads, variant));
           if (!options.quiet) {
             std::fprintf(stderr, "surfcap bench: %ld vertices, %d threads, %s fit, round %d: %.2f s\n",
                          static_cast<long>(mesh.VertexCount()), threads ? threads : all, kLabels[variant],
@@ -264,7 +302,7 @@ std::string RunBenchmark(const BenchOptions& options) {
         }
       }
       if (side_by_side) {
-        side_by_side_totals.push_back(SideBySideSeconds(BenchJob(input, dir, options, 1, 0), all));
+        side_by_side_totals.push_back(SideBySideSeconds(input, dir + "/out", options, all));
         if (!options.quiet) {
           std::fprintf(stderr, "surfcap bench: %ld vertices, %d one-thread runs side by side, round %d: %.2f s\n",
                        static_cast<long>(mesh.VertexCount()), all, round + 1, side_by_side_totals.back());
@@ -378,6 +416,16 @@ std::string RunBenchmark(const BenchOptions& options) {
   std::system(("rm -rf '" + dir + "'").c_str());
   if (!options.json_path.empty()) AtomicWriteFile(options.json_path, json);
   return table.str() + (ratios.str().empty() ? "" : "ratios (same machine, same run):\n" + ratios.str());
+}
+
+std::string RunBenchmarkJob(const BenchOptions& options, const std::string& input, const std::string& output_dir,
+                            int fit) {
+  try {
+    if (options.threads.size() != 1 || fit < 0 || fit > 2) throw std::invalid_argument("bench: bad timed-run options");
+    return JobFigures(BenchJob(input, output_dir, options, options.threads[0], fit));
+  } catch (const std::exception& e) {
+    return std::string("error ") + e.what() + "\n";
+  }
 }
 
 }  // namespace surfcap

@@ -21,8 +21,17 @@ struct BenchOptions {
   bool quiet = false;
 };
 
-/// Runs the benchmark and returns the report (a table). Each timed run is a child process (so its
-/// peak memory is its own); the accuracy comparison runs both fitters on the same neighbourhoods.
+/// Runs the benchmark and returns the report (a table). Each timed run is a new surfcap process
+/// (`surfcap bench --run-one ...`, see RunBenchmarkJob), started as a user would start one: its
+/// memory, its peak and its thread pool are its own. The accuracy comparison runs both fitters on
+/// the same neighbourhoods.
 std::string RunBenchmark(const BenchOptions& options);
+
+/// One timed run, in the process that RunBenchmark started for it: the job on `input` (an STL in
+/// mm) with options.threads[0] threads and fit `fit` (0 fixed-QR, 1 baseline, 2 native), its
+/// outputs in `output_dir`. Returns the line of figures RunBenchmark reads, or "error ..." and the
+/// reason.
+std::string RunBenchmarkJob(const BenchOptions& options, const std::string& input, const std::string& output_dir,
+                            int fit);
 
 }  // namespace surfcap

@@ -1,5 +1,6 @@
 #include "pipeline/huge_pages.h"
 
+#include <malloc.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -8,10 +9,17 @@
 #include <string>
 
 namespace surfcap {
+namespace {
+
+bool TuningOff() {
+  const char* wanted = std::getenv("SURFCAP_HUGE_PAGES");
+  return wanted && std::strcmp(wanted, "0") == 0;
+}
+
+}  // namespace
 
 void RestartWithHugePagesIfUseful(char** argv) {
-  const char* wanted = std::getenv("SURFCAP_HUGE_PAGES");
-  if (wanted && std::strcmp(wanted, "0") == 0) return;
+  if (TuningOff()) return;
   const char* tunables = std::getenv("GLIBC_TUNABLES");
   if (tunables && std::strstr(tunables, "glibc.malloc.hugetlb")) return;  // set: by us or by the user
   char mode[128] = {0};
@@ -26,6 +34,15 @@ void RestartWithHugePagesIfUseful(char** argv) {
   std::fflush(nullptr);
   ::execv("/proc/self/exe", argv);
   // Still here: the re-exec failed; run as we are (the tunable in the environment is harmless).
+}
+
+void KeepFreedMemoryForReuse() {
+  if (TuningOff()) return;
+  // mallopt returns 0 for a value glibc refuses; each setting is independent, and without one the
+  // run is only slower, so a refusal is not an error.
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);  // the largest glibc accepts (HEAP_MAX_SIZE / 2)
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  mallopt(M_TOP_PAD, 64 << 20);
 }
 
 }  // namespace surfcap

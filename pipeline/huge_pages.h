@@ -1,4 +1,4 @@
-// Transparent huge pages for surfcap's large arrays. On Linux with THP in "madvise" mode (Debian's
+// Fewer page faults: transparent huge pages for surfcap's large arrays, and freed memory reused. On Linux with THP in "madvise" mode (Debian's
 // default) glibc's malloc backs its memory with 4 KB pages unless the tunable glibc.malloc.hugetlb=1
 // is set when the process starts (glibc >= 2.35). surfcap touches ~1 KB per vertex of fresh memory,
 // and on virtual machines a 4 KB page fault costs ~10 us: at 10^6 vertices loading was 3.5x and the
@@ -12,5 +12,14 @@ namespace surfcap {
 /// (and changes nothing) when the environment variable SURFCAP_HUGE_PAGES is "0", when THP is
 /// "always" or "never", when the tunable is already set, or when the re-exec fails.
 void RestartWithHugePagesIfUseful(char** argv);
+
+/// Makes glibc's malloc keep the memory a run frees and hand it out again, instead of returning it
+/// to the kernel and faulting fresh pages in for the next array: allocations below 32 MB (glibc's
+/// largest threshold) come from the heap, the heap never shrinks during the run, and it grows in
+/// 64 MB steps, which transparent huge pages then cover whole. On this project's VMs a 4 KB page
+/// fault costs ~11 us and a 2 MB one ~125 us; the run at 10^4 vertices touched ~2000 fresh 4 KB
+/// pages after its load (README, Performance). Process-wide: call once at the start of a run.
+/// Does nothing when SURFCAP_HUGE_PAGES is "0".
+void KeepFreedMemoryForReuse();
 
 }  // namespace surfcap

@@ -289,6 +289,7 @@ std::string CommandLine(int argc, char** argv) {
 int main(int argc, char** argv) {
   using namespace surfcap;
   RestartWithHugePagesIfUseful(argv);  // before any allocation that matters (pipeline/huge_pages.h)
+  KeepFreedMemoryForReuse();
   InstallInterruptCleanup();
   CLI::App app{
       "surfcap: at every point of a workpiece surface, how fast can a robot move its tool along the surface\n"
@@ -386,6 +387,12 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   bench->add_option("--json", bench_options.json_path, "Also write the figures as JSON to this file");
   bench->add_flag("-q,--quiet", bench_options.quiet, "No progress on stderr");
+  // One timed run, in a process of its own: how the bench starts each one (not for users, hidden).
+  std::string bench_run_input, bench_run_output;
+  int bench_run_fit = 0;
+  bench->add_option("--run-one", bench_run_input)->group("");
+  bench->add_option("--run-output", bench_run_output)->group("");
+  bench->add_option("--run-fit", bench_run_fit)->group("");
 
   try {
     if (argc > 1 && std::string(argv[1]) == "analyze") {
@@ -412,6 +419,11 @@ int main(int argc, char** argv) {
       bench_options.table = bench_table == "csv";
       bench_options.baseline = !bench_no_baseline;
       bench_options.native = !bench_no_native;
+      if (!bench_run_input.empty()) {
+        const std::string line = RunBenchmarkJob(bench_options, bench_run_input, bench_run_output, bench_run_fit);
+        std::fputs(line.c_str(), stdout);
+        return line.rfind("error", 0) == 0 ? kExitInternal : kExitOk;
+      }
       std::fputs(RunBenchmark(bench_options).c_str(), stdout);
     } else if (analyze->parsed()) {
       ApplySurfaceFlags(analyze_job, analyze_flags, analyze);
