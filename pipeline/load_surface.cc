@@ -98,7 +98,10 @@ SurfaceSamples ParseXyz(const std::string& path, const std::string& data) {
 }
 
 LoadedSurface LoadSurface(const std::string& path, LengthUnit unit) {
-  const std::string data = ReadWholeFile(path);
+  return LoadSurface(path, ReadWholeFile(path), unit);
+}
+
+LoadedSurface LoadSurface(const std::string& path, const std::string& data, LengthUnit unit) {
   LoadedSurface out;
   out.info = ValidateInput(path, data);
   if (out.info.format == InputFormat::kXyz) {

@@ -30,6 +30,8 @@ struct LoadedSurface {
 /// Throws SurfcapError(kExitBadInput) with "<path>: <problem>" for any file it cannot use: missing,
 /// empty, unknown extension, malformed, truncated, no faces/points, NaN or infinite coordinates.
 LoadedSurface LoadSurface(const std::string& path, LengthUnit unit);
+/// The same for a file already read: `data` is its whole content (ReadWholeFile(path)).
+LoadedSurface LoadSurface(const std::string& path, const std::string& data, LengthUnit unit);
 
 // The two library-backed readers (each in its own translation unit; heavy headers).
 SurfaceSamples LoadMeshWithAssimp(const std::string& path, const std::string& data, const InputInfo& info);
