@@ -19,6 +19,7 @@
 #include "pipeline/analysis_job.h"
 #include "pipeline/errors.h"
 #include "pipeline/file_io.h"
+#include "pipeline/huge_pages.h"
 #include "pipeline/load_surface.h"
 #include "pipeline/stl_writer.h"
 #include "pipeline/text_format.h"
@@ -65,10 +66,11 @@ Child StartChild(Work work) {
   return {pid, fd[0]};
 }
 
-// Starts surfcap itself (/proc/self/exe) with `args`, its standard output into the pipe. A timed
+// Starts surfcap itself (RunningProgramPath) with `args`, its standard output into the pipe. A timed
 // run is a new process rather than a fork: a forked child would inherit this process's heap, and
 // its first writes to that memory would be copy-on-write faults that no user's run pays.
 Child StartProcess(const std::vector<std::string>& args) {
+  const std::string program = RunningProgramPath();
   std::vector<char*> argv;
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
@@ -81,8 +83,8 @@ Child StartProcess(const std::vector<std::string>& args) {
     ::close(fd[0]);
     if (::dup2(fd[1], STDOUT_FILENO) < 0) _exit(127);
     ::close(fd[1]);
-    ::execv("/proc/self/exe", argv.data());
-    const char message[] = "error bench: cannot start /proc/self/exe\n";
+    ::execv(program.c_str(), argv.data());
+    const char message[] = "error bench: cannot start surfcap again\n";
     if (::write(STDOUT_FILENO, message, sizeof message - 1) < 0) _exit(127);
     _exit(127);
   }

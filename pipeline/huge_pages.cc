@@ -31,9 +31,17 @@ void RestartWithHugePagesIfUseful(char** argv) {
   const std::string value =
       tunables && *tunables ? std::string(tunables) + ":glibc.malloc.hugetlb=1" : "glibc.malloc.hugetlb=1";
   if (::setenv("GLIBC_TUNABLES", value.c_str(), 1) != 0) return;
+  const std::string program = RunningProgramPath();
   std::fflush(nullptr);
-  ::execv("/proc/self/exe", argv);
+  ::execv(program.c_str(), argv);
   // Still here: the re-exec failed; run as we are (the tunable in the environment is harmless).
+}
+
+std::string RunningProgramPath() {
+  char path[4096];
+  const ssize_t n = ::readlink("/proc/self/exe", path, sizeof path);
+  if (n <= 0 || n >= static_cast<ssize_t>(sizeof path)) return "/proc/self/exe";
+  return std::string(path, static_cast<size_t>(n));
 }
 
 void KeepFreedMemoryForReuse() {

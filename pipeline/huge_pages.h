@@ -5,6 +5,8 @@
 // fit 1.25x slower without huge pages (README, Performance).
 #pragma once
 
+#include <string>
+
 namespace surfcap {
 
 /// If THP is in "madvise" mode and the tunable is not set yet, re-executes the running program
@@ -21,5 +23,10 @@ void RestartWithHugePagesIfUseful(char** argv);
 /// pages after its load (README, Performance). Process-wide: call once at the start of a run.
 /// Does nothing when SURFCAP_HUGE_PAGES is "0".
 void KeepFreedMemoryForReuse();
+
+/// The running program's own file (the target of /proc/self/exe), to start it again under its
+/// own name: a program started as /proc/self/exe is called "exe" by ps and top. "/proc/self/exe"
+/// itself if the link cannot be read.
+std::string RunningProgramPath();
 
 }  // namespace surfcap
