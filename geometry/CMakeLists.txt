@@ -7,6 +7,7 @@ add_library(surfcap_geometry
   point_neighbours.cc
   neighbourhood_check.cc
   jet_fit.cc
+  small_least_squares.cc
   native_jet_fit.cc
   surface_analysis.cc
 )

@@ -5,7 +5,7 @@
 #include <CGAL/Simple_cartesian.h>
 
 #include <Eigen/Eigenvalues>
-#include <Eigen/QR>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -13,6 +13,7 @@
 
 #include "geometry/native_jet_fit.h"
 #include "geometry/neighbourhood_check.h"
+#include "geometry/small_least_squares.h"
 
 namespace surfcap {
 namespace {
@@ -21,18 +22,21 @@ using Kernel = CGAL::Simple_cartesian<double>;
 
 // CGAL's SvdTraits with fixed-maximum-size matrices (no heap allocation) and a column-pivoting
 // Householder QR least-squares solve instead of a Jacobi SVD: same solution (the system is full rank
-// once the PCA checks have passed), several times faster. The condition number is QR's estimate
-// |R00 / Rnn|, 0.2-0.8 of the SVD's (DESIGN.md). Do not solve the normal equations: that squares the
-// condition number and fails on exact grids.
-constexpr int kMaxFitPoints = 128;
-constexpr int kMaxJetCoefficients = 15;  // degree 4
+// once the PCA checks have passed), several times faster. The QR is Eigen's ColPivHouseholderQR
+// algorithm written for these sizes (geometry/small_least_squares.h, half the time of Eigen's). The
+// condition number is QR's estimate |R00 / Rnn|, 0.2-0.8 of the SVD's (DESIGN.md). Do not solve the
+// normal equations: that squares the condition number and fails on exact grids.
+constexpr int kMaxFitPoints = kLeastSquaresMaxRows;
+constexpr int kMaxJetCoefficients = kLeastSquaresMaxColumns;  // degree 4
 struct FixedQrTraits {
   using FT = double;
   struct Matrix {
-    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxFitPoints, kMaxJetCoefficients>
-        m;
-    Matrix(std::size_t rows, std::size_t cols) : m(rows, cols) {}
-    void set(std::size_t i, std::size_t j, double v) { m(i, j) = v; }
+    SmallLeastSquares system;  // solve() overwrites it
+    Matrix(std::size_t rows, std::size_t cols) {
+      system.rows = static_cast<int>(rows);
+      system.columns = static_cast<int>(cols);
+    }
+    void set(std::size_t i, std::size_t j, double v) { system.a[j][i] = v; }
   };
   struct Vector {
     Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxFitPoints, 1> v;
@@ -41,12 +45,11 @@ struct FixedQrTraits {
     double operator()(std::size_t i) const { return v(i); }
     double* vector() { return v.data(); }
   };
-  static double solve(const Matrix& M, Vector& B) {
-    const Eigen::ColPivHouseholderQR<decltype(Matrix::m)> qr(M.m);
-    const auto diagonal = qr.matrixQR().diagonal().cwiseAbs();
-    const double smallest = diagonal.minCoeff();
-    B.v.head(M.m.cols()) = qr.solve(B.v);
-    return smallest > 0 ? diagonal.maxCoeff() / smallest : std::numeric_limits<double>::infinity();
+  static double solve(Matrix& M, Vector& B) {
+    std::copy(B.v.data(), B.v.data() + M.system.rows, M.system.b);
+    const LeastSquaresSolution solution = SolveLeastSquares(M.system);
+    B.v.head(M.system.columns) = solution.x.head(M.system.columns);
+    return solution.condition;
   }
 };
 

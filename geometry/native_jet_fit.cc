@@ -1,11 +1,11 @@
 #include "geometry/native_jet_fit.h"
 
 #include <Eigen/Eigenvalues>
-#include <Eigen/QR>
 #include <cmath>
 #include <limits>
 
 #include "geometry/neighbourhood_check.h"
+#include "geometry/small_least_squares.h"
 
 namespace surfcap {
 
@@ -43,27 +43,26 @@ JetFitResult FitJetNative(const std::vector<Eigen::Vector3d>& points_m, const Ei
     result.status = JetFitStatus::kIllConditioned;
     return result;
   }
-  // Vandermonde matrix of the scaled monomials, without std::pow.
+  // Vandermonde matrix of the scaled monomials, without std::pow, solved by the same column-pivoting
+  // Householder QR as the default fitter's (geometry/small_least_squares.h).
   static constexpr double kInverseFactorial[5] = {1, 1, 0.5, 1.0 / 6, 1.0 / 24};
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kNativeJetMaxPoints, 15> M(
-      n, coefficients);
-  Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kNativeJetMaxPoints, 1> Z(n);
+  static_assert(kNativeJetMaxPoints <= kLeastSquaresMaxRows, "a neighbourhood is one system");
+  SmallLeastSquares system;
+  system.rows = n;
+  system.columns = coefficients;
   for (int r = 0; r < n; ++r) {
     const double x = local(r, 0) / precond, y = local(r, 1) / precond;
     double xp[5] = {1, x, x * x, x * x * x, x * x * x * x}, yp[5] = {1, y, y * y, y * y * y, y * y * y * y};
-    Z(r) = local(r, 2);
+    system.b[r] = local(r, 2);
     for (int k = 0; k <= d; ++k) {
       for (int i = 0; i <= k; ++i) {
-        M(r, k * (k + 1) / 2 + i) = xp[k - i] * yp[i] * kInverseFactorial[i] * kInverseFactorial[k - i];
+        system.a[k * (k + 1) / 2 + i][r] = xp[k - i] * yp[i] * kInverseFactorial[i] * kInverseFactorial[k - i];
       }
     }
   }
-  const Eigen::ColPivHouseholderQR<decltype(M)> qr(M);
-  const auto diagonal = qr.matrixQR().diagonal().cwiseAbs();
-  const double smallest = diagonal.minCoeff();
-  result.condition = smallest > 0 ? diagonal.maxCoeff() / smallest : std::numeric_limits<double>::infinity();
-  Eigen::Matrix<double, 15, 1> A = Eigen::Matrix<double, 15, 1>::Zero();
-  A.head(coefficients) = qr.solve(Z);
+  const LeastSquaresSolution solution = SolveLeastSquares(system);
+  result.condition = solution.condition;
+  Eigen::Matrix<double, 15, 1> A = solution.x;
   double scale = 1;
   for (int k = 0; k <= 2; ++k) {  // only orders 0..2 enter a Monge form of degree 2
     for (int i = 0; i <= k; ++i) A[k * (k + 1) / 2 + i] /= scale;

@@ -17,6 +17,7 @@ add_executable(geometry_tests
   geometry/workpiece_test.cc
   geometry/jet_fit_test.cc
   geometry/native_jet_fit_test.cc
+  geometry/small_least_squares_test.cc
   geometry/mesh_sheets_test.cc
   geometry/weld_vertices_test.cc
   geometry/surface_analysis_test.cc
@@ -47,6 +48,8 @@ if(SURFCAP_BENCHMARKS)
   if(benchmark_FOUND)
     add_executable(kinematics_benchmark benchmarks/kinematics_benchmark.cc)
     target_link_libraries(kinematics_benchmark PRIVATE surfcap_kinematics surfcap_geometry benchmark::benchmark)
+    add_executable(jet_fit_benchmark benchmarks/jet_fit_benchmark.cc)
+    target_link_libraries(jet_fit_benchmark PRIVATE surfcap_geometry benchmark::benchmark)
     add_executable(mesh_setup_benchmark benchmarks/mesh_setup_benchmark.cc)
     target_link_libraries(mesh_setup_benchmark PRIVATE surfcap_geometry benchmark::benchmark)
   endif()
