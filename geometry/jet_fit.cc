@@ -23,7 +23,7 @@ using Kernel = CGAL::Simple_cartesian<double>;
 // CGAL's SvdTraits with fixed-maximum-size matrices (no heap allocation) and a column-pivoting
 // Householder QR least-squares solve instead of a Jacobi SVD: same solution (the system is full rank
 // once the PCA checks have passed), several times faster. The QR is Eigen's ColPivHouseholderQR
-// algorithm written for these sizes (geometry/small_least_squares.h, half the time of Eigen's). The
+// algorithm written for these sizes (geometry/small_least_squares.h: 0.6 of the time of Eigen's). The
 // condition number is QR's estimate |R00 / Rnn|, 0.2-0.8 of the SVD's (DESIGN.md). Do not solve the
 // normal equations: that squares the condition number and fails on exact grids.
 constexpr int kMaxFitPoints = kLeastSquaresMaxRows;

@@ -1,8 +1,8 @@
 // Least squares for the jet fits' small, tall systems (at most 128 equations, 15 unknowns): the
 // column-pivoting Householder QR of Eigen's ColPivHouseholderQR (the same pivots, reflectors,
-// norm downdating and rank rule), written for fixed maximum sizes so that its loops compile to
-// plain vector code with no expression templates or run-time blocking. On the native fitter's
-// systems (32 x 15) it takes about half the time of Eigen's; results agree with Eigen's to
+// norm downdating and rank rule), written for fixed maximum sizes, with plain loops and no
+// expression templates or run-time blocking. On the jet fits' 32 x 15 systems it takes 2.6 us where
+// Eigen's takes 4.2 (tests/benchmarks/jet_fit_benchmark.cc); the results agree with Eigen's to
 // rounding (tests/geometry/small_least_squares_test.cc).
 #pragma once
 
