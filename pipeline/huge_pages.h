@@ -1,8 +1,9 @@
-// Fewer page faults: transparent huge pages for surfcap's large arrays, and freed memory reused. On Linux with THP in "madvise" mode (Debian's
-// default) glibc's malloc backs its memory with 4 KB pages unless the tunable glibc.malloc.hugetlb=1
-// is set when the process starts (glibc >= 2.35). surfcap touches ~1 KB per vertex of fresh memory,
-// and on virtual machines a 4 KB page fault costs ~10 us: at 10^6 vertices loading was 3.5x and the
-// fit 1.25x slower without huge pages (README, Performance).
+// Fewer page faults: transparent huge pages for surfcap's large arrays, and freed memory reused.
+// On Linux with THP in "madvise" mode (Debian's default) glibc's malloc backs its memory with 4 KB
+// pages unless the tunable glibc.malloc.hugetlb=1 is set when the process starts (glibc >= 2.35).
+// surfcap touches ~1 KB per vertex of fresh memory, and on virtual machines a 4 KB page fault costs
+// ~10 us: at 10^6 vertices loading was 3.5x and the fit 1.25x slower without huge pages (README,
+// Performance).
 #pragma once
 
 #include <string>

@@ -29,6 +29,7 @@ add_executable(pipeline_tests
   pipeline/load_surface_test.cc
   pipeline/ply_writer_test.cc
   pipeline/file_io_test.cc
+  pipeline/huge_pages_test.cc
   pipeline/config_test.cc
   pipeline/analysis_job_test.cc
   pipeline/cli_test.cc

@@ -108,6 +108,21 @@ TEST(Cli, BenchReportsEveryConfiguration) {
   EXPECT_EQ(timed, 6);
 }
 
+// A timed run of the bench (a new surfcap process each) that cannot run says why on its one line
+// of output, and exits with the internal-error code; the bench then names the child's reason.
+TEST(Cli, BenchTimedRunReportsItsFailure) {
+  test::TempDir dir;
+  const test::CommandResult r = test::Run(kSurfcap + " bench --run-one " + dir.File("missing.stl") +
+                                          " --run-output " + dir.File("out") + " --run-fit 0 --threads 1 -q");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.out.rfind("error ", 0), 0u) << r.out;
+  EXPECT_NE(r.out.find("missing.stl"), std::string::npos) << r.out;
+  const test::CommandResult bad_fit = test::Run(kSurfcap + " bench --run-one " + dir.File("missing.stl") +
+                                                " --run-output " + dir.File("out") + " --run-fit 7 --threads 1 -q");
+  EXPECT_EQ(bad_fit.exit_code, 1);
+  EXPECT_NE(bad_fit.out.find("bad timed-run options"), std::string::npos) << bad_fit.out;
+}
+
 // The committed reference meshes are exactly what the generator writes.
 TEST(Cli, CommittedWorkpiecesMatchTheGenerator) {
   test::TempDir dir;

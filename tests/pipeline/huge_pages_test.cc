@@ -1,0 +1,53 @@
+#include "pipeline/huge_pages.h"
+
+#include <gtest/gtest.h>
+#include <malloc.h>
+#include <sys/stat.h>
+
+#include <cstdlib>
+#include <cstring>
+
+namespace surfcap {
+namespace {
+
+// After KeepFreedMemoryForReuse an 8 MB block comes from the heap (glibc's default would mmap it
+// and unmap it on free), and once freed it stays there for the next one: no new memory is mapped
+// for the second block and the heap has not shrunk.
+TEST(HugePages, FreedMemoryStaysForReuse) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer replaces glibc's malloc";
+#else
+  ::unsetenv("SURFCAP_HUGE_PAGES");
+  KeepFreedMemoryForReuse();
+  const size_t kBytes = size_t{8} << 20;
+  const struct mallinfo2 before = mallinfo2();
+  char* first = static_cast<char*>(std::malloc(kBytes));
+  ASSERT_NE(first, nullptr);
+  std::memset(first, 1, kBytes);
+  const struct mallinfo2 holding = mallinfo2();
+  EXPECT_EQ(holding.hblkhd, before.hblkhd) << "the block was mmapped, not taken from the heap";
+  std::free(first);
+  const struct mallinfo2 freed = mallinfo2();
+  EXPECT_GE(freed.arena, holding.arena) << "the heap shrank";
+  EXPECT_GE(freed.fordblks, kBytes) << "the freed block was returned to the kernel";
+  char* second = static_cast<char*>(std::malloc(kBytes));
+  ASSERT_NE(second, nullptr);
+  const struct mallinfo2 again = mallinfo2();
+  EXPECT_EQ(again.arena, freed.arena) << "the heap grew for a block it already had free";
+  EXPECT_EQ(again.hblkhd, before.hblkhd);
+  std::free(second);
+#endif
+}
+
+// The path under which surfcap restarts itself: this test program's own file, not /proc/self/exe.
+TEST(HugePages, RunningProgramPathIsTheProgramsFile) {
+  const std::string path = RunningProgramPath();
+  ASSERT_EQ(path.front(), '/');
+  EXPECT_EQ(path.find("/proc/"), std::string::npos) << path;
+  EXPECT_EQ(path.substr(path.rfind('/') + 1), "pipeline_tests");
+  struct stat st {};
+  EXPECT_EQ(::stat(path.c_str(), &st), 0);
+}
+
+}  // namespace
+}  // namespace surfcap
