@@ -1,6 +1,7 @@
 #include "pipeline/huge_pages.h"
 
 #include <malloc.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -18,8 +19,18 @@ bool TuningOff() {
 
 }  // namespace
 
-void RestartWithHugePagesIfUseful(char** argv) {
-  if (TuningOff()) return;
+bool HugePagesWorthRestarting(int argc, char** argv) {
+  if (argc >= 2 && std::strcmp(argv[1], "bench") == 0) return true;
+  constexpr off_t kLargeInput = off_t{8} << 20;
+  for (int i = 1; i < argc; ++i) {
+    struct stat st {};
+    if (::stat(argv[i], &st) == 0 && S_ISREG(st.st_mode) && st.st_size >= kLargeInput) return true;
+  }
+  return false;
+}
+
+void RestartWithHugePagesIfUseful(int argc, char** argv) {
+  if (TuningOff() || !HugePagesWorthRestarting(argc, argv)) return;
   const char* tunables = std::getenv("GLIBC_TUNABLES");
   if (tunables && std::strstr(tunables, "glibc.malloc.hugetlb")) return;  // set: by us or by the user
   char mode[128] = {0};

@@ -10,11 +10,19 @@
 
 namespace surfcap {
 
-/// If THP is in "madvise" mode and the tunable is not set yet, re-executes the running program
-/// (/proc/self/exe, same arguments) with glibc.malloc.hugetlb=1 added to GLIBC_TUNABLES. Returns
-/// (and changes nothing) when the environment variable SURFCAP_HUGE_PAGES is "0", when THP is
-/// "always" or "never", when the tunable is already set, or when the re-exec fails.
-void RestartWithHugePagesIfUseful(char** argv);
+/// If THP is in "madvise" mode, the tunable is not set yet and the run is large enough to gain
+/// from it (HugePagesWorthRestarting), re-executes the running program (RunningProgramPath, same
+/// arguments) with glibc.malloc.hugetlb=1 added to GLIBC_TUNABLES. Returns (and changes nothing)
+/// when the environment variable SURFCAP_HUGE_PAGES is "0", when THP is "always" or "never", when
+/// the tunable is already set, when the run is small, or when the re-exec fails.
+void RestartWithHugePagesIfUseful(int argc, char** argv);
+
+/// Whether a run with these arguments gains from huge pages more than restarting costs. Measured
+/// here (whole process, 2 threads): the restart costs ~53 ms (surfcap's libraries are loaded
+/// again); huge pages save ~37 ms on a 1 MB STL (10^4 vertices) and ~62 ms on a 10 MB one
+/// (10^5), so they pay from about 7 MB. True for `surfcap bench` (it generates 10^6-vertex parts)
+/// and when an argument names a file of at least 8 MB.
+bool HugePagesWorthRestarting(int argc, char** argv);
 
 /// Makes glibc's malloc keep the memory a run frees and hand it out again, instead of returning it
 /// to the kernel and faulting fresh pages in for the next array: allocations below 32 MB (glibc's

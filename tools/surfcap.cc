@@ -288,7 +288,7 @@ std::string CommandLine(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   using namespace surfcap;
-  RestartWithHugePagesIfUseful(argv);  // before any allocation that matters (pipeline/huge_pages.h)
+  RestartWithHugePagesIfUseful(argc, argv);  // before any allocation that matters (pipeline/huge_pages.h)
   KeepFreedMemoryForReuse();
   InstallInterruptCleanup();
   CLI::App app{

@@ -3,9 +3,15 @@
 #include <gtest/gtest.h>
 #include <malloc.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "test_files.h"
 
 namespace surfcap {
 namespace {
@@ -37,6 +43,31 @@ TEST(HugePages, FreedMemoryStaysForReuse) {
   EXPECT_EQ(again.hblkhd, before.hblkhd);
   std::free(second);
 #endif
+}
+
+bool Worth(std::vector<std::string> args) {
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  return HugePagesWorthRestarting(static_cast<int>(args.size()), argv.data());
+}
+
+// The restart (~50 ms) is for runs on files of 8 MB or more, and for the bench; not for a small
+// part, a folder, a missing file or --version.
+TEST(HugePages, RestartOnlyForLargeRuns) {
+  test::TempDir dir;
+  const std::string small = dir.File("small.stl"), large = dir.File("large.stl");
+  std::ofstream(small) << "solid x\nendsolid x\n";
+  std::ofstream(large).close();
+  ASSERT_EQ(::truncate(large.c_str(), off_t{8} << 20), 0);  // 8 MB, sparse
+  EXPECT_TRUE(Worth({"surfcap", "analyze", large, "-o", dir.path()}));
+  EXPECT_TRUE(Worth({"surfcap", "curvature", "-q", large}));
+  EXPECT_TRUE(Worth({"surfcap", "bench", "--sizes", "10000"}));
+  EXPECT_FALSE(Worth({"surfcap", "analyze", small, "-o", dir.path()}));
+  EXPECT_FALSE(Worth({"surfcap", "analyze", dir.File("missing.stl")}));
+  EXPECT_FALSE(Worth({"surfcap", "--version"}));
+  ASSERT_EQ(::truncate(large.c_str(), (off_t{8} << 20) - 1), 0);
+  EXPECT_FALSE(Worth({"surfcap", "analyze", large}));
 }
 
 // The path under which surfcap restarts itself: this test program's own file, not /proc/self/exe.
