@@ -41,11 +41,10 @@ struct Child {
   int fd = -1;  // what the child prints
 };
 
-// Runs `work` in a forked child (for the untimed accuracy comparison). Every run that uses TBB
-// happens in a child: a process that forks after TBB has started its workers leaves the child
-// without them (it would silently run on one thread).
-template <typename Work>
-Child StartChild(Work work) {
+// Forks a child that runs `in_child(fd)`, fd being the write end of the pipe it prints on;
+// `in_child` ends the child (_exit or exec) and never returns.
+template <typename InChild>
+Child ForkWithPipe(InChild in_child) {
   int fd[2];
   if (::pipe(fd) != 0) throw SurfcapError(kExitInternal, "bench: pipe failed");
   std::fflush(nullptr);
@@ -53,17 +52,27 @@ Child StartChild(Work work) {
   if (pid < 0) throw SurfcapError(kExitInternal, "bench: fork failed");
   if (pid == 0) {
     ::close(fd[0]);
+    in_child(fd[1]);
+    _exit(127);
+  }
+  ::close(fd[1]);
+  return {pid, fd[0]};
+}
+
+// Runs `work` in a forked child (for the untimed accuracy comparison). Every run that uses TBB
+// happens in a child: a process that forks after TBB has started its workers leaves the child
+// without them (it would silently run on one thread).
+template <typename Work>
+Child StartChild(Work work) {
+  return ForkWithPipe([&work](int out) {
     std::string line;
     try {
       line = work();
     } catch (const std::exception& e) {
       line = std::string("error ") + e.what() + "\n";
     }
-    if (::write(fd[1], line.data(), line.size()) < 0) _exit(3);
-    _exit(0);
-  }
-  ::close(fd[1]);
-  return {pid, fd[0]};
+    _exit(::write(out, line.data(), line.size()) < 0 ? 3 : 0);
+  });
 }
 
 // Starts surfcap itself (RunningProgramPath) with `args`, its standard output into the pipe. A timed
@@ -74,22 +83,14 @@ Child StartProcess(const std::vector<std::string>& args) {
   std::vector<char*> argv;
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
-  int fd[2];
-  if (::pipe(fd) != 0) throw SurfcapError(kExitInternal, "bench: pipe failed");
-  std::fflush(nullptr);
-  const pid_t pid = ::fork();
-  if (pid < 0) throw SurfcapError(kExitInternal, "bench: fork failed");
-  if (pid == 0) {
-    ::close(fd[0]);
-    if (::dup2(fd[1], STDOUT_FILENO) < 0) _exit(127);
-    ::close(fd[1]);
+  return ForkWithPipe([&](int out) {
+    if (::dup2(out, STDOUT_FILENO) < 0) _exit(127);
+    ::close(out);
     ::execv(program.c_str(), argv.data());
     const char message[] = "error bench: cannot start surfcap again\n";
     if (::write(STDOUT_FILENO, message, sizeof message - 1) < 0) _exit(127);
     _exit(127);
-  }
-  ::close(fd[1]);
-  return {pid, fd[0]};
+  });
 }
 
 std::string FinishChild(const Child& child, long& peak_kb) {
