@@ -104,10 +104,14 @@ LoadedSurface LoadSurface(const std::string& path, LengthUnit unit) {
 LoadedSurface LoadSurface(const std::string& path, const std::string& data, LengthUnit unit) {
   LoadedSurface out;
   out.info = ValidateInput(path, data);
+  bool welded = false;
   if (out.info.format == InputFormat::kXyz) {
     out.samples = ParseXyz(path, data);
   } else if (out.info.format == InputFormat::kStlBinary) {
-    out.samples = ReadBinaryStl(path, data);  // fully validated already; no library involved
+    WeldResult weld;
+    out.samples = ReadBinaryStl(path, data, &weld);  // fully validated already; welded as it is read
+    out.dropped_faces = weld.dropped_faces;
+    welded = true;
   } else if (out.info.has_faces) {
     out.samples =
         ParseIsolated(path, data.size(), "assimp", [&] { return LoadMeshWithAssimp(path, data, out.info); });
@@ -127,7 +131,7 @@ LoadedSurface LoadSurface(const std::string& path, const std::string& data, Leng
   }
   if (out.samples.IsMesh()) {
     // Exact weld: STL is a triangle soup, and assimp's meshes of one file share no vertices.
-    out.dropped_faces = WeldIdenticalVertices(out.samples).dropped_faces;
+    if (!welded) out.dropped_faces = WeldIdenticalVertices(out.samples).dropped_faces;
     out.samples.normals.clear();  // mesh normals come from the faces
     if (out.samples.faces.empty()) throw InputError(path, "no usable triangles (all degenerate)");
   }

@@ -7,13 +7,16 @@
 #include <string>
 
 #include "geometry/surface_samples.h"
+#include "geometry/weld_vertices.h"
 
 namespace surfcap {
 
-/// The triangle soup of a validated binary STL `data`: three vertices per triangle, in file order,
-/// in the file's unit; the facet normals are ignored (the mesh's orientation comes from the corner
-/// order). Weld it with WeldIdenticalVertices (geometry/weld_vertices.h). Throws InputError naming
-/// `path` if `data` is not a complete binary STL.
-SurfaceSamples ReadBinaryStl(const std::string& path, const std::string& data);
+/// The mesh of a validated binary STL `data`, in the file's unit, welded as it is read: the result
+/// is WeldIdenticalVertices (geometry/weld_vertices.h) of the file's triangle soup (same vertices in
+/// the same order, same faces, degenerate ones dropped), without the soup ever being held (at 10^6
+/// vertices it would be 144 MB). The facet normals are ignored (the mesh's orientation comes from
+/// the corner order). `weld`, if given, receives the weld's counts. Throws InputError naming `path`
+/// if `data` is not a complete binary STL.
+SurfaceSamples ReadBinaryStl(const std::string& path, const std::string& data, WeldResult* weld = nullptr);
 
 }  // namespace surfcap

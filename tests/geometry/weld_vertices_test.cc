@@ -66,5 +66,22 @@ TEST(WeldVertices, FacesThatCollapseAreDroppedAndNormalsFollowTheirVertices) {
   EXPECT_EQ(s.normals[1].z(), 2);  // the first occurrence's
 }
 
+// Started with a table for one vertex, the welder grows through many rehashes and still gives every
+// repeated point its first index, vertices in order of first appearance.
+TEST(VertexWelder, GrowsPastItsEstimateAndKeepsEveryIndex) {
+  VertexWelder welder(1);
+  auto point = [](int i) { return Eigen::Vector3d(0.001 * (i % 97), 0.001 * (i / 97), 1.5); };
+  constexpr int kDistinct = 5000;
+  for (int i = 0; i < kDistinct; ++i) {
+    ASSERT_EQ(welder.Add(point(i)), i);
+    if (i % 3 == 0) {
+      ASSERT_EQ(welder.Add(point(i / 2)), i / 2);  // an earlier point again
+    }
+  }
+  for (int i = kDistinct - 1; i >= 0; i -= 7) ASSERT_EQ(welder.Add(point(i)), i);
+  ASSERT_EQ(welder.positions().size(), static_cast<size_t>(kDistinct));
+  for (int i = 0; i < kDistinct; ++i) ASSERT_EQ(welder.positions()[i], point(i));
+}
+
 }  // namespace
 }  // namespace surfcap

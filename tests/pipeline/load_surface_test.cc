@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <map>
 #include <sstream>
@@ -274,6 +275,39 @@ TEST(LoadSurface, OwnBinaryStlReaderAgreesWithAssimp) {
   for (int v = 0; v < own.VertexCount(); ++v) a.insert(corner(own, v));
   for (int v = 0; v < theirs.VertexCount(); ++v) b.insert(corner(theirs, v));
   EXPECT_TRUE(a == b);
+}
+
+// The reader welds as it reads: its mesh is exactly WeldIdenticalVertices of the file's soup (same
+// vertices in the same order, same faces, the same degenerate face dropped), -0 and +0 one vertex.
+TEST(LoadSurface, OwnBinaryStlReaderWeldsLikeWeldIdenticalVertices) {
+  SurfaceSamples mesh = Patch();
+  const int v = mesh.faces[100][0];
+  mesh.positions_m[v].x() = 0.0;
+  mesh.positions_m.push_back({-0.0, mesh.positions_m[v].y(), mesh.positions_m[v].z()});  // v again
+  mesh.faces.push_back({mesh.VertexCount() - 1, mesh.faces[0][1], mesh.faces[0][2]});
+  mesh.faces.push_back({0, 1, 1});  // degenerate: repeats a corner
+  const std::string data = EncodeBinaryStl(mesh, 1.0, "");
+  // The soup, read the plain way: three corners per triangle.
+  SurfaceSamples soup;
+  std::uint32_t triangles = 0;
+  std::memcpy(&triangles, data.data() + 80, 4);
+  ASSERT_EQ(triangles, mesh.faces.size());
+  for (std::uint32_t t = 0; t < triangles; ++t) {
+    float xyz[9];
+    std::memcpy(xyz, data.data() + 84 + 50 * size_t(t) + 12, sizeof xyz);
+    for (int c = 0; c < 3; ++c) soup.positions_m.emplace_back(xyz[3 * c], xyz[3 * c + 1], xyz[3 * c + 2]);
+    soup.faces.push_back({3 * int(t), 3 * int(t) + 1, 3 * int(t) + 2});
+  }
+  const WeldResult expected = WeldIdenticalVertices(soup);
+  WeldResult got;
+  const SurfaceSamples own = ReadBinaryStl("p.stl", data, &got);
+  EXPECT_EQ(got.dropped_faces, 1);
+  EXPECT_EQ(got.dropped_faces, expected.dropped_faces);
+  EXPECT_EQ(got.merged_vertices, expected.merged_vertices);
+  EXPECT_EQ(own.positions_m, soup.positions_m);
+  EXPECT_EQ(own.faces, soup.faces);
+  EXPECT_EQ(own.VertexCount(), 41 * 41);  // the appended (-0, y, z) is vertex v again
+  EXPECT_EQ(own.faces.size(), mesh.faces.size() - 1);
 }
 
 TEST(LoadSurface, OwnBinaryStlReaderRefusesIncompleteData) {
