@@ -1,4 +1,4 @@
-// The only translation unit that includes PCL.
+// The PCL reader module (reader_modules.h): the only translation unit that includes PCL.
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/conversions.h>
 #include <pcl/io/pcd_io.h>
@@ -6,11 +6,12 @@
 #include <pcl/point_types.h>
 
 #include "pipeline/errors.h"
-#include "pipeline/load_surface.h"
+#include "pipeline/reader_modules.h"
 
 namespace surfcap {
+namespace {
 
-SurfaceSamples LoadCloudWithPcl(const std::string& path, const InputInfo& info) {
+SurfaceSamples ReadWithPcl(const std::string& path, const InputInfo& info) {
   pcl::PCLPointCloud2 blob;
   Eigen::Vector4f origin;
   Eigen::Quaternionf orientation;
@@ -46,4 +47,12 @@ SurfaceSamples LoadCloudWithPcl(const std::string& path, const InputInfo& info) 
   return s;
 }
 
+}  // namespace
 }  // namespace surfcap
+
+// The module's entry point (reader_modules.h).
+extern "C" int surfcap_read_surface(const std::string& path, const std::string& /*data: PCL reads the file itself*/,
+                                    const surfcap::InputInfo& info, surfcap::SurfaceSamples& out,
+                                    std::string& error) {
+  return surfcap::CallReader([&] { return surfcap::ReadWithPcl(path, info); }, out, error);
+}

@@ -1,15 +1,16 @@
-// The only translation unit that includes assimp.
+// The assimp reader module (reader_modules.h): the only translation unit that includes assimp.
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
 #include <assimp/Importer.hpp>
 
 #include "pipeline/errors.h"
-#include "pipeline/load_surface.h"
+#include "pipeline/reader_modules.h"
 
 namespace surfcap {
+namespace {
 
-SurfaceSamples LoadMeshWithAssimp(const std::string& path, const std::string& data, const InputInfo& info) {
+SurfaceSamples ReadWithAssimp(const std::string& path, const std::string& data, const InputInfo& info) {
   Assimp::Importer importer;
   // STL is a triangle soup: JoinIdenticalVertices welds it only together with DropNormals (DESIGN.md).
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
@@ -56,4 +57,12 @@ SurfaceSamples LoadMeshWithAssimp(const std::string& path, const std::string& da
   return s;
 }
 
+}  // namespace
 }  // namespace surfcap
+
+// The module's entry point (reader_modules.h).
+extern "C" int surfcap_read_surface(const std::string& path, const std::string& data,
+                                    const surfcap::InputInfo& info, surfcap::SurfaceSamples& out,
+                                    std::string& error) {
+  return surfcap::CallReader([&] { return surfcap::ReadWithAssimp(path, data, info); }, out, error);
+}

@@ -34,6 +34,7 @@ add_executable(pipeline_tests
   pipeline/analysis_job_test.cc
   pipeline/cli_test.cc
   pipeline/isolated_parse_test.cc
+  pipeline/reader_modules_test.cc
   pipeline/hard_inputs_test.cc
   pipeline/fuzz_regression_test.cc
 )

@@ -30,8 +30,16 @@ TEST(FuzzRegression, EveryFoundCrashIsACleanError) {
       EXPECT_EQ(what.rfind(path + ": ", 0), 0u) << what;
       EXPECT_EQ(what.find('\n'), std::string::npos) << what;
       // What each file did to the library it was meant for (its name says).
-      if (name.rfind("assimp-segv", 0) == 0 || name.rfind("pcl-segv", 0) == 0) {
+      if (name.rfind("pcl-segv", 0) == 0) {
         EXPECT_NE(what.find("crashed on it (signal 11"), std::string::npos) << what;
+      }
+      // assimp reads out of bounds on these: whether that faults depends on the memory layout of the
+      // parser's process (assimp-segv-1 crashed it in this test's process, and gives faces that point
+      // past the vertices in surfcap's), so either outcome is the clean refusal.
+      if (name.rfind("assimp-segv", 0) == 0) {
+        EXPECT_TRUE(what.find("crashed on it (signal 11") != std::string::npos ||
+                    what.find("a face refers to a vertex that does not exist") != std::string::npos)
+            << what;
       }
       if (name.rfind("assimp-abort", 0) == 0) {
         EXPECT_NE(what.find("crashed on it (signal 6"), std::string::npos) << what;
