@@ -1,7 +1,6 @@
 #include "pipeline/huge_pages.h"
 
 #include <malloc.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -20,13 +19,13 @@ bool TuningOff() {
 }  // namespace
 
 bool HugePagesWorthRestarting(int argc, char** argv) {
-  if (argc >= 2 && std::strcmp(argv[1], "bench") == 0) return true;
-  constexpr off_t kLargeInput = off_t{8} << 20;
+  if (argc < 2) return false;
   for (int i = 1; i < argc; ++i) {
-    struct stat st {};
-    if (::stat(argv[i], &st) == 0 && S_ISREG(st.st_mode) && st.st_size >= kLargeInput) return true;
+    for (const char* quick : {"-h", "--help", "--version"}) {
+      if (std::strcmp(argv[i], quick) == 0) return false;
+    }
   }
-  return false;
+  return true;
 }
 
 void RestartWithHugePagesIfUseful(int argc, char** argv) {

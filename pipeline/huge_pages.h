@@ -10,18 +10,19 @@
 
 namespace surfcap {
 
-/// If THP is in "madvise" mode, the tunable is not set yet and the run is large enough to gain
-/// from it (HugePagesWorthRestarting), re-executes the running program (RunningProgramPath, same
+/// If THP is in "madvise" mode, the tunable is not set yet and the run does work
+/// (HugePagesWorthRestarting), re-executes the running program (RunningProgramPath, same
 /// arguments) with glibc.malloc.hugetlb=1 added to GLIBC_TUNABLES. Returns (and changes nothing)
 /// when the environment variable SURFCAP_HUGE_PAGES is "0", when THP is "always" or "never", when
-/// the tunable is already set, when the run is small, or when the re-exec fails.
+/// the tunable is already set, for --help and --version, or when the re-exec fails.
 void RestartWithHugePagesIfUseful(int argc, char** argv);
 
-/// Whether a run with these arguments gains from huge pages more than restarting costs. Measured
-/// here (whole process, 2 threads): the restart costs ~53 ms (surfcap's libraries are loaded
-/// again); huge pages save ~37 ms on a 1 MB STL (10^4 vertices) and ~62 ms on a 10 MB one
-/// (10^5), so they pay from about 7 MB. True for `surfcap bench` (it generates 10^6-vertex parts)
-/// and when an argument names a file of at least 8 MB.
+/// Whether a run with these arguments gains from huge pages more than restarting costs: every run
+/// that does work. Measured here (whole process, 2 threads, `surfcap analyze` with its defaults):
+/// the restart costs ~6 ms (surfcap starts in ~6 ms since assimp and PCL are reader modules,
+/// reader_modules.h), and huge pages save ~90 ms on a 16 KB STL (~100 vertices: the glyphs and
+/// images are the same size for every part), ~110 ms at 10^3 vertices and ~225 ms at 10^4. False
+/// only for -h, --help and --version, and for no arguments at all.
 bool HugePagesWorthRestarting(int argc, char** argv);
 
 /// Makes glibc's malloc keep the memory a run frees and hand it out again, instead of returning it

@@ -54,20 +54,18 @@ bool Worth(std::vector<std::string> args) {
 
 // The restart (~50 ms) is for runs on files of 8 MB or more, and for the bench; not for a small
 // part, a folder, a missing file or --version.
-TEST(HugePages, RestartOnlyForLargeRuns) {
+TEST(HugePages, RestartForEveryRunThatDoesWork) {
   test::TempDir dir;
-  const std::string small = dir.File("small.stl"), large = dir.File("large.stl");
+  const std::string small = dir.File("small.stl");
   std::ofstream(small) << "solid x\nendsolid x\n";
-  std::ofstream(large).close();
-  ASSERT_EQ(::truncate(large.c_str(), off_t{8} << 20), 0);  // 8 MB, sparse
-  EXPECT_TRUE(Worth({"surfcap", "analyze", large, "-o", dir.path()}));
-  EXPECT_TRUE(Worth({"surfcap", "curvature", "-q", large}));
+  EXPECT_TRUE(Worth({"surfcap", "analyze", small, "-o", dir.path()}));
+  EXPECT_TRUE(Worth({"surfcap", "curvature", "-q", small}));
   EXPECT_TRUE(Worth({"surfcap", "bench", "--sizes", "10000"}));
-  EXPECT_FALSE(Worth({"surfcap", "analyze", small, "-o", dir.path()}));
-  EXPECT_FALSE(Worth({"surfcap", "analyze", dir.File("missing.stl")}));
+  EXPECT_TRUE(Worth({"surfcap", "workpiece", "wp2", "-o", dir.File("w.stl")}));
+  EXPECT_FALSE(Worth({"surfcap"}));
   EXPECT_FALSE(Worth({"surfcap", "--version"}));
-  ASSERT_EQ(::truncate(large.c_str(), (off_t{8} << 20) - 1), 0);
-  EXPECT_FALSE(Worth({"surfcap", "analyze", large}));
+  EXPECT_FALSE(Worth({"surfcap", "analyze", "--help"}));
+  EXPECT_FALSE(Worth({"surfcap", "bench", "-h"}));
 }
 
 // The path under which surfcap restarts itself: this test program's own file, not /proc/self/exe.
