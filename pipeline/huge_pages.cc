@@ -3,6 +3,7 @@
 #include <malloc.h>
 #include <unistd.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -14,6 +15,37 @@ namespace {
 bool TuningOff() {
   const char* wanted = std::getenv("SURFCAP_HUGE_PAGES");
   return wanted && std::strcmp(wanted, "0") == 0;
+}
+
+// Fills the rest of the heap's first 2 MB block with a plug that is never touched, so that what
+// malloc hands out next starts on a 2 MB boundary. The heap starts at a random 4 KB boundary: its
+// first block is partial and can only be backed by 4 KB pages, and at 10^4 vertices 1-2.5 MB of
+// the run's arrays were carved from it (~5 ms of faults; README, Performance). Costs at most 2 MB
+// of address space, no memory. Needs the mmap threshold above 2 MB (set just before).
+void StartHeapOnHugePageBoundary() {
+  static bool done = false;  // once: a second plug would waste up to 2 MB of a block in use
+  if (done) return;
+  done = true;
+  constexpr std::uintptr_t kBlock = std::uintptr_t{2} << 20;
+  // A block this size comes from the top of the heap (below the mmap threshold, larger than any
+  // chunk freed so far): where it starts is where the heap's untouched space starts.
+  void* probe = std::malloc(kBlock);
+  const std::uintptr_t at = reinterpret_cast<std::uintptr_t>(probe);
+  if (!probe || at >= reinterpret_cast<std::uintptr_t>(::sbrk(0))) {  // mmapped, not from the heap
+    std::free(probe);
+    return;
+  }
+  const std::uintptr_t boundary = (at + kBlock - 1) & ~(kBlock - 1);
+  if (boundary - at <= 64) {
+    std::free(probe);
+    return;
+  }
+  // Shrunk in place (glibc splits the chunk and returns its tail to the free top), the probe becomes
+  // the plug: kept for the whole run (reachable, so no leak checker reports it), never touched, and
+  // 32 bytes short of the boundary, so that the next chunk's header lands just before it.
+  static void* plug = nullptr;
+  plug = std::realloc(probe, boundary - at - 32);
+  if (!plug) std::free(probe);
 }
 
 }  // namespace
@@ -61,6 +93,7 @@ void KeepFreedMemoryForReuse() {
   mallopt(M_MMAP_THRESHOLD, 32 << 20);  // the largest glibc accepts (HEAP_MAX_SIZE / 2)
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
   mallopt(M_TOP_PAD, 64 << 20);
+  StartHeapOnHugePageBoundary();
 }
 
 }  // namespace surfcap

@@ -30,7 +30,9 @@ bool HugePagesWorthRestarting(int argc, char** argv);
 /// largest threshold) come from the heap, the heap never shrinks during the run, and it grows in
 /// 64 MB steps, which transparent huge pages then cover whole. On this project's VMs a 4 KB page
 /// fault costs ~11 us and a 2 MB one ~125 us; the run at 10^4 vertices touched ~2000 fresh 4 KB
-/// pages after its load (README, Performance). Process-wide: call once at the start of a run.
+/// pages after its load (README, Performance). It also starts what malloc hands out next on a 2 MB
+/// boundary (the heap's first, partial 2 MB block can only have 4 KB pages; a never-touched plug
+/// fills the rest of it). Process-wide: call once at the start of a run.
 /// Does nothing when SURFCAP_HUGE_PAGES is "0".
 void KeepFreedMemoryForReuse();
 

@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -54,6 +55,30 @@ bool Worth(std::vector<std::string> args) {
 
 // The restart (~50 ms) is for runs on files of 8 MB or more, and for the bench; not for a small
 // part, a folder, a missing file or --version.
+// After KeepFreedMemoryForReuse nothing new comes from the heap's first, partial 2 MB block.
+TEST(HugePages, NothingNewFromTheHeapsPartialFirstBlock) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer replaces glibc's malloc";
+#else
+  std::uintptr_t heap_start = 0;
+  std::ifstream maps("/proc/self/maps");
+  std::string line;
+  while (std::getline(maps, line)) {
+    if (line.find("[heap]") != std::string::npos) heap_start = std::stoull(line.substr(0, line.find('-')), nullptr, 16);
+  }
+  ASSERT_NE(heap_start, 0u);
+  const std::uintptr_t first_boundary = (heap_start + (2 << 20) - 1) & ~std::uintptr_t((2 << 20) - 1);
+  ::unsetenv("SURFCAP_HUGE_PAGES");
+  KeepFreedMemoryForReuse();
+  std::vector<void*> blocks;
+  for (int i = 0; i < 8; ++i) {
+    blocks.push_back(std::malloc(size_t{256} << 10));  // larger than anything the tests freed so far
+    EXPECT_GE(reinterpret_cast<std::uintptr_t>(blocks.back()), first_boundary) << i;
+  }
+  for (void* b : blocks) std::free(b);
+#endif
+}
+
 TEST(HugePages, RestartForEveryRunThatDoesWork) {
   test::TempDir dir;
   const std::string small = dir.File("small.stl");
