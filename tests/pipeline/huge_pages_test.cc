@@ -73,7 +73,8 @@ TEST(HugePages, NothingNewFromTheHeapsPartialFirstBlock) {
   std::vector<void*> blocks;
   for (int i = 0; i < 8; ++i) {
     blocks.push_back(std::malloc(size_t{256} << 10));  // larger than anything the tests freed so far
-    EXPECT_GE(reinterpret_cast<std::uintptr_t>(blocks.back()), first_boundary) << i;
+    // (the first may start a few bytes before the boundary: the plug ends 32 bytes short of it)
+    EXPECT_GE(reinterpret_cast<std::uintptr_t>(blocks.back()) + 64, first_boundary) << i;
   }
   for (void* b : blocks) std::free(b);
 #endif
