@@ -129,7 +129,7 @@ LoadedSurface LoadSurface(const std::string& path, const std::string& data, Leng
     throw InputError(path, std::to_string(bad) + " points have NaN or infinite coordinates (first: point " +
                                std::to_string(first_bad) + ")");
   }
-  if (out.samples.IsMesh()) {
+  if (out.samples.IsMesh() || welded) {  // a welded STL whose every triangle was degenerate has no faces
     // Exact weld: STL is a triangle soup, and assimp's meshes of one file share no vertices.
     if (!welded) out.dropped_faces = WeldIdenticalVertices(out.samples).dropped_faces;
     out.samples.normals.clear();  // mesh normals come from the faces

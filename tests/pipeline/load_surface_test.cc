@@ -310,6 +310,26 @@ TEST(LoadSurface, OwnBinaryStlReaderWeldsLikeWeldIdenticalVertices) {
   EXPECT_EQ(own.faces.size(), mesh.faces.size() - 1);
 }
 
+// A mesh whose every triangle repeats a corner is refused, in binary STL (welded as it is read)
+// as in ASCII STL (welded after assimp), never analysed as the point cloud of its corners.
+TEST(LoadSurface, StlOfOnlyDegenerateTrianglesIsRefused) {
+  SurfaceSamples mesh = Patch();
+  for (auto& f : mesh.faces) f[2] = f[1];
+  test::TempDir dir;
+  test::WriteFile(dir.File("b.stl"), EncodeBinaryStl(mesh, 1e-3, ""));
+  test::WriteFile(dir.File("a.stl"), AsciiStl(mesh));
+  for (const char* name : {"b.stl", "a.stl"}) {
+    try {
+      LoadSurface(dir.File(name), LengthUnit::kMillimetre);
+      ADD_FAILURE() << name << " was accepted";
+    } catch (const SurfcapError& e) {
+      EXPECT_EQ(e.code(), kExitBadInput);
+      EXPECT_NE(std::string(e.what()).find("no usable triangles (all degenerate)"), std::string::npos)
+          << e.what();
+    }
+  }
+}
+
 TEST(LoadSurface, OwnBinaryStlReaderRefusesIncompleteData) {
   std::string data(84, '\0');
   data[80] = 2;  // two triangles declared, none present
