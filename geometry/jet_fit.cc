@@ -27,7 +27,6 @@ using Kernel = CGAL::Simple_cartesian<double>;
 // condition number is QR's estimate |R00 / Rnn|, 0.2-0.8 of the SVD's (DESIGN.md). Do not solve the
 // normal equations: that squares the condition number and fails on exact grids.
 constexpr int kMaxFitPoints = kLeastSquaresMaxRows;
-constexpr int kMaxJetCoefficients = kLeastSquaresMaxColumns;  // degree 4
 struct FixedQrTraits {
   using FT = double;
   struct Matrix {
