@@ -74,6 +74,25 @@ TEST(OutputSet, FailuresLeaveNothing) {
   EXPECT_EQ(test::CountEntries(dir.path()), 0);
 }
 
+// A second run's outputs replace the first's (the old file is unlinked, then the new one renamed
+// into place), and an old file that is not among the outputs is left alone.
+TEST(OutputSet, ReplacesThePreviousRunsFiles) {
+  test::TempDir dir;
+  test::WriteFile(dir.File("a.ply"), "old a, longer than the new one");
+  test::WriteFile(dir.File("other"), "not ours");
+  {
+    OutputSet files(dir.path(), "");
+    files.Add(dir.File("a.ply"), std::string("new a"));
+    files.Add(dir.File("b.ply"), std::string("new b"));
+    EXPECT_EQ(test::ReadFile(dir.File("a.ply")), "old a, longer than the new one");  // until the commit
+    files.Commit();
+  }
+  EXPECT_EQ(test::ReadFile(dir.File("a.ply")), "new a");
+  EXPECT_EQ(test::ReadFile(dir.File("b.ply")), "new b");
+  EXPECT_EQ(test::ReadFile(dir.File("other")), "not ours");
+  EXPECT_EQ(test::CountEntries(dir.path()), 3);
+}
+
 TEST(OutputSet, RefusesToOverwriteTheInput) {
   test::TempDir dir;
   test::WriteFile(dir.File("part.stl"), "solid");
