@@ -104,17 +104,17 @@ LoadedSurface LoadSurface(const std::string& path, LengthUnit unit) {
 LoadedSurface LoadSurface(const std::string& path, const std::string& data, LengthUnit unit) {
   LoadedSurface out;
   out.info = ValidateInput(path, data);
-  bool welded = false;
   if (out.info.format == InputFormat::kXyz) {
     out.samples = ParseXyz(path, data);
   } else if (out.info.format == InputFormat::kStlBinary) {
     WeldResult weld;
     out.samples = ReadBinaryStl(path, data, &weld);  // fully validated already; welded as it is read
     out.dropped_faces = weld.dropped_faces;
-    welded = true;
   } else if (out.info.has_faces) {
     out.samples =
         ParseIsolated(path, data.size(), "assimp", [&] { return LoadMeshWithAssimp(path, data, out.info); });
+    // Exact weld: STL is a triangle soup, and assimp's meshes of one file share no vertices.
+    out.dropped_faces = WeldIdenticalVertices(out.samples).dropped_faces;
   } else {
     out.samples = ParseIsolated(path, data.size(), "PCL", [&] { return LoadCloudWithPcl(path, out.info); });
   }
@@ -129,9 +129,7 @@ LoadedSurface LoadSurface(const std::string& path, const std::string& data, Leng
     throw InputError(path, std::to_string(bad) + " points have NaN or infinite coordinates (first: point " +
                                std::to_string(first_bad) + ")");
   }
-  if (out.samples.IsMesh() || welded) {  // a welded STL whose every triangle was degenerate has no faces
-    // Exact weld: STL is a triangle soup, and assimp's meshes of one file share no vertices.
-    if (!welded) out.dropped_faces = WeldIdenticalVertices(out.samples).dropped_faces;
+  if (out.info.has_faces) {  // a mesh, even if the weld left none of its faces
     out.samples.normals.clear();  // mesh normals come from the faces
     if (out.samples.faces.empty()) throw InputError(path, "no usable triangles (all degenerate)");
   }
