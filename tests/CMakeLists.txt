@@ -37,6 +37,7 @@ add_executable(pipeline_tests
   pipeline/reader_modules_test.cc
   pipeline/hard_inputs_test.cc
   pipeline/fuzz_regression_test.cc
+  pipeline/golden_outputs_test.cc
 )
 target_link_libraries(pipeline_tests PRIVATE surfcap_pipeline GTest::gtest_main)
 target_compile_definitions(pipeline_tests PRIVATE SURFCAP_BINARY="$<TARGET_FILE:surfcap>"
