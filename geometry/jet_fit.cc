@@ -134,6 +134,25 @@ void Extract(const Fitter& fitter, typename Fitter::Monge_form form, const Eigen
 
 }  // namespace
 
+const char* JetFitterName(JetFitter fitter) {
+  switch (fitter) {
+    case JetFitter::kFixedQr:
+      return "cgal";
+    case JetFitter::kCgalDefault:
+      return "cgal-default";
+    case JetFitter::kNative:
+      return "native";
+  }
+  return "?";
+}
+
+JetFitter ParseJetFitter(const std::string& name) {
+  for (JetFitter f : {JetFitter::kFixedQr, JetFitter::kCgalDefault, JetFitter::kNative}) {
+    if (name == JetFitterName(f)) return f;
+  }
+  throw std::invalid_argument("expected cgal, cgal-default or native, got '" + name + "'");
+}
+
 int JetCoefficientCount(int jet_degree) { return (jet_degree + 1) * (jet_degree + 2) / 2; }
 
 void JetFitOptions::Check() const {

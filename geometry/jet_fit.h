@@ -6,6 +6,8 @@
 // k1 >= k2; the sign of n is arbitrary and is made to agree with a given outward normal.
 #pragma once
 
+#include <string>
+
 #include <Eigen/Core>
 #include <vector>
 
@@ -25,6 +27,11 @@ enum class JetFitter {
   kCgalDefault,  ///< CGAL's default Eigen_svd traits (Jacobi SVD, dynamic matrices): the baseline.
   kNative,       ///< surfcap's fixed-size re-implementation of the same fit (geometry/native_jet_fit.h).
 };
+
+/// "cgal" (kFixedQr), "cgal-default", "native": the names of --fitter and of the configuration.
+const char* JetFitterName(JetFitter fitter);
+/// Throws std::invalid_argument saying what is expected.
+JetFitter ParseJetFitter(const std::string& name);
 
 struct JetFitOptions {
   JetFitter fitter = JetFitter::kFixedQr;

@@ -61,6 +61,32 @@ void SurfaceAnalysisOptions::Check() const {
   if (threads < 0) fail("threads must be >= 0");
 }
 
+const char* SelectionName(Selection selection) { return selection == Selection::kAll ? "all" : "cone"; }
+
+Selection ParseSelection(const std::string& name) {
+  if (name == "cone") return Selection::kApproachCone;
+  if (name == "all") return Selection::kAll;
+  throw std::invalid_argument("expected cone or all, got '" + name + "'");
+}
+
+const char* SurfacePresetName(SurfacePreset preset) { return preset == SurfacePreset::kScan ? "scan" : "cad"; }
+
+SurfacePreset ParseSurfacePreset(const std::string& name) {
+  if (name == "cad") return SurfacePreset::kCad;
+  if (name == "scan") return SurfacePreset::kScan;
+  throw std::invalid_argument("expected cad or scan, got '" + name + "'");
+}
+
+SurfaceAnalysisOptions WithPreset(SurfacePreset preset, SurfaceAnalysisOptions base) {
+  if (preset == SurfacePreset::kScan) return ScanPreset(base);
+  base.jet_degree = 4;
+  base.neighbours = 32;
+  base.radius_m = 0;
+  base.radius_in_spacings = 0;
+  base.max_radius_points = 256;
+  return base;
+}
+
 SurfaceAnalysisOptions ScanPreset(SurfaceAnalysisOptions base) {
   base.jet_degree = 2;
   base.neighbours = std::max(6, std::min(base.neighbours, 32));
@@ -89,7 +115,7 @@ SurfaceFrame FullFrame(const SurfacePoint& point) {
 }
 
 SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnalysisOptions& options,
-                               const ProgressFn& progress) {
+                               const ProgressFn& progress, SurfaceTimings* timings) {
   options.Check();
   const int nv = samples.VertexCount();
   const bool has_file_normals =
@@ -251,7 +277,7 @@ SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnaly
     point.status = SurfaceStatus::kOk;
   };
 
-  out.setup_s = Since(t_setup);
+  const double setup_s = Since(t_setup);
   constexpr int kGrain = 256;
   tbb::parallel_for(tbb::blocked_range<int>(0, nv, kGrain), [&](const tbb::blocked_range<int>& r) {
     Scratch& s = scratch.local();
@@ -264,9 +290,13 @@ SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnaly
   });
   spacing_task.wait();
   for (const SurfacePoint& p : out.points) ++out.status_counts[static_cast<int>(p.status)];
-  for (const Scratch& s : scratch) {
-    out.neighbourhood_cpu_s += s.neighbourhood_s;
-    out.fit_cpu_s += s.fit_s;
+  if (timings) {
+    *timings = SurfaceTimings{};
+    timings->setup_s = setup_s;
+    for (const Scratch& s : scratch) {
+      timings->neighbourhood_cpu_s += s.neighbourhood_s;
+      timings->fit_cpu_s += s.fit_s;
+    }
   }
   return out;
 }

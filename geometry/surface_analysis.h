@@ -27,6 +27,10 @@ constexpr int kSurfaceStatusCount = 5;
 const char* SurfaceStatusName(SurfaceStatus s);
 
 enum class Selection { kApproachCone, kAll };
+/// "cone", "all".
+const char* SelectionName(Selection selection);
+/// Throws std::invalid_argument saying what is expected.
+Selection ParseSelection(const std::string& name);
 
 struct SurfaceAnalysisOptions {
   int jet_degree = 4;             ///< Jet degree d (2..4): 4 on CAD meshes, 2 on noisy scans.
@@ -54,6 +58,16 @@ struct SurfaceAnalysisOptions {
 /// every fit of up to 128 nearest neighbours is more than 10 % wrong): jet degree 2 on every point
 /// within 20 median spacings, subsampled evenly to 128.
 SurfaceAnalysisOptions ScanPreset(SurfaceAnalysisOptions base = {});
+
+/// The neighbourhood presets: kCad (jet degree 4 on mesh rings of >= 32 points, for exact CAD
+/// tessellations, the default) and kScan (ScanPreset).
+enum class SurfacePreset { kCad, kScan };
+/// "cad", "scan".
+const char* SurfacePresetName(SurfacePreset preset);
+/// Throws std::invalid_argument saying what is expected.
+SurfacePreset ParseSurfacePreset(const std::string& name);
+/// `base` with the preset's neighbourhood settings.
+SurfaceAnalysisOptions WithPreset(SurfacePreset preset, SurfaceAnalysisOptions base);
 
 /// What the fit determines at a point (128 bytes). The full record of eqs. 8-46 (derivatives, S_v, S_w,
 /// S_C) is rebuilt from it by FullFrame: SurfaceFrameFromMonge is cheap and deterministic, and storing
@@ -86,16 +100,21 @@ struct SurfaceAnalysis {
   double radius_m = 0;          ///< The neighbourhood radius used (0: k nearest / mesh rings).
   int sheet_count = 0, sharp_edge_count = 0, non_manifold_edge_count = 0;  ///< Meshes only.
   int inconsistent_edge_count = 0;  ///< Meshes: edges between faces of opposite orientation.
+};
+
+/// Where AnalyzeSurface spent its time (for the bench and the summary).
+struct SurfaceTimings {
   double setup_s = 0;  ///< Wall time building the neighbourhood structures before the fits start (mesh
                        ///< sheets, and the kd-tree unless it is built beside the fits).
-  double neighbourhood_cpu_s = 0;   ///< CPU time spent gathering neighbourhoods, summed over threads.
-  double fit_cpu_s = 0;             ///< CPU time spent in the jet fits and the surface records.
+  double neighbourhood_cpu_s = 0;  ///< CPU time spent gathering neighbourhoods, summed over threads.
+  double fit_cpu_s = 0;            ///< CPU time spent in the jet fits and the surface records.
 };
 
 /// Called with (points done, points total) from worker threads, serialised; may be empty.
 using ProgressFn = std::function<void(long done, long total)>;
 
+/// Phase A at every sample; `timings`, when given, receives where the time went.
 SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnalysisOptions& options,
-                               const ProgressFn& progress = {});
+                               const ProgressFn& progress = {}, SurfaceTimings* timings = nullptr);
 
 }  // namespace surfcap

@@ -1,4 +1,4 @@
-# kinematics: UR-type arms, analytic IK and the surface-constrained Jacobian. Depends on Eigen only.
+# kinematics: UR-type arms, analytic IK and the surface-constrained Jacobian. Depends on Eigen (and TBB for the branch count).
 add_library(surfcap_kinematics
   robot_model.cc
   forward_kinematics.cc
@@ -8,6 +8,9 @@ add_library(surfcap_kinematics
   smallest_singular_value.cc
   capability.cc
   surface_point_kinematics.cc
+  ellipse_verification.cc
+  branch_choice.cc
+  part_placement.cc
 )
 target_include_directories(surfcap_kinematics PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(surfcap_kinematics PUBLIC Eigen3::Eigen)
+target_link_libraries(surfcap_kinematics PUBLIC Eigen3::Eigen TBB::tbb)

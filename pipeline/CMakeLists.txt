@@ -1,37 +1,55 @@
 # pipeline: the only part of surfcap that reads and writes files (and the only user of assimp and PCL).
+#   io/       validation, readers, the isolated parser and the reader modules, writers of each format
+#   outputs/  what a run writes: maps, glyphs, pictures, the table, the summary (uses io/)
+#   job/      options, configuration and the job's stages (uses io/ and outputs/)
+#   bench/    the benchmark harness behind `surfcap bench` (its own library, not in the job's)
+find_package(nlohmann_json 3 REQUIRED)
+
 add_library(surfcap_pipeline
-  file_io.cc
-  huge_pages.cc
-  input_validation.cc
-  load_surface.cc
-  stl_reader.cc
-  isolated_parse.cc
-  reader_modules.cc
-  colormap.cc
-  ply_writer.cc
-  stl_writer.cc
-  glyphs.cc
-  analysis_job.cc
-  robot_report.cc
-  json.cc
-  png_writer.cc
-  top_view.cc
-  benchmark.cc
-  config.cc
+  io/file_io.cc
+  io/fork_with_pipe.cc
+  io/input_validation.cc
+  io/isolated_parse.cc
+  io/json.cc
+  io/load_surface.cc
+  io/parallel_writer.cc
+  io/ply_writer.cc
+  io/png_writer.cc
+  io/reader_modules.cc
+  io/stl_reader.cc
+  io/stl_writer.cc
+  outputs/colormap.cc
+  outputs/glyphs.cc
+  outputs/map_statistics.cc
+  outputs/point_table.cc
+  outputs/robot_maps.cc
+  outputs/robot_report.cc
+  outputs/scalar_map.cc
+  outputs/summary.cc
+  outputs/surface_maps.cc
+  outputs/top_view.cc
+  job/analysis_job.cc
+  job/config.cc
+  job/job_options.cc
+  job/job_stages.cc
 )
 target_include_directories(surfcap_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(surfcap_pipeline PRIVATE SURFCAP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(surfcap_pipeline PUBLIC surfcap_geometry surfcap_kinematics TBB::tbb
-  PRIVATE ZLIB::ZLIB ${CMAKE_DL_LIBS})
+  PRIVATE ZLIB::ZLIB nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+
+# The benchmark harness: `surfcap bench` and its timed runs (each a new surfcap process).
+add_library(surfcap_bench bench/benchmark.cc)
+target_link_libraries(surfcap_bench PUBLIC surfcap_pipeline)
 
 # The assimp and PCL readers are modules that surfcap opens only when a file needs them
-# (reader_modules.h), built next to the surfcap program; the build tree's copy is the fallback
+# (io/reader_modules.h), built next to the surfcap program; the build tree's copy is the fallback
 # for programs elsewhere (the tests).
 set(SURFCAP_MODULE_DIR ${PROJECT_BINARY_DIR}/tools)
 target_compile_definitions(surfcap_pipeline PRIVATE SURFCAP_MODULE_DIR="${SURFCAP_MODULE_DIR}")
-add_library(surfcap_assimp_reader MODULE load_mesh_assimp.cc)
+add_library(surfcap_assimp_reader MODULE io/load_mesh_assimp.cc)
 target_link_libraries(surfcap_assimp_reader PRIVATE assimp::assimp Eigen3::Eigen)
-add_library(surfcap_pcl_reader MODULE load_cloud_pcl.cc)
+add_library(surfcap_pcl_reader MODULE io/load_cloud_pcl.cc)
 target_link_libraries(surfcap_pcl_reader PRIVATE ${PCL_LIBRARIES} Eigen3::Eigen)
 target_include_directories(surfcap_pcl_reader SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 foreach(module surfcap_assimp_reader surfcap_pcl_reader)

@@ -8,6 +8,9 @@ add_executable(kinematics_tests
   kinematics/capability_test.cc
   kinematics/smallest_singular_value_test.cc
   kinematics/first_principles_test.cc
+  kinematics/ellipse_verification_test.cc
+  kinematics/branch_choice_test.cc
+  kinematics/part_placement_test.cc
 )
 target_link_libraries(kinematics_tests PRIVATE surfcap_kinematics surfcap_geometry GTest::gtest_main)
 gtest_discover_tests(kinematics_tests DISCOVERY_TIMEOUT 60)
@@ -29,8 +32,8 @@ add_executable(pipeline_tests
   pipeline/load_surface_test.cc
   pipeline/ply_writer_test.cc
   pipeline/file_io_test.cc
-  pipeline/huge_pages_test.cc
   pipeline/config_test.cc
+  pipeline/json_test.cc
   pipeline/analysis_job_test.cc
   pipeline/cli_test.cc
   pipeline/isolated_parse_test.cc

@@ -1,4 +1,21 @@
-# tools: the surfcap program (subcommand dispatch only) and the scripts.
-add_executable(surfcap surfcap.cc)
+# tools: the surfcap program (subcommand dispatch in surfcap.cc, one file per subcommand in
+# commands/) and the scripts.
+add_executable(surfcap
+  surfcap.cc
+  commands/flags.cc
+  commands/curvature.cc
+  commands/analyze.cc
+  commands/workpiece.cc
+  commands/robot.cc
+  commands/bench.cc
+)
 target_compile_definitions(surfcap PRIVATE SURFCAP_VERSION_STRING="${PROJECT_VERSION}")
-target_link_libraries(surfcap PRIVATE surfcap_pipeline CLI11::CLI11)
+target_link_libraries(surfcap PRIVATE surfcap_pipeline surfcap_bench CLI11::CLI11)
+
+# The allocator: jemalloc with transparent huge pages on everything it maps (allocator_config.cc).
+# Not under the sanitizers, which bring their own allocator.
+if(NOT SURFCAP_SANITIZE AND NOT SURFCAP_FUZZ)
+  find_library(JEMALLOC_LIBRARY NAMES jemalloc REQUIRED)
+  target_sources(surfcap PRIVATE allocator_config.cc)
+  target_link_libraries(surfcap PRIVATE ${JEMALLOC_LIBRARY})
+endif()

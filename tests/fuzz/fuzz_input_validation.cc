@@ -2,8 +2,8 @@
 #include <cstdint>
 #include <string>
 
-#include "pipeline/errors.h"
-#include "pipeline/input_validation.h"
+#include "pipeline/io/errors.h"
+#include "pipeline/io/input_validation.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
   static const char* kNames[] = {"f.stl", "f.ply", "f.obj", "f.off", "f.pcd", "f.xyz"};

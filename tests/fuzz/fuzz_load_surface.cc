@@ -6,8 +6,8 @@
 #include <cstdio>
 #include <string>
 
-#include "pipeline/errors.h"
-#include "pipeline/load_surface.h"
+#include "pipeline/io/errors.h"
+#include "pipeline/io/load_surface.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
   static const char* kExtensions[] = {".stl", ".ply", ".obj", ".off", ".pcd", ".xyz"};

@@ -2,8 +2,8 @@
 #include <cstdint>
 #include <string>
 
-#include "pipeline/errors.h"
-#include "pipeline/load_surface.h"
+#include "pipeline/io/errors.h"
+#include "pipeline/io/load_surface.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
   try {

@@ -1,15 +1,15 @@
-#include "pipeline/analysis_job.h"
+#include "pipeline/job/analysis_job.h"
 
 #include <gtest/gtest.h>
 
-#include "pipeline/config.h"
-#include "pipeline/file_io.h"
+#include "pipeline/job/config.h"
+#include "pipeline/io/file_io.h"
 #include "test_files.h"
 
 namespace surfcap {
 namespace {
 
-// The most_reached branch counted on a stride sample picks the branch the full count picks, and every
+// The most_reached branch counted on a random sample picks the branch the full count picks, and every
 // per-point result is the same (the sample only decides the branch).
 TEST(AnalysisJob, BranchSampleChoosesTheBranchOfTheFullCount) {
   for (const char* part : {"wp1", "wp2"}) {

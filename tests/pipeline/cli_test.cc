@@ -11,7 +11,7 @@
 #include "geometry/workpiece.h"
 #include "kinematics/constrained_jacobian.h"
 #include "kinematics/forward_kinematics.h"
-#include "pipeline/json.h"
+#include "pipeline/io/json.h"
 #include "test_files.h"
 
 namespace surfcap {
@@ -158,7 +158,7 @@ TEST(Cli, BadInputsAndOptions) {
        "cannot open"},
       {"curvature " + kSource + "/meshes/wp1.stl --jet-degree 7 -o " + out, 4,
        "jet_degree must be 2, 3 or 4"},
-      {"curvature " + kSource + "/meshes/wp1.stl --unit furlong -o " + out, 2, "unknown unit 'furlong'"},
+      {"curvature " + kSource + "/meshes/wp1.stl --unit furlong -o " + out, 2, "--unit: expected mm, m or in, got 'furlong'"},
       {"curvature " + kSource + "/meshes/wp1.stl --bogus -o " + out, 2, "bogus"},
       {"analyze " + kSource + "/meshes/wp1.stl --branch sideways -o " + out, 2, "--branch"},
       {"curvature " + dir.File("top.stl") + " --approach 0,0,-1 --cone 10 -o " + out, 3,
@@ -310,10 +310,9 @@ TEST_P(AnalyzeWorkpiece, EndToEndAgainstGroundTruth) {
     EXPECT_LT(std::hypot(t.Num(argmin, "part_x_m"), t.Num(argmin, "part_y_m") - 0.05), 0.02);
     EXPECT_LT(t.Num(argmax, "part_y_m"), -0.1);
   }
-  const std::string summary = test::ReadFile(dir.File("t1/" + wp + "_summary.json"));
-  const size_t at = summary.find("\"verification_worst_relative_misfit\": ");
-  ASSERT_NE(at, std::string::npos);
-  EXPECT_LT(std::stod(summary.substr(at + 39)), 1e-12) << "eq. 68 vectors must end on the ellipses";
+  const JsonValue summary = ParseJson(test::ReadFile(dir.File("t1/" + wp + "_summary.json")));
+  EXPECT_LT(Member(summary, "verification_worst_relative_misfit").number, 1e-12)
+      << "eq. 68 vectors must end on the ellipses";
   std::printf(
       "%s: %d ok points; relative J_C# difference to the exact surface: median %.3g, p95 %.3g, max %.3g\n",
       wp.c_str(), ok, median, p95, worst_jc);
@@ -328,8 +327,9 @@ TEST(Cli, PlacementOutOfReachAndRotation) {
   const auto far = test::Run(kSurfcap + " analyze " + dir.File("wp1.stl") + " --bottom-centre 0,-3000,0 -o " +
                              dir.File("far") + " -q");
   ASSERT_EQ(far.exit_code, 0) << far.err;
-  const std::string summary = test::ReadFile(dir.File("far/wp1_summary.json"));
-  EXPECT_NE(summary.find("\"ok\": 0, \"unreachable\": 676"), std::string::npos) << summary;
+  const JsonValue counts = Member(ParseJson(test::ReadFile(dir.File("far/wp1_summary.json"))), "status_counts");
+  EXPECT_EQ(Member(counts, "ok").number, 0);
+  EXPECT_EQ(Member(counts, "unreachable").number, 676);
   const auto base = test::Run(kSurfcap + " analyze " + dir.File("wp1.stl") + " -o " + dir.File("a") + " -q");
   const auto rotated = test::Run(kSurfcap + " analyze " + dir.File("wp1.stl") + " --rotation-rpy 0,0,30 -o " +
                                  dir.File("b") + " -q");

@@ -1,8 +1,8 @@
-#include "pipeline/config.h"
+#include "pipeline/job/config.h"
 
 #include <gtest/gtest.h>
 
-#include "pipeline/errors.h"
+#include "pipeline/io/errors.h"
 
 namespace surfcap {
 namespace {
@@ -37,10 +37,12 @@ TEST(Config, AppliesEveryKeyKind) {
   EXPECT_EQ(job.robot.robot.name, "ur10");
   EXPECT_NEAR(job.robot.robot.flange_from_tcp.translation().z(), 0.1, 1e-15);
   EXPECT_NEAR(job.robot.robot.max_speed_rad_s[3], M_PI / 2, 1e-15);
-  EXPECT_NEAR(job.robot.bottom_centre_in_base_m.y(), -0.6, 1e-15);
-  EXPECT_NEAR(job.robot.base_from_part_rotation(1, 0), 1, 1e-15);
-  EXPECT_EQ(job.robot.branch_policy, RobotJobOptions::BranchPolicy::kNamed);
-  EXPECT_EQ(BranchName(job.robot.named_branch), "left-down-flip");
+  const auto* placement = std::get_if<BottomCentrePlacement>(&job.robot.placement);
+  ASSERT_NE(placement, nullptr);
+  EXPECT_NEAR(placement->bottom_centre_in_base_m.y(), -0.6, 1e-15);
+  EXPECT_NEAR(placement->base_from_part_rotation(1, 0), 1, 1e-15);
+  EXPECT_EQ(job.robot.branch.policy, BranchPolicy::kNamed);
+  EXPECT_EQ(BranchName(job.robot.branch.named), "left-down-flip");
   EXPECT_FALSE(job.write_table);
   EXPECT_NEAR(job.glyphs.spacing_m, 0.01, 1e-15);
 }
@@ -53,7 +55,7 @@ TEST(Config, ErrorsNameTheKeyAndLine) {
             std::string::npos);
   EXPECT_NE(ErrorOf("{\"robot\": {\"model\": \"ur99\"}}").find("'robot.model' is not a built-in model"),
             std::string::npos);
-  EXPECT_NE(ErrorOf("{\"kinematics\": {\"branch\": \"up\"}}").find("'kinematics.branch' must be"),
+  EXPECT_NE(ErrorOf("{\"kinematics\": {\"branch\": \"up\"}}").find("'kinematics.branch' is not valid (expected most_reached"),
             std::string::npos);
   EXPECT_NE(ErrorOf("{\"unit\": 5}").find("'unit' must be a string"), std::string::npos);
   EXPECT_NE(ErrorOf("{\"surface\": {\"approach\": [0, 0]}}").find("must be an array of 3 numbers"),
@@ -81,7 +83,10 @@ TEST(Config, PrintedConfigRoundTrips) {
   JobOptions again = DefaultAnalyzeJob();
   ApplyConfig("printed.json", printed, again);
   EXPECT_EQ(ConfigJson(again), printed);
-  EXPECT_LT((again.robot.base_from_part.matrix() - job.robot.base_from_part.matrix()).norm(), 1e-12);
+  const auto base_from_part = [](const JobOptions& j) {
+    return std::get<OriginPlacement>(j.robot.placement).base_from_part.matrix();
+  };
+  EXPECT_LT((base_from_part(again) - base_from_part(job)).norm(), 1e-12);
   EXPECT_EQ(again.robot.robot.name, "ur3e");
   EXPECT_EQ(again.robot.robot.d_m, job.robot.robot.d_m);
 }

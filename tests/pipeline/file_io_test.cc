@@ -1,11 +1,11 @@
-#include "pipeline/file_io.h"
+#include "pipeline/io/file_io.h"
 
 #include <gtest/gtest.h>
 
 #include <stdexcept>
 #include <thread>
 
-#include "pipeline/errors.h"
+#include "pipeline/io/errors.h"
 #include "test_files.h"
 
 namespace surfcap {
@@ -105,6 +105,15 @@ TEST(OutputSet, RefusesToOverwriteTheInput) {
     EXPECT_NE(std::string(e.what()).find("would overwrite the input"), std::string::npos);
   }
   EXPECT_EQ(test::ReadFile(dir.File("part.stl")), "solid");
+}
+
+// Where the reader modules are looked for first: this test program's own file, not /proc/self/exe.
+TEST(FileIo, RunningProgramPathIsTheProgramsFile) {
+  const std::string path = RunningProgramPath();
+  ASSERT_EQ(path.front(), '/');
+  EXPECT_EQ(path.find("/proc/"), std::string::npos) << path;
+  EXPECT_EQ(path.substr(path.rfind('/') + 1), "pipeline_tests");
+  EXPECT_TRUE(test::Exists(path));
 }
 
 }  // namespace

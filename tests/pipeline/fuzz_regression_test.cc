@@ -3,8 +3,8 @@
 #include <dirent.h>
 #include <gtest/gtest.h>
 
-#include "pipeline/errors.h"
-#include "pipeline/load_surface.h"
+#include "pipeline/io/errors.h"
+#include "pipeline/io/load_surface.h"
 #include "test_files.h"
 
 namespace surfcap {

@@ -15,8 +15,8 @@
 #include <sstream>
 
 #include "geometry/workpiece.h"
-#include "pipeline/json.h"
-#include "pipeline/text_format.h"
+#include "pipeline/io/json.h"
+#include "pipeline/io/text_format.h"
 #include "test_files.h"
 
 namespace surfcap {

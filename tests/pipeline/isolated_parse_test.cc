@@ -1,11 +1,11 @@
-#include "pipeline/isolated_parse.h"
+#include "pipeline/io/isolated_parse.h"
 
 #include <gtest/gtest.h>
 
 #include <csignal>
 #include <vector>
 
-#include "pipeline/errors.h"
+#include "pipeline/io/errors.h"
 
 namespace surfcap {
 namespace {

@@ -1,4 +1,4 @@
-#include "pipeline/load_surface.h"
+#include "pipeline/io/load_surface.h"
 
 #include <gtest/gtest.h>
 
@@ -10,12 +10,12 @@
 
 #include "../geometry/test_surfaces.h"
 #include "geometry/surface_analysis.h"
-#include "pipeline/errors.h"
-#include "pipeline/ply_writer.h"
-#include "pipeline/stl_reader.h"
-#include "pipeline/stl_writer.h"
+#include "pipeline/io/errors.h"
+#include "pipeline/io/ply_writer.h"
+#include "pipeline/io/stl_reader.h"
+#include "pipeline/io/stl_writer.h"
 #include "geometry/weld_vertices.h"
-#include "pipeline/file_io.h"
+#include "pipeline/io/file_io.h"
 #include <set>
 #include "test_files.h"
 
@@ -84,7 +84,7 @@ PlyMesh AsPly(const SurfaceSamples& m, bool faces) {
   for (const auto& p : m.positions_m) {
     ply.positions.push_back((p * 1e3).cast<float>());
     ply.normals.emplace_back(0, 0, 1);
-    ply.colours.push_back(kNeutralGrey);
+    ply.colours.push_back({128, 128, 128, 255});
     ply.quality.push_back(0);
   }
   if (faces) ply.faces = m.faces;

@@ -1,12 +1,12 @@
-#include "pipeline/reader_modules.h"
+#include "pipeline/io/reader_modules.h"
 
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <sstream>
 
-#include "pipeline/errors.h"
-#include "pipeline/load_surface.h"
+#include "pipeline/io/errors.h"
+#include "pipeline/io/load_surface.h"
 #include "test_files.h"
 
 namespace surfcap {

@@ -1,0 +1,163 @@
+#include "pipeline/io/load_surface.h"
+
+#include <stdexcept>
+
+#include <charconv>
+#include <cmath>
+
+#include "geometry/weld_vertices.h"
+#include "pipeline/io/errors.h"
+#include "pipeline/io/file_io.h"
+#include "pipeline/io/isolated_parse.h"
+#include "pipeline/io/stl_reader.h"
+
+namespace surfcap {
+
+LengthUnit ParseLengthUnit(const std::string& s) {
+  if (s == "mm") return LengthUnit::kMillimetre;
+  if (s == "m") return LengthUnit::kMetre;
+  if (s == "in") return LengthUnit::kInch;
+  throw std::invalid_argument("expected mm, m or in, got '" + s + "'");
+}
+
+const char* LengthUnitName(LengthUnit u) {
+  switch (u) {
+    case LengthUnit::kMillimetre:
+      return "mm";
+    case LengthUnit::kMetre:
+      return "m";
+    case LengthUnit::kInch:
+      return "in";
+  }
+  return "?";
+}
+
+double MetresPerUnit(LengthUnit u) {
+  switch (u) {
+    case LengthUnit::kMillimetre:
+      return 1e-3;
+    case LengthUnit::kMetre:
+      return 1.0;
+    case LengthUnit::kInch:
+      return 0.0254;
+  }
+  return 1.0;
+}
+
+SurfaceSamples ParseXyz(const std::string& path, const std::string& data) {
+  SurfaceSamples s;
+  size_t pos = 0;
+  int line_no = 0;
+  bool normals_known = false, with_normals = false;
+  while (pos < data.size()) {
+    size_t end = data.find('\n', pos);
+    if (end == std::string::npos) end = data.size();
+    ++line_no;
+    std::string_view line(data.data() + pos, end - pos);
+    pos = end + 1;
+    const size_t hash = line.find('#');
+    if (hash != std::string_view::npos) line = line.substr(0, hash);
+    double v[7];
+    int n = 0;
+    size_t i = 0;
+    bool bad = false;
+    while (i < line.size()) {
+      const char c = line[i];
+      if (c == ' ' || c == '\t' || c == ',' || c == '\r') {
+        ++i;
+        continue;
+      }
+      if (n == 7) {
+        bad = true;
+        break;
+      }
+      const char* first = line.data() + i;
+      const auto [ptr, ec] = std::from_chars(first, line.data() + line.size(), v[n]);
+      if (ec != std::errc()) {
+        // from_chars rejects "nan"/"inf" spellings with a sign or case it does not know; treat as bad.
+        bad = true;
+        break;
+      }
+      ++n;
+      i += static_cast<size_t>(ptr - first);
+    }
+    if (n == 0 && !bad) continue;
+    if (bad || (n != 3 && n != 6)) {
+      throw InputError(path,
+                       "line " + std::to_string(line_no) + ": expected 3 or 6 numbers (x y z [nx ny nz])");
+    }
+    if (!normals_known) {
+      normals_known = true;
+      with_normals = n == 6;
+    } else if (with_normals != (n == 6)) {
+      throw InputError(path, "line " + std::to_string(line_no) + ": mixes points with and without normals");
+    }
+    s.positions_m.emplace_back(v[0], v[1], v[2]);
+    if (with_normals) s.normals.emplace_back(v[3], v[4], v[5]);
+  }
+  if (s.positions_m.empty()) throw InputError(path, "no points");
+  return s;
+}
+
+LoadedSurface LoadSurface(const std::string& path, LengthUnit unit) {
+  return LoadSurface(path, ReadWholeFile(path), unit);
+}
+
+LoadedSurface LoadSurface(const std::string& path, const std::string& data, LengthUnit unit) {
+  LoadedSurface out;
+  out.info = ValidateInput(path, data);
+  if (out.info.format == InputFormat::kXyz) {
+    out.samples = ParseXyz(path, data);
+  } else if (out.info.format == InputFormat::kStlBinary) {
+    WeldResult weld;
+    out.samples = ReadBinaryStl(path, data, &weld);  // fully validated already; welded as it is read
+    out.dropped_faces = weld.dropped_faces;
+  } else if (out.info.has_faces) {
+    out.samples =
+        ParseIsolated(path, data.size(), "assimp", [&] { return LoadMeshWithAssimp(path, data, out.info); });
+    // Exact weld: STL is a triangle soup, and assimp's meshes of one file share no vertices.
+    out.dropped_faces = WeldIdenticalVertices(out.samples).dropped_faces;
+  } else {
+    out.samples = ParseIsolated(path, data.size(), "PCL", [&] { return LoadCloudWithPcl(path, out.info); });
+  }
+  if (out.samples.positions_m.empty()) throw InputError(path, "no points");
+  int bad = 0, first_bad = -1;
+  for (size_t i = 0; i < out.samples.positions_m.size(); ++i) {
+    if (!out.samples.positions_m[i].allFinite()) {
+      if (bad++ == 0) first_bad = static_cast<int>(i);
+    }
+  }
+  if (bad > 0) {
+    throw InputError(path, std::to_string(bad) + " points have NaN or infinite coordinates (first: point " +
+                               std::to_string(first_bad) + ")");
+  }
+  if (out.info.has_faces) {  // a mesh, even if the weld left none of its faces
+    out.samples.normals.clear();  // mesh normals come from the faces
+    if (out.samples.faces.empty()) throw InputError(path, "no usable triangles (all degenerate)");
+  }
+  const double scale = MetresPerUnit(unit);
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
+  for (Eigen::Vector3d& p : out.samples.positions_m) {
+    p *= scale;
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  for (Eigen::Vector3d& n : out.samples.normals) {
+    if (n.allFinite() && n.norm() > 0) n.normalize();
+  }
+  const double size_m = (hi - lo).norm();
+  if (size_m < 5e-3) {
+    out.warnings.push_back("the part is only " + std::to_string(size_m / scale) + " " + LengthUnitName(unit) +
+                           " across: is the file in metres? (--unit m)");
+  } else if (size_m > 20) {
+    out.warnings.push_back("the part is " + std::to_string(size_m) +
+                           " m across: is the file in mm? (--unit mm)");
+  }
+  if (out.dropped_faces > 0) {
+    out.warnings.push_back(std::to_string(out.dropped_faces) +
+                           " degenerate faces (repeated corners) were dropped");
+  }
+  return out;
+}
+
+}  // namespace surfcap

@@ -1,0 +1,67 @@
+#include "pipeline/io/reader_modules.h"
+
+#include <dlfcn.h>
+
+#include <filesystem>
+#include <map>
+#include <mutex>
+#include <stdexcept>
+
+#include "pipeline/io/errors.h"
+#include "pipeline/io/file_io.h"
+#include "pipeline/io/load_surface.h"
+
+namespace surfcap {
+std::string FindReaderModule(const std::string& file_name) {
+  namespace fs = std::filesystem;
+  for (const fs::path& dir : {fs::path(RunningProgramPath()).parent_path(), fs::path(SURFCAP_MODULE_DIR)}) {
+    const fs::path path = dir / file_name;
+    std::error_code error;
+    if (fs::is_regular_file(path, error)) return path.string();
+  }
+  return "";
+}
+
+SurfaceSamples ReadWithModule(const std::string& file_name, const std::string& path, const std::string& data,
+                              const InputInfo& info) {
+  static std::mutex mutex;
+  static std::map<std::string, ReaderEntryPoint> opened;
+  ReaderEntryPoint read = nullptr;
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    auto it = opened.find(file_name);
+    if (it == opened.end()) {
+      const std::string module = FindReaderModule(file_name);
+      if (module.empty()) {
+        throw SurfcapError(kExitInternal, path + ": cannot read it: surfcap's reader module " + file_name +
+                                              " is missing (looked next to the program and in " +
+                                              SURFCAP_MODULE_DIR + "); rebuild surfcap");
+      }
+      void* handle = ::dlopen(module.c_str(), RTLD_NOW | RTLD_LOCAL);  // never closed: the process ends first
+      void* entry = handle ? ::dlsym(handle, kReaderEntryPoint) : nullptr;
+      if (!entry) {
+        const char* why = ::dlerror();
+        throw SurfcapError(kExitInternal, path + ": cannot read it: cannot open surfcap's reader module " +
+                                              module + ": " + (why ? why : "no entry point"));
+      }
+      it = opened.emplace(file_name, reinterpret_cast<ReaderEntryPoint>(entry)).first;
+    }
+    read = it->second;
+  }
+  SurfaceSamples out;
+  std::string error;
+  const int code = read(path, data, info, out, error);
+  if (code == 0) return out;
+  if (code < 0) throw std::runtime_error(error);
+  throw SurfcapError(static_cast<ExitCode>(code), error);
+}
+
+SurfaceSamples LoadMeshWithAssimp(const std::string& path, const std::string& data, const InputInfo& info) {
+  return ReadWithModule("libsurfcap_assimp_reader.so", path, data, info);
+}
+
+SurfaceSamples LoadCloudWithPcl(const std::string& path, const InputInfo& info) {
+  return ReadWithModule("libsurfcap_pcl_reader.so", path, std::string(), info);
+}
+
+}  // namespace surfcap

@@ -1,0 +1,160 @@
+#include "pipeline/job/analysis_job.h"
+
+#include <tbb/global_control.h>
+#include <tbb/info.h>
+
+#include <chrono>
+#include <filesystem>
+#include <future>
+
+#include "pipeline/io/file_io.h"
+#include "pipeline/io/parallel_writer.h"
+#include "pipeline/job/job_stages.h"
+#include "pipeline/outputs/point_table.h"
+#include "pipeline/outputs/robot_maps.h"
+#include "pipeline/outputs/summary.h"
+#include "pipeline/outputs/surface_maps.h"
+
+namespace surfcap {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double Seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
+
+// NAME: as given, or the input's file name without its extension.
+std::string OutputName(const JobOptions& options) {
+  std::string name = options.name;
+  if (name.empty()) name = std::filesystem::path(options.input).stem().string();
+  return name.empty() ? "surface" : name;
+}
+
+// The outputs' common prefix, DIR/NAME.
+std::string OutputPrefix(const JobOptions& options) {
+  return (options.output_dir.empty() ? std::string(".") : options.output_dir) + "/" + OutputName(options);
+}
+
+struct Outputs {
+  SurfaceMaps surface;
+  std::optional<RobotMaps> robot;
+  std::optional<double> table_mb;
+  GlyphLayout layout;
+};
+
+// Every map, glyph layer, picture and the table, written as temporaries into `files`.
+Outputs WriteOutputs(OutputSet& files, const LoadedSurface& loaded, const SurfaceStage& surface,
+                     const RobotStage* robot, const PartBounds& bounds, const JobOptions& options, int threads,
+                     std::map<std::string, double>& seconds) {
+  const std::string prefix = OutputPrefix(options);
+  const MapSources sources{loaded.samples,
+                           surface.analysis,
+                           MetresPerUnit(options.unit),
+                           LengthUnitName(options.unit),
+                           OutputName(options),
+                           options.surface.approach,
+                           bounds.hi - bounds.lo,
+                           options.glyphs,
+                           options.write_png};
+  Outputs out;
+  out.layout = LayOutGlyphs(options.glyphs, sources.extent_m);
+  ParallelWriter writer(files, threads);
+  out.surface = WriteSurfaceMaps(writer, sources, out.layout, prefix);
+  if (robot) {
+    const RobotMapSources robot_sources{robot->points, robot->base_from_part, options.robot.robot.name};
+    out.robot = WriteRobotMaps(writer, sources, robot_sources, out.layout, prefix, out.surface.spare_meshes);
+  }
+  out.surface.spare_meshes[0] = out.surface.spare_meshes[1] = PlyMesh();  // free them before the table
+  if (options.write_table) {
+    const auto t_table = Clock::now();
+    out.table_mb = WritePointTable(files, prefix + "_points.csv", surface.analysis, robot ? &robot->points : nullptr,
+                                   robot ? robot->base_from_part : Eigen::Isometry3d::Identity());
+    seconds["table"] = Seconds(t_table);  // formatting and writing NAME_points.csv (part of "encode")
+  }
+  return out;
+}
+
+std::string Summary(const JobOptions& options, const LoadedSurface& loaded, const SurfaceStage& surface,
+                    const RobotStage* robot, const Outputs& out, const JobResult& result,
+                    const std::vector<std::string>& files, double elapsed_s) {
+  std::optional<RobotSummary> robot_summary;
+  if (robot) {
+    robot_summary.emplace(RobotSummary{options.robot.robot, robot->base_from_part, options.robot.branch,
+                                       robot->branch, robot->reach, options.robot.point, robot->status_counts,
+                                       *out.robot});
+  }
+  const SummaryInputs in{options.command_line,
+                         options.input,
+                         InputFormatName(loaded.info.format),
+                         LengthUnitName(options.unit),
+                         loaded.samples.VertexCount(),
+                         static_cast<int>(loaded.samples.faces.size()),
+                         surface.analysis,
+                         options.surface,
+                         out.surface,
+                         out.layout.spacing_m,
+                         robot_summary ? &*robot_summary : nullptr,
+                         result.warnings,
+                         files,
+                         result.stage_seconds,
+                         elapsed_s,
+                         out.table_mb};
+  return SummaryJson(in);
+}
+
+}  // namespace
+
+JobResult RunJob(const JobOptions& options) {
+  const auto t_start = Clock::now();
+  CheckJobOptions(options);
+  const int threads = options.surface.threads > 0 ? options.surface.threads : tbb::info::default_concurrency();
+  JobResult result;
+  std::map<std::string, double>& seconds = result.stage_seconds;
+
+  // 1. Load. The input is read while TBB starts (~1.5 ms on this project's VMs; reading 1 MB ~5 ms).
+  auto t = Clock::now();
+  std::future<std::string> input_bytes =
+      std::async(std::launch::async, [&options] { return ReadWholeFile(options.input); });
+  tbb::global_control thread_limit(tbb::global_control::max_allowed_parallelism, threads);
+  const LoadedSurface loaded = LoadSurface(options.input, input_bytes.get(), options.unit);
+  seconds["load"] = Seconds(t);
+  result.warnings = loaded.warnings;
+  result.points = loaded.samples.VertexCount();
+
+  // 2. Surface: Phase A.
+  t = Clock::now();
+  const SurfaceStage surface = RunSurfaceStage(loaded.samples, options);
+  seconds["surface"] = Seconds(t);
+  result.warnings.insert(result.warnings.end(), surface.warnings.begin(), surface.warnings.end());
+  result.surface_counts = surface.analysis.status_counts;
+  result.surface_timings = surface.timings;
+  const PartBounds bounds = BoundsOf(loaded.samples.positions_m);
+
+  // 3.-5. Placement, branch, kinematics: Phase B.
+  std::optional<RobotStage> robot;
+  if (options.robot.enabled) {
+    robot = RunRobotStage(surface.analysis, bounds, options);
+    if (robot->reach) seconds["branches"] = robot->branch_seconds;  // choosing the branch (part of "kinematics")
+    seconds["kinematics"] = robot->kinematics_seconds;
+    result.point_counts = robot->status_counts;
+  }
+
+  // 6. Outputs, written as temporaries.
+  t = Clock::now();
+  OutputSet files(options.output_dir, options.input);
+  const RobotStage* robot_stage = robot ? &*robot : nullptr;
+  const Outputs outputs = WriteOutputs(files, loaded, surface, robot_stage, bounds, options, threads, seconds);
+  seconds["encode"] = Seconds(t);
+  seconds["total_before_write"] = Seconds(t_start);
+  const std::string summary =
+      Summary(options, loaded, surface, robot_stage, outputs, result, files.paths(), Seconds(t_start));
+  files.Add(OutputPrefix(options) + "_summary.json", summary);
+
+  // 7. Commit: every output renamed into place, or none.
+  t = Clock::now();
+  files.Commit();
+  result.files = files.paths();
+  seconds["write"] = Seconds(t);
+  result.seconds_total = Seconds(t_start);
+  return result;
+}
+
+}  // namespace surfcap

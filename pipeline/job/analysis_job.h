@@ -1,0 +1,42 @@
+// The main jobs of surfcap, end to end: load a workpiece, analyse its surface (Phase A), optionally
+// the robot's surface-constrained kinematics at every point (Phase B), and write the outputs.
+//
+// Outputs (in the input's frame and unit; positions in PLYs and the CSV's part_* columns):
+//   NAME_curvature.ply         coloured by mean curvature H (quality = H in 1/m, coolwarm, symmetric)
+//   NAME_gauss.ply             coloured by Gauss curvature K (quality = K in 1/m^2)
+//   NAME_surface_ellipses.ply  the surface velocity ellipses: image of the unit circle under S_C
+//   NAME_velocity.ply          (robot) coloured by the paper's velocity capability, m/s per rad/s
+//   NAME_feed.ply              (robot) coloured by the feed safe in every direction, m/s
+//   NAME_velocity_ellipses.ply (robot) the manipulability ellipses of J_C#
+//   NAME_verification.ply      (robot) the 8 verification vectors of eq. 68 per ellipse
+//   NAME_*.png                 top views of the curvature, velocity and feed maps with colour bars
+//   NAME_points.csv            one row per input point
+//   NAME_summary.json          configuration, counts per status, ranges of every map, stage times
+#pragma once
+
+#include <array>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "pipeline/job/job_options.h"
+
+namespace surfcap {
+
+struct JobResult {
+  std::vector<std::string> files;  ///< Written, in order.
+  std::vector<std::string> warnings;
+  std::array<int, kSurfaceStatusCount> surface_counts{};
+  std::array<int, kPointStatusCount> point_counts{};
+  int points = 0;
+  double seconds_total = 0;
+  /// Wall time: load, surface, branches, kinematics, table, encode, total_before_write, write.
+  std::map<std::string, double> stage_seconds;
+  SurfaceTimings surface_timings;  ///< Inside the surface stage.
+};
+
+/// Runs the job; throws SurfcapError (bad input, bad configuration, I/O) and leaves no output behind
+/// when it does.
+JobResult RunJob(const JobOptions& options);
+
+}  // namespace surfcap

@@ -1,0 +1,355 @@
+#include "pipeline/job/config.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <set>
+#include <stdexcept>
+
+#include "pipeline/io/errors.h"
+#include "pipeline/io/file_io.h"
+#include "pipeline/io/json.h"
+#include "pipeline/io/text_format.h"
+
+#include <nlohmann/json.hpp>
+
+namespace surfcap {
+namespace {
+
+constexpr double kDeg = M_PI / 180;
+using Json = nlohmann::ordered_json;
+
+// Walks one JSON object, remembering which keys were used so that the rest can be reported.
+class Section {
+ public:
+  Section(const std::string& file, const std::string& path, const JsonValue& v)
+      : file_(file), path_(path), v_(v) {
+    if (v.type != JsonValue::Type::kObject)
+      Fail(v, "must be an object, not " + std::string(JsonTypeName(v.type)));
+  }
+  /// Throws for the first key that no Get() asked for.
+  void Finish() const {
+    for (const auto& [key, value] : v_.object) {
+      if (!used_.count(key)) {
+        std::string known;
+        for (const std::string& k : used_or_known_) known += (known.empty() ? "" : ", ") + k;
+        throw ConfigError(file_ + ": line " + std::to_string(value.line) + ": unknown key '" + Name(key) +
+                          "' (known here: " + known + ")");
+      }
+    }
+  }
+  const JsonValue* Get(const std::string& key) {
+    used_or_known_.insert(key);
+    for (const auto& [k, value] : v_.object) {
+      if (k == key) {
+        used_.insert(key);
+        return &value;
+      }
+    }
+    return nullptr;
+  }
+  [[noreturn]] void Fail(const JsonValue& at, const std::string& what, const std::string& key = "") const {
+    throw ConfigError(file_ + ": line " + std::to_string(at.line) + ": '" +
+                      (key.empty() ? path_ : Name(key)) + "' " + what);
+  }
+  std::string Name(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  const std::string& file() const { return file_; }
+
+  bool Number(const std::string& key, double& out, double lo, double hi) {
+    const JsonValue* v = Get(key);
+    if (!v) return false;
+    if (v->type != JsonValue::Type::kNumber) Fail(*v, "must be a number", key);
+    if (!(v->number >= lo && v->number <= hi)) {
+      Fail(*v, "is " + JsonNumber(v->number) + ", outside [" + JsonNumber(lo) + ", " + JsonNumber(hi) + "]",
+           key);
+    }
+    out = v->number;
+    return true;
+  }
+  bool Integer(const std::string& key, int& out, int lo, int hi) {
+    double d;
+    if (!Number(key, d, lo, hi)) return false;
+    if (d != std::floor(d)) Fail(*Get(key), "must be an integer", key);
+    out = static_cast<int>(d);
+    return true;
+  }
+  bool Bool(const std::string& key, bool& out) {
+    const JsonValue* v = Get(key);
+    if (!v) return false;
+    if (v->type != JsonValue::Type::kBool) Fail(*v, "must be true or false", key);
+    out = v->boolean;
+    return true;
+  }
+  bool String(const std::string& key, std::string& out) {
+    const JsonValue* v = Get(key);
+    if (!v) return false;
+    if (v->type != JsonValue::Type::kString) Fail(*v, "must be a string", key);
+    out = v->string;
+    return true;
+  }
+  bool Numbers(const std::string& key, std::vector<double>& out, size_t count) {
+    const JsonValue* v = Get(key);
+    if (!v) return false;
+    if (v->type != JsonValue::Type::kArray || v->array.size() != count) {
+      Fail(*v, "must be an array of " + std::to_string(count) + " numbers", key);
+    }
+    out.clear();
+    for (const JsonValue& x : v->array) {
+      if (x.type != JsonValue::Type::kNumber) Fail(x, "must contain only numbers", key);
+      out.push_back(x.number);
+    }
+    return true;
+  }
+  bool Vector3(const std::string& key, Eigen::Vector3d& out, bool nonzero = false) {
+    std::vector<double> v;
+    if (!Numbers(key, v, 3)) return false;
+    out = Eigen::Vector3d(v[0], v[1], v[2]);
+    if (nonzero && !(out.norm() > 0)) Fail(*Get(key), "must not be the zero vector", key);
+    return true;
+  }
+  /// parse(text), or a failure naming the key with what parse says is expected.
+  template <typename Parser>
+  auto Parse(const std::string& key, const std::string& text, Parser parse) {
+    try {
+      return parse(text);
+    } catch (const std::invalid_argument& e) {
+      Fail(*Get(key), std::string("is not valid (") + e.what() + ")", key);
+    }
+  }
+  std::unique_ptr<Section> Child(const std::string& key) {
+    const JsonValue* v = Get(key);
+    if (!v) return nullptr;
+    return std::make_unique<Section>(file_, Name(key), *v);
+  }
+
+ private:
+  std::string file_, path_;
+  const JsonValue& v_;
+  std::set<std::string> used_, used_or_known_;
+};
+
+Eigen::Matrix3d RotationFromRpyDeg(const Eigen::Vector3d& rpy_deg) {
+  // Fixed axes x, y, z (roll, pitch, yaw): R = Rz(yaw) Ry(pitch) Rx(roll).
+  return (Eigen::AngleAxisd(rpy_deg.z() * kDeg, Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(rpy_deg.y() * kDeg, Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(rpy_deg.x() * kDeg, Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
+Eigen::Vector3d RpyDegFromRotation(const Eigen::Matrix3d& R) {
+  const double pitch = std::asin(std::max(-1.0, std::min(1.0, -R(2, 0))));
+  const double roll = std::atan2(R(2, 1), R(2, 2)), yaw = std::atan2(R(1, 0), R(0, 0));
+  return Eigen::Vector3d(roll, pitch, yaw) / kDeg;
+}
+
+// 12 significant digits: unit conversions (mm <-> m, deg <-> rad) print as the numbers people typed.
+double Rounded(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.12g", v);
+  return std::strtod(buffer, nullptr) + 0.0;
+}
+
+Json Array(const Eigen::Vector3d& v, double scale = 1) {
+  return Json::array({Rounded(v.x() * scale), Rounded(v.y() * scale), Rounded(v.z() * scale)});
+}
+template <size_t N>
+Json Array(const std::array<double, N>& v, double scale = 1) {
+  Json a = Json::array();
+  for (size_t i = 0; i < N; ++i) a.push_back(Rounded(v[i] * scale));
+  return a;
+}
+
+}  // namespace
+
+void ApplyConfig(const std::string& path, const std::string& text, JobOptions& job) {
+  JsonValue doc;
+  try {
+    doc = ParseJson(text);
+  } catch (const std::runtime_error& e) {
+    throw ConfigError(path + ": " + e.what());
+  }
+  Section root(path, "", doc);
+  std::string s;
+  if (root.String("unit", s)) job.unit = root.Parse("unit", s, ParseLengthUnit);
+  root.Integer("threads", job.surface.threads, 0, 1024);
+  if (auto sec = root.Child("surface")) {
+    SurfaceAnalysisOptions& so = job.surface;
+    if (sec->String("preset", s)) so = WithPreset(sec->Parse("preset", s, ParseSurfacePreset), so);
+    sec->Integer("jet_degree", so.jet_degree, 2, 4);
+    if (sec->String("fitter", s)) so.fitter = sec->Parse("fitter", s, ParseJetFitter);
+    sec->Integer("neighbours", so.neighbours, 6, 4096);
+    sec->Integer("max_neighbours", so.max_neighbours, 6, 8192);
+    double mm;
+    if (sec->Number("radius_mm", mm, 0, 1e6)) so.radius_m = mm * 1e-3;
+    sec->Number("radius_in_spacings", so.radius_in_spacings, 0, 1000);
+    sec->Integer("max_radius_points", so.max_radius_points, 6, 4096);
+    if (sec->String("selection", s)) so.selection = sec->Parse("selection", s, ParseSelection);
+    sec->Number("cone_half_angle_deg", so.cone_half_angle_deg, 1e-6, 180);
+    sec->Vector3("approach", so.approach, true);
+    Eigen::Vector3d vp;
+    if (sec->Vector3("viewpoint_mm", vp)) {
+      so.use_viewpoint = true;
+      so.viewpoint_m = vp * 1e-3;
+    }
+    sec->Number("sharp_edge_angle_deg", so.sharp_edge_angle_deg, 1e-6, 180);
+    sec->Number("max_condition", so.max_condition, 1.000001, 1e300);
+    sec->Number("max_pca_ratio", so.max_pca_ratio, 1e-9, 1);
+    sec->Finish();
+  }
+  if (auto sec = root.Child("robot")) {
+    RobotModel& r = job.robot.robot;
+    if (sec->String("model", s)) {
+      const Eigen::Isometry3d tool = r.flange_from_tcp;
+      try {
+        r = BuiltInRobot(s);
+      } catch (const std::invalid_argument& e) {
+        sec->Fail(*sec->Get("model"), std::string("is not a built-in model: ") + e.what(), "model");
+      }
+      (void)tool;
+    }
+    if (auto dh = sec->Child("dh")) {
+      std::vector<double> d, a, alpha;
+      if (!dh->Numbers("d_m", d, 6) || !dh->Numbers("a_m", a, 6)) {
+        throw ConfigError(path +
+                          ": 'robot.dh' needs d_m and a_m, 6 numbers each (alpha_deg defaults to the UR's)");
+      }
+      std::vector<double> alpha_deg{90, 0, 0, 90, -90, 0};
+      dh->Numbers("alpha_deg", alpha_deg, 6);
+      for (int i = 0; i < 6; ++i) {
+        r.d_m[i] = d[i];
+        r.a_m[i] = a[i];
+        r.alpha_rad[i] = alpha_deg[i] * kDeg;
+      }
+      std::string name = "custom";
+      dh->String("name", name);
+      r.name = name;
+      dh->Finish();
+    }
+    std::vector<double> v;
+    if (sec->Numbers("max_speed_deg_s", v, 6)) {
+      for (int i = 0; i < 6; ++i) r.max_speed_rad_s[i] = v[i] * kDeg;
+    }
+    if (sec->Numbers("lower_limit_deg", v, 6)) {
+      for (int i = 0; i < 6; ++i) r.lower_limit_rad[i] = v[i] * kDeg;
+    }
+    if (sec->Numbers("upper_limit_deg", v, 6)) {
+      for (int i = 0; i < 6; ++i) r.upper_limit_rad[i] = v[i] * kDeg;
+    }
+    Eigen::Vector3d t = r.flange_from_tcp.translation() * 1e3,
+                    rpy = RpyDegFromRotation(r.flange_from_tcp.linear());
+    const bool t_given = sec->Vector3("tool_mm", t), r_given = sec->Vector3("tool_rpy_deg", rpy);
+    if (t_given || r_given) {
+      r.flange_from_tcp = Eigen::Isometry3d::Identity();
+      r.flange_from_tcp.linear() = RotationFromRpyDeg(rpy);
+      r.flange_from_tcp.translation() = t * 1e-3;
+    }
+    try {
+      r.Check();
+    } catch (const std::invalid_argument& e) {
+      throw ConfigError(path + ": robot: " + e.what());
+    }
+    sec->Finish();
+  }
+  if (auto sec = root.Child("placement")) {
+    PartPlacement& placement = job.robot.placement;
+    Eigen::Vector3d centre, translation, rpy = RpyDegFromRotation(PlacementRotation(placement));
+    const bool by_centre = sec->Vector3("bottom_centre_mm", centre);
+    const bool by_translation = sec->Vector3("translation_mm", translation);
+    if (by_centre && by_translation) {
+      throw ConfigError(path + ": 'placement' takes bottom_centre_mm or translation_mm, not both");
+    }
+    sec->Vector3("rotation_rpy_deg", rpy);
+    const Eigen::Matrix3d R = RotationFromRpyDeg(rpy);
+    if (by_translation) {
+      OriginPlacement origin;
+      origin.base_from_part.linear() = R;
+      origin.base_from_part.translation() = translation * 1e-3;
+      placement = origin;
+    } else if (by_centre) {
+      placement = BottomCentrePlacement{centre * 1e-3, R};
+    } else {
+      placement = WithRotation(placement, R);
+    }
+    sec->Finish();
+  }
+  if (auto sec = root.Child("kinematics")) {
+    if (sec->String("branch", s)) job.robot.branch = sec->Parse("branch", s, ParseBranchSetting);
+    sec->Vector3("roll_reference", job.robot.point.roll_reference_in_base, true);
+    sec->Number("singular_threshold", job.robot.point.singular_threshold, 0, 10);
+    sec->Integer("branch_sample_points", job.robot.branch_sample_points, 0, 1 << 30);
+    sec->Finish();
+  }
+  if (auto sec = root.Child("output")) {
+    sec->Bool("table", job.write_table);
+    sec->String("name", job.name);
+    double mm;
+    if (sec->Number("glyph_spacing_mm", mm, 0, 1e6)) job.glyphs.spacing_m = mm * 1e-3;
+    sec->Number("surface_scale", job.glyphs.surface_scale, 0, 1e6);
+    sec->Number("velocity_scale", job.glyphs.velocity_scale, 0, 1e6);
+    sec->Number("glyph_width_fraction", job.glyphs.width_fraction, 1e-6, 0.999);
+    sec->Finish();
+  }
+  root.Finish();
+}
+
+void ApplyConfigFile(const std::string& path, JobOptions& job) {
+  std::string text;
+  try {
+    text = ReadWholeFile(path);
+  } catch (const SurfcapError& e) {
+    throw ConfigError(e.what());
+  }
+  ApplyConfig(path, text, job);
+}
+
+std::string ConfigJson(const JobOptions& job) {
+  const SurfaceAnalysisOptions& so = job.surface;
+  const RobotModel& r = job.robot.robot;
+  Json j;
+  j["unit"] = LengthUnitName(job.unit);
+  j["threads"] = so.threads;
+  Json surface = {{"jet_degree", so.jet_degree},
+                  {"fitter", JetFitterName(so.fitter)},
+                  {"neighbours", so.neighbours},
+                  {"max_neighbours", so.max_neighbours},
+                  {"radius_mm", so.radius_m * 1e3},
+                  {"radius_in_spacings", so.radius_in_spacings},
+                  {"max_radius_points", so.max_radius_points},
+                  {"selection", SelectionName(so.selection)},
+                  {"cone_half_angle_deg", so.cone_half_angle_deg},
+                  {"approach", Array(so.approach)}};
+  if (so.use_viewpoint) surface["viewpoint_mm"] = Array(so.viewpoint_m, 1e3);
+  surface["sharp_edge_angle_deg"] = so.sharp_edge_angle_deg;
+  surface["max_condition"] = so.max_condition;
+  surface["max_pca_ratio"] = so.max_pca_ratio;
+  j["surface"] = surface;
+  j["robot"] = {{"dh", {{"name", r.name}, {"d_m", Array(r.d_m)}, {"a_m", Array(r.a_m)},
+                        {"alpha_deg", Array(r.alpha_rad, 1 / kDeg)}}},
+                {"max_speed_deg_s", Array(r.max_speed_rad_s, 1 / kDeg)},
+                {"lower_limit_deg", Array(r.lower_limit_rad, 1 / kDeg)},
+                {"upper_limit_deg", Array(r.upper_limit_rad, 1 / kDeg)},
+                {"tool_mm", Array(Eigen::Vector3d(r.flange_from_tcp.translation()), 1e3)},
+                {"tool_rpy_deg", Array(RpyDegFromRotation(r.flange_from_tcp.linear()))}};
+  const RobotJobOptions& ro = job.robot;
+  if (const auto* by_centre = std::get_if<BottomCentrePlacement>(&ro.placement)) {
+    j["placement"] = {{"bottom_centre_mm", Array(by_centre->bottom_centre_in_base_m, 1e3)},
+                      {"rotation_rpy_deg", Array(RpyDegFromRotation(by_centre->base_from_part_rotation))}};
+  } else {
+    const Eigen::Isometry3d& T = std::get<OriginPlacement>(ro.placement).base_from_part;
+    j["placement"] = {{"translation_mm", Array(Eigen::Vector3d(T.translation()), 1e3)},
+                      {"rotation_rpy_deg", Array(RpyDegFromRotation(T.linear()))}};
+  }
+  j["kinematics"] = {{"branch", BranchSettingName(ro.branch)},
+                     {"roll_reference", Array(ro.point.roll_reference_in_base)},
+                     {"singular_threshold", ro.point.singular_threshold},
+                     {"branch_sample_points", ro.branch_sample_points}};
+  j["output"] = {{"table", job.write_table},
+                 {"name", job.name},
+                 {"glyph_spacing_mm", job.glyphs.spacing_m * 1e3},
+                 {"surface_scale", job.glyphs.surface_scale},
+                 {"velocity_scale", job.glyphs.velocity_scale},
+                 {"glyph_width_fraction", job.glyphs.width_fraction}};
+  return j.dump(2) + "\n";
+}
+
+}  // namespace surfcap

@@ -1,0 +1,52 @@
+// What a surfcap job does: its input, the surface analysis, the robot and its placement, the outputs.
+// Filled from the command line and the configuration file (pipeline/job/config.h).
+#pragma once
+
+#include <string>
+
+#include "geometry/surface_analysis.h"
+#include "kinematics/branch_choice.h"
+#include "kinematics/part_placement.h"
+#include "kinematics/robot_model.h"
+#include "kinematics/surface_point_kinematics.h"
+#include "pipeline/io/load_surface.h"
+#include "pipeline/outputs/glyphs.h"
+
+namespace surfcap {
+
+/// Where the robot is and how it works the part (Phase B).
+struct RobotJobOptions {
+  bool enabled = false;
+  RobotModel robot;  ///< Default: UR5 with the paper's 284.5 mm tool.
+  /// base_from_part; by default the paper's: the part's bottom-face centre at (0, -525, -97) mm, its
+  /// axes parallel to the base's.
+  PartPlacement placement = BottomCentrePlacement{};
+  BranchSetting branch;  ///< Default: most_reached.
+  /// most_reached counts the points each branch reaches on every analysable point (0, the default:
+  /// exact), or on a uniform random sample of this many (fixed seed: the same sample every run). The
+  /// count costs 8 IK solutions per point (~1 us, about half the rest of Phase B); a sample
+  /// picks the full count's branch unless two branches reach nearly the same share of the surface.
+  /// (An even stride was tried and aliased with grid-ordered meshes: on a 1001 x 1001 WP2 it missed
+  /// the 4.4 % that left-up-noflip cannot reach.)
+  int branch_sample_points = 0;
+  PointKinematicsOptions point;  ///< Roll reference (base axes) and singularity threshold.
+};
+
+struct JobOptions {
+  std::string input;
+  std::string output_dir = "surfcap-out";
+  std::string name;  ///< Output prefix; default: the input's file name without extension.
+  LengthUnit unit = LengthUnit::kMillimetre;
+  SurfaceAnalysisOptions surface;
+  GlyphOptions glyphs;
+  RobotJobOptions robot;
+  bool write_table = true;   ///< NAME_points.csv
+  bool write_png = true;     ///< NAME_curvature.png, NAME_velocity.png, NAME_feed.png (top views)
+  bool quiet = false;        ///< No progress on stderr.
+  std::string command_line;  ///< Recorded in the summary.
+};
+
+/// The default job of `surfcap analyze`: the paper's UR5, 284.5 mm tool and placement.
+JobOptions DefaultAnalyzeJob();
+
+}  // namespace surfcap

@@ -1,0 +1,149 @@
+#include "pipeline/job/job_stages.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <atomic>
+#include <chrono>
+#include <mutex>
+#include <stdexcept>
+
+#include "pipeline/io/errors.h"
+#include "pipeline/job/progress.h"
+
+namespace surfcap {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double Seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
+
+std::vector<std::string> MeshWarnings(const SurfaceAnalysis& analysis) {
+  std::vector<std::string> warnings;
+  if (analysis.inconsistent_edge_count > 0) {
+    warnings.push_back(std::to_string(analysis.inconsistent_edge_count) +
+                       " edges join faces of opposite orientation: the mesh is not consistently oriented, so "
+                       "the outward side is ambiguous there (faces facing away from the approach are not analysed)");
+  }
+  if (analysis.non_manifold_edge_count > 0) {
+    warnings.push_back(std::to_string(analysis.non_manifold_edge_count) +
+                       " non-manifold edges (shared by more than two faces) are treated as sharp");
+  }
+  return warnings;
+}
+
+void RequireSomeOkPoint(const SurfaceAnalysis& analysis, int n, const JobOptions& options) {
+  if (analysis.status_counts[static_cast<int>(SurfaceStatus::kOk)] > 0) return;
+  const int selected = n - analysis.status_counts[static_cast<int>(SurfaceStatus::kNotSelected)];
+  if (selected == 0) {
+    throw InputError(options.input, "no point faces the approach direction (within " +
+                                        std::to_string(static_cast<int>(options.surface.cone_half_angle_deg)) +
+                                        " deg); try --select all or another --approach");
+  }
+  throw InputError(options.input, "no point could be fitted (" + std::to_string(selected) +
+                                      " selected; too few neighbours or degenerate geometry)");
+}
+
+// The surface record of an ok point, moved into the base frame.
+SurfacePointInBase InBase(const SurfaceFrame& f, const Eigen::Isometry3d& base_from_part) {
+  const Eigen::Matrix3d R = base_from_part.linear();
+  return {base_from_part * f.position_m, R * f.normal, R * f.S_v, R * f.S_w};
+}
+
+// Position and normal only (what the IK branch count needs), without rebuilding the full frame.
+SurfacePointInBase PoseInBase(const MongeFrame& m, const Eigen::Isometry3d& base_from_part) {
+  return {base_from_part * m.position_m, base_from_part.linear() * m.normal, Matrix32d::Zero(), Matrix32d::Zero()};
+}
+
+// most_reached: the branch that reaches most of the analysable points (or of a sample of them).
+BranchReach CountReach(const SurfaceAnalysis& analysis, const Eigen::Isometry3d& base_from_part,
+                       const RobotJobOptions& ro) {
+  std::vector<int> candidates;
+  for (int v = 0; v < static_cast<int>(analysis.points.size()); ++v) {
+    if (analysis.points[v].status == SurfaceStatus::kOk) candidates.push_back(v);
+  }
+  candidates = BranchCountSample(std::move(candidates), ro.branch_sample_points);
+  return CountBranchReach(ro.robot, ro.point, static_cast<int>(candidates.size()), [&](int i) {
+    return PoseInBase(analysis.points[candidates[i]].frame, base_from_part);
+  });
+}
+
+// Phase B at every analysable point on `branch` (-1: the best at each point), with progress.
+void AnalyzeEveryPoint(const SurfaceAnalysis& analysis, const RobotJobOptions& ro, Branch branch, bool quiet,
+                       RobotStage& stage) {
+  const int n = static_cast<int>(analysis.points.size());
+  stage.points.resize(n);
+  Progress progress("kinematics", quiet);
+  std::atomic<long> done{0};
+  std::mutex m;
+  tbb::parallel_for(tbb::blocked_range<int>(0, n, 512), [&](const tbb::blocked_range<int>& r) {
+    for (int v = r.begin(); v != r.end(); ++v) {
+      const SurfacePoint& sp = analysis.points[v];
+      if (sp.status != SurfaceStatus::kOk) {
+        stage.points[v].status = sp.status == SurfaceStatus::kNotSelected ? PointStatus::kNotSelected
+                                                                          : PointStatus::kFitFailed;
+        continue;
+      }
+      stage.points[v] = AnalyzeSurfacePoint(ro.robot, InBase(FullFrame(sp), stage.base_from_part), branch, ro.point);
+    }
+    const long now = done.fetch_add(r.size()) + r.size();
+    std::lock_guard<std::mutex> lock(m);
+    progress.Update(now, n);
+  });
+  for (const PointKinematics& p : stage.points) ++stage.status_counts[static_cast<int>(p.status)];
+}
+
+}  // namespace
+
+void CheckJobOptions(const JobOptions& options) {
+  try {
+    options.surface.Check();
+    options.glyphs.Check();
+    if (options.robot.enabled) {
+      options.robot.robot.Check();
+      options.robot.point.Check();
+    }
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(e.what());
+  }
+}
+
+PartBounds BoundsOf(const std::vector<Eigen::Vector3d>& positions_m) {
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
+  for (const Eigen::Vector3d& p : positions_m) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  return {lo, hi};
+}
+
+SurfaceStage RunSurfaceStage(const SurfaceSamples& samples, const JobOptions& options) {
+  SurfaceStage stage;
+  {
+    Progress progress("fitting", options.quiet);
+    stage.analysis = AnalyzeSurface(
+        samples, options.surface, [&](long done, long total) { progress.Update(done, total); }, &stage.timings);
+  }
+  stage.warnings = MeshWarnings(stage.analysis);
+  RequireSomeOkPoint(stage.analysis, samples.VertexCount(), options);
+  return stage;
+}
+
+RobotStage RunRobotStage(const SurfaceAnalysis& analysis, const PartBounds& bounds, const JobOptions& options) {
+  const RobotJobOptions& ro = options.robot;
+  RobotStage stage;
+  const auto t = Clock::now();
+  stage.base_from_part = BaseFromPart(ro.placement, bounds.lo, bounds.hi);
+  if (ro.branch.policy == BranchPolicy::kNamed) {
+    stage.branch = ro.branch.named;
+  } else if (ro.branch.policy == BranchPolicy::kMostReached) {
+    const auto t_branches = Clock::now();
+    stage.reach = CountReach(analysis, stage.base_from_part, ro);
+    stage.branch = stage.reach->most_reached;
+    stage.branch_seconds = Seconds(t_branches);
+  }
+  AnalyzeEveryPoint(analysis, ro, stage.branch, options.quiet, stage);
+  stage.kinematics_seconds = Seconds(t);
+  return stage;
+}
+
+}  // namespace surfcap

@@ -1,0 +1,45 @@
+// The stages of a job before its outputs, each with its own result (pipeline/job/analysis_job.cc
+// runs them in the order of the README's data flow).
+#pragma once
+
+#include <Eigen/Geometry>
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "geometry/parallel_touch_allocator.h"
+#include "pipeline/job/job_options.h"
+
+namespace surfcap {
+
+/// Throws SurfcapError(kExitBadConfig) for options that no job can run with.
+void CheckJobOptions(const JobOptions& options);
+
+/// The part's bounding box, part frame, m.
+struct PartBounds {
+  Eigen::Vector3d lo = Eigen::Vector3d::Zero(), hi = Eigen::Vector3d::Zero();
+};
+PartBounds BoundsOf(const std::vector<Eigen::Vector3d>& positions_m);
+
+/// Phase A, with the warnings of the mesh checks.
+struct SurfaceStage {
+  SurfaceAnalysis analysis;
+  SurfaceTimings timings;
+  std::vector<std::string> warnings;
+};
+/// Throws InputError when no point could be analysed, saying why.
+SurfaceStage RunSurfaceStage(const SurfaceSamples& samples, const JobOptions& options);
+
+/// Placement, branch choice and Phase B at every point.
+struct RobotStage {
+  Eigen::Isometry3d base_from_part = Eigen::Isometry3d::Identity();
+  Branch branch = -1;                ///< For every point; -1 for best_per_point.
+  std::optional<BranchReach> reach;  ///< most_reached: the count that chose the branch.
+  ParallelTouchVector<PointKinematics> points;  ///< One per sample, status as reported.
+  std::array<int, kPointStatusCount> status_counts{};
+  double branch_seconds = 0, kinematics_seconds = 0;
+};
+RobotStage RunRobotStage(const SurfaceAnalysis& analysis, const PartBounds& bounds, const JobOptions& options);
+
+}  // namespace surfcap

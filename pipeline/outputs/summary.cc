@@ -1,0 +1,120 @@
+#include "pipeline/outputs/summary.h"
+
+#include <algorithm>
+#include <nlohmann/json.hpp>
+
+#ifndef SURFCAP_VERSION
+#define SURFCAP_VERSION "dev"
+#endif
+
+namespace surfcap {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+Json StatsJson(const Stats& s) {
+  const double nan = NAN;  // written as null
+  return {{"count", s.count}, {"min", s.count ? s.min : nan}, {"median", s.count ? s.median : nan},
+          {"max", s.count ? s.max : nan}};
+}
+
+Json Vector(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); }
+
+Json InputJson(const SummaryInputs& in) {
+  const SurfaceAnalysis& a = in.analysis;
+  return {{"file", in.input_file},
+          {"format", in.input_format},
+          {"unit", in.unit},
+          {"points", in.points},
+          {"faces", in.faces},
+          {"median_spacing_m", a.median_spacing_m},
+          {"sheets", a.sheet_count},
+          {"sharp_edges", a.sharp_edge_count},
+          {"non_manifold_edges", a.non_manifold_edge_count},
+          {"inconsistently_oriented_edges", a.inconsistent_edge_count}};
+}
+
+Json SurfaceOptionsJson(const SurfaceAnalysisOptions& so) {
+  return {{"jet_degree", so.jet_degree},
+          {"neighbours", so.neighbours},
+          {"radius_m", so.radius_m},
+          {"selection", SelectionName(so.selection)},
+          {"cone_half_angle_deg", so.cone_half_angle_deg},
+          {"approach", Vector(so.approach)},
+          {"sharp_edge_angle_deg", so.sharp_edge_angle_deg},
+          {"max_condition", so.max_condition},
+          {"max_pca_ratio", so.max_pca_ratio}};
+}
+
+Json RobotJson(const RobotSummary& r) {
+  Json speeds = Json::array(), pose = Json::array();
+  for (double s : r.robot.max_speed_rad_s) speeds.push_back(s);
+  for (int i = 0; i < 4; ++i) {
+    for (int j = 0; j < 4; ++j) pose.push_back(r.base_from_part.matrix()(i, j));
+  }
+  Json j = {{"model", r.robot.name},
+            {"tcp_in_flange_m", Vector(r.robot.flange_from_tcp.translation())},
+            {"max_speed_rad_s", speeds},
+            {"base_from_part", pose},
+            {"branch_policy", BranchPolicyName(r.branch_setting.policy)}};
+  if (r.branch >= 0) j["branch"] = BranchName(r.branch);
+  j["singular_threshold"] = r.point.singular_threshold;
+  j["roll_reference"] = Vector(r.point.roll_reference_in_base);
+  if (r.reach) {
+    Json reached = Json::object();
+    for (int b = 0; b < kBranchCount; ++b) reached[BranchName(b)] = r.reach->points_reached[b];
+    j["points_reached_per_branch"] = reached;
+    j["branch_sample_points"] = r.reach->points_counted;
+  }
+  return j;
+}
+
+Json RobotMapsJson(const RobotMaps& m) {
+  return {{"capability_m_s", StatsJson(m.capability_m_s)}, {"minor_m_s", StatsJson(m.minor_m_s)},
+          {"major_m_s", StatsJson(m.major_m_s)},           {"feed_min_m_s", StatsJson(m.feed_min_m_s)},
+          {"feed_max_m_s", StatsJson(m.feed_max_m_s)},     {"sigma_min_J", StatsJson(m.sigma_min_J)}};
+}
+
+}  // namespace
+
+std::string SummaryJson(const SummaryInputs& in) {
+  Json j;
+  j["surfcap_version"] = SURFCAP_VERSION;
+  j["command_line"] = in.command_line;
+  j["input"] = InputJson(in);
+  j["surface_options"] = SurfaceOptionsJson(in.surface_options);
+  Json counts = Json::object();
+  for (int s = 0; s < kSurfaceStatusCount; ++s)
+    counts[SurfaceStatusName(static_cast<SurfaceStatus>(s))] = in.analysis.status_counts[s];
+  j["surface_status_counts"] = counts;
+  const SurfaceMaps& sm = in.surface_maps;
+  j["surface_maps"] = {{"H_per_m", StatsJson(sm.H_per_m)}, {"K_per_m2", StatsJson(sm.K_per_m2)},
+                       {"k1_per_m", StatsJson(sm.k1_per_m)}, {"k2_per_m", StatsJson(sm.k2_per_m)}};
+  j["glyphs"] = {{"spacing_m", in.glyph_spacing_m},
+                 {"surface_points", sm.glyph_points},
+                 {"surface_scale_m_per_per_m", sm.surface_scale}};
+  if (in.robot) {
+    j["glyphs"]["velocity_scale_m_per_m_s"] = in.robot->maps.velocity_scale;
+    j["robot"] = RobotJson(*in.robot);
+    Json robot_counts = Json::object();
+    for (int s = 0; s < kPointStatusCount; ++s)
+      robot_counts[PointStatusName(static_cast<PointStatus>(s))] = in.robot->status_counts[s];
+    j["status_counts"] = robot_counts;
+    j["robot_maps"] = RobotMapsJson(in.robot->maps);
+    j["verification_worst_relative_misfit"] = in.robot->maps.worst_verification_misfit;
+  }
+  j["warnings"] = in.warnings;
+  j["files"] = in.files;
+  Json seconds = Json::object();
+  for (const auto& [stage, s] : in.stage_seconds) seconds[stage] = s;
+  j["seconds"] = seconds;
+  j["points_per_second"] = in.points / std::max(in.elapsed_s, 1e-9);
+  if (in.table_mb) {
+    j["table_mb"] = *in.table_mb;
+    const auto table_s = in.stage_seconds.find("table");
+    j["table_mb_per_s"] = *in.table_mb / std::max(table_s == in.stage_seconds.end() ? 0.0 : table_s->second, 1e-9);
+  }
+  return j.dump(2) + "\n";
+}
+
+}  // namespace surfcap

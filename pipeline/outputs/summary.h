@@ -1,0 +1,48 @@
+// NAME_summary.json: the run's input and its checks, the configuration, counts per status, the
+// ranges of every map, warnings, files and stage times.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <array>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "geometry/surface_analysis.h"
+#include "kinematics/branch_choice.h"
+#include "kinematics/robot_model.h"
+#include "pipeline/outputs/robot_maps.h"
+#include "pipeline/outputs/surface_maps.h"
+
+namespace surfcap {
+
+struct RobotSummary {
+  const RobotModel& robot;
+  Eigen::Isometry3d base_from_part;
+  BranchSetting branch_setting;
+  Branch branch = -1;                     ///< The branch used for every point; -1 for best_per_point.
+  std::optional<BranchReach> reach;       ///< most_reached: the count that chose it.
+  const PointKinematicsOptions& point;
+  std::array<int, kPointStatusCount> status_counts{};
+  const RobotMaps& maps;
+};
+
+struct SummaryInputs {
+  std::string command_line, input_file, input_format, unit;
+  int points = 0, faces = 0;
+  const SurfaceAnalysis& analysis;
+  const SurfaceAnalysisOptions& surface_options;
+  const SurfaceMaps& surface_maps;
+  double glyph_spacing_m = 0;
+  const RobotSummary* robot = nullptr;  ///< Null without a robot.
+  std::vector<std::string> warnings, files;
+  std::map<std::string, double> stage_seconds;  ///< Wall time per stage.
+  double elapsed_s = 0;                         ///< Since the run started.
+  std::optional<double> table_mb;               ///< With the table: its size.
+};
+
+/// The summary document (JSON, keys in a fixed order).
+std::string SummaryJson(const SummaryInputs& in);
+
+}  // namespace surfcap

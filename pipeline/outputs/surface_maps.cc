@@ -1,0 +1,96 @@
+#include "pipeline/outputs/surface_maps.h"
+
+#include <tbb/parallel_invoke.h>
+
+#include <cmath>
+
+#include "pipeline/io/text_format.h"
+#include "pipeline/outputs/top_view.h"
+
+#ifndef SURFCAP_VERSION
+#define SURFCAP_VERSION "dev"
+#endif
+
+namespace surfcap {
+namespace {
+
+// The glyph scale: as given, or the 90th percentile of the glyphs' largest semi-axis fills 0.45
+// spacing (big ones barely touch).
+double SurfaceGlyphScale(const MapSources& sources, const std::vector<int>& glyph_points, double spacing_m) {
+  if (sources.glyphs.surface_scale != 0) return sources.glyphs.surface_scale;
+  std::vector<double> k;
+  for (int v : glyph_points) {
+    const auto& f = sources.analysis.points[v].frame;
+    k.push_back(std::max(std::abs(f.k1_per_m), std::abs(f.k2_per_m)));
+  }
+  const double k90 = Percentile(k, 0.9);
+  return k90 > 0 ? 0.45 * spacing_m / k90 : 1e-3;
+}
+
+PlyMesh SurfaceEllipses(const MapSources& sources, const std::vector<int>& glyph_points, const GlyphLayout& layout,
+                        double scale) {
+  const double m = sources.metres_per_unit;
+  PlyMesh glyphs;
+  glyphs.comments = {"surfcap " SURFCAP_VERSION ": surface velocity ellipses (paper Figs. 5-7)",
+                     "omega = S_C v for unit tangent v: semi-axes |k2| along d1 and |k1| along d2",
+                     "scale " + JsonNumber(scale) + " m per 1/m; positions in " + sources.unit};
+  for (int v : glyph_points) {
+    const MongeFrame& f = sources.analysis.points[v].frame;
+    // S_C v for v = cos t d1 + sin t d2 is -k1 cos t d2 + k2 sin t d1: an ellipse in the tangent plane.
+    const Eigen::Vector3d a = -f.k1_per_m * f.d2 * scale, b = f.k2_per_m * f.d1 * scale;
+    AddEllipseRibbon(glyphs, f.position_m / m, a / m, b / m, f.normal, layout.width_m / m, layout.lift_m / m,
+                     {20, 20, 20, 255});
+  }
+  return glyphs;
+}
+
+}  // namespace
+
+SurfaceMaps WriteSurfaceMaps(ParallelWriter& writer, const MapSources& sources, const GlyphLayout& layout,
+                             const std::string& prefix) {
+  const SurfaceAnalysis& analysis = sources.analysis;
+  const int n = sources.samples.VertexCount();
+  std::vector<bool> ok(n);
+  for (int v = 0; v < n; ++v) ok[v] = analysis.points[v].status == SurfaceStatus::kOk;
+  const auto frame = [&](int v) -> const MongeFrame& { return analysis.points[v].frame; };
+  const Values H = MapValues(ok, [&](int v) { return frame(v).mean_curvature_per_m; });
+  const Values K = MapValues(ok, [&](int v) { return frame(v).gauss_curvature_per_m2; });
+  // The ok values of H and K give the statistics first (StatsOf reorders them), then the colour
+  // ranges (which overwrite them).
+  Values ok_H = OkValues(ok, [&](int v) { return H[v]; });
+  Values ok_K = OkValues(ok, [&](int v) { return K[v]; });
+  SurfaceMaps out;
+  tbb::parallel_invoke([&] { out.H_per_m = StatsOf(ok_H); }, [&] { out.K_per_m2 = StatsOf(ok_K); },
+                       [&] { out.k1_per_m = OkStats(ok, [&](int v) { return frame(v).k1_per_m; }); },
+                       [&] { out.k2_per_m = OkStats(ok, [&](int v) { return frame(v).k2_per_m; }); });
+  const std::string convention =
+      "curvature sign: H > 0 where the surface curves towards the outward normal (a valley), H < 0 on a bump";
+  PlyMesh& curvature_mesh = out.spare_meshes[0];
+  const std::array<double, 2> H_range =
+      MakeScalarMap(curvature_mesh, sources, H, ok, ok_H, ColourMap::kCoolWarm,
+                    {"mean curvature H", "H in 1/m", "1/m", {convention, "grey = not analysed (see NAME_points.csv status)"}});
+  writer.Ply(prefix + "_curvature.ply", curvature_mesh);
+  MakeScalarMap(out.spare_meshes[1], sources, K, ok, ok_K, ColourMap::kCoolWarm,
+                {"Gauss curvature K", "K in 1/m^2", "1/m^2", {"grey = not analysed"}});
+  writer.Ply(prefix + "_gauss.ply", out.spare_meshes[1]);
+
+  const std::vector<int> glyph_points =
+      EvenlySpacedSubset(sources.samples.positions_m, ok, layout.spacing_m, sources.approach);
+  out.glyph_points = static_cast<int>(glyph_points.size());
+  out.surface_scale = SurfaceGlyphScale(sources, glyph_points, layout.spacing_m);
+  const PlyMesh glyphs = SurfaceEllipses(sources, glyph_points, layout, out.surface_scale);
+  writer.Ply(prefix + "_surface_ellipses.ply", glyphs);
+  if (sources.write_png) {
+    TopViewOptions view;
+    view.view_direction = -sources.approach;
+    view.map = ColourMap::kCoolWarm;
+    view.range = H_range;
+    view.caption = sources.part_name + ": mean curvature H (1/m), surface velocity ellipses";
+    writer.File(prefix + "_curvature.png",
+                [&, view] { return RenderTopView(curvature_mesh, {&glyphs}, view); });
+  }
+  writer.Flush();
+  return out;
+}
+
+}  // namespace surfcap

@@ -1,0 +1,25 @@
+// The outputs of Phase A: NAME_curvature.ply (mean curvature H), NAME_gauss.ply (Gauss curvature K),
+// NAME_surface_ellipses.ply (the surface velocity ellipses, paper Figs. 5-7) and NAME_curvature.png.
+#pragma once
+
+#include <string>
+
+#include "pipeline/io/parallel_writer.h"
+#include "pipeline/outputs/scalar_map.h"
+
+namespace surfcap {
+
+struct SurfaceMaps {
+  Stats H_per_m, K_per_m2, k1_per_m, k2_per_m;  ///< Over the ok points.
+  int glyph_points = 0;                         ///< Surface ellipses drawn.
+  double surface_scale = 0;                     ///< Metres of ellipse per 1/m of curvature (as used).
+  /// The curvature and Gauss meshes, written: their storage, for the next maps to reuse.
+  PlyMesh spare_meshes[2];
+};
+
+/// Builds and writes the surface maps through `writer` (files PREFIX_curvature.ply, ...); returns when
+/// they are written.
+SurfaceMaps WriteSurfaceMaps(ParallelWriter& writer, const MapSources& sources, const GlyphLayout& layout,
+                             const std::string& prefix);
+
+}  // namespace surfcap

@@ -1,0 +1,137 @@
+#include "tools/commands/flags.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "pipeline/io/errors.h"
+
+namespace surfcap::commands {
+
+std::vector<double> ParseList(const std::string& text, size_t count, const std::string& what) {
+  std::vector<double> v;
+  std::string s = text;
+  std::replace(s.begin(), s.end(), ',', ' ');
+  std::istringstream in(s);
+  double x;
+  while (in >> x) v.push_back(x);
+  if (!in.eof() || v.size() != count) {
+    throw SurfcapError(kExitUsage,
+                       what + ": expected " + std::to_string(count) + " comma-separated numbers, got '" + text + "'");
+  }
+  for (double d : v) {
+    if (!std::isfinite(d)) throw SurfcapError(kExitUsage, what + ": values must be finite");
+  }
+  return v;
+}
+
+Eigen::Vector3d ParseVector(const std::string& text, const std::string& what) {
+  const std::vector<double> v = ParseList(text, 3, what);
+  return {v[0], v[1], v[2]};
+}
+
+void AddSurfaceFlags(CLI::App* app, JobOptions& job, SurfaceFlags& f) {
+  app->add_option("INPUT", job.input, "Workpiece: mesh (.stl .ply .obj .off) or point cloud (.pcd .ply .xyz)");
+  app->add_option("-o,--output", job.output_dir, "Output folder (created if needed)")->capture_default_str();
+  app->add_option("--name", job.name, "Prefix of the output files (default: the input's name)");
+  app->add_option("--unit", f.unit, "Length unit of the input: mm (default), m or in");
+  app->add_option_function<std::string>(
+      "--preset",
+      [&job](const std::string& p) {
+        try {
+          job.surface = WithPreset(ParseSurfacePreset(p), job.surface);
+        } catch (const std::invalid_argument& e) {
+          throw CLI::ValidationError("--preset", e.what());
+        }
+      },
+      "cad (default): jet degree 4 on mesh rings of >= 32 points, for exact CAD tessellations; "
+      "scan: jet degree 2 on every point within 20 median spacings (up to 128), for noisy scans");
+  app->add_option("--jet-degree", job.surface.jet_degree, "Degree d of the fitted jet, 2..4 (default 4)");
+  app->add_option_function<std::string>(
+      "--fitter",
+      [&job](const std::string& name) {
+        try {
+          job.surface.fitter = ParseJetFitter(name);
+        } catch (const std::invalid_argument& e) {
+          throw CLI::ValidationError("--fitter", e.what());
+        }
+      },
+      "cgal (default): CGAL's Monge_via_jet_fitting on fixed-size QR traits; cgal-default: with CGAL's own SVD "
+      "traits (slow, the reference); native: surfcap's fixed-size re-implementation (same results to ~1e-13, "
+      "faster)");
+  app->add_option("--neighbors", job.surface.neighbours,
+                  "k: at least k points per fit: mesh rings or k nearest (default 32)");
+  app->add_option("--radius", f.radius, "Use every point within this radius (input unit) instead of k neighbours");
+  app->add_option("--max-radius-points", job.surface.max_radius_points,
+                  "A radius neighbourhood is subsampled evenly to this many");
+  app->add_option("--select", f.select,
+                  "cone (default): points whose normal is within --cone of --approach; all: every point");
+  app->add_option("--cone", job.surface.cone_half_angle_deg, "Half-angle of the approach cone, degrees (default 75)");
+  app->add_option("--approach", f.approach,
+                  "Approach direction x,y,z in the part frame: the side the tool comes from (default 0,0,1)");
+  app->add_option("--viewpoint", f.viewpoint,
+                  "Clouds without normals: orient normals towards this point x,y,z (input unit)");
+  app->add_option("--sharp-edge", job.surface.sharp_edge_angle_deg,
+                  "Mesh neighbourhoods never cross edges sharper than this, degrees (default 30)");
+  app->add_option("--max-condition", job.surface.max_condition,
+                  "Fits with a larger condition number are ill-conditioned (default 1e12)");
+  app->add_option("--glyph-spacing", f.glyph_spacing,
+                  "Distance between ellipse glyphs, input unit (default: 1/20 of the part)");
+  app->add_option("--surface-scale", job.glyphs.surface_scale,
+                  "Surface ellipse size, metres per 1/m of curvature (default: automatic; the paper: 0.00075)");
+  app->add_flag("--no-table", f.no_table, "Do not write NAME_points.csv");
+  app->add_flag("--no-png", f.no_png, "Do not write the PNG top views");
+  app->add_option("--threads", job.surface.threads, "Worker threads (default 0: all cores); results do not depend on it");
+  app->add_flag("-q,--quiet", job.quiet, "No progress on stderr");
+}
+
+void ApplySurfaceFlags(JobOptions& job, const SurfaceFlags& f, CLI::App* app) {
+  if (job.input.empty() && !(app->get_option_no_throw("--print-config") && app->count("--print-config"))) {
+    throw SurfcapError(kExitUsage,
+                       app->get_name() + ": INPUT is required (run 'surfcap " + app->get_name() + " --help')");
+  }
+  if (app->count("--unit")) job.unit = ParseFlag("--unit", f.unit, ParseLengthUnit);
+  const double m = MetresPerUnit(job.unit);
+  if (app->count("--jet-degree") && app->count("--neighbors") == 0) {
+    job.surface.neighbours = std::max(job.surface.neighbours, JetCoefficientCount(job.surface.jet_degree));
+  }
+  if (app->count("--neighbors"))
+    job.surface.max_neighbours = std::max(job.surface.max_neighbours, 3 * job.surface.neighbours);
+  if (app->count("--radius")) job.surface.radius_m = f.radius * m;
+  if (app->count("--select")) job.surface.selection = ParseFlag("--select", f.select, ParseSelection);
+  if (app->count("--approach")) {
+    job.surface.approach = ParseVector(f.approach, "--approach");
+    if (!(job.surface.approach.norm() > 0)) throw SurfcapError(kExitUsage, "--approach must not be zero");
+  }
+  if (app->count("--viewpoint")) {
+    job.surface.use_viewpoint = true;
+    job.surface.viewpoint_m = ParseVector(f.viewpoint, "--viewpoint") * m;
+  }
+  if (app->count("--glyph-spacing")) job.glyphs.spacing_m = f.glyph_spacing * m;
+  if (f.no_table) job.write_table = false;
+  if (f.no_png) job.write_png = false;
+}
+
+void PrintResult(const JobResult& r) {
+  for (const std::string& w : r.warnings) std::fprintf(stderr, "surfcap: warning: %s\n", w.c_str());
+  std::printf("%d points: ", r.points);
+  bool first = true;
+  auto show = [&](const char* name, int count) {
+    if (count == 0) return;
+    std::printf("%s%d %s", first ? "" : ", ", count, name);
+    first = false;
+  };
+  int robot_points = 0;
+  for (int count : r.point_counts) robot_points += count;
+  if (robot_points > 0) {
+    for (int s = 0; s < kPointStatusCount; ++s) show(PointStatusName(static_cast<PointStatus>(s)), r.point_counts[s]);
+  } else {
+    for (int s = 0; s < kSurfaceStatusCount; ++s)
+      show(SurfaceStatusName(static_cast<SurfaceStatus>(s)), r.surface_counts[s]);
+  }
+  std::printf(" (%.2f s)\nwrote:\n", r.seconds_total);
+  for (const std::string& f : r.files) std::printf("  %s\n", f.c_str());
+}
+
+}  // namespace surfcap::commands
