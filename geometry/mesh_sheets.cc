@@ -30,28 +30,16 @@ double CornerAngle(const SurfaceSamples& mesh, const std::array<int, 3>& f, int 
   return std::atan2(a.cross(b).norm(), a.dot(b));
 }
 
-}  // namespace
+struct EdgeCounts {
+  int sharp = 0, non_manifold = 0, inconsistent = 0;
+};
 
-void MeshSheetsOptions::Check() const {
-  if (!(sharp_edge_angle_deg > 0 && sharp_edge_angle_deg <= 180)) {
-    throw std::invalid_argument("the sharp-edge angle must be in (0, 180] degrees");
-  }
-  if (!(approach.norm() > 0) || !approach.allFinite()) {
-    throw std::invalid_argument("the approach direction must be a non-zero vector");
-  }
-}
-
-MeshSheets ComputeMeshSheets(const SurfaceSamples& mesh, const MeshSheetsOptions& options) {
-  options.Check();
-  const int nv = mesh.VertexCount();
+// Unit normals of the usable faces (distinct corners, non-zero finite area), zero for the others.
+void FaceNormals(const SurfaceSamples& mesh, ParallelTouchVector<Eigen::Vector3d>& face_normals,
+                 std::vector<char>& usable) {
   const int nf = static_cast<int>(mesh.faces.size());
-  MeshSheets out;
-  // The passes that do arithmetic run in parallel; the two counting sorts and the union of faces
-  // into sheets stay serial (in serial order they need no atomics). The result does not depend on
-  // the thread count.
-
-  ParallelTouchVector<Eigen::Vector3d> face_normals(nf);
-  std::vector<char> usable(nf);
+  face_normals.resize(nf);
+  usable.resize(nf);
   tbb::parallel_for(tbb::blocked_range<int>(0, nf, 1 << 14), [&](const tbb::blocked_range<int>& r) {
     for (int f = r.begin(); f != r.end(); ++f) {
       const auto& t = mesh.faces[f];
@@ -62,8 +50,11 @@ MeshSheets ComputeMeshSheets(const SurfaceSamples& mesh, const MeshSheetsOptions
       face_normals[f] = usable[f] ? Eigen::Vector3d(c / norm) : Eigen::Vector3d::Zero();
     }
   });
+}
 
-  // Vertex -> usable faces (CSR), each vertex's faces in increasing order.
+// Vertex -> usable faces (CSR), each vertex's faces in increasing order.
+void VertexFaces(const SurfaceSamples& mesh, const std::vector<char>& usable, MeshSheets& out) {
+  const int nv = mesh.VertexCount(), nf = static_cast<int>(mesh.faces.size());
   out.vertex_face_offsets.assign(nv + 1, 0);
   for (int f = 0; f < nf; ++f) {
     if (!usable[f]) continue;
@@ -78,77 +69,59 @@ MeshSheets ComputeMeshSheets(const SurfaceSamples& mesh, const MeshSheetsOptions
       for (int v : mesh.faces[f]) out.vertex_faces[fill[v]++] = f;
     }
   }
+}
 
-  // The faces of an edge a-b are the usable faces incident to both a and b (in a triangle any two
-  // corners are joined by an edge). Each edge is classified once, from its first face; `across`
-  // holds, for that face's corner c, the face joined to it across the edge t[c] -> t[c+1] when the
-  // edge is smooth and has exactly two faces, else -1.
-  const double cos_sharp = std::cos(options.sharp_edge_angle_deg * M_PI / 180.0);
-  ParallelTouchVector<int> across(3 * static_cast<size_t>(nf));
-  struct Counts {
-    int sharp = 0, non_manifold = 0, inconsistent = 0;
-  };
-  const Counts counts = tbb::parallel_reduce(
-      tbb::blocked_range<int>(0, nf, 1 << 12), Counts{},
-      [&](const tbb::blocked_range<int>& r, Counts n) {
-        for (int f = r.begin(); f != r.end(); ++f) {
-          for (int c = 0; c < 3; ++c) across[3 * size_t(f) + c] = -1;
-          if (!usable[f]) continue;
-          const auto& t = mesh.faces[f];
-          for (int c = 0; c < 3; ++c) {
-            const int a = t[c], b = t[(c + 1) % 3];
-            const int* pa = out.vertex_faces.data() + out.vertex_face_offsets[a];
-            const int* ea = out.vertex_faces.data() + out.vertex_face_offsets[a + 1];
-            const int* pb = out.vertex_faces.data() + out.vertex_face_offsets[b];
-            const int* eb = out.vertex_faces.data() + out.vertex_face_offsets[b + 1];
-            int shared = 0, first = -1, other = -1;
-            while (pa != ea && pb != eb) {  // both lists ascending
-              if (*pa < *pb) {
-                ++pa;
-              } else if (*pb < *pa) {
-                ++pb;
-              } else {
-                if (shared++ == 0) first = *pa;
-                if (*pa != f) other = *pa;
-                ++pa;
-                ++pb;
-              }
-            }
-            if (first != f) continue;  // classified from its first face
-            if (shared == 2) {
-              const auto& u = mesh.faces[other];
-              bool same_direction = false;  // does `other` also run a -> b?
-              for (int k = 0; k < 3; ++k) same_direction |= u[k] == a && u[(k + 1) % 3] == b;
-              if (same_direction) ++n.inconsistent;
-              if (face_normals[f].dot(face_normals[other]) >= cos_sharp) {
-                across[3 * size_t(f) + c] = other;
-              } else {
-                ++n.sharp;
-              }
-            } else if (shared > 2) {
-              ++n.non_manifold;
-            }
-          }
-        }
-        return n;
-      },
-      [](Counts a, const Counts& b) {
-        a.sharp += b.sharp;
-        a.non_manifold += b.non_manifold;
-        a.inconsistent += b.inconsistent;
-        return a;
-      });
-  out.sharp_edge_count = counts.sharp;
-  out.non_manifold_edge_count = counts.non_manifold;
-  out.inconsistent_edge_count = counts.inconsistent;
+// The edges of usable face f that it is the first face of, classified: `across[3 f + c]` gets the face
+// joined to f across edge t[c] -> t[c+1] when that edge is smooth and has exactly two faces.
+void ClassifyFaceEdges(const SurfaceSamples& mesh, const MeshSheets& out,
+                       const ParallelTouchVector<Eigen::Vector3d>& face_normals, double cos_sharp, int f,
+                       ParallelTouchVector<int>& across, EdgeCounts& n) {
+  const auto& t = mesh.faces[f];
+  for (int c = 0; c < 3; ++c) {
+    const int a = t[c], b = t[(c + 1) % 3];
+    const int* pa = out.vertex_faces.data() + out.vertex_face_offsets[a];
+    const int* ea = out.vertex_faces.data() + out.vertex_face_offsets[a + 1];
+    const int* pb = out.vertex_faces.data() + out.vertex_face_offsets[b];
+    const int* eb = out.vertex_faces.data() + out.vertex_face_offsets[b + 1];
+    int shared = 0, first = -1, other = -1;
+    while (pa != ea && pb != eb) {  // both lists ascending
+      if (*pa < *pb) {
+        ++pa;
+      } else if (*pb < *pa) {
+        ++pb;
+      } else {
+        if (shared++ == 0) first = *pa;
+        if (*pa != f) other = *pa;
+        ++pa;
+        ++pb;
+      }
+    }
+    if (first != f) continue;  // classified from its first face
+    if (shared == 2) {
+      const auto& u = mesh.faces[other];
+      bool same_direction = false;  // does `other` also run a -> b?
+      for (int k = 0; k < 3; ++k) same_direction |= u[k] == a && u[(k + 1) % 3] == b;
+      if (same_direction) ++n.inconsistent;
+      if (face_normals[f].dot(face_normals[other]) >= cos_sharp) {
+        across[3 * size_t(f) + c] = other;
+      } else {
+        ++n.sharp;
+      }
+    } else if (shared > 2) {
+      ++n.non_manifold;
+    }
+  }
+}
 
-  // The sheets: components of faces joined across smooth edges (the union order does not change them).
+// The sheets: components of faces joined across smooth edges (the union order does not change
+// them), numbered in order of first face: deterministic.
+void NumberSheets(const std::vector<char>& usable, const ParallelTouchVector<int>& across, MeshSheets& out) {
+  const int nf = static_cast<int>(usable.size());
   std::vector<int> parent(nf);
   std::iota(parent.begin(), parent.end(), 0);
   for (size_t i = 0; i < across.size(); ++i) {
     if (across[i] >= 0) parent[FindRoot(parent, static_cast<int>(i / 3))] = FindRoot(parent, across[i]);
   }
-  // Sheet ids numbered in order of first face: deterministic.
   out.face_sheet.assign(nf, -1);
   std::vector<int> root_id(nf, -1);
   for (int f = 0; f < nf; ++f) {
@@ -157,9 +130,13 @@ MeshSheets ComputeMeshSheets(const SurfaceSamples& mesh, const MeshSheetsOptions
     if (root_id[r] < 0) root_id[r] = out.sheet_count++;
     out.face_sheet[f] = root_id[r];
   }
+}
 
-  // Each vertex: angle-weighted normal per incident sheet; keep the sheet facing the approach most.
-  const Eigen::Vector3d approach = options.approach.normalized();
+// Each vertex: angle-weighted normal per incident sheet; keep the sheet facing the approach most.
+void VertexSheets(const SurfaceSamples& mesh, const ParallelTouchVector<Eigen::Vector3d>& face_normals,
+                  const Eigen::Vector3d& approach_direction, MeshSheets& out) {
+  const int nv = mesh.VertexCount();
+  const Eigen::Vector3d approach = approach_direction.normalized();
   out.vertex_sheet.assign(nv, -1);
   out.vertex_normals.assign(nv, Eigen::Vector3d::Zero());
   tbb::parallel_for(tbb::blocked_range<int>(0, nv, 1 << 12), [&](const tbb::blocked_range<int>& r) {
@@ -192,6 +169,57 @@ MeshSheets ComputeMeshSheets(const SurfaceSamples& mesh, const MeshSheetsOptions
       }
     }
   });
+}
+
+}  // namespace
+
+void MeshSheetsOptions::Check() const {
+  if (!(sharp_edge_angle_deg > 0 && sharp_edge_angle_deg <= 180)) {
+    throw std::invalid_argument("the sharp-edge angle must be in (0, 180] degrees");
+  }
+  if (!(approach.norm() > 0) || !approach.allFinite()) {
+    throw std::invalid_argument("the approach direction must be a non-zero vector");
+  }
+}
+
+MeshSheets ComputeMeshSheets(const SurfaceSamples& mesh, const MeshSheetsOptions& options) {
+  options.Check();
+  const int nf = static_cast<int>(mesh.faces.size());
+  MeshSheets out;
+  // The passes that do arithmetic run in parallel; the two counting sorts and the union of faces
+  // into sheets stay serial (in serial order they need no atomics). The result does not depend on
+  // the thread count.
+  ParallelTouchVector<Eigen::Vector3d> face_normals;
+  std::vector<char> usable;
+  FaceNormals(mesh, face_normals, usable);
+  VertexFaces(mesh, usable, out);
+  // The faces of an edge a-b are the usable faces incident to both a and b (in a triangle any two
+  // corners are joined by an edge). Each edge is classified once, from its first face; `across`
+  // holds, for that face's corner c, the face joined to it across the edge t[c] -> t[c+1] when the
+  // edge is smooth and has exactly two faces, else -1.
+  const double cos_sharp = std::cos(options.sharp_edge_angle_deg * M_PI / 180.0);
+  ParallelTouchVector<int> across(3 * static_cast<size_t>(nf));
+  const EdgeCounts counts = tbb::parallel_reduce(
+      tbb::blocked_range<int>(0, nf, 1 << 12), EdgeCounts{},
+      [&](const tbb::blocked_range<int>& r, EdgeCounts n) {
+        for (int f = r.begin(); f != r.end(); ++f) {
+          for (int c = 0; c < 3; ++c) across[3 * size_t(f) + c] = -1;
+          if (usable[f]) ClassifyFaceEdges(mesh, out, face_normals, cos_sharp, f, across, n);
+        }
+        return n;
+      },
+      [](EdgeCounts a, const EdgeCounts& b) {
+        a.sharp += b.sharp;
+        a.non_manifold += b.non_manifold;
+        a.inconsistent += b.inconsistent;
+        return a;
+      });
+  out.sharp_edge_count = counts.sharp;
+  out.non_manifold_edge_count = counts.non_manifold;
+  out.inconsistent_edge_count = counts.inconsistent;
+
+  NumberSheets(usable, across, out);
+  VertexSheets(mesh, face_normals, options.approach, out);
   return out;
 }
 

@@ -9,6 +9,54 @@
 
 namespace surfcap {
 
+namespace {
+
+// The Monge form of degree 2 in the fitting frame, from the jet's coefficients A (orders 0..2 unscaled).
+struct MongeForm {
+  Eigen::Vector3d normal, d_max, d_min;
+  double k_max = 0, k_min = 0;
+};
+
+MongeForm MongeFromCoefficients(const Eigen::Matrix<double, 15, 1>& A) {
+  // Monge basis: normal (-A1, -A2, 1), Weingarten map in the orthonormal basis of the tangent plane.
+  const Eigen::Vector3d Xu(1, 0, A[1]), Xv(0, 1, A[2]);
+  MongeForm out;
+  Eigen::Vector3d& normal = out.normal;
+  normal = Eigen::Vector3d(-A[1], -A[2], 1);
+  const double norm2 = normal.squaredNorm();
+  normal /= std::sqrt(norm2);
+  const double e = 1 + A[1] * A[1], f = A[1] * A[2], g = 1 + A[2] * A[2], l = A[3], m = A[4], nn = A[5];
+  const double denominator = std::sqrt(norm2) * norm2;
+  Eigen::Matrix2d W;
+  W << (g * l - f * m) / denominator, (g * m - f * nn) / denominator, (e * m - f * l) / denominator,
+      (e * nn - f * m) / denominator;
+  const Eigen::Vector3d Y = Xu.normalized();
+  const Eigen::Vector3d Zt = (Xv - Xu.dot(Xv) * Xu / Xu.squaredNorm()).normalized();
+  // Change of basis (Xu, Xv) -> (Y, Zt): columns of C are Y and Zt in (Xu, Xv) coordinates.
+  Eigen::Matrix2d C;
+  C << 1 / Xu.norm(), -Xu.dot(Xv) / (Xu.squaredNorm() * (Xv - Xu.dot(Xv) * Xu / Xu.squaredNorm()).norm()), 0,
+      1 / (Xv - Xu.dot(Xv) * Xu / Xu.squaredNorm()).norm();
+  Eigen::Matrix2d S = C.inverse() * W * C;
+  const double s01 = 0.5 * (S(0, 1) + S(1, 0));  // symmetric in an orthonormal basis, to rounding
+  const double mid = 0.5 * (S(0, 0) + S(1, 1)), rad = std::hypot(0.5 * (S(0, 0) - S(1, 1)), s01);
+  const double k_max = mid + rad, k_min = mid - rad;
+  out.k_max = k_max;
+  out.k_min = k_min;
+  Eigen::Vector2d e_max(s01, k_max - S(0, 0));
+  const Eigen::Vector2d alt(k_max - S(1, 1), s01);
+  if (alt.squaredNorm() > e_max.squaredNorm()) e_max = alt;
+  if (!(e_max.squaredNorm() > 0)) e_max = Eigen::Vector2d(1, 0);  // umbilic: any direction
+  e_max.normalize();
+  Eigen::Vector3d& d_max = out.d_max;
+  Eigen::Vector3d& d_min = out.d_min;
+  d_max = e_max.x() * Y + e_max.y() * Zt;
+  d_min = -e_max.y() * Y + e_max.x() * Zt;
+  if (d_max.cross(d_min).dot(normal) < 0) d_max = -d_max;  // direct frame (CGAL flips d_max)
+  return out;
+}
+
+}  // namespace
+
 JetFitResult FitJetNative(const std::vector<Eigen::Vector3d>& points_m, const Eigen::Vector3d& orient_towards,
                           const JetFitOptions& options) {
   const int n = static_cast<int>(points_m.size());
@@ -68,42 +116,15 @@ JetFitResult FitJetNative(const std::vector<Eigen::Vector3d>& points_m, const Ei
     for (int i = 0; i <= k; ++i) A[k * (k + 1) / 2 + i] /= scale;
     scale *= precond;
   }
-  // Monge basis: normal (-A1, -A2, 1), Weingarten map in the orthonormal basis of the tangent plane.
-  const Eigen::Vector3d Xu(1, 0, A[1]), Xv(0, 1, A[2]);
-  Eigen::Vector3d normal(-A[1], -A[2], 1);
-  const double norm2 = normal.squaredNorm();
-  normal /= std::sqrt(norm2);
-  const double e = 1 + A[1] * A[1], f = A[1] * A[2], g = 1 + A[2] * A[2], l = A[3], m = A[4], nn = A[5];
-  const double denominator = std::sqrt(norm2) * norm2;
-  Eigen::Matrix2d W;
-  W << (g * l - f * m) / denominator, (g * m - f * nn) / denominator, (e * m - f * l) / denominator,
-      (e * nn - f * m) / denominator;
-  const Eigen::Vector3d Y = Xu.normalized();
-  const Eigen::Vector3d Zt = (Xv - Xu.dot(Xv) * Xu / Xu.squaredNorm()).normalized();
-  // Change of basis (Xu, Xv) -> (Y, Zt): columns of C are Y and Zt in (Xu, Xv) coordinates.
-  Eigen::Matrix2d C;
-  C << 1 / Xu.norm(), -Xu.dot(Xv) / (Xu.squaredNorm() * (Xv - Xu.dot(Xv) * Xu / Xu.squaredNorm()).norm()), 0,
-      1 / (Xv - Xu.dot(Xv) * Xu / Xu.squaredNorm()).norm();
-  Eigen::Matrix2d S = C.inverse() * W * C;
-  const double s01 = 0.5 * (S(0, 1) + S(1, 0));  // symmetric in an orthonormal basis, to rounding
-  const double mid = 0.5 * (S(0, 0) + S(1, 1)), rad = std::hypot(0.5 * (S(0, 0) - S(1, 1)), s01);
-  const double k_max = mid + rad, k_min = mid - rad;
-  Eigen::Vector2d e_max(s01, k_max - S(0, 0));
-  const Eigen::Vector2d alt(k_max - S(1, 1), s01);
-  if (alt.squaredNorm() > e_max.squaredNorm()) e_max = alt;
-  if (!(e_max.squaredNorm() > 0)) e_max = Eigen::Vector2d(1, 0);  // umbilic: any direction
-  e_max.normalize();
-  Eigen::Vector3d d_max = e_max.x() * Y + e_max.y() * Zt;
-  Eigen::Vector3d d_min = -e_max.y() * Y + e_max.x() * Zt;
-  if (d_max.cross(d_min).dot(normal) < 0) d_max = -d_max;  // direct frame (CGAL flips d_max)
+  const MongeForm monge = MongeFromCoefficients(A);
 
   const Eigen::Matrix3d fitting_to_world = world_to_fitting.transpose();
   result.origin_m = points_m[0] + fitting_to_world * Eigen::Vector3d(0, 0, A[0]);
-  result.d1 = fitting_to_world * d_max;
-  result.d2 = fitting_to_world * d_min;
-  result.normal = fitting_to_world * normal;
-  result.k1_per_m = k_max;
-  result.k2_per_m = k_min;
+  result.d1 = fitting_to_world * monge.d_max;
+  result.d2 = fitting_to_world * monge.d_min;
+  result.normal = fitting_to_world * monge.normal;
+  result.k1_per_m = monge.k_max;
+  result.k2_per_m = monge.k_min;
   // comply_wrt_given_normal: flip the normal, swap the directions, negate and swap the curvatures.
   if (orient_towards.dot(result.normal) < 0) {
     result.normal = -result.normal;

@@ -114,174 +114,210 @@ SurfaceFrame FullFrame(const SurfacePoint& point) {
   return SurfaceFrameFromMonge(m.position_m, m.d1, m.d2, m.normal, m.k1_per_m, m.k2_per_m);
 }
 
-SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnalysisOptions& options,
-                               const ProgressFn& progress, SurfaceTimings* timings) {
-  options.Check();
-  const int nv = samples.VertexCount();
-  const bool has_file_normals =
-      samples.normals.size() == samples.positions_m.size() && !samples.normals.empty();
-  const auto t_setup = Clock::now();
-  const int threads = options.threads > 0 ? options.threads : tbb::info::default_concurrency();
-  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
-  SurfaceAnalysis out;
-  out.points.resize(nv);
+namespace {
 
-  // Non-finite points never enter a search structure (one NaN crashes CGAL's fit).
-  std::vector<int> finite_ids;  // cloud index -> vertex
-  finite_ids.reserve(nv);
+// What every point's analysis reads: the input, the options and the search structures.
+struct Setup {
+  const SurfaceSamples& samples;
+  const SurfaceAnalysisOptions& options;
+  bool has_file_normals = false;
+  Eigen::Vector3d approach;
+  double cos_cone = 0;
+  std::vector<int> finite_ids;  // cloud index -> vertex (non-finite points never enter a search
+                                // structure: one NaN crashes CGAL's fit)
   std::vector<Eigen::Vector3d> finite_points;
+  std::vector<int> finite_slot;  // vertex -> cloud index, -1 if not finite
+  std::optional<MeshSheets> sheets;
+  std::unique_ptr<PointIndex> index;  // built beside the fits when only rings are used
+  double radius_m = 0;
+  JetFitOptions fit_options;
+};
+
+// The outward normal known before the fit: the mesh sheet's, the file's, or zero (none).
+Eigen::Vector3d PriorNormal(const Setup& setup, int v) {
+  if (setup.sheets) return setup.sheets->vertex_normals[v];
+  const SurfaceSamples& samples = setup.samples;
+  if (setup.has_file_normals && samples.normals[v].allFinite() && samples.normals[v].norm() > 0) {
+    return samples.normals[v].normalized();
+  }
+  return Eigen::Vector3d::Zero();
+}
+
+// The vertices the fit at v uses: within the radius, on the mesh rings, or the k nearest.
+std::vector<int> Neighbourhood(const Setup& setup, int v, Scratch& s) {
+  const SurfaceAnalysisOptions& options = setup.options;
+  const auto& sheets = setup.sheets;
+  std::vector<int> ids;
+  const int slot = setup.finite_slot[v];
+  if (setup.radius_m > 0) {
+    ids = setup.index->WithinRadius(slot, setup.radius_m, options.max_radius_points);
+    for (int& id : ids) id = setup.finite_ids[id];
+  } else if (sheets) {
+    ids = MeshRingNeighbourhood(setup.samples, *sheets, v, options.neighbours, options.max_neighbours, s.ring);
+  } else {
+    ids = setup.index->Nearest(slot, options.neighbours);
+    for (int& id : ids) id = setup.finite_ids[id];
+  }
+  if (sheets && setup.radius_m > 0) {
+    // Radius search on a mesh: keep only the vertex's own sheet (no wall leaks in).
+    std::vector<int> kept{ids[0]};
+    for (size_t i = 1; i < ids.size(); ++i) {
+      if (sheets->vertex_sheet[ids[i]] == sheets->vertex_sheet[v]) kept.push_back(ids[i]);
+    }
+    ids.swap(kept);
+  }
+  return ids;
+}
+
+// The jet fit on s.points and the point's record; the status says what failed.
+void FitPoint(const Setup& setup, int v, const Eigen::Vector3d& prior_normal, Scratch& s, SurfacePoint& point) {
+  const SurfaceAnalysisOptions& options = setup.options;
+  const bool has_prior = prior_normal.squaredNorm() > 0;
+  Eigen::Vector3d orient = setup.approach;
+  if (has_prior) {
+    orient = prior_normal;
+  } else if (options.use_viewpoint) {
+    orient = options.viewpoint_m - setup.samples.positions_m[v];
+  }
+  const JetFitResult fit = FitJet(s.points, orient, setup.fit_options);
+  point.fit_condition = fit.condition;
+  point.pca_ratio = fit.pca_ratio;
+  switch (fit.status) {
+    case JetFitStatus::kTooFewNeighbours:
+      point.status = SurfaceStatus::kTooFewNeighbours;
+      return;
+    case JetFitStatus::kIllConditioned:
+      point.status = SurfaceStatus::kIllConditioned;
+      return;
+    case JetFitStatus::kNonFinite:
+      point.status = SurfaceStatus::kNonFiniteInput;
+      return;
+    case JetFitStatus::kOk:
+      break;
+  }
+  if (fit.pca_ratio > options.max_pca_ratio) {
+    point.status = SurfaceStatus::kIllConditioned;
+    return;
+  }
+  if (options.selection == Selection::kApproachCone && !has_prior && fit.normal.dot(setup.approach) < setup.cos_cone) {
+    return;  // a cloud point whose fitted normal faces away
+  }
+  // The frame FullFrame rebuilds later, from exactly these values.
+  const SurfaceFrame full =
+      SurfaceFrameFromMonge(point.frame.position_m, fit.d1, fit.d2, fit.normal, fit.k1_per_m, fit.k2_per_m);
+  MongeFrame& m = point.frame;
+  m.normal = fit.normal;
+  m.d1 = full.d1;  // = the fit's, which has k1 >= k2 already
+  m.d2 = full.d2;
+  m.k1_per_m = full.k1_per_m;
+  m.k2_per_m = full.k2_per_m;
+  m.mean_curvature_per_m = full.mean_curvature_per_m;
+  m.gauss_curvature_per_m2 = full.gauss_curvature_per_m2;
+  point.status = SurfaceStatus::kOk;
+}
+
+// Selection, neighbourhood and fit at vertex v (times added to s).
+void AnalysePoint(const Setup& setup, int v, Scratch& s, SurfacePoint& point) {
+  if (point.status == SurfaceStatus::kNonFiniteInput) return;
+  if (setup.sheets && setup.sheets->vertex_sheet[v] < 0) return;  // isolated vertex: nothing to analyse on
+  const Eigen::Vector3d prior_normal = PriorNormal(setup, v);
+  const bool has_prior = prior_normal.squaredNorm() > 0;
+  if (setup.options.selection == Selection::kApproachCone && has_prior &&
+      prior_normal.dot(setup.approach) < setup.cos_cone) {
+    return;  // kNotSelected
+  }
+  const auto t_neighbours = Clock::now();
+  const std::vector<int> ids = Neighbourhood(setup, v, s);
+  point.neighbour_count = static_cast<int>(ids.size());
+  const auto t_fit = Clock::now();
+  s.neighbourhood_s += std::chrono::duration<double>(t_fit - t_neighbours).count();
+  s.points.clear();
+  for (int id : ids) s.points.push_back(setup.samples.positions_m[id]);
+  FitPoint(setup, v, prior_normal, s, point);
+  s.fit_s += Since(t_fit);
+}
+
+// The finite points and their slots; marks the others kNonFiniteInput.
+void SortOutNonFinite(Setup& setup, SurfaceAnalysis& out) {
+  const int nv = setup.samples.VertexCount();
+  setup.finite_ids.reserve(nv);
+  setup.finite_slot.assign(nv, -1);
   for (int v = 0; v < nv; ++v) {
-    out.points[v].frame.position_m = samples.positions_m[v];
-    if (samples.positions_m[v].allFinite()) {
-      finite_ids.push_back(v);
-      finite_points.push_back(samples.positions_m[v]);
+    const Eigen::Vector3d& p = setup.samples.positions_m[v];
+    out.points[v].frame.position_m = p;
+    if (p.allFinite()) {
+      setup.finite_slot[v] = static_cast<int>(setup.finite_ids.size());
+      setup.finite_ids.push_back(v);
+      setup.finite_points.push_back(p);
     } else {
       out.points[v].status = SurfaceStatus::kNonFiniteInput;
     }
   }
+}
 
-  const Eigen::Vector3d approach = options.approach.normalized();
-  const double cos_cone = std::cos(options.cone_half_angle_deg * M_PI / 180.0);
-  // The mesh's sheets (built in parallel), then the kd-tree. Side by side they took 30 % longer at
-  // 10^6 vertices on 2 threads than one after the other (both are mostly first touches of memory).
-  // On a mesh fitted on ring neighbourhoods the tree only measures the median spacing for the
-  // summary: it is then built on one thread while the others start fitting.
-  std::optional<MeshSheets> sheets;
-  if (samples.IsMesh()) {
+// The mesh's sheets (built in parallel), then the kd-tree. Side by side they took 30 % longer at
+// 10^6 vertices on 2 threads than one after the other (both are mostly first touches of memory).
+// On a mesh fitted on ring neighbourhoods the tree only measures the median spacing for the
+// summary: it is then built in `spacing_task` while the fits start.
+void BuildSearchStructures(Setup& setup, SurfaceAnalysis& out, tbb::task_group& spacing_task) {
+  const SurfaceAnalysisOptions& options = setup.options;
+  if (setup.samples.IsMesh()) {
     MeshSheetsOptions sheet_options;
     sheet_options.sharp_edge_angle_deg = options.sharp_edge_angle_deg;
-    sheet_options.approach = approach;
-    sheets = ComputeMeshSheets(samples, sheet_options);
+    sheet_options.approach = setup.approach;
+    setup.sheets = ComputeMeshSheets(setup.samples, sheet_options);
+    out.sheet_count = setup.sheets->sheet_count;
+    out.sharp_edge_count = setup.sheets->sharp_edge_count;
+    out.non_manifold_edge_count = setup.sheets->non_manifold_edge_count;
+    out.inconsistent_edge_count = setup.sheets->inconsistent_edge_count;
   }
-  const bool rings_only = sheets && options.radius_m <= 0 && options.radius_in_spacings <= 0;
-  std::unique_ptr<PointIndex> index;
-  auto build_index = [&] {
-    if (finite_points.empty()) return;
-    index = std::make_unique<PointIndex>(finite_points);
-    out.median_spacing_m = index->MedianSpacing();
+  const bool rings_only = setup.sheets && options.radius_m <= 0 && options.radius_in_spacings <= 0;
+  auto build_index = [&setup, &out] {
+    if (setup.finite_points.empty()) return;
+    setup.index = std::make_unique<PointIndex>(setup.finite_points);
+    out.median_spacing_m = setup.index->MedianSpacing();
   };
-  tbb::task_group spacing_task;
   if (rings_only) {
     spacing_task.run(build_index);
   } else {
     build_index();
   }
-  if (sheets) {
-    out.sheet_count = sheets->sheet_count;
-    out.sharp_edge_count = sheets->sharp_edge_count;
-    out.non_manifold_edge_count = sheets->non_manifold_edge_count;
-    out.inconsistent_edge_count = sheets->inconsistent_edge_count;
-  }
   out.radius_m = options.radius_m > 0 ? options.radius_m
                  : rings_only         ? 0.0  // (the spacing may still be being measured)
                                       : options.radius_in_spacings * out.median_spacing_m;
-  const double radius_m = out.radius_m;
-  std::vector<int> finite_slot(nv, -1);
-  for (size_t i = 0; i < finite_ids.size(); ++i) finite_slot[finite_ids[i]] = static_cast<int>(i);
+  setup.radius_m = out.radius_m;
+}
 
-  JetFitOptions fit_options;
-  fit_options.jet_degree = options.jet_degree;
-  fit_options.max_condition = options.max_condition;
-  fit_options.fitter = options.fitter;
+}  // namespace
+
+SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnalysisOptions& options,
+                               const ProgressFn& progress, SurfaceTimings* timings) {
+  options.Check();
+  const int nv = samples.VertexCount();
+  const auto t_setup = Clock::now();
+  const int threads = options.threads > 0 ? options.threads : tbb::info::default_concurrency();
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+  SurfaceAnalysis out;
+  out.points.resize(nv);
+  Setup setup{samples, options};
+  setup.has_file_normals = samples.normals.size() == samples.positions_m.size() && !samples.normals.empty();
+  setup.approach = options.approach.normalized();
+  setup.cos_cone = std::cos(options.cone_half_angle_deg * M_PI / 180.0);
+  setup.fit_options.jet_degree = options.jet_degree;
+  setup.fit_options.max_condition = options.max_condition;
+  setup.fit_options.fitter = options.fitter;
+  SortOutNonFinite(setup, out);
+  tbb::task_group spacing_task;
+  BuildSearchStructures(setup, out, spacing_task);
 
   tbb::enumerable_thread_specific<Scratch> scratch;
   std::atomic<long> done{0};
   std::mutex progress_mutex;
-
-  auto analyse = [&](int v, Scratch& s) {
-    SurfacePoint& point = out.points[v];
-    if (point.status == SurfaceStatus::kNonFiniteInput) return;
-    // The outward normal known before the fit: the mesh sheet's, the file's, or none.
-    Eigen::Vector3d prior_normal = Eigen::Vector3d::Zero();
-    if (sheets) {
-      if (sheets->vertex_sheet[v] < 0) return;  // isolated vertex: nothing to analyse on
-      prior_normal = sheets->vertex_normals[v];
-    } else if (has_file_normals && samples.normals[v].allFinite() && samples.normals[v].norm() > 0) {
-      prior_normal = samples.normals[v].normalized();
-    }
-    const bool has_prior = prior_normal.squaredNorm() > 0;
-    if (options.selection == Selection::kApproachCone && has_prior && prior_normal.dot(approach) < cos_cone) {
-      return;  // kNotSelected
-    }
-    const auto t_neighbours = Clock::now();
-    std::vector<int> ids;
-    const int slot = finite_slot[v];
-    if (radius_m > 0) {
-      ids = index->WithinRadius(slot, radius_m, options.max_radius_points);
-      for (int& id : ids) id = finite_ids[id];
-    } else if (sheets) {
-      ids = MeshRingNeighbourhood(samples, *sheets, v, options.neighbours, options.max_neighbours, s.ring);
-    } else {
-      ids = index->Nearest(slot, options.neighbours);
-      for (int& id : ids) id = finite_ids[id];
-    }
-    if (sheets && radius_m > 0) {
-      // Radius search on a mesh: keep only the vertex's own sheet (no wall leaks in).
-      std::vector<int> kept{ids[0]};
-      for (size_t i = 1; i < ids.size(); ++i) {
-        if (sheets->vertex_sheet[ids[i]] == sheets->vertex_sheet[v]) kept.push_back(ids[i]);
-      }
-      ids.swap(kept);
-    }
-    point.neighbour_count = static_cast<int>(ids.size());
-    const auto t_fit = Clock::now();
-    s.neighbourhood_s += std::chrono::duration<double>(t_fit - t_neighbours).count();
-    struct AddFitTime {
-      Scratch& s;
-      Clock::time_point t;
-      ~AddFitTime() { s.fit_s += Since(t); }
-    } add_fit_time{s, t_fit};
-    s.points.clear();
-    for (int id : ids) s.points.push_back(samples.positions_m[id]);
-
-    Eigen::Vector3d orient = approach;
-    if (has_prior) {
-      orient = prior_normal;
-    } else if (options.use_viewpoint) {
-      orient = options.viewpoint_m - samples.positions_m[v];
-    }
-    const JetFitResult fit = FitJet(s.points, orient, fit_options);
-    point.fit_condition = fit.condition;
-    point.pca_ratio = fit.pca_ratio;
-    switch (fit.status) {
-      case JetFitStatus::kTooFewNeighbours:
-        point.status = SurfaceStatus::kTooFewNeighbours;
-        return;
-      case JetFitStatus::kIllConditioned:
-        point.status = SurfaceStatus::kIllConditioned;
-        return;
-      case JetFitStatus::kNonFinite:
-        point.status = SurfaceStatus::kNonFiniteInput;
-        return;
-      case JetFitStatus::kOk:
-        break;
-    }
-    if (fit.pca_ratio > options.max_pca_ratio) {
-      point.status = SurfaceStatus::kIllConditioned;
-      return;
-    }
-    if (options.selection == Selection::kApproachCone && !has_prior && fit.normal.dot(approach) < cos_cone) {
-      return;  // a cloud point whose fitted normal faces away
-    }
-    // The frame FullFrame rebuilds later, from exactly these values.
-    const SurfaceFrame full =
-        SurfaceFrameFromMonge(point.frame.position_m, fit.d1, fit.d2, fit.normal, fit.k1_per_m, fit.k2_per_m);
-    MongeFrame& m = point.frame;
-    m.normal = fit.normal;
-    m.d1 = full.d1;  // = the fit's, which has k1 >= k2 already
-    m.d2 = full.d2;
-    m.k1_per_m = full.k1_per_m;
-    m.k2_per_m = full.k2_per_m;
-    m.mean_curvature_per_m = full.mean_curvature_per_m;
-    m.gauss_curvature_per_m2 = full.gauss_curvature_per_m2;
-    point.status = SurfaceStatus::kOk;
-  };
-
   const double setup_s = Since(t_setup);
   constexpr int kGrain = 256;
   tbb::parallel_for(tbb::blocked_range<int>(0, nv, kGrain), [&](const tbb::blocked_range<int>& r) {
     Scratch& s = scratch.local();
-    for (int v = r.begin(); v != r.end(); ++v) analyse(v, s);
+    for (int v = r.begin(); v != r.end(); ++v) AnalysePoint(setup, v, s, out.points[v]);
     const long now = done.fetch_add(r.size()) + r.size();
     if (progress) {
       std::lock_guard<std::mutex> lock(progress_mutex);

@@ -40,7 +40,7 @@ target_link_libraries(surfcap_pipeline PUBLIC surfcap_geometry surfcap_kinematic
 
 # The benchmark harness: `surfcap bench` and its timed runs (each a new surfcap process).
 add_library(surfcap_bench bench/benchmark.cc)
-target_link_libraries(surfcap_bench PUBLIC surfcap_pipeline)
+target_link_libraries(surfcap_bench PUBLIC surfcap_pipeline PRIVATE nlohmann_json::nlohmann_json)
 
 # The assimp and PCL readers are modules that surfcap opens only when a file needs them
 # (io/reader_modules.h), built next to the surfcap program; the build tree's copy is the fallback

@@ -24,6 +24,8 @@
 #include "pipeline/io/stl_writer.h"
 #include "pipeline/io/text_format.h"
 
+#include <nlohmann/json.hpp>
+
 namespace surfcap {
 namespace {
 
@@ -190,6 +192,8 @@ Accuracy Compare(const SurfaceAnalysis& a, const SurfaceAnalysis& b) {
 
 constexpr const char* kLabels[3] = {"cgal-qr   ", "baseline  ", "native    "};
 constexpr const char* kNames[3] = {"cgal-qr", "baseline", "native"};
+constexpr const char* kJsonNames[3] = {"cgal_fixed_qr", "cgal_default", "native"};
+using Json = nlohmann::ordered_json;
 
 // The timed job: WP2 through the whole pipeline with fit `variant` (0 fixed-QR, 1 baseline, 2 native).
 JobOptions BenchJob(const std::string& input, const std::string& output_dir, const BenchOptions& options,
@@ -218,6 +222,168 @@ std::string Fixed(double v, int decimals) {
   return b;
 }
 
+double Median(std::vector<double> r) {
+  std::sort(r.begin(), r.end());
+  return r.size() % 2 ? r[r.size() / 2] : 0.5 * (r[r.size() / 2 - 1] + r[r.size() / 2]);
+}
+
+// The timed runs of one part size: rounds of every configuration (thread counts and fits)
+// interleaved, so that a slow spell of the machine hits them alike; each configuration keeps its
+// fastest run (the least disturbed), and the ratio of N threads to 1 is also taken round by round.
+struct SizeRuns {
+  std::vector<std::array<RunFigures, 3>> best;                 // [thread count][fit]
+  std::vector<std::array<std::vector<double>, 3>> round_totals;  // [thread count][fit][round]
+  int one = 0;                           // the index of the 1-thread count (= size if none)
+  bool side_by_side = false;             // `all` one-thread runs side by side were timed too
+  std::vector<double> side_by_side_totals;  // per round
+};
+
+SizeRuns RunRounds(const std::string& input, const std::string& dir, const BenchOptions& options, int all,
+                   long vertices) {
+  const size_t thread_counts = options.threads.size();
+  SizeRuns runs;
+  runs.best.resize(thread_counts);
+  runs.round_totals.resize(thread_counts);
+  // And `all` one-thread runs of the default fit side by side: what this machine gives `all`
+  // threads of independent work (two virtual cores need not give twice one).
+  runs.one = static_cast<int>(std::find(options.threads.begin(), options.threads.end(), 1) - options.threads.begin());
+  runs.side_by_side = all > 1 && all <= 8 && runs.one < static_cast<int>(thread_counts) &&
+                      std::find(options.threads.begin(), options.threads.end(), 0) != options.threads.end();
+  for (int round = 0; round < std::max(1, options.repeat); ++round) {
+    for (size_t t = 0; t < thread_counts; ++t) {
+      const int threads = options.threads[t];
+      for (int variant = 0; variant < 3; ++variant) {
+        if ((variant == 1 && !options.baseline) || (variant == 2 && !options.native)) continue;
+        const RunFigures f = TimedRun(JobCommand(input, dir + "/out", options, threads, variant));
+        if (!options.quiet) {
+          std::fprintf(stderr, "surfcap bench: %ld vertices, %d threads, %s fit, round %d: %.2f s\n", vertices,
+                       threads ? threads : all, kLabels[variant], round + 1, f.total);
+        }
+        if (f.ok) runs.round_totals[t][variant].push_back(f.total);
+        if (f.ok && (!runs.best[t][variant].ok || f.total < runs.best[t][variant].total)) runs.best[t][variant] = f;
+      }
+    }
+    if (runs.side_by_side) {
+      runs.side_by_side_totals.push_back(SideBySideSeconds(input, dir + "/out", options, all));
+      if (!options.quiet) {
+        std::fprintf(stderr, "surfcap bench: %ld vertices, %d one-thread runs side by side, round %d: %.2f s\n",
+                     vertices, all, round + 1, runs.side_by_side_totals.back());
+      }
+    }
+  }
+  return runs;
+}
+
+// One configuration's line of the table, and its entry in the JSON.
+void ReportRun(const RunFigures& f, int variant, int threads, std::ostringstream& table, Json& runs) {
+  const double per = 1e6 / std::max(1L, f.points);
+  table << kLabels[variant] << std::to_string(threads) << "       " << f.points
+        << std::string(std::max(1, 10 - static_cast<int>(std::to_string(f.points).size())), ' ') << Fixed(f.load, 2)
+        << "  " << Fixed(f.neighbourhoods, 2) << "  " << Fixed(f.fit, 2) << "   " << Fixed(f.branches, 2) << "  "
+        << Fixed(f.kinematics, 2) << "  " << Fixed(f.write, 2) << "  " << Fixed(f.total, 2) << " |        "
+        << Fixed(f.neighbourhoods * per, 2) << "  " << Fixed(f.fit * per, 2) << "   " << Fixed(f.branches * per, 2)
+        << "  " << Fixed(f.kinematics * per, 2) << "  " << Fixed(f.total * per, 2) << " |  "
+        << Fixed(f.peak_kb / 1024.0, 0) << "  " << Fixed(f.peak_kb * 1024.0 / std::max(1L, f.points), 0) << "\n";
+  runs.push_back({{"vertices", f.points},
+                  {"threads", threads},
+                  {"fit", kJsonNames[variant]},
+                  {"seconds",
+                   {{"load", f.load},
+                    {"neighbourhoods", f.neighbourhoods},
+                    {"fit", f.fit},
+                    {"branches", f.branches},
+                    {"kinematics", f.kinematics},
+                    {"write", f.write},
+                    {"total", f.total}}},
+                  {"us_per_point", f.total * per},
+                  {"points_per_second", f.points / std::max(f.total, 1e-9)},
+                  {"peak_rss_kb", f.peak_kb}});
+}
+
+// The ratios of thread count t's runs: against the baseline, against one thread, and (all threads)
+// what `all` independent one-thread runs get from the machine.
+void ReportRatios(const SizeRuns& runs, size_t t, const BenchOptions& options, int all, std::ostringstream& ratios,
+                  Json& side_by_side) {
+  const int threads = options.threads[t] ? options.threads[t] : all;
+  const RunFigures &fast = runs.best[t][0], &base = runs.best[t][1], &native = runs.best[t][2];
+  if (options.baseline && fast.ok && base.ok) {
+    ratios << "  " << fast.points << " vertices, " << threads << " threads: fit " << Fixed(base.fit / fast.fit, 2)
+           << "x, end to end " << Fixed(base.total / fast.total, 2) << "x faster than the baseline";
+    if (native.ok) {
+      ratios << "; native fit " << Fixed(base.fit / native.fit, 2) << "x, end to end "
+             << Fixed(base.total / native.total, 2) << "x";
+    }
+    ratios << "\n";
+  }
+  const int one = runs.one;
+  if (threads == 1 || one >= static_cast<int>(runs.best.size())) return;
+  for (int variant = 0; variant < 3; ++variant) {
+    const std::vector<double>&a = runs.round_totals[one][variant], &b = runs.round_totals[t][variant];
+    if (a.empty() || a.size() != b.size() || !runs.best[t][variant].ok) continue;
+    std::vector<double> r;
+    for (size_t i = 0; i < a.size(); ++i) r.push_back(a[i] / b[i]);
+    ratios << "  " << runs.best[t][variant].points << " vertices, " << threads << " threads vs 1, " << kNames[variant]
+           << " fit, end to end: " << Fixed(runs.best[one][variant].total / runs.best[t][variant].total, 2)
+           << "x (fastest runs), " << Fixed(Median(r), 2) << "x (median of " << r.size() << " rounds' ratios)\n";
+  }
+  const std::vector<double>& alone = runs.round_totals[one][0];
+  const std::vector<double>& together = runs.side_by_side_totals;
+  if (options.threads[t] != 0 || !runs.side_by_side || alone.size() != together.size() || alone.empty()) return;
+  std::vector<double> r;
+  for (size_t i = 0; i < alone.size(); ++i) r.push_back(all * alone[i] / together[i]);
+  const double fastest = *std::min_element(together.begin(), together.end());
+  const RunFigures& single = runs.best[one][0];
+  ratios << "  " << single.points << " vertices, " << all << " one-thread cgal-qr runs side by side: " << Fixed(fastest, 2)
+         << " s each (alone " << Fixed(single.total, 2) << " s): the machine gives " << all << " threads "
+         << Fixed(all * single.total / fastest, 2) << "x one (fastest runs), " << Fixed(Median(r), 2) << "x (median of "
+         << r.size() << " rounds)\n";
+  side_by_side.push_back(
+      {{"vertices", single.points}, {"copies", all}, {"seconds_each", fastest}, {"seconds_alone", single.total}});
+}
+
+// The three fits' results on the same part, compared (untimed, in a child: see InChild).
+void ReportAccuracy(const std::string& input, const BenchOptions& options, std::ostringstream& ratios, Json& runs) {
+  SurfaceAnalysisOptions so;
+  so.jet_degree = options.jet_degree;
+  so.neighbours = options.neighbours;
+  so.max_neighbours = std::max(so.max_neighbours, 3 * options.neighbours);
+  long peak = 0, vertices = 0;
+  Accuracy acc;
+  std::istringstream in(InChild(
+      [&]() {
+        const LoadedSurface loaded = LoadSurface(input, LengthUnit::kMillimetre);
+        const Accuracy a = CompareFits(loaded.samples, so);
+        char buffer[128];
+        std::snprintf(buffer, sizeof buffer, "%.17g %.17g %.17g %.17g %ld %d\n", a.k, a.normal, a.native_k,
+                      a.native_normal, a.compared, loaded.samples.VertexCount());
+        return std::string(buffer);
+      },
+      peak));
+  in >> acc.k >> acc.normal >> acc.native_k >> acc.native_normal >> acc.compared >> vertices;
+  ratios << "  " << vertices << " vertices: fixed-QR vs baseline, largest relative difference in k1, k2: " << acc.k
+         << ", in the normal: " << acc.normal << "; native vs baseline: " << acc.native_k << ", " << acc.native_normal
+         << " (" << acc.compared << " points)\n";
+  runs.push_back({{"vertices", vertices},
+                  {"accuracy",
+                   {{"max_relative_k_difference", acc.k},
+                    {"max_normal_difference", acc.normal},
+                    {"native_max_relative_k_difference", acc.native_k},
+                    {"native_max_normal_difference", acc.native_normal},
+                    {"points", acc.compared}}}});
+}
+
+// WP2's closed block with about `size` vertices, as a binary STL in `dir`; returns its path.
+std::string WriteBenchPart(const std::string& dir, long size, long& vertices) {
+  const int n = std::max(3, static_cast<int>(std::lround(std::sqrt(static_cast<double>(size)))));
+  WorkpieceMeshOptions mesh_options;
+  mesh_options.spacing_m = 2 * kWorkpieceHalfWidth_m / (n - 1);
+  const SurfaceSamples mesh = MakeWorkpieceMesh(Workpiece::kWp2, mesh_options);
+  const std::string input = dir + "/wp2_" + std::to_string(size) + ".stl";
+  AtomicWriteFile(input, EncodeBinaryStl(mesh, 1e-3, "surfcap bench"));
+  vertices = mesh.VertexCount();
+  return input;
+}
+
 }  // namespace
 
 std::string RunBenchmark(const BenchOptions& options) {
@@ -225,172 +391,38 @@ std::string RunBenchmark(const BenchOptions& options) {
   const char* dir_c = ::mkdtemp(pattern);
   if (!dir_c) throw SurfcapError(kExitIo, "bench: cannot create a temporary folder");
   const std::string dir = dir_c;
-  const int all =
-      static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));  // not TBB: see InChild
-  std::ostringstream table;
-  std::string json = "{\n  \"machine_threads\": " + std::to_string(all) +
-                     ",\n  \"jet_degree\": " + std::to_string(options.jet_degree) +
-                     ", \"neighbours\": " + std::to_string(options.neighbours) + ",\n  \"runs\": [";
-  table << "surfcap bench: WP2 closed block, jet degree " << options.jet_degree
-        << ", k = " << options.neighbours << ", UR5, every PLY written, table "
-        << (options.table ? "on" : "off") << "\n";
+  const int all = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));  // not TBB: see InChild
+  std::ostringstream table, ratios;
+  Json runs = Json::array(), side_by_side = Json::array();
+  table << "surfcap bench: WP2 closed block, jet degree " << options.jet_degree << ", k = " << options.neighbours
+        << ", UR5, every PLY written, table " << (options.table ? "on" : "off") << "\n";
   // kin: Phase B per point (tool pose, IK, J, sigma_min, J_C#, ellipse, capability); branch: choosing
   // the most_reached branch (8 IK solutions per point).
   table << "fit       threads vertices   load  neigh    fit branch   kin  write  total | us/pt: neigh    fit "
            "branch    kin  total |  peak MB  B/vertex\n";
-  bool first_run = true;
-  std::ostringstream ratios;
-  std::string json_side_by_side;
   for (long size : options.sizes) {
-    const int n = std::max(3, static_cast<int>(std::lround(std::sqrt(static_cast<double>(size)))));
-    WorkpieceMeshOptions mesh_options;
-    mesh_options.spacing_m = 2 * kWorkpieceHalfWidth_m / (n - 1);
-    const SurfaceSamples mesh = MakeWorkpieceMesh(Workpiece::kWp2, mesh_options);
-    const std::string input = dir + "/wp2_" + std::to_string(size) + ".stl";
-    AtomicWriteFile(input, EncodeBinaryStl(mesh, 1e-3, "surfcap bench"));
-    // Rounds of every configuration (thread counts and fits) interleaved, so that a slow spell of
-    // the machine hits them alike; each configuration keeps its fastest run (the least disturbed),
-    // and the ratio of N threads to 1 is also taken round by round (its median is printed).
-    const size_t thread_counts = options.threads.size();
-    std::vector<std::array<RunFigures, 3>> best(thread_counts);
-    std::vector<std::array<std::vector<double>, 3>> round_totals(thread_counts);
-    // And `all` one-thread runs of the default fit side by side: what this machine gives `all`
-    // threads of independent work (two virtual cores need not give twice one).
-    const int one = static_cast<int>(std::find(options.threads.begin(), options.threads.end(), 1) -
-                                     options.threads.begin());
-    const bool side_by_side = all > 1 && all <= 8 && one < static_cast<int>(thread_counts) &&
-                              std::find(options.threads.begin(), options.threads.end(), 0) != options.threads.end();
-    std::vector<double> side_by_side_totals;
-    for (int round = 0; round < std::max(1, options.repeat); ++round) {
-      for (size_t t = 0; t < thread_counts; ++t) {
-        const int threads = options.threads[t];
-        for (int variant = 0; variant < 3; ++variant) {
-          if (variant == 1 && !options.baseline) continue;
-          if (variant == 2 && !options.native) continue;
-          const RunFigures f = TimedRun(JobCommand(input, dir + "/out", options, threads, variant));
-          if (!options.quiet) {
-            std::fprintf(stderr, "surfcap bench: %ld vertices, %d threads, %s fit, round %d: %.2f s\n",
-                         static_cast<long>(mesh.VertexCount()), threads ? threads : all, kLabels[variant],
-                         round + 1, f.total);
-          }
-          if (f.ok) round_totals[t][variant].push_back(f.total);
-          if (f.ok && (!best[t][variant].ok || f.total < best[t][variant].total)) best[t][variant] = f;
-        }
-      }
-      if (side_by_side) {
-        side_by_side_totals.push_back(SideBySideSeconds(input, dir + "/out", options, all));
-        if (!options.quiet) {
-          std::fprintf(stderr, "surfcap bench: %ld vertices, %d one-thread runs side by side, round %d: %.2f s\n",
-                       static_cast<long>(mesh.VertexCount()), all, round + 1, side_by_side_totals.back());
-        }
-      }
-    }
-    for (size_t t = 0; t < thread_counts; ++t) {
-      const int threads = options.threads[t];
-      const RunFigures &fast = best[t][0], &base = best[t][1], &native = best[t][2];
+    long vertices = 0;
+    const std::string input = WriteBenchPart(dir, size, vertices);
+    const SizeRuns size_runs = RunRounds(input, dir, options, all, vertices);
+    for (size_t t = 0; t < options.threads.size(); ++t) {
       for (int variant = 0; variant < 3; ++variant) {
-        if (!best[t][variant].ok) continue;
-        const RunFigures& f = best[t][variant];
-        const char* label = kLabels[variant];
-        const double per = 1e6 / std::max(1L, f.points);
-        table << label << std::to_string(threads ? threads : all) << "       " << f.points
-              << std::string(std::max(1, 10 - static_cast<int>(std::to_string(f.points).size())), ' ')
-              << Fixed(f.load, 2) << "  " << Fixed(f.neighbourhoods, 2) << "  " << Fixed(f.fit, 2) << "   "
-              << Fixed(f.branches, 2) << "  " << Fixed(f.kinematics, 2) << "  " << Fixed(f.write, 2) << "  "
-              << Fixed(f.total, 2) << " |        " << Fixed(f.neighbourhoods * per, 2) << "  "
-              << Fixed(f.fit * per, 2) << "   " << Fixed(f.branches * per, 2) << "  "
-              << Fixed(f.kinematics * per, 2) << "  " << Fixed(f.total * per, 2) << " |  "
-              << Fixed(f.peak_kb / 1024.0, 0) << "  " << Fixed(f.peak_kb * 1024.0 / std::max(1L, f.points), 0)
-              << "\n";
-        json += std::string(first_run ? "\n" : ",\n") + "    {\"vertices\": " + std::to_string(f.points) +
-                ", \"threads\": " + std::to_string(threads ? threads : all) + ", \"fit\": " +
-                JsonString(variant == 0   ? "cgal_fixed_qr"
-                           : variant == 1 ? "cgal_default"
-                                          : "native") +
-                ", \"seconds\": {\"load\": " + JsonNumber(f.load) +
-                ", \"neighbourhoods\": " + JsonNumber(f.neighbourhoods) + ", \"fit\": " + JsonNumber(f.fit) +
-                ", \"branches\": " + JsonNumber(f.branches) +
-                ", \"kinematics\": " + JsonNumber(f.kinematics) + ", \"write\": " + JsonNumber(f.write) +
-                ", \"total\": " + JsonNumber(f.total) + "}, \"us_per_point\": " + JsonNumber(f.total * per) +
-                ", \"points_per_second\": " + JsonNumber(f.points / std::max(f.total, 1e-9)) +
-                ", \"peak_rss_kb\": " + std::to_string(f.peak_kb) + "}";
-        first_run = false;
+        if (size_runs.best[t][variant].ok)
+          ReportRun(size_runs.best[t][variant], variant, options.threads[t] ? options.threads[t] : all, table, runs);
       }
-      if (options.baseline && fast.ok && base.ok) {
-        ratios << "  " << fast.points << " vertices, " << (threads ? threads : all) << " threads: fit "
-               << Fixed(base.fit / fast.fit, 2) << "x, end to end " << Fixed(base.total / fast.total, 2)
-               << "x faster than the baseline";
-        if (native.ok) {
-          ratios << "; native fit " << Fixed(base.fit / native.fit, 2) << "x, end to end "
-                 << Fixed(base.total / native.total, 2) << "x";
-        }
-        ratios << "\n";
-      }
-      if ((threads ? threads : all) != 1 && one < static_cast<int>(thread_counts)) {
-        for (int variant = 0; variant < 3; ++variant) {
-          const std::vector<double>&a = round_totals[one][variant], &b = round_totals[t][variant];
-          if (a.empty() || a.size() != b.size() || !best[t][variant].ok) continue;
-          std::vector<double> r;
-          for (size_t i = 0; i < a.size(); ++i) r.push_back(a[i] / b[i]);
-          std::sort(r.begin(), r.end());
-          const double median = r.size() % 2 ? r[r.size() / 2] : 0.5 * (r[r.size() / 2 - 1] + r[r.size() / 2]);
-          ratios << "  " << best[t][variant].points << " vertices, " << (threads ? threads : all) << " threads vs 1, "
-                 << kNames[variant] << " fit, end to end: " << Fixed(best[one][variant].total / best[t][variant].total, 2)
-                 << "x (fastest runs), " << Fixed(median, 2) << "x (median of " << r.size() << " rounds' ratios)\n";
-        }
-        const std::vector<double>& alone = round_totals[one][0];
-        if (threads == 0 && side_by_side && alone.size() == side_by_side_totals.size() && !alone.empty()) {
-          std::vector<double> r;
-          for (size_t i = 0; i < alone.size(); ++i) r.push_back(all * alone[i] / side_by_side_totals[i]);
-          std::sort(r.begin(), r.end());
-          const double median = r.size() % 2 ? r[r.size() / 2] : 0.5 * (r[r.size() / 2 - 1] + r[r.size() / 2]);
-          const double fastest = *std::min_element(side_by_side_totals.begin(), side_by_side_totals.end());
-          ratios << "  " << best[one][0].points << " vertices, " << all
-                 << " one-thread cgal-qr runs side by side: " << Fixed(fastest, 2) << " s each (alone "
-                 << Fixed(best[one][0].total, 2) << " s): the machine gives " << all << " threads "
-                 << Fixed(all * best[one][0].total / fastest, 2) << "x one (fastest runs), " << Fixed(median, 2)
-                 << "x (median of " << r.size() << " rounds)\n";
-          json_side_by_side += std::string(json_side_by_side.empty() ? "" : ",\n") + "    {\"vertices\": " +
-                               std::to_string(best[one][0].points) + ", \"copies\": " + std::to_string(all) +
-                               ", \"seconds_each\": " + JsonNumber(fastest) +
-                               ", \"seconds_alone\": " + JsonNumber(best[one][0].total) + "}";
-        }
-      }
+      ReportRatios(size_runs, t, options, all, ratios, side_by_side);
     }
-    if (options.baseline) {
-      SurfaceAnalysisOptions so;
-      so.jet_degree = options.jet_degree;
-      so.neighbours = options.neighbours;
-      so.max_neighbours = std::max(so.max_neighbours, 3 * options.neighbours);
-      long peak = 0, vertices = 0;
-      Accuracy acc;
-      std::istringstream in(InChild(
-          [&]() {
-            const LoadedSurface loaded = LoadSurface(input, LengthUnit::kMillimetre);
-            const Accuracy a = CompareFits(loaded.samples, so);
-            char buffer[128];
-            std::snprintf(buffer, sizeof buffer, "%.17g %.17g %.17g %.17g %ld %d\n", a.k, a.normal,
-                          a.native_k, a.native_normal, a.compared, loaded.samples.VertexCount());
-            return std::string(buffer);
-          },
-          peak));
-      in >> acc.k >> acc.normal >> acc.native_k >> acc.native_normal >> acc.compared >> vertices;
-      ratios << "  " << vertices
-             << " vertices: fixed-QR vs baseline, largest relative difference in k1, k2: " << acc.k
-             << ", in the normal: " << acc.normal << "; native vs baseline: " << acc.native_k << ", "
-             << acc.native_normal << " (" << acc.compared << " points)\n";
-      json += ",\n    {\"vertices\": " + std::to_string(vertices) +
-              ", \"accuracy\": {\"max_relative_k_difference\": " + JsonNumber(acc.k) +
-              ", \"max_normal_difference\": " + JsonNumber(acc.normal) +
-              ", \"native_max_relative_k_difference\": " + JsonNumber(acc.native_k) +
-              ", \"native_max_normal_difference\": " + JsonNumber(acc.native_normal) +
-              ", \"points\": " + std::to_string(acc.compared) + "}}";
-    }
+    if (options.baseline) ReportAccuracy(input, options, ratios, runs);
     ::unlink(input.c_str());
   }
-  json += "\n  ],\n  \"side_by_side\": [" + (json_side_by_side.empty() ? "" : "\n" + json_side_by_side + "\n  ") + "]\n}\n";
   std::system(("rm -rf '" + dir + "'").c_str());
-  if (!options.json_path.empty()) AtomicWriteFile(options.json_path, json);
+  if (!options.json_path.empty()) {
+    const Json json = {{"machine_threads", all},
+                       {"jet_degree", options.jet_degree},
+                       {"neighbours", options.neighbours},
+                       {"runs", runs},
+                       {"side_by_side", side_by_side}};
+    AtomicWriteFile(options.json_path, json.dump(2) + "\n");
+  }
   return table.str() + (ratios.str().empty() ? "" : "ratios (same machine, same run):\n" + ratios.str());
 }
 

@@ -136,25 +136,25 @@ InputInfo ValidateStl(const std::string& path, const std::string& data) {
   throw InputError(path, "not an STL file (too short for binary, no 'solid' for ASCII)");
 }
 
-InputInfo ValidatePly(const std::string& path, const std::string& data) {
-  if (data.compare(0, 4, "ply\n") != 0 && data.compare(0, 5, "ply\r\n") != 0) {
-    throw InputError(path, "not a PLY file (no 'ply' magic line)");
-  }
-  const size_t header_end = data.find("end_header");
-  if (header_end == std::string::npos || header_end > (1 << 20))
-    throw InputError(path, "PLY header has no end_header");
-  size_t body = data.find('\n', header_end);
-  if (body == std::string::npos) throw InputError(path, "PLY header has no line break after end_header");
-  ++body;
-  struct Element {
-    std::string name;
-    std::int64_t count = 0;
-    std::int64_t fixed_size = 0, list_min_size = 0;
-    std::vector<std::string> properties;
-  };
-  std::vector<Element> elements;
+namespace {
+
+// A PLY header's format and elements (with the byte sizes their records need at least).
+struct PlyElement {
+  std::string name;
+  std::int64_t count = 0;
+  std::int64_t fixed_size = 0, list_min_size = 0;
+  std::vector<std::string> properties;
+};
+struct PlyHeader {
   std::string format;
-  std::istringstream header(data.substr(0, header_end));
+  std::vector<PlyElement> elements;
+};
+
+PlyHeader ParsePlyHeader(const std::string& path, const std::string& header_text) {
+  PlyHeader h;
+  std::vector<PlyElement>& elements = h.elements;
+  std::string& format = h.format;
+  std::istringstream header(header_text);
   std::string line;
   std::getline(header, line);  // ply
   while (std::getline(header, line)) {
@@ -166,7 +166,7 @@ InputInfo ValidatePly(const std::string& path, const std::string& data) {
     if (key == "format") {
       ls >> format;
     } else if (key == "element") {
-      Element e;
+      PlyElement e;
       std::string count;
       ls >> e.name >> count;
       if (!ParseCount(count, e.count))
@@ -176,7 +176,7 @@ InputInfo ValidatePly(const std::string& path, const std::string& data) {
       if (elements.empty()) throw InputError(path, "PLY property before any element");
       std::string type;
       ls >> type;
-      Element& e = elements.back();
+      PlyElement& e = elements.back();
       if (type == "list") {
         std::string count_type, item_type, name;
         ls >> count_type >> item_type >> name;
@@ -196,13 +196,31 @@ InputInfo ValidatePly(const std::string& path, const std::string& data) {
       throw InputError(path, "PLY header has an unknown line '" + line.substr(0, 40) + "'");
     }
   }
+  return h;
+}
+
+}  // namespace
+
+InputInfo ValidatePly(const std::string& path, const std::string& data) {
+  if (data.compare(0, 4, "ply\n") != 0 && data.compare(0, 5, "ply\r\n") != 0) {
+    throw InputError(path, "not a PLY file (no 'ply' magic line)");
+  }
+  const size_t header_end = data.find("end_header");
+  if (header_end == std::string::npos || header_end > (1 << 20))
+    throw InputError(path, "PLY header has no end_header");
+  size_t body = data.find('\n', header_end);
+  if (body == std::string::npos) throw InputError(path, "PLY header has no line break after end_header");
+  ++body;
+  const PlyHeader h = ParsePlyHeader(path, data.substr(0, header_end));
+  const std::string& format = h.format;
+  const std::vector<PlyElement>& elements = h.elements;
   if (format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian") {
     throw InputError(path, "PLY format '" + format + "' is not ascii or binary");
   }
   InputInfo info;
   info.format = InputFormat::kPly;
-  const Element* vertex = nullptr;
-  for (const Element& e : elements) {
+  const PlyElement* vertex = nullptr;
+  for (const PlyElement& e : elements) {
     if (e.name == "vertex") vertex = &e;
     if (e.name == "face") {
       info.face_count = e.count;
@@ -222,7 +240,7 @@ InputInfo ValidatePly(const std::string& path, const std::string& data) {
   const std::int64_t available = static_cast<std::int64_t>(data.size() - body);
   if (format == "ascii") {
     std::int64_t records = 0;
-    for (const Element& e : elements) records += e.count;
+    for (const PlyElement& e : elements) records += e.count;
     const std::int64_t lines = CountLines(data, body);
     if (lines < records) {
       throw InputError(path, "truncated ASCII PLY: header declares " + std::to_string(records) +
@@ -230,7 +248,7 @@ InputInfo ValidatePly(const std::string& path, const std::string& data) {
     }
   } else {
     std::int64_t minimum = 0;
-    for (const Element& e : elements) minimum += e.count * (e.fixed_size + e.list_min_size);
+    for (const PlyElement& e : elements) minimum += e.count * (e.fixed_size + e.list_min_size);
     if (minimum > available) {
       throw InputError(path, "truncated binary PLY: header declares at least " + std::to_string(minimum) +
                                  " bytes of data, file has " + std::to_string(available));

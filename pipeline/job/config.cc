@@ -159,6 +159,129 @@ Json Array(const std::array<double, N>& v, double scale = 1) {
   return a;
 }
 
+void ApplySurfaceSection(Section& sec, SurfaceAnalysisOptions& so) {
+  std::string s;
+  if (sec.String("preset", s)) so = WithPreset(sec.Parse("preset", s, ParseSurfacePreset), so);
+  sec.Integer("jet_degree", so.jet_degree, 2, 4);
+  if (sec.String("fitter", s)) so.fitter = sec.Parse("fitter", s, ParseJetFitter);
+  sec.Integer("neighbours", so.neighbours, 6, 4096);
+  sec.Integer("max_neighbours", so.max_neighbours, 6, 8192);
+  double mm;
+  if (sec.Number("radius_mm", mm, 0, 1e6)) so.radius_m = mm * 1e-3;
+  sec.Number("radius_in_spacings", so.radius_in_spacings, 0, 1000);
+  sec.Integer("max_radius_points", so.max_radius_points, 6, 4096);
+  if (sec.String("selection", s)) so.selection = sec.Parse("selection", s, ParseSelection);
+  sec.Number("cone_half_angle_deg", so.cone_half_angle_deg, 1e-6, 180);
+  sec.Vector3("approach", so.approach, true);
+  Eigen::Vector3d vp;
+  if (sec.Vector3("viewpoint_mm", vp)) {
+    so.use_viewpoint = true;
+    so.viewpoint_m = vp * 1e-3;
+  }
+  sec.Number("sharp_edge_angle_deg", so.sharp_edge_angle_deg, 1e-6, 180);
+  sec.Number("max_condition", so.max_condition, 1.000001, 1e300);
+  sec.Number("max_pca_ratio", so.max_pca_ratio, 1e-9, 1);
+  sec.Finish();
+}
+
+void ApplyDhSection(Section& dh, RobotModel& r) {
+
+  std::vector<double> d, a, alpha;
+  if (!dh.Numbers("d_m", d, 6) || !dh.Numbers("a_m", a, 6)) {
+    throw ConfigError(dh.file() +
+                      ": 'robot.dh' needs d_m and a_m, 6 numbers each (alpha_deg defaults to the UR's)");
+  }
+  std::vector<double> alpha_deg{90, 0, 0, 90, -90, 0};
+  dh.Numbers("alpha_deg", alpha_deg, 6);
+  for (int i = 0; i < 6; ++i) {
+    r.d_m[i] = d[i];
+    r.a_m[i] = a[i];
+    r.alpha_rad[i] = alpha_deg[i] * kDeg;
+  }
+  std::string name = "custom";
+  dh.String("name", name);
+  r.name = name;
+  dh.Finish();
+}
+
+void ApplyRobotSection(Section& sec, RobotModel& r) {
+  std::string s;
+  if (sec.String("model", s)) {
+    try {
+      r = BuiltInRobot(s);
+    } catch (const std::invalid_argument& e) {
+      sec.Fail(*sec.Get("model"), std::string("is not a built-in model: ") + e.what(), "model");
+    }
+  }
+  if (auto dh = sec.Child("dh")) ApplyDhSection(*dh, r);
+  std::vector<double> v;
+  if (sec.Numbers("max_speed_deg_s", v, 6)) {
+    for (int i = 0; i < 6; ++i) r.max_speed_rad_s[i] = v[i] * kDeg;
+  }
+  if (sec.Numbers("lower_limit_deg", v, 6)) {
+    for (int i = 0; i < 6; ++i) r.lower_limit_rad[i] = v[i] * kDeg;
+  }
+  if (sec.Numbers("upper_limit_deg", v, 6)) {
+    for (int i = 0; i < 6; ++i) r.upper_limit_rad[i] = v[i] * kDeg;
+  }
+  Eigen::Vector3d t = r.flange_from_tcp.translation() * 1e3,
+                  rpy = RpyDegFromRotation(r.flange_from_tcp.linear());
+  const bool t_given = sec.Vector3("tool_mm", t), r_given = sec.Vector3("tool_rpy_deg", rpy);
+  if (t_given || r_given) {
+    r.flange_from_tcp = Eigen::Isometry3d::Identity();
+    r.flange_from_tcp.linear() = RotationFromRpyDeg(rpy);
+    r.flange_from_tcp.translation() = t * 1e-3;
+  }
+  try {
+    r.Check();
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(sec.file() + ": robot: " + e.what());
+  }
+  sec.Finish();
+}
+
+void ApplyPlacementSection(Section& sec, PartPlacement& placement) {
+  Eigen::Vector3d centre, translation, rpy = RpyDegFromRotation(PlacementRotation(placement));
+  const bool by_centre = sec.Vector3("bottom_centre_mm", centre);
+  const bool by_translation = sec.Vector3("translation_mm", translation);
+  if (by_centre && by_translation) {
+    throw ConfigError(sec.file() + ": 'placement' takes bottom_centre_mm or translation_mm, not both");
+  }
+  sec.Vector3("rotation_rpy_deg", rpy);
+  const Eigen::Matrix3d R = RotationFromRpyDeg(rpy);
+  if (by_translation) {
+    OriginPlacement origin;
+    origin.base_from_part.linear() = R;
+    origin.base_from_part.translation() = translation * 1e-3;
+    placement = origin;
+  } else if (by_centre) {
+    placement = BottomCentrePlacement{centre * 1e-3, R};
+  } else {
+    placement = WithRotation(placement, R);
+  }
+  sec.Finish();
+}
+
+void ApplyKinematicsSection(Section& sec, RobotJobOptions& robot) {
+  std::string s;
+  if (sec.String("branch", s)) robot.branch = sec.Parse("branch", s, ParseBranchSetting);
+  sec.Vector3("roll_reference", robot.point.roll_reference_in_base, true);
+  sec.Number("singular_threshold", robot.point.singular_threshold, 0, 10);
+  sec.Integer("branch_sample_points", robot.branch_sample_points, 0, 1 << 30);
+  sec.Finish();
+}
+
+void ApplyOutputSection(Section& sec, JobOptions& job) {
+  sec.Bool("table", job.write_table);
+  sec.String("name", job.name);
+  double mm;
+  if (sec.Number("glyph_spacing_mm", mm, 0, 1e6)) job.glyphs.spacing_m = mm * 1e-3;
+  sec.Number("surface_scale", job.glyphs.surface_scale, 0, 1e6);
+  sec.Number("velocity_scale", job.glyphs.velocity_scale, 0, 1e6);
+  sec.Number("glyph_width_fraction", job.glyphs.width_fraction, 1e-6, 0.999);
+  sec.Finish();
+}
+
 }  // namespace
 
 void ApplyConfig(const std::string& path, const std::string& text, JobOptions& job) {
@@ -172,123 +295,11 @@ void ApplyConfig(const std::string& path, const std::string& text, JobOptions& j
   std::string s;
   if (root.String("unit", s)) job.unit = root.Parse("unit", s, ParseLengthUnit);
   root.Integer("threads", job.surface.threads, 0, 1024);
-  if (auto sec = root.Child("surface")) {
-    SurfaceAnalysisOptions& so = job.surface;
-    if (sec->String("preset", s)) so = WithPreset(sec->Parse("preset", s, ParseSurfacePreset), so);
-    sec->Integer("jet_degree", so.jet_degree, 2, 4);
-    if (sec->String("fitter", s)) so.fitter = sec->Parse("fitter", s, ParseJetFitter);
-    sec->Integer("neighbours", so.neighbours, 6, 4096);
-    sec->Integer("max_neighbours", so.max_neighbours, 6, 8192);
-    double mm;
-    if (sec->Number("radius_mm", mm, 0, 1e6)) so.radius_m = mm * 1e-3;
-    sec->Number("radius_in_spacings", so.radius_in_spacings, 0, 1000);
-    sec->Integer("max_radius_points", so.max_radius_points, 6, 4096);
-    if (sec->String("selection", s)) so.selection = sec->Parse("selection", s, ParseSelection);
-    sec->Number("cone_half_angle_deg", so.cone_half_angle_deg, 1e-6, 180);
-    sec->Vector3("approach", so.approach, true);
-    Eigen::Vector3d vp;
-    if (sec->Vector3("viewpoint_mm", vp)) {
-      so.use_viewpoint = true;
-      so.viewpoint_m = vp * 1e-3;
-    }
-    sec->Number("sharp_edge_angle_deg", so.sharp_edge_angle_deg, 1e-6, 180);
-    sec->Number("max_condition", so.max_condition, 1.000001, 1e300);
-    sec->Number("max_pca_ratio", so.max_pca_ratio, 1e-9, 1);
-    sec->Finish();
-  }
-  if (auto sec = root.Child("robot")) {
-    RobotModel& r = job.robot.robot;
-    if (sec->String("model", s)) {
-      const Eigen::Isometry3d tool = r.flange_from_tcp;
-      try {
-        r = BuiltInRobot(s);
-      } catch (const std::invalid_argument& e) {
-        sec->Fail(*sec->Get("model"), std::string("is not a built-in model: ") + e.what(), "model");
-      }
-      (void)tool;
-    }
-    if (auto dh = sec->Child("dh")) {
-      std::vector<double> d, a, alpha;
-      if (!dh->Numbers("d_m", d, 6) || !dh->Numbers("a_m", a, 6)) {
-        throw ConfigError(path +
-                          ": 'robot.dh' needs d_m and a_m, 6 numbers each (alpha_deg defaults to the UR's)");
-      }
-      std::vector<double> alpha_deg{90, 0, 0, 90, -90, 0};
-      dh->Numbers("alpha_deg", alpha_deg, 6);
-      for (int i = 0; i < 6; ++i) {
-        r.d_m[i] = d[i];
-        r.a_m[i] = a[i];
-        r.alpha_rad[i] = alpha_deg[i] * kDeg;
-      }
-      std::string name = "custom";
-      dh->String("name", name);
-      r.name = name;
-      dh->Finish();
-    }
-    std::vector<double> v;
-    if (sec->Numbers("max_speed_deg_s", v, 6)) {
-      for (int i = 0; i < 6; ++i) r.max_speed_rad_s[i] = v[i] * kDeg;
-    }
-    if (sec->Numbers("lower_limit_deg", v, 6)) {
-      for (int i = 0; i < 6; ++i) r.lower_limit_rad[i] = v[i] * kDeg;
-    }
-    if (sec->Numbers("upper_limit_deg", v, 6)) {
-      for (int i = 0; i < 6; ++i) r.upper_limit_rad[i] = v[i] * kDeg;
-    }
-    Eigen::Vector3d t = r.flange_from_tcp.translation() * 1e3,
-                    rpy = RpyDegFromRotation(r.flange_from_tcp.linear());
-    const bool t_given = sec->Vector3("tool_mm", t), r_given = sec->Vector3("tool_rpy_deg", rpy);
-    if (t_given || r_given) {
-      r.flange_from_tcp = Eigen::Isometry3d::Identity();
-      r.flange_from_tcp.linear() = RotationFromRpyDeg(rpy);
-      r.flange_from_tcp.translation() = t * 1e-3;
-    }
-    try {
-      r.Check();
-    } catch (const std::invalid_argument& e) {
-      throw ConfigError(path + ": robot: " + e.what());
-    }
-    sec->Finish();
-  }
-  if (auto sec = root.Child("placement")) {
-    PartPlacement& placement = job.robot.placement;
-    Eigen::Vector3d centre, translation, rpy = RpyDegFromRotation(PlacementRotation(placement));
-    const bool by_centre = sec->Vector3("bottom_centre_mm", centre);
-    const bool by_translation = sec->Vector3("translation_mm", translation);
-    if (by_centre && by_translation) {
-      throw ConfigError(path + ": 'placement' takes bottom_centre_mm or translation_mm, not both");
-    }
-    sec->Vector3("rotation_rpy_deg", rpy);
-    const Eigen::Matrix3d R = RotationFromRpyDeg(rpy);
-    if (by_translation) {
-      OriginPlacement origin;
-      origin.base_from_part.linear() = R;
-      origin.base_from_part.translation() = translation * 1e-3;
-      placement = origin;
-    } else if (by_centre) {
-      placement = BottomCentrePlacement{centre * 1e-3, R};
-    } else {
-      placement = WithRotation(placement, R);
-    }
-    sec->Finish();
-  }
-  if (auto sec = root.Child("kinematics")) {
-    if (sec->String("branch", s)) job.robot.branch = sec->Parse("branch", s, ParseBranchSetting);
-    sec->Vector3("roll_reference", job.robot.point.roll_reference_in_base, true);
-    sec->Number("singular_threshold", job.robot.point.singular_threshold, 0, 10);
-    sec->Integer("branch_sample_points", job.robot.branch_sample_points, 0, 1 << 30);
-    sec->Finish();
-  }
-  if (auto sec = root.Child("output")) {
-    sec->Bool("table", job.write_table);
-    sec->String("name", job.name);
-    double mm;
-    if (sec->Number("glyph_spacing_mm", mm, 0, 1e6)) job.glyphs.spacing_m = mm * 1e-3;
-    sec->Number("surface_scale", job.glyphs.surface_scale, 0, 1e6);
-    sec->Number("velocity_scale", job.glyphs.velocity_scale, 0, 1e6);
-    sec->Number("glyph_width_fraction", job.glyphs.width_fraction, 1e-6, 0.999);
-    sec->Finish();
-  }
+  if (auto sec = root.Child("surface")) ApplySurfaceSection(*sec, job.surface);
+  if (auto sec = root.Child("robot")) ApplyRobotSection(*sec, job.robot.robot);
+  if (auto sec = root.Child("placement")) ApplyPlacementSection(*sec, job.robot.placement);
+  if (auto sec = root.Child("kinematics")) ApplyKinematicsSection(*sec, job.robot);
+  if (auto sec = root.Child("output")) ApplyOutputSection(*sec, job);
   root.Finish();
 }
 
