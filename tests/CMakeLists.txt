@@ -1,6 +1,8 @@
 include(GoogleTest)
 
 # One test executable per library keeps link time low; each file tests one algorithm.
+# Labels: `ctest -L unit` (seconds, no program runs), `-L end_to_end` (the surfcap program and whole
+# jobs), `-L meshlab` (MeshLab reads the outputs).
 add_executable(kinematics_tests
   kinematics/forward_kinematics_test.cc
   kinematics/inverse_kinematics_test.cc
@@ -13,7 +15,7 @@ add_executable(kinematics_tests
   kinematics/part_placement_test.cc
 )
 target_link_libraries(kinematics_tests PRIVATE surfcap_kinematics surfcap_geometry GTest::gtest_main)
-gtest_discover_tests(kinematics_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(kinematics_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 add_executable(geometry_tests
   geometry/surface_frame_test.cc
@@ -26,7 +28,7 @@ add_executable(geometry_tests
   geometry/surface_analysis_test.cc
 )
 target_link_libraries(geometry_tests PRIVATE surfcap_geometry GTest::gtest_main)
-gtest_discover_tests(geometry_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(geometry_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 add_executable(pipeline_tests
   pipeline/load_surface_test.cc
@@ -34,19 +36,31 @@ add_executable(pipeline_tests
   pipeline/file_io_test.cc
   pipeline/config_test.cc
   pipeline/json_test.cc
-  pipeline/analysis_job_test.cc
-  pipeline/cli_test.cc
   pipeline/isolated_parse_test.cc
   pipeline/reader_modules_test.cc
   pipeline/hard_inputs_test.cc
   pipeline/fuzz_regression_test.cc
-  pipeline/golden_outputs_test.cc
 )
 target_link_libraries(pipeline_tests PRIVATE surfcap_pipeline GTest::gtest_main)
-target_compile_definitions(pipeline_tests PRIVATE SURFCAP_BINARY="$<TARGET_FILE:surfcap>"
-  SURFCAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(pipeline_tests surfcap)
-gtest_discover_tests(pipeline_tests DISCOVERY_TIMEOUT 60)
+target_compile_definitions(pipeline_tests PRIVATE SURFCAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(pipeline_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
+# The surfcap program and whole jobs, end to end, and the outputs against recorded hashes.
+add_executable(end_to_end_tests
+  pipeline/analysis_job_test.cc
+  pipeline/cli_test.cc
+  pipeline/golden_outputs_test.cc
+)
+# MeshLab reading every output (needs meshlabserver and xvfb-run).
+add_executable(meshlab_tests pipeline/meshlab_test.cc)
+foreach(target end_to_end_tests meshlab_tests)
+  target_link_libraries(${target} PRIVATE surfcap_pipeline GTest::gtest_main)
+  target_compile_definitions(${target} PRIVATE SURFCAP_BINARY="$<TARGET_FILE:surfcap>"
+    SURFCAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(${target} surfcap)
+endforeach()
+gtest_discover_tests(end_to_end_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS end_to_end)
+gtest_discover_tests(meshlab_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS meshlab)
 
 # Benchmarks (Google Benchmark): built, never run by ctest.
 if(SURFCAP_BENCHMARKS)

@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 seconds="${1:-600}"
 shift || true
 targets=("$@")
-[ "${#targets[@]}" -gt 0 ] || targets=(fuzz_input_validation fuzz_xyz fuzz_config fuzz_load_surface)
+[ "${#targets[@]}" -gt 0 ] || targets=(fuzz_input_validation fuzz_xyz fuzz_config fuzz_json fuzz_load_surface)
 build="${FUZZ_BUILD_DIR:-build-fuzz}"
 
 for p in clang libclang-rt-14-dev; do
@@ -36,7 +36,7 @@ for t in "${targets[@]}"; do
   corpus="$build/corpus/$t"
   mkdir -p "$corpus"
   case "$t" in
-    fuzz_config) cp tools/example-config.json "$corpus/example.json"; printf '{"surface": {"jet_degree": 2}}' > "$corpus/small.json" ;;
+    fuzz_config | fuzz_json) cp tools/example-config.json "$corpus/example.json"; printf '{"surface": {"jet_degree": 2}}' > "$corpus/small.json" ;;
     fuzz_xyz) tail -c +2 "$seeds/s5" > "$corpus/a.xyz" ;;
     *) cp "$seeds"/s[0-6] "$corpus/" ;;
   esac

@@ -4,6 +4,9 @@
 #include <tbb/info.h>
 
 #include <chrono>
+#include <cstdlib>
+#include <fstream>
+#include <thread>
 #include <filesystem>
 #include <future>
 
@@ -100,6 +103,16 @@ std::string Summary(const JobOptions& options, const LoadedSurface& loaded, cons
   return SummaryJson(in);
 }
 
+// A pause point for the interrupt test (tests/pipeline/cli_test.cc, InterruptLeavesNothingBehind):
+// with SURFCAP_PAUSE_BEFORE_COMMIT=FILE set, the job creates FILE once every output exists as a
+// temporary, then waits 60 s before committing, so that the test's Ctrl-C comes at a known moment.
+void PauseBeforeCommitIfAsked() {
+  const char* ready = std::getenv("SURFCAP_PAUSE_BEFORE_COMMIT");
+  if (!ready || !*ready) return;
+  std::ofstream(ready) << "every output is a temporary now\n";
+  std::this_thread::sleep_for(std::chrono::seconds(60));
+}
+
 }  // namespace
 
 JobResult RunJob(const JobOptions& options) {
@@ -149,6 +162,7 @@ JobResult RunJob(const JobOptions& options) {
   files.Add(OutputPrefix(options) + "_summary.json", summary);
 
   // 7. Commit: every output renamed into place, or none.
+  PauseBeforeCommitIfAsked();
   t = Clock::now();
   files.Commit();
   result.files = files.paths();

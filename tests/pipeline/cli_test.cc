@@ -192,14 +192,30 @@ TEST(Cli, RobotJsonInterface) {
   }
   // The TCP of the reference pose (shared/reference-values.md), row-major: x at index 3.
   EXPECT_NE(r.out.find("-0.8503264"), std::string::npos) << r.out;
-  // A surface point: the reference J_C# element (0, 0) of WP2 at (30, -40) mm is -5.90358898.
-  const auto s =
-      test::Run(kSurfcap +
-                " robot --point 0.03,-0.565,-0.066710484 --normal -0.333038544,-0.608520449,0.720269527"
-                " --k1 16.537253 --k2 -7.6239995 --d1 1,0,0 --json");
+  // A surface point: WP2 at (30, -40) mm, the paper's placement, on the branch whose q is the one in
+  // shared/reference-values.md. Its J_C# there is given to 9 digits; the surface goes in as the exact
+  // frame's k1, k2, d1 (geometry/workpiece.h), printed to 17 digits: agreement to 1e-7 relative.
+  const SurfaceFrame f = WorkpieceSurfaceFrame(Workpiece::kWp2, 0.03, -0.04);
+  char surface[512];
+  std::snprintf(surface, sizeof surface, " --k1 %.17g --k2 %.17g --d1 %.17g,%.17g,%.17g", f.k1_per_m, f.k2_per_m,
+                f.d1.x(), f.d1.y(), f.d1.z());
+  const auto s = test::Run(kSurfcap +
+                           " robot --point 0.03,-0.565,-0.066710484 --normal -0.333038544,-0.608520449,0.720269527" +
+                           surface + " --branch left-up-flip --json");
   ASSERT_EQ(s.exit_code, 0) << s.err;
-  EXPECT_NE(s.out.find("\"jc\""), std::string::npos);
-  EXPECT_NE(s.out.find("\"capability_m_s\""), std::string::npos);
+  const JsonValue report = ParseJson(s.out);
+  const JsonValue& q = Member(report, "q");
+  const double q_reference[6] = {1.316423215592, -0.663598431189, 0.892092775746,
+                                 -1.047996034452, -1.400784043508, 2.945301714679};
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(q.array.at(i).number, q_reference[i], 1e-6) << "q" << i + 1;
+  const JsonValue& point = Member(report, "surface_point");
+  const JsonValue& jc = Member(point, "jc");
+  const double jc_reference[3] = {-5.90358898, 2.16220046, -0.902966823};  // row 1 (joint 1), base x y z
+  for (int j = 0; j < 3; ++j) EXPECT_NEAR(jc.array.at(j).number, jc_reference[j], 1e-7 * 6) << "J_C#(0, " << j << ")";
+  const JsonValue& ellipse = Member(point, "ellipse");
+  EXPECT_NEAR(Member(ellipse, "major_m_s").number, 0.07350194, 1e-8);
+  EXPECT_NEAR(Member(ellipse, "minor_m_s").number, 0.04064468, 1e-8);
+  EXPECT_NEAR(Member(Member(point, "capability"), "capability_m_s").number, 0.05707331, 1e-8);
 }
 
 // The paper's setup end to end on coarse WP1 and WP2 (2.5 mm): every ok point's q puts the TCP on the
@@ -339,55 +355,23 @@ TEST(Cli, PlacementOutOfReachAndRotation) {
   EXPECT_NE(test::ReadFile(dir.File("a/wp1_velocity.ply")), test::ReadFile(dir.File("b/wp1_velocity.ply")));
 }
 
-// MeshLab (the viewer our users have) reads every file with the right counts, and re-saving with
-// colours and quality keeps them.
-TEST(Cli, MeshLabReadsEveryOutput) {
-  if (std::system("command -v meshlabserver > /dev/null && command -v xvfb-run > /dev/null") != 0) {
-    GTEST_SKIP() << "meshlabserver or xvfb-run not installed (tools/setup.sh installs them)";
-  }
-  test::TempDir dir;
-  ASSERT_EQ(test::Run(kSurfcap + " workpiece wp2 --spacing 10 -o " + dir.File("wp2.stl")).exit_code, 0);
-  ASSERT_EQ(test::Run(kSurfcap + " analyze " + dir.File("wp2.stl") + " -o " + dir.path() + " -q").exit_code,
-            0);
-  for (const std::string suffix : {"_curvature.ply", "_gauss.ply", "_surface_ellipses.ply", "_velocity.ply",
-                                   "_feed.ply", "_velocity_ellipses.ply", "_verification.ply"}) {
-    const std::string file = dir.File("wp2" + suffix), resaved = dir.File("resaved" + suffix);
-    const std::string original = test::ReadFile(file);
-    const size_t v = original.find("element vertex "), f = original.find("element face ");
-    const long vn = std::stol(original.substr(v + 15)), fn = std::stol(original.substr(f + 13));
-    const auto r = test::Run("xvfb-run -a -s '-screen 0 640x480x24' meshlabserver -i " + file + " -o " +
-                             resaved + " -m vc vq vn");
-    ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
-    const std::string log = r.out + r.err;
-    EXPECT_NE(log.find("loaded has " + std::to_string(vn) + " vn " + std::to_string(fn) + " fn"),
-              std::string::npos)
-        << suffix << "\n"
-        << log;
-    // Same vertex records (x y z nx ny nz r g b a quality) after MeshLab's round trip.
-    const std::string again = test::ReadFile(resaved);
-    const size_t body1 = original.find("end_header\n") + 11, body2 = again.find("end_header\n") + 11;
-    ASSERT_NE(again.find("property uchar red"), std::string::npos);
-    ASSERT_NE(again.find("property float quality"), std::string::npos);
-    const size_t record = 32;
-    if (original.find("property float quality\nelement face") != std::string::npos) {  // no extra properties
-      EXPECT_EQ(original.compare(body1, vn * record, again, body2, vn * record), 0) << suffix;
-    }
-  }
-}
-
 }  // namespace
 }  // namespace surfcap
 
 namespace surfcap {
 namespace {
 
-// Ctrl-C in the middle of a run: exit code 130, no output and no temporary file left behind.
+// Ctrl-C in the middle of a run: exit code 130, no output and no temporary file left behind. The job
+// pauses where every output exists as a temporary (SURFCAP_PAUSE_BEFORE_COMMIT) and says so; the
+// signal comes then, whatever the machine's speed.
 TEST(Cli, InterruptLeavesNothingBehind) {
   test::TempDir dir;
-  ASSERT_EQ(test::Run(kSurfcap + " workpiece wp2 --spacing 0.5 -o " + dir.File("big.stl")).exit_code, 0);
-  const std::string out = dir.File("out");
-  const auto r = test::Run("(" + kSurfcap + " analyze " + dir.File("big.stl") + " -o " + out +
-                           " -q & pid=$!; sleep 2; kill -INT $pid; wait $pid; echo rc=$?)");
+  const std::string out = dir.File("out"), ready = dir.File("ready");
+  const auto r = test::Run("(SURFCAP_PAUSE_BEFORE_COMMIT=" + ready + " " + kSurfcap + " analyze " + kSource +
+                           "/meshes/wp2.stl -o " + out + " -q & pid=$!; for i in $(seq 1200); do [ -e " + ready +
+                           " ] && break; sleep 0.05; done; echo temporaries=$(ls -A " + out +
+                           " | grep -c .tmp-); kill -INT $pid; wait $pid; echo rc=$?)");
+  EXPECT_NE(r.out.find("temporaries=12"), std::string::npos) << r.out << r.err;  // 12 outputs, none committed
   EXPECT_NE(r.out.find("rc=130"), std::string::npos) << r.out << r.err;
   EXPECT_EQ(test::CountEntries(out), 0) << test::Run("ls -la " + out).out;
 }
