@@ -10,7 +10,7 @@
 namespace surfcap {
 
 struct IsolationLimits {
-  double seconds = 0;  ///< 0: 30 s + 2 s per MB of input.
+  double seconds = 0;  ///< 0: 5 s + 2 s per MB of input (the README says so too).
   long megabytes = 0;  ///< Extra address space for the parser; 0: 1024 MB + 64 x the input's size.
 };
 

@@ -11,7 +11,7 @@
 namespace surfcap {
 namespace {
 
-SurfaceSamples ReadWithPcl(const std::string& path, const InputInfo& info) {
+SurfaceSamples ReadWithPcl(const std::string& path, const InputInfo& info, double metres_per_unit) {
   pcl::PCLPointCloud2 blob;
   Eigen::Vector4f origin;
   Eigen::Quaternionf orientation;
@@ -34,7 +34,7 @@ SurfaceSamples ReadWithPcl(const std::string& path, const InputInfo& info) {
   pcl::fromPCLPointCloud2(blob, xyz);
   SurfaceSamples s;
   s.positions_m.reserve(xyz.size());
-  for (const auto& p : xyz.points) s.positions_m.emplace_back(p.x, p.y, p.z);
+  for (const auto& p : xyz.points) s.positions_m.push_back(Eigen::Vector3d(p.x, p.y, p.z) * metres_per_unit);
   bool has_normals = false;
   for (const auto& f : blob.fields) has_normals = has_normals || f.name == "normal_x" || f.name == "nx";
   if (has_normals) {
@@ -52,7 +52,7 @@ SurfaceSamples ReadWithPcl(const std::string& path, const InputInfo& info) {
 
 // The module's entry point (reader_modules.h).
 extern "C" int surfcap_read_surface(const std::string& path, const std::string& /*data: PCL reads the file itself*/,
-                                    const surfcap::InputInfo& info, surfcap::SurfaceSamples& out,
-                                    std::string& error) {
-  return surfcap::CallReader([&] { return surfcap::ReadWithPcl(path, info); }, out, error);
+                                    const surfcap::InputInfo& info, double metres_per_unit,
+                                    surfcap::SurfaceSamples& out, std::string& error) {
+  return surfcap::CallReader([&] { return surfcap::ReadWithPcl(path, info, metres_per_unit); }, out, error);
 }

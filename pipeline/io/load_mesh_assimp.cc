@@ -10,7 +10,8 @@
 namespace surfcap {
 namespace {
 
-SurfaceSamples ReadWithAssimp(const std::string& path, const std::string& data, const InputInfo& info) {
+SurfaceSamples ReadWithAssimp(const std::string& path, const std::string& data, const InputInfo& info,
+                              double metres_per_unit) {
   Assimp::Importer importer;
   // STL is a triangle soup: JoinIdenticalVertices welds it only together with DropNormals (DESIGN.md).
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
@@ -40,7 +41,7 @@ SurfaceSamples ReadWithAssimp(const std::string& path, const std::string& data, 
     const int offset = static_cast<int>(s.positions_m.size());
     for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
       const aiVector3D& p = mesh->mVertices[v];
-      s.positions_m.emplace_back(p.x, p.y, p.z);
+      s.positions_m.push_back(Eigen::Vector3d(p.x, p.y, p.z) * metres_per_unit);
     }
     for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
       const aiFace& face = mesh->mFaces[f];
@@ -62,7 +63,7 @@ SurfaceSamples ReadWithAssimp(const std::string& path, const std::string& data, 
 
 // The module's entry point (reader_modules.h).
 extern "C" int surfcap_read_surface(const std::string& path, const std::string& data,
-                                    const surfcap::InputInfo& info, surfcap::SurfaceSamples& out,
-                                    std::string& error) {
-  return surfcap::CallReader([&] { return surfcap::ReadWithAssimp(path, data, info); }, out, error);
+                                    const surfcap::InputInfo& info, double metres_per_unit,
+                                    surfcap::SurfaceSamples& out, std::string& error) {
+  return surfcap::CallReader([&] { return surfcap::ReadWithAssimp(path, data, info, metres_per_unit); }, out, error);
 }

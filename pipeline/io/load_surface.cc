@@ -44,7 +44,7 @@ double MetresPerUnit(LengthUnit u) {
   return 1.0;
 }
 
-SurfaceSamples ParseXyz(const std::string& path, const std::string& data) {
+SurfaceSamples ParseXyz(const std::string& path, const std::string& data, double metres_per_unit) {
   SurfaceSamples s;
   size_t pos = 0;
   int line_no = 0;
@@ -92,7 +92,7 @@ SurfaceSamples ParseXyz(const std::string& path, const std::string& data) {
     } else if (with_normals != (n == 6)) {
       throw InputError(path, "line " + std::to_string(line_no) + ": mixes points with and without normals");
     }
-    s.positions_m.emplace_back(v[0], v[1], v[2]);
+    s.positions_m.push_back(Eigen::Vector3d(v[0], v[1], v[2]) * metres_per_unit);
     if (with_normals) s.normals.emplace_back(v[3], v[4], v[5]);
   }
   if (s.positions_m.empty()) throw InputError(path, "no points");
@@ -106,19 +106,20 @@ LoadedSurface LoadSurface(const std::string& path, LengthUnit unit) {
 LoadedSurface LoadSurface(const std::string& path, const std::string& data, LengthUnit unit) {
   LoadedSurface out;
   out.info = ValidateInput(path, data);
+  const double scale = MetresPerUnit(unit);
   if (out.info.format == InputFormat::kXyz) {
-    out.samples = ParseXyz(path, data);
+    out.samples = ParseXyz(path, data, scale);
   } else if (out.info.format == InputFormat::kStlBinary) {
     WeldResult weld;
-    out.samples = ReadBinaryStl(path, data, &weld);  // fully validated already; welded as it is read
+    out.samples = ReadBinaryStl(path, data, scale, &weld);  // fully validated already; welded as it is read
     out.dropped_faces = weld.dropped_faces;
   } else if (out.info.has_faces) {
     out.samples =
-        ParseIsolated(path, data.size(), "assimp", [&] { return LoadMeshWithAssimp(path, data, out.info); });
+        ParseIsolated(path, data.size(), "assimp", [&] { return LoadMeshWithAssimp(path, data, out.info, scale); });
     // Exact weld: STL is a triangle soup, and assimp's meshes of one file share no vertices.
     out.dropped_faces = WeldIdenticalVertices(out.samples).dropped_faces;
   } else {
-    out.samples = ParseIsolated(path, data.size(), "PCL", [&] { return LoadCloudWithPcl(path, out.info); });
+    out.samples = ParseIsolated(path, data.size(), "PCL", [&] { return LoadCloudWithPcl(path, out.info, scale); });
   }
   if (out.samples.positions_m.empty()) throw InputError(path, "no points");
   int bad = 0, first_bad = -1;
@@ -135,10 +136,8 @@ LoadedSurface LoadSurface(const std::string& path, const std::string& data, Leng
     out.samples.normals.clear();  // mesh normals come from the faces
     if (out.samples.faces.empty()) throw InputError(path, "no usable triangles (all degenerate)");
   }
-  const double scale = MetresPerUnit(unit);
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
-  for (Eigen::Vector3d& p : out.samples.positions_m) {
-    p *= scale;
+  for (const Eigen::Vector3d& p : out.samples.positions_m) {
     lo = lo.cwiseMin(p);
     hi = hi.cwiseMax(p);
   }

@@ -34,10 +34,12 @@ LoadedSurface LoadSurface(const std::string& path, LengthUnit unit);
 LoadedSurface LoadSurface(const std::string& path, const std::string& data, LengthUnit unit);
 
 // The two library-backed readers (each in its own translation unit; heavy headers).
-SurfaceSamples LoadMeshWithAssimp(const std::string& path, const std::string& data, const InputInfo& info);
-SurfaceSamples LoadCloudWithPcl(const std::string& path, const InputInfo& info);
+// Every reader returns metres: the file's coordinates times `metres_per_unit`.
+SurfaceSamples LoadMeshWithAssimp(const std::string& path, const std::string& data, const InputInfo& info,
+                                  double metres_per_unit);
+SurfaceSamples LoadCloudWithPcl(const std::string& path, const InputInfo& info, double metres_per_unit);
 /// Plain text: one point per line, "x y z" or "x y z nx ny nz", separated by spaces, tabs or commas;
 /// '#' starts a comment.
-SurfaceSamples ParseXyz(const std::string& path, const std::string& data);
+SurfaceSamples ParseXyz(const std::string& path, const std::string& data, double metres_per_unit);
 
 }  // namespace surfcap

@@ -23,7 +23,7 @@ std::string FindReaderModule(const std::string& file_name) {
 }
 
 SurfaceSamples ReadWithModule(const std::string& file_name, const std::string& path, const std::string& data,
-                              const InputInfo& info) {
+                              const InputInfo& info, double metres_per_unit) {
   static std::mutex mutex;
   static std::map<std::string, ReaderEntryPoint> opened;
   ReaderEntryPoint read = nullptr;
@@ -50,18 +50,19 @@ SurfaceSamples ReadWithModule(const std::string& file_name, const std::string& p
   }
   SurfaceSamples out;
   std::string error;
-  const int code = read(path, data, info, out, error);
+  const int code = read(path, data, info, metres_per_unit, out, error);
   if (code == 0) return out;
   if (code < 0) throw std::runtime_error(error);
   throw SurfcapError(static_cast<ExitCode>(code), error);
 }
 
-SurfaceSamples LoadMeshWithAssimp(const std::string& path, const std::string& data, const InputInfo& info) {
-  return ReadWithModule("libsurfcap_assimp_reader.so", path, data, info);
+SurfaceSamples LoadMeshWithAssimp(const std::string& path, const std::string& data, const InputInfo& info,
+                                  double metres_per_unit) {
+  return ReadWithModule("libsurfcap_assimp_reader.so", path, data, info, metres_per_unit);
 }
 
-SurfaceSamples LoadCloudWithPcl(const std::string& path, const InputInfo& info) {
-  return ReadWithModule("libsurfcap_pcl_reader.so", path, std::string(), info);
+SurfaceSamples LoadCloudWithPcl(const std::string& path, const InputInfo& info, double metres_per_unit) {
+  return ReadWithModule("libsurfcap_pcl_reader.so", path, std::string(), info, metres_per_unit);
 }
 
 }  // namespace surfcap

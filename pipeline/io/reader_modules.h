@@ -17,10 +17,10 @@
 namespace surfcap {
 
 /// What every reader module exports under the C name kReaderEntryPoint: reads `path` (its bytes are
-/// `data`, validated as `info`) into `out` and returns 0; or returns an ExitCode (pipeline/io/errors.h)
+/// `data`, validated as `info`) into `out`, in metres (coordinates times `metres_per_unit`), and returns 0; or returns an ExitCode (pipeline/io/errors.h)
 /// with surfcap's one-line message in `error`; or -1 for any other exception, with its what().
 using ReaderEntryPoint = int (*)(const std::string& path, const std::string& data, const InputInfo& info,
-                                 SurfaceSamples& out, std::string& error);
+                                 double metres_per_unit, SurfaceSamples& out, std::string& error);
 inline constexpr char kReaderEntryPoint[] = "surfcap_read_surface";
 
 /// The body of a module's entry point: runs `read` (which returns the SurfaceSamples) and reports its
@@ -51,6 +51,6 @@ std::string FindReaderModule(const std::string& file_name);
 /// reports (an InputError naming `path` for a file it cannot read), or SurfcapError(kExitInternal)
 /// naming the module when it is missing or cannot be opened.
 SurfaceSamples ReadWithModule(const std::string& file_name, const std::string& path, const std::string& data,
-                              const InputInfo& info);
+                              const InputInfo& info, double metres_per_unit);
 
 }  // namespace surfcap

@@ -9,7 +9,8 @@
 
 namespace surfcap {
 
-SurfaceSamples ReadBinaryStl(const std::string& path, const std::string& data, WeldResult* weld) {
+SurfaceSamples ReadBinaryStl(const std::string& path, const std::string& data, double metres_per_unit,
+                             WeldResult* weld) {
   constexpr size_t kHeader = 84, kRecord = 50;
   std::uint32_t n = 0;
   if (data.size() >= kHeader) std::memcpy(&n, data.data() + 80, 4);
@@ -43,6 +44,7 @@ SurfaceSamples ReadBinaryStl(const std::string& path, const std::string& data, W
     }
   }
   s.positions_m.swap(welder.positions());
+  for (Eigen::Vector3d& p : s.positions_m) p *= metres_per_unit;  // welded on the file's exact coordinates
   counts.merged_vertices = static_cast<int>(corners - s.positions_m.size());
   if (weld) *weld = counts;
   return s;

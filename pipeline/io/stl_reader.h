@@ -11,12 +11,14 @@
 
 namespace surfcap {
 
-/// The mesh of a validated binary STL `data`, in the file's unit, welded as it is read: the result
+/// The mesh of a validated binary STL `data`, in metres (the file's coordinates times
+/// `metres_per_unit`), welded as it is read: the result
 /// is WeldIdenticalVertices (geometry/weld_vertices.h) of the file's triangle soup (same vertices in
 /// the same order, same faces, degenerate ones dropped), without the soup ever being held (at 10^6
 /// vertices it would be 144 MB). The facet normals are ignored (the mesh's orientation comes from
 /// the corner order). `weld`, if given, receives the weld's counts. Throws InputError naming `path`
 /// if `data` is not a complete binary STL.
-SurfaceSamples ReadBinaryStl(const std::string& path, const std::string& data, WeldResult* weld = nullptr);
+SurfaceSamples ReadBinaryStl(const std::string& path, const std::string& data, double metres_per_unit,
+                             WeldResult* weld = nullptr);
 
 }  // namespace surfcap

@@ -249,10 +249,10 @@ TEST(LoadSurface, OwnBinaryStlReaderAgreesWithAssimp) {
   const std::string data = ReadWholeFile(path);
   const InputInfo info = ValidateInput(path, data);
   ASSERT_EQ(info.format, InputFormat::kStlBinary);
-  SurfaceSamples own = ReadBinaryStl(path, data);
+  SurfaceSamples own = ReadBinaryStl(path, data, 1.0);
   EXPECT_EQ(own.faces.size(), static_cast<size_t>(info.face_count));
   WeldIdenticalVertices(own);
-  SurfaceSamples theirs = LoadMeshWithAssimp(path, data, info);
+  SurfaceSamples theirs = LoadMeshWithAssimp(path, data, info, 1.0);
   WeldIdenticalVertices(theirs);  // assimp's separate meshes share no vertex
   ASSERT_EQ(own.VertexCount(), theirs.VertexCount());
   ASSERT_EQ(own.faces.size(), theirs.faces.size());
@@ -300,7 +300,7 @@ TEST(LoadSurface, OwnBinaryStlReaderWeldsLikeWeldIdenticalVertices) {
   }
   const WeldResult expected = WeldIdenticalVertices(soup);
   WeldResult got;
-  const SurfaceSamples own = ReadBinaryStl("p.stl", data, &got);
+  const SurfaceSamples own = ReadBinaryStl("p.stl", data, 1.0, &got);
   EXPECT_EQ(got.dropped_faces, 1);
   EXPECT_EQ(got.dropped_faces, expected.dropped_faces);
   EXPECT_EQ(got.merged_vertices, expected.merged_vertices);
@@ -333,8 +333,8 @@ TEST(LoadSurface, StlOfOnlyDegenerateTrianglesIsRefused) {
 TEST(LoadSurface, OwnBinaryStlReaderRefusesIncompleteData) {
   std::string data(84, '\0');
   data[80] = 2;  // two triangles declared, none present
-  EXPECT_THROW(ReadBinaryStl("x.stl", data), SurfcapError);
-  EXPECT_THROW(ReadBinaryStl("x.stl", "short"), SurfcapError);
+  EXPECT_THROW(ReadBinaryStl("x.stl", data, 1e-3), SurfcapError);
+  EXPECT_THROW(ReadBinaryStl("x.stl", "short", 1e-3), SurfcapError);
 }
 
 }  // namespace

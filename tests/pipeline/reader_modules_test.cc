@@ -32,7 +32,7 @@ TEST(ReaderModules, BothModulesAreFoundAndAnUnknownOneIsNot) {
 
 TEST(ReaderModules, AMissingModuleIsAnErrorNamingTheFileAndTheModule) {
   try {
-    ReadWithModule("libsurfcap_no_such_reader.so", "cloud.pcd", "", InputInfo{});
+    ReadWithModule("libsurfcap_no_such_reader.so", "cloud.pcd", "", InputInfo{}, 1e-3);
     FAIL() << "no error";
   } catch (const SurfcapError& e) {
     EXPECT_EQ(e.code(), kExitInternal);
