@@ -127,7 +127,6 @@ using BaselineFitter = CGAL::Monge_via_jet_fitting<Kernel>;  // CGAL's default E
 Eigen::Vector3d ToEigen(const Kernel::Vector_3& v) { return {v.x(), v.y(), v.z()}; }
 Eigen::Vector3d ToEigen(const Kernel::Point_3& p) { return {p.x(), p.y(), p.z()}; }
 
-
 template <typename Fitter>
 void Extract(const Fitter& fitter, typename Fitter::Monge_form form, const Eigen::Vector3d& orient_towards,
              JetFitResult& result);

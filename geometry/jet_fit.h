@@ -6,9 +6,8 @@
 // k1 >= k2; the sign of n is arbitrary and is made to agree with a given outward normal.
 #pragma once
 
-#include <string>
-
 #include <Eigen/Core>
+#include <string>
 #include <vector>
 
 namespace surfcap {

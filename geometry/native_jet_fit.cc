@@ -104,7 +104,8 @@ JetFitResult FitJetNative(const std::vector<Eigen::Vector3d>& points_m, const Ei
     system.b[r] = local(r, 2);
     for (int k = 0; k <= d; ++k) {
       for (int i = 0; i <= k; ++i) {
-        system.a[k * (k + 1) / 2 + i][r] = xp[k - i] * yp[i] * kInverseFactorial[i] * kInverseFactorial[k - i];
+        system.a[k * (k + 1) / 2 + i][r] =
+            xp[k - i] * yp[i] * kInverseFactorial[i] * kInverseFactorial[k - i];
       }
     }
   }

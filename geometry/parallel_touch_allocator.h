@@ -1,9 +1,9 @@
 // An allocator for the per-point arrays (SurfaceAnalysis::points and Phase B's results, hundreds of
-// MB; the output stage's value lists, 8 MB each at 10^6 points). Fresh memory costs a page fault per page on first touch, and on virtual machines that is
-// slow: measured here, 360 MB/s from one thread, 710 MB/s from two, against 20 GB/s for memory
-// already touched; constructing 10^6 SurfacePoints (608 MB) serially took 2.4 s. This allocator
-// writes large blocks once on all TBB threads before handing them out, so that std::vector's serial
-// construction then runs on resident memory.
+// MB; the output stage's value lists, 8 MB each at 10^6 points). Fresh memory costs a page fault per page on
+// first touch, and on virtual machines that is slow: measured here, 360 MB/s from one thread, 710 MB/s from
+// two, against 20 GB/s for memory already touched; constructing 10^6 SurfacePoints (608 MB) serially took 2.4
+// s. This allocator writes large blocks once on all TBB threads before handing them out, so that
+// std::vector's serial construction then runs on resident memory.
 #pragma once
 
 #include <tbb/parallel_for.h>
@@ -19,7 +19,8 @@ namespace surfcap {
 template <typename T>
 struct ParallelTouchAllocator {
   using value_type = T;
-  static constexpr std::size_t kParallelFromBytes = std::size_t(4) << 20;  ///< Smaller blocks: as std::allocator.
+  static constexpr std::size_t kParallelFromBytes = std::size_t(4)
+                                                    << 20;  ///< Smaller blocks: as std::allocator.
 
   ParallelTouchAllocator() = default;
   template <typename U>

@@ -37,7 +37,8 @@ void ApplyReflector(const double* v, double tau, double* y, int n) {
 LeastSquaresSolution SolveLeastSquares(SmallLeastSquares& system) {
   const int rows = system.rows, cols = system.columns;
   if (cols < 1 || cols > kLeastSquaresMaxColumns || rows < cols || rows > kLeastSquaresMaxRows) {
-    throw std::invalid_argument("SolveLeastSquares: a system of 1..15 unknowns and up to 128 equations, not fewer");
+    throw std::invalid_argument(
+        "SolveLeastSquares: a system of 1..15 unknowns and up to 128 equations, not fewer");
   }
   auto& a = system.a;
   const int size = cols;  // min(rows, cols)

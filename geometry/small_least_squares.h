@@ -22,7 +22,8 @@ struct SmallLeastSquares {
 };
 
 struct LeastSquaresSolution {
-  Eigen::Matrix<double, kLeastSquaresMaxColumns, 1> x = Eigen::Matrix<double, kLeastSquaresMaxColumns, 1>::Zero();
+  Eigen::Matrix<double, kLeastSquaresMaxColumns, 1> x =
+      Eigen::Matrix<double, kLeastSquaresMaxColumns, 1>::Zero();
   /// max |R_ii| / min |R_ii| over R's diagonal (infinity when a pivot is 0): the fits' condition estimate.
   double condition = 0;
   /// Pivots Eigen's rule counts as non-zero; the unknowns beyond them are set to 0, as Eigen does.

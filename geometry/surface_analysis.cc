@@ -69,7 +69,9 @@ Selection ParseSelection(const std::string& name) {
   throw std::invalid_argument("expected cone or all, got '" + name + "'");
 }
 
-const char* SurfacePresetName(SurfacePreset preset) { return preset == SurfacePreset::kScan ? "scan" : "cad"; }
+const char* SurfacePresetName(SurfacePreset preset) {
+  return preset == SurfacePreset::kScan ? "scan" : "cad";
+}
 
 SurfacePreset ParseSurfacePreset(const std::string& name) {
   if (name == "cad") return SurfacePreset::kCad;
@@ -153,7 +155,8 @@ std::vector<int> Neighbourhood(const Setup& setup, int v, Scratch& s) {
     ids = setup.index->WithinRadius(slot, setup.radius_m, options.max_radius_points);
     for (int& id : ids) id = setup.finite_ids[id];
   } else if (sheets) {
-    ids = MeshRingNeighbourhood(setup.samples, *sheets, v, options.neighbours, options.max_neighbours, s.ring);
+    ids =
+        MeshRingNeighbourhood(setup.samples, *sheets, v, options.neighbours, options.max_neighbours, s.ring);
   } else {
     ids = setup.index->Nearest(slot, options.neighbours);
     for (int& id : ids) id = setup.finite_ids[id];
@@ -170,7 +173,8 @@ std::vector<int> Neighbourhood(const Setup& setup, int v, Scratch& s) {
 }
 
 // The jet fit on s.points and the point's record; the status says what failed.
-void FitPoint(const Setup& setup, int v, const Eigen::Vector3d& prior_normal, Scratch& s, SurfacePoint& point) {
+void FitPoint(const Setup& setup, int v, const Eigen::Vector3d& prior_normal, Scratch& s,
+              SurfacePoint& point) {
   const SurfaceAnalysisOptions& options = setup.options;
   const bool has_prior = prior_normal.squaredNorm() > 0;
   Eigen::Vector3d orient = setup.approach;
@@ -199,7 +203,8 @@ void FitPoint(const Setup& setup, int v, const Eigen::Vector3d& prior_normal, Sc
     point.status = SurfaceStatus::kIllConditioned;
     return;
   }
-  if (options.selection == Selection::kApproachCone && !has_prior && fit.normal.dot(setup.approach) < setup.cos_cone) {
+  if (options.selection == Selection::kApproachCone && !has_prior &&
+      fit.normal.dot(setup.approach) < setup.cos_cone) {
     return;  // a cloud point whose fitted normal faces away
   }
   // The frame FullFrame rebuilds later, from exactly these values.

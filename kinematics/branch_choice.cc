@@ -28,14 +28,15 @@ BranchSetting ParseBranchSetting(const std::string& text) {
   if (text == "best_per_point") return {BranchPolicy::kBestPerPoint, 0};
   const Branch b = ParseBranch(text);
   if (b < 0) {
-    throw std::invalid_argument("expected most_reached, best_per_point or a branch like left-up-noflip, got '" +
-                                text + "'");
+    throw std::invalid_argument(
+        "expected most_reached, best_per_point or a branch like left-up-noflip, got '" + text + "'");
   }
   return {BranchPolicy::kNamed, b};
 }
 
 std::string BranchSettingName(const BranchSetting& setting) {
-  return setting.policy == BranchPolicy::kNamed ? BranchName(setting.named) : BranchPolicyName(setting.policy);
+  return setting.policy == BranchPolicy::kNamed ? BranchName(setting.named)
+                                                : BranchPolicyName(setting.policy);
 }
 
 std::vector<int> BranchCountSample(std::vector<int> candidates, int sample_points) {
@@ -62,8 +63,8 @@ BranchReach CountBranchReach(const RobotModel& robot, const PointKinematicsOptio
   for (std::uint8_t bits : reached) {
     for (int b = 0; b < kBranchCount; ++b) out.points_reached[b] += (bits >> b) & 1;
   }
-  out.most_reached = static_cast<Branch>(std::max_element(out.points_reached.begin(), out.points_reached.end()) -
-                                         out.points_reached.begin());
+  out.most_reached = static_cast<Branch>(
+      std::max_element(out.points_reached.begin(), out.points_reached.end()) - out.points_reached.begin());
   return out;
 }
 

@@ -7,7 +7,7 @@
 namespace surfcap {
 
 std::array<VerificationVector, kVerificationDirections> VerifyEllipse(const Matrix63d& JC,
-                                                                       const VelocityEllipse& ellipse) {
+                                                                      const VelocityEllipse& ellipse) {
   std::array<VerificationVector, kVerificationDirections> out;
   for (int j = 0; j < kVerificationDirections; ++j) {
     const double phi = j * M_PI / 4;

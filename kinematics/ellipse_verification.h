@@ -14,8 +14,9 @@ namespace surfcap {
 constexpr int kVerificationDirections = 8;
 
 struct VerificationVector {
-  Eigen::Vector3d direction_in_base;  ///< u_j = cos(phi_j) major_axis + sin(phi_j) minor_axis, phi_j = j pi/4.
-  double speed_m_s = 0;               ///< 1/||J_C# u_j|| (eq. 68), m/s per rad/s.
+  Eigen::Vector3d
+      direction_in_base;  ///< u_j = cos(phi_j) major_axis + sin(phi_j) minor_axis, phi_j = j pi/4.
+  double speed_m_s = 0;   ///< 1/||J_C# u_j|| (eq. 68), m/s per rad/s.
   /// |(x/a)^2 + (y/b)^2 - 1| for the tip (x, y) = speed (cos phi_j, sin phi_j) in the ellipse's axes,
   /// a = major_m_s, b = minor_m_s: 0 when the tip lies on the ellipse (rounding: ~1e-15).
   double relative_misfit = 0;
@@ -23,6 +24,6 @@ struct VerificationVector {
 
 /// The 8 verification vectors of `ellipse`, which must be ComputeVelocityEllipse(JC, normal).
 std::array<VerificationVector, kVerificationDirections> VerifyEllipse(const Matrix63d& JC,
-                                                                       const VelocityEllipse& ellipse);
+                                                                      const VelocityEllipse& ellipse);
 
 }  // namespace surfcap

@@ -129,7 +129,8 @@ struct ArmPlane {
   double q1 = 0, q5 = 0, q6 = 0, q234 = 0, x = 0, y = 0, q3_abs = 0;
 };
 
-ArmPlane SolveArmPlane(const RobotModel& robot, const IkSetup& k, bool right, bool flip, const IkOptions& options) {
+ArmPlane SolveArmPlane(const RobotModel& robot, const IkSetup& k, bool right, bool flip,
+                       const IkOptions& options) {
   const ArmPlane unreachable;
   const double d1 = robot.d_m[0], a2 = robot.a_m[1], a3 = robot.a_m[2], d4 = robot.d_m[3], d5 = robot.d_m[4],
                d6 = robot.d_m[5];
@@ -232,12 +233,14 @@ std::vector<IkSolution> InverseKinematics(const RobotModel& robot, const Eigen::
   return solutions;
 }
 
-std::array<IkStatus, kBranchCount> BranchIkStatuses(const RobotModel& robot, const Eigen::Isometry3d& base_from_tcp,
+std::array<IkStatus, kBranchCount> BranchIkStatuses(const RobotModel& robot,
+                                                    const Eigen::Isometry3d& base_from_tcp,
                                                     const IkOptions& options) {
   std::array<IkStatus, kBranchCount> out;
   out.fill(IkStatus::kUnreachable);
   bool full_turns = true;
-  for (int i = 0; i < 6; ++i) full_turns = full_turns && robot.upper_limit_rad[i] - robot.lower_limit_rad[i] >= 2 * M_PI;
+  for (int i = 0; i < 6; ++i)
+    full_turns = full_turns && robot.upper_limit_rad[i] - robot.lower_limit_rad[i] >= 2 * M_PI;
   if (!full_turns) {  // limits can exclude one elbow root and not the other: solve everything
     IkOptions unverified = options;
     unverified.verify = false;
@@ -250,7 +253,8 @@ std::array<IkStatus, kBranchCount> BranchIkStatuses(const RobotModel& robot, con
     const bool right = p & 1, flip = p & 2;
     const ArmPlane plane = SolveArmPlane(robot, setup, right, flip, options);
     if (!plane.reachable) continue;
-    for (int elbow = 0; elbow < 2; ++elbow) out[(right ? 1 : 0) | (elbow ? 2 : 0) | (flip ? 4 : 0)] = plane.status;
+    for (int elbow = 0; elbow < 2; ++elbow)
+      out[(right ? 1 : 0) | (elbow ? 2 : 0) | (flip ? 4 : 0)] = plane.status;
   }
   return out;
 }

@@ -68,7 +68,8 @@ std::optional<IkSolution> InverseKinematicsOnBranch(const RobotModel& robot,
 /// solution), without computing joint values where they cannot matter: when every joint's range spans
 /// a full turn (the UR default, +-360 deg), no representative can fall outside the limits and both
 /// elbow roots of a (shoulder, wrist) pair share its status. Half the cost of InverseKinematics.
-std::array<IkStatus, kBranchCount> BranchIkStatuses(const RobotModel& robot, const Eigen::Isometry3d& base_from_tcp,
+std::array<IkStatus, kBranchCount> BranchIkStatuses(const RobotModel& robot,
+                                                    const Eigen::Isometry3d& base_from_tcp,
                                                     const IkOptions& options = {});
 
 /// True when `actual` is `target` within `tolerance`: position error in m, rotation error

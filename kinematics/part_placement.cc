@@ -2,7 +2,8 @@
 
 namespace surfcap {
 
-Eigen::Isometry3d BaseFromPart(const PartPlacement& placement, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+Eigen::Isometry3d BaseFromPart(const PartPlacement& placement, const Eigen::Vector3d& lo,
+                               const Eigen::Vector3d& hi) {
   if (const auto* origin = std::get_if<OriginPlacement>(&placement)) return origin->base_from_part;
   const auto& by_centre = std::get<BottomCentrePlacement>(placement);
   Eigen::Isometry3d base_from_part = Eigen::Isometry3d::Identity();

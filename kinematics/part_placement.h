@@ -22,7 +22,8 @@ struct OriginPlacement {
 using PartPlacement = std::variant<BottomCentrePlacement, OriginPlacement>;
 
 /// base_from_part for a part whose bounding box (part frame, m) is [lo, hi].
-Eigen::Isometry3d BaseFromPart(const PartPlacement& placement, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);
+Eigen::Isometry3d BaseFromPart(const PartPlacement& placement, const Eigen::Vector3d& lo,
+                               const Eigen::Vector3d& hi);
 
 /// The placement's rotation, base_from_part's linear part.
 Eigen::Matrix3d PlacementRotation(const PartPlacement& placement);

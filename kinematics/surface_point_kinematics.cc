@@ -60,8 +60,9 @@ std::array<PointStatus, kBranchCount> BranchStatuses(const RobotModel& robot, co
   const Eigen::Isometry3d pose =
       ToolPoseAtSurfacePoint(point.position_m, point.normal, options.roll_reference_in_base);
   const std::array<IkStatus, kBranchCount> ik = BranchIkStatuses(robot, pose);  // no verification:
-  for (int b = 0; b < kBranchCount; ++b) out[b] = StatusOf(ik[b]);  // counting only: AnalyzeSurfacePoint
-                                                                      // verifies the solution it uses
+  for (int b = 0; b < kBranchCount; ++b)
+    out[b] = StatusOf(ik[b]);  // counting only: AnalyzeSurfacePoint
+                               // verifies the solution it uses
   return out;
 }
 
@@ -75,7 +76,7 @@ PointKinematics AnalyzeSurfacePoint(const RobotModel& robot, const SurfacePointI
   IkOptions ik;
   ik.verify = false;
   std::vector<IkSolution> solutions;  // every branch's (best_per_point only)
-  std::optional<IkSolution> one;       // the named branch's: no heap allocation per point
+  std::optional<IkSolution> one;      // the named branch's: no heap allocation per point
   IkSolution* first = nullptr;
   IkSolution* last = nullptr;
   if (branch >= 0) {

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -16,15 +17,13 @@
 
 #include "geometry/surface_analysis.h"
 #include "geometry/workpiece.h"
-#include "pipeline/job/analysis_job.h"
 #include "pipeline/io/errors.h"
 #include "pipeline/io/file_io.h"
 #include "pipeline/io/fork_with_pipe.h"
 #include "pipeline/io/load_surface.h"
 #include "pipeline/io/stl_writer.h"
 #include "pipeline/io/text_format.h"
-
-#include <nlohmann/json.hpp>
+#include "pipeline/job/analysis_job.h"
 
 namespace surfcap {
 namespace {
@@ -117,14 +116,14 @@ RunFigures ParseFigures(const std::string& out, long peak_kb) {
 // The command line of one timed run (RunBenchmarkJob in a new surfcap process).
 std::vector<std::string> JobCommand(const std::string& input, const std::string& output_dir,
                                     const BenchOptions& options, int threads, int variant) {
-  return {"surfcap",     "bench",
-          "--run-one",   input,
+  return {"surfcap",      "bench",
+          "--run-one",    input,
           "--run-output", output_dir,
-          "--run-fit",   std::to_string(variant),
-          "--threads",   std::to_string(threads),
+          "--run-fit",    std::to_string(variant),
+          "--threads",    std::to_string(threads),
           "--jet-degree", std::to_string(options.jet_degree),
-          "--neighbors", std::to_string(options.neighbours),
-          "--table",     options.table ? "csv" : "none",
+          "--neighbors",  std::to_string(options.neighbours),
+          "--table",      options.table ? "csv" : "none",
           "--quiet"};
 }
 
@@ -141,7 +140,8 @@ double SideBySideSeconds(const std::string& input, const std::string& output_dir
                          int copies) {
   std::vector<PipedChild> children;
   for (int c = 0; c < copies; ++c) {
-    children.push_back(StartProcess(JobCommand(input, output_dir + "-copy" + std::to_string(c), options, 1, 0)));
+    children.push_back(
+        StartProcess(JobCommand(input, output_dir + "-copy" + std::to_string(c), options, 1, 0)));
   }
   double sum = 0;
   for (const PipedChild& child : children) {
@@ -231,10 +231,10 @@ double Median(std::vector<double> r) {
 // interleaved, so that a slow spell of the machine hits them alike; each configuration keeps its
 // fastest run (the least disturbed), and the ratio of N threads to 1 is also taken round by round.
 struct SizeRuns {
-  std::vector<std::array<RunFigures, 3>> best;                 // [thread count][fit]
+  std::vector<std::array<RunFigures, 3>> best;                   // [thread count][fit]
   std::vector<std::array<std::vector<double>, 3>> round_totals;  // [thread count][fit][round]
-  int one = 0;                           // the index of the 1-thread count (= size if none)
-  bool side_by_side = false;             // `all` one-thread runs side by side were timed too
+  int one = 0;                              // the index of the 1-thread count (= size if none)
+  bool side_by_side = false;                // `all` one-thread runs side by side were timed too
   std::vector<double> side_by_side_totals;  // per round
 };
 
@@ -246,7 +246,8 @@ SizeRuns RunRounds(const std::string& input, const std::string& dir, const Bench
   runs.round_totals.resize(thread_counts);
   // And `all` one-thread runs of the default fit side by side: what this machine gives `all`
   // threads of independent work (two virtual cores need not give twice one).
-  runs.one = static_cast<int>(std::find(options.threads.begin(), options.threads.end(), 1) - options.threads.begin());
+  runs.one = static_cast<int>(std::find(options.threads.begin(), options.threads.end(), 1) -
+                              options.threads.begin());
   runs.side_by_side = all > 1 && all <= 8 && runs.one < static_cast<int>(thread_counts) &&
                       std::find(options.threads.begin(), options.threads.end(), 0) != options.threads.end();
   for (int round = 0; round < std::max(1, options.repeat); ++round) {
@@ -256,17 +257,19 @@ SizeRuns RunRounds(const std::string& input, const std::string& dir, const Bench
         if ((variant == 1 && !options.baseline) || (variant == 2 && !options.native)) continue;
         const RunFigures f = TimedRun(JobCommand(input, dir + "/out", options, threads, variant));
         if (!options.quiet) {
-          std::fprintf(stderr, "surfcap bench: %ld vertices, %d threads, %s fit, round %d: %.2f s\n", vertices,
-                       threads ? threads : all, kLabels[variant], round + 1, f.total);
+          std::fprintf(stderr, "surfcap bench: %ld vertices, %d threads, %s fit, round %d: %.2f s\n",
+                       vertices, threads ? threads : all, kLabels[variant], round + 1, f.total);
         }
         if (f.ok) runs.round_totals[t][variant].push_back(f.total);
-        if (f.ok && (!runs.best[t][variant].ok || f.total < runs.best[t][variant].total)) runs.best[t][variant] = f;
+        if (f.ok && (!runs.best[t][variant].ok || f.total < runs.best[t][variant].total))
+          runs.best[t][variant] = f;
       }
     }
     if (runs.side_by_side) {
       runs.side_by_side_totals.push_back(SideBySideSeconds(input, dir + "/out", options, all));
       if (!options.quiet) {
-        std::fprintf(stderr, "surfcap bench: %ld vertices, %d one-thread runs side by side, round %d: %.2f s\n",
+        std::fprintf(stderr,
+                     "surfcap bench: %ld vertices, %d one-thread runs side by side, round %d: %.2f s\n",
                      vertices, all, round + 1, runs.side_by_side_totals.back());
       }
     }
@@ -278,12 +281,14 @@ SizeRuns RunRounds(const std::string& input, const std::string& dir, const Bench
 void ReportRun(const RunFigures& f, int variant, int threads, std::ostringstream& table, Json& runs) {
   const double per = 1e6 / std::max(1L, f.points);
   table << kLabels[variant] << std::to_string(threads) << "       " << f.points
-        << std::string(std::max(1, 10 - static_cast<int>(std::to_string(f.points).size())), ' ') << Fixed(f.load, 2)
-        << "  " << Fixed(f.neighbourhoods, 2) << "  " << Fixed(f.fit, 2) << "   " << Fixed(f.branches, 2) << "  "
-        << Fixed(f.kinematics, 2) << "  " << Fixed(f.write, 2) << "  " << Fixed(f.total, 2) << " |        "
-        << Fixed(f.neighbourhoods * per, 2) << "  " << Fixed(f.fit * per, 2) << "   " << Fixed(f.branches * per, 2)
-        << "  " << Fixed(f.kinematics * per, 2) << "  " << Fixed(f.total * per, 2) << " |  "
-        << Fixed(f.peak_kb / 1024.0, 0) << "  " << Fixed(f.peak_kb * 1024.0 / std::max(1L, f.points), 0) << "\n";
+        << std::string(std::max(1, 10 - static_cast<int>(std::to_string(f.points).size())), ' ')
+        << Fixed(f.load, 2) << "  " << Fixed(f.neighbourhoods, 2) << "  " << Fixed(f.fit, 2) << "   "
+        << Fixed(f.branches, 2) << "  " << Fixed(f.kinematics, 2) << "  " << Fixed(f.write, 2) << "  "
+        << Fixed(f.total, 2) << " |        " << Fixed(f.neighbourhoods * per, 2) << "  "
+        << Fixed(f.fit * per, 2) << "   " << Fixed(f.branches * per, 2) << "  "
+        << Fixed(f.kinematics * per, 2) << "  " << Fixed(f.total * per, 2) << " |  "
+        << Fixed(f.peak_kb / 1024.0, 0) << "  " << Fixed(f.peak_kb * 1024.0 / std::max(1L, f.points), 0)
+        << "\n";
   runs.push_back({{"vertices", f.points},
                   {"threads", threads},
                   {"fit", kJsonNames[variant]},
@@ -302,13 +307,14 @@ void ReportRun(const RunFigures& f, int variant, int threads, std::ostringstream
 
 // The ratios of thread count t's runs: against the baseline, against one thread, and (all threads)
 // what `all` independent one-thread runs get from the machine.
-void ReportRatios(const SizeRuns& runs, size_t t, const BenchOptions& options, int all, std::ostringstream& ratios,
-                  Json& side_by_side) {
+void ReportRatios(const SizeRuns& runs, size_t t, const BenchOptions& options, int all,
+                  std::ostringstream& ratios, Json& side_by_side) {
   const int threads = options.threads[t] ? options.threads[t] : all;
   const RunFigures &fast = runs.best[t][0], &base = runs.best[t][1], &native = runs.best[t][2];
   if (options.baseline && fast.ok && base.ok) {
-    ratios << "  " << fast.points << " vertices, " << threads << " threads: fit " << Fixed(base.fit / fast.fit, 2)
-           << "x, end to end " << Fixed(base.total / fast.total, 2) << "x faster than the baseline";
+    ratios << "  " << fast.points << " vertices, " << threads << " threads: fit "
+           << Fixed(base.fit / fast.fit, 2) << "x, end to end " << Fixed(base.total / fast.total, 2)
+           << "x faster than the baseline";
     if (native.ok) {
       ratios << "; native fit " << Fixed(base.fit / native.fit, 2) << "x, end to end "
              << Fixed(base.total / native.total, 2) << "x";
@@ -322,27 +328,34 @@ void ReportRatios(const SizeRuns& runs, size_t t, const BenchOptions& options, i
     if (a.empty() || a.size() != b.size() || !runs.best[t][variant].ok) continue;
     std::vector<double> r;
     for (size_t i = 0; i < a.size(); ++i) r.push_back(a[i] / b[i]);
-    ratios << "  " << runs.best[t][variant].points << " vertices, " << threads << " threads vs 1, " << kNames[variant]
+    ratios << "  " << runs.best[t][variant].points << " vertices, " << threads << " threads vs 1, "
+           << kNames[variant]
            << " fit, end to end: " << Fixed(runs.best[one][variant].total / runs.best[t][variant].total, 2)
-           << "x (fastest runs), " << Fixed(Median(r), 2) << "x (median of " << r.size() << " rounds' ratios)\n";
+           << "x (fastest runs), " << Fixed(Median(r), 2) << "x (median of " << r.size()
+           << " rounds' ratios)\n";
   }
   const std::vector<double>& alone = runs.round_totals[one][0];
   const std::vector<double>& together = runs.side_by_side_totals;
-  if (options.threads[t] != 0 || !runs.side_by_side || alone.size() != together.size() || alone.empty()) return;
+  if (options.threads[t] != 0 || !runs.side_by_side || alone.size() != together.size() || alone.empty())
+    return;
   std::vector<double> r;
   for (size_t i = 0; i < alone.size(); ++i) r.push_back(all * alone[i] / together[i]);
   const double fastest = *std::min_element(together.begin(), together.end());
   const RunFigures& single = runs.best[one][0];
-  ratios << "  " << single.points << " vertices, " << all << " one-thread cgal-qr runs side by side: " << Fixed(fastest, 2)
-         << " s each (alone " << Fixed(single.total, 2) << " s): the machine gives " << all << " threads "
-         << Fixed(all * single.total / fastest, 2) << "x one (fastest runs), " << Fixed(Median(r), 2) << "x (median of "
-         << r.size() << " rounds)\n";
-  side_by_side.push_back(
-      {{"vertices", single.points}, {"copies", all}, {"seconds_each", fastest}, {"seconds_alone", single.total}});
+  ratios << "  " << single.points << " vertices, " << all
+         << " one-thread cgal-qr runs side by side: " << Fixed(fastest, 2) << " s each (alone "
+         << Fixed(single.total, 2) << " s): the machine gives " << all << " threads "
+         << Fixed(all * single.total / fastest, 2) << "x one (fastest runs), " << Fixed(Median(r), 2)
+         << "x (median of " << r.size() << " rounds)\n";
+  side_by_side.push_back({{"vertices", single.points},
+                          {"copies", all},
+                          {"seconds_each", fastest},
+                          {"seconds_alone", single.total}});
 }
 
 // The three fits' results on the same part, compared (untimed, in a child: see InChild).
-void ReportAccuracy(const std::string& input, const BenchOptions& options, std::ostringstream& ratios, Json& runs) {
+void ReportAccuracy(const std::string& input, const BenchOptions& options, std::ostringstream& ratios,
+                    Json& runs) {
   SurfaceAnalysisOptions so;
   so.jet_degree = options.jet_degree;
   so.neighbours = options.neighbours;
@@ -360,9 +373,10 @@ void ReportAccuracy(const std::string& input, const BenchOptions& options, std::
       },
       peak));
   in >> acc.k >> acc.normal >> acc.native_k >> acc.native_normal >> acc.compared >> vertices;
-  ratios << "  " << vertices << " vertices: fixed-QR vs baseline, largest relative difference in k1, k2: " << acc.k
-         << ", in the normal: " << acc.normal << "; native vs baseline: " << acc.native_k << ", " << acc.native_normal
-         << " (" << acc.compared << " points)\n";
+  ratios << "  " << vertices
+         << " vertices: fixed-QR vs baseline, largest relative difference in k1, k2: " << acc.k
+         << ", in the normal: " << acc.normal << "; native vs baseline: " << acc.native_k << ", "
+         << acc.native_normal << " (" << acc.compared << " points)\n";
   runs.push_back({{"vertices", vertices},
                   {"accuracy",
                    {{"max_relative_k_difference", acc.k},
@@ -391,11 +405,13 @@ std::string RunBenchmark(const BenchOptions& options) {
   const char* dir_c = ::mkdtemp(pattern);
   if (!dir_c) throw SurfcapError(kExitIo, "bench: cannot create a temporary folder");
   const std::string dir = dir_c;
-  const int all = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));  // not TBB: see InChild
+  const int all =
+      static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));  // not TBB: see InChild
   std::ostringstream table, ratios;
   Json runs = Json::array(), side_by_side = Json::array();
-  table << "surfcap bench: WP2 closed block, jet degree " << options.jet_degree << ", k = " << options.neighbours
-        << ", UR5, every PLY written, table " << (options.table ? "on" : "off") << "\n";
+  table << "surfcap bench: WP2 closed block, jet degree " << options.jet_degree
+        << ", k = " << options.neighbours << ", UR5, every PLY written, table "
+        << (options.table ? "on" : "off") << "\n";
   // kin: Phase B per point (tool pose, IK, J, sigma_min, J_C#, ellipse, capability); branch: choosing
   // the most_reached branch (8 IK solutions per point).
   table << "fit       threads vertices   load  neigh    fit branch   kin  write  total | us/pt: neigh    fit "
@@ -407,7 +423,8 @@ std::string RunBenchmark(const BenchOptions& options) {
     for (size_t t = 0; t < options.threads.size(); ++t) {
       for (int variant = 0; variant < 3; ++variant) {
         if (size_runs.best[t][variant].ok)
-          ReportRun(size_runs.best[t][variant], variant, options.threads[t] ? options.threads[t] : all, table, runs);
+          ReportRun(size_runs.best[t][variant], variant, options.threads[t] ? options.threads[t] : all, table,
+                    runs);
       }
       ReportRatios(size_runs, t, options, all, ratios, side_by_side);
     }
@@ -426,10 +443,11 @@ std::string RunBenchmark(const BenchOptions& options) {
   return table.str() + (ratios.str().empty() ? "" : "ratios (same machine, same run):\n" + ratios.str());
 }
 
-std::string RunBenchmarkJob(const BenchOptions& options, const std::string& input, const std::string& output_dir,
-                            int fit) {
+std::string RunBenchmarkJob(const BenchOptions& options, const std::string& input,
+                            const std::string& output_dir, int fit) {
   try {
-    if (options.threads.size() != 1 || fit < 0 || fit > 2) throw std::invalid_argument("bench: bad timed-run options");
+    if (options.threads.size() != 1 || fit < 0 || fit > 2)
+      throw std::invalid_argument("bench: bad timed-run options");
     return JobFigures(BenchJob(input, output_dir, options, options.threads[0], fit));
   } catch (const std::exception& e) {
     return std::string("error ") + e.what() + "\n";

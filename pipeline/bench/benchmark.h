@@ -31,7 +31,7 @@ std::string RunBenchmark(const BenchOptions& options);
 /// mm) with options.threads[0] threads and fit `fit` (0 fixed-QR, 1 baseline, 2 native), its
 /// outputs in `output_dir`. Returns the line of figures RunBenchmark reads, or "error ..." and the
 /// reason.
-std::string RunBenchmarkJob(const BenchOptions& options, const std::string& input, const std::string& output_dir,
-                            int fit);
+std::string RunBenchmarkJob(const BenchOptions& options, const std::string& input,
+                            const std::string& output_dir, int fit);
 
 }  // namespace surfcap

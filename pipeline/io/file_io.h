@@ -68,8 +68,8 @@ class OutputSet {
  private:
   struct Pending {
     std::string tmp;
-    int fd = -1;     // open until written
-    int slot = -1;   // in the signal handler's list while the temporary exists
+    int fd = -1;    // open until written
+    int slot = -1;  // in the signal handler's list while the temporary exists
     bool written = false;
   };
   std::string dir_, input_;

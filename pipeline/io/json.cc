@@ -124,8 +124,8 @@ class Parser {
       if (j < s_.size() && (s_[j] == '+' || s_[j] == '-')) ++j;
       if (digits() == 0) Fail("malformed number: a digit must follow the exponent");
     }
-    if (j < s_.size() && (IsDigit(s_[j]) || s_[j] == '.' || s_[j] == 'e' || s_[j] == 'E' || s_[j] == '+' ||
-                          s_[j] == '-')) {
+    if (j < s_.size() &&
+        (IsDigit(s_[j]) || s_[j] == '.' || s_[j] == 'e' || s_[j] == 'E' || s_[j] == '+' || s_[j] == '-')) {
       Fail("malformed number (no leading zeros)");
     }
     double value = 0;
@@ -140,7 +140,10 @@ class Parser {
     unsigned code = 0;
     for (int k = 0; k < 4; ++k) {
       const char h = s_[i_ + k];
-      const int d = IsDigit(h) ? h - '0' : (h >= 'a' && h <= 'f') ? h - 'a' + 10 : (h >= 'A' && h <= 'F') ? h - 'A' + 10 : -1;
+      const int d = IsDigit(h)               ? h - '0'
+                    : (h >= 'a' && h <= 'f') ? h - 'a' + 10
+                    : (h >= 'A' && h <= 'F') ? h - 'A' + 10
+                                             : -1;
       if (d < 0) Fail("bad \\u escape");
       code = code * 16 + static_cast<unsigned>(d);
     }

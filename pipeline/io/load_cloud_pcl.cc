@@ -51,7 +51,8 @@ SurfaceSamples ReadWithPcl(const std::string& path, const InputInfo& info, doubl
 }  // namespace surfcap
 
 // The module's entry point (reader_modules.h).
-extern "C" int surfcap_read_surface(const std::string& path, const std::string& /*data: PCL reads the file itself*/,
+extern "C" int surfcap_read_surface(const std::string& path,
+                                    const std::string& /*data: PCL reads the file itself*/,
                                     const surfcap::InputInfo& info, double metres_per_unit,
                                     surfcap::SurfaceSamples& out, std::string& error) {
   return surfcap::CallReader([&] { return surfcap::ReadWithPcl(path, info, metres_per_unit); }, out, error);

@@ -65,5 +65,6 @@ SurfaceSamples ReadWithAssimp(const std::string& path, const std::string& data, 
 extern "C" int surfcap_read_surface(const std::string& path, const std::string& data,
                                     const surfcap::InputInfo& info, double metres_per_unit,
                                     surfcap::SurfaceSamples& out, std::string& error) {
-  return surfcap::CallReader([&] { return surfcap::ReadWithAssimp(path, data, info, metres_per_unit); }, out, error);
+  return surfcap::CallReader([&] { return surfcap::ReadWithAssimp(path, data, info, metres_per_unit); }, out,
+                             error);
 }

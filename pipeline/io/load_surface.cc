@@ -1,9 +1,8 @@
 #include "pipeline/io/load_surface.h"
 
-#include <stdexcept>
-
 #include <charconv>
 #include <cmath>
+#include <stdexcept>
 
 #include "geometry/weld_vertices.h"
 #include "pipeline/io/errors.h"
@@ -114,12 +113,13 @@ LoadedSurface LoadSurface(const std::string& path, const std::string& data, Leng
     out.samples = ReadBinaryStl(path, data, scale, &weld);  // fully validated already; welded as it is read
     out.dropped_faces = weld.dropped_faces;
   } else if (out.info.has_faces) {
-    out.samples =
-        ParseIsolated(path, data.size(), "assimp", [&] { return LoadMeshWithAssimp(path, data, out.info, scale); });
+    out.samples = ParseIsolated(path, data.size(), "assimp",
+                                [&] { return LoadMeshWithAssimp(path, data, out.info, scale); });
     // Exact weld: STL is a triangle soup, and assimp's meshes of one file share no vertices.
     out.dropped_faces = WeldIdenticalVertices(out.samples).dropped_faces;
   } else {
-    out.samples = ParseIsolated(path, data.size(), "PCL", [&] { return LoadCloudWithPcl(path, out.info, scale); });
+    out.samples =
+        ParseIsolated(path, data.size(), "PCL", [&] { return LoadCloudWithPcl(path, out.info, scale); });
   }
   if (out.samples.positions_m.empty()) throw InputError(path, "no points");
   int bad = 0, first_bad = -1;
@@ -132,7 +132,7 @@ LoadedSurface LoadSurface(const std::string& path, const std::string& data, Leng
     throw InputError(path, std::to_string(bad) + " points have NaN or infinite coordinates (first: point " +
                                std::to_string(first_bad) + ")");
   }
-  if (out.info.has_faces) {  // a mesh, even if the weld left none of its faces
+  if (out.info.has_faces) {       // a mesh, even if the weld left none of its faces
     out.samples.normals.clear();  // mesh normals come from the faces
     if (out.samples.faces.empty()) throw InputError(path, "no usable triangles (all degenerate)");
   }

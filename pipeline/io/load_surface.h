@@ -2,7 +2,8 @@
 // through assimp (ASCII STL, PLY with faces, OBJ, OFF), point clouds through PCL (PCD, PLY without
 // faces) or surfcap's own reader (XYZ text). Every file is validated first
 // (pipeline/io/input_validation.h); assimp and PCL then parse it in a child process
-// (pipeline/io/isolated_parse.h), so a file that still crashes them is refused, not fatal. Converted once to SI.
+// (pipeline/io/isolated_parse.h), so a file that still crashes them is refused, not fatal. Converted once to
+// SI.
 #pragma once
 
 #include <string>

@@ -27,9 +27,11 @@ void FillRecords(std::string& out, size_t& next, size_t count, size_t per_piece,
   next = end;
   out.resize((end - begin) * record_bytes);
   char* body = &out[0];
-  tbb::parallel_for(tbb::blocked_range<size_t>(begin, end, 1 << 14), [&](const tbb::blocked_range<size_t>& r) {
-    for (size_t i = r.begin(); i != r.end(); ++i) write(i, body + (i - begin) * record_bytes);
-  });
+  tbb::parallel_for(tbb::blocked_range<size_t>(begin, end, 1 << 14),
+                    [&](const tbb::blocked_range<size_t>& r) {
+                      for (size_t i = r.begin(); i != r.end(); ++i)
+                        write(i, body + (i - begin) * record_bytes);
+                    });
 }
 
 }  // namespace

@@ -37,7 +37,9 @@ class PlyPieces {
   explicit PlyPieces(const PlyMesh& mesh, size_t piece_bytes = size_t{4} << 20);
   /// Replaces `out`'s content (its memory is reused) by the next piece; false when there is none.
   bool Next(std::string& out);
-  size_t FileBytes() const { return header_.size() + vertex_count_ * vertex_bytes_ + face_count_ * kFaceBytes; }
+  size_t FileBytes() const {
+    return header_.size() + vertex_count_ * vertex_bytes_ + face_count_ * kFaceBytes;
+  }
 
  private:
   static constexpr size_t kFaceBytes = 13;  // uchar 3, int i j k

@@ -17,8 +17,9 @@
 namespace surfcap {
 
 /// What every reader module exports under the C name kReaderEntryPoint: reads `path` (its bytes are
-/// `data`, validated as `info`) into `out`, in metres (coordinates times `metres_per_unit`), and returns 0; or returns an ExitCode (pipeline/io/errors.h)
-/// with surfcap's one-line message in `error`; or -1 for any other exception, with its what().
+/// `data`, validated as `info`) into `out`, in metres (coordinates times `metres_per_unit`), and returns 0;
+/// or returns an ExitCode (pipeline/io/errors.h) with surfcap's one-line message in `error`; or -1 for any
+/// other exception, with its what().
 using ReaderEntryPoint = int (*)(const std::string& path, const std::string& data, const InputInfo& info,
                                  double metres_per_unit, SurfaceSamples& out, std::string& error);
 inline constexpr char kReaderEntryPoint[] = "surfcap_read_surface";

@@ -5,10 +5,10 @@
 
 #include <chrono>
 #include <cstdlib>
-#include <fstream>
-#include <thread>
 #include <filesystem>
+#include <fstream>
 #include <future>
+#include <thread>
 
 #include "pipeline/io/file_io.h"
 #include "pipeline/io/parallel_writer.h"
@@ -22,7 +22,9 @@ namespace surfcap {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double Seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
+double Seconds(Clock::time_point since) {
+  return std::chrono::duration<double>(Clock::now() - since).count();
+}
 
 // NAME: as given, or the input's file name without its extension.
 std::string OutputName(const JobOptions& options) {
@@ -45,8 +47,8 @@ struct Outputs {
 
 // Every map, glyph layer, picture and the table, written as temporaries into `files`.
 Outputs WriteOutputs(OutputSet& files, const LoadedSurface& loaded, const SurfaceStage& surface,
-                     const RobotStage* robot, const PartBounds& bounds, const JobOptions& options, int threads,
-                     std::map<std::string, double>& seconds) {
+                     const RobotStage* robot, const PartBounds& bounds, const JobOptions& options,
+                     int threads, std::map<std::string, double>& seconds) {
   const std::string prefix = OutputPrefix(options);
   const MapSources sources{loaded.samples,
                            surface.analysis,
@@ -68,8 +70,9 @@ Outputs WriteOutputs(OutputSet& files, const LoadedSurface& loaded, const Surfac
   out.surface.spare_meshes[0] = out.surface.spare_meshes[1] = PlyMesh();  // free them before the table
   if (options.write_table) {
     const auto t_table = Clock::now();
-    out.table_mb = WritePointTable(files, prefix + "_points.csv", surface.analysis, robot ? &robot->points : nullptr,
-                                   robot ? robot->base_from_part : Eigen::Isometry3d::Identity());
+    out.table_mb =
+        WritePointTable(files, prefix + "_points.csv", surface.analysis, robot ? &robot->points : nullptr,
+                        robot ? robot->base_from_part : Eigen::Isometry3d::Identity());
     seconds["table"] = Seconds(t_table);  // formatting and writing NAME_points.csv (part of "encode")
   }
   return out;
@@ -118,7 +121,8 @@ void PauseBeforeCommitIfAsked() {
 JobResult RunJob(const JobOptions& options) {
   const auto t_start = Clock::now();
   CheckJobOptions(options);
-  const int threads = options.surface.threads > 0 ? options.surface.threads : tbb::info::default_concurrency();
+  const int threads =
+      options.surface.threads > 0 ? options.surface.threads : tbb::info::default_concurrency();
   JobResult result;
   std::map<std::string, double>& seconds = result.stage_seconds;
 
@@ -145,7 +149,8 @@ JobResult RunJob(const JobOptions& options) {
   std::optional<RobotStage> robot;
   if (options.robot.enabled) {
     robot = RunRobotStage(surface.analysis, bounds, options);
-    if (robot->reach) seconds["branches"] = robot->branch_seconds;  // choosing the branch (part of "kinematics")
+    if (robot->reach)
+      seconds["branches"] = robot->branch_seconds;  // choosing the branch (part of "kinematics")
     seconds["kinematics"] = robot->kinematics_seconds;
     result.point_counts = robot->status_counts;
   }
@@ -154,7 +159,8 @@ JobResult RunJob(const JobOptions& options) {
   t = Clock::now();
   OutputSet files(options.output_dir, options.input);
   const RobotStage* robot_stage = robot ? &*robot : nullptr;
-  const Outputs outputs = WriteOutputs(files, loaded, surface, robot_stage, bounds, options, threads, seconds);
+  const Outputs outputs =
+      WriteOutputs(files, loaded, surface, robot_stage, bounds, options, threads, seconds);
   seconds["encode"] = Seconds(t);
   seconds["total_before_write"] = Seconds(t_start);
   const std::string summary =

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <stdexcept>
 
@@ -10,8 +11,6 @@
 #include "pipeline/io/file_io.h"
 #include "pipeline/io/json.h"
 #include "pipeline/io/text_format.h"
-
-#include <nlohmann/json.hpp>
 
 namespace surfcap {
 namespace {
@@ -185,7 +184,6 @@ void ApplySurfaceSection(Section& sec, SurfaceAnalysisOptions& so) {
 }
 
 void ApplyDhSection(Section& dh, RobotModel& r) {
-
   std::vector<double> d, a, alpha;
   if (!dh.Numbers("d_m", d, 6) || !dh.Numbers("a_m", a, 6)) {
     throw ConfigError(dh.file() +
@@ -334,8 +332,11 @@ std::string ConfigJson(const JobOptions& job) {
   surface["max_condition"] = so.max_condition;
   surface["max_pca_ratio"] = so.max_pca_ratio;
   j["surface"] = surface;
-  j["robot"] = {{"dh", {{"name", r.name}, {"d_m", Array(r.d_m)}, {"a_m", Array(r.a_m)},
-                        {"alpha_deg", Array(r.alpha_rad, 1 / kDeg)}}},
+  j["robot"] = {{"dh",
+                 {{"name", r.name},
+                  {"d_m", Array(r.d_m)},
+                  {"a_m", Array(r.a_m)},
+                  {"alpha_deg", Array(r.alpha_rad, 1 / kDeg)}}},
                 {"max_speed_deg_s", Array(r.max_speed_rad_s, 1 / kDeg)},
                 {"lower_limit_deg", Array(r.lower_limit_rad, 1 / kDeg)},
                 {"upper_limit_deg", Array(r.upper_limit_rad, 1 / kDeg)},

@@ -15,14 +15,17 @@ namespace surfcap {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double Seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
+double Seconds(Clock::time_point since) {
+  return std::chrono::duration<double>(Clock::now() - since).count();
+}
 
 std::vector<std::string> MeshWarnings(const SurfaceAnalysis& analysis) {
   std::vector<std::string> warnings;
   if (analysis.inconsistent_edge_count > 0) {
-    warnings.push_back(std::to_string(analysis.inconsistent_edge_count) +
-                       " edges join faces of opposite orientation: the mesh is not consistently oriented, so "
-                       "the outward side is ambiguous there (faces facing away from the approach are not analysed)");
+    warnings.push_back(
+        std::to_string(analysis.inconsistent_edge_count) +
+        " edges join faces of opposite orientation: the mesh is not consistently oriented, so "
+        "the outward side is ambiguous there (faces facing away from the approach are not analysed)");
   }
   if (analysis.non_manifold_edge_count > 0) {
     warnings.push_back(std::to_string(analysis.non_manifold_edge_count) +
@@ -35,9 +38,10 @@ void RequireSomeOkPoint(const SurfaceAnalysis& analysis, int n, const JobOptions
   if (analysis.status_counts[static_cast<int>(SurfaceStatus::kOk)] > 0) return;
   const int selected = n - analysis.status_counts[static_cast<int>(SurfaceStatus::kNotSelected)];
   if (selected == 0) {
-    throw InputError(options.input, "no point faces the approach direction (within " +
-                                        std::to_string(static_cast<int>(options.surface.cone_half_angle_deg)) +
-                                        " deg); try --select all or another --approach");
+    throw InputError(options.input,
+                     "no point faces the approach direction (within " +
+                         std::to_string(static_cast<int>(options.surface.cone_half_angle_deg)) +
+                         " deg); try --select all or another --approach");
   }
   throw InputError(options.input, "no point could be fitted (" + std::to_string(selected) +
                                       " selected; too few neighbours or degenerate geometry)");
@@ -51,7 +55,8 @@ SurfacePointInBase InBase(const SurfaceFrame& f, const Eigen::Isometry3d& base_f
 
 // Position and normal only (what the IK branch count needs), without rebuilding the full frame.
 SurfacePointInBase PoseInBase(const MongeFrame& m, const Eigen::Isometry3d& base_from_part) {
-  return {base_from_part * m.position_m, base_from_part.linear() * m.normal, Matrix32d::Zero(), Matrix32d::Zero()};
+  return {base_from_part * m.position_m, base_from_part.linear() * m.normal, Matrix32d::Zero(),
+          Matrix32d::Zero()};
 }
 
 // most_reached: the branch that reaches most of the analysable points (or of a sample of them).
@@ -79,11 +84,12 @@ void AnalyzeEveryPoint(const SurfaceAnalysis& analysis, const RobotJobOptions& r
     for (int v = r.begin(); v != r.end(); ++v) {
       const SurfacePoint& sp = analysis.points[v];
       if (sp.status != SurfaceStatus::kOk) {
-        stage.points[v].status = sp.status == SurfaceStatus::kNotSelected ? PointStatus::kNotSelected
-                                                                          : PointStatus::kFitFailed;
+        stage.points[v].status =
+            sp.status == SurfaceStatus::kNotSelected ? PointStatus::kNotSelected : PointStatus::kFitFailed;
         continue;
       }
-      stage.points[v] = AnalyzeSurfacePoint(ro.robot, InBase(FullFrame(sp), stage.base_from_part), branch, ro.point);
+      stage.points[v] =
+          AnalyzeSurfacePoint(ro.robot, InBase(FullFrame(sp), stage.base_from_part), branch, ro.point);
     }
     const long now = done.fetch_add(r.size()) + r.size();
     std::lock_guard<std::mutex> lock(m);
@@ -121,14 +127,16 @@ SurfaceStage RunSurfaceStage(const SurfaceSamples& samples, const JobOptions& op
   {
     Progress progress("fitting", options.quiet);
     stage.analysis = AnalyzeSurface(
-        samples, options.surface, [&](long done, long total) { progress.Update(done, total); }, &stage.timings);
+        samples, options.surface, [&](long done, long total) { progress.Update(done, total); },
+        &stage.timings);
   }
   stage.warnings = MeshWarnings(stage.analysis);
   RequireSomeOkPoint(stage.analysis, samples.VertexCount(), options);
   return stage;
 }
 
-RobotStage RunRobotStage(const SurfaceAnalysis& analysis, const PartBounds& bounds, const JobOptions& options) {
+RobotStage RunRobotStage(const SurfaceAnalysis& analysis, const PartBounds& bounds,
+                         const JobOptions& options) {
   const RobotJobOptions& ro = options.robot;
   RobotStage stage;
   const auto t = Clock::now();

@@ -34,12 +34,13 @@ SurfaceStage RunSurfaceStage(const SurfaceSamples& samples, const JobOptions& op
 /// Placement, branch choice and Phase B at every point.
 struct RobotStage {
   Eigen::Isometry3d base_from_part = Eigen::Isometry3d::Identity();
-  Branch branch = -1;                ///< For every point; -1 for best_per_point.
-  std::optional<BranchReach> reach;  ///< most_reached: the count that chose the branch.
+  Branch branch = -1;                           ///< For every point; -1 for best_per_point.
+  std::optional<BranchReach> reach;             ///< most_reached: the count that chose the branch.
   ParallelTouchVector<PointKinematics> points;  ///< One per sample, status as reported.
   std::array<int, kPointStatusCount> status_counts{};
   double branch_seconds = 0, kinematics_seconds = 0;
 };
-RobotStage RunRobotStage(const SurfaceAnalysis& analysis, const PartBounds& bounds, const JobOptions& options);
+RobotStage RunRobotStage(const SurfaceAnalysis& analysis, const PartBounds& bounds,
+                         const JobOptions& options);
 
 }  // namespace surfcap

@@ -29,9 +29,11 @@ double Percentile(std::vector<double> v, double p);
 template <typename Value>
 Values MapValues(const std::vector<bool>& ok, const Value& value) {
   Values out(ok.size());
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, ok.size(), 1 << 14), [&](const tbb::blocked_range<size_t>& r) {
-    for (size_t v = r.begin(); v != r.end(); ++v) out[v] = ok[v] ? value(static_cast<int>(v)) : 0.0;
-  });
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, ok.size(), 1 << 14),
+                    [&](const tbb::blocked_range<size_t>& r) {
+                      for (size_t v = r.begin(); v != r.end(); ++v)
+                        out[v] = ok[v] ? value(static_cast<int>(v)) : 0.0;
+                    });
   return out;
 }
 

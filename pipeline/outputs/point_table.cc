@@ -15,12 +15,14 @@ constexpr double kEmpty = NAN;  // AppendNumber writes nothing for it
 using Cell = std::function<void(const PointRow&, std::string&)>;
 
 TableColumn Real(std::string name, std::string unit, std::function<double(const PointRow&)> value) {
-  return {std::move(name), std::move(unit), [value](const PointRow& r, std::string& out) { AppendNumber(out, value(r)); }};
+  return {std::move(name), std::move(unit),
+          [value](const PointRow& r, std::string& out) { AppendNumber(out, value(r)); }};
 }
 
 // Three columns NAME_x, NAME_y, NAME_z (or NAMEx...: `separator`) of a vector, empty unless `shown`.
-void Vector(std::vector<TableColumn>& c, const std::string& name, const std::string& suffix, const std::string& unit,
-            std::function<Eigen::Vector3d(const PointRow&)> vector, std::function<bool(const PointRow&)> shown) {
+void Vector(std::vector<TableColumn>& c, const std::string& name, const std::string& suffix,
+            const std::string& unit, std::function<Eigen::Vector3d(const PointRow&)> vector,
+            std::function<bool(const PointRow&)> shown) {
   for (int k = 0; k < 3; ++k) {
     c.push_back(Real(name + "xyz"[k] + suffix, unit,
                      [=](const PointRow& r) { return shown(r) ? vector(r)[k] : kEmpty; }));
@@ -29,8 +31,9 @@ void Vector(std::vector<TableColumn>& c, const std::string& name, const std::str
 
 // Columns NAME<i><j> of a matrix's entries, row by row, empty unless `shown`.
 template <typename Matrix>
-void Entries(std::vector<TableColumn>& c, const std::string& name, const std::string& suffix, const std::string& unit,
-             int rows, int cols, std::function<const Matrix&(const PointRow&)> matrix,
+void Entries(std::vector<TableColumn>& c, const std::string& name, const std::string& suffix,
+             const std::string& unit, int rows, int cols,
+             std::function<const Matrix&(const PointRow&)> matrix,
              std::function<bool(const PointRow&)> shown) {
   for (int i = 0; i < rows; ++i) {
     for (int j = 0; j < cols; ++j) {
@@ -51,7 +54,8 @@ const char* Status(const PointRow& r) {
 }
 
 void SurfaceColumns(std::vector<TableColumn>& c) {
-  c.push_back({"vertex", "", [](const PointRow& r, std::string& out) { AppendNumber(out, static_cast<long>(r.vertex)); }});
+  c.push_back({"vertex", "",
+               [](const PointRow& r, std::string& out) { AppendNumber(out, static_cast<long>(r.vertex)); }});
   c.push_back({"status", "text", [](const PointRow& r, std::string& out) { out += Status(r); }});
   c.push_back({"surface_status", "text",
                [](const PointRow& r, std::string& out) { out += SurfaceStatusName(r.surface->status); }});
@@ -61,17 +65,27 @@ void SurfaceColumns(std::vector<TableColumn>& c) {
   c.push_back(Real("k1", "1/m", ok_or_empty([](const SurfaceFrame& f) { return f.k1_per_m; })));
   c.push_back(Real("k2", "1/m", ok_or_empty([](const SurfaceFrame& f) { return f.k2_per_m; })));
   c.push_back(Real("H", "1/m", ok_or_empty([](const SurfaceFrame& f) { return f.mean_curvature_per_m; })));
-  c.push_back(Real("K", "1/m^2", ok_or_empty([](const SurfaceFrame& f) { return f.gauss_curvature_per_m2; })));
+  c.push_back(
+      Real("K", "1/m^2", ok_or_empty([](const SurfaceFrame& f) { return f.gauss_curvature_per_m2; })));
   const auto always = [](const PointRow&) { return true; };
-  Vector(c, "part_", "_m", "m", [](const PointRow& r) { return r.frame.position_m; }, always);
-  Vector(c, "part_n", "", "", [](const PointRow& r) { return r.frame.normal; }, SurfaceOk);
-  Vector(c, "part_d1", "", "", [](const PointRow& r) { return r.frame.d1; }, SurfaceOk);
-  Vector(c, "part_d2", "", "", [](const PointRow& r) { return r.frame.d2; }, SurfaceOk);
-  Vector(c, "r_u_", "", "", [](const PointRow& r) { return r.frame.r_u; }, SurfaceOk);
-  Vector(c, "r_v_", "", "", [](const PointRow& r) { return r.frame.r_v; }, SurfaceOk);
-  Vector(c, "r_uu_", "_per_m", "1/m", [](const PointRow& r) { return r.frame.r_uu; }, SurfaceOk);
-  Vector(c, "r_uv_", "_per_m", "1/m", [](const PointRow& r) { return r.frame.r_uv; }, SurfaceOk);
-  Vector(c, "r_vv_", "_per_m", "1/m", [](const PointRow& r) { return r.frame.r_vv; }, SurfaceOk);
+  Vector(
+      c, "part_", "_m", "m", [](const PointRow& r) { return r.frame.position_m; }, always);
+  Vector(
+      c, "part_n", "", "", [](const PointRow& r) { return r.frame.normal; }, SurfaceOk);
+  Vector(
+      c, "part_d1", "", "", [](const PointRow& r) { return r.frame.d1; }, SurfaceOk);
+  Vector(
+      c, "part_d2", "", "", [](const PointRow& r) { return r.frame.d2; }, SurfaceOk);
+  Vector(
+      c, "r_u_", "", "", [](const PointRow& r) { return r.frame.r_u; }, SurfaceOk);
+  Vector(
+      c, "r_v_", "", "", [](const PointRow& r) { return r.frame.r_v; }, SurfaceOk);
+  Vector(
+      c, "r_uu_", "_per_m", "1/m", [](const PointRow& r) { return r.frame.r_uu; }, SurfaceOk);
+  Vector(
+      c, "r_uv_", "_per_m", "1/m", [](const PointRow& r) { return r.frame.r_uv; }, SurfaceOk);
+  Vector(
+      c, "r_vv_", "_per_m", "1/m", [](const PointRow& r) { return r.frame.r_vv; }, SurfaceOk);
   c.push_back(Real("E", "", ok_or_empty([](const SurfaceFrame& f) { return f.E; })));
   c.push_back(Real("F", "", ok_or_empty([](const SurfaceFrame& f) { return f.F; })));
   c.push_back(Real("G", "", ok_or_empty([](const SurfaceFrame& f) { return f.G; })));
@@ -82,20 +96,29 @@ void SurfaceColumns(std::vector<TableColumn>& c) {
   using M32 = decltype(SurfaceFrame::S_v);
   using M23 = decltype(SurfaceFrame::S_v_pinv);
   using M3 = decltype(SurfaceFrame::S_C);
-  Entries<M2>(c, "W", "_per_m", "1/m", 2, 2, [](const PointRow& r) -> const M2& { return r.frame.weingarten; }, SurfaceOk);
-  Entries<M32>(c, "Sv", "", "", 3, 2, [](const PointRow& r) -> const M32& { return r.frame.S_v; }, SurfaceOk);
-  Entries<M23>(c, "Svp", "", "", 2, 3, [](const PointRow& r) -> const M23& { return r.frame.S_v_pinv; }, SurfaceOk);
-  Entries<M32>(c, "Sw", "_per_m", "1/m", 3, 2, [](const PointRow& r) -> const M32& { return r.frame.S_w; }, SurfaceOk);
-  Entries<M3>(c, "SC", "_per_m", "1/m", 3, 3, [](const PointRow& r) -> const M3& { return r.frame.S_C; }, SurfaceOk);
+  Entries<M2>(
+      c, "W", "_per_m", "1/m", 2, 2, [](const PointRow& r) -> const M2& { return r.frame.weingarten; },
+      SurfaceOk);
+  Entries<M32>(
+      c, "Sv", "", "", 3, 2, [](const PointRow& r) -> const M32& { return r.frame.S_v; }, SurfaceOk);
+  Entries<M23>(
+      c, "Svp", "", "", 2, 3, [](const PointRow& r) -> const M23& { return r.frame.S_v_pinv; }, SurfaceOk);
+  Entries<M32>(
+      c, "Sw", "_per_m", "1/m", 3, 2, [](const PointRow& r) -> const M32& { return r.frame.S_w; }, SurfaceOk);
+  Entries<M3>(
+      c, "SC", "_per_m", "1/m", 3, 3, [](const PointRow& r) -> const M3& { return r.frame.S_C; }, SurfaceOk);
   c.push_back(Real("fit_condition", "", [](const PointRow& r) { return r.surface->fit_condition; }));
   c.push_back(Real("pca_ratio", "", [](const PointRow& r) { return r.surface->pca_ratio; }));
-  c.push_back({"neighbours", "",
-               [](const PointRow& r, std::string& out) { AppendNumber(out, static_cast<long>(r.surface->neighbour_count)); }});
+  c.push_back({"neighbours", "", [](const PointRow& r, std::string& out) {
+                 AppendNumber(out, static_cast<long>(r.surface->neighbour_count));
+               }});
 }
 
 void RobotColumns(std::vector<TableColumn>& c) {
-  Vector(c, "p", "", "m", [](const PointRow& r) { return r.position_in_base_m; }, SurfaceOk);
-  Vector(c, "n", "", "", [](const PointRow& r) { return r.normal_in_base; }, SurfaceOk);
+  Vector(
+      c, "p", "", "m", [](const PointRow& r) { return r.position_in_base_m; }, SurfaceOk);
+  Vector(
+      c, "n", "", "", [](const PointRow& r) { return r.normal_in_base; }, SurfaceOk);
   for (int i = 0; i < 6; ++i) {
     c.push_back(Real("q" + std::to_string(i + 1), "rad",
                      [i](const PointRow& r) { return HasJoints(r) ? r.robot->q[i] : kEmpty; }));
@@ -104,21 +127,32 @@ void RobotColumns(std::vector<TableColumn>& c) {
                  if (HasJoints(r)) out += BranchName(r.robot->branch);
                }});
   using M63 = decltype(PointKinematics::JC);
-  Entries<M63>(c, "jc_", "", "rad/m", 6, 3, [](const PointRow& r) -> const M63& { return r.robot->JC; }, RobotOk);
+  Entries<M63>(
+      c, "jc_", "", "rad/m", 6, 3, [](const PointRow& r) -> const M63& { return r.robot->JC; }, RobotOk);
   const auto ok_or_empty = [](double (*get)(const PointKinematics&)) {
     return [get](const PointRow& r) { return RobotOk(r) ? get(*r.robot) : kEmpty; };
   };
-  c.push_back(Real("sigma1", "rad/m", ok_or_empty([](const PointKinematics& k) { return k.ellipse.sigma1; })));
-  c.push_back(Real("sigma2", "rad/m", ok_or_empty([](const PointKinematics& k) { return k.ellipse.sigma2; })));
-  Vector(c, "major_", "", "", [](const PointRow& r) { return r.robot->ellipse.major_axis; }, RobotOk);
-  Vector(c, "minor_", "", "", [](const PointRow& r) { return r.robot->ellipse.minor_axis; }, RobotOk);
+  c.push_back(
+      Real("sigma1", "rad/m", ok_or_empty([](const PointKinematics& k) { return k.ellipse.sigma1; })));
+  c.push_back(
+      Real("sigma2", "rad/m", ok_or_empty([](const PointKinematics& k) { return k.ellipse.sigma2; })));
+  Vector(
+      c, "major_", "", "", [](const PointRow& r) { return r.robot->ellipse.major_axis; }, RobotOk);
+  Vector(
+      c, "minor_", "", "", [](const PointRow& r) { return r.robot->ellipse.minor_axis; }, RobotOk);
   c.push_back(Real("capability", "m/s per rad/s",
                    ok_or_empty([](const PointKinematics& k) { return k.capability.capability_m_s; })));
-  c.push_back(Real("minor_m_s", "m/s per rad/s", ok_or_empty([](const PointKinematics& k) { return k.capability.minor_m_s; })));
-  c.push_back(Real("major_m_s", "m/s per rad/s", ok_or_empty([](const PointKinematics& k) { return k.capability.major_m_s; })));
-  c.push_back(Real("feed_min", "m/s", ok_or_empty([](const PointKinematics& k) { return k.capability.feed_min_m_s; })));
-  c.push_back(Real("feed_max", "m/s", ok_or_empty([](const PointKinematics& k) { return k.capability.feed_max_m_s; })));
-  Vector(c, "feed_max_", "", "", [](const PointRow& r) { return r.robot->capability.feed_max_direction; }, RobotOk);
+  c.push_back(Real("minor_m_s", "m/s per rad/s",
+                   ok_or_empty([](const PointKinematics& k) { return k.capability.minor_m_s; })));
+  c.push_back(Real("major_m_s", "m/s per rad/s",
+                   ok_or_empty([](const PointKinematics& k) { return k.capability.major_m_s; })));
+  c.push_back(Real("feed_min", "m/s",
+                   ok_or_empty([](const PointKinematics& k) { return k.capability.feed_min_m_s; })));
+  c.push_back(Real("feed_max", "m/s",
+                   ok_or_empty([](const PointKinematics& k) { return k.capability.feed_max_m_s; })));
+  Vector(
+      c, "feed_max_", "", "", [](const PointRow& r) { return r.robot->capability.feed_max_direction; },
+      RobotOk);
   c.push_back(Real("sigma_min_J", "", [](const PointRow& r) {
     return RobotOk(r) || HasJoints(r) ? r.robot->sigma_min_J : kEmpty;
   }));
@@ -134,7 +168,8 @@ std::vector<TableColumn> PointTableColumns(bool with_robot) {
 }
 
 double WritePointTable(OutputSet& files, const std::string& path, const SurfaceAnalysis& analysis,
-                       const ParallelTouchVector<PointKinematics>* robot, const Eigen::Isometry3d& base_from_part) {
+                       const ParallelTouchVector<PointKinematics>* robot,
+                       const Eigen::Isometry3d& base_from_part) {
   const std::vector<TableColumn> columns = PointTableColumns(robot != nullptr);
   std::string header;
   for (const TableColumn& column : columns) header += (header.empty() ? "" : ",") + column.name;
@@ -175,7 +210,8 @@ double WritePointTable(OutputSet& files, const std::string& path, const SurfaceA
     if (in_round == round.size()) {
       if (next_block >= blocks) return nullptr;
       round.assign(std::min(kBlocksPerRound, blocks - next_block), std::string());
-      tbb::parallel_for(0, static_cast<int>(round.size()), [&](int i) { format_block(next_block + i, round[i]); });
+      tbb::parallel_for(0, static_cast<int>(round.size()),
+                        [&](int i) { format_block(next_block + i, round[i]); });
       next_block += static_cast<int>(round.size());
       in_round = 0;
     }

@@ -18,7 +18,7 @@ namespace surfcap {
 struct PointRow {
   int vertex = 0;
   const SurfacePoint* surface = nullptr;
-  SurfaceFrame frame;     ///< FullFrame(*surface): the full record of eqs. 8-46.
+  SurfaceFrame frame;  ///< FullFrame(*surface): the full record of eqs. 8-46.
   bool surface_ok = false;
   const PointKinematics* robot = nullptr;  ///< Null without a robot.
   Eigen::Vector3d position_in_base_m = Eigen::Vector3d::Zero(), normal_in_base = Eigen::Vector3d::Zero();
@@ -38,6 +38,7 @@ std::vector<TableColumn> PointTableColumns(bool with_robot);
 /// order, a round of blocks at a time, each round written before the next is formatted (the table,
 /// ~2 KB per row, never sits in memory whole). `robot` is null without a robot. Returns the MB written.
 double WritePointTable(OutputSet& files, const std::string& path, const SurfaceAnalysis& analysis,
-                       const ParallelTouchVector<PointKinematics>* robot, const Eigen::Isometry3d& base_from_part);
+                       const ParallelTouchVector<PointKinematics>* robot,
+                       const Eigen::Isometry3d& base_from_part);
 
 }  // namespace surfcap

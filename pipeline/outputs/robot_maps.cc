@@ -21,8 +21,8 @@ struct Glyphs {
 };
 
 // The ellipses of J_C# and the verification vectors of eq. 68 at `glyph_points`, in the part frame.
-Glyphs VelocityGlyphs(const MapSources& sources, const RobotMapSources& robot, const std::vector<int>& glyph_points,
-                      const GlyphLayout& layout, double scale) {
+Glyphs VelocityGlyphs(const MapSources& sources, const RobotMapSources& robot,
+                      const std::vector<int>& glyph_points, const GlyphLayout& layout, double scale) {
   const double m = sources.metres_per_unit;
   const Eigen::Matrix3d part_from_base = robot.base_from_part.linear().transpose();
   Glyphs g;
@@ -30,16 +30,18 @@ Glyphs VelocityGlyphs(const MapSources& sources, const RobotMapSources& robot, c
                          "semi-axes 1/sigma_i (m/s per rad/s) times scale " + JsonNumber(scale) +
                              " m per (m/s); positions in " + sources.unit};
   g.verification.comments = {"surfcap " SURFCAP_VERSION ": verification vectors of eq. 68 (paper Fig. 11)",
-                             "8 directions per ellipse, length 1/||J_C# u|| times scale " + JsonNumber(scale) +
-                                 "; they end on the ellipses"};
+                             "8 directions per ellipse, length 1/||J_C# u|| times scale " +
+                                 JsonNumber(scale) + "; they end on the ellipses"};
   for (int v : glyph_points) {
     const PointKinematics& k = robot.points[v];
     const MongeFrame& f = sources.analysis.points[v].frame;
-    const Eigen::Vector3d minor = part_from_base * k.ellipse.minor_axis, major = part_from_base * k.ellipse.major_axis;
+    const Eigen::Vector3d minor = part_from_base * k.ellipse.minor_axis,
+                          major = part_from_base * k.ellipse.major_axis;
     const Eigen::Vector3d a = minor * k.ellipse.minor_m_s() * scale;
     const Eigen::Vector3d b = major * k.ellipse.major_m_s() * scale;
     const Eigen::Vector3d c = f.position_m / m;
-    AddEllipseRibbon(g.ellipses, c, a / m, b / m, f.normal, layout.width_m / m, layout.lift_m / m, {20, 20, 20, 255});
+    AddEllipseRibbon(g.ellipses, c, a / m, b / m, f.normal, layout.width_m / m, layout.lift_m / m,
+                     {20, 20, 20, 255});
     for (const VerificationVector& u : VerifyEllipse(k.JC, k.ellipse)) {
       g.worst_misfit = std::max(g.worst_misfit, u.relative_misfit);
       const Eigen::Vector3d tip = c + (part_from_base * u.direction_in_base) * u.speed_m_s * scale / m;
@@ -52,8 +54,8 @@ Glyphs VelocityGlyphs(const MapSources& sources, const RobotMapSources& robot, c
 
 // The velocity-ellipse scale: as given, or the 90th percentile of the drawn major semi-axes fills
 // 0.45 spacing.
-double VelocityGlyphScale(const MapSources& sources, const RobotMapSources& robot, const std::vector<int>& points,
-                          double spacing_m) {
+double VelocityGlyphScale(const MapSources& sources, const RobotMapSources& robot,
+                          const std::vector<int>& points, double spacing_m) {
   if (sources.glyphs.velocity_scale != 0) return sources.glyphs.velocity_scale;
   std::vector<double> major;
   for (int v : points) major.push_back(robot.points[v].capability.major_m_s);
@@ -75,22 +77,27 @@ RobotMaps WriteRobotMaps(ParallelWriter& writer, const MapSources& sources, cons
   Values ok_cap = OkValues(ok, [&](int v) { return cap[v]; });
   Values ok_feed_min = OkValues(ok, [&](int v) { return feed[v]; });
   RobotMaps out;
-  tbb::parallel_invoke([&] { out.capability_m_s = StatsOf(ok_cap); }, [&] { out.feed_min_m_s = StatsOf(ok_feed_min); },
-                       [&] { out.minor_m_s = OkStats(ok, [&](int v) { return capability(v).minor_m_s; }); },
-                       [&] { out.major_m_s = OkStats(ok, [&](int v) { return capability(v).major_m_s; }); },
-                       [&] { out.feed_max_m_s = OkStats(ok, [&](int v) { return capability(v).feed_max_m_s; }); },
-                       [&] { out.sigma_min_J = OkStats(ok, [&](int v) { return robot.points[v].sigma_min_J; }); });
+  tbb::parallel_invoke(
+      [&] { out.capability_m_s = StatsOf(ok_cap); }, [&] { out.feed_min_m_s = StatsOf(ok_feed_min); },
+      [&] { out.minor_m_s = OkStats(ok, [&](int v) { return capability(v).minor_m_s; }); },
+      [&] { out.major_m_s = OkStats(ok, [&](int v) { return capability(v).major_m_s; }); },
+      [&] { out.feed_max_m_s = OkStats(ok, [&](int v) { return capability(v).feed_max_m_s; }); },
+      [&] { out.sigma_min_J = OkStats(ok, [&](int v) { return robot.points[v].sigma_min_J; }); });
   const std::string note = "robot " + robot.robot_name + "; grey = not ok (see status)";
   PlyMesh &velocity_mesh = spare_meshes[0], &feed_mesh = spare_meshes[1];
-  const std::array<double, 2> cap_range = MakeScalarMap(
-      velocity_mesh, sources, cap, ok, ok_cap, ColourMap::kViridis,
-      {"velocity capability (paper Fig. 10)", "mean semi-axis of the J_C# ellipse, m/s per rad/s of joint-speed 2-norm",
-       "m/s per rad/s", {note}});
+  const std::array<double, 2> cap_range =
+      MakeScalarMap(velocity_mesh, sources, cap, ok, ok_cap, ColourMap::kViridis,
+                    {"velocity capability (paper Fig. 10)",
+                     "mean semi-axis of the J_C# ellipse, m/s per rad/s of joint-speed 2-norm",
+                     "m/s per rad/s",
+                     {note}});
   writer.Ply(prefix + "_velocity.ply", velocity_mesh);
-  const std::array<double, 2> feed_range = MakeScalarMap(
-      feed_mesh, sources, feed, ok, ok_feed_min, ColourMap::kViridis,
-      {"feed safe in every tangent direction",
-       "min over directions u of 1/||W^-1 J_C# u||_inf, m/s, W = joint speed limits", "m/s", {note}});
+  const std::array<double, 2> feed_range =
+      MakeScalarMap(feed_mesh, sources, feed, ok, ok_feed_min, ColourMap::kViridis,
+                    {"feed safe in every tangent direction",
+                     "min over directions u of 1/||W^-1 J_C# u||_inf, m/s, W = joint speed limits",
+                     "m/s",
+                     {note}});
   writer.Ply(prefix + "_feed.ply", feed_mesh);
 
   const std::vector<int> glyph_points =
@@ -105,9 +112,11 @@ RobotMaps WriteRobotMaps(ParallelWriter& writer, const MapSources& sources, cons
     view.view_direction = -sources.approach;
     view.map = ColourMap::kViridis;
     view.range = cap_range;
-    view.caption = sources.part_name + ": velocity capability (m/s per rad/s), J_C# ellipses and eq. 68 vectors";
-    writer.File(prefix + "_velocity.png",
-                [&, view] { return RenderTopView(velocity_mesh, {&glyphs.ellipses, &glyphs.verification}, view); });
+    view.caption =
+        sources.part_name + ": velocity capability (m/s per rad/s), J_C# ellipses and eq. 68 vectors";
+    writer.File(prefix + "_velocity.png", [&, view] {
+      return RenderTopView(velocity_mesh, {&glyphs.ellipses, &glyphs.verification}, view);
+    });
     view.range = feed_range;
     view.caption = sources.part_name + ": feed safe in every direction under the joint speed limits (m/s)";
     writer.File(prefix + "_feed.png", [&, view] { return RenderTopView(feed_mesh, {}, view); });

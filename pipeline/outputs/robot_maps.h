@@ -20,8 +20,8 @@ struct RobotMapSources {
 
 struct RobotMaps {
   Stats capability_m_s, minor_m_s, major_m_s, feed_min_m_s, feed_max_m_s, sigma_min_J;  ///< Over ok points.
-  double velocity_scale = 0;              ///< Metres of ellipse per (m/s per rad/s) (as used).
-  double worst_verification_misfit = 0;   ///< Largest eq. 68 misfit over the drawn ellipses (VerifyEllipse).
+  double velocity_scale = 0;             ///< Metres of ellipse per (m/s per rad/s) (as used).
+  double worst_verification_misfit = 0;  ///< Largest eq. 68 misfit over the drawn ellipses (VerifyEllipse).
 };
 
 /// Builds and writes the robot maps through `writer`, in `spare_meshes` (storage reused); returns when

@@ -1,13 +1,12 @@
 #include "pipeline/outputs/robot_report.h"
 
 #include <Eigen/SVD>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
 
 #include "geometry/surface_frame.h"
 #include "kinematics/tool_pose.h"
-
-#include <nlohmann/json.hpp>
 
 namespace surfcap {
 namespace {
@@ -97,7 +96,6 @@ Figures Evaluate(const RobotQuery& query) {
   fig.at_point = point.has_value();
   return fig;
 }
-
 
 Json PointJson(const PointKinematics& kin) {
   Json p = {{"status", PointStatusName(kin.status)},

@@ -13,7 +13,8 @@ namespace surfcap {
 namespace {
 
 void FillScalarMesh(PlyMesh& m, const MapSources& sources, const Values& value, const std::vector<bool>& ok,
-                    ColourMap map, const std::array<double, 2>& range, const std::vector<std::string>& comments) {
+                    ColourMap map, const std::array<double, 2>& range,
+                    const std::vector<std::string>& comments) {
   const SurfaceSamples& samples = sources.samples;
   const SurfaceAnalysis& analysis = sources.analysis;
   const double metres_per_unit = sources.metres_per_unit;

@@ -14,7 +14,9 @@ using Json = nlohmann::ordered_json;
 
 Json StatsJson(const Stats& s) {
   const double nan = NAN;  // written as null
-  return {{"count", s.count}, {"min", s.count ? s.min : nan}, {"median", s.count ? s.median : nan},
+  return {{"count", s.count},
+          {"min", s.count ? s.min : nan},
+          {"median", s.count ? s.median : nan},
           {"max", s.count ? s.max : nan}};
 }
 
@@ -88,8 +90,10 @@ std::string SummaryJson(const SummaryInputs& in) {
     counts[SurfaceStatusName(static_cast<SurfaceStatus>(s))] = in.analysis.status_counts[s];
   j["surface_status_counts"] = counts;
   const SurfaceMaps& sm = in.surface_maps;
-  j["surface_maps"] = {{"H_per_m", StatsJson(sm.H_per_m)}, {"K_per_m2", StatsJson(sm.K_per_m2)},
-                       {"k1_per_m", StatsJson(sm.k1_per_m)}, {"k2_per_m", StatsJson(sm.k2_per_m)}};
+  j["surface_maps"] = {{"H_per_m", StatsJson(sm.H_per_m)},
+                       {"K_per_m2", StatsJson(sm.K_per_m2)},
+                       {"k1_per_m", StatsJson(sm.k1_per_m)},
+                       {"k2_per_m", StatsJson(sm.k2_per_m)}};
   j["glyphs"] = {{"spacing_m", in.glyph_spacing_m},
                  {"surface_points", sm.glyph_points},
                  {"surface_scale_m_per_per_m", sm.surface_scale}};
@@ -112,7 +116,8 @@ std::string SummaryJson(const SummaryInputs& in) {
   if (in.table_mb) {
     j["table_mb"] = *in.table_mb;
     const auto table_s = in.stage_seconds.find("table");
-    j["table_mb_per_s"] = *in.table_mb / std::max(table_s == in.stage_seconds.end() ? 0.0 : table_s->second, 1e-9);
+    j["table_mb_per_s"] =
+        *in.table_mb / std::max(table_s == in.stage_seconds.end() ? 0.0 : table_s->second, 1e-9);
   }
   return j.dump(2) + "\n";
 }

@@ -21,8 +21,8 @@ struct RobotSummary {
   const RobotModel& robot;
   Eigen::Isometry3d base_from_part;
   BranchSetting branch_setting;
-  Branch branch = -1;                     ///< The branch used for every point; -1 for best_per_point.
-  std::optional<BranchReach> reach;       ///< most_reached: the count that chose it.
+  Branch branch = -1;                ///< The branch used for every point; -1 for best_per_point.
+  std::optional<BranchReach> reach;  ///< most_reached: the count that chose it.
   const PointKinematicsOptions& point;
   std::array<int, kPointStatusCount> status_counts{};
   const RobotMaps& maps;

@@ -27,8 +27,8 @@ double SurfaceGlyphScale(const MapSources& sources, const std::vector<int>& glyp
   return k90 > 0 ? 0.45 * spacing_m / k90 : 1e-3;
 }
 
-PlyMesh SurfaceEllipses(const MapSources& sources, const std::vector<int>& glyph_points, const GlyphLayout& layout,
-                        double scale) {
+PlyMesh SurfaceEllipses(const MapSources& sources, const std::vector<int>& glyph_points,
+                        const GlyphLayout& layout, double scale) {
   const double m = sources.metres_per_unit;
   PlyMesh glyphs;
   glyphs.comments = {"surfcap " SURFCAP_VERSION ": surface velocity ellipses (paper Figs. 5-7)",
@@ -68,7 +68,10 @@ SurfaceMaps WriteSurfaceMaps(ParallelWriter& writer, const MapSources& sources, 
   PlyMesh& curvature_mesh = out.spare_meshes[0];
   const std::array<double, 2> H_range =
       MakeScalarMap(curvature_mesh, sources, H, ok, ok_H, ColourMap::kCoolWarm,
-                    {"mean curvature H", "H in 1/m", "1/m", {convention, "grey = not analysed (see NAME_points.csv status)"}});
+                    {"mean curvature H",
+                     "H in 1/m",
+                     "1/m",
+                     {convention, "grey = not analysed (see NAME_points.csv status)"}});
   writer.Ply(prefix + "_curvature.ply", curvature_mesh);
   MakeScalarMap(out.spare_meshes[1], sources, K, ok, ok_K, ColourMap::kCoolWarm,
                 {"Gauss curvature K", "K in 1/m^2", "1/m^2", {"grey = not analysed"}});

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/outputs/colormap.h"
 #include "pipeline/io/ply_writer.h"
+#include "pipeline/outputs/colormap.h"
 
 namespace surfcap {
 

@@ -26,7 +26,8 @@ std::vector<std::vector<Eigen::Vector3d>> Wp2Neighbourhoods() {
       for (int i = -3; i <= 3 && points.size() < 32; ++i) {
         if (i == 0 && j == 0) continue;
         points.push_back(
-            WorkpieceSurfaceFrame(Workpiece::kWp2, x0 + 2e-3 * i + jitter(rng), y0 + 2e-3 * j + jitter(rng)).position_m);
+            WorkpieceSurfaceFrame(Workpiece::kWp2, x0 + 2e-3 * i + jitter(rng), y0 + 2e-3 * j + jitter(rng))
+                .position_m);
       }
     }
     out.push_back(points);
@@ -97,7 +98,8 @@ void BM_EigenColPivHouseholderQr(benchmark::State& state) {
     const FixedVector b = z;
     const Eigen::ColPivHouseholderQR<Fixed> qr(A);
     FixedVector x = qr.solve(b);
-    double condition = qr.matrixQR().diagonal().cwiseAbs().maxCoeff() / qr.matrixQR().diagonal().cwiseAbs().minCoeff();
+    double condition =
+        qr.matrixQR().diagonal().cwiseAbs().maxCoeff() / qr.matrixQR().diagonal().cwiseAbs().minCoeff();
     benchmark::DoNotOptimize(x);
     benchmark::DoNotOptimize(condition);
   }

@@ -2,8 +2,8 @@
 #include <cstdint>
 #include <string>
 
-#include "pipeline/job/config.h"
 #include "pipeline/io/errors.h"
+#include "pipeline/job/config.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
   surfcap::JobOptions job = surfcap::DefaultAnalyzeJob();

@@ -61,7 +61,7 @@ TEST(EllipseVerification, AWrongEllipseMisfits) {
     wrong.sigma2 /= 1.1;  // major_m_s = 1 / sigma2, 10 % longer
     const auto vectors = VerifyEllipse(c.JC, wrong);
     EXPECT_NEAR(vectors[0].relative_misfit, 1 - 1 / 1.21, 1e-9);  // along the major axis
-    EXPECT_LT(vectors[2].relative_misfit, 1e-12);                  // along the minor axis
+    EXPECT_LT(vectors[2].relative_misfit, 1e-12);                 // along the minor axis
   }
 }
 

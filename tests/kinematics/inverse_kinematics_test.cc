@@ -180,8 +180,8 @@ TEST(InverseKinematics, BranchStatusesEqualFullSolutions) {
         for (const IkSolution& s : InverseKinematics(m, T, unverified)) expected[s.branch] = s.status;
         const std::array<IkStatus, kBranchCount> got = BranchIkStatuses(m, T);
         for (int b = 0; b < kBranchCount; ++b) {
-          ASSERT_EQ(got[b], expected[b]) << name << (narrow ? " narrow" : "") << " trial " << trial << " "
-                                         << BranchName(b);
+          ASSERT_EQ(got[b], expected[b])
+              << name << (narrow ? " narrow" : "") << " trial " << trial << " " << BranchName(b);
           ++compared;
         }
       }

@@ -28,7 +28,8 @@ TEST(PartPlacement, WithRotationKeepsTheAnchor) {
   const Eigen::Matrix3d R = Eigen::AngleAxisd(1.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const Eigen::Vector3d lo(0, 0, 0), hi(0.2, 0.2, 0.1);
   const PartPlacement by_centre = WithRotation(BottomCentrePlacement{}, R);
-  EXPECT_TRUE((BaseFromPart(by_centre, lo, hi) * Eigen::Vector3d(0.1, 0.1, 0)).isApprox(Eigen::Vector3d(0, -0.525, -0.097)));
+  EXPECT_TRUE((BaseFromPart(by_centre, lo, hi) * Eigen::Vector3d(0.1, 0.1, 0))
+                  .isApprox(Eigen::Vector3d(0, -0.525, -0.097)));
   OriginPlacement origin;
   origin.base_from_part.translation() << 1, 2, 3;
   const Eigen::Isometry3d T = BaseFromPart(WithRotation(origin, R), lo, hi);

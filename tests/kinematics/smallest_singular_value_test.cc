@@ -67,8 +67,9 @@ TEST(SmallestSingularValue, NearSingularClusteredAndRankDeficient) {
   for (int t = 0; t < 50; ++t) EXPECT_LT(SmallestSingularValue(WithSingularValues(rng, sigma)), 1e-7);
   EXPECT_EQ(SmallestSingularValue(Matrix6d::Zero()), 0);
   EXPECT_NEAR(SmallestSingularValue(Matrix6d::Identity() * 3), 3, 1e-14);
-  EXPECT_NEAR(SmallestSingularValue(Eigen::Matrix<double, 6, 1>(4, 3, 5, 2, 9, 6).asDiagonal().toDenseMatrix()),
-              2, 1e-14);
+  EXPECT_NEAR(
+      SmallestSingularValue(Eigen::Matrix<double, 6, 1>(4, 3, 5, 2, 9, 6).asDiagonal().toDenseMatrix()), 2,
+      1e-14);
 }
 
 TEST(SmallestSingularValue, MatchesJacobiSvdOnRobotJacobians) {

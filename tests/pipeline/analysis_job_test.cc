@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include "pipeline/job/config.h"
 #include "pipeline/io/file_io.h"
+#include "pipeline/job/config.h"
 #include "test_files.h"
 
 namespace surfcap {

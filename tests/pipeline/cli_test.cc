@@ -66,11 +66,11 @@ const JsonValue& Member(const JsonValue& object, const std::string& key) {
 TEST(Cli, BenchReportsEveryConfiguration) {
   test::TempDir dir;
   const std::string json_path = dir.File("bench.json");
-  const test::CommandResult r =
-      test::Run(kSurfcap + " bench --sizes 3000 --repeat 2 -q --json " + json_path);
+  const test::CommandResult r = test::Run(kSurfcap + " bench --sizes 3000 --repeat 2 -q --json " + json_path);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  for (const char* fit : {"cgal-qr   1", "baseline  1", "native    1"}) EXPECT_NE(r.out.find(fit), std::string::npos) << fit;
+  for (const char* fit : {"cgal-qr   1", "baseline  1", "native    1"})
+    EXPECT_NE(r.out.find(fit), std::string::npos) << fit;
   EXPECT_NE(r.out.find("x faster than the baseline; native fit "), std::string::npos) << r.out;
   if (cores > 1) {
     EXPECT_NE(r.out.find(" threads vs 1, native fit, end to end: "), std::string::npos) << r.out;
@@ -117,8 +117,9 @@ TEST(Cli, BenchTimedRunReportsItsFailure) {
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(r.out.rfind("error ", 0), 0u) << r.out;
   EXPECT_NE(r.out.find("missing.stl"), std::string::npos) << r.out;
-  const test::CommandResult bad_fit = test::Run(kSurfcap + " bench --run-one " + dir.File("missing.stl") +
-                                                " --run-output " + dir.File("out") + " --run-fit 7 --threads 1 -q");
+  const test::CommandResult bad_fit =
+      test::Run(kSurfcap + " bench --run-one " + dir.File("missing.stl") + " --run-output " +
+                dir.File("out") + " --run-fit 7 --threads 1 -q");
   EXPECT_EQ(bad_fit.exit_code, 1);
   EXPECT_NE(bad_fit.out.find("bad timed-run options"), std::string::npos) << bad_fit.out;
 }
@@ -158,7 +159,8 @@ TEST(Cli, BadInputsAndOptions) {
        "cannot open"},
       {"curvature " + kSource + "/meshes/wp1.stl --jet-degree 7 -o " + out, 4,
        "jet_degree must be 2, 3 or 4"},
-      {"curvature " + kSource + "/meshes/wp1.stl --unit furlong -o " + out, 2, "--unit: expected mm, m or in, got 'furlong'"},
+      {"curvature " + kSource + "/meshes/wp1.stl --unit furlong -o " + out, 2,
+       "--unit: expected mm, m or in, got 'furlong'"},
       {"curvature " + kSource + "/meshes/wp1.stl --bogus -o " + out, 2, "bogus"},
       {"analyze " + kSource + "/meshes/wp1.stl --branch sideways -o " + out, 2, "--branch"},
       {"curvature " + dir.File("top.stl") + " --approach 0,0,-1 --cone 10 -o " + out, 3,
@@ -197,21 +199,22 @@ TEST(Cli, RobotJsonInterface) {
   // frame's k1, k2, d1 (geometry/workpiece.h), printed to 17 digits: agreement to 1e-7 relative.
   const SurfaceFrame f = WorkpieceSurfaceFrame(Workpiece::kWp2, 0.03, -0.04);
   char surface[512];
-  std::snprintf(surface, sizeof surface, " --k1 %.17g --k2 %.17g --d1 %.17g,%.17g,%.17g", f.k1_per_m, f.k2_per_m,
-                f.d1.x(), f.d1.y(), f.d1.z());
-  const auto s = test::Run(kSurfcap +
-                           " robot --point 0.03,-0.565,-0.066710484 --normal -0.333038544,-0.608520449,0.720269527" +
-                           surface + " --branch left-up-flip --json");
+  std::snprintf(surface, sizeof surface, " --k1 %.17g --k2 %.17g --d1 %.17g,%.17g,%.17g", f.k1_per_m,
+                f.k2_per_m, f.d1.x(), f.d1.y(), f.d1.z());
+  const auto s = test::Run(
+      kSurfcap + " robot --point 0.03,-0.565,-0.066710484 --normal -0.333038544,-0.608520449,0.720269527" +
+      surface + " --branch left-up-flip --json");
   ASSERT_EQ(s.exit_code, 0) << s.err;
   const JsonValue report = ParseJson(s.out);
   const JsonValue& q = Member(report, "q");
-  const double q_reference[6] = {1.316423215592, -0.663598431189, 0.892092775746,
+  const double q_reference[6] = {1.316423215592,  -0.663598431189, 0.892092775746,
                                  -1.047996034452, -1.400784043508, 2.945301714679};
   for (int i = 0; i < 6; ++i) EXPECT_NEAR(q.array.at(i).number, q_reference[i], 1e-6) << "q" << i + 1;
   const JsonValue& point = Member(report, "surface_point");
   const JsonValue& jc = Member(point, "jc");
   const double jc_reference[3] = {-5.90358898, 2.16220046, -0.902966823};  // row 1 (joint 1), base x y z
-  for (int j = 0; j < 3; ++j) EXPECT_NEAR(jc.array.at(j).number, jc_reference[j], 1e-7 * 6) << "J_C#(0, " << j << ")";
+  for (int j = 0; j < 3; ++j)
+    EXPECT_NEAR(jc.array.at(j).number, jc_reference[j], 1e-7 * 6) << "J_C#(0, " << j << ")";
   const JsonValue& ellipse = Member(point, "ellipse");
   EXPECT_NEAR(Member(ellipse, "major_m_s").number, 0.07350194, 1e-8);
   EXPECT_NEAR(Member(ellipse, "minor_m_s").number, 0.04064468, 1e-8);
@@ -343,7 +346,8 @@ TEST(Cli, PlacementOutOfReachAndRotation) {
   const auto far = test::Run(kSurfcap + " analyze " + dir.File("wp1.stl") + " --bottom-centre 0,-3000,0 -o " +
                              dir.File("far") + " -q");
   ASSERT_EQ(far.exit_code, 0) << far.err;
-  const JsonValue counts = Member(ParseJson(test::ReadFile(dir.File("far/wp1_summary.json"))), "status_counts");
+  const JsonValue counts =
+      Member(ParseJson(test::ReadFile(dir.File("far/wp1_summary.json"))), "status_counts");
   EXPECT_EQ(Member(counts, "ok").number, 0);
   EXPECT_EQ(Member(counts, "unreachable").number, 676);
   const auto base = test::Run(kSurfcap + " analyze " + dir.File("wp1.stl") + " -o " + dir.File("a") + " -q");
@@ -368,8 +372,8 @@ TEST(Cli, InterruptLeavesNothingBehind) {
   test::TempDir dir;
   const std::string out = dir.File("out"), ready = dir.File("ready");
   const auto r = test::Run("(SURFCAP_PAUSE_BEFORE_COMMIT=" + ready + " " + kSurfcap + " analyze " + kSource +
-                           "/meshes/wp2.stl -o " + out + " -q & pid=$!; for i in $(seq 1200); do [ -e " + ready +
-                           " ] && break; sleep 0.05; done; echo temporaries=$(ls -A " + out +
+                           "/meshes/wp2.stl -o " + out + " -q & pid=$!; for i in $(seq 1200); do [ -e " +
+                           ready + " ] && break; sleep 0.05; done; echo temporaries=$(ls -A " + out +
                            " | grep -c .tmp-); kill -INT $pid; wait $pid; echo rc=$?)");
   EXPECT_NE(r.out.find("temporaries=12"), std::string::npos) << r.out << r.err;  // 12 outputs, none committed
   EXPECT_NE(r.out.find("rc=130"), std::string::npos) << r.out << r.err;

@@ -55,7 +55,8 @@ TEST(Config, ErrorsNameTheKeyAndLine) {
             std::string::npos);
   EXPECT_NE(ErrorOf("{\"robot\": {\"model\": \"ur99\"}}").find("'robot.model' is not a built-in model"),
             std::string::npos);
-  EXPECT_NE(ErrorOf("{\"kinematics\": {\"branch\": \"up\"}}").find("'kinematics.branch' is not valid (expected most_reached"),
+  EXPECT_NE(ErrorOf("{\"kinematics\": {\"branch\": \"up\"}}")
+                .find("'kinematics.branch' is not valid (expected most_reached"),
             std::string::npos);
   EXPECT_NE(ErrorOf("{\"unit\": 5}").find("'unit' must be a string"), std::string::npos);
   EXPECT_NE(ErrorOf("{\"surface\": {\"approach\": [0, 0]}}").find("must be an array of 3 numbers"),

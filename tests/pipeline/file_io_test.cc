@@ -57,8 +57,9 @@ TEST(OutputSet, FailuresLeaveNothing) {
     files.Add(dir.File("good"), std::string("content"));
     const int bad = files.Open(dir.File("bad"));
     EXPECT_EQ(test::CountEntries(dir.path()), 2);
-    EXPECT_THROW(files.Write(bad, [&]() -> const std::string* { throw std::runtime_error("encoder failed"); }),
-                 std::runtime_error);
+    EXPECT_THROW(
+        files.Write(bad, [&]() -> const std::string* { throw std::runtime_error("encoder failed"); }),
+        std::runtime_error);
     EXPECT_EQ(test::CountEntries(dir.path()), 1);
     EXPECT_THROW(files.Commit(), std::logic_error);  // "bad" was never written
     EXPECT_FALSE(test::Exists(dir.File("good")));

@@ -5,8 +5,8 @@
 //
 // The summary is compared in a canonical form: parsed, the wall-clock timings removed
 // ("seconds", "points_per_second", "table_mb_per_s"), the run's temporary folder replaced by
-// "<DIR>" (the program's path by "<SURFCAP>", the source tree's by "<SOURCE>"), and printed again with shortest round-trip numbers. Its layout may change; its values
-// may not.
+// "<DIR>" (the program's path by "<SURFCAP>", the source tree's by "<SOURCE>"), and printed again with
+// shortest round-trip numbers. Its layout may change; its values may not.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -101,8 +101,9 @@ void WriteCloud(const std::string& path) {
 // "case/file" -> "size hash" for every output of every case.
 std::map<std::string, std::string> RunCases(const test::TempDir& dir) {
   WriteCloud(dir.File("cloud.xyz"));
-  const std::vector<std::pair<std::string, std::string>> inputs = {
-      {"wp1", kSource + "/meshes/wp1.stl"}, {"wp2", kSource + "/meshes/wp2.stl"}, {"cloud", dir.File("cloud.xyz")}};
+  const std::vector<std::pair<std::string, std::string>> inputs = {{"wp1", kSource + "/meshes/wp1.stl"},
+                                                                   {"wp2", kSource + "/meshes/wp2.stl"},
+                                                                   {"cloud", dir.File("cloud.xyz")}};
   std::map<std::string, std::string> found;
   for (const auto& [name, input] : inputs) {
     for (const std::string command : {"analyze", "curvature"}) {
@@ -116,7 +117,8 @@ std::map<std::string, std::string> RunCases(const test::TempDir& dir) {
         if (file.size() > 13 && file.compare(file.size() - 13, 13, "_summary.json") == 0)
           bytes = CanonicalSummary(bytes, dir.path());
         char entry[64];
-        std::snprintf(entry, sizeof entry, "%zu %016llx", bytes.size(), static_cast<unsigned long long>(Fnv1a(bytes)));
+        std::snprintf(entry, sizeof entry, "%zu %016llx", bytes.size(),
+                      static_cast<unsigned long long>(Fnv1a(bytes)));
         found[id + "/" + file] = entry;
       }
     }
@@ -129,7 +131,8 @@ TEST(GoldenOutputs, EveryFileAsRecorded) {
   const std::map<std::string, std::string> found = RunCases(dir);
   if (const char* record = std::getenv("SURFCAP_GOLDEN_RECORD"); record && std::string(record) == "1") {
     std::string text =
-        "# surfcap outputs: case/file, size in bytes, FNV-1a 64 hash (summary: canonical form, timings removed).\n"
+        "# surfcap outputs: case/file, size in bytes, FNV-1a 64 hash (summary: canonical form, timings "
+        "removed).\n"
         "# Recorded by tests/pipeline/golden_outputs_test.cc with SURFCAP_GOLDEN_RECORD=1.\n";
     for (const auto& [key, entry] : found) text += key + " " + entry + "\n";
     test::WriteFile(kGoldenFile, text);
@@ -152,7 +155,8 @@ TEST(GoldenOutputs, EveryFileAsRecorded) {
       EXPECT_EQ(it->second, entry) << key << " differs from the recorded output";
     }
   }
-  for (const auto& [key, entry] : found) EXPECT_TRUE(expected.count(key)) << key << ": new output, not recorded";
+  for (const auto& [key, entry] : found)
+    EXPECT_TRUE(expected.count(key)) << key << ": new output, not recorded";
 }
 
 }  // namespace

@@ -6,9 +6,9 @@
 #include <sstream>
 
 #include "../geometry/test_surfaces.h"
+#include "pipeline/io/errors.h"
 #include "pipeline/job/analysis_job.h"
 #include "pipeline/job/config.h"
-#include "pipeline/io/errors.h"
 #include "test_files.h"
 
 namespace surfcap {

@@ -7,7 +7,9 @@
 namespace surfcap {
 namespace {
 
-double NumberOf(const std::string& text) { return ParseJson("{\"x\": " + text + "}").object.at(0).second.number; }
+double NumberOf(const std::string& text) {
+  return ParseJson("{\"x\": " + text + "}").object.at(0).second.number;
+}
 
 bool Refused(const std::string& text) {
   try {
@@ -27,7 +29,8 @@ TEST(Json, NumbersAsRfc8259) {
   EXPECT_EQ(NumberOf("1e-3"), 1e-3);
   EXPECT_EQ(NumberOf("2E+2"), 200);
   EXPECT_EQ(NumberOf("0.28450000000000003"), 0.28450000000000003);
-  for (const char* bad : {"01", "1.", "-.5", ".5", "+1", "1e", "1e+", "--1", "0x10", "1.5.2", "1e400", "-", "00"}) {
+  for (const char* bad :
+       {"01", "1.", "-.5", ".5", "+1", "1e", "1e+", "--1", "0x10", "1.5.2", "1e400", "-", "00"}) {
     EXPECT_TRUE(Refused(std::string("{\"x\": ") + bad + "}")) << bad;
   }
 }
@@ -38,8 +41,8 @@ TEST(Json, StringsAsRfc8259) {
   EXPECT_EQ(ParseJson("\"tab\\tquote\\\"\"").string, "tab\tquote\"");
   EXPECT_TRUE(Refused("\"raw\ttab\""));
   EXPECT_TRUE(Refused(std::string("\"nul\0\"", 6)));
-  EXPECT_TRUE(Refused("\"\\ud83d\""));       // a high surrogate alone
-  EXPECT_TRUE(Refused("\"\\ude00\""));       // a low surrogate alone
+  EXPECT_TRUE(Refused("\"\\ud83d\""));         // a high surrogate alone
+  EXPECT_TRUE(Refused("\"\\ude00\""));         // a low surrogate alone
   EXPECT_TRUE(Refused("\"\\ud83d\\u0041\""));  // high surrogate, then not a low one
   EXPECT_TRUE(Refused("\"\\u12g4\""));
   EXPECT_TRUE(Refused("\"\\x41\""));

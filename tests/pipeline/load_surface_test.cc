@@ -6,17 +6,17 @@
 #include <cstdint>
 #include <cstring>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "../geometry/test_surfaces.h"
 #include "geometry/surface_analysis.h"
+#include "geometry/weld_vertices.h"
 #include "pipeline/io/errors.h"
+#include "pipeline/io/file_io.h"
 #include "pipeline/io/ply_writer.h"
 #include "pipeline/io/stl_reader.h"
 #include "pipeline/io/stl_writer.h"
-#include "geometry/weld_vertices.h"
-#include "pipeline/io/file_io.h"
-#include <set>
 #include "test_files.h"
 
 namespace surfcap {

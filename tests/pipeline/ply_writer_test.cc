@@ -14,7 +14,8 @@ PlyMesh TestMesh(int n) {
   for (int i = 0; i < n; ++i) {
     m.positions.emplace_back(i, 0.5f * i, -0.25f * i);
     m.normals.emplace_back(0, 0, i % 2 ? 1 : -1);
-    m.colours.push_back({static_cast<unsigned char>(i % 256), 7, static_cast<unsigned char>(255 - i % 256), 255});
+    m.colours.push_back(
+        {static_cast<unsigned char>(i % 256), 7, static_cast<unsigned char>(255 - i % 256), 255});
     m.quality.push_back(1.5f * i);
   }
   m.extra.push_back({"sigma", std::vector<float>(n)});
@@ -39,9 +40,12 @@ TEST(PlyWriter, RecordsAreWhereTheHeaderSays) {
   const size_t end = file.find("end_header\n");
   ASSERT_NE(end, std::string::npos);
   const std::string header = file.substr(0, end + 11);
-  EXPECT_EQ(header.rfind("ply\nformat binary_little_endian 1.0\ncomment a test mesh\ncomment second comment\n", 0), 0u);
+  EXPECT_EQ(
+      header.rfind("ply\nformat binary_little_endian 1.0\ncomment a test mesh\ncomment second comment\n", 0),
+      0u);
   EXPECT_NE(header.find("element vertex 1000\n"), std::string::npos);
-  EXPECT_NE(header.find("property float quality\nproperty float sigma\nelement face 998\n"), std::string::npos);
+  EXPECT_NE(header.find("property float quality\nproperty float sigma\nelement face 998\n"),
+            std::string::npos);
   const size_t record = 4 * 7 + 4 + 4;  // xyz, normal, rgba, quality, sigma
   ASSERT_EQ(file.size(), header.size() + 1000 * record + 998 * 13);
   for (int i = 0; i < 1000; ++i) {

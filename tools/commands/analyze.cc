@@ -20,21 +20,26 @@ struct RobotFlags {
 };
 
 void AddRobotFlags(CLI::App* app, JobOptions& job, RobotFlags& f) {
-  app->add_option("--config", f.config, "JSON configuration file (see tools/example-config.json); flags override it");
+  app->add_option("--config", f.config,
+                  "JSON configuration file (see tools/example-config.json); flags override it");
   app->add_flag("--print-config", f.print_config,
                 "Print the effective configuration as JSON (a valid --config file) and exit");
   app->add_option("--robot", f.model,
                   "Built-in robot: ur3 ur5 ur10 ur3e ur5e ur10e (default ur5; a DH table goes in --config)");
-  app->add_option("--tool-mm", f.tool_mm, "TCP offset along flange z, mm (default 284.5, the paper's hammer-peening tool)");
-  app->add_option("--bottom-centre", f.bottom_centre,
-                  "Place the centre of the part's bottom face at x,y,z mm in the base frame (default 0,-525,-97)");
+  app->add_option("--tool-mm", f.tool_mm,
+                  "TCP offset along flange z, mm (default 284.5, the paper's hammer-peening tool)");
+  app->add_option(
+      "--bottom-centre", f.bottom_centre,
+      "Place the centre of the part's bottom face at x,y,z mm in the base frame (default 0,-525,-97)");
   app->add_option("--translation", f.translation,
                   "Place the part origin at x,y,z mm in the base frame (instead of --bottom-centre)");
-  app->add_option("--rotation-rpy", f.rpy,
-                  "Part orientation in the base frame: roll,pitch,yaw degrees about fixed x, y, z (default 0,0,0)");
-  app->add_option("--branch", f.branch,
-                  "IK branch: most_reached (default: one branch for the whole surface, the one reaching most points), "
-                  "best_per_point, or a branch such as left-up-noflip");
+  app->add_option(
+      "--rotation-rpy", f.rpy,
+      "Part orientation in the base frame: roll,pitch,yaw degrees about fixed x, y, z (default 0,0,0)");
+  app->add_option(
+      "--branch", f.branch,
+      "IK branch: most_reached (default: one branch for the whole surface, the one reaching most points), "
+      "best_per_point, or a branch such as left-up-noflip");
   app->add_option("--roll-reference", f.roll_reference,
                   "Tool x = projection of this base-frame direction onto the tangent plane (default 1,0,0)");
   app->add_option("--singular-threshold", job.robot.point.singular_threshold,
@@ -45,7 +50,8 @@ void AddRobotFlags(CLI::App* app, JobOptions& job, RobotFlags& f) {
 
 Eigen::Matrix3d RotationFromRpyDeg(const Eigen::Vector3d& rpy_deg) {
   const Eigen::Vector3d rpy = rpy_deg * (M_PI / 180);
-  return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+  return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
           Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
       .toRotationMatrix();
 }
@@ -55,8 +61,9 @@ void ApplyPlacementFlags(JobOptions& job, const RobotFlags& f, CLI::App* app) {
     throw SurfcapError(kExitUsage, "give --bottom-centre or --translation, not both");
   }
   PartPlacement& placement = job.robot.placement;
-  const Eigen::Matrix3d R =
-      app->count("--rotation-rpy") ? RotationFromRpyDeg(ParseVector(f.rpy, "--rotation-rpy")) : PlacementRotation(placement);
+  const Eigen::Matrix3d R = app->count("--rotation-rpy")
+                                ? RotationFromRpyDeg(ParseVector(f.rpy, "--rotation-rpy"))
+                                : PlacementRotation(placement);
   if (app->count("--bottom-centre")) {
     placement = BottomCentrePlacement{ParseVector(f.bottom_centre, "--bottom-centre") * 1e-3, R};
   } else if (app->count("--translation")) {

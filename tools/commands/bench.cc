@@ -15,13 +15,15 @@ class BenchCommand : public Command {
   void Register(CLI::App& app) override {
     app_ = app.add_subcommand(
         "bench",
-        "Time the pipeline per stage on WP2 at about 1e4, 1e5 and 1e6 vertices, for 1 and all threads, against\n"
+        "Time the pipeline per stage on WP2 at about 1e4, 1e5 and 1e6 vertices, for 1 and all threads, "
+        "against\n"
         "the same pipeline on CGAL's default jet-fit traits (the baseline), and compare their results");
     app_->add_option("--sizes", sizes_, "Approximate vertex counts, comma-separated")->capture_default_str();
     app_->add_option("--jet-degree", options_.jet_degree, "Jet degree d")->capture_default_str();
     app_->add_option("--neighbors", options_.neighbours, "k")->capture_default_str();
     app_->add_option("--threads", threads_, "Only this thread count (default: 1 and all cores)");
-    app_->add_option("--table", table_, "none or csv: write the per-point table in the timed runs")->capture_default_str();
+    app_->add_option("--table", table_, "none or csv: write the per-point table in the timed runs")
+        ->capture_default_str();
     app_->add_flag("--no-baseline", no_baseline_, "Skip the baseline runs");
     app_->add_flag("--no-native", no_native_, "Skip the native-fitter runs");
     app_->add_option("--repeat", options_.repeat,

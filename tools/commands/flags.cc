@@ -17,8 +17,8 @@ std::vector<double> ParseList(const std::string& text, size_t count, const std::
   double x;
   while (in >> x) v.push_back(x);
   if (!in.eof() || v.size() != count) {
-    throw SurfcapError(kExitUsage,
-                       what + ": expected " + std::to_string(count) + " comma-separated numbers, got '" + text + "'");
+    throw SurfcapError(kExitUsage, what + ": expected " + std::to_string(count) +
+                                       " comma-separated numbers, got '" + text + "'");
   }
   for (double d : v) {
     if (!std::isfinite(d)) throw SurfcapError(kExitUsage, what + ": values must be finite");
@@ -32,7 +32,8 @@ Eigen::Vector3d ParseVector(const std::string& text, const std::string& what) {
 }
 
 void AddSurfaceFlags(CLI::App* app, JobOptions& job, SurfaceFlags& f) {
-  app->add_option("INPUT", job.input, "Workpiece: mesh (.stl .ply .obj .off) or point cloud (.pcd .ply .xyz)");
+  app->add_option("INPUT", job.input,
+                  "Workpiece: mesh (.stl .ply .obj .off) or point cloud (.pcd .ply .xyz)");
   app->add_option("-o,--output", job.output_dir, "Output folder (created if needed)")->capture_default_str();
   app->add_option("--name", job.name, "Prefix of the output files (default: the input's name)");
   app->add_option("--unit", f.unit, "Length unit of the input: mm (default), m or in");
@@ -57,17 +58,20 @@ void AddSurfaceFlags(CLI::App* app, JobOptions& job, SurfaceFlags& f) {
           throw CLI::ValidationError("--fitter", e.what());
         }
       },
-      "cgal (default): CGAL's Monge_via_jet_fitting on fixed-size QR traits; cgal-default: with CGAL's own SVD "
+      "cgal (default): CGAL's Monge_via_jet_fitting on fixed-size QR traits; cgal-default: with CGAL's own "
+      "SVD "
       "traits (slow, the reference); native: surfcap's fixed-size re-implementation (same results to ~1e-13, "
       "faster)");
   app->add_option("--neighbors", job.surface.neighbours,
                   "k: at least k points per fit: mesh rings or k nearest (default 32)");
-  app->add_option("--radius", f.radius, "Use every point within this radius (input unit) instead of k neighbours");
+  app->add_option("--radius", f.radius,
+                  "Use every point within this radius (input unit) instead of k neighbours");
   app->add_option("--max-radius-points", job.surface.max_radius_points,
                   "A radius neighbourhood is subsampled evenly to this many");
   app->add_option("--select", f.select,
                   "cone (default): points whose normal is within --cone of --approach; all: every point");
-  app->add_option("--cone", job.surface.cone_half_angle_deg, "Half-angle of the approach cone, degrees (default 75)");
+  app->add_option("--cone", job.surface.cone_half_angle_deg,
+                  "Half-angle of the approach cone, degrees (default 75)");
   app->add_option("--approach", f.approach,
                   "Approach direction x,y,z in the part frame: the side the tool comes from (default 0,0,1)");
   app->add_option("--viewpoint", f.viewpoint,
@@ -78,18 +82,20 @@ void AddSurfaceFlags(CLI::App* app, JobOptions& job, SurfaceFlags& f) {
                   "Fits with a larger condition number are ill-conditioned (default 1e12)");
   app->add_option("--glyph-spacing", f.glyph_spacing,
                   "Distance between ellipse glyphs, input unit (default: 1/20 of the part)");
-  app->add_option("--surface-scale", job.glyphs.surface_scale,
-                  "Surface ellipse size, metres per 1/m of curvature (default: automatic; the paper: 0.00075)");
+  app->add_option(
+      "--surface-scale", job.glyphs.surface_scale,
+      "Surface ellipse size, metres per 1/m of curvature (default: automatic; the paper: 0.00075)");
   app->add_flag("--no-table", f.no_table, "Do not write NAME_points.csv");
   app->add_flag("--no-png", f.no_png, "Do not write the PNG top views");
-  app->add_option("--threads", job.surface.threads, "Worker threads (default 0: all cores); results do not depend on it");
+  app->add_option("--threads", job.surface.threads,
+                  "Worker threads (default 0: all cores); results do not depend on it");
   app->add_flag("-q,--quiet", job.quiet, "No progress on stderr");
 }
 
 void ApplySurfaceFlags(JobOptions& job, const SurfaceFlags& f, CLI::App* app) {
   if (job.input.empty() && !(app->get_option_no_throw("--print-config") && app->count("--print-config"))) {
-    throw SurfcapError(kExitUsage,
-                       app->get_name() + ": INPUT is required (run 'surfcap " + app->get_name() + " --help')");
+    throw SurfcapError(
+        kExitUsage, app->get_name() + ": INPUT is required (run 'surfcap " + app->get_name() + " --help')");
   }
   if (app->count("--unit")) job.unit = ParseFlag("--unit", f.unit, ParseLengthUnit);
   const double m = MetresPerUnit(job.unit);
@@ -125,7 +131,8 @@ void PrintResult(const JobResult& r) {
   int robot_points = 0;
   for (int count : r.point_counts) robot_points += count;
   if (robot_points > 0) {
-    for (int s = 0; s < kPointStatusCount; ++s) show(PointStatusName(static_cast<PointStatus>(s)), r.point_counts[s]);
+    for (int s = 0; s < kPointStatusCount; ++s)
+      show(PointStatusName(static_cast<PointStatus>(s)), r.point_counts[s]);
   } else {
     for (int s = 0; s < kSurfaceStatusCount; ++s)
       show(SurfaceStatusName(static_cast<SurfaceStatus>(s)), r.surface_counts[s]);

@@ -18,16 +18,19 @@ class RobotCommand : public Command {
         "robot",
         "Inspect one pose of a robot: TCP pose, J, its singular values, every IK solution; with --point\n"
         "also J_C#, the velocity ellipse and the capability figures at a surface point (base frame, SI)");
-    app_->add_option("--model", model_, "Built-in model: ur3 ur5 ur10 ur3e ur5e ur10e")->capture_default_str();
+    app_->add_option("--model", model_, "Built-in model: ur3 ur5 ur10 ur3e ur5e ur10e")
+        ->capture_default_str();
     app_->add_flag("--list", list_, "List the built-in models and their DH tables");
     app_->add_option("--joints", joints_, "q1,...,q6 in radians");
     app_->add_option("--pose", pose_, "TCP pose as x,y,z,rx,ry,rz (m; rotation vector in rad, base frame)");
     app_->add_option("--tool-mm", tool_mm_, "TCP offset along flange z, mm")->capture_default_str();
     app_->add_option("--point", point_, "Surface point x,y,z (m, base frame)");
     app_->add_option("--normal", normal_, "Outward surface normal at --point");
-    app_->add_option("--k1", k1_, "Principal curvature along d1, 1/m (positive where the surface curves towards n)");
+    app_->add_option("--k1", k1_,
+                     "Principal curvature along d1, 1/m (positive where the surface curves towards n)");
     app_->add_option("--k2", k2_, "Principal curvature along d2 = n x d1, 1/m");
-    app_->add_option("--d1", d1_, "Principal direction of k1 (projected onto the tangent plane)")->capture_default_str();
+    app_->add_option("--d1", d1_, "Principal direction of k1 (projected onto the tangent plane)")
+        ->capture_default_str();
     app_->add_option("--branch", branch_, "IK branch at --point, e.g. left-up-noflip (default: the best)");
     app_->add_flag("--json", json_, "Print one JSON object");
   }
@@ -49,8 +52,8 @@ class RobotCommand : public Command {
   static void PrintModels() {
     for (const std::string& name : BuiltInRobotNames()) {
       const RobotModel m = BuiltInRobot(name);
-      std::printf("%-6s d1 %.5f a2 %.5f a3 %.5f d4 %.5f d5 %.5f d6 %.5f (m); max speed", name.c_str(), m.d_m[0],
-                  m.a_m[1], m.a_m[2], m.d_m[3], m.d_m[4], m.d_m[5]);
+      std::printf("%-6s d1 %.5f a2 %.5f a3 %.5f d4 %.5f d5 %.5f d6 %.5f (m); max speed", name.c_str(),
+                  m.d_m[0], m.a_m[1], m.a_m[2], m.d_m[3], m.d_m[4], m.d_m[5]);
       for (double s : m.max_speed_rad_s) std::printf(" %.0f", s * 180 / M_PI);
       std::printf(" deg/s\n");
     }

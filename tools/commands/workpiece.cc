@@ -1,7 +1,8 @@
 // surfcap workpiece: the reference workpieces WP1 and WP2 (DESIGN.md) as binary STL.
+#include "geometry/workpiece.h"
+
 #include <cstdio>
 
-#include "geometry/workpiece.h"
 #include "pipeline/io/errors.h"
 #include "pipeline/io/file_io.h"
 #include "pipeline/io/stl_writer.h"
@@ -14,7 +15,8 @@ namespace {
 class WorkpieceCommand : public Command {
  public:
   void Register(CLI::App& app) override {
-    app_ = app.add_subcommand("workpiece", "Write the reference workpiece WP1 or WP2 (DESIGN.md) as a binary STL in mm");
+    app_ = app.add_subcommand("workpiece",
+                              "Write the reference workpiece WP1 or WP2 (DESIGN.md) as a binary STL in mm");
     app_->add_option("WORKPIECE", name_, "wp1 (monotone curvature) or wp2 (vivid curvature)")->required();
     app_->add_option("--spacing", spacing_mm_, "Grid spacing of the top surface, mm")->capture_default_str();
     app_->add_option("-o,--output", output_, "Output .stl file")->required();
@@ -31,7 +33,8 @@ class WorkpieceCommand : public Command {
       throw SurfcapError(kExitUsage, std::string("--spacing: ") + e.what());
     }
     const SurfaceSamples mesh = MakeWorkpieceMesh(w, options);
-    const std::string header = "surfcap " + WorkpieceName(w) + " spacing " + std::to_string(spacing_mm_) + " mm";
+    const std::string header =
+        "surfcap " + WorkpieceName(w) + " spacing " + std::to_string(spacing_mm_) + " mm";
     AtomicWriteFile(output_, EncodeBinaryStl(mesh, 1e-3, header));
     const int side = WorkpieceGridSide(options.spacing_m);
     std::printf("wrote %s: %s, %d vertices, %zu triangles, top grid %d x %d\n", output_.c_str(),
