@@ -257,6 +257,19 @@ InputInfo ValidatePly(const std::string& path, const std::string& data) {
   return info;
 }
 
+namespace {
+
+InputInfo MeshInfo(InputFormat format, std::int64_t vertices, std::int64_t faces) {
+  InputInfo info;
+  info.format = format;
+  info.has_faces = true;
+  info.vertex_count = vertices;
+  info.face_count = faces;
+  return info;
+}
+
+}  // namespace
+
 InputInfo ValidateObj(const std::string& path, const std::string& data) {
   if (LooksBinary(data, data.size())) throw InputError(path, "OBJ file contains binary data");
   std::istringstream in(data);
@@ -287,12 +300,7 @@ InputInfo ValidateObj(const std::string& path, const std::string& data) {
   }
   if (v == 0) throw InputError(path, "OBJ has no vertices");
   if (f == 0) throw InputError(path, "OBJ has no faces (give a point cloud as .xyz, .pcd or .ply)");
-  InputInfo info;
-  info.format = InputFormat::kObj;
-  info.has_faces = true;
-  info.vertex_count = v;
-  info.face_count = f;
-  return info;
+  return MeshInfo(InputFormat::kObj, v, f);
 }
 
 InputInfo ValidateOff(const std::string& path, const std::string& data) {
@@ -327,12 +335,7 @@ InputInfo ValidateOff(const std::string& path, const std::string& data) {
     in.ignore(std::numeric_limits<std::streamsize>::max(), '\n');  // optional colour
   }
   if (nf == 0) throw InputError(path, "OFF has no faces");
-  InputInfo info;
-  info.format = InputFormat::kOff;
-  info.has_faces = true;
-  info.vertex_count = nv;
-  info.face_count = nf;
-  return info;
+  return MeshInfo(InputFormat::kOff, nv, nf);
 }
 
 InputInfo ValidatePcd(const std::string& path, const std::string& data) {

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "pipeline/io/text_format.h"
+
 namespace surfcap {
 namespace {
 
@@ -255,6 +257,50 @@ const char* JsonTypeName(JsonValue::Type t) {
       return "an object";
   }
   return "?";
+}
+
+namespace {
+
+void Write(const JsonValue& v, std::string& out) {
+  switch (v.type) {
+    case JsonValue::Type::kNull:
+      out += "null";
+      break;
+    case JsonValue::Type::kBool:
+      out += v.boolean ? "true" : "false";
+      break;
+    case JsonValue::Type::kNumber:
+      out += JsonNumber(v.number);
+      break;
+    case JsonValue::Type::kString:
+      out += JsonString(v.string);
+      break;
+    case JsonValue::Type::kArray:
+      out += '[';
+      for (size_t i = 0; i < v.array.size(); ++i) {
+        if (i) out += ',';
+        Write(v.array[i], out);
+      }
+      out += ']';
+      break;
+    case JsonValue::Type::kObject:
+      out += '{';
+      for (size_t i = 0; i < v.object.size(); ++i) {
+        if (i) out += ',';
+        out += JsonString(v.object[i].first) + ':';
+        Write(v.object[i].second, out);
+      }
+      out += '}';
+      break;
+  }
+}
+
+}  // namespace
+
+std::string WriteJson(const JsonValue& value) {
+  std::string out;
+  Write(value, out);
+  return out;
 }
 
 }  // namespace surfcap

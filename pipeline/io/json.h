@@ -25,4 +25,8 @@ JsonValue ParseJson(const std::string& text);
 
 const char* JsonTypeName(JsonValue::Type t);
 
+/// `value` as compact JSON (no spaces, keys in their order, numbers in shortest round-trip form):
+/// ParseJson reads it back to the same value.
+std::string WriteJson(const JsonValue& value);
+
 }  // namespace surfcap

@@ -2,10 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include <Eigen/SVD>
-#include <random>
-
-#include "geometry/surface_frame.h"
+#include "random_poses.h"
 
 namespace surfcap {
 namespace {
@@ -14,19 +11,11 @@ namespace {
 // smooth extremum of a single |b_i . u| (sampling error O((2 pi / n)^2)); feed_max sits at a kink of
 // max_i |b_i . u|, so its sampling error is first order (bound below). No sample may beat either.
 TEST(Capability, FeedMatchesBruteForce) {
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
-  std::normal_distribution<double> gauss(0, 1);
   const RobotModel robot = BuiltInRobot("ur10");  // unequal speed limits
-  auto vec = [&](double s) { return Eigen::Vector3d(s * gauss(rng), s * gauss(rng), s * gauss(rng)); };
-  for (int t = 0; t < 100; ++t) {
-    Joints q;
-    for (int i = 0; i < 6; ++i) q[i] = angle(rng);
-    const Matrix6d J = GeometricJacobian(robot, q);
-    if (Eigen::JacobiSVD<Matrix6d>(J).singularValues()[5] < 0.05) continue;
-    const SurfaceFrame s = SurfaceFrameFromDerivatives(vec(0.3), vec(1), vec(1), vec(30), vec(30), vec(30));
-    const Matrix63d JC = AugmentedInverseJacobian(J, s.S_v, s.S_w);
-    const VelocityEllipse e = ComputeVelocityEllipse(JC, s.normal);
+  for (const test::RandomCase& rc : test::RandomCases(robot, 90, 5)) {
+    const SurfaceFrame& s = rc.surface;
+    const Matrix63d& JC = rc.JC;
+    const VelocityEllipse& e = rc.ellipse;
     const Capability c = ComputeCapability(JC, e, robot.max_speed_rad_s);
     double lo = 1e300, hi = 0;
     const int n = 100000;

@@ -2,52 +2,24 @@
 
 #include <gtest/gtest.h>
 
-#include <Eigen/SVD>
-#include <random>
-
-#include "geometry/surface_frame.h"
-#include "kinematics/forward_kinematics.h"
+#include "random_poses.h"
 
 namespace surfcap {
 namespace {
 
-struct Case {
-  Matrix63d JC;
-  VelocityEllipse ellipse;
-  Eigen::Vector3d normal;
-};
-
-// J_C# at random non-singular UR10 poses and random surface frames, with its ellipse.
-std::vector<Case> RandomCases(int count) {
-  std::mt19937 rng(11);
-  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
-  std::normal_distribution<double> gauss(0, 1);
-  const RobotModel robot = BuiltInRobot("ur10");
-  auto vec = [&](double s) { return Eigen::Vector3d(s * gauss(rng), s * gauss(rng), s * gauss(rng)); };
-  std::vector<Case> cases;
-  while (static_cast<int>(cases.size()) < count) {
-    Joints q;
-    for (int i = 0; i < 6; ++i) q[i] = angle(rng);
-    const Matrix6d J = GeometricJacobian(robot, q);
-    if (Eigen::JacobiSVD<Matrix6d>(J).singularValues()[5] < 0.05) continue;
-    const SurfaceFrame s = SurfaceFrameFromDerivatives(vec(0.3), vec(1), vec(1), vec(30), vec(30), vec(30));
-    const Matrix63d JC = AugmentedInverseJacobian(J, s.S_v, s.S_w);
-    cases.push_back({JC, ComputeVelocityEllipse(JC, s.normal), s.normal});
-  }
-  return cases;
-}
+std::vector<test::RandomCase> RandomCases(int count) { return test::RandomCases(BuiltInRobot("ur10"), count, 11); }
 
 // Eq. 68 against the ellipse of eqs. 60-67: every vector ends on the ellipse, is a unit tangent
 // direction, and its length is 1/||J_C# u|| computed here independently. The misfit is rounding
 // amplified by the ellipse's aspect ratio r = sigma1/sigma2 (the axes carry errors of ~eps r, the
 // squares twice that): bound 100 eps r^2. Random frames reach r ~ 1e2.
 TEST(EllipseVerification, VectorsEndOnTheEllipse) {
-  for (const Case& c : RandomCases(200)) {
+  for (const test::RandomCase& c : RandomCases(200)) {
     for (const VerificationVector& v : VerifyEllipse(c.JC, c.ellipse)) {
       const double r = c.ellipse.sigma1 / c.ellipse.sigma2;
       EXPECT_LT(v.relative_misfit, 100 * 2.2e-16 * r * r) << "aspect ratio " << r;
       EXPECT_NEAR(v.direction_in_base.norm(), 1, 1e-14);
-      EXPECT_NEAR(v.direction_in_base.dot(c.normal), 0, 1e-12);
+      EXPECT_NEAR(v.direction_in_base.dot(c.surface.normal), 0, 1e-12);
       EXPECT_NEAR(v.speed_m_s, 1 / (c.JC * v.direction_in_base).norm(), 1e-12 * v.speed_m_s);
     }
   }
@@ -56,7 +28,7 @@ TEST(EllipseVerification, VectorsEndOnTheEllipse) {
 // The check can fail: an ellipse whose major semi-axis is 10 % too long misses the vectors off its
 // minor axis by (1/1.1)^2 - 1 = -17 %, and the vectors along its axes reach it exactly.
 TEST(EllipseVerification, AWrongEllipseMisfits) {
-  for (const Case& c : RandomCases(20)) {
+  for (const test::RandomCase& c : RandomCases(20)) {
     VelocityEllipse wrong = c.ellipse;
     wrong.sigma2 /= 1.1;  // major_m_s = 1 / sigma2, 10 % longer
     const auto vectors = VerifyEllipse(c.JC, wrong);

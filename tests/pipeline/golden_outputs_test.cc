@@ -9,6 +9,7 @@
 // shortest round-trip numbers. Its layout may change; its values may not.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <map>
@@ -16,7 +17,6 @@
 
 #include "geometry/workpiece.h"
 #include "pipeline/io/json.h"
-#include "pipeline/io/text_format.h"
 #include "test_files.h"
 
 namespace surfcap {
@@ -37,50 +37,26 @@ void Replace(std::string& s, const std::string& from, const std::string& to) {
     s.replace(at, from.size(), to);
 }
 
-void Canonical(const JsonValue& v, std::string& out) {
-  switch (v.type) {
-    case JsonValue::Type::kNull:
-      out += "null";
-      break;
-    case JsonValue::Type::kBool:
-      out += v.boolean ? "true" : "false";
-      break;
-    case JsonValue::Type::kNumber:
-      AppendNumber(out, v.number);
-      break;
-    case JsonValue::Type::kString:
-      out += JsonString(v.string);
-      break;
-    case JsonValue::Type::kArray:
-      out += '[';
-      for (size_t i = 0; i < v.array.size(); ++i) {
-        if (i) out += ',';
-        Canonical(v.array[i], out);
-      }
-      out += ']';
-      break;
-    case JsonValue::Type::kObject:
-      out += '{';
-      bool first = true;
-      for (const auto& [key, value] : v.object) {
-        if (key == "seconds" || key == "points_per_second" || key == "table_mb_per_s") continue;
-        if (!first) out += ',';
-        first = false;
-        out += JsonString(key) + ':';
-        Canonical(value, out);
-      }
-      out += '}';
-      break;
-  }
+// `v` without the wall-clock timings, at any depth.
+void DropTimings(JsonValue& v) {
+  auto& members = v.object;
+  members.erase(std::remove_if(members.begin(), members.end(),
+                               [](const auto& m) {
+                                 return m.first == "seconds" || m.first == "points_per_second" ||
+                                        m.first == "table_mb_per_s";
+                               }),
+                members.end());
+  for (auto& m : members) DropTimings(m.second);
+  for (JsonValue& element : v.array) DropTimings(element);
 }
 
 std::string CanonicalSummary(std::string text, const std::string& dir) {
   Replace(text, kSurfcap, "<SURFCAP>");
   Replace(text, kSource, "<SOURCE>");
   Replace(text, dir, "<DIR>");
-  std::string out;
-  Canonical(ParseJson(text), out);
-  return out;
+  JsonValue summary = ParseJson(text);
+  DropTimings(summary);
+  return WriteJson(summary);
 }
 
 // A point cloud without normals: WP1's top grid at 2 mm, as x y z in mm.
