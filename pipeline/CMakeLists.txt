@@ -11,6 +11,7 @@ add_library(surfcap_pipeline
   io/input_validation.cc
   io/isolated_parse.cc
   io/json.cc
+  io/json_format.cc
   io/load_surface.cc
   io/parallel_writer.cc
   io/ply_writer.cc
@@ -35,8 +36,8 @@ add_library(surfcap_pipeline
 )
 target_include_directories(surfcap_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(surfcap_pipeline PRIVATE SURFCAP_VERSION="${PROJECT_VERSION}")
-target_link_libraries(surfcap_pipeline PUBLIC surfcap_geometry surfcap_kinematics TBB::tbb
-  PRIVATE ZLIB::ZLIB nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+target_link_libraries(surfcap_pipeline PUBLIC surfcap_geometry surfcap_kinematics TBB::tbb nlohmann_json::nlohmann_json
+  PRIVATE ZLIB::ZLIB ${CMAKE_DL_LIBS})
 
 # The benchmark harness: `surfcap bench` and its timed runs (each a new surfcap process).
 add_library(surfcap_bench bench/benchmark.cc)

@@ -10,6 +10,8 @@
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+
+#include "pipeline/io/json_format.h"
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -438,7 +440,7 @@ std::string RunBenchmark(const BenchOptions& options) {
                        {"neighbours", options.neighbours},
                        {"runs", runs},
                        {"side_by_side", side_by_side}};
-    AtomicWriteFile(options.json_path, json.dump(2) + "\n");
+    AtomicWriteFile(options.json_path, PrettyJson(json));
   }
   return table.str() + (ratios.str().empty() ? "" : "ratios (same machine, same run):\n" + ratios.str());
 }

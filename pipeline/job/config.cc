@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <nlohmann/json.hpp>
+
+#include "pipeline/io/json_format.h"
 #include <set>
 #include <stdexcept>
 
@@ -361,7 +363,7 @@ std::string ConfigJson(const JobOptions& job) {
                  {"surface_scale", job.glyphs.surface_scale},
                  {"velocity_scale", job.glyphs.velocity_scale},
                  {"glyph_width_fraction", job.glyphs.width_fraction}};
-  return j.dump(2) + "\n";
+  return PrettyJson(j);
 }
 
 }  // namespace surfcap

@@ -2,6 +2,8 @@
 
 #include <Eigen/SVD>
 #include <nlohmann/json.hpp>
+
+#include "pipeline/io/json_format.h"
 #include <sstream>
 #include <stdexcept>
 
@@ -136,7 +138,7 @@ std::string ReportJson(const RobotModel& robot, const Figures& fig) {
   }
   j["solutions"] = solutions;
   if (fig.at_point) j["surface_point"] = PointJson(fig.kin);
-  return j.dump(1) + "\n";
+  return PrettyJson(j);
 }
 
 std::string ReportText(const RobotModel& robot, const Figures& fig) {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <nlohmann/json.hpp>
 
+#include "pipeline/io/json_format.h"
+
 #ifndef SURFCAP_VERSION
 #define SURFCAP_VERSION "dev"
 #endif
@@ -119,7 +121,7 @@ std::string SummaryJson(const SummaryInputs& in) {
     j["table_mb_per_s"] =
         *in.table_mb / std::max(table_s == in.stage_seconds.end() ? 0.0 : table_s->second, 1e-9);
   }
-  return j.dump(2) + "\n";
+  return PrettyJson(j);
 }
 
 }  // namespace surfcap
