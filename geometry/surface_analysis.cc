@@ -120,6 +120,7 @@ namespace {
 
 // What every point's analysis reads: the input, the options and the search structures.
 struct Setup {
+  Setup(const SurfaceSamples& s, const SurfaceAnalysisOptions& o) : samples(s), options(o) {}
   const SurfaceSamples& samples;
   const SurfaceAnalysisOptions& options;
   bool has_file_normals = false;
@@ -304,7 +305,7 @@ SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnaly
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
   SurfaceAnalysis out;
   out.points.resize(nv);
-  Setup setup{samples, options};
+  Setup setup(samples, options);
   setup.has_file_normals = samples.normals.size() == samples.positions_m.size() && !samples.normals.empty();
   setup.approach = options.approach.normalized();
   setup.cos_cone = std::cos(options.cone_half_angle_deg * M_PI / 180.0);
