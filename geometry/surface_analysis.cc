@@ -69,6 +69,16 @@ Selection ParseSelection(const std::string& name) {
   throw std::invalid_argument("expected cone or all, got '" + name + "'");
 }
 
+const char* CurvatureSourceName(CurvatureSource source) {
+  return source == CurvatureSource::kJet ? "jet" : "exact";
+}
+
+CurvatureSource ParseCurvatureSource(const std::string& name) {
+  if (name == "exact") return CurvatureSource::kExact;
+  if (name == "jet") return CurvatureSource::kJet;
+  throw std::invalid_argument("expected exact or jet, got '" + name + "'");
+}
+
 const char* SurfacePresetName(SurfacePreset preset) {
   return preset == SurfacePreset::kScan ? "scan" : "cad";
 }
@@ -134,6 +144,7 @@ struct Setup {
   std::unique_ptr<PointIndex> index;  // built beside the fits when only rings are used
   double radius_m = 0;
   JetFitOptions fit_options;
+  bool use_exact = false;  // CAD input with CurvatureSource::kExact
 };
 
 // The outward normal known before the fit: the mesh sheet's, the file's, or zero (none).
@@ -222,9 +233,33 @@ void FitPoint(const Setup& setup, int v, const Eigen::Vector3d& prior_normal, Sc
   point.status = SurfaceStatus::kOk;
 }
 
+// The record of vertex v from the CAD surface's exact values (a vertex where the surface has no
+// normal or curvature is kNonFiniteInput).
+void ExactPoint(const Setup& setup, int v, SurfacePoint& point) {
+  const ExactCurvature& e = setup.samples.exact[v];
+  if (!e.defined) {
+    point.status = SurfaceStatus::kNonFiniteInput;
+    return;
+  }
+  if (setup.options.selection == Selection::kApproachCone && e.normal.dot(setup.approach) < setup.cos_cone)
+    return;
+  const SurfaceFrame full =
+      SurfaceFrameFromMonge(point.frame.position_m, e.d1, e.d2, e.normal, e.k1_per_m, e.k2_per_m);
+  MongeFrame& m = point.frame;
+  m.normal = e.normal;
+  m.d1 = full.d1;
+  m.d2 = full.d2;
+  m.k1_per_m = full.k1_per_m;
+  m.k2_per_m = full.k2_per_m;
+  m.mean_curvature_per_m = full.mean_curvature_per_m;
+  m.gauss_curvature_per_m2 = full.gauss_curvature_per_m2;
+  point.status = SurfaceStatus::kOk;
+}
+
 // Selection, neighbourhood and fit at vertex v (times added to s).
 void AnalysePoint(const Setup& setup, int v, Scratch& s, SurfacePoint& point) {
   if (point.status == SurfaceStatus::kNonFiniteInput) return;
+  if (setup.use_exact) return ExactPoint(setup, v, point);
   if (setup.sheets && setup.sheets->vertex_sheet[v] < 0) return;  // isolated vertex: nothing to analyse on
   const Eigen::Vector3d prior_normal = PriorNormal(setup, v);
   const bool has_prior = prior_normal.squaredNorm() > 0;
@@ -312,6 +347,8 @@ SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnaly
   setup.fit_options.jet_degree = options.jet_degree;
   setup.fit_options.max_condition = options.max_condition;
   setup.fit_options.fitter = options.fitter;
+  setup.use_exact = samples.exact.size() == samples.positions_m.size() && !samples.exact.empty() &&
+                    options.curvature == CurvatureSource::kExact;
   SortOutNonFinite(setup, out);
   tbb::task_group spacing_task;
   BuildSearchStructures(setup, out, spacing_task);

@@ -27,6 +27,14 @@ constexpr int kSurfaceStatusCount = 5;
 const char* SurfaceStatusName(SurfaceStatus s);
 
 enum class Selection { kApproachCone, kAll };
+
+/// Where the curvature comes from when the samples carry exact values (CAD input): the CAD surface
+/// (kExact) or the jet fit on the samples, as for a mesh (kJet).
+enum class CurvatureSource { kExact, kJet };
+/// "exact", "jet".
+const char* CurvatureSourceName(CurvatureSource source);
+/// Throws std::invalid_argument saying what is expected.
+CurvatureSource ParseCurvatureSource(const std::string& name);
 /// "cone", "all".
 const char* SelectionName(Selection selection);
 /// Throws std::invalid_argument saying what is expected.
@@ -48,6 +56,7 @@ struct SurfaceAnalysisOptions {
   Eigen::Vector3d viewpoint_m = Eigen::Vector3d::Zero();
   double sharp_edge_angle_deg = 30;  ///< Mesh neighbourhoods never cross edges sharper than this.
   int threads = 0;                   ///< 0: all cores. The result does not depend on it.
+  CurvatureSource curvature = CurvatureSource::kExact;  ///< Used when the samples carry exact values.
   JetFitter fitter =
       JetFitter::kFixedQr;  ///< The linear algebra under CGAL's jet fit (kCgalDefault: the baseline).
   void Check() const;       ///< Throws std::invalid_argument naming the bad field.

@@ -43,7 +43,7 @@ target_link_libraries(surfcap_pipeline PUBLIC surfcap_geometry surfcap_kinematic
 add_library(surfcap_bench bench/benchmark.cc)
 target_link_libraries(surfcap_bench PUBLIC surfcap_pipeline PRIVATE nlohmann_json::nlohmann_json)
 
-# The assimp and PCL readers are modules that surfcap opens only when a file needs them
+# The assimp, PCL and OpenCASCADE readers are modules that surfcap opens only when a file needs them
 # (io/reader_modules.h), built next to the surfcap program; the build tree's copy is the fallback
 # for programs elsewhere (the tests).
 set(SURFCAP_MODULE_DIR ${PROJECT_BINARY_DIR}/tools)
@@ -53,7 +53,11 @@ target_link_libraries(surfcap_assimp_reader PRIVATE assimp::assimp Eigen3::Eigen
 add_library(surfcap_pcl_reader MODULE io/load_cloud_pcl.cc)
 target_link_libraries(surfcap_pcl_reader PRIVATE ${PCL_LIBRARIES} Eigen3::Eigen)
 target_include_directories(surfcap_pcl_reader SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
-foreach(module surfcap_assimp_reader surfcap_pcl_reader)
+add_library(surfcap_occt_reader MODULE io/load_cad_occt.cc)
+target_link_libraries(surfcap_occt_reader PRIVATE TKSTEP TKIGES TKXSBase TKMesh TKTopAlgo TKGeomAlgo TKBRep TKG3d
+  TKGeomBase TKMath TKernel Eigen3::Eigen)
+target_include_directories(surfcap_occt_reader SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+foreach(module surfcap_assimp_reader surfcap_pcl_reader surfcap_occt_reader)
   target_include_directories(${module} PRIVATE ${PROJECT_SOURCE_DIR})
   set_target_properties(${module} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${SURFCAP_MODULE_DIR})
   add_dependencies(surfcap_pipeline ${module})

@@ -26,6 +26,7 @@ add_executable(geometry_tests
   geometry/mesh_sheets_test.cc
   geometry/weld_vertices_test.cc
   geometry/surface_analysis_test.cc
+  geometry/curvature_agreement_test.cc
 )
 target_link_libraries(geometry_tests PRIVATE surfcap_geometry GTest::gtest_main)
 gtest_discover_tests(geometry_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
@@ -61,6 +62,15 @@ foreach(target end_to_end_tests meshlab_tests)
 endforeach()
 gtest_discover_tests(end_to_end_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS end_to_end)
 gtest_discover_tests(meshlab_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS meshlab)
+
+# CAD input through OpenCASCADE: primitives built and written by the test, read back by surfcap.
+add_executable(cad_tests cad/cad_input_test.cc cad/test_shapes.cc)
+target_link_libraries(cad_tests PRIVATE surfcap_pipeline GTest::gtest_main TKSTEP TKXSBase TKPrim TKTopAlgo TKBRep
+  TKG3d TKMath TKernel)
+target_include_directories(cad_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+target_compile_definitions(cad_tests PRIVATE SURFCAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(cad_tests surfcap_occt_reader)
+gtest_discover_tests(cad_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS end_to_end)
 
 # Benchmarks (Google Benchmark): built, never run by ctest.
 if(SURFCAP_BENCHMARKS)

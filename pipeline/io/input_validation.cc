@@ -413,6 +413,37 @@ InputInfo ValidatePcd(const std::string& path, const std::string& data) {
   return info;
 }
 
+// The CAD formats by their first bytes (OpenCASCADE's readers are not safe on arbitrary bytes: they
+// still run in the isolated child). STEP: "ISO-10303-21;" (ISO 10303-21, sec. 5); IGES: 80-column
+// records whose first is a Start ('S') or Flag ('F') record; BREP: OpenCASCADE's text header.
+InputInfo ValidateCad(const std::string& path, const std::string& data, const std::string& ext) {
+  InputInfo info;
+  info.has_faces = true;
+  size_t start = 0;
+  while (start < data.size() && (data[start] == ' ' || data[start] == '\r' || data[start] == '\n')) ++start;
+  if (ext == "step" || ext == "stp") {
+    if (data.compare(start, 13, "ISO-10303-21;") != 0)
+      throw InputError(path, "not a STEP file (it does not start with ISO-10303-21;)");
+    if (data.find("END-ISO-10303-21;") == std::string::npos)
+      throw InputError(path, "truncated STEP file (no END-ISO-10303-21;)");
+    info.format = InputFormat::kStep;
+  } else if (ext == "iges" || ext == "igs") {
+    const size_t eol = data.find('\n');
+    const std::string first = data.substr(0, eol == std::string::npos ? data.size() : eol);
+    if (first.size() < 73 || (first[72] != 'S' && first[72] != 'F') || LooksBinary(data, data.size()))
+      throw InputError(path, "not an IGES file (no Start record in columns 73-80 of its first line)");
+    if (data.find("T      1") == std::string::npos && data.find("T0000001") == std::string::npos)
+      throw InputError(path, "truncated IGES file (no Terminate record)");
+    info.format = InputFormat::kIges;
+  } else {
+    if (data.compare(start, 19, "DBRep_DrawableShape") != 0 &&
+        data.compare(start, 17, "CASCADE Topology") != 0)
+      throw InputError(path, "not an OpenCASCADE BREP file (no 'CASCADE Topology' header)");
+    info.format = InputFormat::kBrep;
+  }
+  return info;
+}
+
 }  // namespace
 
 const char* InputFormatName(InputFormat f) {
@@ -431,15 +462,31 @@ const char* InputFormatName(InputFormat f) {
       return "PCD";
     case InputFormat::kXyz:
       return "XYZ";
+    case InputFormat::kStep:
+      return "STEP";
+    case InputFormat::kIges:
+      return "IGES";
+    case InputFormat::kBrep:
+      return "BREP";
   }
   return "unknown";
 }
 
+bool IsCadFileName(const std::string& path) {
+  const std::string ext = Extension(path);
+  return ext == "step" || ext == "stp" || ext == "iges" || ext == "igs" || ext == "brep";
+}
+
+bool IsCadFormat(InputFormat f) {
+  return f == InputFormat::kStep || f == InputFormat::kIges || f == InputFormat::kBrep;
+}
+
 InputInfo ValidateInput(const std::string& path, const std::string& data) {
   const std::string ext = Extension(path);
-  static const char* kKnown = "stl, ply, obj, off, pcd, xyz";
+  static const char* kKnown = "stl, ply, obj, off, pcd, xyz, step, stp, iges, igs, brep";
+  const bool cad = ext == "step" || ext == "stp" || ext == "iges" || ext == "igs" || ext == "brep";
   if (ext != "stl" && ext != "ply" && ext != "obj" && ext != "off" && ext != "pcd" && ext != "xyz" &&
-      ext != "txt") {
+      ext != "txt" && !cad) {
     throw InputError(path, "unknown extension '" + ext + "' (supported: " + kKnown + ")");
   }
   if (data.empty()) throw InputError(path, "file is empty");
@@ -448,6 +495,7 @@ InputInfo ValidateInput(const std::string& path, const std::string& data) {
   if (ext == "obj") return ValidateObj(path, data);
   if (ext == "off") return ValidateOff(path, data);
   if (ext == "pcd") return ValidatePcd(path, data);
+  if (cad) return ValidateCad(path, data, ext);
   if (LooksBinary(data, data.size())) throw InputError(path, "XYZ file contains binary data");
   InputInfo info;
   info.format = InputFormat::kXyz;

@@ -8,8 +8,13 @@
 
 namespace surfcap {
 
-enum class InputFormat { kStlBinary, kStlAscii, kPly, kObj, kOff, kPcd, kXyz };
+enum class InputFormat { kStlBinary, kStlAscii, kPly, kObj, kOff, kPcd, kXyz, kStep, kIges, kBrep };
 const char* InputFormatName(InputFormat f);
+
+/// STEP, IGES or OpenCASCADE BREP: a CAD model, read by OpenCASCADE and analysed on its exact surface.
+bool IsCadFormat(InputFormat f);
+/// Whether `path`'s extension is a CAD format's (.step .stp .iges .igs .brep, any case).
+bool IsCadFileName(const std::string& path);
 
 struct InputInfo {
   InputFormat format = InputFormat::kStlBinary;

@@ -48,17 +48,53 @@ void WriteAll(int fd, const void* data, size_t n) {
   }
 }
 
-// Wire format: 'S', then #V, #F, #N as int64, then the doubles and ints; or 'E' and a message.
+// Wire format: 'S', then #V, #F, #N, #E (exact values), #C (CAD faces) as int64, then the records;
+// or 'E' and a message.
+constexpr size_t kExactBytes = 8 + 9 * 8 + 2 * 8;  // defined, normal d1 d2, k1 k2
+
+void AppendExact(std::string& buffer, const ExactCurvature& e) {
+  const double values[12] = {e.defined ? 1.0 : 0.0,
+                             e.normal.x(),
+                             e.normal.y(),
+                             e.normal.z(),
+                             e.d1.x(),
+                             e.d1.y(),
+                             e.d1.z(),
+                             e.d2.x(),
+                             e.d2.y(),
+                             e.d2.z(),
+                             e.k1_per_m,
+                             e.k2_per_m};
+  buffer.append(reinterpret_cast<const char*>(values), sizeof values);
+}
+
+ExactCurvature ExactFrom(const char* p) {
+  double v[12];
+  std::memcpy(v, p, sizeof v);
+  ExactCurvature e;
+  e.defined = v[0] != 0;
+  e.normal = Eigen::Vector3d(v[1], v[2], v[3]);
+  e.d1 = Eigen::Vector3d(v[4], v[5], v[6]);
+  e.d2 = Eigen::Vector3d(v[7], v[8], v[9]);
+  e.k1_per_m = v[10];
+  e.k2_per_m = v[11];
+  return e;
+}
+
 void Send(int fd, const SurfaceSamples& s) {
-  const std::int64_t counts[3] = {static_cast<std::int64_t>(s.positions_m.size()),
-                                  static_cast<std::int64_t>(s.faces.size()),
-                                  static_cast<std::int64_t>(s.normals.size())};
+  const std::int64_t counts[5] = {
+      static_cast<std::int64_t>(s.positions_m.size()), static_cast<std::int64_t>(s.faces.size()),
+      static_cast<std::int64_t>(s.normals.size()), static_cast<std::int64_t>(s.exact.size()),
+      static_cast<std::int64_t>(s.cad_face.size())};
   std::string buffer("S");
-  buffer.reserve(1 + sizeof counts + 24 * (counts[0] + counts[2]) + 12 * counts[1]);
+  buffer.reserve(1 + sizeof counts + 24 * (counts[0] + counts[2]) + 12 * counts[1] + kExactBytes * counts[3] +
+                 4 * counts[4]);
   buffer.append(reinterpret_cast<const char*>(counts), sizeof counts);
   for (const Eigen::Vector3d& p : s.positions_m) buffer.append(reinterpret_cast<const char*>(p.data()), 24);
   for (const auto& f : s.faces) buffer.append(reinterpret_cast<const char*>(f.data()), 12);
   for (const Eigen::Vector3d& n : s.normals) buffer.append(reinterpret_cast<const char*>(n.data()), 24);
+  for (const ExactCurvature& e : s.exact) AppendExact(buffer, e);
+  for (int face : s.cad_face) buffer.append(reinterpret_cast<const char*>(&face), 4);
   WriteAll(fd, buffer.data(), buffer.size());
 }
 
@@ -128,12 +164,15 @@ SurfaceSamples ParseIsolated(const std::string& path, size_t input_bytes, const 
   }
   if (reply[0] == 'E') throw SurfcapError(kExitBadInput, reply.substr(1));
   if (reply[0] == 'X') throw InputError(path, parser + " failed: " + reply.substr(1));
-  std::int64_t counts[3];
+  std::int64_t counts[5];
   if (reply.size() < 1 + sizeof counts)
     throw SurfcapError(kExitInternal, path + ": truncated reply from the parser");
   std::memcpy(counts, reply.data() + 1, sizeof counts);
-  const size_t expected = 1 + sizeof counts + counts[0] * 24 + counts[1] * 12 + counts[2] * 24;
-  if (counts[0] < 0 || counts[1] < 0 || counts[2] < 0 || reply.size() != expected) {
+  const bool counts_ok =
+      counts[0] >= 0 && counts[1] >= 0 && counts[2] >= 0 && counts[3] >= 0 && counts[4] >= 0;
+  const size_t expected = 1 + sizeof counts + counts[0] * 24 + counts[1] * 12 + counts[2] * 24 +
+                          counts[3] * kExactBytes + counts[4] * 4;
+  if (!counts_ok || reply.size() != expected) {
     throw SurfcapError(kExitInternal, path + ": inconsistent reply from the parser");
   }
   SurfaceSamples s;
@@ -152,6 +191,16 @@ SurfaceSamples ParseIsolated(const std::string& path, size_t input_bytes, const 
   for (auto& v : s.normals) {
     std::memcpy(v.data(), p, 24);
     p += 24;
+  }
+  s.exact.resize(counts[3]);
+  for (auto& e : s.exact) {
+    e = ExactFrom(p);
+    p += kExactBytes;
+  }
+  s.cad_face.resize(counts[4]);
+  for (int& face : s.cad_face) {
+    std::memcpy(&face, p, 4);
+    p += 4;
   }
   return s;
 }

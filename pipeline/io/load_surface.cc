@@ -98,15 +98,27 @@ SurfaceSamples ParseXyz(const std::string& path, const std::string& data, double
   return s;
 }
 
-LoadedSurface LoadSurface(const std::string& path, LengthUnit unit) {
-  return LoadSurface(path, ReadWholeFile(path), unit);
+void CadMeshOptions::Check() const {
+  if (!(deflection_mm > 0) || !std::isfinite(deflection_mm))
+    throw std::invalid_argument("the deflection must be > 0 mm");
+  if (!(angular_deflection_deg > 0 && angular_deflection_deg <= 90))
+    throw std::invalid_argument("the angular deflection must be in (0, 90] degrees");
 }
 
-LoadedSurface LoadSurface(const std::string& path, const std::string& data, LengthUnit unit) {
+LoadedSurface LoadSurface(const std::string& path, LengthUnit unit, const CadMeshOptions& cad) {
+  return LoadSurface(path, ReadWholeFile(path), unit, cad);
+}
+
+LoadedSurface LoadSurface(const std::string& path, const std::string& data, LengthUnit unit,
+                          const CadMeshOptions& cad) {
   LoadedSurface out;
   out.info = ValidateInput(path, data);
-  const double scale = MetresPerUnit(unit);
-  if (out.info.format == InputFormat::kXyz) {
+  const bool is_cad = IsCadFormat(out.info.format);
+  const double scale = is_cad ? 1e-3 : MetresPerUnit(unit);  // OpenCASCADE gives millimetres
+  if (is_cad) {
+    out.samples =
+        ParseIsolated(path, data.size(), "OpenCASCADE", [&] { return LoadCadWithOcct(path, out.info, cad); });
+  } else if (out.info.format == InputFormat::kXyz) {
     out.samples = ParseXyz(path, data, scale);
   } else if (out.info.format == InputFormat::kStlBinary) {
     WeldResult weld;
@@ -146,11 +158,12 @@ LoadedSurface LoadSurface(const std::string& path, const std::string& data, Leng
   }
   const double size_m = (hi - lo).norm();
   if (size_m < 5e-3) {
-    out.warnings.push_back("the part is only " + std::to_string(size_m / scale) + " " + LengthUnitName(unit) +
+    out.warnings.push_back("the part is only " + std::to_string(size_m / scale) + " " +
+                           (is_cad ? "mm" : LengthUnitName(unit)) +
                            " across: is the file in metres? (--unit m)");
   } else if (size_m > 20) {
-    out.warnings.push_back("the part is " + std::to_string(size_m) +
-                           " m across: is the file in mm? (--unit mm)");
+    out.warnings.push_back("the part is " + std::to_string(size_m) + " m across" +
+                           (is_cad ? "" : ": is the file in mm? (--unit mm)"));
   }
   if (out.dropped_faces > 0) {
     out.warnings.push_back(std::to_string(out.dropped_faces) +

@@ -14,6 +14,13 @@
 
 namespace surfcap {
 
+/// How a CAD model (STEP, IGES, BREP) becomes points: OpenCASCADE's BRepMesh_IncrementalMesh.
+struct CadMeshOptions {
+  double deflection_mm = 0.05;           ///< Chord tolerance: the mesh is within this of the surface.
+  double angular_deflection_deg = 28.6;  ///< Largest angle between neighbouring facets' normals (0.5 rad).
+  void Check() const;                    ///< Throws std::invalid_argument.
+};
+
 /// Length units of input files.
 enum class LengthUnit { kMillimetre, kMetre, kInch };
 /// "mm", "m", "in"; throws std::invalid_argument saying what is expected.
@@ -30,15 +37,21 @@ struct LoadedSurface {
 
 /// Throws SurfcapError(kExitBadInput) with "<path>: <problem>" for any file it cannot use: missing,
 /// empty, unknown extension, malformed, truncated, no faces/points, NaN or infinite coordinates.
-LoadedSurface LoadSurface(const std::string& path, LengthUnit unit);
+/// A CAD model (STEP, IGES, BREP) is read in its own length unit (OpenCASCADE converts to mm; `unit`
+/// is ignored), tessellated as `cad` says, and every vertex gets the exact values of its face
+/// (SurfaceSamples::exact, cad_face); faces keep their own vertices.
+LoadedSurface LoadSurface(const std::string& path, LengthUnit unit, const CadMeshOptions& cad = {});
 /// The same for a file already read: `data` is its whole content (ReadWholeFile(path)).
-LoadedSurface LoadSurface(const std::string& path, const std::string& data, LengthUnit unit);
+LoadedSurface LoadSurface(const std::string& path, const std::string& data, LengthUnit unit,
+                          const CadMeshOptions& cad = {});
 
 // The two library-backed readers (each in its own translation unit; heavy headers).
 // Every reader returns metres: the file's coordinates times `metres_per_unit`.
 SurfaceSamples LoadMeshWithAssimp(const std::string& path, const std::string& data, const InputInfo& info,
                                   double metres_per_unit);
 SurfaceSamples LoadCloudWithPcl(const std::string& path, const InputInfo& info, double metres_per_unit);
+/// The CAD module (load_cad_occt.cc), in the parser's child: metres, exact values per vertex.
+SurfaceSamples LoadCadWithOcct(const std::string& path, const InputInfo& info, const CadMeshOptions& options);
 /// Plain text: one point per line, "x y z" or "x y z nx ny nz", separated by spaces, tabs or commas;
 /// '#' starts a comment.
 SurfaceSamples ParseXyz(const std::string& path, const std::string& data, double metres_per_unit);

@@ -22,38 +22,56 @@ std::string FindReaderModule(const std::string& file_name) {
   return "";
 }
 
-SurfaceSamples ReadWithModule(const std::string& file_name, const std::string& path, const std::string& data,
-                              const InputInfo& info, double metres_per_unit) {
+namespace {
+
+// The entry point `symbol` of the module `file_name`, opened once per process.
+void* ModuleEntry(const std::string& file_name, const char* symbol, const std::string& path) {
   static std::mutex mutex;
-  static std::map<std::string, ReaderEntryPoint> opened;
-  ReaderEntryPoint read = nullptr;
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    auto it = opened.find(file_name);
-    if (it == opened.end()) {
-      const std::string module = FindReaderModule(file_name);
-      if (module.empty()) {
-        throw SurfcapError(kExitInternal, path + ": cannot read it: surfcap's reader module " + file_name +
-                                              " is missing (looked next to the program and in " +
-                                              SURFCAP_MODULE_DIR + "); rebuild surfcap");
-      }
-      void* handle = ::dlopen(module.c_str(), RTLD_NOW | RTLD_LOCAL);  // never closed: the process ends first
-      void* entry = handle ? ::dlsym(handle, kReaderEntryPoint) : nullptr;
-      if (!entry) {
-        const char* why = ::dlerror();
-        throw SurfcapError(kExitInternal, path + ": cannot read it: cannot open surfcap's reader module " +
-                                              module + ": " + (why ? why : "no entry point"));
-      }
-      it = opened.emplace(file_name, reinterpret_cast<ReaderEntryPoint>(entry)).first;
-    }
-    read = it->second;
+  static std::map<std::string, void*> opened;
+  std::lock_guard<std::mutex> lock(mutex);
+  auto it = opened.find(file_name + ":" + symbol);
+  if (it != opened.end()) return it->second;
+  const std::string module = FindReaderModule(file_name);
+  if (module.empty()) {
+    throw SurfcapError(kExitInternal, path + ": cannot read it: surfcap's reader module " + file_name +
+                                          " is missing (looked next to the program and in " +
+                                          SURFCAP_MODULE_DIR + "); rebuild surfcap");
   }
-  SurfaceSamples out;
-  std::string error;
-  const int code = read(path, data, info, metres_per_unit, out, error);
+  void* handle = ::dlopen(module.c_str(), RTLD_NOW | RTLD_LOCAL);  // never closed: the process ends first
+  void* entry = handle ? ::dlsym(handle, symbol) : nullptr;
+  if (!entry) {
+    const char* why = ::dlerror();
+    throw SurfcapError(kExitInternal, path + ": cannot read it: cannot open surfcap's reader module " +
+                                          module + ": " + (why ? why : "no entry point"));
+  }
+  return opened.emplace(file_name + ":" + symbol, entry).first->second;
+}
+
+SurfaceSamples Reported(int code, SurfaceSamples out, const std::string& error) {
   if (code == 0) return out;
   if (code < 0) throw std::runtime_error(error);
   throw SurfcapError(static_cast<ExitCode>(code), error);
+}
+
+}  // namespace
+
+SurfaceSamples ReadWithModule(const std::string& file_name, const std::string& path, const std::string& data,
+                              const InputInfo& info, double metres_per_unit) {
+  const auto read = reinterpret_cast<ReaderEntryPoint>(ModuleEntry(file_name, kReaderEntryPoint, path));
+  SurfaceSamples out;
+  std::string error;
+  const int code = read(path, data, info, metres_per_unit, out, error);
+  return Reported(code, std::move(out), error);
+}
+
+SurfaceSamples LoadCadWithOcct(const std::string& path, const InputInfo& info,
+                               const CadMeshOptions& options) {
+  const auto read = reinterpret_cast<CadReaderEntryPoint>(
+      ModuleEntry("libsurfcap_occt_reader.so", kCadReaderEntryPoint, path));
+  SurfaceSamples out;
+  std::string error;
+  const int code = read(path, info, options, out, error);
+  return Reported(code, std::move(out), error);
 }
 
 SurfaceSamples LoadMeshWithAssimp(const std::string& path, const std::string& data, const InputInfo& info,

@@ -24,6 +24,13 @@ using ReaderEntryPoint = int (*)(const std::string& path, const std::string& dat
                                  double metres_per_unit, SurfaceSamples& out, std::string& error);
 inline constexpr char kReaderEntryPoint[] = "surfcap_read_surface";
 
+struct CadMeshOptions;  // load_surface.h
+/// The CAD module's (libsurfcap_occt_reader.so) entry point, kCadReaderEntryPoint: reads and
+/// tessellates `path` into `out` (metres, with the exact values per vertex), with the same returns.
+using CadReaderEntryPoint = int (*)(const std::string& path, const InputInfo& info,
+                                    const CadMeshOptions& options, SurfaceSamples& out, std::string& error);
+inline constexpr char kCadReaderEntryPoint[] = "surfcap_read_cad";
+
 /// The body of a module's entry point: runs `read` (which returns the SurfaceSamples) and reports its
 /// errors as ReaderEntryPoint says. std::bad_alloc goes through: the parser's child reports running
 /// out of its memory limit (isolated_parse.h).

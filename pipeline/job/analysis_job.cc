@@ -53,7 +53,7 @@ Outputs WriteOutputs(OutputSet& files, const LoadedSurface& loaded, const Surfac
   const MapSources sources{loaded.samples,
                            surface.analysis,
                            MetresPerUnit(options.unit),
-                           LengthUnitName(options.unit),
+                           IsCadFormat(loaded.info.format) ? "mm" : LengthUnitName(options.unit),
                            OutputName(options),
                            options.surface.approach,
                            bounds.hi - bounds.lo,
@@ -70,9 +70,9 @@ Outputs WriteOutputs(OutputSet& files, const LoadedSurface& loaded, const Surfac
   out.surface.spare_meshes[0] = out.surface.spare_meshes[1] = PlyMesh();  // free them before the table
   if (options.write_table) {
     const auto t_table = Clock::now();
-    out.table_mb =
-        WritePointTable(files, prefix + "_points.csv", surface.analysis, robot ? &robot->points : nullptr,
-                        robot ? robot->base_from_part : Eigen::Isometry3d::Identity());
+    out.table_mb = WritePointTable(files, prefix + "_points.csv", surface.analysis, loaded.samples.cad_face,
+                                   robot ? &robot->points : nullptr,
+                                   robot ? robot->base_from_part : Eigen::Isometry3d::Identity());
     seconds["table"] = Seconds(t_table);  // formatting and writing NAME_points.csv (part of "encode")
   }
   return out;
@@ -87,22 +87,25 @@ std::string Summary(const JobOptions& options, const LoadedSurface& loaded, cons
                                        robot->branch, robot->reach, options.robot.point, robot->status_counts,
                                        *out.robot});
   }
-  const SummaryInputs in{options.command_line,
-                         options.input,
-                         InputFormatName(loaded.info.format),
-                         LengthUnitName(options.unit),
-                         loaded.samples.VertexCount(),
-                         static_cast<int>(loaded.samples.faces.size()),
-                         surface.analysis,
-                         options.surface,
-                         out.surface,
-                         out.layout.spacing_m,
-                         robot_summary ? &*robot_summary : nullptr,
-                         result.warnings,
-                         files,
-                         result.stage_seconds,
-                         elapsed_s,
-                         out.table_mb};
+  SummaryInputs in{options.command_line,
+                   options.input,
+                   InputFormatName(loaded.info.format),
+                   LengthUnitName(options.unit),
+                   loaded.samples.VertexCount(),
+                   static_cast<int>(loaded.samples.faces.size()),
+                   surface.analysis,
+                   options.surface,
+                   out.surface,
+                   out.layout.spacing_m,
+                   robot_summary ? &*robot_summary : nullptr,
+                   result.warnings,
+                   files,
+                   result.stage_seconds,
+                   elapsed_s,
+                   out.table_mb,
+                   surface.jet_vs_exact,
+                   std::nullopt};
+  if (IsCadFormat(loaded.info.format)) in.cad = options.cad;
   return SummaryJson(in);
 }
 
@@ -131,7 +134,7 @@ JobResult RunJob(const JobOptions& options) {
   std::future<std::string> input_bytes =
       std::async(std::launch::async, [&options] { return ReadWholeFile(options.input); });
   tbb::global_control thread_limit(tbb::global_control::max_allowed_parallelism, threads);
-  const LoadedSurface loaded = LoadSurface(options.input, input_bytes.get(), options.unit);
+  const LoadedSurface loaded = LoadSurface(options.input, input_bytes.get(), options.unit, options.cad);
   seconds["load"] = Seconds(t);
   result.warnings = loaded.warnings;
   result.points = loaded.samples.VertexCount();

@@ -4,14 +4,13 @@
 #include <cstdio>
 #include <cstdlib>
 #include <nlohmann/json.hpp>
-
-#include "pipeline/io/json_format.h"
 #include <set>
 #include <stdexcept>
 
 #include "pipeline/io/errors.h"
 #include "pipeline/io/file_io.h"
 #include "pipeline/io/json.h"
+#include "pipeline/io/json_format.h"
 #include "pipeline/io/text_format.h"
 
 namespace surfcap {
@@ -182,6 +181,7 @@ void ApplySurfaceSection(Section& sec, SurfaceAnalysisOptions& so) {
   sec.Number("sharp_edge_angle_deg", so.sharp_edge_angle_deg, 1e-6, 180);
   sec.Number("max_condition", so.max_condition, 1.000001, 1e300);
   sec.Number("max_pca_ratio", so.max_pca_ratio, 1e-9, 1);
+  if (sec.String("curvature", s)) so.curvature = sec.Parse("curvature", s, ParseCurvatureSource);
   sec.Finish();
 }
 
@@ -271,6 +271,12 @@ void ApplyKinematicsSection(Section& sec, RobotJobOptions& robot) {
   sec.Finish();
 }
 
+void ApplyCadSection(Section& sec, CadMeshOptions& cad) {
+  sec.Number("deflection_mm", cad.deflection_mm, 1e-6, 1e3);
+  sec.Number("angular_deflection_deg", cad.angular_deflection_deg, 1e-3, 90);
+  sec.Finish();
+}
+
 void ApplyOutputSection(Section& sec, JobOptions& job) {
   sec.Bool("table", job.write_table);
   sec.String("name", job.name);
@@ -296,6 +302,7 @@ void ApplyConfig(const std::string& path, const std::string& text, JobOptions& j
   if (root.String("unit", s)) job.unit = root.Parse("unit", s, ParseLengthUnit);
   root.Integer("threads", job.surface.threads, 0, 1024);
   if (auto sec = root.Child("surface")) ApplySurfaceSection(*sec, job.surface);
+  if (auto sec = root.Child("cad")) ApplyCadSection(*sec, job.cad);
   if (auto sec = root.Child("robot")) ApplyRobotSection(*sec, job.robot.robot);
   if (auto sec = root.Child("placement")) ApplyPlacementSection(*sec, job.robot.placement);
   if (auto sec = root.Child("kinematics")) ApplyKinematicsSection(*sec, job.robot);
@@ -333,7 +340,10 @@ std::string ConfigJson(const JobOptions& job) {
   surface["sharp_edge_angle_deg"] = so.sharp_edge_angle_deg;
   surface["max_condition"] = so.max_condition;
   surface["max_pca_ratio"] = so.max_pca_ratio;
+  surface["curvature"] = CurvatureSourceName(so.curvature);
   j["surface"] = surface;
+  j["cad"] = {{"deflection_mm", job.cad.deflection_mm},
+              {"angular_deflection_deg", job.cad.angular_deflection_deg}};
   j["robot"] = {{"dh",
                  {{"name", r.name},
                   {"d_m", Array(r.d_m)},

@@ -36,7 +36,8 @@ struct JobOptions {
   std::string input;
   std::string output_dir = "surfcap-out";
   std::string name;  ///< Output prefix; default: the input's file name without extension.
-  LengthUnit unit = LengthUnit::kMillimetre;
+  LengthUnit unit = LengthUnit::kMillimetre;  ///< Of mesh and cloud files (CAD files carry their own).
+  CadMeshOptions cad;                         ///< How a CAD model becomes points.
   SurfaceAnalysisOptions surface;
   GlyphOptions glyphs;
   RobotJobOptions robot;

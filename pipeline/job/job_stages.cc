@@ -104,6 +104,7 @@ void CheckJobOptions(const JobOptions& options) {
   try {
     options.surface.Check();
     options.glyphs.Check();
+    options.cad.Check();
     if (options.robot.enabled) {
       options.robot.robot.Check();
       options.robot.point.Check();
@@ -132,6 +133,11 @@ SurfaceStage RunSurfaceStage(const SurfaceSamples& samples, const JobOptions& op
   }
   stage.warnings = MeshWarnings(stage.analysis);
   RequireSomeOkPoint(stage.analysis, samples.VertexCount(), options);
+  if (!samples.exact.empty() && options.surface.curvature == CurvatureSource::kExact) {
+    SurfaceAnalysisOptions jet = options.surface;
+    jet.curvature = CurvatureSource::kJet;
+    stage.jet_vs_exact = CompareCurvature(AnalyzeSurface(samples, jet), stage.analysis);
+  }
   return stage;
 }
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "geometry/curvature_agreement.h"
 #include "geometry/parallel_touch_allocator.h"
 #include "pipeline/job/job_options.h"
 
@@ -27,6 +28,8 @@ struct SurfaceStage {
   SurfaceAnalysis analysis;
   SurfaceTimings timings;
   std::vector<std::string> warnings;
+  /// CAD input analysed on its exact surface: how far the jet fit on the same points is from it.
+  std::optional<CurvatureAgreement> jet_vs_exact;
 };
 /// Throws InputError when no point could be analysed, saying why.
 SurfaceStage RunSurfaceStage(const SurfaceSamples& samples, const JobOptions& options);

@@ -160,17 +160,23 @@ void RobotColumns(std::vector<TableColumn>& c) {
 
 }  // namespace
 
-std::vector<TableColumn> PointTableColumns(bool with_robot) {
+std::vector<TableColumn> PointTableColumns(bool with_robot, bool with_face) {
   std::vector<TableColumn> c;
   SurfaceColumns(c);
   if (with_robot) RobotColumns(c);
+  if (with_face) {
+    c.push_back({"face", "", [](const PointRow& r, std::string& out) {
+                   AppendNumber(out, static_cast<long>(r.cad_face));
+                 }});
+  }
   return c;
 }
 
 double WritePointTable(OutputSet& files, const std::string& path, const SurfaceAnalysis& analysis,
-                       const ParallelTouchVector<PointKinematics>* robot,
+                       const std::vector<int>& cad_face, const ParallelTouchVector<PointKinematics>* robot,
                        const Eigen::Isometry3d& base_from_part) {
-  const std::vector<TableColumn> columns = PointTableColumns(robot != nullptr);
+  const bool with_face = !cad_face.empty() && cad_face.size() == analysis.points.size();
+  const std::vector<TableColumn> columns = PointTableColumns(robot != nullptr, with_face);
   std::string header;
   for (const TableColumn& column : columns) header += (header.empty() ? "" : ",") + column.name;
   header += '\n';
@@ -182,6 +188,7 @@ double WritePointTable(OutputSet& files, const std::string& path, const SurfaceA
     PointRow row;
     for (int v = block * kRowsPerBlock; v < std::min(n, (block + 1) * kRowsPerBlock); ++v) {
       row.vertex = v;
+      if (with_face) row.cad_face = cad_face[v];
       row.surface = &analysis.points[v];
       row.surface_ok = row.surface->status == SurfaceStatus::kOk;
       row.frame = FullFrame(*row.surface);  // SurfacePoint keeps the Monge frame only

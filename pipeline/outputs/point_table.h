@@ -21,6 +21,7 @@ struct PointRow {
   SurfaceFrame frame;  ///< FullFrame(*surface): the full record of eqs. 8-46.
   bool surface_ok = false;
   const PointKinematics* robot = nullptr;  ///< Null without a robot.
+  int cad_face = -1;                       ///< CAD input: the index of the point's CAD face.
   Eigen::Vector3d position_in_base_m = Eigen::Vector3d::Zero(), normal_in_base = Eigen::Vector3d::Zero();
 };
 
@@ -31,14 +32,15 @@ struct TableColumn {
   std::function<void(const PointRow& row, std::string& out)> cell;
 };
 
-/// The columns, in order: Phase A's, then (with_robot) Phase B's.
-std::vector<TableColumn> PointTableColumns(bool with_robot);
+/// The columns, in order: Phase A's, then (with_robot) Phase B's, then (with_face) the CAD face.
+std::vector<TableColumn> PointTableColumns(bool with_robot, bool with_face = false);
 
 /// Writes the table as `path` in `files`: rows formatted in parallel, in blocks that keep their
 /// order, a round of blocks at a time, each round written before the next is formatted (the table,
-/// ~2 KB per row, never sits in memory whole). `robot` is null without a robot. Returns the MB written.
+/// ~2 KB per row, never sits in memory whole). `cad_face` is empty, or the CAD face of every point
+/// (a `face` column); `robot` is null without a robot. Returns the MB written.
 double WritePointTable(OutputSet& files, const std::string& path, const SurfaceAnalysis& analysis,
-                       const ParallelTouchVector<PointKinematics>* robot,
+                       const std::vector<int>& cad_face, const ParallelTouchVector<PointKinematics>* robot,
                        const Eigen::Isometry3d& base_from_part);
 
 }  // namespace surfcap

@@ -73,6 +73,25 @@ Json RobotJson(const RobotSummary& r) {
   return j;
 }
 
+Json CadJson(const CadMeshOptions& cad, CurvatureSource curvature,
+             const std::optional<CurvatureAgreement>& jet) {
+  Json j = {{"deflection_mm", cad.deflection_mm},
+            {"angular_deflection_deg", cad.angular_deflection_deg},
+            {"curvature", CurvatureSourceName(curvature)}};
+  if (jet) {
+    const double nan = NAN;  // no point to compare: null
+    const auto figure = [&](double x) { return jet->points > 0 ? x : nan; };
+    j["jet_vs_exact"] = {{"points", jet->points},
+                         {"jet_failed_points", jet->failed},
+                         {"max_abs_H_per_m", figure(jet->max_abs_H_per_m)},
+                         {"H_error_median", figure(jet->H_median)},
+                         {"H_error_p95", figure(jet->H_p95)},
+                         {"normal_angle_median_deg", figure(jet->normal_median_deg)},
+                         {"normal_angle_p95_deg", figure(jet->normal_p95_deg)}};
+  }
+  return j;
+}
+
 Json RobotMapsJson(const RobotMaps& m) {
   return {{"capability_m_s", StatsJson(m.capability_m_s)}, {"minor_m_s", StatsJson(m.minor_m_s)},
           {"major_m_s", StatsJson(m.major_m_s)},           {"feed_min_m_s", StatsJson(m.feed_min_m_s)},
@@ -87,6 +106,7 @@ std::string SummaryJson(const SummaryInputs& in) {
   j["command_line"] = in.command_line;
   j["input"] = InputJson(in);
   j["surface_options"] = SurfaceOptionsJson(in.surface_options);
+  if (in.cad) j["cad"] = CadJson(*in.cad, in.surface_options.curvature, in.jet_vs_exact);
   Json counts = Json::object();
   for (int s = 0; s < kSurfaceStatusCount; ++s)
     counts[SurfaceStatusName(static_cast<SurfaceStatus>(s))] = in.analysis.status_counts[s];

@@ -9,9 +9,11 @@
 #include <string>
 #include <vector>
 
+#include "geometry/curvature_agreement.h"
 #include "geometry/surface_analysis.h"
 #include "kinematics/branch_choice.h"
 #include "kinematics/robot_model.h"
+#include "pipeline/io/load_surface.h"
 #include "pipeline/outputs/robot_maps.h"
 #include "pipeline/outputs/surface_maps.h"
 
@@ -37,9 +39,11 @@ struct SummaryInputs {
   double glyph_spacing_m = 0;
   const RobotSummary* robot = nullptr;  ///< Null without a robot.
   std::vector<std::string> warnings, files;
-  std::map<std::string, double> stage_seconds;  ///< Wall time per stage.
-  double elapsed_s = 0;                         ///< Since the run started.
-  std::optional<double> table_mb;               ///< With the table: its size.
+  std::map<std::string, double> stage_seconds;     ///< Wall time per stage.
+  double elapsed_s = 0;                            ///< Since the run started.
+  std::optional<double> table_mb;                  ///< With the table: its size.
+  std::optional<CurvatureAgreement> jet_vs_exact;  ///< CAD input on its exact surface.
+  std::optional<CadMeshOptions> cad;               ///< CAD input: how it was tessellated.
 };
 
 /// The summary document (JSON, keys in a fixed order).

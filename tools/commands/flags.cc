@@ -32,11 +32,22 @@ Eigen::Vector3d ParseVector(const std::string& text, const std::string& what) {
 }
 
 void AddSurfaceFlags(CLI::App* app, JobOptions& job, SurfaceFlags& f) {
-  app->add_option("INPUT", job.input,
-                  "Workpiece: mesh (.stl .ply .obj .off) or point cloud (.pcd .ply .xyz)");
+  app->add_option(
+      "INPUT", job.input,
+      "Workpiece: CAD model (.step .stp .iges .igs .brep), mesh (.stl .ply .obj .off) or point cloud "
+      "(.pcd .ply .xyz)");
   app->add_option("-o,--output", job.output_dir, "Output folder (created if needed)")->capture_default_str();
   app->add_option("--name", job.name, "Prefix of the output files (default: the input's name)");
-  app->add_option("--unit", f.unit, "Length unit of the input: mm (default), m or in");
+  app->add_option("--unit", f.unit,
+                  "Length unit of a mesh or cloud: mm (default), m or in (CAD files carry their own)");
+  app->add_option("--deflection", job.cad.deflection_mm,
+                  "CAD input: chord tolerance of the tessellation, mm (default 0.05)");
+  app->add_option("--angular-deflection", job.cad.angular_deflection_deg,
+                  "CAD input: largest angle between neighbouring facets, degrees (default 28.6 = 0.5 rad)");
+  app->add_option(
+      "--curvature", f.curvature,
+      "CAD input: exact (default: the CAD surface's own normal and curvatures at every point) or jet "
+      "(the jet fit on the tessellation, as for a mesh)");
   app->add_option_function<std::string>(
       "--preset",
       [&job](const std::string& p) {
@@ -97,7 +108,21 @@ void ApplySurfaceFlags(JobOptions& job, const SurfaceFlags& f, CLI::App* app) {
     throw SurfcapError(
         kExitUsage, app->get_name() + ": INPUT is required (run 'surfcap " + app->get_name() + " --help')");
   }
+  if (app->count("--unit") && IsCadFileName(job.input)) {
+    throw SurfcapError(kExitUsage,
+                       "--unit: " + job.input +
+                           " is a CAD file, which carries its own length unit (OpenCASCADE reads it in mm)");
+  }
   if (app->count("--unit")) job.unit = ParseFlag("--unit", f.unit, ParseLengthUnit);
+  if (app->count("--curvature"))
+    job.surface.curvature = ParseFlag("--curvature", f.curvature, ParseCurvatureSource);
+  if (app->count("--deflection") || app->count("--angular-deflection")) {
+    try {
+      job.cad.Check();
+    } catch (const std::invalid_argument& e) {
+      throw SurfcapError(kExitUsage, std::string("--deflection / --angular-deflection: ") + e.what());
+    }
+  }
   const double m = MetresPerUnit(job.unit);
   if (app->count("--jet-degree") && app->count("--neighbors") == 0) {
     job.surface.neighbours = std::max(job.surface.neighbours, JetCoefficientCount(job.surface.jet_degree));

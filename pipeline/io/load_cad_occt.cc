@@ -1,0 +1,151 @@
+// The CAD reader module (libsurfcap_occt_reader.so, reader_modules.h): STEP, IGES and BREP through
+// OpenCASCADE, tessellated with BRepMesh_IncrementalMesh, every node with the exact differential
+// geometry of its face's surface at the node's (u, v) (BRepLProp_SLProps). Runs in the parser's child
+// process, once and on one thread (OpenCASCADE's readers are not safe on several threads at once).
+#include <BRepAdaptor_Surface.hxx>
+#include <BRepLProp_SLProps.hxx>
+#include <BRepMesh_IncrementalMesh.hxx>
+#include <BRepTools.hxx>
+#include <BRep_Builder.hxx>
+#include <BRep_Tool.hxx>
+#include <IGESControl_Reader.hxx>
+#include <Message.hxx>
+#include <Message_Messenger.hxx>
+#include <Message_PrinterOStream.hxx>
+#include <Poly_Triangulation.hxx>
+#include <STEPControl_Reader.hxx>
+#include <Standard_Failure.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopoDS.hxx>
+#include <TopoDS_Face.hxx>
+#include <TopoDS_Shape.hxx>
+#include <cmath>
+
+#include "pipeline/io/errors.h"
+#include "pipeline/io/load_surface.h"
+#include "pipeline/io/reader_modules.h"
+
+namespace surfcap {
+namespace {
+
+Eigen::Vector3d ToEigen(const gp_XYZ& p) { return {p.X(), p.Y(), p.Z()}; }
+
+// The shape of a STEP, IGES or BREP file; OpenCASCADE gives its geometry in millimetres.
+TopoDS_Shape ReadShape(const std::string& path, InputFormat format) {
+  TopoDS_Shape shape;
+  if (format == InputFormat::kStep) {
+    STEPControl_Reader reader;
+    if (reader.ReadFile(path.c_str()) != IFSelect_RetDone)
+      throw InputError(path, "OpenCASCADE cannot read this STEP file");
+    reader.TransferRoots();
+    shape = reader.OneShape();
+  } else if (format == InputFormat::kIges) {
+    IGESControl_Reader reader;
+    if (reader.ReadFile(path.c_str()) != IFSelect_RetDone)
+      throw InputError(path, "OpenCASCADE cannot read this IGES file");
+    reader.TransferRoots();
+    shape = reader.OneShape();
+  } else {
+    BRep_Builder builder;
+    if (!BRepTools::Read(shape, path.c_str(), builder))
+      throw InputError(path, "OpenCASCADE cannot read this BREP file");
+  }
+  if (shape.IsNull()) throw InputError(path, "the file holds no shape");
+  return shape;
+}
+
+// OpenCASCADE's values at (u, v) of `face`, per mm, turned into surfcap's: outward normal (a reversed
+// face flips it, and swaps and negates the principal curvatures), k1 >= k2 per metre, d2 = n x d1.
+ExactCurvature ExactAt(const BRepAdaptor_Surface& surface, bool reversed, double u, double v) {
+  ExactCurvature e;
+  BRepLProp_SLProps props(surface, u, v, 2, 1e-9);
+  if (!props.IsNormalDefined() || !props.IsCurvatureDefined()) return e;
+  const double sign = reversed ? -1 : 1;
+  e.normal = sign * ToEigen(props.Normal().XYZ());
+  double k_max = props.MaxCurvature() * 1e3, k_min = props.MinCurvature() * 1e3;
+  Eigen::Vector3d d_max, d_min;
+  if (props.IsUmbilic()) {  // every direction is principal: any tangent one
+    gp_Dir du;
+    props.TangentU(du);
+    d_max = ToEigen(du.XYZ());
+    d_min = e.normal.cross(d_max);
+  } else {
+    gp_Dir dmax, dmin;
+    props.CurvatureDirections(dmax, dmin);
+    d_max = ToEigen(dmax.XYZ());
+    d_min = ToEigen(dmin.XYZ());
+  }
+  if (reversed) {
+    std::swap(k_max, k_min);
+    k_max = -k_max;
+    k_min = -k_min;
+    std::swap(d_max, d_min);
+  }
+  e.k1_per_m = k_max;
+  e.k2_per_m = k_min;
+  e.d1 = (d_max - d_max.dot(e.normal) * e.normal).normalized();
+  e.d2 = e.normal.cross(e.d1);
+  e.defined = e.normal.allFinite() && e.d1.allFinite() && std::isfinite(k_max) && std::isfinite(k_min);
+  return e;
+}
+
+// Appends face `index`'s triangulation (nodes, triangles oriented outward, exact values) to `s`.
+// Every face keeps its own nodes: a node on an edge is one vertex per face it bounds.
+void AppendFace(const TopoDS_Face& face, int index, double metres_per_unit, SurfaceSamples& s) {
+  TopLoc_Location location;
+  const Handle(Poly_Triangulation) triangulation = BRep_Tool::Triangulation(face, location);
+  if (triangulation.IsNull() || triangulation->NbNodes() == 0) return;
+  const gp_Trsf& placement = location.Transformation();
+  const bool reversed = face.Orientation() == TopAbs_REVERSED;
+  const BRepAdaptor_Surface surface(face);
+  const int offset = static_cast<int>(s.positions_m.size());
+  for (int i = 1; i <= triangulation->NbNodes(); ++i) {
+    s.positions_m.push_back(ToEigen(triangulation->Node(i).Transformed(placement).XYZ()) * metres_per_unit);
+    ExactCurvature e;
+    if (triangulation->HasUVNodes()) {
+      const gp_Pnt2d uv = triangulation->UVNode(i);
+      e = ExactAt(surface, reversed, uv.X(), uv.Y());
+    }
+    s.exact.push_back(e);
+    s.cad_face.push_back(index);
+  }
+  for (int t = 1; t <= triangulation->NbTriangles(); ++t) {
+    int a, b, c;
+    triangulation->Triangle(t).Get(a, b, c);
+    if (reversed) std::swap(b, c);
+    s.faces.push_back({offset + a - 1, offset + b - 1, offset + c - 1});
+  }
+}
+
+SurfaceSamples ReadCad(const std::string& path, const InputInfo& info, const CadMeshOptions& options) {
+  // OpenCASCADE reports on std::cout; surfcap's stdout is the user's.
+  Message::DefaultMessenger()->RemovePrinters(STANDARD_TYPE(Message_PrinterOStream));
+  try {
+    TopoDS_Shape shape = ReadShape(path, info.format);
+    BRepTools::Clean(shape);
+    BRepMesh_IncrementalMesh mesher(shape, options.deflection_mm, false,
+                                    options.angular_deflection_deg * M_PI / 180, false);
+    SurfaceSamples s;
+    int index = 0;
+    for (TopExp_Explorer it(shape, TopAbs_FACE); it.More(); it.Next(), ++index) {
+      AppendFace(TopoDS::Face(it.Current()), index, 1e-3, s);
+    }
+    if (index == 0) throw InputError(path, "the shape has no faces (a STEP of curves or points only?)");
+    if (s.faces.empty())
+      throw InputError(path,
+                       "OpenCASCADE could not tessellate any of its " + std::to_string(index) + " faces");
+    return s;
+  } catch (const Standard_Failure& e) {
+    throw InputError(path, std::string("OpenCASCADE failed on it: ") + e.GetMessageString());
+  }
+}
+
+}  // namespace
+}  // namespace surfcap
+
+// The module's entry point (reader_modules.h).
+extern "C" int surfcap_read_cad(const std::string& path, const surfcap::InputInfo& info,
+                                const surfcap::CadMeshOptions& options, surfcap::SurfaceSamples& out,
+                                std::string& error) {
+  return surfcap::CallReader([&] { return surfcap::ReadCad(path, info, options); }, out, error);
+}

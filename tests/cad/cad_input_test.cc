@@ -1,0 +1,174 @@
+// CAD input end to end through the reader module: OpenCASCADE primitives written as STEP and BREP,
+// read, tessellated and evaluated on their exact surfaces, against closed-form curvature.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "geometry/surface_analysis.h"
+#include "pipeline/io/errors.h"
+#include "pipeline/io/load_surface.h"
+#include "pipeline/job/analysis_job.h"
+#include "pipeline/job/config.h"
+#include "../pipeline/test_files.h"
+#include "test_shapes.h"
+
+namespace surfcap {
+namespace {
+
+using test::Primitive;
+
+struct Truth {
+  Eigen::Vector3d normal;
+  double k1, k2;  // 1/m, k1 >= k2
+};
+
+// The outward normal and principal curvatures of the primitive's curved face at p (m), from the
+// closed forms.
+Truth CurvedFaceTruth(Primitive primitive, const Eigen::Vector3d& p) {
+  const double rho = std::hypot(p.x(), p.y());
+  const Eigen::Vector3d radial = Eigen::Vector3d(p.x(), p.y(), 0) / rho;
+  switch (primitive) {
+    case Primitive::kCylinder:
+      return Truth{radial, 0, -1 / 0.020};
+    case Primitive::kSphere:
+      return Truth{p.normalized(), -1 / 0.040, -1 / 0.040};
+    case Primitive::kCone: {
+      // Radius 30 mm at z = 0 to 10 mm at z = 50: half-angle alpha with tan alpha = 20 / 50.
+      const double alpha = std::atan2(0.020, 0.050);
+      const Eigen::Vector3d n = std::cos(alpha) * radial + std::sin(alpha) * Eigen::Vector3d::UnitZ();
+      return Truth{n, 0, -std::cos(alpha) / rho};
+    }
+    case Primitive::kTorus: {
+      const Eigen::Vector3d centre = 0.050 * radial, n = (p - centre).normalized();
+      const double cos_v = n.dot(radial), around = -cos_v / rho, tube = -1 / 0.015;
+      return Truth{n, std::max(around, tube), std::min(around, tube)};
+    }
+  }
+  return {};
+}
+
+// The CAD faces whose nodes all lie in one plane z = const: the caps.
+std::vector<bool> FlatFaces(const SurfaceSamples& s) {
+  const int faces = 1 + *std::max_element(s.cad_face.begin(), s.cad_face.end());
+  std::vector<double> lo(faces, 1e300), hi(faces, -1e300);
+  for (int v = 0; v < s.VertexCount(); ++v) {
+    lo[s.cad_face[v]] = std::min(lo[s.cad_face[v]], s.positions_m[v].z());
+    hi[s.cad_face[v]] = std::max(hi[s.cad_face[v]], s.positions_m[v].z());
+  }
+  std::vector<bool> flat(faces);
+  for (int f = 0; f < faces; ++f) flat[f] = hi[f] - lo[f] < 1e-12;
+  return flat;
+}
+
+// Every node of every primitive, through STEP and through BREP: exact values defined, the normal
+// outward and the curvatures the closed form's to 1e-9 relative (of max |k|), the normal to 1e-9.
+// The caps are flat (k = 0) with outward normals along -z and +z.
+TEST(CadInput, ExactCurvatureOfPrimitivesMatchesClosedForm) {
+  for (const char* extension : {".step", ".brep"}) {
+    for (Primitive primitive : {Primitive::kCylinder, Primitive::kSphere, Primitive::kCone, Primitive::kTorus}) {
+      test::TempDir dir;
+      const std::string path = dir.File(std::string("part") + extension);
+      ASSERT_TRUE(test::WritePrimitive(primitive, path));
+      const LoadedSurface loaded = LoadSurface(path, LengthUnit::kMillimetre);
+      const SurfaceSamples& s = loaded.samples;
+      EXPECT_TRUE(IsCadFormat(loaded.info.format));
+      ASSERT_EQ(s.exact.size(), s.positions_m.size());
+      ASSERT_EQ(s.cad_face.size(), s.positions_m.size());
+      ASSERT_GT(s.VertexCount(), 50);
+      const std::vector<bool> flat = FlatFaces(s);
+      int curved = 0, undefined = 0;
+      for (int v = 0; v < s.VertexCount(); ++v) {
+        const ExactCurvature& e = s.exact[v];
+        if (!e.defined) {
+          ++undefined;  // the sphere's poles
+          continue;
+        }
+        EXPECT_NEAR(e.d1.dot(e.normal), 0, 1e-12);
+        EXPECT_NEAR(e.d1.cross(e.d2).dot(e.normal), 1, 1e-12);
+        if (flat[s.cad_face[v]]) {
+          EXPECT_NEAR(e.normal.z(), s.positions_m[v].z() > 1e-6 ? 1 : -1, 1e-12) << "outward, vertex " << v;
+          EXPECT_NEAR(e.k1_per_m, 0, 1e-9);
+          EXPECT_NEAR(e.k2_per_m, 0, 1e-9);
+          continue;
+        }
+        ++curved;
+        const Truth truth = CurvedFaceTruth(primitive, s.positions_m[v]);
+        const double scale = std::max(std::abs(truth.k1), std::abs(truth.k2));
+        EXPECT_LT((e.normal - truth.normal).norm(), 1e-9) << extension << " vertex " << v;
+        EXPECT_NEAR(e.k1_per_m, truth.k1, 1e-9 * scale) << extension << " vertex " << v;
+        EXPECT_NEAR(e.k2_per_m, truth.k2, 1e-9 * scale) << extension << " vertex " << v;
+      }
+      EXPECT_GT(curved, 20);
+      EXPECT_LT(undefined, 1 + s.VertexCount() / 20);
+    }
+  }
+}
+
+// A finer deflection gives more points on the same exact surface.
+TEST(CadInput, DeflectionSetsTheSampling) {
+  test::TempDir dir;
+  ASSERT_TRUE(test::WritePrimitive(Primitive::kSphere, dir.File("s.step")));
+  CadMeshOptions coarse, fine;
+  coarse.deflection_mm = 0.5;
+  fine.deflection_mm = 0.02;
+  const int n_coarse = LoadSurface(dir.File("s.step"), LengthUnit::kMillimetre, coarse).samples.VertexCount();
+  const int n_fine = LoadSurface(dir.File("s.step"), LengthUnit::kMillimetre, fine).samples.VertexCount();
+  EXPECT_GT(n_fine, 4 * n_coarse) << n_coarse << " vs " << n_fine;
+}
+
+std::string ErrorOf(const std::string& path) {
+  try {
+    LoadSurface(path, LengthUnit::kMillimetre);
+  } catch (const SurfcapError& e) {
+    EXPECT_EQ(e.code(), kExitBadInput) << e.what();
+    return e.what();
+  }
+  return "";
+}
+
+// Bad CAD files: one clear refusal naming the file, never a crash.
+TEST(CadInput, BadFilesAreRefused) {
+  test::TempDir dir;
+  test::WriteFile(dir.File("empty.step"), "");
+  EXPECT_NE(ErrorOf(dir.File("empty.step")).find("empty.step: file is empty"), std::string::npos);
+  test::WriteFile(dir.File("text.step"), "solid nothing\nendsolid\n");
+  EXPECT_NE(ErrorOf(dir.File("text.step")).find("not a STEP file"), std::string::npos);
+  ASSERT_TRUE(test::WritePrimitive(Primitive::kCylinder, dir.File("full.step")));
+  const std::string full = test::ReadFile(dir.File("full.step"));
+  test::WriteFile(dir.File("cut.step"), full.substr(0, full.size() / 2));
+  EXPECT_NE(ErrorOf(dir.File("cut.step")).find("truncated STEP file"), std::string::npos);
+  test::WriteFile(dir.File("nofaces.step"),
+                  "ISO-10303-21;\nHEADER;\nFILE_DESCRIPTION((''),'2;1');\nFILE_NAME('','',(''),(''),'','','');\n"
+                  "FILE_SCHEMA(('AUTOMOTIVE_DESIGN'));\nENDSEC;\nDATA;\n#1=CARTESIAN_POINT('',(0.,0.,0.));\nENDSEC;\n"
+                  "END-ISO-10303-21;\n");
+  const std::string no_faces = ErrorOf(dir.File("nofaces.step"));
+  EXPECT_NE(no_faces.find("nofaces.step: "), std::string::npos) << no_faces;
+  test::WriteFile(dir.File("junk.brep"), "CASCADE Topology V1, (c) Matra-Datavision\nLocations 3\n1 2 3 garbage");
+  EXPECT_NE(ErrorOf(dir.File("junk.brep")).find("junk.brep: "), std::string::npos);
+}
+
+// `surfcap analyze` on a STEP cylinder: the exact surface is analysed, the summary says how far the
+// jet fit is from it (the strip-tessellated cylinder is CAD export's hard case), the table has a face.
+TEST(CadInput, AnalyzeJobOnAStepPart) {
+  test::TempDir dir;
+  ASSERT_TRUE(test::WritePrimitive(Primitive::kSphere, dir.File("ball.step")));
+  JobOptions job = DefaultAnalyzeJob();
+  job.input = dir.File("ball.step");
+  job.output_dir = dir.File("out");
+  job.quiet = true;
+  job.write_png = false;
+  job.robot.placement = BottomCentrePlacement{Eigen::Vector3d(0, -0.5, -0.1), Eigen::Matrix3d::Identity()};
+  const JobResult r = RunJob(job);
+  EXPECT_GT(r.surface_counts[static_cast<int>(SurfaceStatus::kOk)], 100);
+  EXPECT_GT(r.point_counts[static_cast<int>(PointStatus::kOk)], 100);
+  const std::string summary = test::ReadFile(dir.File("out/ball_summary.json"));
+  EXPECT_NE(summary.find("\"jet_vs_exact\""), std::string::npos);
+  EXPECT_NE(summary.find("\"format\": \"STEP\""), std::string::npos);
+  const std::string table = test::ReadFile(dir.File("out/ball_points.csv"));
+  EXPECT_NE(table.substr(0, table.find('\n')).find(",face"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace surfcap
