@@ -6,6 +6,7 @@
 #include <BRepLProp_SLProps.hxx>
 #include <BRepMesh_IncrementalMesh.hxx>
 #include <BRepTools.hxx>
+#include <BRepTopAdaptor_FClass2d.hxx>
 #include <BRep_Builder.hxx>
 #include <BRep_Tool.hxx>
 #include <IGESControl_Reader.hxx>
@@ -19,7 +20,9 @@
 #include <TopoDS.hxx>
 #include <TopoDS_Face.hxx>
 #include <TopoDS_Shape.hxx>
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "pipeline/io/errors.h"
 #include "pipeline/io/load_surface.h"
@@ -117,18 +120,89 @@ void AppendFace(const TopoDS_Face& face, int index, double metres_per_unit, Surf
   }
 }
 
+// The length of the surface's iso-curve through `fixed` along u (along_u) or v, from 32 chords (mm).
+double IsoLength(const BRepAdaptor_Surface& surface, bool along_u, double lo, double hi, double fixed) {
+  double length = 0;
+  gp_Pnt previous = along_u ? surface.Value(lo, fixed) : surface.Value(fixed, lo);
+  for (int k = 1; k <= 32; ++k) {
+    const double t = lo + (hi - lo) * k / 32;
+    const gp_Pnt p = along_u ? surface.Value(t, fixed) : surface.Value(fixed, t);
+    length += p.Distance(previous);
+    previous = p;
+  }
+  return length;
+}
+
+// The longest of three iso-curves (at both ends and the middle) along u or v (mm).
+double LongestIso(const BRepAdaptor_Surface& surface, bool along_u, double lo, double hi, double other_lo,
+                  double other_hi) {
+  double longest = 0;
+  for (double fixed : {other_lo, 0.5 * (other_lo + other_hi), other_hi})
+    longest = std::max(longest, IsoLength(surface, along_u, lo, hi, fixed));
+  return longest;
+}
+
+// Two triangles for every grid cell whose four corners are nodes, oriented outward.
+void AppendGridTriangles(const std::vector<int>& node, int nu, int nv, bool reversed, SurfaceSamples& s) {
+  for (int j = 0; j + 1 < nv; ++j) {
+    for (int i = 0; i + 1 < nu; ++i) {
+      const int a = node[size_t(j) * nu + i], b = node[size_t(j) * nu + i + 1];
+      const int c = node[size_t(j + 1) * nu + i + 1], d = node[size_t(j + 1) * nu + i];
+      if (a < 0 || b < 0 || c < 0 || d < 0) continue;
+      if (reversed) {
+        s.faces.push_back({a, c, b});
+        s.faces.push_back({a, d, c});
+      } else {
+        s.faces.push_back({a, b, c});
+        s.faces.push_back({a, c, d});
+      }
+    }
+  }
+}
+
+// Appends an even (u, v) grid of face `index`, about `spacing` mm apart on the surface: the nodes
+// inside the face's boundary with their exact values, and the cells' triangles.
+void AppendFaceGrid(const TopoDS_Face& face, int index, double spacing, SurfaceSamples& s) {
+  double u0, u1, v0, v1;
+  BRepTools::UVBounds(face, u0, u1, v0, v1);
+  const BRepAdaptor_Surface surface(face);
+  const int nu = std::clamp(static_cast<int>(std::ceil(LongestIso(surface, true, u0, u1, v0, v1) / spacing)) + 1, 2, 20000);
+  const int nv = std::clamp(static_cast<int>(std::ceil(LongestIso(surface, false, v0, v1, u0, u1) / spacing)) + 1, 2, 20000);
+  const BRepTopAdaptor_FClass2d inside(face, 1e-9);
+  const bool reversed = face.Orientation() == TopAbs_REVERSED;
+  std::vector<int> node(static_cast<size_t>(nu) * nv, -1);
+  for (int j = 0; j < nv; ++j) {
+    for (int i = 0; i < nu; ++i) {
+      const double u = u0 + (u1 - u0) * i / (nu - 1), v = v0 + (v1 - v0) * j / (nv - 1);
+      if (inside.Perform(gp_Pnt2d(u, v)) == TopAbs_OUT) continue;
+      node[static_cast<size_t>(j) * nu + i] = static_cast<int>(s.positions_m.size());
+      s.positions_m.push_back(ToEigen(surface.Value(u, v).XYZ()) * 1e-3);
+      s.exact.push_back(ExactAt(surface, reversed, u, v));
+      s.cad_face.push_back(index);
+    }
+  }
+  AppendGridTriangles(node, nu, nv, reversed, s);
+}
+
 SurfaceSamples ReadCad(const std::string& path, const InputInfo& info, const CadMeshOptions& options) {
   // OpenCASCADE reports on std::cout; surfcap's stdout is the user's.
   Message::DefaultMessenger()->RemovePrinters(STANDARD_TYPE(Message_PrinterOStream));
   try {
     TopoDS_Shape shape = ReadShape(path, info.format);
     BRepTools::Clean(shape);
-    BRepMesh_IncrementalMesh mesher(shape, options.deflection_mm, false,
-                                    options.angular_deflection_deg * M_PI / 180, false);
+    if (options.spacing_mm <= 0) {
+      BRepMesh_IncrementalMesh mesher(shape, options.deflection_mm, false,
+                                      options.angular_deflection_deg * M_PI / 180, false);
+    }
     SurfaceSamples s;
     int index = 0;
     for (TopExp_Explorer it(shape, TopAbs_FACE); it.More(); it.Next(), ++index) {
-      AppendFace(TopoDS::Face(it.Current()), index, 1e-3, s);
+      const TopoDS_Face& face = TopoDS::Face(it.Current());
+      if (options.spacing_mm > 0) {
+        AppendFaceGrid(face, index, options.spacing_mm, s);
+      } else {
+        AppendFace(face, index, 1e-3, s);
+      }
     }
     if (index == 0) throw InputError(path, "the shape has no faces (a STEP of curves or points only?)");
     if (s.faces.empty())

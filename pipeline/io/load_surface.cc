@@ -103,6 +103,7 @@ void CadMeshOptions::Check() const {
     throw std::invalid_argument("the deflection must be > 0 mm");
   if (!(angular_deflection_deg > 0 && angular_deflection_deg <= 90))
     throw std::invalid_argument("the angular deflection must be in (0, 90] degrees");
+  if (!(spacing_mm >= 0) || !std::isfinite(spacing_mm)) throw std::invalid_argument("the spacing must be >= 0 mm");
 }
 
 LoadedSurface LoadSurface(const std::string& path, LengthUnit unit, const CadMeshOptions& cad) {
@@ -116,8 +117,13 @@ LoadedSurface LoadSurface(const std::string& path, const std::string& data, Leng
   const bool is_cad = IsCadFormat(out.info.format);
   const double scale = is_cad ? 1e-3 : MetresPerUnit(unit);  // OpenCASCADE gives millimetres
   if (is_cad) {
-    out.samples =
-        ParseIsolated(path, data.size(), "OpenCASCADE", [&] { return LoadCadWithOcct(path, out.info, cad); });
+    // Tessellating takes time and memory in proportion to the points the deflection asks for, not to
+    // the file's size: a minute and 4 GB more than a mesh file of its size gets.
+    IsolationLimits limits;
+    limits.seconds = 60 + 2.0 * data.size() / (1 << 20);
+    limits.megabytes = 4096 + 64 * static_cast<long>(data.size() >> 20);
+    out.samples = ParseIsolated(
+        path, data.size(), "OpenCASCADE", [&] { return LoadCadWithOcct(path, out.info, cad); }, limits);
   } else if (out.info.format == InputFormat::kXyz) {
     out.samples = ParseXyz(path, data, scale);
   } else if (out.info.format == InputFormat::kStlBinary) {

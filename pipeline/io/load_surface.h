@@ -18,6 +18,9 @@ namespace surfcap {
 struct CadMeshOptions {
   double deflection_mm = 0.05;           ///< Chord tolerance: the mesh is within this of the surface.
   double angular_deflection_deg = 28.6;  ///< Largest angle between neighbouring facets' normals (0.5 rad).
+  /// > 0: instead of the tessellator, an even grid in each face's (u, v), about this far apart on the
+  /// surface (mm), the nodes inside the face's boundary, two triangles per cell inside.
+  double spacing_mm = 0;
   void Check() const;                    ///< Throws std::invalid_argument.
 };
 

@@ -274,6 +274,7 @@ void ApplyKinematicsSection(Section& sec, RobotJobOptions& robot) {
 void ApplyCadSection(Section& sec, CadMeshOptions& cad) {
   sec.Number("deflection_mm", cad.deflection_mm, 1e-6, 1e3);
   sec.Number("angular_deflection_deg", cad.angular_deflection_deg, 1e-3, 90);
+  sec.Number("spacing_mm", cad.spacing_mm, 0, 1e4);
   sec.Finish();
 }
 
@@ -343,7 +344,8 @@ std::string ConfigJson(const JobOptions& job) {
   surface["curvature"] = CurvatureSourceName(so.curvature);
   j["surface"] = surface;
   j["cad"] = {{"deflection_mm", job.cad.deflection_mm},
-              {"angular_deflection_deg", job.cad.angular_deflection_deg}};
+              {"angular_deflection_deg", job.cad.angular_deflection_deg},
+              {"spacing_mm", job.cad.spacing_mm}};
   j["robot"] = {{"dh",
                  {{"name", r.name},
                   {"d_m", Array(r.d_m)},

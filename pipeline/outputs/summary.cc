@@ -77,6 +77,7 @@ Json CadJson(const CadMeshOptions& cad, CurvatureSource curvature,
              const std::optional<CurvatureAgreement>& jet) {
   Json j = {{"deflection_mm", cad.deflection_mm},
             {"angular_deflection_deg", cad.angular_deflection_deg},
+            {"spacing_mm", cad.spacing_mm},
             {"curvature", CurvatureSourceName(curvature)}};
   if (jet) {
     const double nan = NAN;  // no point to compare: null

@@ -62,16 +62,20 @@ std::vector<bool> FlatFaces(const SurfaceSamples& s) {
   return flat;
 }
 
-// Every node of every primitive, through STEP and through BREP: exact values defined, the normal
+// Every node of every primitive, through STEP and through BREP, tessellated or sampled on a (u, v)
+// grid: exact values defined, the normal
 // outward and the curvatures the closed form's to 1e-9 relative (of max |k|), the normal to 1e-9.
 // The caps are flat (k = 0) with outward normals along -z and +z.
 TEST(CadInput, ExactCurvatureOfPrimitivesMatchesClosedForm) {
-  for (const char* extension : {".step", ".brep"}) {
+  for (const std::string sampling : {".step", ".brep", ".step with --spacing 2"}) {
     for (Primitive primitive : {Primitive::kCylinder, Primitive::kSphere, Primitive::kCone, Primitive::kTorus}) {
       test::TempDir dir;
-      const std::string path = dir.File(std::string("part") + extension);
+      const std::string path = dir.File("part" + sampling.substr(0, 5));
       ASSERT_TRUE(test::WritePrimitive(primitive, path));
-      const LoadedSurface loaded = LoadSurface(path, LengthUnit::kMillimetre);
+      CadMeshOptions cad;
+      if (sampling.size() > 5) cad.spacing_mm = 2;
+      const LoadedSurface loaded = LoadSurface(path, LengthUnit::kMillimetre, cad);
+      const std::string extension = sampling;
       const SurfaceSamples& s = loaded.samples;
       EXPECT_TRUE(IsCadFormat(loaded.info.format));
       ASSERT_EQ(s.exact.size(), s.positions_m.size());
@@ -104,6 +108,19 @@ TEST(CadInput, ExactCurvatureOfPrimitivesMatchesClosedForm) {
       EXPECT_LT(undefined, 1 + s.VertexCount() / 20);
     }
   }
+}
+
+// The (u, v) grid is even on the surface: a cylinder's lateral face (2 pi 20 x 60 mm) at 2 mm spacing
+// has about (126 / 2 + 1) x (60 / 2 + 1) nodes.
+TEST(CadInput, SpacingSetsAnEvenGrid) {
+  test::TempDir dir;
+  ASSERT_TRUE(test::WritePrimitive(Primitive::kCylinder, dir.File("c.step")));
+  CadMeshOptions cad;
+  cad.spacing_mm = 2;
+  const SurfaceSamples s = LoadSurface(dir.File("c.step"), LengthUnit::kMillimetre, cad).samples;
+  int lateral = 0;
+  for (int v = 0; v < s.VertexCount(); ++v) lateral += std::abs(std::hypot(s.positions_m[v].x(), s.positions_m[v].y()) - 0.02) < 1e-9 && std::abs(s.exact[v].normal.z()) < 1e-9;
+  EXPECT_NEAR(lateral, (std::ceil(2 * M_PI * 20 / 2) + 1) * 31, 64);
 }
 
 // A finer deflection gives more points on the same exact surface.

@@ -44,6 +44,9 @@ void AddSurfaceFlags(CLI::App* app, JobOptions& job, SurfaceFlags& f) {
                   "CAD input: chord tolerance of the tessellation, mm (default 0.05)");
   app->add_option("--angular-deflection", job.cad.angular_deflection_deg,
                   "CAD input: largest angle between neighbouring facets, degrees (default 28.6 = 0.5 rad)");
+  app->add_option("--spacing", job.cad.spacing_mm,
+                  "CAD input: instead of the tessellator, an even grid in each face's (u, v), about this far "
+                  "apart on the surface, mm (default 0: the tessellator)");
   app->add_option(
       "--curvature", f.curvature,
       "CAD input: exact (default: the CAD surface's own normal and curvatures at every point) or jet "
@@ -116,11 +119,11 @@ void ApplySurfaceFlags(JobOptions& job, const SurfaceFlags& f, CLI::App* app) {
   if (app->count("--unit")) job.unit = ParseFlag("--unit", f.unit, ParseLengthUnit);
   if (app->count("--curvature"))
     job.surface.curvature = ParseFlag("--curvature", f.curvature, ParseCurvatureSource);
-  if (app->count("--deflection") || app->count("--angular-deflection")) {
+  if (app->count("--deflection") || app->count("--angular-deflection") || app->count("--spacing")) {
     try {
       job.cad.Check();
     } catch (const std::invalid_argument& e) {
-      throw SurfcapError(kExitUsage, std::string("--deflection / --angular-deflection: ") + e.what());
+      throw SurfcapError(kExitUsage, std::string("--deflection / --angular-deflection / --spacing: ") + e.what());
     }
   }
   const double m = MetresPerUnit(job.unit);
