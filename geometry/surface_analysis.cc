@@ -144,7 +144,8 @@ struct Setup {
   std::unique_ptr<PointIndex> index;  // built beside the fits when only rings are used
   double radius_m = 0;
   JetFitOptions fit_options;
-  bool use_exact = false;  // CAD input with CurvatureSource::kExact
+  bool use_exact = false;         // CAD input with CurvatureSource::kExact
+  std::vector<char> face_wanted;  // CAD input with cad_faces: per CAD face, whether it is analysed
 };
 
 // The outward normal known before the fit: the mesh sheet's, the file's, or zero (none).
@@ -259,6 +260,10 @@ void ExactPoint(const Setup& setup, int v, SurfacePoint& point) {
 // Selection, neighbourhood and fit at vertex v (times added to s).
 void AnalysePoint(const Setup& setup, int v, Scratch& s, SurfacePoint& point) {
   if (point.status == SurfaceStatus::kNonFiniteInput) return;
+  if (!setup.face_wanted.empty()) {
+    const int face = setup.samples.cad_face[v];
+    if (face < 0 || face >= static_cast<int>(setup.face_wanted.size()) || !setup.face_wanted[face]) return;
+  }
   if (setup.use_exact) return ExactPoint(setup, v, point);
   if (setup.sheets && setup.sheets->vertex_sheet[v] < 0) return;  // isolated vertex: nothing to analyse on
   const Eigen::Vector3d prior_normal = PriorNormal(setup, v);
@@ -347,6 +352,12 @@ SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnaly
   setup.fit_options.jet_degree = options.jet_degree;
   setup.fit_options.max_condition = options.max_condition;
   setup.fit_options.fitter = options.fitter;
+  if (!options.cad_faces.empty() && samples.cad_face.size() == samples.positions_m.size()) {
+    setup.face_wanted.assign(samples.cad_face_types.size(), 0);
+    for (int f : options.cad_faces) {
+      if (f >= 0 && f < static_cast<int>(setup.face_wanted.size())) setup.face_wanted[f] = 1;
+    }
+  }
   setup.use_exact = samples.exact.size() == samples.positions_m.size() && !samples.exact.empty() &&
                     options.curvature == CurvatureSource::kExact;
   SortOutNonFinite(setup, out);

@@ -57,6 +57,7 @@ struct SurfaceAnalysisOptions {
   double sharp_edge_angle_deg = 30;  ///< Mesh neighbourhoods never cross edges sharper than this.
   int threads = 0;                   ///< 0: all cores. The result does not depend on it.
   CurvatureSource curvature = CurvatureSource::kExact;  ///< Used when the samples carry exact values.
+  std::vector<int> cad_faces;  ///< CAD input: analyse only the points of these faces (empty: all).
   JetFitter fitter =
       JetFitter::kFixedQr;  ///< The linear algebra under CGAL's jet fit (kCgalDefault: the baseline).
   void Check() const;       ///< Throws std::invalid_argument naming the bad field.

@@ -17,6 +17,23 @@ struct ExactCurvature {
   double k1_per_m = 0, k2_per_m = 0;  ///< k1 >= k2; > 0 where the surface curves towards the normal.
 };
 
+/// The kind of a CAD face's surface (OpenCASCADE's GeomAbs_SurfaceType, in its order).
+enum class CadSurfaceType {
+  kPlane,
+  kCylinder,
+  kCone,
+  kSphere,
+  kTorus,
+  kBezier,
+  kBSpline,
+  kRevolution,
+  kExtrusion,
+  kOffset,
+  kOther
+};
+/// "plane", "cylinder", ..., "b-spline", "other".
+const char* CadSurfaceTypeName(CadSurfaceType type);
+
 /// A triangle mesh (faces non-empty) or a point cloud (faces empty), in the part frame, metres.
 struct SurfaceSamples {
   std::vector<Eigen::Vector3d> positions_m;  ///< #V points, m.
@@ -24,6 +41,7 @@ struct SurfaceSamples {
   std::vector<Eigen::Vector3d> normals;      ///< Empty, or #V outward unit normals from the file.
   std::vector<ExactCurvature> exact;         ///< CAD input: #V exact values; else empty.
   std::vector<int> cad_face;                 ///< CAD input: #V indices of the CAD face (0-based); else empty.
+  std::vector<int> cad_face_types;           ///< CAD input: per CAD face, its CadSurfaceType.
 
   bool IsMesh() const { return !faces.empty(); }
   int VertexCount() const { return static_cast<int>(positions_m.size()); }

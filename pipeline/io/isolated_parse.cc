@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <csignal>
 #include <cstdint>
@@ -48,7 +49,8 @@ void WriteAll(int fd, const void* data, size_t n) {
   }
 }
 
-// Wire format: 'S', then #V, #F, #N, #E (exact values), #C (CAD faces) as int64, then the records;
+// Wire format: 'S', then #V, #F, #N, #E (exact values), #C (CAD faces), #T (CAD face types) as int64,
+// then the records;
 // or 'E' and a message.
 constexpr size_t kExactBytes = 8 + 9 * 8 + 2 * 8;  // defined, normal d1 d2, k1 k2
 
@@ -82,19 +84,20 @@ ExactCurvature ExactFrom(const char* p) {
 }
 
 void Send(int fd, const SurfaceSamples& s) {
-  const std::int64_t counts[5] = {
+  const std::int64_t counts[6] = {
       static_cast<std::int64_t>(s.positions_m.size()), static_cast<std::int64_t>(s.faces.size()),
-      static_cast<std::int64_t>(s.normals.size()), static_cast<std::int64_t>(s.exact.size()),
-      static_cast<std::int64_t>(s.cad_face.size())};
+      static_cast<std::int64_t>(s.normals.size()),     static_cast<std::int64_t>(s.exact.size()),
+      static_cast<std::int64_t>(s.cad_face.size()),    static_cast<std::int64_t>(s.cad_face_types.size())};
   std::string buffer("S");
   buffer.reserve(1 + sizeof counts + 24 * (counts[0] + counts[2]) + 12 * counts[1] + kExactBytes * counts[3] +
-                 4 * counts[4]);
+                 4 * (counts[4] + counts[5]));
   buffer.append(reinterpret_cast<const char*>(counts), sizeof counts);
   for (const Eigen::Vector3d& p : s.positions_m) buffer.append(reinterpret_cast<const char*>(p.data()), 24);
   for (const auto& f : s.faces) buffer.append(reinterpret_cast<const char*>(f.data()), 12);
   for (const Eigen::Vector3d& n : s.normals) buffer.append(reinterpret_cast<const char*>(n.data()), 24);
   for (const ExactCurvature& e : s.exact) AppendExact(buffer, e);
   for (int face : s.cad_face) buffer.append(reinterpret_cast<const char*>(&face), 4);
+  for (int type : s.cad_face_types) buffer.append(reinterpret_cast<const char*>(&type), 4);
   WriteAll(fd, buffer.data(), buffer.size());
 }
 
@@ -164,14 +167,13 @@ SurfaceSamples ParseIsolated(const std::string& path, size_t input_bytes, const 
   }
   if (reply[0] == 'E') throw SurfcapError(kExitBadInput, reply.substr(1));
   if (reply[0] == 'X') throw InputError(path, parser + " failed: " + reply.substr(1));
-  std::int64_t counts[5];
+  std::int64_t counts[6];
   if (reply.size() < 1 + sizeof counts)
     throw SurfcapError(kExitInternal, path + ": truncated reply from the parser");
   std::memcpy(counts, reply.data() + 1, sizeof counts);
-  const bool counts_ok =
-      counts[0] >= 0 && counts[1] >= 0 && counts[2] >= 0 && counts[3] >= 0 && counts[4] >= 0;
+  const bool counts_ok = std::all_of(counts, counts + 6, [](std::int64_t c) { return c >= 0; });
   const size_t expected = 1 + sizeof counts + counts[0] * 24 + counts[1] * 12 + counts[2] * 24 +
-                          counts[3] * kExactBytes + counts[4] * 4;
+                          counts[3] * kExactBytes + (counts[4] + counts[5]) * 4;
   if (!counts_ok || reply.size() != expected) {
     throw SurfcapError(kExitInternal, path + ": inconsistent reply from the parser");
   }
@@ -200,6 +202,11 @@ SurfaceSamples ParseIsolated(const std::string& path, size_t input_bytes, const 
   s.cad_face.resize(counts[4]);
   for (int& face : s.cad_face) {
     std::memcpy(&face, p, 4);
+    p += 4;
+  }
+  s.cad_face_types.resize(counts[5]);
+  for (int& type : s.cad_face_types) {
+    std::memcpy(&type, p, 4);
     p += 4;
   }
   return s;

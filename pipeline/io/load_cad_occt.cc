@@ -166,8 +166,10 @@ void AppendFaceGrid(const TopoDS_Face& face, int index, double spacing, SurfaceS
   double u0, u1, v0, v1;
   BRepTools::UVBounds(face, u0, u1, v0, v1);
   const BRepAdaptor_Surface surface(face);
-  const int nu = std::clamp(static_cast<int>(std::ceil(LongestIso(surface, true, u0, u1, v0, v1) / spacing)) + 1, 2, 20000);
-  const int nv = std::clamp(static_cast<int>(std::ceil(LongestIso(surface, false, v0, v1, u0, u1) / spacing)) + 1, 2, 20000);
+  const int nu = std::clamp(
+      static_cast<int>(std::ceil(LongestIso(surface, true, u0, u1, v0, v1) / spacing)) + 1, 2, 20000);
+  const int nv = std::clamp(
+      static_cast<int>(std::ceil(LongestIso(surface, false, v0, v1, u0, u1) / spacing)) + 1, 2, 20000);
   const BRepTopAdaptor_FClass2d inside(face, 1e-9);
   const bool reversed = face.Orientation() == TopAbs_REVERSED;
   std::vector<int> node(static_cast<size_t>(nu) * nv, -1);
@@ -198,6 +200,10 @@ SurfaceSamples ReadCad(const std::string& path, const InputInfo& info, const Cad
     int index = 0;
     for (TopExp_Explorer it(shape, TopAbs_FACE); it.More(); it.Next(), ++index) {
       const TopoDS_Face& face = TopoDS::Face(it.Current());
+      const int type = static_cast<int>(BRepAdaptor_Surface(face).GetType());  // GeomAbs_SurfaceType
+      s.cad_face_types.push_back(type >= 0 && type <= static_cast<int>(CadSurfaceType::kOther)
+                                     ? type
+                                     : static_cast<int>(CadSurfaceType::kOther));
       if (options.spacing_mm > 0) {
         AppendFaceGrid(face, index, options.spacing_mm, s);
       } else {

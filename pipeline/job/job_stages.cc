@@ -123,7 +123,30 @@ PartBounds BoundsOf(const std::vector<Eigen::Vector3d>& positions_m) {
   return {lo, hi};
 }
 
+namespace {
+
+// --faces names faces of a CAD model that exist.
+void CheckFaceSelection(const SurfaceSamples& samples, const JobOptions& options) {
+  const std::vector<int>& faces = options.surface.cad_faces;
+  if (faces.empty()) return;
+  if (samples.cad_face_types.empty()) {
+    throw SurfcapError(
+        kExitUsage, "--faces: " + options.input + " is not a CAD model (faces are STEP, IGES or BREP faces)");
+  }
+  const int count = static_cast<int>(samples.cad_face_types.size());
+  for (int f : faces) {
+    if (f < 0 || f >= count) {
+      throw SurfcapError(kExitUsage, "--faces: " + options.input + " has faces 0 to " +
+                                         std::to_string(count - 1) + ", not " + std::to_string(f) +
+                                         " (surfcap faces lists them)");
+    }
+  }
+}
+
+}  // namespace
+
 SurfaceStage RunSurfaceStage(const SurfaceSamples& samples, const JobOptions& options) {
+  CheckFaceSelection(samples, options);
   SurfaceStage stage;
   {
     Progress progress("fitting", options.quiet);

@@ -6,12 +6,12 @@
 #include <cmath>
 #include <vector>
 
+#include "../pipeline/test_files.h"
 #include "geometry/surface_analysis.h"
 #include "pipeline/io/errors.h"
 #include "pipeline/io/load_surface.h"
 #include "pipeline/job/analysis_job.h"
 #include "pipeline/job/config.h"
-#include "../pipeline/test_files.h"
 #include "test_shapes.h"
 
 namespace surfcap {
@@ -68,7 +68,8 @@ std::vector<bool> FlatFaces(const SurfaceSamples& s) {
 // The caps are flat (k = 0) with outward normals along -z and +z.
 TEST(CadInput, ExactCurvatureOfPrimitivesMatchesClosedForm) {
   for (const std::string sampling : {".step", ".brep", ".step with --spacing 2"}) {
-    for (Primitive primitive : {Primitive::kCylinder, Primitive::kSphere, Primitive::kCone, Primitive::kTorus}) {
+    for (Primitive primitive :
+         {Primitive::kCylinder, Primitive::kSphere, Primitive::kCone, Primitive::kTorus}) {
       test::TempDir dir;
       const std::string path = dir.File("part" + sampling.substr(0, 5));
       ASSERT_TRUE(test::WritePrimitive(primitive, path));
@@ -119,7 +120,9 @@ TEST(CadInput, SpacingSetsAnEvenGrid) {
   cad.spacing_mm = 2;
   const SurfaceSamples s = LoadSurface(dir.File("c.step"), LengthUnit::kMillimetre, cad).samples;
   int lateral = 0;
-  for (int v = 0; v < s.VertexCount(); ++v) lateral += std::abs(std::hypot(s.positions_m[v].x(), s.positions_m[v].y()) - 0.02) < 1e-9 && std::abs(s.exact[v].normal.z()) < 1e-9;
+  for (int v = 0; v < s.VertexCount(); ++v)
+    lateral += std::abs(std::hypot(s.positions_m[v].x(), s.positions_m[v].y()) - 0.02) < 1e-9 &&
+               std::abs(s.exact[v].normal.z()) < 1e-9;
   EXPECT_NEAR(lateral, (std::ceil(2 * M_PI * 20 / 2) + 1) * 31, 64);
 }
 
@@ -133,6 +136,28 @@ TEST(CadInput, DeflectionSetsTheSampling) {
   const int n_coarse = LoadSurface(dir.File("s.step"), LengthUnit::kMillimetre, coarse).samples.VertexCount();
   const int n_fine = LoadSurface(dir.File("s.step"), LengthUnit::kMillimetre, fine).samples.VertexCount();
   EXPECT_GT(n_fine, 4 * n_coarse) << n_coarse << " vs " << n_fine;
+}
+
+// --faces analyses only the faces named; the others are not selected.
+TEST(CadInput, FacesSelectWhatIsAnalysed) {
+  test::TempDir dir;
+  ASSERT_TRUE(test::WritePrimitive(Primitive::kCylinder, dir.File("c.step")));
+  JobOptions job;
+  job.input = dir.File("c.step");
+  job.output_dir = dir.File("out");
+  job.quiet = true;
+  job.write_png = false;
+  job.surface.selection = Selection::kAll;
+  const int all = RunJob(job).surface_counts[static_cast<int>(SurfaceStatus::kOk)];
+  job.surface.cad_faces = {0};  // the lateral face
+  const JobResult lateral = RunJob(job);
+  const LoadedSurface loaded = LoadSurface(job.input, LengthUnit::kMillimetre);
+  int on_face_0 = 0;
+  for (int face : loaded.samples.cad_face) on_face_0 += face == 0;
+  EXPECT_EQ(lateral.surface_counts[static_cast<int>(SurfaceStatus::kOk)], on_face_0);
+  EXPECT_LT(on_face_0, all);
+  job.surface.cad_faces = {3};
+  EXPECT_THROW(RunJob(job), SurfcapError);
 }
 
 std::string ErrorOf(const std::string& path) {
@@ -156,13 +181,15 @@ TEST(CadInput, BadFilesAreRefused) {
   const std::string full = test::ReadFile(dir.File("full.step"));
   test::WriteFile(dir.File("cut.step"), full.substr(0, full.size() / 2));
   EXPECT_NE(ErrorOf(dir.File("cut.step")).find("truncated STEP file"), std::string::npos);
-  test::WriteFile(dir.File("nofaces.step"),
-                  "ISO-10303-21;\nHEADER;\nFILE_DESCRIPTION((''),'2;1');\nFILE_NAME('','',(''),(''),'','','');\n"
-                  "FILE_SCHEMA(('AUTOMOTIVE_DESIGN'));\nENDSEC;\nDATA;\n#1=CARTESIAN_POINT('',(0.,0.,0.));\nENDSEC;\n"
-                  "END-ISO-10303-21;\n");
+  test::WriteFile(
+      dir.File("nofaces.step"),
+      "ISO-10303-21;\nHEADER;\nFILE_DESCRIPTION((''),'2;1');\nFILE_NAME('','',(''),(''),'','','');\n"
+      "FILE_SCHEMA(('AUTOMOTIVE_DESIGN'));\nENDSEC;\nDATA;\n#1=CARTESIAN_POINT('',(0.,0.,0.));\nENDSEC;\n"
+      "END-ISO-10303-21;\n");
   const std::string no_faces = ErrorOf(dir.File("nofaces.step"));
   EXPECT_NE(no_faces.find("nofaces.step: "), std::string::npos) << no_faces;
-  test::WriteFile(dir.File("junk.brep"), "CASCADE Topology V1, (c) Matra-Datavision\nLocations 3\n1 2 3 garbage");
+  test::WriteFile(dir.File("junk.brep"),
+                  "CASCADE Topology V1, (c) Matra-Datavision\nLocations 3\n1 2 3 garbage");
   EXPECT_NE(ErrorOf(dir.File("junk.brep")).find("junk.brep: "), std::string::npos);
 }
 

@@ -31,5 +31,6 @@ std::unique_ptr<Command> MakeAnalyzeCommand();
 std::unique_ptr<Command> MakeWorkpieceCommand();
 std::unique_ptr<Command> MakeRobotCommand();
 std::unique_ptr<Command> MakeBenchCommand();
+std::unique_ptr<Command> MakeFacesCommand();
 
 }  // namespace surfcap::commands

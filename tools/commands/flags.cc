@@ -44,6 +44,8 @@ void AddSurfaceFlags(CLI::App* app, JobOptions& job, SurfaceFlags& f) {
                   "CAD input: chord tolerance of the tessellation, mm (default 0.05)");
   app->add_option("--angular-deflection", job.cad.angular_deflection_deg,
                   "CAD input: largest angle between neighbouring facets, degrees (default 28.6 = 0.5 rad)");
+  app->add_option("--faces", f.faces,
+                  "CAD input: analyse only these faces, e.g. 3,7,12 (surfcap faces INPUT lists them)");
   app->add_option("--spacing", job.cad.spacing_mm,
                   "CAD input: instead of the tessellator, an even grid in each face's (u, v), about this far "
                   "apart on the surface, mm (default 0: the tessellator)");
@@ -117,13 +119,22 @@ void ApplySurfaceFlags(JobOptions& job, const SurfaceFlags& f, CLI::App* app) {
                            " is a CAD file, which carries its own length unit (OpenCASCADE reads it in mm)");
   }
   if (app->count("--unit")) job.unit = ParseFlag("--unit", f.unit, ParseLengthUnit);
+  if (app->count("--faces")) {
+    const size_t count = std::count(f.faces.begin(), f.faces.end(), ',') + 1;
+    for (double x : ParseList(f.faces, count, "--faces")) {
+      if (x != std::floor(x) || x < 0)
+        throw SurfcapError(kExitUsage, "--faces: face indices are integers >= 0");
+      job.surface.cad_faces.push_back(static_cast<int>(x));
+    }
+  }
   if (app->count("--curvature"))
     job.surface.curvature = ParseFlag("--curvature", f.curvature, ParseCurvatureSource);
   if (app->count("--deflection") || app->count("--angular-deflection") || app->count("--spacing")) {
     try {
       job.cad.Check();
     } catch (const std::invalid_argument& e) {
-      throw SurfcapError(kExitUsage, std::string("--deflection / --angular-deflection / --spacing: ") + e.what());
+      throw SurfcapError(kExitUsage,
+                         std::string("--deflection / --angular-deflection / --spacing: ") + e.what());
     }
   }
   const double m = MetresPerUnit(job.unit);

@@ -32,7 +32,7 @@ auto ParseFlag(const std::string& flag, const std::string& text, Parser parse) {
 struct SurfaceFlags {
   std::string unit, select, approach, viewpoint;
   double radius = 0, glyph_spacing = 0;
-  std::string curvature;
+  std::string curvature, faces;
   bool no_table = false, no_png = false;
 };
 void AddSurfaceFlags(CLI::App* app, JobOptions& job, SurfaceFlags& f);
