@@ -11,6 +11,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "geometry/name_table.h"
 #include "geometry/native_jet_fit.h"
 #include "geometry/neighbourhood_check.h"
 #include "geometry/small_least_squares.h"
@@ -133,24 +134,15 @@ void Extract(const Fitter& fitter, typename Fitter::Monge_form form, const Eigen
 
 }  // namespace
 
-const char* JetFitterName(JetFitter fitter) {
-  switch (fitter) {
-    case JetFitter::kFixedQr:
-      return "cgal";
-    case JetFitter::kCgalDefault:
-      return "cgal-default";
-    case JetFitter::kNative:
-      return "native";
-  }
-  return "?";
-}
+namespace {
 
-JetFitter ParseJetFitter(const std::string& name) {
-  for (JetFitter f : {JetFitter::kFixedQr, JetFitter::kCgalDefault, JetFitter::kNative}) {
-    if (name == JetFitterName(f)) return f;
-  }
-  throw std::invalid_argument("expected cgal, cgal-default or native, got '" + name + "'");
-}
+const NameTable<JetFitter> kJetFitterNames{
+    {JetFitter::kFixedQr, "cgal"}, {JetFitter::kCgalDefault, "cgal-default"}, {JetFitter::kNative, "native"}};
+
+}  // namespace
+
+const char* JetFitterName(JetFitter fitter) { return kJetFitterNames.Name(fitter); }
+JetFitter ParseJetFitter(const std::string& name) { return kJetFitterNames.Parse(name); }
 
 int JetCoefficientCount(int jet_degree) { return (jet_degree + 1) * (jet_degree + 2) / 2; }
 

@@ -16,6 +16,7 @@
 #include <stdexcept>
 
 #include "geometry/mesh_sheets.h"
+#include "geometry/name_table.h"
 #include "geometry/point_neighbours.h"
 
 namespace surfcap {
@@ -61,33 +62,21 @@ void SurfaceAnalysisOptions::Check() const {
   if (threads < 0) fail("threads must be >= 0");
 }
 
-const char* SelectionName(Selection selection) { return selection == Selection::kAll ? "all" : "cone"; }
+namespace {
 
-Selection ParseSelection(const std::string& name) {
-  if (name == "cone") return Selection::kApproachCone;
-  if (name == "all") return Selection::kAll;
-  throw std::invalid_argument("expected cone or all, got '" + name + "'");
-}
+const NameTable<Selection> kSelectionNames{{Selection::kApproachCone, "cone"}, {Selection::kAll, "all"}};
+const NameTable<CurvatureSource> kCurvatureSourceNames{{CurvatureSource::kExact, "exact"},
+                                                       {CurvatureSource::kJet, "jet"}};
+const NameTable<SurfacePreset> kPresetNames{{SurfacePreset::kCad, "cad"}, {SurfacePreset::kScan, "scan"}};
 
-const char* CurvatureSourceName(CurvatureSource source) {
-  return source == CurvatureSource::kJet ? "jet" : "exact";
-}
+}  // namespace
 
-CurvatureSource ParseCurvatureSource(const std::string& name) {
-  if (name == "exact") return CurvatureSource::kExact;
-  if (name == "jet") return CurvatureSource::kJet;
-  throw std::invalid_argument("expected exact or jet, got '" + name + "'");
-}
-
-const char* SurfacePresetName(SurfacePreset preset) {
-  return preset == SurfacePreset::kScan ? "scan" : "cad";
-}
-
-SurfacePreset ParseSurfacePreset(const std::string& name) {
-  if (name == "cad") return SurfacePreset::kCad;
-  if (name == "scan") return SurfacePreset::kScan;
-  throw std::invalid_argument("expected cad or scan, got '" + name + "'");
-}
+const char* SelectionName(Selection selection) { return kSelectionNames.Name(selection); }
+Selection ParseSelection(const std::string& name) { return kSelectionNames.Parse(name); }
+const char* CurvatureSourceName(CurvatureSource source) { return kCurvatureSourceNames.Name(source); }
+CurvatureSource ParseCurvatureSource(const std::string& name) { return kCurvatureSourceNames.Parse(name); }
+const char* SurfacePresetName(SurfacePreset preset) { return kPresetNames.Name(preset); }
+SurfacePreset ParseSurfacePreset(const std::string& name) { return kPresetNames.Parse(name); }
 
 SurfaceAnalysisOptions WithPreset(SurfacePreset preset, SurfaceAnalysisOptions base) {
   if (preset == SurfacePreset::kScan) return ScanPreset(base);

@@ -105,7 +105,12 @@ std::string Summary(const JobOptions& options, const LoadedSurface& loaded, cons
                    out.table_mb,
                    surface.jet_vs_exact,
                    std::nullopt};
-  if (IsCadFormat(loaded.info.format)) in.cad = options.cad;
+  if (IsCadFormat(loaded.info.format)) {
+    in.cad = options.cad;
+    in.cad_face = &loaded.samples.cad_face;
+    in.cad_face_types = &loaded.samples.cad_face_types;
+    if (robot) in.robot_points = &robot->points;
+  }
   return SummaryJson(in);
 }
 

@@ -93,6 +93,41 @@ Json CadJson(const CadMeshOptions& cad, CurvatureSource curvature,
   return j;
 }
 
+// Per CAD face: its type, points, ok points, H's range and median, and with a robot the points it
+// reaches and the median feed there.
+Json FacesJson(const SummaryInputs& in) {
+  const std::vector<int>& face_of = *in.cad_face;
+  const size_t faces = in.cad_face_types->size();
+  std::vector<std::vector<double>> H(faces), feed(faces);
+  std::vector<int> points(faces, 0), robot_ok(faces, 0);
+  for (size_t v = 0; v < face_of.size() && v < in.analysis.points.size(); ++v) {
+    const size_t f = static_cast<size_t>(face_of[v]);
+    if (f >= faces) continue;
+    ++points[f];
+    if (in.analysis.points[v].status == SurfaceStatus::kOk)
+      H[f].push_back(in.analysis.points[v].frame.mean_curvature_per_m);
+    if (in.robot_points && (*in.robot_points)[v].status == PointStatus::kOk) {
+      ++robot_ok[f];
+      feed[f].push_back((*in.robot_points)[v].capability.feed_min_m_s);
+    }
+  }
+  Json list = Json::array();
+  for (size_t f = 0; f < faces; ++f) {
+    Values h(H[f].begin(), H[f].end());
+    Json face = {{"face", f},
+                 {"type", CadSurfaceTypeName(static_cast<CadSurfaceType>((*in.cad_face_types)[f]))},
+                 {"points", points[f]},
+                 {"H_per_m", StatsJson(StatsOf(h))}};
+    if (in.robot_points) {
+      Values fd(feed[f].begin(), feed[f].end());
+      face["robot_ok"] = robot_ok[f];
+      face["feed_min_m_s"] = StatsJson(StatsOf(fd));
+    }
+    list.push_back(face);
+  }
+  return list;
+}
+
 Json RobotMapsJson(const RobotMaps& m) {
   return {{"capability_m_s", StatsJson(m.capability_m_s)}, {"minor_m_s", StatsJson(m.minor_m_s)},
           {"major_m_s", StatsJson(m.major_m_s)},           {"feed_min_m_s", StatsJson(m.feed_min_m_s)},
@@ -108,6 +143,7 @@ std::string SummaryJson(const SummaryInputs& in) {
   j["input"] = InputJson(in);
   j["surface_options"] = SurfaceOptionsJson(in.surface_options);
   if (in.cad) j["cad"] = CadJson(*in.cad, in.surface_options.curvature, in.jet_vs_exact);
+  if (in.cad && in.cad_face && in.cad_face_types) j["cad"]["faces"] = FacesJson(in);
   Json counts = Json::object();
   for (int s = 0; s < kSurfaceStatusCount; ++s)
     counts[SurfaceStatusName(static_cast<SurfaceStatus>(s))] = in.analysis.status_counts[s];

@@ -44,6 +44,10 @@ struct SummaryInputs {
   std::optional<double> table_mb;                  ///< With the table: its size.
   std::optional<CurvatureAgreement> jet_vs_exact;  ///< CAD input on its exact surface.
   std::optional<CadMeshOptions> cad;               ///< CAD input: how it was tessellated.
+  /// CAD input: per point its CAD face, and per face its CadSurfaceType (for per-face statistics).
+  const std::vector<int>* cad_face = nullptr;
+  const std::vector<int>* cad_face_types = nullptr;
+  const ParallelTouchVector<PointKinematics>* robot_points = nullptr;  ///< With a robot.
 };
 
 /// The summary document (JSON, keys in a fixed order).
