@@ -174,6 +174,21 @@ std::vector<int> Neighbourhood(const Setup& setup, int v, Scratch& s) {
   return ids;
 }
 
+// The point's Monge record, ok: from exactly these values FullFrame rebuilds the full one later.
+void SetOkFrame(const Eigen::Vector3d& normal, const Eigen::Vector3d& d1, const Eigen::Vector3d& d2,
+                double k1_per_m, double k2_per_m, SurfacePoint& point) {
+  const SurfaceFrame full = SurfaceFrameFromMonge(point.frame.position_m, d1, d2, normal, k1_per_m, k2_per_m);
+  MongeFrame& m = point.frame;
+  m.normal = normal;
+  m.d1 = full.d1;  // = the given d1, with k1 >= k2 already
+  m.d2 = full.d2;
+  m.k1_per_m = full.k1_per_m;
+  m.k2_per_m = full.k2_per_m;
+  m.mean_curvature_per_m = full.mean_curvature_per_m;
+  m.gauss_curvature_per_m2 = full.gauss_curvature_per_m2;
+  point.status = SurfaceStatus::kOk;
+}
+
 // The jet fit on s.points and the point's record; the status says what failed.
 void FitPoint(const Setup& setup, int v, const Eigen::Vector3d& prior_normal, Scratch& s,
               SurfacePoint& point) {
@@ -209,18 +224,7 @@ void FitPoint(const Setup& setup, int v, const Eigen::Vector3d& prior_normal, Sc
       fit.normal.dot(setup.approach) < setup.cos_cone) {
     return;  // a cloud point whose fitted normal faces away
   }
-  // The frame FullFrame rebuilds later, from exactly these values.
-  const SurfaceFrame full =
-      SurfaceFrameFromMonge(point.frame.position_m, fit.d1, fit.d2, fit.normal, fit.k1_per_m, fit.k2_per_m);
-  MongeFrame& m = point.frame;
-  m.normal = fit.normal;
-  m.d1 = full.d1;  // = the fit's, which has k1 >= k2 already
-  m.d2 = full.d2;
-  m.k1_per_m = full.k1_per_m;
-  m.k2_per_m = full.k2_per_m;
-  m.mean_curvature_per_m = full.mean_curvature_per_m;
-  m.gauss_curvature_per_m2 = full.gauss_curvature_per_m2;
-  point.status = SurfaceStatus::kOk;
+  SetOkFrame(fit.normal, fit.d1, fit.d2, fit.k1_per_m, fit.k2_per_m, point);
 }
 
 // The record of vertex v from the CAD surface's exact values (a vertex where the surface has no
@@ -233,17 +237,7 @@ void ExactPoint(const Setup& setup, int v, SurfacePoint& point) {
   }
   if (setup.options.selection == Selection::kApproachCone && e.normal.dot(setup.approach) < setup.cos_cone)
     return;
-  const SurfaceFrame full =
-      SurfaceFrameFromMonge(point.frame.position_m, e.d1, e.d2, e.normal, e.k1_per_m, e.k2_per_m);
-  MongeFrame& m = point.frame;
-  m.normal = e.normal;
-  m.d1 = full.d1;
-  m.d2 = full.d2;
-  m.k1_per_m = full.k1_per_m;
-  m.k2_per_m = full.k2_per_m;
-  m.mean_curvature_per_m = full.mean_curvature_per_m;
-  m.gauss_curvature_per_m2 = full.gauss_curvature_per_m2;
-  point.status = SurfaceStatus::kOk;
+  SetOkFrame(e.normal, e.d1, e.d2, e.k1_per_m, e.k2_per_m, point);
 }
 
 // Selection, neighbourhood and fit at vertex v (times added to s).
