@@ -66,7 +66,7 @@ gtest_discover_tests(meshlab_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS meshla
 
 # CAD input through OpenCASCADE: primitives built and written by the test, read back by surfcap.
 add_executable(cad_tests cad/cad_input_test.cc cad/parametrisation_test.cc cad/test_shapes.cc)
-target_link_libraries(cad_tests PRIVATE surfcap_pipeline GTest::gtest_main TKSTEP TKXSBase TKPrim TKTopAlgo TKBRep
+target_link_libraries(cad_tests PRIVATE surfcap_pipeline GTest::gtest_main TKSTEP TKIGES TKXSBase TKPrim TKTopAlgo TKBRep
   TKG3d TKMath TKernel)
 target_include_directories(cad_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 target_compile_definitions(cad_tests PRIVATE SURFCAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -50,8 +50,10 @@ case "$mode" in
     cmake -S . -B "$asan_dir" -DCMAKE_BUILD_TYPE=Release -DSURFCAP_SANITIZE=ON -DSURFCAP_BENCHMARKS=OFF \
       > "$asan_dir/cmake.log" 2>&1 || { cat "$asan_dir/cmake.log"; exit 1; }
     cmake --build "$asan_dir" -j "$jobs"
+    # OpenCASCADE's never-freed static caches are not surfcap's leaks (tests/lsan-suppressions.txt).
+    suppressions="$(pwd)/tests/lsan-suppressions.txt"
     (cd "$asan_dir" && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-      ctest --output-on-failure -j "$jobs")
+      LSAN_OPTIONS="suppressions=$suppressions:print_suppressions=0" ctest --output-on-failure -j "$jobs")
     ;;
   *)
     echo "usage: tools/setup.sh [run [INPUT] | test | build]" >&2

@@ -62,19 +62,19 @@ std::vector<bool> FlatFaces(const SurfaceSamples& s) {
   return flat;
 }
 
-// Every node of every primitive, through STEP and through BREP, tessellated or sampled on a (u, v)
+// Every node of every primitive, through STEP, BREP and IGES, tessellated or sampled on a (u, v)
 // grid: exact values defined, the normal
 // outward and the curvatures the closed form's to 1e-9 relative (of max |k|), the normal to 1e-9.
 // The caps are flat (k = 0) with outward normals along -z and +z.
 TEST(CadInput, ExactCurvatureOfPrimitivesMatchesClosedForm) {
-  for (const std::string sampling : {".step", ".brep", ".step with --spacing 2"}) {
+  for (const std::string sampling : {".step", ".brep", ".igs", ".step with --spacing 2"}) {
     for (Primitive primitive :
          {Primitive::kCylinder, Primitive::kSphere, Primitive::kCone, Primitive::kTorus}) {
       test::TempDir dir;
-      const std::string path = dir.File("part" + sampling.substr(0, 5));
+      const std::string path = dir.File("part" + sampling.substr(0, sampling.find(' ')));
       ASSERT_TRUE(test::WritePrimitive(primitive, path));
       CadMeshOptions cad;
-      if (sampling.size() > 5) cad.spacing_mm = 2;
+      if (sampling.find(' ') != std::string::npos) cad.spacing_mm = 2;
       const LoadedSurface loaded = LoadSurface(path, LengthUnit::kMillimetre, cad);
       const std::string extension = sampling;
       const SurfaceSamples& s = loaded.samples;

@@ -5,6 +5,8 @@
 #include <BRepPrimAPI_MakeSphere.hxx>
 #include <BRepPrimAPI_MakeTorus.hxx>
 #include <BRepTools.hxx>
+#include <IGESControl_Controller.hxx>
+#include <IGESControl_Writer.hxx>
 #include <Message.hxx>
 #include <Message_Messenger.hxx>
 #include <Message_PrinterOStream.hxx>
@@ -31,6 +33,11 @@ bool WritePrimitive(Primitive primitive, const std::string& path) {
       break;
   }
   if (path.size() > 5 && path.compare(path.size() - 5, 5, ".brep") == 0) return BRepTools::Write(shape, path.c_str());
+  if (path.size() > 4 && path.compare(path.size() - 4, 4, ".igs") == 0) {
+    IGESControl_Controller::Init();
+    IGESControl_Writer writer("MM", 1);  // B-rep mode: faces, not trimmed surfaces
+    return writer.AddShape(shape) && writer.Write(path.c_str());
+  }
   STEPControl_Writer writer;
   if (writer.Transfer(shape, STEPControl_AsIs) != IFSelect_RetDone) return false;
   return writer.Write(path.c_str()) == IFSelect_RetDone;

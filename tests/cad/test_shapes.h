@@ -9,7 +9,7 @@ namespace surfcap::test {
 enum class Primitive { kCylinder, kSphere, kCone, kTorus };
 
 /// Writes `primitive` (mm: cylinder R 20 x 60; sphere R 40; cone R 30 -> 10 over 50; torus R 50, r 15)
-/// to `path` as STEP (.step) or BREP (.brep). Returns false if OpenCASCADE could not write it.
+/// to `path` as STEP (.step), IGES (.igs) or BREP (.brep). Returns false if OpenCASCADE could not write it.
 bool WritePrimitive(Primitive primitive, const std::string& path);
 
 }  // namespace surfcap::test
