@@ -1,6 +1,24 @@
 #include "kinematics/part_placement.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace surfcap {
+
+Eigen::Matrix3d RotationFromRpyDeg(const Eigen::Vector3d& rpy_deg) {
+  constexpr double kDeg = M_PI / 180;
+  return (Eigen::AngleAxisd(rpy_deg.z() * kDeg, Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(rpy_deg.y() * kDeg, Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(rpy_deg.x() * kDeg, Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
+Eigen::Vector3d RpyDegFromRotation(const Eigen::Matrix3d& R) {
+  constexpr double kDeg = M_PI / 180;
+  const double pitch = std::asin(std::max(-1.0, std::min(1.0, -R(2, 0))));
+  const double roll = std::atan2(R(2, 1), R(2, 2)), yaw = std::atan2(R(1, 0), R(0, 0));
+  return Eigen::Vector3d(roll, pitch, yaw) / kDeg;
+}
 
 Eigen::Isometry3d BaseFromPart(const PartPlacement& placement, const Eigen::Vector3d& lo,
                                const Eigen::Vector3d& hi) {

@@ -21,6 +21,11 @@ struct OriginPlacement {
 
 using PartPlacement = std::variant<BottomCentrePlacement, OriginPlacement>;
 
+/// Fixed axes x, y, z (roll, pitch, yaw), degrees: R = Rz(yaw) Ry(pitch) Rx(roll).
+Eigen::Matrix3d RotationFromRpyDeg(const Eigen::Vector3d& rpy_deg);
+/// The inverse: (roll, pitch, yaw) in degrees, pitch in [-90, 90].
+Eigen::Vector3d RpyDegFromRotation(const Eigen::Matrix3d& R);
+
 /// base_from_part for a part whose bounding box (part frame, m) is [lo, hi].
 Eigen::Isometry3d BaseFromPart(const PartPlacement& placement, const Eigen::Vector3d& lo,
                                const Eigen::Vector3d& hi);

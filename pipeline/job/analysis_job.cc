@@ -45,6 +45,11 @@ struct Outputs {
   GlyphLayout layout;
 };
 
+// The unit of the outputs' positions: the input's; a CAD model's is mm (OpenCASCADE's).
+LengthUnit PositionsUnit(const JobOptions& options, const LoadedSurface& loaded) {
+  return IsCadFormat(loaded.info.format) ? LengthUnit::kMillimetre : options.unit;
+}
+
 // Every map, glyph layer, picture and the table, written as temporaries into `files`.
 Outputs WriteOutputs(OutputSet& files, const LoadedSurface& loaded, const SurfaceStage& surface,
                      const RobotStage* robot, const PartBounds& bounds, const JobOptions& options,
@@ -52,8 +57,8 @@ Outputs WriteOutputs(OutputSet& files, const LoadedSurface& loaded, const Surfac
   const std::string prefix = OutputPrefix(options);
   const MapSources sources{loaded.samples,
                            surface.analysis,
-                           MetresPerUnit(options.unit),
-                           IsCadFormat(loaded.info.format) ? "mm" : LengthUnitName(options.unit),
+                           MetresPerUnit(PositionsUnit(options, loaded)),
+                           LengthUnitName(PositionsUnit(options, loaded)),
                            OutputName(options),
                            options.surface.approach,
                            bounds.hi - bounds.lo,
@@ -90,7 +95,7 @@ std::string Summary(const JobOptions& options, const LoadedSurface& loaded, cons
   SummaryInputs in{options.command_line,
                    options.input,
                    InputFormatName(loaded.info.format),
-                   LengthUnitName(options.unit),
+                   LengthUnitName(PositionsUnit(options, loaded)),
                    loaded.samples.VertexCount(),
                    static_cast<int>(loaded.samples.faces.size()),
                    surface.analysis,

@@ -128,20 +128,6 @@ class Section {
   std::set<std::string> used_, used_or_known_;
 };
 
-Eigen::Matrix3d RotationFromRpyDeg(const Eigen::Vector3d& rpy_deg) {
-  // Fixed axes x, y, z (roll, pitch, yaw): R = Rz(yaw) Ry(pitch) Rx(roll).
-  return (Eigen::AngleAxisd(rpy_deg.z() * kDeg, Eigen::Vector3d::UnitZ()) *
-          Eigen::AngleAxisd(rpy_deg.y() * kDeg, Eigen::Vector3d::UnitY()) *
-          Eigen::AngleAxisd(rpy_deg.x() * kDeg, Eigen::Vector3d::UnitX()))
-      .toRotationMatrix();
-}
-
-Eigen::Vector3d RpyDegFromRotation(const Eigen::Matrix3d& R) {
-  const double pitch = std::asin(std::max(-1.0, std::min(1.0, -R(2, 0))));
-  const double roll = std::atan2(R(2, 1), R(2, 2)), yaw = std::atan2(R(1, 0), R(0, 0));
-  return Eigen::Vector3d(roll, pitch, yaw) / kDeg;
-}
-
 // 12 significant digits: unit conversions (mm <-> m, deg <-> rad) print as the numbers people typed.
 double Rounded(double v) {
   char buffer[32];

@@ -48,14 +48,6 @@ void AddRobotFlags(CLI::App* app, JobOptions& job, RobotFlags& f) {
                   "Velocity ellipse size, metres per (m/s per rad/s) (default: automatic; the paper: 0.05)");
 }
 
-Eigen::Matrix3d RotationFromRpyDeg(const Eigen::Vector3d& rpy_deg) {
-  const Eigen::Vector3d rpy = rpy_deg * (M_PI / 180);
-  return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
-          Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-          Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
-      .toRotationMatrix();
-}
-
 void ApplyPlacementFlags(JobOptions& job, const RobotFlags& f, CLI::App* app) {
   if (app->count("--bottom-centre") && app->count("--translation")) {
     throw SurfcapError(kExitUsage, "give --bottom-centre or --translation, not both");
