@@ -223,8 +223,24 @@ MeshSheets ComputeMeshSheets(const SurfaceSamples& mesh, const MeshSheetsOptions
   return out;
 }
 
+namespace {
+
+// Whether face f may join the patch around a vertex with normal `normal`: it brings a new vertex
+// (checked first: most visits do not) and faces within the allowed angle.
+bool FaceJoinsPatch(const SurfaceSamples& mesh, const std::array<int, 3>& t, const Eigen::Vector3d& normal,
+                    double min_normal_cos, const std::vector<unsigned>& stamp, unsigned mark) {
+  if (stamp[t[0]] == mark && stamp[t[1]] == mark && stamp[t[2]] == mark) return false;
+  if (min_normal_cos <= -1) return true;
+  const Eigen::Vector3d c = (mesh.positions_m[t[1]] - mesh.positions_m[t[0]])
+                                .cross(mesh.positions_m[t[2]] - mesh.positions_m[t[0]]);
+  return c.dot(normal) >= min_normal_cos * c.norm();
+}
+
+}  // namespace
+
 std::vector<int> MeshRingNeighbourhood(const SurfaceSamples& mesh, const MeshSheets& sheets, int vertex,
-                                       int min_count, int max_count, RingScratch& scratch) {
+                                       int min_count, int max_count, double min_normal_cos,
+                                       RingScratch& scratch) {
   const int nv = mesh.VertexCount();
   if (scratch.stamp.size() != static_cast<size_t>(nv)) {
     scratch.stamp.assign(nv, 0);
@@ -238,6 +254,7 @@ std::vector<int> MeshRingNeighbourhood(const SurfaceSamples& mesh, const MeshShe
   const int sheet = sheets.vertex_sheet[vertex];
   std::vector<int> result{vertex};
   if (sheet < 0) return result;
+  const Eigen::Vector3d& normal = sheets.vertex_normals[vertex];
   scratch.stamp[vertex] = mark;
   scratch.ring.assign(1, vertex);
   while (static_cast<int>(result.size()) < min_count && !scratch.ring.empty()) {
@@ -246,6 +263,7 @@ std::vector<int> MeshRingNeighbourhood(const SurfaceSamples& mesh, const MeshShe
       for (int k = sheets.vertex_face_offsets[w]; k < sheets.vertex_face_offsets[w + 1]; ++k) {
         const int f = sheets.vertex_faces[k];
         if (sheets.face_sheet[f] != sheet) continue;
+        if (!FaceJoinsPatch(mesh, mesh.faces[f], normal, min_normal_cos, scratch.stamp, mark)) continue;
         for (int u : mesh.faces[f]) {
           if (scratch.stamp[u] != mark) {
             scratch.stamp[u] = mark;

@@ -43,9 +43,12 @@ struct RingScratch {
 
 /// Vertices around `vertex` on its sheet, grown ring by ring until there are at least
 /// `min_count` (all of the last ring is kept, so the neighbourhood stays isotropic), then cut
-/// by distance to `max_count`. The vertex itself comes first. Fewer than min_count come back when
-/// the sheet is too small.
+/// by distance to `max_count`. The vertex itself comes first. The rings only cross faces whose normal
+/// is within acos(min_normal_cos) of the vertex's normal, so that the patch stays a height function
+/// over the tangent plane (a coarse small cylinder's rings would otherwise wrap around it). Fewer
+/// than min_count come back when the sheet, or its part that faces the same way, is too small.
 std::vector<int> MeshRingNeighbourhood(const SurfaceSamples& mesh, const MeshSheets& sheets, int vertex,
-                                       int min_count, int max_count, RingScratch& scratch);
+                                       int min_count, int max_count, double min_normal_cos,
+                                       RingScratch& scratch);
 
 }  // namespace surfcap

@@ -9,14 +9,6 @@
 
 namespace surfcap {
 
-namespace {
-
-// The Monge form of degree 2 in the fitting frame, from the jet's coefficients A (orders 0..2 unscaled).
-struct MongeForm {
-  Eigen::Vector3d normal, d_max, d_min;
-  double k_max = 0, k_min = 0;
-};
-
 MongeForm MongeFromCoefficients(const Eigen::Matrix<double, 15, 1>& A) {
   // Monge basis: normal (-A1, -A2, 1), Weingarten map in the orthonormal basis of the tangent plane.
   const Eigen::Vector3d Xu(1, 0, A[1]), Xv(0, 1, A[2]);
@@ -55,7 +47,36 @@ MongeForm MongeFromCoefficients(const Eigen::Matrix<double, 15, 1>& A) {
   return out;
 }
 
-}  // namespace
+Eigen::Matrix3d WorldToFitting(const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>& pca) {
+  Eigen::Matrix3d world_to_fitting;
+  Eigen::Vector3d u = pca.eigenvectors().col(2), v = pca.eigenvectors().col(1), w = pca.eigenvectors().col(0);
+  if (u.cross(v).dot(w) < 0) u = -u;
+  world_to_fitting.row(0) = u;
+  world_to_fitting.row(1) = v;
+  world_to_fitting.row(2) = w;
+  return world_to_fitting;
+}
+
+JetFitResult ResultInWorld(const MongeForm& monge, const Eigen::Matrix3d& world_to_fitting,
+                           const Eigen::Vector3d& origin_m, const Eigen::Vector3d& orient_towards) {
+  JetFitResult result;
+  const Eigen::Matrix3d fitting_to_world = world_to_fitting.transpose();
+  result.origin_m = origin_m;
+  result.d1 = fitting_to_world * monge.d_max;
+  result.d2 = fitting_to_world * monge.d_min;
+  result.normal = fitting_to_world * monge.normal;
+  result.k1_per_m = monge.k_max;
+  result.k2_per_m = monge.k_min;
+  // comply_wrt_given_normal: flip the normal, swap the directions, negate and swap the curvatures.
+  if (orient_towards.dot(result.normal) < 0) {
+    result.normal = -result.normal;
+    std::swap(result.d1, result.d2);
+    const double k1 = result.k1_per_m;
+    result.k1_per_m = -result.k2_per_m;
+    result.k2_per_m = -k1;
+  }
+  return result;
+}
 
 JetFitResult FitJetNative(const std::vector<Eigen::Vector3d>& points_m, const Eigen::Vector3d& orient_towards,
                           const JetFitOptions& options) {
@@ -71,13 +92,7 @@ JetFitResult FitJetNative(const std::vector<Eigen::Vector3d>& points_m, const Ei
   }
   const Eigen::Vector3d eigenvalues = pca.eigenvalues();  // ascending
   result.pca_ratio = eigenvalues[0] / eigenvalues[1];
-  // Fitting frame: u = largest axis, v = middle, w = smallest, made direct by flipping u.
-  Eigen::Matrix3d world_to_fitting;
-  Eigen::Vector3d u = pca.eigenvectors().col(2), v = pca.eigenvectors().col(1), w = pca.eigenvectors().col(0);
-  if (u.cross(v).dot(w) < 0) u = -u;
-  world_to_fitting.row(0) = u;
-  world_to_fitting.row(1) = v;
-  world_to_fitting.row(2) = w;
+  const Eigen::Matrix3d world_to_fitting = WorldToFitting(pca);
 
   // Points in the fitting frame, origin at the first point; preconditioning.
   Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::ColMajor, kNativeJetMaxPoints, 3> local(n, 3);
@@ -118,22 +133,12 @@ JetFitResult FitJetNative(const std::vector<Eigen::Vector3d>& points_m, const Ei
     scale *= precond;
   }
   const MongeForm monge = MongeFromCoefficients(A);
-
-  const Eigen::Matrix3d fitting_to_world = world_to_fitting.transpose();
-  result.origin_m = points_m[0] + fitting_to_world * Eigen::Vector3d(0, 0, A[0]);
-  result.d1 = fitting_to_world * monge.d_max;
-  result.d2 = fitting_to_world * monge.d_min;
-  result.normal = fitting_to_world * monge.normal;
-  result.k1_per_m = monge.k_max;
-  result.k2_per_m = monge.k_min;
-  // comply_wrt_given_normal: flip the normal, swap the directions, negate and swap the curvatures.
-  if (orient_towards.dot(result.normal) < 0) {
-    result.normal = -result.normal;
-    std::swap(result.d1, result.d2);
-    const double k1 = result.k1_per_m;
-    result.k1_per_m = -result.k2_per_m;
-    result.k2_per_m = -k1;
-  }
+  const double condition = result.condition, pca_ratio = result.pca_ratio;
+  result =
+      ResultInWorld(monge, world_to_fitting,
+                    points_m[0] + world_to_fitting.transpose() * Eigen::Vector3d(0, 0, A[0]), orient_towards);
+  result.condition = condition;
+  result.pca_ratio = pca_ratio;
   return ClassifyFit(result, options);
 }
 

@@ -5,6 +5,8 @@
 // native_jet_fit_test.cc); CGAL stays the default fitter and the reference.
 #pragma once
 
+#include <Eigen/Eigenvalues>
+
 #include "geometry/jet_fit.h"
 
 namespace surfcap {
@@ -16,5 +18,23 @@ constexpr int kNativeJetMaxPoints = 128;
 /// Requires 2 <= jet degree <= 4 and at most kNativeJetMaxPoints points (else kIllConditioned).
 JetFitResult FitJetNative(const std::vector<Eigen::Vector3d>& points_m, const Eigen::Vector3d& orient_towards,
                           const JetFitOptions& options);
+
+// The steps the native fitter shares with the determined fit (geometry/determined_jet_fit.h).
+
+/// The Monge form of degree 2 in the fitting frame.
+struct MongeForm {
+  Eigen::Vector3d normal, d_max, d_min;
+  double k_max = 0, k_min = 0;
+};
+/// From the jet's coefficients A: column k (k + 1) / 2 + i of x^(k-i) y^i / ((k-i)! i!), lengths in m
+/// (orders 0..2 are used).
+MongeForm MongeFromCoefficients(const Eigen::Matrix<double, 15, 1>& A);
+/// CGAL's fitting frame from the neighbourhood's PCA: rows u (largest axis), v (middle), w (smallest),
+/// made direct by flipping u.
+Eigen::Matrix3d WorldToFitting(const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>& pca);
+/// The result in the world frame, oriented so that normal . orient_towards >= 0 (CGAL's
+/// comply_wrt_given_normal); condition and pca_ratio are left 0.
+JetFitResult ResultInWorld(const MongeForm& monge, const Eigen::Matrix3d& world_to_fitting,
+                           const Eigen::Vector3d& origin_m, const Eigen::Vector3d& orient_towards);
 
 }  // namespace surfcap

@@ -15,6 +15,8 @@
 #include <optional>
 #include <stdexcept>
 
+#include "geometry/determined_jet_fit.h"
+#include "geometry/fit_plausibility.h"
 #include "geometry/mesh_sheets.h"
 #include "geometry/name_table.h"
 #include "geometry/point_neighbours.h"
@@ -33,6 +35,8 @@ const char* SurfaceStatusName(SurfaceStatus s) {
       return "ill_conditioned";
     case SurfaceStatus::kNonFiniteInput:
       return "non_finite_input";
+    case SurfaceStatus::kFitOffMesh:
+      return "fit_off_mesh";
   }
   return "unknown";
 }
@@ -59,6 +63,8 @@ void SurfaceAnalysisOptions::Check() const {
   if (!viewpoint_m.allFinite()) fail("viewpoint must be finite");
   if (!(sharp_edge_angle_deg > 0 && sharp_edge_angle_deg <= 180))
     fail("sharp-edge angle must be in (0, 180]");
+  if (!(max_patch_normal_angle_deg > 0 && max_patch_normal_angle_deg <= 180))
+    fail("the patch's normal angle must be in (0, 180]");
   if (threads < 0) fail("threads must be >= 0");
 }
 
@@ -102,6 +108,7 @@ namespace {
 struct Scratch {
   RingScratch ring;
   std::vector<Eigen::Vector3d> points;
+  FitContext context;
   double neighbourhood_s = 0, fit_s = 0;
 };
 
@@ -133,6 +140,9 @@ struct Setup {
   std::unique_ptr<PointIndex> index;  // built beside the fits when only rings are used
   double radius_m = 0;
   JetFitOptions fit_options;
+  DeterminedFitOptions determined_options;
+  double determined_above_condition = 0;  // QR fits above this condition are redone by FitJetDetermined
+  double min_patch_normal_cos = -1;
   bool use_exact = false;         // CAD input with CurvatureSource::kExact
   std::vector<char> face_wanted;  // CAD input with cad_faces: per CAD face, whether it is analysed
 };
@@ -157,8 +167,8 @@ std::vector<int> Neighbourhood(const Setup& setup, int v, Scratch& s) {
     ids = setup.index->WithinRadius(slot, setup.radius_m, options.max_radius_points);
     for (int& id : ids) id = setup.finite_ids[id];
   } else if (sheets) {
-    ids =
-        MeshRingNeighbourhood(setup.samples, *sheets, v, options.neighbours, options.max_neighbours, s.ring);
+    ids = MeshRingNeighbourhood(setup.samples, *sheets, v, options.neighbours, options.max_neighbours,
+                                setup.min_patch_normal_cos, s.ring);
   } else {
     ids = setup.index->Nearest(slot, options.neighbours);
     for (int& id : ids) id = setup.finite_ids[id];
@@ -189,6 +199,32 @@ void SetOkFrame(const Eigen::Vector3d& normal, const Eigen::Vector3d& d1, const 
   point.status = SurfaceStatus::kOk;
 }
 
+// The fit checked against the samples: on a mesh, against the faces around v on its sheet.
+bool FitIsPlausible(const Setup& setup, int v, const Eigen::Vector3d& prior_normal, const JetFitResult& fit,
+                    Scratch& s) {
+  FitContext& c = s.context;
+  const auto& positions = setup.samples.positions_m;
+  c.position_m = positions[v];
+  c.vertex_normal = prior_normal;
+  c.face_normals.clear();
+  c.mesh_neighbours_m.clear();
+  c.neighbourhood_m = &s.points;
+  if (setup.sheets) {
+    const MeshSheets& sheets = *setup.sheets;
+    for (int k = sheets.vertex_face_offsets[v]; k < sheets.vertex_face_offsets[v + 1]; ++k) {
+      const int f = sheets.vertex_faces[k];
+      if (sheets.face_sheet[f] != sheets.vertex_sheet[v]) continue;
+      const auto& t = setup.samples.faces[f];
+      c.face_normals.push_back(
+          (positions[t[1]] - positions[t[0]]).cross(positions[t[2]] - positions[t[0]]).normalized());
+      for (int u : t) {
+        if (u != v) c.mesh_neighbours_m.push_back(positions[u]);
+      }
+    }
+  }
+  return CheckFitPlausibility(fit, c, FitPlausibilityOptions{}) == FitDoubt::kNone;
+}
+
 // The jet fit on s.points and the point's record; the status says what failed.
 void FitPoint(const Setup& setup, int v, const Eigen::Vector3d& prior_normal, Scratch& s,
               SurfacePoint& point) {
@@ -200,7 +236,16 @@ void FitPoint(const Setup& setup, int v, const Eigen::Vector3d& prior_normal, Sc
   } else if (options.use_viewpoint) {
     orient = options.viewpoint_m - setup.samples.positions_m[v];
   }
-  const JetFitResult fit = FitJet(s.points, orient, setup.fit_options);
+  JetFitResult fit = FitJet(s.points, orient, setup.fit_options);
+  point.fit_degree = static_cast<std::int8_t>(options.jet_degree);
+  // Where the QR fit failed or may be rank deficient (a strip's neighbourhood may also have fewer
+  // points than the jet's coefficients, and still determine it), the determined fit decides.
+  if (fit.status != JetFitStatus::kOk || !(fit.condition <= setup.determined_above_condition)) {
+    const DeterminedFit determined = FitJetDetermined(s.points, orient, setup.determined_options);
+    fit = determined.fit;
+    point.fit_degree = static_cast<std::int8_t>(determined.degree);
+    point.dropped_directions = static_cast<std::int8_t>(determined.dropped_directions);
+  }
   point.fit_condition = fit.condition;
   point.pca_ratio = fit.pca_ratio;
   switch (fit.status) {
@@ -223,6 +268,10 @@ void FitPoint(const Setup& setup, int v, const Eigen::Vector3d& prior_normal, Sc
   if (options.selection == Selection::kApproachCone && !has_prior &&
       fit.normal.dot(setup.approach) < setup.cos_cone) {
     return;  // a cloud point whose fitted normal faces away
+  }
+  if (!FitIsPlausible(setup, v, prior_normal, fit, s)) {
+    point.status = SurfaceStatus::kFitOffMesh;
+    return;
   }
   SetOkFrame(fit.normal, fit.d1, fit.d2, fit.k1_per_m, fit.k2_per_m, point);
 }
@@ -317,6 +366,16 @@ void BuildSearchStructures(Setup& setup, SurfaceAnalysis& out, tbb::task_group& 
   setup.radius_m = out.radius_m;
 }
 
+// Coordinates are taken to carry float32's precision (STL, PLY, PCD and most exports store float32;
+// double inputs are at least as good): half an ulp of the largest coordinate.
+double CoordinatePrecision(const SurfaceSamples& samples) {
+  double largest = 0;
+  for (const Eigen::Vector3d& p : samples.positions_m) {
+    if (p.allFinite()) largest = std::max(largest, p.cwiseAbs().maxCoeff());
+  }
+  return largest * 0x1p-24;
+}
+
 }  // namespace
 
 SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnalysisOptions& options,
@@ -335,6 +394,10 @@ SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnaly
   setup.fit_options.jet_degree = options.jet_degree;
   setup.fit_options.max_condition = options.max_condition;
   setup.fit_options.fitter = options.fitter;
+  setup.min_patch_normal_cos = std::cos(options.max_patch_normal_angle_deg * M_PI / 180.0);
+  setup.determined_options.max_degree = options.jet_degree;
+  setup.determined_options.coordinate_precision_m = CoordinatePrecision(samples);
+  setup.determined_above_condition = kDeterminedAboveCondition;
   if (!options.cad_faces.empty() && samples.cad_face.size() == samples.positions_m.size()) {
     setup.face_wanted.assign(samples.cad_face_types.size(), 0);
     for (int f : options.cad_faces) {

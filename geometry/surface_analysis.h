@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -21,8 +22,10 @@ enum class SurfaceStatus {
   kTooFewNeighbours,  ///< The neighbourhood has fewer points than the jet needs.
   kIllConditioned,    ///< The fit's condition number, or the neighbourhood's PCA ratio, is too high.
   kNonFiniteInput,    ///< The point or the fit's result is NaN or infinite.
+  kFitOffMesh,        ///< The fit disagrees with the samples: its normal is outside the incident faces'
+                      ///< normals, or the patch reaches beyond the fitted curvature radius.
 };
-constexpr int kSurfaceStatusCount = 5;
+constexpr int kSurfaceStatusCount = 6;
 /// Stable snake_case name used in every output ("ok", "not_selected", ...).
 const char* SurfaceStatusName(SurfaceStatus s);
 
@@ -40,6 +43,10 @@ const char* SelectionName(Selection selection);
 /// Throws std::invalid_argument saying what is expected.
 Selection ParseSelection(const std::string& name);
 
+/// Fits whose QR condition estimate exceeds this are redone by FitJetDetermined (geometry/
+/// determined_jet_fit.h), which decides what the points determine; below it the two agree to rounding.
+constexpr double kDeterminedAboveCondition = 1e5;
+
 struct SurfaceAnalysisOptions {
   int jet_degree = 4;             ///< Jet degree d (2..4): 4 on CAD meshes, 2 on noisy scans.
   int neighbours = 32;            ///< k: mesh rings grown until at least k points, or k nearest in a cloud.
@@ -55,7 +62,11 @@ struct SurfaceAnalysisOptions {
   bool use_viewpoint = false;  ///< Clouds without normals: orient normals towards `viewpoint_m`.
   Eigen::Vector3d viewpoint_m = Eigen::Vector3d::Zero();
   double sharp_edge_angle_deg = 30;  ///< Mesh neighbourhoods never cross edges sharper than this.
-  int threads = 0;                   ///< 0: all cores. The result does not depend on it.
+  /// Mesh rings only cross faces whose normal is within this angle of the vertex's: the patch stays a
+  /// height function over the tangent plane, and a degree-4 jet's truncation error on a circular arc
+  /// of +-35 deg is 1 % of its curvature (6 % at +-52 deg).
+  double max_patch_normal_angle_deg = 35;
+  int threads = 0;                                      ///< 0: all cores. The result does not depend on it.
   CurvatureSource curvature = CurvatureSource::kExact;  ///< Used when the samples carry exact values.
   std::vector<int> cad_faces;  ///< CAD input: analyse only the points of these faces (empty: all).
   JetFitter fitter =
@@ -98,6 +109,9 @@ struct SurfacePoint {
   double fit_condition = 0;  ///< The jet fit's condition number.
   double pca_ratio = 0;      ///< l3 / l2 of the neighbourhood.
   int neighbour_count = 0;
+  std::int8_t fit_degree = 0;          ///< The jet degree the fit used (0: none; lower than asked where the
+                                       ///< points did not determine the higher one).
+  std::int8_t dropped_directions = 0;  ///< Jet coefficients the points left undetermined (strips).
 };
 
 /// The full surface record (eqs. 8-46) of a point, from its Monge frame: meaningful when status == kOk.

@@ -22,6 +22,7 @@ add_executable(geometry_tests
   geometry/workpiece_test.cc
   geometry/jet_fit_test.cc
   geometry/native_jet_fit_test.cc
+  geometry/determined_jet_fit_test.cc
   geometry/small_least_squares_test.cc
   geometry/mesh_sheets_test.cc
   geometry/weld_vertices_test.cc
@@ -65,8 +66,8 @@ gtest_discover_tests(end_to_end_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS end
 gtest_discover_tests(meshlab_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS meshlab)
 
 # CAD input through OpenCASCADE: primitives built and written by the test, read back by surfcap.
-add_executable(cad_tests cad/cad_input_test.cc cad/parametrisation_test.cc cad/test_shapes.cc)
-target_link_libraries(cad_tests PRIVATE surfcap_pipeline GTest::gtest_main TKSTEP TKIGES TKXSBase TKPrim TKTopAlgo TKBRep
+add_executable(cad_tests cad/cad_input_test.cc cad/cad_export_test.cc cad/parametrisation_test.cc cad/test_shapes.cc)
+target_link_libraries(cad_tests PRIVATE surfcap_pipeline GTest::gtest_main TKSTEP TKIGES TKXSBase TKPrim TKFillet TKBO TKTopAlgo TKBRep
   TKG3d TKMath TKernel)
 target_include_directories(cad_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 target_compile_definitions(cad_tests PRIVATE SURFCAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

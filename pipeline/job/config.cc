@@ -12,6 +12,7 @@
 #include "pipeline/io/json.h"
 #include "pipeline/io/json_format.h"
 #include "pipeline/io/text_format.h"
+#include "pipeline/job/job_stages.h"
 
 namespace surfcap {
 namespace {
@@ -153,7 +154,7 @@ void ApplySurfaceSection(Section& sec, SurfaceAnalysisOptions& so) {
   sec.Integer("neighbours", so.neighbours, 6, 4096);
   sec.Integer("max_neighbours", so.max_neighbours, 6, 8192);
   double mm;
-  if (sec.Number("radius_mm", mm, 0, 1e6)) so.radius_m = mm * 1e-3;
+  if (sec.Number("radius_mm", mm, 0, 1e6)) so.radius_m = mm / 1000.0;
   sec.Number("radius_in_spacings", so.radius_in_spacings, 0, 1000);
   sec.Integer("max_radius_points", so.max_radius_points, 6, 4096);
   if (sec.String("selection", s)) so.selection = sec.Parse("selection", s, ParseSelection);
@@ -162,7 +163,7 @@ void ApplySurfaceSection(Section& sec, SurfaceAnalysisOptions& so) {
   Eigen::Vector3d vp;
   if (sec.Vector3("viewpoint_mm", vp)) {
     so.use_viewpoint = true;
-    so.viewpoint_m = vp * 1e-3;
+    so.viewpoint_m = vp / 1000.0;
   }
   sec.Number("sharp_edge_angle_deg", so.sharp_edge_angle_deg, 1e-6, 180);
   sec.Number("max_condition", so.max_condition, 1.000001, 1e300);
@@ -216,7 +217,7 @@ void ApplyRobotSection(Section& sec, RobotModel& r) {
   if (t_given || r_given) {
     r.flange_from_tcp = Eigen::Isometry3d::Identity();
     r.flange_from_tcp.linear() = RotationFromRpyDeg(rpy);
-    r.flange_from_tcp.translation() = t * 1e-3;
+    r.flange_from_tcp.translation() = t / 1000.0;
   }
   try {
     r.Check();
@@ -238,10 +239,10 @@ void ApplyPlacementSection(Section& sec, PartPlacement& placement) {
   if (by_translation) {
     OriginPlacement origin;
     origin.base_from_part.linear() = R;
-    origin.base_from_part.translation() = translation * 1e-3;
+    origin.base_from_part.translation() = translation / 1000.0;
     placement = origin;
   } else if (by_centre) {
-    placement = BottomCentrePlacement{centre * 1e-3, R};
+    placement = BottomCentrePlacement{centre / 1000.0, R};
   } else {
     placement = WithRotation(placement, R);
   }
@@ -268,7 +269,7 @@ void ApplyOutputSection(Section& sec, JobOptions& job) {
   sec.Bool("table", job.write_table);
   sec.String("name", job.name);
   double mm;
-  if (sec.Number("glyph_spacing_mm", mm, 0, 1e6)) job.glyphs.spacing_m = mm * 1e-3;
+  if (sec.Number("glyph_spacing_mm", mm, 0, 1e6)) job.glyphs.spacing_m = mm / 1000.0;
   sec.Number("surface_scale", job.glyphs.surface_scale, 0, 1e6);
   sec.Number("velocity_scale", job.glyphs.velocity_scale, 0, 1e6);
   sec.Number("glyph_width_fraction", job.glyphs.width_fraction, 1e-6, 0.999);
@@ -277,6 +278,9 @@ void ApplyOutputSection(Section& sec, JobOptions& job) {
 
 }  // namespace
 
+// Millimetres become metres as mm / 1000.0, never mm * 1e-3: the correctly rounded quotient is the
+// double nearest the decimal value, as the defaults' literals are, so that a configuration printed by
+// --print-config reads back to the same bits (284.5 * 1e-3 is 0.28450000000000003, not 0.2845).
 void ApplyConfig(const std::string& path, const std::string& text, JobOptions& job) {
   JsonValue doc;
   try {
@@ -295,6 +299,11 @@ void ApplyConfig(const std::string& path, const std::string& text, JobOptions& j
   if (auto sec = root.Child("kinematics")) ApplyKinematicsSection(*sec, job.robot);
   if (auto sec = root.Child("output")) ApplyOutputSection(*sec, job);
   root.Finish();
+  try {
+    CheckJobOptions(job);  // values valid one by one may still not go together
+  } catch (const SurfcapError& e) {
+    throw ConfigError(path + ": " + e.what());
+  }
 }
 
 void ApplyConfigFile(const std::string& path, JobOptions& job) {

@@ -38,10 +38,28 @@ Json InputJson(const SummaryInputs& in) {
           {"inconsistently_oriented_edges", a.inconsistent_edge_count}};
 }
 
-Json SurfaceOptionsJson(const SurfaceAnalysisOptions& so) {
+// The neighbourhood each fit actually used: every point within the radius (as set, or as the
+// preset's multiple of the measured spacing), mesh rings, or the nearest points of a cloud.
+Json NeighbourhoodJson(const SurfaceAnalysisOptions& so, const SurfaceAnalysis& analysis, bool mesh) {
+  if (analysis.radius_m > 0) {
+    Json j = {{"kind", "radius"}, {"radius_m", analysis.radius_m}};
+    if (so.radius_m <= 0) j["radius_in_spacings"] = so.radius_in_spacings;
+    j["max_points"] = so.max_radius_points;
+    if (mesh) j["same_sheet_only"] = true;
+    return j;
+  }
+  if (mesh) {
+    return {{"kind", "mesh_rings"},
+            {"min_points", so.neighbours},
+            {"max_points", so.max_neighbours},
+            {"max_patch_normal_angle_deg", so.max_patch_normal_angle_deg}};
+  }
+  return {{"kind", "nearest"}, {"points", so.neighbours}};
+}
+
+Json SurfaceOptionsJson(const SurfaceAnalysisOptions& so, const SurfaceAnalysis& analysis, bool mesh) {
   return {{"jet_degree", so.jet_degree},
-          {"neighbours", so.neighbours},
-          {"radius_m", so.radius_m},
+          {"neighbourhood", NeighbourhoodJson(so, analysis, mesh)},
           {"selection", SelectionName(so.selection)},
           {"cone_half_angle_deg", so.cone_half_angle_deg},
           {"approach", Vector(so.approach)},
@@ -141,7 +159,7 @@ std::string SummaryJson(const SummaryInputs& in) {
   j["surfcap_version"] = SURFCAP_VERSION;
   j["command_line"] = in.command_line;
   j["input"] = InputJson(in);
-  j["surface_options"] = SurfaceOptionsJson(in.surface_options);
+  j["surface_options"] = SurfaceOptionsJson(in.surface_options, in.analysis, in.faces > 0);
   if (in.cad) j["cad"] = CadJson(*in.cad, in.surface_options.curvature, in.jet_vs_exact);
   if (in.cad && in.cad_face && in.cad_face_types) j["cad"]["faces"] = FacesJson(in);
   Json counts = Json::object();

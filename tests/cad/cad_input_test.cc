@@ -45,6 +45,9 @@ Truth CurvedFaceTruth(Primitive primitive, const Eigen::Vector3d& p) {
       const double cos_v = n.dot(radial), around = -cos_v / rho, tube = -1 / 0.015;
       return Truth{n, std::max(around, tube), std::min(around, tube)};
     }
+    case Primitive::kHalfCylinder:
+    case Primitive::kFilletedBox:
+      break;  // judged face by face (cad_export_test.cc)
   }
   return {};
 }

@@ -1,6 +1,8 @@
 // The paper's parametrisation invariance on a real B-spline parametrisation: S_C (eq. 46) from the
 // CAD surface's own (u, v) derivatives equals S_C from the Monge form (normal, principal directions
 // and curvatures) at the same point, which is what surfcap's exact CAD path feeds Phase B.
+#include <gtest/gtest.h>
+
 #include <BRepAdaptor_Surface.hxx>
 #include <BRepBuilderAPI_NurbsConvert.hxx>
 #include <BRepLProp_SLProps.hxx>
@@ -8,7 +10,6 @@
 #include <BRepTools.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
-#include <gtest/gtest.h>
 
 #include "geometry/surface_frame.h"
 
@@ -35,15 +36,15 @@ TEST(CadParametrisation, ScFromSplineDerivativesEqualsScFromMongeForm) {
         gp_Pnt p;
         gp_Vec du, dv, duu, dvv, duv;
         surface.D2(u, v, p, du, dv, duu, dvv, duv);
-        const SurfaceFrame from_uv = SurfaceFrameFromDerivatives(M(p.XYZ()), M(du.XYZ()), M(dv.XYZ()), M(duu.XYZ()),
-                                                                 M(duv.XYZ()), M(dvv.XYZ()));
+        const SurfaceFrame from_uv = SurfaceFrameFromDerivatives(M(p.XYZ()), M(du.XYZ()), M(dv.XYZ()),
+                                                                 M(duu.XYZ()), M(duv.XYZ()), M(dvv.XYZ()));
         BRepLProp_SLProps props(surface, u, v, 2, 1e-9);
         ASSERT_TRUE(props.IsCurvatureDefined());
         gp_Dir d_max, d_min;
         props.CurvatureDirections(d_max, d_min);
         const Eigen::Vector3d n = M(props.Normal().XYZ()) * 1e3, d1 = M(d_max.XYZ()) * 1e3;
-        const SurfaceFrame from_monge = SurfaceFrameFromMonge(M(p.XYZ()), d1, n.cross(d1), n,
-                                                              props.MaxCurvature() * 1e3, props.MinCurvature() * 1e3);
+        const SurfaceFrame from_monge = SurfaceFrameFromMonge(
+            M(p.XYZ()), d1, n.cross(d1), n, props.MaxCurvature() * 1e3, props.MinCurvature() * 1e3);
         const double scale = from_monge.S_C.norm();
         EXPECT_LT((from_uv.S_C - from_monge.S_C).norm(), 1e-9 * scale) << "u " << u << " v " << v;
         EXPECT_LT((from_uv.normal - n).norm(), 1e-12);

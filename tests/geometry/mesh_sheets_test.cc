@@ -35,17 +35,17 @@ TEST(MeshSheets, RingsStayOnTheSheet) {
   const MeshSheets s = ComputeMeshSheets(m, {});
   RingScratch scratch;
   const int corner = 0;  // top corner: walls on two sides
-  const std::vector<int> ring = MeshRingNeighbourhood(m, s, corner, 32, 96, scratch);
+  const std::vector<int> ring = MeshRingNeighbourhood(m, s, corner, 32, 96, -1, scratch);
   EXPECT_GE(ring.size(), 32u);
   EXPECT_EQ(ring[0], corner);
   const int n = WorkpieceGridSide(0.005);
   for (int v : ring) EXPECT_LT(v, n * n) << "a wall or bottom vertex leaked in";
   // An interior vertex of a regular grid: rings 1, 2, 3 hold 6, 12, 18 vertices.
   const int centre = n / 2 + (n / 2) * n;
-  EXPECT_EQ(MeshRingNeighbourhood(m, s, centre, 7, 96, scratch).size(), 7u);
-  EXPECT_EQ(MeshRingNeighbourhood(m, s, centre, 8, 96, scratch).size(), 19u);
-  EXPECT_EQ(MeshRingNeighbourhood(m, s, centre, 32, 96, scratch).size(), 37u);
-  EXPECT_EQ(MeshRingNeighbourhood(m, s, centre, 32, 30, scratch).size(), 30u);
+  EXPECT_EQ(MeshRingNeighbourhood(m, s, centre, 7, 96, -1, scratch).size(), 7u);
+  EXPECT_EQ(MeshRingNeighbourhood(m, s, centre, 8, 96, -1, scratch).size(), 19u);
+  EXPECT_EQ(MeshRingNeighbourhood(m, s, centre, 32, 96, -1, scratch).size(), 37u);
+  EXPECT_EQ(MeshRingNeighbourhood(m, s, centre, 32, 30, -1, scratch).size(), 30u);
 }
 
 TEST(MeshSheets, DegenerateAndNonManifoldFaces) {

@@ -157,7 +157,7 @@ TEST(Cli, BadInputsAndOptions) {
        "unknown key 'surface.neighbors'"},
       {"analyze " + kSource + "/meshes/wp1.stl --config " + dir.File("nothere.json") + " -o " + out, 4,
        "cannot open"},
-      {"curvature " + kSource + "/meshes/wp1.stl --jet-degree 7 -o " + out, 4,
+      {"curvature " + kSource + "/meshes/wp1.stl --jet-degree 7 -o " + out, 2,
        "jet_degree must be 2, 3 or 4"},
       {"curvature " + kSource + "/meshes/wp1.stl --unit furlong -o " + out, 2,
        "--unit: expected mm, m or in, got 'furlong'"},

@@ -57,11 +57,11 @@ void ApplyPlacementFlags(JobOptions& job, const RobotFlags& f, CLI::App* app) {
                                 ? RotationFromRpyDeg(ParseVector(f.rpy, "--rotation-rpy"))
                                 : PlacementRotation(placement);
   if (app->count("--bottom-centre")) {
-    placement = BottomCentrePlacement{ParseVector(f.bottom_centre, "--bottom-centre") * 1e-3, R};
+    placement = BottomCentrePlacement{ParseVector(f.bottom_centre, "--bottom-centre") / 1000.0, R};
   } else if (app->count("--translation")) {
     OriginPlacement origin;
     origin.base_from_part.linear() = R;
-    origin.base_from_part.translation() = ParseVector(f.translation, "--translation") * 1e-3;
+    origin.base_from_part.translation() = ParseVector(f.translation, "--translation") / 1000.0;
     placement = origin;
   } else {
     placement = WithRotation(placement, R);
@@ -76,7 +76,7 @@ void ApplyRobotFlags(JobOptions& job, const RobotFlags& f, CLI::App* app) {
   }
   if (app->count("--tool-mm")) {
     if (!std::isfinite(f.tool_mm)) throw SurfcapError(kExitUsage, "--tool-mm must be finite");
-    job.robot.robot.flange_from_tcp = Eigen::Isometry3d(Eigen::Translation3d(0, 0, f.tool_mm * 1e-3));
+    job.robot.robot.flange_from_tcp = Eigen::Isometry3d(Eigen::Translation3d(0, 0, f.tool_mm / 1000.0));
   }
   ApplyPlacementFlags(job, f, app);
   if (app->count("--branch")) job.robot.branch = ParseFlag("--branch", f.branch, ParseBranchSetting);

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "pipeline/io/errors.h"
+#include "pipeline/job/job_stages.h"
 
 namespace surfcap::commands {
 
@@ -156,6 +157,11 @@ void ApplySurfaceFlags(JobOptions& job, const SurfaceFlags& f, CLI::App* app) {
   if (app->count("--glyph-spacing")) job.glyphs.spacing_m = f.glyph_spacing * m;
   if (f.no_table) job.write_table = false;
   if (f.no_png) job.write_png = false;
+  try {
+    CheckJobOptions(job);  // a configuration file was checked when read: what fails now is a flag's
+  } catch (const SurfcapError& e) {
+    throw SurfcapError(kExitUsage, e.what());
+  }
 }
 
 void PrintResult(const JobResult& r) {

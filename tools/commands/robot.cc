@@ -63,7 +63,7 @@ class RobotCommand : public Command {
     RobotQuery query;
     query.robot = ParseFlag("--model", model_, BuiltInRobot);
     if (!std::isfinite(tool_mm_)) throw SurfcapError(kExitUsage, "--tool-mm must be finite");
-    query.robot.flange_from_tcp = Eigen::Isometry3d(Eigen::Translation3d(0, 0, tool_mm_ * 1e-3));
+    query.robot.flange_from_tcp = Eigen::Isometry3d(Eigen::Translation3d(0, 0, tool_mm_ / 1000.0));
     const int given = !joints_.empty() + !pose_.empty() + !point_.empty();
     if (given != 1) throw SurfcapError(kExitUsage, "give exactly one of --joints, --pose or --point");
     if (!joints_.empty()) {

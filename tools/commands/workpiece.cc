@@ -25,7 +25,7 @@ class WorkpieceCommand : public Command {
   int Run(const std::string&) override {
     const Workpiece w = ParseFlag("WORKPIECE", name_, ParseWorkpiece);
     WorkpieceMeshOptions options;
-    options.spacing_m = spacing_mm_ * 1e-3;
+    options.spacing_m = spacing_mm_ / 1000.0;
     options.closed = !open_;
     try {
       options.Check();

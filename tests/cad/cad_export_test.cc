@@ -1,0 +1,186 @@
+// CAD exports: OpenCASCADE tessellations of parts built by the test, written as an STL would be
+// (float32 millimetres, vertices welded by position), fitted by the jet, and every vertex judged
+// against the exact curvature of the CAD faces it lies on (issue 15's measurement). A vertex is
+// "wrong" when its status is ok but its normal is more than 5 deg from every adjacent face's, or its
+// mean curvature is outside the adjacent faces' range (faces whose normal agrees) by more than
+// 5 % of their max |k| + 0.5 1/m.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "../pipeline/test_files.h"
+#include "geometry/surface_analysis.h"
+#include "geometry/weld_vertices.h"
+#include "pipeline/io/load_surface.h"
+#include "test_shapes.h"
+
+namespace surfcap {
+namespace {
+
+using test::Primitive;
+
+// A tessellated CAD part as its STL export: welded float32 positions, and per vertex the exact values
+// of every CAD node that became it.
+struct ExportedMesh {
+  SurfaceSamples mesh;
+  std::vector<std::vector<ExactCurvature>> truth;
+};
+
+ExportedMesh ExportAsStl(const SurfaceSamples& cad) {
+  ExportedMesh out;
+  VertexWelder welder(cad.positions_m.size());
+  std::vector<int> to_welded(cad.positions_m.size());
+  for (size_t v = 0; v < cad.positions_m.size(); ++v) {
+    const Eigen::Vector3d& p = cad.positions_m[v];
+    const Eigen::Vector3d mm(static_cast<float>(p.x() * 1e3), static_cast<float>(p.y() * 1e3),
+                             static_cast<float>(p.z() * 1e3));
+    to_welded[v] = welder.Add(mm);
+  }
+  out.mesh.positions_m = welder.positions();
+  for (Eigen::Vector3d& p : out.mesh.positions_m) p *= 1e-3;
+  for (const auto& f : cad.faces) {
+    const std::array<int, 3> t{to_welded[f[0]], to_welded[f[1]], to_welded[f[2]]};
+    if (t[0] != t[1] && t[1] != t[2] && t[0] != t[2]) out.mesh.faces.push_back(t);
+  }
+  out.truth.resize(out.mesh.positions_m.size());
+  for (size_t v = 0; v < cad.positions_m.size(); ++v) {
+    if (cad.exact[v].defined) out.truth[to_welded[v]].push_back(cad.exact[v]);
+  }
+  return out;
+}
+
+double Mean(const ExactCurvature& e) { return 0.5 * (e.k1_per_m + e.k2_per_m); }
+
+// Right: the normal within 5 deg of an adjacent face's, H within the range of the faces whose normal
+// agrees (a smooth junction lies between its faces' values), widened by the tolerance.
+bool IsRight(const SurfacePoint& p, const std::vector<ExactCurvature>& truth) {
+  const double cos_5 = std::cos(5 * M_PI / 180);
+  double lo = 1e300, hi = -1e300, scale = 0;
+  for (const ExactCurvature& e : truth) {
+    if (e.normal.dot(p.frame.normal) < cos_5) continue;
+    lo = std::min(lo, Mean(e));
+    hi = std::max(hi, Mean(e));
+    scale = std::max({scale, std::abs(e.k1_per_m), std::abs(e.k2_per_m)});
+  }
+  if (lo > hi) return false;
+  const double h = p.frame.mean_curvature_per_m, tolerance = 0.05 * scale + 0.5;
+  return h >= lo - tolerance && h <= hi + tolerance;
+}
+
+bool IsCrease(const std::vector<ExactCurvature>& truth) {
+  for (const ExactCurvature& a : truth) {
+    for (const ExactCurvature& b : truth) {
+      if (a.normal.dot(b.normal) < std::cos(30 * M_PI / 180)) return true;
+    }
+  }
+  return false;
+}
+
+struct Judgement {
+  int vertices = 0, ok = 0, wrong_ok = 0, flagged = 0, creases = 0, wrong_creases = 0;
+  int flat_ok = 0;
+  double flat_max_h = 0;  // |H| at ok vertices all of whose faces are flat
+  double WrongShare() const { return vertices ? double(wrong_ok) / vertices : 0; }
+  double RightShare() const { return vertices ? double(ok - wrong_ok) / vertices : 0; }
+};
+
+Judgement Judge(const ExportedMesh& exported, const SurfaceAnalysis& analysis) {
+  Judgement j;
+  for (size_t v = 0; v < exported.truth.size(); ++v) {
+    const std::vector<ExactCurvature>& truth = exported.truth[v];
+    if (truth.empty()) continue;  // a pole: no exact value to judge by
+    const SurfacePoint& p = analysis.points[v];
+    ++j.vertices;
+    const bool crease = IsCrease(truth);
+    j.creases += crease;
+    if (p.status != SurfaceStatus::kOk) {
+      ++j.flagged;
+      continue;
+    }
+    ++j.ok;
+    if (!IsRight(p, truth)) {
+      ++j.wrong_ok;
+      j.wrong_creases += crease;
+    }
+    bool flat = true;
+    for (const ExactCurvature& e : truth) flat &= e.k1_per_m == 0 && e.k2_per_m == 0;
+    if (flat) {
+      ++j.flat_ok;
+      j.flat_max_h = std::max(j.flat_max_h, std::abs(p.frame.mean_curvature_per_m));
+    }
+  }
+  return j;
+}
+
+// The part at `path` tessellated by OpenCASCADE, exported, fitted with the default preset on every
+// vertex (--select all), judged; one line of the table printed.
+Judgement Measure(const std::string& path, const std::string& name, double deflection_mm = 0.05) {
+  CadMeshOptions cad;
+  cad.deflection_mm = deflection_mm;
+  const LoadedSurface loaded = LoadSurface(path, LengthUnit::kMillimetre, cad);
+  const ExportedMesh exported = ExportAsStl(loaded.samples);
+  SurfaceAnalysisOptions options;
+  options.selection = Selection::kAll;
+  const SurfaceAnalysis analysis = AnalyzeSurface(exported.mesh, options);
+  const Judgement j = Judge(exported, analysis);
+  std::string statuses;
+  for (int k = 0; k < kSurfaceStatusCount; ++k) {
+    if (analysis.status_counts[k] && k != static_cast<int>(SurfaceStatus::kOk))
+      statuses += std::string(" ") + SurfaceStatusName(static_cast<SurfaceStatus>(k)) + " " +
+                  std::to_string(analysis.status_counts[k]);
+  }
+  std::printf(
+      "%-28s vertices %5d  ok %5d  wrong-but-ok %4d (%.1f %%; creases %d of %d)  flagged %4d (%s)  flat max "
+      "|H| %.3g\n",
+      name.c_str(), j.vertices, j.ok, j.wrong_ok, 100.0 * j.WrongShare(), j.wrong_creases, j.creases,
+      j.flagged, statuses.c_str(), j.flat_max_h);
+  return j;
+}
+
+struct Part {
+  Primitive primitive;
+  const char* name;
+};
+
+// Every part: at most 0.5 % of its vertices wrong but ok; flat faces flat to 0.01 1/m.
+TEST(CadExport, NoPartHasWrongButOkVertices) {
+  test::TempDir dir;
+  for (const Part& part :
+       {Part{Primitive::kCylinder, "cylinder R20 with caps"},
+        Part{Primitive::kHalfCylinder, "open half cylinder R200"}, Part{Primitive::kSphere, "sphere R40"},
+        Part{Primitive::kCone, "cone R30-10"}, Part{Primitive::kTorus, "torus R50 r15"},
+        Part{Primitive::kFilletedBox, "filleted box with boss"}}) {
+    const std::string path = dir.File(std::string(part.name).substr(0, 4) + ".step");
+    ASSERT_TRUE(test::WritePrimitive(part.primitive, path)) << part.name;
+    const Judgement j = Measure(path, part.name);
+    EXPECT_LE(j.WrongShare(), 0.005) << part.name;
+    EXPECT_LE(j.flat_max_h, 0.01) << part.name;
+  }
+}
+
+// Strip-tessellated open cylinders and cones, R 5 to 500 mm, deflection 0.01 to 0.1 mm: at least 95 %
+// of the vertices right.
+TEST(CadExport, StripTessellatedTubesAreAnalysed) {
+  test::TempDir dir;
+  for (double radius : {5.0, 20.0, 100.0, 500.0}) {
+    for (double top : {radius, 0.6 * radius}) {
+      for (double deflection : {0.01, 0.1}) {
+        const std::string path = dir.File("tube.step");
+        ASSERT_TRUE(test::WriteOpenTube(radius, top, 2 * radius + 10, path));
+        char name[64];
+        std::snprintf(name, sizeof name, "%s R%g defl %g", top == radius ? "tube" : "cone", radius,
+                      deflection);
+        const Judgement j = Measure(path, name, deflection);
+        EXPECT_GE(j.RightShare(), 0.95) << name;
+        EXPECT_LE(j.WrongShare(), 0.005) << name;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace surfcap
