@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cstdio>
 #include <mutex>
 #include <stdexcept>
 
@@ -30,6 +31,37 @@ std::vector<std::string> MeshWarnings(const SurfaceAnalysis& analysis) {
   if (analysis.non_manifold_edge_count > 0) {
     warnings.push_back(std::to_string(analysis.non_manifold_edge_count) +
                        " non-manifold edges (shared by more than two faces) are treated as sharp");
+  }
+  return warnings;
+}
+
+std::string Percent(int part, int whole) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.0f %%", 100.0 * part / std::max(whole, 1));
+  return text;
+}
+
+// What a new user should hear about the statuses: most of a part facing away (it stands upright),
+// many fits disagreeing with a coarse mesh.
+std::vector<std::string> StatusWarnings(const SurfaceAnalysis& analysis, int n, const JobOptions& options) {
+  std::vector<std::string> warnings;
+  const int away = analysis.status_counts[static_cast<int>(SurfaceStatus::kNotSelected)];
+  const Eigen::Vector3d a = options.surface.approach.normalized();
+  if (options.surface.selection == Selection::kApproachCone && away > n / 2) {
+    char approach[96];
+    std::snprintf(approach, sizeof approach, "%g,%g,%g", a.x(), a.y(), a.z());
+    warnings.push_back(Percent(away, n) + " of the points face away from the approach direction (" +
+                       approach +
+                       ") and are not analysed: if the part stands another way up, give "
+                       "--approach X,Y,Z (the side the tool comes from, part frame) or --select all");
+  }
+  const int off = analysis.status_counts[static_cast<int>(SurfaceStatus::kFitOffMesh)];
+  if (off > n / 20) {
+    warnings.push_back(
+        std::to_string(off) + " points (" + Percent(off, n) +
+        ") are fit_off_mesh: their fits disagree with the mesh around them, as on a coarse CAD "
+        "tessellation whose large flat triangles meet fillets; export it finer, or give surfcap the "
+        "STEP file (exact curvature)");
   }
   return warnings;
 }
@@ -155,6 +187,8 @@ SurfaceStage RunSurfaceStage(const SurfaceSamples& samples, const JobOptions& op
         &stage.timings);
   }
   stage.warnings = MeshWarnings(stage.analysis);
+  for (std::string& w : StatusWarnings(stage.analysis, samples.VertexCount(), options))
+    stage.warnings.push_back(std::move(w));
   RequireSomeOkPoint(stage.analysis, samples.VertexCount(), options);
   if (!samples.exact.empty() && options.surface.curvature == CurvatureSource::kExact) {
     SurfaceAnalysisOptions jet = options.surface;

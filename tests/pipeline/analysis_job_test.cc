@@ -32,5 +32,26 @@ TEST(AnalysisJob, BranchSampleChoosesTheBranchOfTheFullCount) {
   }
 }
 
+// A part seen from the side (approach along x: most of WP1's top faces away) is warned about, with
+// the fix; the same part from above is not.
+TEST(AnalysisJob, WarnsWhenMostOfThePartFacesAway) {
+  for (const bool sideways : {false, true}) {
+    test::TempDir dir;
+    JobOptions job;  // surfcap curvature: no robot
+    job.input = std::string(SURFCAP_SOURCE_DIR) + "/meshes/wp1.stl";
+    job.output_dir = dir.path();
+    job.write_png = false;
+    job.write_table = false;
+    job.quiet = true;
+    if (sideways) job.surface.approach = Eigen::Vector3d(1, 0, 0);
+    const JobResult r = RunJob(job);
+    bool warned = false;
+    for (const std::string& w : r.warnings)
+      warned |= w.find("face away from the approach direction") != std::string::npos &&
+                w.find("--approach") != std::string::npos;
+    EXPECT_EQ(warned, sideways);
+  }
+}
+
 }  // namespace
 }  // namespace surfcap
