@@ -11,6 +11,7 @@ add_library(surfcap_kinematics
   ellipse_verification.cc
   branch_choice.cc
   part_placement.cc
+  workspace_reach.cc
 )
 target_include_directories(surfcap_kinematics PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(surfcap_kinematics PUBLIC Eigen3::Eigen TBB::tbb)

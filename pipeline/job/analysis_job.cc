@@ -166,6 +166,7 @@ JobResult RunJob(const JobOptions& options) {
       seconds["branches"] = robot->branch_seconds;  // choosing the branch (part of "kinematics")
     seconds["kinematics"] = robot->kinematics_seconds;
     result.point_counts = robot->status_counts;
+    result.warnings.insert(result.warnings.end(), robot->warnings.begin(), robot->warnings.end());
   }
 
   // 6. Outputs, written as temporaries.

@@ -9,6 +9,7 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "kinematics/workspace_reach.h"
 #include "pipeline/io/errors.h"
 #include "pipeline/job/progress.h"
 
@@ -64,6 +65,38 @@ std::vector<std::string> StatusWarnings(const SurfaceAnalysis& analysis, int n, 
         "STEP file (exact curvature)");
   }
   return warnings;
+}
+
+// When most analysed points are unreachable: where the part lies against the arm's reach, and what
+// to change.
+std::vector<std::string> ReachWarnings(const SurfaceAnalysis& analysis, const RobotStage& stage,
+                                       const RobotJobOptions& ro) {
+  const int unreachable = stage.status_counts[static_cast<int>(PointStatus::kUnreachable)];
+  const int analysed = analysis.status_counts[static_cast<int>(SurfaceStatus::kOk)];
+  if (unreachable <= analysed / 2) return {};
+  std::vector<Eigen::Vector3d> in_base;
+  for (const SurfacePoint& p : analysis.points) {
+    if (p.status == SurfaceStatus::kOk) in_base.push_back(stage.base_from_part * p.frame.position_m);
+  }
+  const ReachReport reach = ReportReach(ro.robot, in_base);
+  char text[512];
+  if (reach.move_closer_m() > 0) {
+    std::snprintf(text, sizeof text,
+                  "%s of the points are unreachable: the part lies %.3f-%.3f m from the robot base, and %s "
+                  "with this tool reaches %.3f m at most: move the part at least %.3f m closer "
+                  "(--bottom-centre X,Y,Z mm, base frame)",
+                  Percent(unreachable, analysed).c_str(), reach.nearest_m, reach.farthest_m,
+                  ro.robot.name.c_str(), reach.reach_m, reach.move_closer_m());
+  } else {
+    std::snprintf(
+        text, sizeof text,
+        "%s of the points are unreachable although the part lies within the arm's reach (%.3f-%.3f m "
+        "from the base, %s reaches %.3f m): the tool cannot stand normal to them there; check the "
+        "part's orientation (--rotation-rpy), the approach side (--approach) and --branch",
+        Percent(unreachable, analysed).c_str(), reach.nearest_m, reach.farthest_m, ro.robot.name.c_str(),
+        reach.reach_m);
+  }
+  return {text};
 }
 
 void RequireSomeOkPoint(const SurfaceAnalysis& analysis, int n, const JobOptions& options) {
@@ -214,6 +247,7 @@ RobotStage RunRobotStage(const SurfaceAnalysis& analysis, const PartBounds& boun
   }
   AnalyzeEveryPoint(analysis, ro, stage.branch, options.quiet, stage);
   stage.kinematics_seconds = Seconds(t);
+  stage.warnings = ReachWarnings(analysis, stage, ro);
   return stage;
 }
 

@@ -42,6 +42,7 @@ struct RobotStage {
   ParallelTouchVector<PointKinematics> points;  ///< One per sample, status as reported.
   std::array<int, kPointStatusCount> status_counts{};
   double branch_seconds = 0, kinematics_seconds = 0;
+  std::vector<std::string> warnings;  ///< Most points unreachable: how far the part is from the reach.
 };
 RobotStage RunRobotStage(const SurfaceAnalysis& analysis, const PartBounds& bounds,
                          const JobOptions& options);

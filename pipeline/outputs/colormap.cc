@@ -44,12 +44,14 @@ Rgba MapColour(ColourMap m, double t) {
   return c;
 }
 
-std::array<double, 2> RobustRange(ColourMap m, std::vector<double> values, double percentile) {
-  return RobustRange(m, values.data(), values.size(), percentile);
+std::array<double, 2> RobustRange(ColourMap m, std::vector<double> values, double percentile,
+                                  double min_half_range) {
+  return RobustRange(m, values.data(), values.size(), percentile, min_half_range);
 }
 
-std::array<double, 2> RobustRange(ColourMap m, double* values, size_t count, double percentile) {
-  if (count == 0) return {-1, 1};
+std::array<double, 2> RobustRange(ColourMap m, double* values, size_t count, double percentile,
+                                  double min_half_range) {
+  if (count == 0) return {-1, 1};  // nothing ok: the map is all grey
   auto at = [&](double p) {
     const size_t k = std::min(count - 1, static_cast<size_t>(p * (count - 1) + 0.5));
     std::nth_element(values, values + k, values + count);
@@ -57,7 +59,7 @@ std::array<double, 2> RobustRange(ColourMap m, double* values, size_t count, dou
   };
   if (m == ColourMap::kCoolWarm) {
     for (size_t i = 0; i < count; ++i) values[i] = std::abs(values[i]);
-    double r = at(percentile);
+    double r = std::max(at(percentile), min_half_range);
     if (!(r > 0)) r = 1;
     return {-r, r};
   }

@@ -21,10 +21,13 @@ const char* ColourMapName(ColourMap m);
 /// Colour of t in [0, 1] (clamped).
 Rgba MapColour(ColourMap m, double t);
 
-/// The value range to colour: for kCoolWarm [-r, r] with r the `percentile` of |v|; for kViridis
+/// The value range to colour: for kCoolWarm [-r, r] with r the `percentile` of |v|, at least
+/// `min_half_range` (so that a flat part's rounding noise is not drawn as a pattern); for kViridis
 /// [p(1 - percentile), p(percentile)]. Robust to a few extreme points. Values must be finite.
-std::array<double, 2> RobustRange(ColourMap m, std::vector<double> values, double percentile = 0.98);
+std::array<double, 2> RobustRange(ColourMap m, std::vector<double> values, double percentile = 0.98,
+                                  double min_half_range = 0);
 /// The same on `count` values at `values`, in place: reorders them and may overwrite them.
-std::array<double, 2> RobustRange(ColourMap m, double* values, size_t count, double percentile = 0.98);
+std::array<double, 2> RobustRange(ColourMap m, double* values, size_t count, double percentile = 0.98,
+                                  double min_half_range = 0);
 
 }  // namespace surfcap

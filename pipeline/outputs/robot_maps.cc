@@ -112,6 +112,7 @@ RobotMaps WriteRobotMaps(ParallelWriter& writer, const MapSources& sources, cons
     view.view_direction = -sources.approach;
     view.map = ColourMap::kViridis;
     view.range = cap_range;
+    view.colour_bar = !ok_cap.empty();  // an unreachable part's grey map has no scale
     view.caption =
         sources.part_name + ": velocity capability (m/s per rad/s), J_C# ellipses and eq. 68 vectors";
     writer.File(prefix + "_velocity.png", [&, view] {

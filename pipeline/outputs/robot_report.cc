@@ -2,13 +2,12 @@
 
 #include <Eigen/SVD>
 #include <nlohmann/json.hpp>
-
-#include "pipeline/io/json_format.h"
 #include <sstream>
 #include <stdexcept>
 
 #include "geometry/surface_frame.h"
 #include "kinematics/tool_pose.h"
+#include "pipeline/io/json_format.h"
 
 namespace surfcap {
 namespace {

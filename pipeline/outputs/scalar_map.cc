@@ -52,16 +52,22 @@ GlyphLayout LayOutGlyphs(const GlyphOptions& options, const Eigen::Vector3d& ext
   return g;
 }
 
+double CurvatureColourFloor(const Eigen::Vector3d& extent_m) {
+  const double diagonal = extent_m.norm();
+  return diagonal > 0 ? 1 / (100 * diagonal) : 0;
+}
+
 std::array<double, 2> MakeScalarMap(PlyMesh& mesh, const MapSources& sources, const Values& value,
                                     const std::vector<bool>& ok, Values& ok_values, ColourMap map,
                                     const ScalarMapText& text) {
-  const std::array<double, 2> range = RobustRange(map, ok_values.data(), ok_values.size());
+  const std::array<double, 2> range =
+      RobustRange(map, ok_values.data(), ok_values.size(), 0.98, text.min_half_range);
   std::vector<std::string> comments = {
       std::string("surfcap " SURFCAP_VERSION ": ") + text.title,
       "quality = " + text.quality + "; positions in " + sources.unit + " (input frame)",
       std::string("colour map ") + ColourMapName(map) + ", range [" + JsonNumber(range[0]) + ", " +
           JsonNumber(range[1]) + "] " + text.value_unit +
-          (map == ColourMap::kCoolWarm ? " (98th percentile of |value|, clipped)"
+          (map == ColourMap::kCoolWarm ? " (98th percentile of |value| or the part's floor, clipped)"
                                        : " (2nd-98th percentile, clipped; yellow = high)")};
   comments.insert(comments.end(), text.notes.begin(), text.notes.end());
   FillScalarMesh(mesh, sources, value, ok, map, range, comments);

@@ -40,7 +40,12 @@ struct ScalarMapText {
   std::string quality;     ///< What the quality property holds, e.g. "H in 1/m".
   std::string value_unit;  ///< e.g. "1/m"
   std::vector<std::string> notes;
+  double min_half_range = 0;  ///< Diverging maps: the range is at least [-this, this] (RobustRange).
 };
+
+/// The smallest curvature worth a colour on this part, 1/m: a radius 100 times the part's diagonal
+/// (it bends the part by 1/800 of its size). Flat faces' rounding noise stays white below it.
+double CurvatureColourFloor(const Eigen::Vector3d& extent_m);
 
 /// Fills `mesh` (its storage reused: fresh memory is slow to touch on virtual machines) with the input
 /// coloured by `value` where `ok` (grey elsewhere); returns the colour range: robust percentiles of

@@ -23,7 +23,8 @@ double SurfaceGlyphScale(const MapSources& sources, const std::vector<int>& glyp
     const auto& f = sources.analysis.points[v].frame;
     k.push_back(std::max(std::abs(f.k1_per_m), std::abs(f.k2_per_m)));
   }
-  const double k90 = Percentile(k, 0.9);
+  // Floored like the colour range: on a flat part, rounding noise must not be blown up to glyphs.
+  const double k90 = std::max(Percentile(k, 0.9), CurvatureColourFloor(sources.extent_m));
   return k90 > 0 ? 0.45 * spacing_m / k90 : 1e-3;
 }
 
@@ -71,10 +72,15 @@ SurfaceMaps WriteSurfaceMaps(ParallelWriter& writer, const MapSources& sources, 
                     {"mean curvature H",
                      "H in 1/m",
                      "1/m",
-                     {convention, "grey = not analysed (see NAME_points.csv status)"}});
+                     {convention, "grey = not analysed (see NAME_points.csv status)"},
+                     CurvatureColourFloor(sources.extent_m)});
   writer.Ply(prefix + "_curvature.ply", curvature_mesh);
   MakeScalarMap(out.spare_meshes[1], sources, K, ok, ok_K, ColourMap::kCoolWarm,
-                {"Gauss curvature K", "K in 1/m^2", "1/m^2", {"grey = not analysed"}});
+                {"Gauss curvature K",
+                 "K in 1/m^2",
+                 "1/m^2",
+                 {"grey = not analysed"},
+                 std::pow(CurvatureColourFloor(sources.extent_m), 2)});
   writer.Ply(prefix + "_gauss.ply", out.spare_meshes[1]);
 
   const std::vector<int> glyph_points =
@@ -88,6 +94,7 @@ SurfaceMaps WriteSurfaceMaps(ParallelWriter& writer, const MapSources& sources, 
     view.view_direction = -sources.approach;
     view.map = ColourMap::kCoolWarm;
     view.range = H_range;
+    view.colour_bar = !ok_H.empty();
     view.caption = sources.part_name + ": mean curvature H (1/m), surface velocity ellipses";
     writer.File(prefix + "_curvature.png",
                 [&, view] { return RenderTopView(curvature_mesh, {&glyphs}, view); });

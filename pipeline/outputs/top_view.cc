@@ -190,6 +190,7 @@ std::string RenderTopView(const PlyMesh& surface, const std::vector<const PlyMes
   Image img(pr.size + 2 * pr.margin + bar_w, pr.size + 2 * pr.margin);
   Draw(img, pr, surface, true);
   for (const PlyMesh* o : overlays) Draw(img, pr, *o, false);
+  if (!options.colour_bar) return EncodePng(img.w, img.h, img.rgb, options.caption);
   // Colour bar with labels at the ends and the middle.
   const int bx = pr.size + 2 * pr.margin + 10, by0 = pr.margin + 40, by1 = pr.margin + pr.size - 40;
   for (int y = by0; y <= by1; ++y) {

@@ -16,6 +16,7 @@ struct TopViewOptions {
   ColourMap map = ColourMap::kCoolWarm;                        ///< For the colour bar.
   std::array<double, 2> range{0, 1};  ///< Colour bar range (the mesh's colours already encode it).
   std::string caption;                ///< In the PNG's tEXt chunk.
+  bool colour_bar = true;             ///< False when no point has a value (the map is all grey).
 };
 
 /// Renders `surface` (faces with per-vertex colours; a cloud is drawn as 3 px dots) and the overlays

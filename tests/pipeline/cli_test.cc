@@ -350,6 +350,11 @@ TEST(Cli, PlacementOutOfReachAndRotation) {
       Member(ParseJson(test::ReadFile(dir.File("far/wp1_summary.json"))), "status_counts");
   EXPECT_EQ(Member(counts, "ok").number, 0);
   EXPECT_EQ(Member(counts, "unreachable").number, 676);
+  // The user hears how far the part is from the reach and what to change (UR5 + 284.5 mm tool reaches
+  // about 1.29 m; the part lies ~3 m away).
+  const std::string summary = test::ReadFile(dir.File("far/wp1_summary.json"));
+  EXPECT_NE(summary.find("of the points are unreachable: the part lies 2."), std::string::npos) << summary;
+  EXPECT_NE(summary.find("move the part at least 1."), std::string::npos) << summary;
   const auto base = test::Run(kSurfcap + " analyze " + dir.File("wp1.stl") + " -o " + dir.File("a") + " -q");
   const auto rotated = test::Run(kSurfcap + " analyze " + dir.File("wp1.stl") + " --rotation-rpy 0,0,30 -o " +
                                  dir.File("b") + " -q");
