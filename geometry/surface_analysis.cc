@@ -109,6 +109,7 @@ struct Scratch {
   RingScratch ring;
   std::vector<Eigen::Vector3d> points;
   FitContext context;
+  double fitted_k_max = 0;  // of the last fit, 1/m
   double neighbourhood_s = 0, fit_s = 0;
 };
 
@@ -269,6 +270,7 @@ void FitPoint(const Setup& setup, int v, const Eigen::Vector3d& prior_normal, Sc
       fit.normal.dot(setup.approach) < setup.cos_cone) {
     return;  // a cloud point whose fitted normal faces away
   }
+  s.fitted_k_max = std::max(std::abs(fit.k1_per_m), std::abs(fit.k2_per_m));
   if (!FitIsPlausible(setup, v, prior_normal, fit, s)) {
     point.status = SurfaceStatus::kFitOffMesh;
     return;
@@ -287,6 +289,24 @@ void ExactPoint(const Setup& setup, int v, SurfacePoint& point) {
   if (setup.options.selection == Selection::kApproachCone && e.normal.dot(setup.approach) < setup.cos_cone)
     return;
   SetOkFrame(e.normal, e.d1, e.d2, e.k1_per_m, e.k2_per_m, point);
+}
+
+// A fit that disagreed with the mesh, once more on the points within the distance its curvature
+// allows a height function (FitPlausibilityOptions::max_reach_in_radii radii): a vertex of a corner
+// sphere whose rings ran out along a fillet's strip, 100 mm long, is fitted on the sphere alone.
+void RefitCloser(const Setup& setup, int v, const Eigen::Vector3d& prior_normal, Scratch& s,
+                 SurfacePoint& point) {
+  if (!(s.fitted_k_max > 0)) return;
+  const double radius = FitPlausibilityOptions{}.max_reach_in_radii / s.fitted_k_max;
+  const Eigen::Vector3d centre = s.points[0];
+  const size_t before = s.points.size();
+  s.points.erase(std::remove_if(s.points.begin() + 1, s.points.end(),
+                                [&](const Eigen::Vector3d& p) { return (p - centre).norm() > radius; }),
+                 s.points.end());
+  if (s.points.size() == before) return;
+  point.status = SurfaceStatus::kNotSelected;  // FitPoint sets it
+  point.neighbour_count = static_cast<int>(s.points.size());
+  FitPoint(setup, v, prior_normal, s, point);
 }
 
 // Selection, neighbourhood and fit at vertex v (times added to s).
@@ -312,6 +332,7 @@ void AnalysePoint(const Setup& setup, int v, Scratch& s, SurfacePoint& point) {
   s.points.clear();
   for (int id : ids) s.points.push_back(setup.samples.positions_m[id]);
   FitPoint(setup, v, prior_normal, s, point);
+  if (point.status == SurfaceStatus::kFitOffMesh) RefitCloser(setup, v, prior_normal, s, point);
   s.fit_s += Since(t_fit);
 }
 
