@@ -14,6 +14,7 @@ add_library(surfcap_geometry
   surface_analysis.cc
   curvature_agreement.cc
   cad_faces.cc
+  approach_direction.cc
 )
 target_include_directories(surfcap_geometry PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(surfcap_geometry PUBLIC Eigen3::Eigen TBB::tbb PRIVATE CGAL::CGAL)

@@ -10,6 +10,8 @@
 #include <future>
 #include <thread>
 
+#include "geometry/approach_direction.h"
+#include "pipeline/io/errors.h"
 #include "pipeline/io/file_io.h"
 #include "pipeline/io/parallel_writer.h"
 #include "pipeline/job/job_stages.h"
@@ -110,6 +112,7 @@ std::string Summary(const JobOptions& options, const LoadedSurface& loaded, cons
                    out.table_mb,
                    surface.jet_vs_exact,
                    std::nullopt};
+  in.approach_auto = options.approach_auto;
   if (IsCadFormat(loaded.info.format)) {
     in.cad = options.cad;
     in.cad_face = &loaded.samples.cad_face;
@@ -131,7 +134,19 @@ void PauseBeforeCommitIfAsked() {
 
 }  // namespace
 
-JobResult RunJob(const JobOptions& options) {
+// --approach auto: the part's dominant outward direction, or a refusal saying what to give instead.
+void FindApproach(const LoadedSurface& loaded, JobOptions& options) {
+  const std::optional<Eigen::Vector3d> found =
+      DominantApproach(loaded.samples, options.surface.sharp_edge_angle_deg);
+  if (!found) {
+    throw InputError(options.input,
+                     "--approach auto needs a mesh or a cloud with normals; give --approach X,Y,Z");
+  }
+  options.surface.approach = *found;
+}
+
+JobResult RunJob(const JobOptions& requested) {
+  JobOptions options = requested;  // --approach auto fills in the approach once the part is loaded
   const auto t_start = Clock::now();
   CheckJobOptions(options);
   const int threads =
@@ -145,6 +160,9 @@ JobResult RunJob(const JobOptions& options) {
       std::async(std::launch::async, [&options] { return ReadWholeFile(options.input); });
   tbb::global_control thread_limit(tbb::global_control::max_allowed_parallelism, threads);
   const LoadedSurface loaded = LoadSurface(options.input, input_bytes.get(), options.unit, options.cad);
+  if (options.approach_auto) FindApproach(loaded, options);
+  result.approach = options.surface.approach.normalized();
+  result.approach_auto = options.approach_auto;
   seconds["load"] = Seconds(t);
   result.warnings = loaded.warnings;
   result.points = loaded.samples.VertexCount();

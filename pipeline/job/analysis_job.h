@@ -33,6 +33,8 @@ struct JobResult {
   /// Wall time: load, surface, branches, kinematics, table, encode, total_before_write, write.
   std::map<std::string, double> stage_seconds;
   SurfaceTimings surface_timings;  ///< Inside the surface stage.
+  Eigen::Vector3d approach = Eigen::Vector3d::UnitZ();  ///< The approach used (unit).
+  bool approach_auto = false;                           ///< It was found from the part.
 };
 
 /// Runs the job; throws SurfcapError (bad input, bad configuration, I/O) and leaves no output behind

@@ -88,6 +88,11 @@ class Section {
     out = v->string;
     return true;
   }
+  /// Whether `key` is present and a string (for keys that take a string or another type).
+  bool IsString(const std::string& key) {
+    const JsonValue* v = Get(key);
+    return v && v->type == JsonValue::Type::kString;
+  }
   bool Numbers(const std::string& key, std::vector<double>& out, size_t count) {
     const JsonValue* v = Get(key);
     if (!v) return false;
@@ -146,7 +151,7 @@ Json Array(const std::array<double, N>& v, double scale = 1) {
   return a;
 }
 
-void ApplySurfaceSection(Section& sec, SurfaceAnalysisOptions& so) {
+void ApplySurfaceSection(Section& sec, SurfaceAnalysisOptions& so, bool& approach_auto) {
   std::string s;
   if (sec.String("preset", s)) so = WithPreset(sec.Parse("preset", s, ParseSurfacePreset), so);
   sec.Integer("jet_degree", so.jet_degree, 2, 4);
@@ -159,7 +164,15 @@ void ApplySurfaceSection(Section& sec, SurfaceAnalysisOptions& so) {
   sec.Integer("max_radius_points", so.max_radius_points, 6, 4096);
   if (sec.String("selection", s)) so.selection = sec.Parse("selection", s, ParseSelection);
   sec.Number("cone_half_angle_deg", so.cone_half_angle_deg, 1e-6, 180);
-  sec.Vector3("approach", so.approach, true);
+  if (sec.IsString("approach")) {  // "auto", or [x, y, z]
+    sec.String("approach", s);
+    approach_auto = sec.Parse("approach", s, [](const std::string& text) {
+      if (text != "auto") throw std::invalid_argument("expected \"auto\" or [x, y, z]");
+      return true;
+    });
+  } else if (sec.Vector3("approach", so.approach, true)) {
+    approach_auto = false;
+  }
   Eigen::Vector3d vp;
   if (sec.Vector3("viewpoint_mm", vp)) {
     so.use_viewpoint = true;
@@ -292,7 +305,7 @@ void ApplyConfig(const std::string& path, const std::string& text, JobOptions& j
   std::string s;
   if (root.String("unit", s)) job.unit = root.Parse("unit", s, ParseLengthUnit);
   root.Integer("threads", job.surface.threads, 0, 1024);
-  if (auto sec = root.Child("surface")) ApplySurfaceSection(*sec, job.surface);
+  if (auto sec = root.Child("surface")) ApplySurfaceSection(*sec, job.surface, job.approach_auto);
   if (auto sec = root.Child("cad")) ApplyCadSection(*sec, job.cad);
   if (auto sec = root.Child("robot")) ApplyRobotSection(*sec, job.robot.robot);
   if (auto sec = root.Child("placement")) ApplyPlacementSection(*sec, job.robot.placement);
@@ -331,7 +344,7 @@ std::string ConfigJson(const JobOptions& job) {
                   {"max_radius_points", so.max_radius_points},
                   {"selection", SelectionName(so.selection)},
                   {"cone_half_angle_deg", so.cone_half_angle_deg},
-                  {"approach", Array(so.approach)}};
+                  {"approach", job.approach_auto ? Json("auto") : Array(so.approach)}};
   if (so.use_viewpoint) surface["viewpoint_mm"] = Array(so.viewpoint_m, 1e3);
   surface["sharp_edge_angle_deg"] = so.sharp_edge_angle_deg;
   surface["max_condition"] = so.max_condition;

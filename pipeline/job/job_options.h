@@ -39,6 +39,9 @@ struct JobOptions {
   LengthUnit unit = LengthUnit::kMillimetre;  ///< Of mesh and cloud files (CAD files carry their own).
   CadMeshOptions cad;                         ///< How a CAD model becomes points.
   SurfaceAnalysisOptions surface;
+  /// --approach auto: after loading, surface.approach becomes the part's dominant outward direction
+  /// (geometry/approach_direction.h).
+  bool approach_auto = false;
   GlyphOptions glyphs;
   RobotJobOptions robot;
   bool write_table = true;   ///< NAME_points.csv

@@ -51,10 +51,11 @@ std::vector<std::string> StatusWarnings(const SurfaceAnalysis& analysis, int n, 
   if (options.surface.selection == Selection::kApproachCone && away > n / 2) {
     char approach[96];
     std::snprintf(approach, sizeof approach, "%g,%g,%g", a.x(), a.y(), a.z());
-    warnings.push_back(Percent(away, n) + " of the points face away from the approach direction (" +
-                       approach +
-                       ") and are not analysed: if the part stands another way up, give "
-                       "--approach X,Y,Z (the side the tool comes from, part frame) or --select all");
+    warnings.push_back(
+        Percent(away, n) + " of the points face away from the approach direction (" + approach +
+        ") and are not analysed: if the part stands another way up, give "
+        "--approach auto (the part's largest smooth sheet), --approach X,Y,Z (the side the tool comes "
+        "from, part frame) or --select all");
   }
   const int off = analysis.status_counts[static_cast<int>(SurfaceStatus::kFitOffMesh)];
   if (off > n / 20) {

@@ -160,6 +160,8 @@ std::string SummaryJson(const SummaryInputs& in) {
   j["command_line"] = in.command_line;
   j["input"] = InputJson(in);
   j["surface_options"] = SurfaceOptionsJson(in.surface_options, in.analysis, in.faces > 0);
+  if (in.approach_auto)
+    j["surface_options"]["approach_from"] = "auto: the largest smooth sheet's mean normal";
   if (in.cad) j["cad"] = CadJson(*in.cad, in.surface_options.curvature, in.jet_vs_exact);
   if (in.cad && in.cad_face && in.cad_face_types) j["cad"]["faces"] = FacesJson(in);
   Json counts = Json::object();

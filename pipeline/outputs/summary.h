@@ -48,6 +48,7 @@ struct SummaryInputs {
   const std::vector<int>* cad_face = nullptr;
   const std::vector<int>* cad_face_types = nullptr;
   const ParallelTouchVector<PointKinematics>* robot_points = nullptr;  ///< With a robot.
+  bool approach_auto = false;  ///< surface_options.approach was found from the part (--approach auto).
 };
 
 /// The summary document (JSON, keys in a fixed order).

@@ -89,8 +89,11 @@ void AddSurfaceFlags(CLI::App* app, JobOptions& job, SurfaceFlags& f) {
                   "cone (default): points whose normal is within --cone of --approach; all: every point");
   app->add_option("--cone", job.surface.cone_half_angle_deg,
                   "Half-angle of the approach cone, degrees (default 75)");
-  app->add_option("--approach", f.approach,
-                  "Approach direction x,y,z in the part frame: the side the tool comes from (default 0,0,1)");
+  app->add_option(
+      "--approach", f.approach,
+      "Approach direction x,y,z in the part frame: the side the tool comes from (default 0,0,1);\n"
+      "auto: the mean outward normal of the part's largest smooth sheet (for a part standing\n"
+      "upright or on its side; the summary's surface_options.approach says what was found)");
   app->add_option("--viewpoint", f.viewpoint,
                   "Clouds without normals: orient normals towards this point x,y,z (input unit)");
   app->add_option("--sharp-edge", job.surface.sharp_edge_angle_deg,
@@ -146,7 +149,10 @@ void ApplySurfaceFlags(JobOptions& job, const SurfaceFlags& f, CLI::App* app) {
     job.surface.max_neighbours = std::max(job.surface.max_neighbours, 3 * job.surface.neighbours);
   if (app->count("--radius")) job.surface.radius_m = f.radius * m;
   if (app->count("--select")) job.surface.selection = ParseFlag("--select", f.select, ParseSelection);
-  if (app->count("--approach")) {
+  if (app->count("--approach") && f.approach == "auto") {
+    job.approach_auto = true;
+  } else if (app->count("--approach")) {
+    job.approach_auto = false;
     job.surface.approach = ParseVector(f.approach, "--approach");
     if (!(job.surface.approach.norm() > 0)) throw SurfcapError(kExitUsage, "--approach must not be zero");
   }
@@ -182,7 +188,10 @@ void PrintResult(const JobResult& r) {
     for (int s = 0; s < kSurfaceStatusCount; ++s)
       show(SurfaceStatusName(static_cast<SurfaceStatus>(s)), r.surface_counts[s]);
   }
-  std::printf(" (%.2f s)\nwrote:\n", r.seconds_total);
+  std::printf(" (%.2f s)\n", r.seconds_total);
+  if (r.approach_auto)
+    std::printf("approach (auto): %.3f,%.3f,%.3f\n", r.approach.x(), r.approach.y(), r.approach.z());
+  std::printf("wrote:\n");
   for (const std::string& f : r.files) std::printf("  %s\n", f.c_str());
 }
 
