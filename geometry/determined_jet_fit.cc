@@ -101,6 +101,7 @@ DegreeFit FitDegree(const std::vector<Eigen::Vector3d>& points_m, const Eigen::V
     return out;
   }
   out.fit.condition = sigma[0] / sigma[kept - 1];  // of the determined part
+  out.fit.residual_rms_m = (V * coefficients - b).norm() * p / std::sqrt(static_cast<double>(n));
   out.fit.pca_ratio = pca.eigenvalues()[0] / pca.eigenvalues()[1];
   out.normal_error_rad = epsilon * std::sqrt(noise2[1] + noise2[2]);
   // The second derivatives are A_3..A_5 = W b / p with W = 2, sqrt 2, 2.

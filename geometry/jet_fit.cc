@@ -45,11 +45,13 @@ struct FixedQrTraits {
     double operator()(std::size_t i) const { return v(i); }
     double* vector() { return v.data(); }
   };
-  static double solve(Matrix& M, Vector& B) {
+  static double solve(Matrix& M, Vector& B) { return Solve(M, B).condition; }
+  /// The solve with its residual (FastFitter keeps it; CGAL's interface only takes the condition).
+  static LeastSquaresSolution Solve(Matrix& M, Vector& B) {
     std::copy(B.v.data(), B.v.data() + M.system.rows, M.system.b);
     const LeastSquaresSolution solution = SolveLeastSquares(M.system);
     B.v.head(M.system.columns) = solution.x.head(M.system.columns);
-    return solution.condition;
+    return solution;
   }
 };
 
@@ -76,13 +78,29 @@ class FastFitter : public CGAL::Monge_via_jet_fitting<Kernel, Kernel, FixedQrTra
     LAVector Z(this->nb_input_pts);
     this->compute_PCA(begin, end);
     FillMatrix(begin, end, d, M, Z);
-    this->solve_linear_system(M, Z);
+    SolveLinearSystem(M, Z);
     this->compute_Monge_basis(Z.vector(), monge_form);
     if (dprime >= 3) this->compute_Monge_coefficients(Z.vector(), dprime, monge_form);
     return monge_form;
   }
 
+  /// RMS residual of the last fit, m.
+  double residual_rms_m() const { return residual_rms_m_; }
+
  private:
+  // Base::solve_linear_system (the traits' solve, then the preconditioning undone, in CGAL's order),
+  // keeping the residual.
+  void SolveLinearSystem(LAMatrix& M, LAVector& Z) {
+    const LeastSquaresSolution solution = FixedQrTraits::Solve(M, Z);
+    this->condition_nb = solution.condition;
+    residual_rms_m_ = solution.residual_norm / std::sqrt(static_cast<double>(this->nb_input_pts));
+    for (int k = 0; k <= this->deg; ++k) {  // std::pow as CGAL has it: the same bits
+      for (int i = 0; i <= k; ++i)
+        Z.set(k * (k + 1) / 2 + i, Z(k * (k + 1) / 2 + i) / std::pow(this->preconditionning, k));
+    }
+  }
+  double residual_rms_m_ = -1;
+
   // Base::fill_matrix with the same transform, the same preconditioning and the same monomial
   // order (column k(k+1)/2 + i holds x^(k-i) y^i / ((k-i)! i! p^k)), powers by multiplication.
   void FillMatrix(std::vector<Kernel::Point_3>::const_iterator begin,
@@ -170,6 +188,7 @@ JetFitResult FitJet(const std::vector<Eigen::Vector3d>& points_m, const Eigen::V
   if (fast) {
     FastFitter fitter;
     Extract(fitter, fitter(points.begin(), points.end(), options.jet_degree, 2), orient_towards, result);
+    result.residual_rms_m = fitter.residual_rms_m();
   } else {
     BaselineFitter fitter;
     Extract(fitter, fitter(points.begin(), points.end(), options.jet_degree, 2), orient_towards, result);

@@ -51,6 +51,9 @@ struct JetFitResult {
   double k1_per_m = 0, k2_per_m = 0;                   ///< k1 >= k2, with respect to normal, 1/m.
   double condition = 0;  ///< Condition number of the fit's linear system (kFixedQr: QR's |R00/Rnn| estimate).
   double pca_ratio = 0;  ///< Smallest over middle PCA eigenvalue of the neighbourhood: ~0 on smooth patches.
+  /// RMS distance of the points from the fitted jet, m (along the fitting frame's normal); -1 where the
+  /// fitter does not report it (kCgalDefault). Large against the point spacing: a noisy scan.
+  double residual_rms_m = -1;
 };
 
 /// Fits the neighbourhood `points_m` (the query point first: CGAL evaluates at it) and orients the

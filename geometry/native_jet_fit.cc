@@ -134,11 +134,13 @@ JetFitResult FitJetNative(const std::vector<Eigen::Vector3d>& points_m, const Ei
   }
   const MongeForm monge = MongeFromCoefficients(A);
   const double condition = result.condition, pca_ratio = result.pca_ratio;
+  const double residual_rms_m = solution.residual_norm / std::sqrt(static_cast<double>(n));
   result =
       ResultInWorld(monge, world_to_fitting,
                     points_m[0] + world_to_fitting.transpose() * Eigen::Vector3d(0, 0, A[0]), orient_towards);
   result.condition = condition;
   result.pca_ratio = pca_ratio;
+  result.residual_rms_m = residual_rms_m;
   return ClassifyFit(result, options);
 }
 

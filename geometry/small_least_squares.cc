@@ -115,6 +115,8 @@ LeastSquaresSolution SolveLeastSquares(SmallLeastSquares& system) {
     c[i] = s / a[i][i];
   }
   for (int i = 0; i < out.rank; ++i) out.x[permutation[i]] = c[i];
+  // Q^T b below the pivots is what no combination of the columns reaches: the residual.
+  out.residual_norm = std::sqrt(SquaredNorm(system.b + out.rank, rows - out.rank));
   return out;
 }
 

@@ -28,6 +28,7 @@ struct LeastSquaresSolution {
   double condition = 0;
   /// Pivots Eigen's rule counts as non-zero; the unknowns beyond them are set to 0, as Eigen does.
   int rank = 0;
+  double residual_norm = 0;  ///< ||A x - b||, from Q^T b (no second pass over A).
 };
 
 /// Solves `system` in place (1 <= columns <= rows <= kLeastSquaresMaxRows, columns <=

@@ -249,6 +249,7 @@ void FitPoint(const Setup& setup, int v, const Eigen::Vector3d& prior_normal, Sc
   }
   point.fit_condition = fit.condition;
   point.pca_ratio = fit.pca_ratio;
+  point.residual_rms_m = static_cast<float>(fit.residual_rms_m);
   switch (fit.status) {
     case JetFitStatus::kTooFewNeighbours:
       point.status = SurfaceStatus::kTooFewNeighbours;
@@ -387,6 +388,16 @@ void BuildSearchStructures(Setup& setup, SurfaceAnalysis& out, tbb::task_group& 
   setup.radius_m = out.radius_m;
 }
 
+double MedianResidual(const ParallelTouchVector<SurfacePoint>& points) {
+  std::vector<float> residuals;
+  for (const SurfacePoint& p : points) {
+    if (p.status == SurfaceStatus::kOk && p.residual_rms_m >= 0) residuals.push_back(p.residual_rms_m);
+  }
+  if (residuals.empty()) return -1;
+  std::nth_element(residuals.begin(), residuals.begin() + residuals.size() / 2, residuals.end());
+  return residuals[residuals.size() / 2];
+}
+
 // Coordinates are taken to carry float32's precision (STL, PLY, PCD and most exports store float32;
 // double inputs are at least as good): half an ulp of the largest coordinate.
 double CoordinatePrecision(const SurfaceSamples& samples) {
@@ -447,6 +458,7 @@ SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnaly
   });
   spacing_task.wait();
   for (const SurfacePoint& p : out.points) ++out.status_counts[static_cast<int>(p.status)];
+  out.median_residual_rms_m = MedianResidual(out.points);
   if (timings) {
     *timings = SurfaceTimings{};
     timings->setup_s = setup_s;

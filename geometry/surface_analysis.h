@@ -112,6 +112,7 @@ struct SurfacePoint {
   std::int8_t fit_degree = 0;          ///< The jet degree the fit used (0: none; lower than asked where the
                                        ///< points did not determine the higher one).
   std::int8_t dropped_directions = 0;  ///< Jet coefficients the points left undetermined (strips).
+  float residual_rms_m = -1;           ///< The fit's RMS residual, m (-1: not reported by the fitter).
 };
 
 /// The full surface record (eqs. 8-46) of a point, from its Monge frame: meaningful when status == kOk.
@@ -122,6 +123,9 @@ struct SurfaceAnalysis {
   std::array<int, kSurfaceStatusCount> status_counts{};
   double median_spacing_m = 0;  ///< Median nearest-neighbour distance of the input.
   double radius_m = 0;          ///< The neighbourhood radius used (0: k nearest / mesh rings).
+  /// Median of the ok fits' RMS residuals, m (-1 if none reported). Against median_spacing_m it tells
+  /// a noisy scan (residuals of a tenth of the spacing) from a CAD mesh (~1e-5 of it).
+  double median_residual_rms_m = -1;
   int sheet_count = 0, sharp_edge_count = 0, non_manifold_edge_count = 0;  ///< Meshes only.
   int inconsistent_edge_count = 0;  ///< Meshes: edges between faces of opposite orientation.
 };

@@ -42,6 +42,11 @@ std::string Percent(int part, int whole) {
   return text;
 }
 
+// Median fit residual, as a share of the median point spacing, above which an input is a noisy scan:
+// CAD meshes stay below 1e-3 (WP1, WP2: ~1e-6), the 0.05 mm noise on a 0.25 mm-spaced sphere of the
+// tests gives ~0.15.
+constexpr double kNoisyResidual = 0.01;
+
 // What a new user should hear about the statuses: most of a part facing away (it stands upright),
 // many fits disagreeing with a coarse mesh.
 std::vector<std::string> StatusWarnings(const SurfaceAnalysis& analysis, int n, const JobOptions& options) {
@@ -56,6 +61,17 @@ std::vector<std::string> StatusWarnings(const SurfaceAnalysis& analysis, int n, 
         ") and are not analysed: if the part stands another way up, give "
         "--approach auto (the part's largest smooth sheet), --approach X,Y,Z (the side the tool comes "
         "from, part frame) or --select all");
+  }
+  const double residual = analysis.median_residual_rms_m, spacing = analysis.median_spacing_m;
+  if (residual > kNoisyResidual * spacing && spacing > 0 && options.surface.radius_in_spacings <= 0 &&
+      options.surface.radius_m <= 0) {
+    char text[320];
+    std::snprintf(text, sizeof text,
+                  "the fits' residuals (median %.3g mm) are large against the point spacing (%.3g mm): the "
+                  "input looks like a noisy scan, whose noise the fixed neighbourhood turns into curvature; "
+                  "--preset scan fits a jet of degree 2 on every point within 20 spacings",
+                  residual * 1e3, spacing * 1e3);
+    warnings.push_back(text);
   }
   const int off = analysis.status_counts[static_cast<int>(SurfaceStatus::kFitOffMesh)];
   if (off > n / 20) {

@@ -193,6 +193,14 @@ TEST(SurfaceAnalysis, NoisyScanPreset) {
       cloud.positions_m.emplace_back(x, y, std::sqrt(R * R - x * x - y * y) + noise(rng));
     }
   }
+  // The default preset's fits show the noise in their residuals (what the job's "noisy scan"
+  // warning reads, at 0.01 of the spacing); the same sphere without noise does not.
+  const SurfaceAnalysis noisy_default = AnalyzeSurface(cloud, SurfaceAnalysisOptions{});
+  EXPECT_GT(noisy_default.median_residual_rms_m, 0.1 * noisy_default.median_spacing_m);
+  SurfaceSamples clean = cloud;
+  for (Eigen::Vector3d& p : clean.positions_m) p.z() = std::sqrt(R * R - p.x() * p.x() - p.y() * p.y());
+  const SurfaceAnalysis clean_default = AnalyzeSurface(clean, SurfaceAnalysisOptions{});
+  EXPECT_LT(clean_default.median_residual_rms_m, 1e-4 * clean_default.median_spacing_m);
   for (double spacings : {6.0, 10.0, 20.0}) {
     SurfaceAnalysisOptions o = ScanPreset();
     o.radius_in_spacings = spacings;
