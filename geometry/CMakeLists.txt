@@ -14,6 +14,7 @@ add_library(surfcap_geometry
   surface_analysis.cc
   curvature_agreement.cc
   cad_faces.cc
+  cad_seams.cc
   approach_direction.cc
 )
 target_include_directories(surfcap_geometry PUBLIC ${PROJECT_SOURCE_DIR})

@@ -31,6 +31,7 @@ add_executable(geometry_tests
   geometry/curvature_agreement_test.cc
   geometry/cad_faces_test.cc
   geometry/approach_direction_test.cc
+  geometry/cad_seams_test.cc
 )
 target_link_libraries(geometry_tests PRIVATE surfcap_geometry GTest::gtest_main)
 gtest_discover_tests(geometry_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)

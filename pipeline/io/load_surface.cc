@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "geometry/cad_seams.h"
 #include "geometry/weld_vertices.h"
 #include "pipeline/io/errors.h"
 #include "pipeline/io/file_io.h"
@@ -103,7 +104,8 @@ void CadMeshOptions::Check() const {
     throw std::invalid_argument("the deflection must be > 0 mm");
   if (!(angular_deflection_deg > 0 && angular_deflection_deg <= 90))
     throw std::invalid_argument("the angular deflection must be in (0, 90] degrees");
-  if (!(spacing_mm >= 0) || !std::isfinite(spacing_mm)) throw std::invalid_argument("the spacing must be >= 0 mm");
+  if (!(spacing_mm >= 0) || !std::isfinite(spacing_mm))
+    throw std::invalid_argument("the spacing must be >= 0 mm");
 }
 
 LoadedSurface LoadSurface(const std::string& path, LengthUnit unit, const CadMeshOptions& cad) {
@@ -124,6 +126,8 @@ LoadedSurface LoadSurface(const std::string& path, const std::string& data, Leng
     limits.megabytes = 4096 + 64 * static_cast<long>(data.size() >> 20);
     out.samples = ParseIsolated(
         path, data.size(), "OpenCASCADE", [&] { return LoadCadWithOcct(path, out.info, cad); }, limits);
+    // One vertex where faces meet smoothly (a seam, a tangent edge); creases keep one per face.
+    out.dropped_faces = WeldSmoothSeams(out.samples, kCadSeamAngleDeg).dropped_faces;
   } else if (out.info.format == InputFormat::kXyz) {
     out.samples = ParseXyz(path, data, scale);
   } else if (out.info.format == InputFormat::kStlBinary) {

@@ -21,8 +21,12 @@ struct CadMeshOptions {
   /// > 0: instead of the tessellator, an even grid in each face's (u, v), about this far apart on the
   /// surface (mm), the nodes inside the face's boundary, two triangles per cell inside.
   double spacing_mm = 0;
-  void Check() const;                    ///< Throws std::invalid_argument.
+  void Check() const;  ///< Throws std::invalid_argument.
 };
+
+/// CAD nodes at one position whose exact normals differ by less than this are one vertex (the
+/// analysis's default sharp-edge angle: what it would not split, the loader does not either).
+constexpr double kCadSeamAngleDeg = 30;
 
 /// Length units of input files.
 enum class LengthUnit { kMillimetre, kMetre, kInch };
@@ -42,7 +46,8 @@ struct LoadedSurface {
 /// empty, unknown extension, malformed, truncated, no faces/points, NaN or infinite coordinates.
 /// A CAD model (STEP, IGES, BREP) is read in its own length unit (OpenCASCADE converts to mm; `unit`
 /// is ignored), tessellated as `cad` says, and every vertex gets the exact values of its face
-/// (SurfaceSamples::exact, cad_face); faces keep their own vertices.
+/// (SurfaceSamples::exact, cad_face); nodes where faces meet smoothly are one vertex, across creases
+/// each face keeps its own (WeldSmoothSeams).
 LoadedSurface LoadSurface(const std::string& path, LengthUnit unit, const CadMeshOptions& cad = {});
 /// The same for a file already read: `data` is its whole content (ReadWholeFile(path)).
 LoadedSurface LoadSurface(const std::string& path, const std::string& data, LengthUnit unit,

@@ -114,6 +114,28 @@ TEST(CadInput, ExactCurvatureOfPrimitivesMatchesClosedForm) {
   }
 }
 
+// Where faces meet smoothly the tessellation is one mesh: no two vertices share a position unless
+// their normals are a crease apart. A cylinder's seam is welded; its rims stay two vertices each
+// (lateral face and cap, 90 deg apart).
+TEST(CadInput, SmoothSeamsAreOneVertexCreasesTwo) {
+  test::TempDir dir;
+  ASSERT_TRUE(test::WritePrimitive(Primitive::kCylinder, dir.File("c.step")));
+  const SurfaceSamples s = LoadSurface(dir.File("c.step"), LengthUnit::kMillimetre).samples;
+  int rim_pairs = 0;
+  for (int a = 0; a < s.VertexCount(); ++a) {
+    for (int b = a + 1; b < s.VertexCount(); ++b) {
+      if (s.positions_m[a] != s.positions_m[b]) continue;
+      EXPECT_LT(s.exact[a].normal.dot(s.exact[b].normal), 0.5) << a << " " << b;
+      ++rim_pairs;
+    }
+  }
+  int on_rims = 0;
+  for (int v = 0; v < s.VertexCount(); ++v)
+    on_rims += s.cad_face[v] == 0 && (s.positions_m[v].z() < 1e-9 || s.positions_m[v].z() > 0.06 - 1e-9);
+  EXPECT_EQ(rim_pairs, on_rims);  // every lateral rim vertex has its cap twin, and nothing else pairs
+  EXPECT_GT(rim_pairs, 20);
+}
+
 // The (u, v) grid is even on the surface: a cylinder's lateral face (2 pi 20 x 60 mm) at 2 mm spacing
 // has about (126 / 2 + 1) x (60 / 2 + 1) nodes.
 TEST(CadInput, SpacingSetsAnEvenGrid) {
