@@ -413,6 +413,33 @@ InputInfo ValidatePcd(const std::string& path, const std::string& data) {
   return info;
 }
 
+// A BREP's shapes are its last section: "TShapes N", N records each closed by a line ending in '*',
+// then the root shape, "+I L". OpenCASCADE's BRepTools::Read does not stop on a truncated file (it
+// spun until the 60 s limit on every cut tried in tests/cad): refuse one here.
+void CheckBrepIsComplete(const std::string& path, const std::string& data) {
+  const size_t section = data.rfind("\nTShapes ");
+  if (section == std::string::npos) throw InputError(path, "truncated BREP file (no TShapes section)");
+  char* end = nullptr;
+  const long declared = std::strtol(data.c_str() + section + 9, &end, 10);
+  if (end == data.c_str() + section + 9 || declared < 1)
+    throw InputError(path, "malformed BREP file (TShapes has no count)");
+  long records = 0;
+  std::string last;
+  for (size_t at = data.find('\n', section + 1); at != std::string::npos && at + 1 < data.size();) {
+    const size_t next = data.find('\n', at + 1);
+    std::string line = data.substr(at + 1, (next == std::string::npos ? data.size() : next) - at - 1);
+    while (!line.empty() && (line.back() == ' ' || line.back() == '\r')) line.pop_back();
+    if (!line.empty() && line.back() == '*') ++records;
+    if (!line.empty()) last = line;
+    at = next;
+  }
+  const bool root = !last.empty() && (last[0] == '+' || last[0] == '-') && last.back() != '*';
+  if (records < declared || !root) {
+    throw InputError(path, "truncated or damaged BREP file (" + std::to_string(records) + " of " + std::to_string(declared) +
+                               " shapes" + (root ? "" : ", no root shape") + ")");
+  }
+}
+
 // The CAD formats by their first bytes (OpenCASCADE's readers are not safe on arbitrary bytes: they
 // still run in the isolated child). STEP: "ISO-10303-21;" (ISO 10303-21, sec. 5); IGES: 80-column
 // records whose first is a Start ('S') or Flag ('F') record; BREP: OpenCASCADE's text header.
@@ -439,6 +466,7 @@ InputInfo ValidateCad(const std::string& path, const std::string& data, const st
     if (data.compare(start, 19, "DBRep_DrawableShape") != 0 &&
         data.compare(start, 17, "CASCADE Topology") != 0)
       throw InputError(path, "not an OpenCASCADE BREP file (no 'CASCADE Topology' header)");
+    CheckBrepIsComplete(path, data);
     info.format = InputFormat::kBrep;
   }
   return info;

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <random>
 #include <vector>
 
 #include "../pipeline/test_files.h"
@@ -216,6 +218,62 @@ TEST(CadInput, BadFilesAreRefused) {
   test::WriteFile(dir.File("junk.brep"),
                   "CASCADE Topology V1, (c) Matra-Datavision\nLocations 3\n1 2 3 garbage");
   EXPECT_NE(ErrorOf(dir.File("junk.brep")).find("junk.brep: "), std::string::npos);
+}
+
+// Damaged CAD files, as a fuzzer would make them from a good one (cut anywhere, bytes overwritten,
+// lines dropped or repeated), through STEP, IGES and BREP: each is read (OpenCASCADE repairs a lot)
+// or refused with one line naming the file and exit code 3; never a crash, a hang or garbage (every
+// point read is finite, every exact normal a unit vector).
+TEST(CadInput, DamagedFilesAreReadOrRefusedCleanly) {
+  std::mt19937 rng(5);
+  int read = 0, refused = 0;
+  for (const char* extension : {".step", ".igs", ".brep"}) {
+    test::TempDir dir;
+    ASSERT_TRUE(test::WritePrimitive(Primitive::kCone, dir.File(std::string("good") + extension)));
+    const std::string good = test::ReadFile(dir.File(std::string("good") + extension));
+    for (int trial = 0; trial < 16; ++trial) {
+      std::string bad = good;
+      std::uniform_int_distribution<size_t> at(0, good.size() - 1);
+      switch (trial % 4) {
+        case 0:
+          bad.resize(at(rng));
+          break;
+        case 1:
+          for (int k = 0; k < 8; ++k) bad[at(rng)] = static_cast<char>(rng() % 256);
+          break;
+        case 2: {
+          const size_t from = bad.find('\n', at(rng)), to = bad.find('\n', from + 1);
+          if (from != std::string::npos && to != std::string::npos) bad.erase(from, to - from);
+          break;
+        }
+        case 3: {
+          const size_t from = bad.find('\n', at(rng)), to = bad.find('\n', from + 1);
+          if (from != std::string::npos && to != std::string::npos)
+            bad.insert(from, bad.substr(from, to - from));
+          break;
+        }
+      }
+      const std::string path = dir.File("bad" + std::to_string(trial) + extension);
+      test::WriteFile(path, bad);
+      try {
+        const LoadedSurface loaded = LoadSurface(path, LengthUnit::kMillimetre);
+        ++read;
+        for (int v = 0; v < loaded.samples.VertexCount(); ++v) {
+          ASSERT_TRUE(loaded.samples.positions_m[v].allFinite()) << path;
+          if (loaded.samples.exact[v].defined)
+            EXPECT_NEAR(loaded.samples.exact[v].normal.norm(), 1, 1e-9) << path;
+        }
+      } catch (const SurfcapError& e) {
+        ++refused;
+        const std::string what = e.what();
+        EXPECT_EQ(e.code(), kExitBadInput) << what;
+        EXPECT_EQ(what.rfind(path + ": ", 0), 0u) << what;
+        EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+      }
+    }
+  }
+  std::printf("damaged CAD files: %d read, %d refused\n", read, refused);
+  EXPECT_GT(refused, 0);
 }
 
 // `surfcap analyze` on a STEP cylinder: the exact surface is analysed, the summary says how far the

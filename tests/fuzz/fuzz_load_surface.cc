@@ -10,9 +10,10 @@
 #include "pipeline/io/load_surface.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
-  static const char* kExtensions[] = {".stl", ".ply", ".obj", ".off", ".pcd", ".xyz"};
+  static const char* kExtensions[] = {".stl", ".ply",  ".obj", ".off", ".pcd",
+                                      ".xyz", ".step", ".igs", ".brep"};
   if (size == 0) return 0;
-  const std::string path = "/tmp/surfcap-fuzz-" + std::to_string(::getpid()) + kExtensions[data[0] % 6];
+  const std::string path = "/tmp/surfcap-fuzz-" + std::to_string(::getpid()) + kExtensions[data[0] % 9];
   std::FILE* f = std::fopen(path.c_str(), "wb");
   if (!f) return 0;
   std::fwrite(data + 1, 1, size - 1, f);
