@@ -83,6 +83,20 @@ int WorkpieceGridSide(double spacing_m) {
   return static_cast<int>(std::lround(2 * kWorkpieceHalfWidth_m / spacing_m)) + 1;
 }
 
+WorkpieceHeightGrid MakeWorkpieceHeightGrid(Workpiece w, double spacing_m, int margin_nodes) {
+  const int inner = WorkpieceGridSide(spacing_m);
+  const double h = 2 * kWorkpieceHalfWidth_m / (inner - 1);
+  WorkpieceHeightGrid grid;
+  grid.nodes_per_side = inner + 2 * margin_nodes;
+  grid.half_width_m = kWorkpieceHalfWidth_m + margin_nodes * h;
+  for (int j = 0; j < grid.nodes_per_side; ++j) {
+    for (int i = 0; i < grid.nodes_per_side; ++i)
+      grid.heights_m.push_back(
+          WorkpieceHeight(w, -grid.half_width_m + i * h, -grid.half_width_m + j * h).z_m);
+  }
+  return grid;
+}
+
 SurfaceSamples MakeWorkpieceMesh(Workpiece w, const WorkpieceMeshOptions& options) {
   options.Check();
   const int n = WorkpieceGridSide(options.spacing_m);

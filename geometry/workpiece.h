@@ -6,6 +6,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "geometry/surface_frame.h"
 #include "geometry/surface_samples.h"
@@ -41,5 +42,17 @@ SurfaceSamples MakeWorkpieceMesh(Workpiece w, const WorkpieceMeshOptions& option
 
 /// Number of top-grid vertices per side for a requested spacing.
 int WorkpieceGridSide(double spacing_m);
+
+/// The top's heights on the mesh's grid (WorkpieceGridSide), extended by `margin_nodes` nodes beyond
+/// the part on every side: node i + j n at (-g + i h, -g + j h), g = half_width_m.
+struct WorkpieceHeightGrid {
+  double half_width_m = 0;
+  int nodes_per_side = 0;
+  std::vector<double> heights_m;
+};
+WorkpieceHeightGrid MakeWorkpieceHeightGrid(Workpiece w, double spacing_m, int margin_nodes);
+/// The margin the STEP workpieces use: OpenCASCADE's grid interpolation has end effects that decay
+/// slowly (WP1's H off by 2 % of max|H| at the edge with 6 nodes of margin, 1.6e-4 with 12).
+constexpr int kWorkpieceStepMarginNodes = 12;
 
 }  // namespace surfcap

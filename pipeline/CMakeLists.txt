@@ -19,6 +19,7 @@ add_library(surfcap_pipeline
   io/reader_modules.cc
   io/stl_reader.cc
   io/stl_writer.cc
+  io/cad_writer.cc
   outputs/colormap.cc
   outputs/glyphs.cc
   outputs/map_statistics.cc
@@ -53,8 +54,8 @@ target_link_libraries(surfcap_assimp_reader PRIVATE assimp::assimp Eigen3::Eigen
 add_library(surfcap_pcl_reader MODULE io/load_cloud_pcl.cc)
 target_link_libraries(surfcap_pcl_reader PRIVATE ${PCL_LIBRARIES} Eigen3::Eigen)
 target_include_directories(surfcap_pcl_reader SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
-add_library(surfcap_occt_reader MODULE io/load_cad_occt.cc)
-target_link_libraries(surfcap_occt_reader PRIVATE TKSTEP TKIGES TKXSBase TKMesh TKTopAlgo TKGeomAlgo TKBRep TKG3d
+add_library(surfcap_occt_reader MODULE io/load_cad_occt.cc io/write_cad_occt.cc)
+target_link_libraries(surfcap_occt_reader PRIVATE TKSTEP TKIGES TKXSBase TKMesh TKBO TKPrim TKTopAlgo TKGeomAlgo TKBRep TKG3d
   TKGeomBase TKMath TKernel Eigen3::Eigen)
 target_include_directories(surfcap_occt_reader SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 foreach(module surfcap_assimp_reader surfcap_pcl_reader surfcap_occt_reader)

@@ -16,7 +16,10 @@ namespace surfcap {
 
 /// How a CAD model (STEP, IGES, BREP) becomes points: OpenCASCADE's BRepMesh_IncrementalMesh.
 struct CadMeshOptions {
-  double deflection_mm = 0.05;           ///< Chord tolerance: the mesh is within this of the surface.
+  /// Chord tolerance: the mesh is within this of the surface. 0.015 gives the reference workpieces as
+  /// STEP (surfcap workpiece wp1 -o wp1.step) about as many points as their STL meshes have: WP1 8,288
+  /// and WP2 27,218, geometric mean 15,000, against 16,377.
+  double deflection_mm = 0.015;
   double angular_deflection_deg = 28.6;  ///< Largest angle between neighbouring facets' normals (0.5 rad).
   /// > 0: instead of the tessellator, an even grid in each face's (u, v), about this far apart on the
   /// surface (mm), the nodes inside the face's boundary, two triangles per cell inside.

@@ -22,8 +22,6 @@ std::string FindReaderModule(const std::string& file_name) {
   return "";
 }
 
-namespace {
-
 // The entry point `symbol` of the module `file_name`, opened once per process.
 void* ModuleEntry(const std::string& file_name, const char* symbol, const std::string& path) {
   static std::mutex mutex;
@@ -46,6 +44,8 @@ void* ModuleEntry(const std::string& file_name, const char* symbol, const std::s
   }
   return opened.emplace(file_name + ":" + symbol, entry).first->second;
 }
+
+namespace {
 
 SurfaceSamples Reported(int code, SurfaceSamples out, const std::string& error) {
   if (code == 0) return out;

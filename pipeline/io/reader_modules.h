@@ -55,6 +55,10 @@ int CallReader(const Read& read, SurfaceSamples& out, std::string& error) {
 /// elsewhere). Empty if neither exists.
 std::string FindReaderModule(const std::string& file_name);
 
+/// The entry point `symbol` of the module `file_name`, opened once per process. Throws
+/// SurfcapError(kExitInternal) naming `path` and the module when it is missing or cannot be opened.
+void* ModuleEntry(const std::string& file_name, const char* symbol, const std::string& path);
+
 /// Opens the module `file_name` (once per process) and reads `path` with it. Throws what the module
 /// reports (an InputError naming `path` for a file it cannot read), or SurfcapError(kExitInternal)
 /// naming the module when it is missing or cannot be opened.

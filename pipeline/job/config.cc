@@ -179,6 +179,7 @@ void ApplySurfaceSection(Section& sec, SurfaceAnalysisOptions& so, bool& approac
     so.viewpoint_m = vp / 1000.0;
   }
   sec.Number("sharp_edge_angle_deg", so.sharp_edge_angle_deg, 1e-6, 180);
+  sec.Number("max_patch_normal_angle_deg", so.max_patch_normal_angle_deg, 1e-6, 180);
   sec.Number("max_condition", so.max_condition, 1.000001, 1e300);
   sec.Number("max_pca_ratio", so.max_pca_ratio, 1e-9, 1);
   if (sec.String("curvature", s)) so.curvature = sec.Parse("curvature", s, ParseCurvatureSource);
@@ -347,6 +348,7 @@ std::string ConfigJson(const JobOptions& job) {
                   {"approach", job.approach_auto ? Json("auto") : Array(so.approach)}};
   if (so.use_viewpoint) surface["viewpoint_mm"] = Array(so.viewpoint_m, 1e3);
   surface["sharp_edge_angle_deg"] = so.sharp_edge_angle_deg;
+  surface["max_patch_normal_angle_deg"] = so.max_patch_normal_angle_deg;
   surface["max_condition"] = so.max_condition;
   surface["max_pca_ratio"] = so.max_pca_ratio;
   surface["curvature"] = CurvatureSourceName(so.curvature);

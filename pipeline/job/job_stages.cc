@@ -47,13 +47,14 @@ std::string Percent(int part, int whole) {
 // tests gives ~0.15.
 constexpr double kNoisyResidual = 0.01;
 
-// What a new user should hear about the statuses: most of a part facing away (it stands upright),
+// What a new user should hear about the statuses: three quarters of a part facing away (it stands
+// upright; a closed block sampled evenly has about half facing away, its bottom and walls),
 // many fits disagreeing with a coarse mesh.
 std::vector<std::string> StatusWarnings(const SurfaceAnalysis& analysis, int n, const JobOptions& options) {
   std::vector<std::string> warnings;
   const int away = analysis.status_counts[static_cast<int>(SurfaceStatus::kNotSelected)];
   const Eigen::Vector3d a = options.surface.approach.normalized();
-  if (options.surface.selection == Selection::kApproachCone && away > n / 2) {
+  if (options.surface.selection == Selection::kApproachCone && away > 3 * (n / 4)) {
     char approach[96];
     std::snprintf(approach, sizeof approach, "%g,%g,%g", a.x(), a.y(), a.z());
     warnings.push_back(

@@ -10,6 +10,8 @@
 
 #include "../pipeline/test_files.h"
 #include "geometry/surface_analysis.h"
+#include "geometry/workpiece.h"
+#include "pipeline/io/cad_writer.h"
 #include "pipeline/io/errors.h"
 #include "pipeline/io/load_surface.h"
 #include "pipeline/job/analysis_job.h"
@@ -136,6 +138,50 @@ TEST(CadInput, SmoothSeamsAreOneVertexCreasesTwo) {
     on_rims += s.cad_face[v] == 0 && (s.positions_m[v].z() < 1e-9 || s.positions_m[v].z() > 0.06 - 1e-9);
   EXPECT_EQ(rim_pairs, on_rims);  // every lateral rim vertex has its cap twin, and nothing else pairs
   EXPECT_GT(rim_pairs, 20);
+}
+
+// `surfcap workpiece wp1|wp2 -o part.step`: the reference workpieces as STEP solids (a bicubic B-spline
+// top through the 2 mm grid's heights, 12 nodes beyond the part on every side, walls, a flat bottom).
+// Read back, the top's exact curvature is the closed form's to the interpolation's error (measured:
+// median |H - H_exact| / max|H| 3e-5 and 1.1e-4, worst 1.6e-4 and 1.6e-3, normals 2e-5 and 2e-3 deg),
+// and the default deflection gives WP1 and WP2 about as many points as meshes/wp1.stl (16,377) has,
+// in geometric mean.
+TEST(CadInput, WorkpiecesAsStepMatchTheirClosedForm) {
+  double log_counts = 0;
+  for (const Workpiece w : {Workpiece::kWp1, Workpiece::kWp2}) {
+    test::TempDir dir;
+    const WorkpieceHeightGrid grid = MakeWorkpieceHeightGrid(w, 0.002, kWorkpieceStepMarginNodes);
+    HeightFieldSolid field;
+    field.grid_half_width_m = grid.half_width_m;
+    field.nodes_per_side = grid.nodes_per_side;
+    field.heights_m = grid.heights_m;
+    const std::string path = dir.File("wp.step");
+    WriteHeightFieldStep(field, path);
+    const SurfaceSamples s = LoadSurface(path, LengthUnit::kMillimetre).samples;
+    std::vector<double> errors;
+    double worst_normal = 0, max_h = 0;
+    int top = 0;
+    for (int v = 0; v < s.VertexCount(); ++v) {
+      if (s.cad_face_types[s.cad_face[v]] != static_cast<int>(CadSurfaceType::kBSpline)) continue;
+      ++top;
+      const SurfaceFrame truth = WorkpieceSurfaceFrame(w, s.positions_m[v].x(), s.positions_m[v].y());
+      max_h = std::max(max_h, std::abs(truth.mean_curvature_per_m));
+      errors.push_back(
+          std::abs(0.5 * (s.exact[v].k1_per_m + s.exact[v].k2_per_m) - truth.mean_curvature_per_m));
+      worst_normal = std::max(worst_normal, std::acos(std::min(1.0, s.exact[v].normal.dot(truth.normal))));
+    }
+    ASSERT_GT(top, 1000);
+    std::sort(errors.begin(), errors.end());
+    std::printf(
+        "%s as STEP: %d points (%d on the top), H error median %.2e, max %.2e of max|H|, normal %.2e deg\n",
+        WorkpieceName(w).c_str(), s.VertexCount(), top, errors[errors.size() / 2] / max_h,
+        errors.back() / max_h, worst_normal * 180 / M_PI);
+    EXPECT_LT(errors[errors.size() / 2], 2e-4 * max_h);
+    EXPECT_LT(errors.back(), 3e-3 * max_h);
+    EXPECT_LT(worst_normal * 180 / M_PI, 0.01);
+    log_counts += std::log(s.VertexCount()) / 2;
+  }
+  EXPECT_NEAR(std::exp(log_counts), 16377, 16377 * 0.3);
 }
 
 // The (u, v) grid is even on the surface: a cylinder's lateral face (2 pi 20 x 60 mm) at 2 mm spacing

@@ -42,7 +42,7 @@ void AddSurfaceFlags(CLI::App* app, JobOptions& job, SurfaceFlags& f) {
   app->add_option("--unit", f.unit,
                   "Length unit of a mesh or cloud: mm (default), m or in (CAD files carry their own)");
   app->add_option("--deflection", job.cad.deflection_mm,
-                  "CAD input: chord tolerance of the tessellation, mm (default 0.05)");
+                  "CAD input: chord tolerance of the tessellation, mm (default 0.015)");
   app->add_option("--angular-deflection", job.cad.angular_deflection_deg,
                   "CAD input: largest angle between neighbouring facets, degrees (default 28.6 = 0.5 rad)");
   app->add_option("--faces", f.faces,

@@ -3,6 +3,7 @@
 
 #include <cstdio>
 
+#include "pipeline/io/cad_writer.h"
 #include "pipeline/io/errors.h"
 #include "pipeline/io/file_io.h"
 #include "pipeline/io/stl_writer.h"
@@ -15,11 +16,15 @@ namespace {
 class WorkpieceCommand : public Command {
  public:
   void Register(CLI::App& app) override {
-    app_ = app.add_subcommand("workpiece",
-                              "Write the reference workpiece WP1 or WP2 (DESIGN.md) as a binary STL in mm");
+    app_ = app.add_subcommand(
+        "workpiece",
+        "Write the reference workpiece WP1 or WP2 (DESIGN.md) as a binary STL in mm, or as a STEP\n"
+        "solid when the output ends in .step or .stp (its top a B-spline through the grid heights)");
     app_->add_option("WORKPIECE", name_, "wp1 (monotone curvature) or wp2 (vivid curvature)")->required();
-    app_->add_option("--spacing", spacing_mm_, "Grid spacing of the top surface, mm")->capture_default_str();
-    app_->add_option("-o,--output", output_, "Output .stl file")->required();
+    app_->add_option("--spacing", spacing_mm_,
+                     "Grid spacing of the top surface (of the STEP's interpolated heights), mm")
+        ->capture_default_str();
+    app_->add_option("-o,--output", output_, "Output file: .stl, or .step / .stp")->required();
     app_->add_flag("--open", open_, "Only the top surface (default: a closed solid block)");
   }
   int Run(const std::string&) override {
@@ -32,6 +37,7 @@ class WorkpieceCommand : public Command {
     } catch (const std::invalid_argument& e) {
       throw SurfcapError(kExitUsage, std::string("--spacing: ") + e.what());
     }
+    if (IsStepName(output_)) return WriteStep(w, options);
     const SurfaceSamples mesh = MakeWorkpieceMesh(w, options);
     const std::string header =
         "surfcap " + WorkpieceName(w) + " spacing " + std::to_string(spacing_mm_) + " mm";
@@ -43,6 +49,29 @@ class WorkpieceCommand : public Command {
   }
 
  private:
+  static bool IsStepName(const std::string& path) {
+    for (const char* ext : {".step", ".stp", ".STEP", ".STP"}) {
+      const std::string e = ext;
+      if (path.size() > e.size() && path.compare(path.size() - e.size(), e.size(), e) == 0) return true;
+    }
+    return false;
+  }
+  // The workpiece as a CAD model: the top a B-spline through the heights at the grid nodes.
+  int WriteStep(Workpiece w, const WorkpieceMeshOptions& options) {
+    const WorkpieceHeightGrid grid = MakeWorkpieceHeightGrid(w, options.spacing_m, kWorkpieceStepMarginNodes);
+    HeightFieldSolid field;
+    field.half_width_m = kWorkpieceHalfWidth_m;
+    field.grid_half_width_m = grid.half_width_m;
+    field.nodes_per_side = grid.nodes_per_side;
+    field.heights_m = grid.heights_m;
+    field.closed = options.closed;
+    const int n = WorkpieceGridSide(options.spacing_m);
+    WriteHeightFieldStep(field, output_);
+    std::printf("wrote %s: %s as a STEP %s, top a bicubic B-spline through %d x %d heights\n",
+                output_.c_str(), WorkpieceName(w).c_str(), options.closed ? "solid" : "face", n, n);
+    return kExitOk;
+  }
+
   std::string name_, output_;
   double spacing_mm_ = 2;
   bool open_ = false;
