@@ -93,7 +93,7 @@ ExactCurvature ExactAt(const BRepAdaptor_Surface& surface, bool reversed, double
 }
 
 // Appends face `index`'s triangulation (nodes, triangles oriented outward, exact values) to `s`.
-// Every face keeps its own nodes: a node on an edge is one vertex per face it bounds.
+// Every face keeps its own nodes here (the loader welds them where faces meet smoothly, cad_seams.h).
 void AppendFace(const TopoDS_Face& face, int index, double metres_per_unit, SurfaceSamples& s) {
   TopLoc_Location location;
   const Handle(Poly_Triangulation) triangulation = BRep_Tool::Triangulation(face, location);
@@ -161,7 +161,10 @@ void AppendGridTriangles(const std::vector<int>& node, int nu, int nv, bool reve
 }
 
 // Appends an even (u, v) grid of face `index`, about `spacing` mm apart on the surface: the nodes
-// inside the face's boundary with their exact values, and the cells' triangles.
+// inside the face's boundary with their exact values, and the cells' triangles. Serial: splitting the
+// rows over two std::threads (each with its own adaptor copy) changed the result on WP1's B-spline
+// top, then aborted once the classifier was kept serial; OpenCASCADE 7.6's evaluators are not
+// trusted on several threads here.
 void AppendFaceGrid(const TopoDS_Face& face, int index, double spacing, SurfaceSamples& s) {
   double u0, u1, v0, v1;
   BRepTools::UVBounds(face, u0, u1, v0, v1);
