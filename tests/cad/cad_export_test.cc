@@ -15,6 +15,8 @@
 #include "../pipeline/test_files.h"
 #include "geometry/surface_analysis.h"
 #include "geometry/weld_vertices.h"
+#include "geometry/workpiece.h"
+#include "pipeline/io/cad_writer.h"
 #include "pipeline/io/load_surface.h"
 #include "test_shapes.h"
 
@@ -71,6 +73,16 @@ bool IsRight(const SurfacePoint& p, const std::vector<ExactCurvature>& truth) {
   return h >= lo - tolerance && h <= hi + tolerance;
 }
 
+// Within 2 % of max|k| of one adjacent face's H, with its normal (the strip target).
+bool IsWithin2Percent(const SurfacePoint& p, const std::vector<ExactCurvature>& truth) {
+  for (const ExactCurvature& e : truth) {
+    if (e.normal.dot(p.frame.normal) < std::cos(5 * M_PI / 180)) continue;
+    const double scale = std::max(std::abs(e.k1_per_m), std::abs(e.k2_per_m));
+    if (std::abs(p.frame.mean_curvature_per_m - Mean(e)) <= 0.02 * scale) return true;
+  }
+  return false;
+}
+
 bool IsCrease(const std::vector<ExactCurvature>& truth) {
   for (const ExactCurvature& a : truth) {
     for (const ExactCurvature& b : truth) {
@@ -81,7 +93,7 @@ bool IsCrease(const std::vector<ExactCurvature>& truth) {
 }
 
 struct Judgement {
-  int vertices = 0, ok = 0, wrong_ok = 0, flagged = 0, creases = 0, wrong_creases = 0;
+  int vertices = 0, ok = 0, wrong_ok = 0, flagged = 0, creases = 0, wrong_creases = 0, within_2_percent = 0;
   int flat_ok = 0;
   double flat_max_h = 0;  // |H| at ok vertices all of whose faces are flat
   double WrongShare() const { return vertices ? double(wrong_ok) / vertices : 0; }
@@ -102,6 +114,7 @@ Judgement Judge(const ExportedMesh& exported, const SurfaceAnalysis& analysis) {
       continue;
     }
     ++j.ok;
+    j.within_2_percent += IsWithin2Percent(p, truth);
     if (!IsRight(p, truth)) {
       ++j.wrong_ok;
       j.wrong_creases += crease;
@@ -160,22 +173,42 @@ TEST(CadExport, NoPartHasWrongButOkVertices) {
     EXPECT_LE(j.WrongShare(), 0.005) << part.name;
     EXPECT_LE(j.flat_max_h, 0.01) << part.name;
   }
+  // The reference workpieces as STEP solids (B-spline tops), as the "B-spline faces" row.
+  for (const Workpiece w : {Workpiece::kWp1, Workpiece::kWp2}) {
+    const WorkpieceHeightGrid grid = MakeWorkpieceHeightGrid(w, 0.002, kWorkpieceStepMarginNodes);
+    HeightFieldSolid field;
+    field.grid_half_width_m = grid.half_width_m;
+    field.nodes_per_side = grid.nodes_per_side;
+    field.heights_m = grid.heights_m;
+    const std::string path = dir.File(WorkpieceName(w) + ".step");
+    WriteHeightFieldStep(field, path);
+    const Judgement j = Measure(path, WorkpieceName(w) + " STEP solid");
+    EXPECT_LE(j.WrongShare(), 0.005) << WorkpieceName(w);
+    EXPECT_LE(j.flat_max_h, 0.01) << WorkpieceName(w);
+  }
 }
 
-// Strip-tessellated open cylinders and cones, R 5 to 500 mm, deflection 0.01 to 0.1 mm: at least 95 %
-// of the vertices right.
+// Strip-tessellated open cylinders and cones (2 R + 10 mm long, 210 mm at most), R 5 to 500 mm, deflection
+// 0.01 to 0.1 mm: at least 95 % of the vertices right, and where the strips are not coarse at least 95 % with
+// H within 2 % of max|k|.
 TEST(CadExport, StripTessellatedTubesAreAnalysed) {
   test::TempDir dir;
   for (double radius : {5.0, 20.0, 100.0, 500.0}) {
     for (double top : {radius, 0.6 * radius}) {
       for (double deflection : {0.01, 0.1}) {
         const std::string path = dir.File("tube.step");
-        ASSERT_TRUE(test::WriteOpenTube(radius, top, 2 * radius + 10, path));
+        ASSERT_TRUE(test::WriteOpenTube(radius, top, std::min(2 * radius + 10, 210.0), path));
         char name[64];
         std::snprintf(name, sizeof name, "%s R%g defl %g", top == radius ? "tube" : "cone", radius,
                       deflection);
         const Judgement j = Measure(path, name, deflection);
         EXPECT_GE(j.RightShare(), 0.95) << name;
+        // H within 2 % where the strips' chords span at most 0.35 rad (20 deg) at the smallest radius;
+        // coarser (R 5 mm at 0.1 mm: 0.4-0.5 rad) a polynomial jet on so few nodes is 3-4 % off.
+        const double chord_rad = 2 * std::acos(1 - deflection / std::min(radius, top));
+        std::printf("    H within 2 %% of max|k|: %.1f %% of the vertices (chords of %.2f rad)\n",
+                    100.0 * j.within_2_percent / j.vertices, chord_rad);
+        if (chord_rad <= 0.35) EXPECT_GE(j.within_2_percent, 0.95 * j.vertices) << name << ": H within 2 %";
         EXPECT_LE(j.WrongShare(), 0.005) << name;
       }
     }
