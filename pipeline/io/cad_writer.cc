@@ -22,7 +22,8 @@ void WriteHeightFieldStep(const HeightFieldSolid& field, const std::string& path
   const int code = write(field, temporary, error);
   if (code != 0) {
     std::remove(temporary.c_str());
-    throw SurfcapError(code == kExitIo ? kExitIo : kExitInternal, error);
+    if (code == kExitIo) throw IoError(path, "cannot write it (is its folder there and writable?)");
+    throw SurfcapError(kExitInternal, path + ": " + error);
   }
   if (std::rename(temporary.c_str(), path.c_str()) != 0) {
     std::remove(temporary.c_str());

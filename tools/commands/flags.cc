@@ -153,7 +153,7 @@ void ApplySurfaceFlags(JobOptions& job, const SurfaceFlags& f, CLI::App* app) {
     job.approach_auto = true;
   } else if (app->count("--approach")) {
     job.approach_auto = false;
-    job.surface.approach = ParseVector(f.approach, "--approach");
+    job.surface.approach = ParseVector(f.approach, "--approach (auto, or x,y,z)");
     if (!(job.surface.approach.norm() > 0)) throw SurfcapError(kExitUsage, "--approach must not be zero");
   }
   if (app->count("--viewpoint")) {
