@@ -1,6 +1,8 @@
-# kinematics: UR-type arms, analytic IK and the surface-constrained Jacobian. Depends on Eigen (and TBB for the branch count).
+# kinematics: UR-type and OPW arms, analytic IK and the surface-constrained Jacobian. Depends on Eigen (and TBB for the branch count).
 add_library(surfcap_kinematics
   robot_model.cc
+  joint_chain.cc
+  opw_kinematics.cc
   forward_kinematics.cc
   inverse_kinematics.cc
   tool_pose.cc

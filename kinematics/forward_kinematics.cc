@@ -20,12 +20,21 @@ Eigen::Isometry3d DhTransform(double theta, double d, double a, double alpha) {
 
 LinkFrames ForwardKinematics(const RobotModel& robot, const Joints& q) {
   LinkFrames f;
-  f.base_from_frame[0] = Eigen::Isometry3d::Identity();
-  for (int i = 0; i < 6; ++i) {
-    f.base_from_frame[i + 1] =
-        f.base_from_frame[i] * DhTransform(q[i], robot.d_m[i], robot.a_m[i], robot.alpha_rad[i]);
+  if (robot.structure == RobotStructure::kUr) {
+    Eigen::Isometry3d base_from_frame = Eigen::Isometry3d::Identity();  // DH frame i
+    for (int i = 0; i < 6; ++i) {
+      f.axis_in_base[i] = base_from_frame.linear().col(2);
+      f.point_in_base[i] = base_from_frame.translation();
+      base_from_frame = base_from_frame * DhTransform(q[i], robot.d_m[i], robot.a_m[i], robot.alpha_rad[i]);
+    }
+    f.base_from_flange = base_from_frame;
+  } else {
+    const ChainFrames c = EvaluateChain(robot.chain, q);
+    f.axis_in_base = c.axis_in_base;
+    f.point_in_base = c.point_in_base;
+    f.base_from_flange = c.base_from_flange;
   }
-  f.base_from_tcp = f.base_from_frame[6] * robot.flange_from_tcp;
+  f.base_from_tcp = f.base_from_flange * robot.flange_from_tcp;
   return f;
 }
 
@@ -41,8 +50,8 @@ Matrix6d GeometricJacobian(const LinkFrames& f) {
   const Eigen::Vector3d p = f.base_from_tcp.translation();
   Matrix6d J;
   for (int i = 0; i < 6; ++i) {
-    const Eigen::Vector3d z = f.base_from_frame[i].linear().col(2);  // axis of joint i+1
-    const Eigen::Vector3d o = f.base_from_frame[i].translation();
+    const Eigen::Vector3d& z = f.axis_in_base[i];
+    const Eigen::Vector3d& o = f.point_in_base[i];
     J.block<3, 1>(0, i) = z.cross(p - o);
     J.block<3, 1>(3, i) = z;
   }

@@ -1,4 +1,5 @@
-// Forward kinematics and the geometric Jacobian of a RobotModel (standard DH).
+// Forward kinematics and the geometric Jacobian of a RobotModel: standard DH for UR arms, the joint
+// chain for the others.
 #pragma once
 
 #include <Eigen/Core>
@@ -13,11 +14,13 @@ using Joints = Eigen::Matrix<double, 6, 1>;  ///< Joint angles q1..q6, rad.
 using Matrix6d = Eigen::Matrix<double, 6, 6>;
 
 struct LinkFrames {
-  std::array<Eigen::Isometry3d, 7> base_from_frame;  ///< DH frames 0..6 (6 = flange), m.
-  Eigen::Isometry3d base_from_tcp;                   ///< Flange composed with the tool, m.
+  std::array<Eigen::Vector3d, 6> axis_in_base;   ///< Unit axis of joint i+1 (UR: z of DH frame i).
+  std::array<Eigen::Vector3d, 6> point_in_base;  ///< A point on that axis (UR: DH frame i's origin), m.
+  Eigen::Isometry3d base_from_flange;            ///< m.
+  Eigen::Isometry3d base_from_tcp;               ///< Flange composed with the tool, m.
 };
 
-/// Every DH frame and the TCP at joint angles q.
+/// Every joint axis, the flange and the TCP at joint angles q.
 LinkFrames ForwardKinematics(const RobotModel& robot, const Joints& q);
 
 /// base_from_tcp only.

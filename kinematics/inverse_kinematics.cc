@@ -24,14 +24,15 @@ const char* IkStatusName(IkStatus s) {
   return "unknown";
 }
 
-std::string BranchName(Branch b) {
-  return std::string((b & 1) ? "right" : "left") + ((b & 2) ? "-down" : "-up") +
-         ((b & 4) ? "-flip" : "-noflip");
+std::string BranchName(Branch b, RobotStructure structure) {
+  const bool opw = structure == RobotStructure::kOpw;
+  const char* shoulder = (b & 1) ? (opw ? "back" : "right") : (opw ? "front" : "left");
+  return std::string(shoulder) + ((b & 2) ? "-down" : "-up") + ((b & 4) ? "-flip" : "-noflip");
 }
 
 Branch ParseBranch(const std::string& name) {
   for (Branch b = 0; b < kBranchCount; ++b) {
-    if (BranchName(b) == name) return b;
+    if (BranchName(b, RobotStructure::kUr) == name || BranchName(b, RobotStructure::kOpw) == name) return b;
   }
   return -1;
 }
@@ -216,10 +217,47 @@ void SolveShoulderWrist(const RobotModel& robot, const Eigen::Isometry3d& base_f
   }
 }
 
+// The OPW closed form's candidate finished as the UR branches are: a status, angles in (-pi, pi] and
+// then into the limits, and (options.verify) the FK check. False where the check fails.
+bool FinishOpwCandidate(const RobotModel& robot, const Eigen::Isometry3d& base_from_tcp,
+                        const OpwCandidate& c, const IkOptions& options, IkSolution& s) {
+  s.branch = c.branch;
+  s.status = c.wrist_singular      ? IkStatus::kWristSingular
+             : c.shoulder_singular ? IkStatus::kShoulderSingular
+             : c.elbow_singular    ? IkStatus::kElbowSingular
+                                   : IkStatus::kOk;
+  s.q = c.q;
+  for (int i = 0; i < 6; ++i) s.q[i] = WrapToPi(s.q[i]);
+  if (!WrapIntoLimits(robot, s.q) && s.status == IkStatus::kOk) s.status = IkStatus::kOutsideJointLimits;
+  if (!s.q.allFinite()) return false;
+  if (!options.verify) return true;
+  return PoseMatches(TcpPose(robot, s.q), base_from_tcp, options.verify_tolerance, &s.position_error_m,
+                     &s.rotation_error_rad);
+}
+
+std::vector<OpwCandidate> OpwCandidates(const RobotModel& robot, const Eigen::Isometry3d& base_from_tcp,
+                                        const IkOptions& options) {
+  if (!base_from_tcp.matrix().allFinite()) return {};
+  return OpwInverse(robot.opw, base_from_tcp * robot.flange_from_tcp.inverse(), options.singular_tolerance);
+}
+
+std::vector<IkSolution> OpwInverseKinematics(const RobotModel& robot, const Eigen::Isometry3d& base_from_tcp,
+                                             const IkOptions& options) {
+  std::vector<IkSolution> solutions;
+  for (const OpwCandidate& c : OpwCandidates(robot, base_from_tcp, options)) {
+    IkSolution s;
+    if (FinishOpwCandidate(robot, base_from_tcp, c, options, s)) solutions.push_back(s);
+  }
+  std::sort(solutions.begin(), solutions.end(),
+            [](const IkSolution& a, const IkSolution& b) { return a.branch < b.branch; });
+  return solutions;
+}
+
 }  // namespace
 
 std::vector<IkSolution> InverseKinematics(const RobotModel& robot, const Eigen::Isometry3d& base_from_tcp,
                                           const IkOptions& options) {
+  if (robot.structure == RobotStructure::kOpw) return OpwInverseKinematics(robot, base_from_tcp, options);
   std::vector<IkSolution> solutions;
   const IkSetup setup = Prepare(robot, base_from_tcp, options);
   if (!setup.valid) return solutions;
@@ -238,10 +276,10 @@ std::array<IkStatus, kBranchCount> BranchIkStatuses(const RobotModel& robot,
                                                     const IkOptions& options) {
   std::array<IkStatus, kBranchCount> out;
   out.fill(IkStatus::kUnreachable);
-  bool full_turns = true;
+  bool full_turns = robot.structure == RobotStructure::kUr;
   for (int i = 0; i < 6; ++i)
     full_turns = full_turns && robot.upper_limit_rad[i] - robot.lower_limit_rad[i] >= 2 * M_PI;
-  if (!full_turns) {  // limits can exclude one elbow root and not the other: solve everything
+  if (!full_turns) {  // limits can exclude one elbow root and not the other (or not UR): solve everything
     IkOptions unverified = options;
     unverified.verify = false;
     for (const IkSolution& s : InverseKinematics(robot, base_from_tcp, unverified)) out[s.branch] = s.status;
@@ -262,8 +300,16 @@ std::array<IkStatus, kBranchCount> BranchIkStatuses(const RobotModel& robot,
 std::optional<IkSolution> InverseKinematicsOnBranch(const RobotModel& robot,
                                                     const Eigen::Isometry3d& base_from_tcp, Branch branch,
                                                     const IkOptions& options) {
+  if (branch < 0 || branch >= kBranchCount) return std::nullopt;
+  if (robot.structure == RobotStructure::kOpw) {
+    for (const OpwCandidate& c : OpwCandidates(robot, base_from_tcp, options)) {
+      IkSolution s;
+      if (c.branch == branch && FinishOpwCandidate(robot, base_from_tcp, c, options, s)) return s;
+    }
+    return std::nullopt;
+  }
   const IkSetup setup = Prepare(robot, base_from_tcp, options);
-  if (!setup.valid || branch < 0 || branch >= kBranchCount) return std::nullopt;
+  if (!setup.valid) return std::nullopt;
   std::optional<IkSolution> pair[2];
   SolveShoulderWrist(robot, base_from_tcp, setup, branch & 1, branch & 4, options, pair, (branch & 2) >> 1);
   return pair[(branch & 2) >> 1];

@@ -1,4 +1,5 @@
-// Closed-form inverse kinematics of UR-type arms (standard DH): all up to 8 solutions of a TCP pose.
+// Closed-form inverse kinematics: all up to 8 solutions of a TCP pose. UR-type arms below; OPW arms
+// (robot.structure == kOpw) through opw_kinematics.h, with the same statuses, limits and verification.
 //
 // The derivation follows Hawkins, "Analytic inverse kinematics for the Universal Robots UR-5/UR-10
 // arms" (2013): q1 from the wrist centre p05 = p06 - d6 z6, q5 from z1 . z6, q6 from z1 . x6 and
@@ -30,12 +31,13 @@ enum class IkStatus {
 };
 const char* IkStatusName(IkStatus s);
 
-/// A branch index 0..7: bit 0 shoulder (0 left, 1 right), bit 1 elbow (0 up, 1 down), bit 2 wrist (0 noflip,
-/// 1 flip).
+/// A branch index 0..7: bit 0 shoulder (0 left / front, 1 right / back), bit 1 elbow (0 up, 1 down), bit 2
+/// wrist (0 noflip, 1 flip).
 using Branch = int;
 constexpr int kBranchCount = 8;
-std::string BranchName(Branch b);
-/// Parses "left-up-noflip" etc.; returns -1 if not a branch name.
+/// "left-up-noflip" etc. for UR arms, "front-up-noflip" etc. for OPW arms.
+std::string BranchName(Branch b, RobotStructure structure = RobotStructure::kUr);
+/// Parses either vocabulary ("left" and "front" both mean bit 0 = 0); returns -1 if not a branch name.
 Branch ParseBranch(const std::string& name);
 
 struct IkSolution {

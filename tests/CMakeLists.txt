@@ -6,6 +6,7 @@ include(GoogleTest)
 add_executable(kinematics_tests
   kinematics/forward_kinematics_test.cc
   kinematics/inverse_kinematics_test.cc
+  kinematics/opw_kinematics_test.cc
   kinematics/constrained_jacobian_test.cc
   kinematics/capability_test.cc
   kinematics/smallest_singular_value_test.cc

@@ -37,13 +37,14 @@ TEST(ForwardKinematics, Ur5ReferencePoses) {
 TEST(ForwardKinematics, ZeroPoseByHandForEveryModel) {
   for (const std::string& name : BuiltInRobotNames()) {
     RobotModel m = BuiltInRobot(name);
+    if (m.structure != RobotStructure::kUr) continue;  // OPW arms: opw_kinematics_test.cc
     m.flange_from_tcp = Eigen::Isometry3d::Identity();
     const LinkFrames f = ForwardKinematics(m, Joints::Zero());
     const Eigen::Vector3d expected(m.a_m[1] + m.a_m[2], -(m.d_m[3] + m.d_m[5]), m.d_m[0] - m.d_m[4]);
     EXPECT_LT((f.base_from_tcp.translation() - expected).norm(), 1e-12) << name;
     // Frame 1 sits at height d1 on the base axis; the elbow at (a2, 0, d1).
-    EXPECT_LT((f.base_from_frame[1].translation() - Eigen::Vector3d(0, 0, m.d_m[0])).norm(), 1e-15);
-    EXPECT_LT((f.base_from_frame[2].translation() - Eigen::Vector3d(m.a_m[1], 0, m.d_m[0])).norm(), 1e-15);
+    EXPECT_LT((f.point_in_base[1] - Eigen::Vector3d(0, 0, m.d_m[0])).norm(), 1e-15);
+    EXPECT_LT((f.point_in_base[2] - Eigen::Vector3d(m.a_m[1], 0, m.d_m[0])).norm(), 1e-15);
     EXPECT_LT((f.base_from_tcp.linear().col(2) - Eigen::Vector3d(0, -1, 0)).norm(), 1e-12);
   }
 }
@@ -55,10 +56,8 @@ TEST(ForwardKinematics, UpperArmUp) {
   Joints q = Joints::Zero();
   q[1] = -M_PI / 2;
   const LinkFrames f = ForwardKinematics(m, q);
-  EXPECT_LT((f.base_from_frame[2].translation() - Eigen::Vector3d(0, 0, m.d_m[0] - m.a_m[1])).norm(), 1e-12);
-  EXPECT_LT(
-      (f.base_from_frame[3].translation() - Eigen::Vector3d(0, 0, m.d_m[0] - m.a_m[1] - m.a_m[2])).norm(),
-      1e-12);
+  EXPECT_LT((f.point_in_base[2] - Eigen::Vector3d(0, 0, m.d_m[0] - m.a_m[1])).norm(), 1e-12);
+  EXPECT_LT((f.point_in_base[3] - Eigen::Vector3d(0, 0, m.d_m[0] - m.a_m[1] - m.a_m[2])).norm(), 1e-12);
 }
 
 Eigen::Vector3d RotationVector(const Eigen::Matrix3d& r) {

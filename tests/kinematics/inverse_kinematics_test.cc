@@ -19,6 +19,7 @@ TEST(InverseKinematics, RoundTripTenThousandPerModel) {
   std::uniform_real_distribution<double> angle(-2 * M_PI, 2 * M_PI);
   for (const std::string& name : BuiltInRobotNames()) {
     const RobotModel m = BuiltInRobot(name);
+    if (m.structure != RobotStructure::kUr) continue;  // OPW arms (joint limits): opw_kinematics_test.cc
     int found = 0, regular = 0;
     double worst_p = 0, worst_r = 0;
     for (int trial = 0; trial < 10000; ++trial) {
