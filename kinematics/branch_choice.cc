@@ -29,13 +29,14 @@ BranchSetting ParseBranchSetting(const std::string& text) {
   const Branch b = ParseBranch(text);
   if (b < 0) {
     throw std::invalid_argument(
-        "expected most_reached, best_per_point or a branch like left-up-noflip, got '" + text + "'");
+        "expected most_reached, best_per_point or a branch like left-up-noflip (UR) or front-up-noflip (OPW "
+        "arms), got '" + text + "'");
   }
   return {BranchPolicy::kNamed, b};
 }
 
-std::string BranchSettingName(const BranchSetting& setting) {
-  return setting.policy == BranchPolicy::kNamed ? BranchName(setting.named)
+std::string BranchSettingName(const BranchSetting& setting, RobotStructure structure) {
+  return setting.policy == BranchPolicy::kNamed ? BranchName(setting.named, structure)
                                                 : BranchPolicyName(setting.policy);
 }
 

@@ -25,11 +25,11 @@ struct BranchSetting {
   BranchPolicy policy = BranchPolicy::kMostReached;
   Branch named = 0;  ///< Used when policy == kNamed.
 };
-/// "most_reached", "best_per_point" or a branch name such as "left-up-noflip"; throws
+/// "most_reached", "best_per_point" or a branch name such as "left-up-noflip" or "front-up-noflip"; throws
 /// std::invalid_argument saying what is expected.
 BranchSetting ParseBranchSetting(const std::string& text);
-/// The text ParseBranchSetting reads back: the branch's name for kNamed.
-std::string BranchSettingName(const BranchSetting& setting);
+/// The text ParseBranchSetting reads back: the branch's name for kNamed, as `structure` names it.
+std::string BranchSettingName(const BranchSetting& setting, RobotStructure structure = RobotStructure::kUr);
 
 /// The points whose branch reach is counted: `candidates` itself, or (sample_points > 0 and fewer
 /// than the candidates) a uniform random sample of that many, in candidate order, drawn with a

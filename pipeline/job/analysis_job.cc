@@ -79,7 +79,8 @@ Outputs WriteOutputs(OutputSet& files, const LoadedSurface& loaded, const Surfac
     const auto t_table = Clock::now();
     out.table_mb = WritePointTable(files, prefix + "_points.csv", surface.analysis, loaded.samples.cad_face,
                                    robot ? &robot->points : nullptr,
-                                   robot ? robot->base_from_part : Eigen::Isometry3d::Identity());
+                                   robot ? robot->base_from_part : Eigen::Isometry3d::Identity(),
+                                   options.robot.robot.structure);
     seconds["table"] = Seconds(t_table);  // formatting and writing NAME_points.csv (part of "encode")
   }
   return out;

@@ -202,7 +202,49 @@ void ApplyDhSection(Section& dh, RobotModel& r) {
   std::string name = "custom";
   dh.String("name", name);
   r.name = name;
+  r.structure = RobotStructure::kUr;
   dh.Finish();
+}
+
+// An OPW arm's seven lengths (m), offsets (deg) and signs; its limits must come with it (the previous
+// model's would be another arm's).
+void ApplyOpwSection(Section& sec, Section& robot, RobotModel& r) {
+  OpwGeometry g;
+  const std::pair<const char*, double*> lengths[] = {{"a1_m", &g.a1_m}, {"a2_m", &g.a2_m}, {"b_m", &g.b_m},
+                                                     {"c1_m", &g.c1_m}, {"c2_m", &g.c2_m}, {"c3_m", &g.c3_m},
+                                                     {"c4_m", &g.c4_m}};
+  for (const auto& [key, value] : lengths) {
+    if (!sec.Number(key, *value, -100, 100)) {
+      throw ConfigError(sec.file() + ": 'robot.opw' needs a1_m, a2_m, b_m, c1_m, c2_m, c3_m and c4_m (m)");
+    }
+  }
+  std::vector<double> v;
+  if (sec.Numbers("offset_deg", v, 6)) {
+    for (int i = 0; i < 6; ++i) g.offset_rad[i] = v[i] * kDeg;
+  }
+  if (sec.Numbers("sign", v, 6)) {
+    for (int i = 0; i < 6; ++i) {
+      if (v[i] != 1 && v[i] != -1) sec.Fail(*sec.Get("sign"), "must contain only 1 and -1", "sign");
+      g.sign[i] = v[i];
+    }
+  }
+  std::string name = "custom_opw";
+  sec.String("name", name);
+  std::vector<double> lower, upper, speed;
+  if (!robot.Numbers("lower_limit_deg", lower, 6) || !robot.Numbers("upper_limit_deg", upper, 6) ||
+      !robot.Numbers("max_speed_deg_s", speed, 6)) {
+    throw ConfigError(sec.file() +
+                      ": 'robot.opw' needs the arm's own limits beside it: robot.lower_limit_deg, "
+                      "robot.upper_limit_deg and robot.max_speed_deg_s, 6 numbers each");
+  }
+  const RobotModel keep = r;
+  std::array<double, 6> lo, hi, sp;
+  std::copy(lower.begin(), lower.end(), lo.begin());
+  std::copy(upper.begin(), upper.end(), hi.begin());
+  std::copy(speed.begin(), speed.end(), sp.begin());
+  r = OpwRobot(name, g, lo, hi, sp);
+  r.flange_from_tcp = keep.flange_from_tcp;
+  sec.Finish();
 }
 
 void ApplyRobotSection(Section& sec, RobotModel& r) {
@@ -214,7 +256,11 @@ void ApplyRobotSection(Section& sec, RobotModel& r) {
       sec.Fail(*sec.Get("model"), std::string("is not a built-in model: ") + e.what(), "model");
     }
   }
-  if (auto dh = sec.Child("dh")) ApplyDhSection(*dh, r);
+  auto dh = sec.Child("dh");
+  auto opw = sec.Child("opw");
+  if (dh && opw) throw ConfigError(sec.file() + ": 'robot' takes a 'dh' table or an 'opw' table, not both");
+  if (dh) ApplyDhSection(*dh, r);
+  if (opw) ApplyOpwSection(*opw, sec, r);
   std::vector<double> v;
   if (sec.Numbers("max_speed_deg_s", v, 6)) {
     for (int i = 0; i < 6; ++i) r.max_speed_rad_s[i] = v[i] * kDeg;
@@ -356,11 +402,21 @@ std::string ConfigJson(const JobOptions& job) {
   j["cad"] = {{"deflection_mm", job.cad.deflection_mm},
               {"angular_deflection_deg", job.cad.angular_deflection_deg},
               {"spacing_mm", job.cad.spacing_mm}};
-  j["robot"] = {{"dh",
-                 {{"name", r.name},
-                  {"d_m", Array(r.d_m)},
-                  {"a_m", Array(r.a_m)},
-                  {"alpha_deg", Array(r.alpha_rad, 1 / kDeg)}}},
+  Json table;
+  if (r.structure == RobotStructure::kOpw) {
+    const OpwGeometry& g = r.opw;
+    table = {"opw",
+             {{"name", r.name},  {"a1_m", g.a1_m}, {"a2_m", g.a2_m}, {"b_m", g.b_m},
+              {"c1_m", g.c1_m},  {"c2_m", g.c2_m}, {"c3_m", g.c3_m}, {"c4_m", g.c4_m},
+              {"offset_deg", Array(g.offset_rad, 1 / kDeg)}, {"sign", Array(g.sign)}}};
+  } else {
+    table = {"dh",
+             {{"name", r.name},
+              {"d_m", Array(r.d_m)},
+              {"a_m", Array(r.a_m)},
+              {"alpha_deg", Array(r.alpha_rad, 1 / kDeg)}}};
+  }
+  j["robot"] = {table,
                 {"max_speed_deg_s", Array(r.max_speed_rad_s, 1 / kDeg)},
                 {"lower_limit_deg", Array(r.lower_limit_rad, 1 / kDeg)},
                 {"upper_limit_deg", Array(r.upper_limit_rad, 1 / kDeg)},
@@ -375,7 +431,7 @@ std::string ConfigJson(const JobOptions& job) {
     j["placement"] = {{"translation_mm", Array(Eigen::Vector3d(T.translation()), 1e3)},
                       {"rotation_rpy_deg", Array(RpyDegFromRotation(T.linear()))}};
   }
-  j["kinematics"] = {{"branch", BranchSettingName(ro.branch)},
+  j["kinematics"] = {{"branch", BranchSettingName(ro.branch, r.structure)},
                      {"roll_reference", Array(ro.point.roll_reference_in_base)},
                      {"singular_threshold", ro.point.singular_threshold},
                      {"branch_sample_points", ro.branch_sample_points}};

@@ -114,7 +114,7 @@ void SurfaceColumns(std::vector<TableColumn>& c) {
                }});
 }
 
-void RobotColumns(std::vector<TableColumn>& c) {
+void RobotColumns(std::vector<TableColumn>& c, RobotStructure structure) {
   Vector(
       c, "p", "", "m", [](const PointRow& r) { return r.position_in_base_m; }, SurfaceOk);
   Vector(
@@ -123,8 +123,8 @@ void RobotColumns(std::vector<TableColumn>& c) {
     c.push_back(Real("q" + std::to_string(i + 1), "rad",
                      [i](const PointRow& r) { return HasJoints(r) ? r.robot->q[i] : kEmpty; }));
   }
-  c.push_back({"branch", "text", [](const PointRow& r, std::string& out) {
-                 if (HasJoints(r)) out += BranchName(r.robot->branch);
+  c.push_back({"branch", "text", [structure](const PointRow& r, std::string& out) {
+                 if (HasJoints(r)) out += BranchName(r.robot->branch, structure);
                }});
   using M63 = decltype(PointKinematics::JC);
   Entries<M63>(
@@ -160,10 +160,10 @@ void RobotColumns(std::vector<TableColumn>& c) {
 
 }  // namespace
 
-std::vector<TableColumn> PointTableColumns(bool with_robot, bool with_face) {
+std::vector<TableColumn> PointTableColumns(bool with_robot, bool with_face, RobotStructure structure) {
   std::vector<TableColumn> c;
   SurfaceColumns(c);
-  if (with_robot) RobotColumns(c);
+  if (with_robot) RobotColumns(c, structure);
   if (with_face) {
     c.push_back({"face", "", [](const PointRow& r, std::string& out) {
                    AppendNumber(out, static_cast<long>(r.cad_face));
@@ -174,9 +174,9 @@ std::vector<TableColumn> PointTableColumns(bool with_robot, bool with_face) {
 
 double WritePointTable(OutputSet& files, const std::string& path, const SurfaceAnalysis& analysis,
                        const std::vector<int>& cad_face, const ParallelTouchVector<PointKinematics>* robot,
-                       const Eigen::Isometry3d& base_from_part) {
+                       const Eigen::Isometry3d& base_from_part, RobotStructure structure) {
   const bool with_face = !cad_face.empty() && cad_face.size() == analysis.points.size();
-  const std::vector<TableColumn> columns = PointTableColumns(robot != nullptr, with_face);
+  const std::vector<TableColumn> columns = PointTableColumns(robot != nullptr, with_face, structure);
   std::string header;
   for (const TableColumn& column : columns) header += (header.empty() ? "" : ",") + column.name;
   header += '\n';

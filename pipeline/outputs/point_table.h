@@ -32,15 +32,17 @@ struct TableColumn {
   std::function<void(const PointRow& row, std::string& out)> cell;
 };
 
-/// The columns, in order: Phase A's, then (with_robot) Phase B's, then (with_face) the CAD face.
-std::vector<TableColumn> PointTableColumns(bool with_robot, bool with_face = false);
+/// The columns, in order: Phase A's, then (with_robot) Phase B's, then (with_face) the CAD face. Branches
+/// are named as `structure` names them (BranchName).
+std::vector<TableColumn> PointTableColumns(bool with_robot, bool with_face = false,
+                                           RobotStructure structure = RobotStructure::kUr);
 
 /// Writes the table as `path` in `files`: rows formatted in parallel, in blocks that keep their
 /// order, a round of blocks at a time, each round written before the next is formatted (the table,
 /// ~2 KB per row, never sits in memory whole). `cad_face` is empty, or the CAD face of every point
-/// (a `face` column); `robot` is null without a robot. Returns the MB written.
+/// (a `face` column); `robot` is null without a robot, `structure` that robot's. Returns the MB written.
 double WritePointTable(OutputSet& files, const std::string& path, const SurfaceAnalysis& analysis,
                        const std::vector<int>& cad_face, const ParallelTouchVector<PointKinematics>* robot,
-                       const Eigen::Isometry3d& base_from_part);
+                       const Eigen::Isometry3d& base_from_part, RobotStructure structure);
 
 }  // namespace surfcap

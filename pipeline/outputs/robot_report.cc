@@ -98,9 +98,9 @@ Figures Evaluate(const RobotQuery& query) {
   return fig;
 }
 
-Json PointJson(const PointKinematics& kin) {
+Json PointJson(const PointKinematics& kin, RobotStructure structure) {
   Json p = {{"status", PointStatusName(kin.status)},
-            {"branch", kin.branch >= 0 ? Json(BranchName(kin.branch)) : Json(nullptr)},
+            {"branch", kin.branch >= 0 ? Json(BranchName(kin.branch, structure)) : Json(nullptr)},
             {"sigma_min_J", kin.sigma_min_J}};
   if (kin.status == PointStatus::kOk) {
     const Capability& c = kin.capability;
@@ -130,13 +130,13 @@ std::string ReportJson(const RobotModel& robot, const Figures& fig) {
   }
   Json solutions = Json::array();
   for (const IkSolution& s : fig.solutions) {
-    solutions.push_back({{"branch", BranchName(s.branch)},
+    solutions.push_back({{"branch", BranchName(s.branch, robot.structure)},
                          {"q", JsonMatrix(s.q.transpose())},
                          {"status", IkStatusName(s.status)},
                          {"position_error_m", s.position_error_m}});
   }
   j["solutions"] = solutions;
-  if (fig.at_point) j["surface_point"] = PointJson(fig.kin);
+  if (fig.at_point) j["surface_point"] = PointJson(fig.kin, robot.structure);
   return PrettyJson(j);
 }
 
@@ -155,12 +155,12 @@ std::string ReportText(const RobotModel& robot, const Figures& fig) {
   }
   t << fig.solutions.size() << " IK solutions:\n";
   for (const IkSolution& s : fig.solutions) {
-    t << "  " << BranchName(s.branch) << "  [" << s.q.transpose() << "]  " << IkStatusName(s.status) << "\n";
+    t << "  " << BranchName(s.branch, robot.structure) << "  [" << s.q.transpose() << "]  " << IkStatusName(s.status) << "\n";
   }
   if (fig.at_point) {
     t << "surface point: " << PointStatusName(kin.status);
     if (kin.branch >= 0)
-      t << " on branch " << BranchName(kin.branch) << ", sigma_min(J) = " << kin.sigma_min_J;
+      t << " on branch " << BranchName(kin.branch, robot.structure) << ", sigma_min(J) = " << kin.sigma_min_J;
     t << "\n";
     if (kin.status == PointStatus::kOk) {
       t << "J_C# (rad/m, rows joints, columns base x y z):\n" << TextMatrix(kin.JC, "  ");

@@ -79,12 +79,12 @@ Json RobotJson(const RobotSummary& r) {
             {"max_speed_rad_s", speeds},
             {"base_from_part", pose},
             {"branch_policy", BranchPolicyName(r.branch_setting.policy)}};
-  if (r.branch >= 0) j["branch"] = BranchName(r.branch);
+  if (r.branch >= 0) j["branch"] = BranchName(r.branch, r.robot.structure);
   j["singular_threshold"] = r.point.singular_threshold;
   j["roll_reference"] = Vector(r.point.roll_reference_in_base);
   if (r.reach) {
     Json reached = Json::object();
-    for (int b = 0; b < kBranchCount; ++b) reached[BranchName(b)] = r.reach->points_reached[b];
+    for (int b = 0; b < kBranchCount; ++b) reached[BranchName(b, r.robot.structure)] = r.reach->points_reached[b];
     j["points_reached_per_branch"] = reached;
     j["branch_sample_points"] = r.reach->points_counted;
   }

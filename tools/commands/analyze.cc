@@ -25,7 +25,8 @@ void AddRobotFlags(CLI::App* app, JobOptions& job, RobotFlags& f) {
   app->add_flag("--print-config", f.print_config,
                 "Print the effective configuration as JSON (a valid --config file) and exit");
   app->add_option("--robot", f.model,
-                  "Built-in robot: ur3 ur5 ur10 ur3e ur5e ur10e (default ur5; a DH table goes in --config)");
+                  "Built-in robot: " + BuiltInRobotList() +
+                      " (default ur5; `surfcap robot --list` shows their tables; a DH or OPW table goes in --config)");
   app->add_option("--tool-mm", f.tool_mm,
                   "TCP offset along flange z, mm (default 284.5, the paper's hammer-peening tool)");
   app->add_option(
@@ -39,7 +40,8 @@ void AddRobotFlags(CLI::App* app, JobOptions& job, RobotFlags& f) {
   app->add_option(
       "--branch", f.branch,
       "IK branch: most_reached (default: one branch for the whole surface, the one reaching most points), "
-      "best_per_point, or a branch such as left-up-noflip");
+      "best_per_point, or a branch such as left-up-noflip (UR arms) or front-up-noflip (OPW arms: shoulder front/back, "
+      "elbow up/down, wrist noflip/flip)");
   app->add_option("--roll-reference", f.roll_reference,
                   "Tool x = projection of this base-frame direction onto the tangent plane (default 1,0,0)");
   app->add_option("--singular-threshold", job.robot.point.singular_threshold,

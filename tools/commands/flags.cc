@@ -27,6 +27,12 @@ std::vector<double> ParseList(const std::string& text, size_t count, const std::
   return v;
 }
 
+std::string BuiltInRobotList() {
+  std::string list;
+  for (const std::string& name : BuiltInRobotNames()) list += (list.empty() ? "" : " ") + name;
+  return list;
+}
+
 Eigen::Vector3d ParseVector(const std::string& text, const std::string& what) {
   const std::vector<double> v = ParseList(text, 3, what);
   return {v[0], v[1], v[2]};

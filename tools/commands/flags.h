@@ -15,6 +15,8 @@ namespace surfcap::commands {
 /// `count` comma-separated finite numbers; throws SurfcapError(kExitUsage) naming `what`.
 std::vector<double> ParseList(const std::string& text, size_t count, const std::string& what);
 Eigen::Vector3d ParseVector(const std::string& text, const std::string& what);
+/// The built-in robot names separated by spaces, for --help.
+std::string BuiltInRobotList();
 
 /// parse(text), or SurfcapError(kExitUsage) "FLAG: what parse says".
 template <typename Parser>

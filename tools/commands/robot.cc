@@ -18,9 +18,8 @@ class RobotCommand : public Command {
         "robot",
         "Inspect one pose of a robot: TCP pose, J, its singular values, every IK solution; with --point\n"
         "also J_C#, the velocity ellipse and the capability figures at a surface point (base frame, SI)");
-    app_->add_option("--model", model_, "Built-in model: ur3 ur5 ur10 ur3e ur5e ur10e")
-        ->capture_default_str();
-    app_->add_flag("--list", list_, "List the built-in models and their DH tables");
+    app_->add_option("--model", model_, "Built-in model: " + BuiltInRobotList())->capture_default_str();
+    app_->add_flag("--list", list_, "List the built-in models: their DH or OPW tables, limits and sources");
     app_->add_option("--joints", joints_, "q1,...,q6 in radians");
     app_->add_option("--pose", pose_, "TCP pose as x,y,z,rx,ry,rz (m; rotation vector in rad, base frame)");
     app_->add_option("--tool-mm", tool_mm_, "TCP offset along flange z, mm")->capture_default_str();
@@ -31,7 +30,7 @@ class RobotCommand : public Command {
     app_->add_option("--k2", k2_, "Principal curvature along d2 = n x d1, 1/m");
     app_->add_option("--d1", d1_, "Principal direction of k1 (projected onto the tangent plane)")
         ->capture_default_str();
-    app_->add_option("--branch", branch_, "IK branch at --point, e.g. left-up-noflip (default: the best)");
+    app_->add_option("--branch", branch_, "IK branch at --point, e.g. left-up-noflip (UR) or front-up-noflip (OPW) (default: the best)");
     app_->add_flag("--json", json_, "Print one JSON object");
   }
   int Run(const std::string&) override {
@@ -52,10 +51,24 @@ class RobotCommand : public Command {
   static void PrintModels() {
     for (const std::string& name : BuiltInRobotNames()) {
       const RobotModel m = BuiltInRobot(name);
-      std::printf("%-6s d1 %.5f a2 %.5f a3 %.5f d4 %.5f d5 %.5f d6 %.5f (m); max speed", name.c_str(),
-                  m.d_m[0], m.a_m[1], m.a_m[2], m.d_m[3], m.d_m[4], m.d_m[5]);
+      if (m.structure == RobotStructure::kUr) {
+        std::printf("%s (UR, DH): d1 %.5f a2 %.5f a3 %.5f d4 %.5f d5 %.5f d6 %.5f m\n", name.c_str(), m.d_m[0],
+                    m.a_m[1], m.a_m[2], m.d_m[3], m.d_m[4], m.d_m[5]);
+      } else {
+        const OpwGeometry& g = m.opw;
+        std::printf("%s (OPW): a1 %.4f a2 %.4f b %.4f c1 %.4f c2 %.4f c3 %.4f c4 %.4f m; offsets", name.c_str(),
+                    g.a1_m, g.a2_m, g.b_m, g.c1_m, g.c2_m, g.c3_m, g.c4_m);
+        for (double o : g.offset_rad) std::printf(" %g", o * 180 / M_PI);
+        std::printf(" deg; signs");
+        for (double s : g.sign) std::printf(" %+.0f", s);
+        std::printf("\n");
+      }
+      std::printf("  limits (deg):");
+      for (int i = 0; i < 6; ++i)
+        std::printf(" [%g, %g]", m.lower_limit_rad[i] * 180 / M_PI, m.upper_limit_rad[i] * 180 / M_PI);
+      std::printf("\n  max speed (deg/s):");
       for (double s : m.max_speed_rad_s) std::printf(" %.0f", s * 180 / M_PI);
-      std::printf(" deg/s\n");
+      std::printf("\n  source: %s\n", BuiltInRobotSource(name).c_str());
     }
   }
   // The query the flags describe: joints, a TCP pose or a surface point.
@@ -81,7 +94,7 @@ class RobotCommand : public Command {
       if (!branch_.empty()) {
         query.branch = ParseBranch(branch_);
         if (query.branch < 0)
-          throw SurfcapError(kExitUsage, "--branch: unknown branch '" + branch_ + "' (e.g. left-up-noflip)");
+          throw SurfcapError(kExitUsage, "--branch: unknown branch '" + branch_ + "' (e.g. left-up-noflip or front-up-noflip)");
       }
     }
     return query;
