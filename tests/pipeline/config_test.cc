@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "kinematics/forward_kinematics.h"
 #include "pipeline/io/errors.h"
 
 namespace surfcap {
@@ -90,6 +91,57 @@ TEST(Config, PrintedConfigRoundTrips) {
   EXPECT_LT((base_from_part(again) - base_from_part(job)).norm(), 1e-12);
   EXPECT_EQ(again.robot.robot.name, "ur3e");
   EXPECT_EQ(again.robot.robot.d_m, job.robot.robot.d_m);
+}
+
+// An OPW table: the arm it describes, with its own limits (required), printed back as an OPW table;
+// the built-in KR 6 R700 sixx written as a table is the same arm (FK equal to 1e-12).
+TEST(Config, OpwTableMakesThatArm) {
+  const std::string kr6 = R"({"robot": {"opw": {"name": "my_kr6", "a1_m": 0.025, "a2_m": -0.035, "b_m": 0,
+      "c1_m": 0.4, "c2_m": 0.315, "c3_m": 0.365, "c4_m": 0.08, "offset_deg": [0, -90, 0, 0, 0, 0],
+      "sign": [-1, 1, 1, -1, 1, -1]},
+    "lower_limit_deg": [-170, -190, -120, -185, -120, -350], "upper_limit_deg": [170, 45, 156, 185, 120, 350],
+    "max_speed_deg_s": [360, 300, 360, 381, 388, 615]},
+    "kinematics": {"branch": "back-down-flip"}})";
+  JobOptions job = DefaultAnalyzeJob();
+  ApplyConfig("c.json", kr6, job);
+  const RobotModel& r = job.robot.robot;
+  EXPECT_EQ(r.structure, RobotStructure::kOpw);
+  EXPECT_EQ(r.name, "my_kr6");
+  const RobotModel builtin = BuiltInRobot("kr6_r700_sixx");
+  Joints q;
+  q << 0.3, -1.2, 0.8, 0.4, 0.9, -0.5;
+  EXPECT_LT((TcpPose(r, q).matrix() - TcpPose(builtin, q).matrix()).norm(), 1e-12);
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_NEAR(r.upper_limit_rad[i], builtin.upper_limit_rad[i], 1e-14);
+    EXPECT_NEAR(r.max_speed_rad_s[i], builtin.max_speed_rad_s[i], 1e-14);
+  }
+  EXPECT_EQ(BranchName(job.robot.branch.named, r.structure), "back-down-flip");
+  const std::string printed = ConfigJson(job);
+  EXPECT_NE(printed.find("\"opw\""), std::string::npos);
+  EXPECT_NE(printed.find("\"branch\": \"back-down-flip\""), std::string::npos);
+  JobOptions again = DefaultAnalyzeJob();
+  ApplyConfig("printed.json", printed, again);
+  EXPECT_EQ(ConfigJson(again), printed);
+}
+
+TEST(Config, OpwTableErrorsSayWhatIsMissing) {
+  const std::string lengths =
+      R"("a1_m": 0.1, "a2_m": -0.135, "b_m": 0, "c1_m": 0.615, "c2_m": 0.705, "c3_m": 0.755, "c4_m": 0.085)";
+  const std::string limits = R"("lower_limit_deg": [-180, -100, -60, -200, -120, -400],
+      "upper_limit_deg": [180, 110, 65, 200, 120, 400], "max_speed_deg_s": [150, 150, 150, 360, 360, 450])";
+  EXPECT_EQ(ErrorOf("{\"robot\": {\"opw\": {" + lengths + "}, " + limits + "}}"), "");
+  EXPECT_NE(ErrorOf("{\"robot\": {\"opw\": {" + lengths + "}}}").find("needs the arm's own limits"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("{\"robot\": {\"opw\": {\"a1_m\": 0.1}, " + limits + "}}").find("needs a1_m, a2_m"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("{\"robot\": {\"opw\": {" + lengths + ", \"sign\": [1, 1, 0, 1, 1, 1]}, " + limits + "}}")
+                .find("must contain only 1 and -1"),
+            std::string::npos);
+  std::string zero_c2 = lengths;
+  zero_c2.replace(zero_c2.find("0.705"), 5, "0");
+  EXPECT_NE(ErrorOf("{\"robot\": {\"opw\": {" + zero_c2 + "}, " + limits + "}}").find("c2"), std::string::npos);
+  EXPECT_NE(ErrorOf("{\"robot\": {\"opw\": {" + lengths + "}, \"dh\": {}, " + limits + "}}").find("not both"),
+            std::string::npos);
 }
 
 }  // namespace
