@@ -3,6 +3,8 @@ add_library(surfcap_kinematics
   robot_model.cc
   joint_chain.cc
   opw_kinematics.cc
+  opw_detection.cc
+  numerical_inverse_kinematics.cc
   forward_kinematics.cc
   inverse_kinematics.cc
   tool_pose.cc

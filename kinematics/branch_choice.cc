@@ -30,7 +30,8 @@ BranchSetting ParseBranchSetting(const std::string& text) {
   if (b < 0) {
     throw std::invalid_argument(
         "expected most_reached, best_per_point or a branch like left-up-noflip (UR) or front-up-noflip (OPW "
-        "arms), got '" + text + "'");
+        "arms), got '" +
+        text + "'");
   }
   return {BranchPolicy::kNamed, b};
 }

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <optional>
 
+#include "kinematics/numerical_inverse_kinematics.h"
+
 namespace surfcap {
 
 const char* IkStatusName(IkStatus s) {
@@ -25,6 +27,9 @@ const char* IkStatusName(IkStatus s) {
 }
 
 std::string BranchName(Branch b, RobotStructure structure) {
+  if (structure == RobotStructure::kGeneral) {
+    return std::string((b & 1) ? "s-" : "s+") + ((b & 2) ? "e-" : "e+") + ((b & 4) ? "w-" : "w+");
+  }
   const bool opw = structure == RobotStructure::kOpw;
   const char* shoulder = (b & 1) ? (opw ? "back" : "right") : (opw ? "front" : "left");
   return std::string(shoulder) + ((b & 2) ? "-down" : "-up") + ((b & 4) ? "-flip" : "-noflip");
@@ -32,7 +37,8 @@ std::string BranchName(Branch b, RobotStructure structure) {
 
 Branch ParseBranch(const std::string& name) {
   for (Branch b = 0; b < kBranchCount; ++b) {
-    if (BranchName(b, RobotStructure::kUr) == name || BranchName(b, RobotStructure::kOpw) == name) return b;
+    for (RobotStructure s : {RobotStructure::kUr, RobotStructure::kOpw, RobotStructure::kGeneral})
+      if (BranchName(b, s) == name) return b;
   }
   return -1;
 }
@@ -253,11 +259,42 @@ std::vector<IkSolution> OpwInverseKinematics(const RobotModel& robot, const Eige
   return solutions;
 }
 
+// A numerical solution as an IkSolution on the branch its label names (the first one found per label).
+std::vector<IkSolution> GeneralInverseKinematics(const RobotModel& robot,
+                                                 const Eigen::Isometry3d& base_from_tcp,
+                                                 const IkOptions& options, Branch only_branch = -1) {
+  std::vector<IkSolution> solutions;
+  if (!base_from_tcp.matrix().allFinite()) return solutions;
+  const auto done = [only_branch](const std::vector<NumericalIkSolution>& found) {
+    return only_branch >= 0 && found.back().label == only_branch;
+  };
+  bool seen[kBranchCount] = {};
+  for (const NumericalIkSolution& n :
+       NumericalInverseKinematics(robot.chain, base_from_tcp * robot.flange_from_tcp.inverse(),
+                                  robot.lower_limit_rad, robot.upper_limit_rad, {}, done)) {
+    if (seen[n.label] || (only_branch >= 0 && n.label != only_branch)) continue;
+    seen[n.label] = true;
+    IkSolution s;
+    s.branch = n.label;
+    s.q = n.q;
+    s.status = WrapIntoLimits(robot, s.q) ? IkStatus::kOk : IkStatus::kOutsideJointLimits;
+    if (options.verify && !PoseMatches(TcpPose(robot, s.q), base_from_tcp, options.verify_tolerance,
+                                       &s.position_error_m, &s.rotation_error_rad))
+      continue;
+    solutions.push_back(s);
+  }
+  std::sort(solutions.begin(), solutions.end(),
+            [](const IkSolution& a, const IkSolution& b) { return a.branch < b.branch; });
+  return solutions;
+}
+
 }  // namespace
 
 std::vector<IkSolution> InverseKinematics(const RobotModel& robot, const Eigen::Isometry3d& base_from_tcp,
                                           const IkOptions& options) {
   if (robot.structure == RobotStructure::kOpw) return OpwInverseKinematics(robot, base_from_tcp, options);
+  if (robot.structure == RobotStructure::kGeneral)
+    return GeneralInverseKinematics(robot, base_from_tcp, options);
   std::vector<IkSolution> solutions;
   const IkSetup setup = Prepare(robot, base_from_tcp, options);
   if (!setup.valid) return solutions;
@@ -307,6 +344,11 @@ std::optional<IkSolution> InverseKinematicsOnBranch(const RobotModel& robot,
       if (c.branch == branch && FinishOpwCandidate(robot, base_from_tcp, c, options, s)) return s;
     }
     return std::nullopt;
+  }
+  if (robot.structure == RobotStructure::kGeneral) {
+    const std::vector<IkSolution> s = GeneralInverseKinematics(robot, base_from_tcp, options, branch);
+    if (s.empty()) return std::nullopt;
+    return s.front();
   }
   const IkSetup setup = Prepare(robot, base_from_tcp, options);
   if (!setup.valid) return std::nullopt;

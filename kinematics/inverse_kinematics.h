@@ -1,5 +1,7 @@
-// Closed-form inverse kinematics: all up to 8 solutions of a TCP pose. UR-type arms below; OPW arms
-// (robot.structure == kOpw) through opw_kinematics.h, with the same statuses, limits and verification.
+// Inverse kinematics: all up to 8 solutions of a TCP pose. UR-type arms in closed form below; OPW arms
+// (robot.structure == kOpw) in closed form through opw_kinematics.h; other chains (kGeneral)
+// numerically (numerical_inverse_kinematics.h, one solution per sign label). The same statuses, limits
+// and verification for all.
 //
 // The derivation follows Hawkins, "Analytic inverse kinematics for the Universal Robots UR-5/UR-10
 // arms" (2013): q1 from the wrist centre p05 = p06 - d6 z6, q5 from z1 . z6, q6 from z1 . x6 and
@@ -35,9 +37,10 @@ const char* IkStatusName(IkStatus s);
 /// wrist (0 noflip, 1 flip).
 using Branch = int;
 constexpr int kBranchCount = 8;
-/// "left-up-noflip" etc. for UR arms, "front-up-noflip" etc. for OPW arms.
+/// "left-up-noflip" etc. for UR arms, "front-up-noflip" etc. for OPW arms, "s+e+w+" etc. (the sign labels of
+/// numerical_inverse_kinematics.h) for general chains.
 std::string BranchName(Branch b, RobotStructure structure = RobotStructure::kUr);
-/// Parses either vocabulary ("left" and "front" both mean bit 0 = 0); returns -1 if not a branch name.
+/// Parses any of the vocabularies ("left" and "front" both mean bit 0 = 0); returns -1 if not a branch name.
 Branch ParseBranch(const std::string& name);
 
 struct IkSolution {

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "kinematics/opw_detection.h"
+
 namespace surfcap {
 namespace {
 
@@ -117,6 +119,8 @@ const char* RobotStructureName(RobotStructure s) {
       return "ur";
     case RobotStructure::kOpw:
       return "opw";
+    case RobotStructure::kGeneral:
+      return "general";
   }
   return "unknown";
 }
@@ -135,6 +139,25 @@ RobotModel OpwRobot(const std::string& name, const OpwGeometry& geometry,
     m.max_speed_rad_s[i] = speed_deg_s[i] * M_PI / 180.0;
   }
   m.flange_from_tcp = Eigen::Translation3d(0, 0, kDefaultToolLength_m) * Eigen::Isometry3d::Identity();
+  return m;
+}
+
+RobotModel ChainRobot(const std::string& name, const JointChain& chain,
+                      const std::array<double, 6>& lower_rad, const std::array<double, 6>& upper_rad,
+                      const std::array<double, 6>& speed_rad_s) {
+  RobotModel m;
+  m.name = name;
+  m.chain = chain;
+  m.lower_limit_rad = lower_rad;
+  m.upper_limit_rad = upper_rad;
+  m.max_speed_rad_s = speed_rad_s;
+  m.flange_from_tcp = Eigen::Translation3d(0, 0, kDefaultToolLength_m) * Eigen::Isometry3d::Identity();
+  if (const std::optional<OpwGeometry> g = DetectOpwGeometry(chain)) {
+    m.structure = RobotStructure::kOpw;
+    m.opw = *g;
+  } else {
+    m.structure = RobotStructure::kGeneral;
+  }
   return m;
 }
 
@@ -166,6 +189,15 @@ void RobotModel::Check() const {
       fail("non-finite OPW base or flange transform");
     if (!ChainMatchesOpw(chain, g))
       fail("the joint chain does not follow the OPW geometry (build it with OpwRobot)");
+    return;
+  }
+  if (structure == RobotStructure::kGeneral) {
+    for (const RevoluteJoint& j : chain.joints) {
+      if (!j.parent_from_joint.matrix().allFinite() || !j.axis.allFinite())
+        fail("non-finite joint origin or axis");
+      if (std::abs(j.axis.norm() - 1) > 1e-9) fail("joint axes must be unit vectors");
+    }
+    if (!chain.link6_from_flange.matrix().allFinite()) fail("non-finite flange transform");
     return;
   }
   const double expected_alpha[6] = {M_PI / 2, 0, 0, M_PI / 2, -M_PI / 2, 0};

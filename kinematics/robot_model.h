@@ -7,6 +7,8 @@
 // - kOpw: industrial arms with an ortho-parallel base and a spherical wrist (opw_kinematics.h). The
 //   base frame is the ROS-Industrial `base_link` (on the floor, z up along joint 1, x forward at
 //   q1 = 0); the flange is REP-199's `tool0` (z out of the flange face).
+// - kGeneral: any other chain of six revolute joints (joint_chain.h), e.g. from a URDF; numerical IK
+//   (numerical_inverse_kinematics.h). A URDF arm's base is the URDF's base link, its flange the tip link.
 //
 // The TCP is flange_from_tcp in every case.
 #pragma once
@@ -22,10 +24,11 @@
 namespace surfcap {
 
 enum class RobotStructure {
-  kUr,   ///< UR-type DH table (d_m, a_m, alpha_rad); closed-form IK.
-  kOpw,  ///< OPW geometry (opw); forward kinematics from `chain`, closed-form IK from `opw`.
+  kUr,       ///< UR-type DH table (d_m, a_m, alpha_rad); closed-form IK.
+  kOpw,      ///< OPW geometry (opw); forward kinematics from `chain`, closed-form IK from `opw`.
+  kGeneral,  ///< Any 6R chain (`chain`); numerical IK.
 };
-/// "ur", "opw".
+/// "ur", "opw", "general".
 const char* RobotStructureName(RobotStructure s);
 
 struct RobotModel {
@@ -35,7 +38,7 @@ struct RobotModel {
   std::array<double, 6> a_m{};              ///< kUr: DH lengths along x, m.
   std::array<double, 6> alpha_rad{};        ///< kUr: DH twists, rad.
   OpwGeometry opw;                          ///< kOpw: the closed form's parameters.
-  JointChain chain;                         ///< kOpw: what forward kinematics evaluates.
+  JointChain chain;                         ///< kOpw, kGeneral: what forward kinematics evaluates.
   std::array<double, 6> max_speed_rad_s{};  ///< Joint speed limits, rad/s.
   std::array<double, 6> lower_limit_rad{};  ///< Joint position limits, rad.
   std::array<double, 6> upper_limit_rad{};
@@ -44,7 +47,7 @@ struct RobotModel {
   /// Throws std::invalid_argument if a limit is not positive, a value is not finite, or the structure's
   /// own description is inconsistent: kUr needs the UR table (a1 = d2 = d3 = a4 = a5 = a6 = 0,
   /// alpha = [pi/2, 0, 0, pi/2, -pi/2, 0]); kOpw needs c2 > 0, a2^2 + c3^2 > 0, signs of +-1 and the
-  /// chain to agree with OpwChain(opw) (to 1e-9 m at 16 joint vectors).
+  /// chain to agree with OpwChain(opw) (to 1e-9 m at 16 joint vectors); kGeneral needs unit axes.
   void Check() const;
 };
 
@@ -59,6 +62,12 @@ RobotModel BuiltInRobot(const std::string& name);
 
 /// Where a built-in model's numbers come from (one line, for --list and the README).
 std::string BuiltInRobotSource(const std::string& name);
+
+/// An arm from its joint chain and limits (rad, rad/s), with the default tool: kOpw with the detected
+/// geometry (opw_detection.h) where the chain is an OPW arm, else kGeneral.
+RobotModel ChainRobot(const std::string& name, const JointChain& chain,
+                      const std::array<double, 6>& lower_rad, const std::array<double, 6>& upper_rad,
+                      const std::array<double, 6>& speed_rad_s);
 
 /// An OPW arm with the given geometry and limits (deg, deg/s) and the default tool.
 RobotModel OpwRobot(const std::string& name, const OpwGeometry& geometry,

@@ -7,6 +7,8 @@ add_executable(kinematics_tests
   kinematics/forward_kinematics_test.cc
   kinematics/inverse_kinematics_test.cc
   kinematics/opw_kinematics_test.cc
+  kinematics/opw_detection_test.cc
+  kinematics/numerical_inverse_kinematics_test.cc
   kinematics/constrained_jacobian_test.cc
   kinematics/capability_test.cc
   kinematics/smallest_singular_value_test.cc

@@ -3,7 +3,10 @@
 // build/tests/kinematics_benchmark (Google Benchmark prints ns per point).
 #include <benchmark/benchmark.h>
 
+#include <random>
+
 #include "geometry/workpiece.h"
+#include "kinematics/numerical_inverse_kinematics.h"
 #include "kinematics/surface_point_kinematics.h"
 #include "kinematics/tool_pose.h"
 
@@ -50,6 +53,54 @@ void BM_InverseKinematics(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_InverseKinematics);
+
+// OPW closed form (all 8 branches, verified) on the same points with the part in front of an IRB 2400.
+void BM_OpwInverseKinematics(benchmark::State& state) {
+  const RobotModel irb = BuiltInRobot("irb2400_10");
+  const std::vector<SurfacePointInBase> points = Wp2Points(32);
+  size_t i = 0;
+  for (auto _ : state) {
+    const Eigen::Vector3d p = points[i].position_m + Eigen::Vector3d(0.9, 0.525, 0.4);
+    benchmark::DoNotOptimize(InverseKinematics(irb, ToolPoseAtSurfacePoint(p, points[i].normal)));
+    i = (i + 1) % points.size();
+  }
+}
+BENCHMARK(BM_OpwInverseKinematics);
+
+// Numerical IK on the UR5's DH table written as a general chain (no closed form used), poses from random
+// joint vectors: Arg(0) until the first solution (a pose "solved"), Arg(1) every solution the seeds find.
+void BM_NumericalInverseKinematics(benchmark::State& state) {
+  const RobotModel ur5 = BuiltInRobot("ur5");
+  JointChain chain;
+  for (int j = 0; j < 6; ++j) {
+    const auto fixed = [&](int i) {
+      return Eigen::Isometry3d(Eigen::Translation3d(0, 0, ur5.d_m[i]) *
+                               Eigen::Translation3d(ur5.a_m[i], 0, 0) *
+                               Eigen::AngleAxisd(ur5.alpha_rad[i], Eigen::Vector3d::UnitX()));
+    };
+    chain.joints[j].parent_from_joint = j == 0 ? Eigen::Isometry3d::Identity() : fixed(j - 1);
+    if (j == 5) chain.link6_from_flange = fixed(5);
+  }
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
+  std::vector<Eigen::Isometry3d> poses;
+  for (int k = 0; k < 256; ++k) {
+    Eigen::Matrix<double, 6, 1> q;
+    for (int i = 0; i < 6; ++i) q[i] = angle(rng);
+    poses.push_back(EvaluateChain(chain, q).base_from_flange);
+  }
+  const bool all = state.range(0) == 1;
+  std::function<bool(const std::vector<NumericalIkSolution>&)> first;
+  if (!all) first = [](const std::vector<NumericalIkSolution>&) { return true; };
+  size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(
+        NumericalInverseKinematics(chain, poses[i], ur5.lower_limit_rad, ur5.upper_limit_rad, {}, first));
+    i = (i + 1) % poses.size();
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_NumericalInverseKinematics)->Arg(0)->Arg(1);
 
 }  // namespace
 }  // namespace surfcap

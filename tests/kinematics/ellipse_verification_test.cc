@@ -7,7 +7,9 @@
 namespace surfcap {
 namespace {
 
-std::vector<test::RandomCase> RandomCases(int count) { return test::RandomCases(BuiltInRobot("ur10"), count, 11); }
+std::vector<test::RandomCase> RandomCases(int count) {
+  return test::RandomCases(BuiltInRobot("ur10"), count, 11);
+}
 
 // Eq. 68 against the ellipse of eqs. 60-67: every vector ends on the ellipse, is a unit tangent
 // direction, and its length is 1/||J_C# u|| computed here independently. The misfit is rounding
