@@ -4,6 +4,7 @@
 #   job/      options, configuration and the job's stages (uses io/ and outputs/)
 #   bench/    the benchmark harness behind `surfcap bench` (its own library, not in the job's)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(urdfdom REQUIRED)
 
 add_library(surfcap_pipeline
   io/file_io.cc
@@ -13,6 +14,7 @@ add_library(surfcap_pipeline
   io/json.cc
   io/json_format.cc
   io/load_surface.cc
+  io/load_urdf.cc
   io/parallel_writer.cc
   io/ply_writer.cc
   io/png_writer.cc
@@ -38,7 +40,7 @@ add_library(surfcap_pipeline
 target_include_directories(surfcap_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(surfcap_pipeline PRIVATE SURFCAP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(surfcap_pipeline PUBLIC surfcap_geometry surfcap_kinematics TBB::tbb nlohmann_json::nlohmann_json
-  PRIVATE ZLIB::ZLIB ${CMAKE_DL_LIBS})
+  PRIVATE ZLIB::ZLIB urdfdom::urdfdom_model ${CMAKE_DL_LIBS})
 
 # The benchmark harness: `surfcap bench` and its timed runs (each a new surfcap process).
 add_library(surfcap_bench bench/benchmark.cc)

@@ -44,6 +44,7 @@ add_executable(pipeline_tests
   pipeline/ply_writer_test.cc
   pipeline/file_io_test.cc
   pipeline/config_test.cc
+  pipeline/load_urdf_test.cc
   pipeline/json_test.cc
   pipeline/isolated_parse_test.cc
   pipeline/reader_modules_test.cc

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <stdexcept>
@@ -11,6 +12,7 @@
 #include "pipeline/io/file_io.h"
 #include "pipeline/io/json.h"
 #include "pipeline/io/json_format.h"
+#include "pipeline/io/load_urdf.h"
 #include "pipeline/io/text_format.h"
 #include "pipeline/job/job_stages.h"
 
@@ -247,18 +249,50 @@ void ApplyOpwSection(Section& sec, Section& robot, RobotModel& r) {
   sec.Finish();
 }
 
-void ApplyRobotSection(Section& sec, RobotModel& r) {
+// A URDF's path relative to the configuration file's folder (as written in it), unless absolute.
+std::string BesideConfig(const std::string& config_path, const std::string& path) {
+  if (path.empty() || path[0] == '/') return path;
+  const size_t slash = config_path.rfind('/');
+  return slash == std::string::npos ? path : config_path.substr(0, slash + 1) + path;
+}
+
+void ApplyUrdfSection(Section& sec, RobotJobOptions& robot) {
+  RobotJobOptions::UrdfSource source{"", "base_link", "tool0"};
+  if (!sec.String("file", source.path) || source.path.empty())
+    throw ConfigError(sec.file() +
+                      ": 'robot.urdf' needs \"file\" (the URDF, relative to this file's folder)");
+  sec.String("base_link", source.base_link);
+  sec.String("tip_link", source.tip_link);
+  sec.Finish();
+  source.path = std::filesystem::absolute(BesideConfig(sec.file(), source.path)).lexically_normal().string();
+  const Eigen::Isometry3d tool = robot.robot.flange_from_tcp;
+  robot.robot = LoadUrdfArm(source.path, source.base_link, source.tip_link).robot;
+  robot.robot.flange_from_tcp = tool;
+  robot.urdf = source;
+}
+
+void ApplyRobotSection(Section& sec, RobotJobOptions& robot) {
+  RobotModel& r = robot.robot;
   std::string s;
+  auto dh = sec.Child("dh");
+  auto opw = sec.Child("opw");
+  auto urdf = sec.Child("urdf");
+  if ((dh != nullptr) + (opw != nullptr) + (urdf != nullptr) > 1)
+    throw ConfigError(sec.file() +
+                      ": 'robot' takes one of a 'dh' table, an 'opw' table or a 'urdf', not several");
   if (sec.String("model", s)) {
+    if (opw || urdf)
+      throw ConfigError(sec.file() + ": 'robot' takes a built-in 'model' or an '" + (opw ? "opw" : "urdf") +
+                        "' arm, not both");
     try {
       r = BuiltInRobot(s);
     } catch (const std::invalid_argument& e) {
       sec.Fail(*sec.Get("model"), std::string("is not a built-in model: ") + e.what(), "model");
     }
+    robot.urdf = {};
   }
-  auto dh = sec.Child("dh");
-  auto opw = sec.Child("opw");
-  if (dh && opw) throw ConfigError(sec.file() + ": 'robot' takes a 'dh' table or an 'opw' table, not both");
+  if (urdf) ApplyUrdfSection(*urdf, robot);
+  if (dh || opw) robot.urdf = {};
   if (dh) ApplyDhSection(*dh, r);
   if (opw) ApplyOpwSection(*opw, sec, r);
   std::vector<double> v;
@@ -354,7 +388,7 @@ void ApplyConfig(const std::string& path, const std::string& text, JobOptions& j
   root.Integer("threads", job.surface.threads, 0, 1024);
   if (auto sec = root.Child("surface")) ApplySurfaceSection(*sec, job.surface, job.approach_auto);
   if (auto sec = root.Child("cad")) ApplyCadSection(*sec, job.cad);
-  if (auto sec = root.Child("robot")) ApplyRobotSection(*sec, job.robot.robot);
+  if (auto sec = root.Child("robot")) ApplyRobotSection(*sec, job.robot);
   if (auto sec = root.Child("placement")) ApplyPlacementSection(*sec, job.robot.placement);
   if (auto sec = root.Child("kinematics")) ApplyKinematicsSection(*sec, job.robot);
   if (auto sec = root.Child("output")) ApplyOutputSection(*sec, job);
@@ -403,12 +437,24 @@ std::string ConfigJson(const JobOptions& job) {
               {"angular_deflection_deg", job.cad.angular_deflection_deg},
               {"spacing_mm", job.cad.spacing_mm}};
   Json table;
-  if (r.structure == RobotStructure::kOpw) {
+  if (!job.robot.urdf.path.empty()) {
+    table = {"urdf",
+             {{"file", job.robot.urdf.path},
+              {"base_link", job.robot.urdf.base_link},
+              {"tip_link", job.robot.urdf.tip_link}}};
+  } else if (r.structure == RobotStructure::kOpw) {
     const OpwGeometry& g = r.opw;
     table = {"opw",
-             {{"name", r.name},  {"a1_m", g.a1_m}, {"a2_m", g.a2_m}, {"b_m", g.b_m},
-              {"c1_m", g.c1_m},  {"c2_m", g.c2_m}, {"c3_m", g.c3_m}, {"c4_m", g.c4_m},
-              {"offset_deg", Array(g.offset_rad, 1 / kDeg)}, {"sign", Array(g.sign)}}};
+             {{"name", r.name},
+              {"a1_m", g.a1_m},
+              {"a2_m", g.a2_m},
+              {"b_m", g.b_m},
+              {"c1_m", g.c1_m},
+              {"c2_m", g.c2_m},
+              {"c3_m", g.c3_m},
+              {"c4_m", g.c4_m},
+              {"offset_deg", Array(g.offset_rad, 1 / kDeg)},
+              {"sign", Array(g.sign)}}};
   } else {
     table = {"dh",
              {{"name", r.name},

@@ -30,6 +30,11 @@ struct RobotJobOptions {
   /// the 4.4 % that left-up-noflip cannot reach.)
   int branch_sample_points = 0;
   PointKinematicsOptions point;  ///< Roll reference (base axes) and singularity threshold.
+  /// Where `robot` was read from when it came from a URDF (path empty otherwise), so that
+  /// --print-config can say so.
+  struct UrdfSource {
+    std::string path, base_link, tip_link;
+  } urdf;
 };
 
 struct JobOptions {

@@ -155,7 +155,8 @@ std::string ReportText(const RobotModel& robot, const Figures& fig) {
   }
   t << fig.solutions.size() << " IK solutions:\n";
   for (const IkSolution& s : fig.solutions) {
-    t << "  " << BranchName(s.branch, robot.structure) << "  [" << s.q.transpose() << "]  " << IkStatusName(s.status) << "\n";
+    t << "  " << BranchName(s.branch, robot.structure) << "  [" << s.q.transpose() << "]  "
+      << IkStatusName(s.status) << "\n";
   }
   if (fig.at_point) {
     t << "surface point: " << PointStatusName(kin.status);

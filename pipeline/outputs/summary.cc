@@ -84,7 +84,8 @@ Json RobotJson(const RobotSummary& r) {
   j["roll_reference"] = Vector(r.point.roll_reference_in_base);
   if (r.reach) {
     Json reached = Json::object();
-    for (int b = 0; b < kBranchCount; ++b) reached[BranchName(b, r.robot.structure)] = r.reach->points_reached[b];
+    for (int b = 0; b < kBranchCount; ++b)
+      reached[BranchName(b, r.robot.structure)] = r.reach->points_reached[b];
     j["points_reached_per_branch"] = reached;
     j["branch_sample_points"] = r.reach->points_counted;
   }

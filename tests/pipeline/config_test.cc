@@ -139,7 +139,8 @@ TEST(Config, OpwTableErrorsSayWhatIsMissing) {
             std::string::npos);
   std::string zero_c2 = lengths;
   zero_c2.replace(zero_c2.find("0.705"), 5, "0");
-  EXPECT_NE(ErrorOf("{\"robot\": {\"opw\": {" + zero_c2 + "}, " + limits + "}}").find("c2"), std::string::npos);
+  EXPECT_NE(ErrorOf("{\"robot\": {\"opw\": {" + zero_c2 + "}, " + limits + "}}").find("c2"),
+            std::string::npos);
   EXPECT_NE(ErrorOf("{\"robot\": {\"opw\": {" + lengths + "}, \"dh\": {}, " + limits + "}}").find("not both"),
             std::string::npos);
 }

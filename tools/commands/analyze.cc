@@ -2,7 +2,9 @@
 // configuration file.
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
+#include "pipeline/io/load_urdf.h"
 #include "pipeline/job/analysis_job.h"
 #include "pipeline/job/config.h"
 #include "tools/commands/commands.h"
@@ -14,6 +16,7 @@ namespace {
 // Robot options (all in the base frame; lengths in mm as robot people give them).
 struct RobotFlags {
   std::string model, bottom_centre, translation, rpy, branch, roll_reference;
+  std::string urdf, base_link = "base_link", tip_link = "tool0";
   double tool_mm = 0;
   bool print_config = false;
   std::string config;
@@ -24,9 +27,18 @@ void AddRobotFlags(CLI::App* app, JobOptions& job, RobotFlags& f) {
                   "JSON configuration file (see tools/example-config.json); flags override it");
   app->add_flag("--print-config", f.print_config,
                 "Print the effective configuration as JSON (a valid --config file) and exit");
-  app->add_option("--robot", f.model,
-                  "Built-in robot: " + BuiltInRobotList() +
-                      " (default ur5; `surfcap robot --list` shows their tables; a DH or OPW table goes in --config)");
+  app->add_option(
+      "--robot", f.model,
+      "Built-in robot: " + BuiltInRobotList() +
+          " (default ur5; `surfcap robot --list` shows their tables; a DH or OPW table goes in --config)");
+  app->add_option(
+      "--robot-urdf", f.urdf,
+      "Any 6-axis arm from its URDF (a ROS-Industrial support package's, expanded from xacro): the "
+      "chain --base -> --tip; OPW closed-form IK where the chain has that geometry, numerical IK otherwise");
+  app->add_option("--base", f.base_link, "URDF link of the robot's base frame")->capture_default_str();
+  app->add_option("--tip", f.tip_link,
+                  "URDF link of the flange (z out of the flange face; the tool goes along it)")
+      ->capture_default_str();
   app->add_option("--tool-mm", f.tool_mm,
                   "TCP offset along flange z, mm (default 284.5, the paper's hammer-peening tool)");
   app->add_option(
@@ -40,7 +52,8 @@ void AddRobotFlags(CLI::App* app, JobOptions& job, RobotFlags& f) {
   app->add_option(
       "--branch", f.branch,
       "IK branch: most_reached (default: one branch for the whole surface, the one reaching most points), "
-      "best_per_point, or a branch such as left-up-noflip (UR arms) or front-up-noflip (OPW arms: shoulder front/back, "
+      "best_per_point, or a branch such as left-up-noflip (UR arms) or front-up-noflip (OPW arms: shoulder "
+      "front/back, "
       "elbow up/down, wrist noflip/flip)");
   app->add_option("--roll-reference", f.roll_reference,
                   "Tool x = projection of this base-frame direction onto the tangent plane (default 1,0,0)");
@@ -71,11 +84,20 @@ void ApplyPlacementFlags(JobOptions& job, const RobotFlags& f, CLI::App* app) {
 }
 
 void ApplyRobotFlags(JobOptions& job, const RobotFlags& f, CLI::App* app) {
+  if (app->count("--robot") && app->count("--robot-urdf"))
+    throw SurfcapError(kExitUsage, "give --robot or --robot-urdf, not both");
+  if ((app->count("--base") || app->count("--tip")) && !app->count("--robot-urdf"))
+    throw SurfcapError(kExitUsage, "--base and --tip go with --robot-urdf");
+  const Eigen::Isometry3d tool = job.robot.robot.flange_from_tcp;
   if (app->count("--robot")) {
-    const Eigen::Isometry3d tool = job.robot.robot.flange_from_tcp;
     job.robot.robot = ParseFlag("--robot", f.model, BuiltInRobot);
-    job.robot.robot.flange_from_tcp = tool;
+    job.robot.urdf = {};
   }
+  if (app->count("--robot-urdf")) {
+    job.robot.robot = LoadUrdfArm(f.urdf, f.base_link, f.tip_link).robot;
+    job.robot.urdf = {std::filesystem::absolute(f.urdf).lexically_normal().string(), f.base_link, f.tip_link};
+  }
+  job.robot.robot.flange_from_tcp = tool;
   if (app->count("--tool-mm")) {
     if (!std::isfinite(f.tool_mm)) throw SurfcapError(kExitUsage, "--tool-mm must be finite");
     job.robot.robot.flange_from_tcp = Eigen::Isometry3d(Eigen::Translation3d(0, 0, f.tool_mm / 1000.0));

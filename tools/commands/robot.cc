@@ -4,6 +4,7 @@
 
 #include "kinematics/inverse_kinematics.h"
 #include "pipeline/io/errors.h"
+#include "pipeline/io/load_urdf.h"
 #include "pipeline/outputs/robot_report.h"
 #include "tools/commands/commands.h"
 #include "tools/commands/flags.h"
@@ -19,6 +20,10 @@ class RobotCommand : public Command {
         "Inspect one pose of a robot: TCP pose, J, its singular values, every IK solution; with --point\n"
         "also J_C#, the velocity ellipse and the capability figures at a surface point (base frame, SI)");
     app_->add_option("--model", model_, "Built-in model: " + BuiltInRobotList())->capture_default_str();
+    app_->add_option("--robot-urdf", urdf_,
+                     "Any 6-axis arm from its URDF instead (the chain --base -> --tip)");
+    app_->add_option("--base", base_link_, "URDF link of the robot's base frame")->capture_default_str();
+    app_->add_option("--tip", tip_link_, "URDF link of the flange")->capture_default_str();
     app_->add_flag("--list", list_, "List the built-in models: their DH or OPW tables, limits and sources");
     app_->add_option("--joints", joints_, "q1,...,q6 in radians");
     app_->add_option("--pose", pose_, "TCP pose as x,y,z,rx,ry,rz (m; rotation vector in rad, base frame)");
@@ -30,7 +35,9 @@ class RobotCommand : public Command {
     app_->add_option("--k2", k2_, "Principal curvature along d2 = n x d1, 1/m");
     app_->add_option("--d1", d1_, "Principal direction of k1 (projected onto the tangent plane)")
         ->capture_default_str();
-    app_->add_option("--branch", branch_, "IK branch at --point, e.g. left-up-noflip (UR) or front-up-noflip (OPW) (default: the best)");
+    app_->add_option(
+        "--branch", branch_,
+        "IK branch at --point, e.g. left-up-noflip (UR) or front-up-noflip (OPW) (default: the best)");
     app_->add_flag("--json", json_, "Print one JSON object");
   }
   int Run(const std::string&) override {
@@ -52,12 +59,12 @@ class RobotCommand : public Command {
     for (const std::string& name : BuiltInRobotNames()) {
       const RobotModel m = BuiltInRobot(name);
       if (m.structure == RobotStructure::kUr) {
-        std::printf("%s (UR, DH): d1 %.5f a2 %.5f a3 %.5f d4 %.5f d5 %.5f d6 %.5f m\n", name.c_str(), m.d_m[0],
-                    m.a_m[1], m.a_m[2], m.d_m[3], m.d_m[4], m.d_m[5]);
+        std::printf("%s (UR, DH): d1 %.5f a2 %.5f a3 %.5f d4 %.5f d5 %.5f d6 %.5f m\n", name.c_str(),
+                    m.d_m[0], m.a_m[1], m.a_m[2], m.d_m[3], m.d_m[4], m.d_m[5]);
       } else {
         const OpwGeometry& g = m.opw;
-        std::printf("%s (OPW): a1 %.4f a2 %.4f b %.4f c1 %.4f c2 %.4f c3 %.4f c4 %.4f m; offsets", name.c_str(),
-                    g.a1_m, g.a2_m, g.b_m, g.c1_m, g.c2_m, g.c3_m, g.c4_m);
+        std::printf("%s (OPW): a1 %.4f a2 %.4f b %.4f c1 %.4f c2 %.4f c3 %.4f c4 %.4f m; offsets",
+                    name.c_str(), g.a1_m, g.a2_m, g.b_m, g.c1_m, g.c2_m, g.c3_m, g.c4_m);
         for (double o : g.offset_rad) std::printf(" %g", o * 180 / M_PI);
         std::printf(" deg; signs");
         for (double s : g.sign) std::printf(" %+.0f", s);
@@ -74,7 +81,10 @@ class RobotCommand : public Command {
   // The query the flags describe: joints, a TCP pose or a surface point.
   RobotQuery Query() const {
     RobotQuery query;
-    query.robot = ParseFlag("--model", model_, BuiltInRobot);
+    if (!urdf_.empty() && app_->count("--model"))
+      throw SurfcapError(kExitUsage, "give --model or --robot-urdf, not both");
+    query.robot = urdf_.empty() ? ParseFlag("--model", model_, BuiltInRobot)
+                                : LoadUrdfArm(urdf_, base_link_, tip_link_).robot;
     if (!std::isfinite(tool_mm_)) throw SurfcapError(kExitUsage, "--tool-mm must be finite");
     query.robot.flange_from_tcp = Eigen::Isometry3d(Eigen::Translation3d(0, 0, tool_mm_ / 1000.0));
     const int given = !joints_.empty() + !pose_.empty() + !point_.empty();
@@ -94,7 +104,8 @@ class RobotCommand : public Command {
       if (!branch_.empty()) {
         query.branch = ParseBranch(branch_);
         if (query.branch < 0)
-          throw SurfcapError(kExitUsage, "--branch: unknown branch '" + branch_ + "' (e.g. left-up-noflip or front-up-noflip)");
+          throw SurfcapError(kExitUsage, "--branch: unknown branch '" + branch_ +
+                                             "' (e.g. left-up-noflip or front-up-noflip)");
       }
     }
     return query;
@@ -112,6 +123,7 @@ class RobotCommand : public Command {
   }
 
   std::string model_ = "ur5", joints_, pose_, point_, normal_, d1_ = "1,0,0", branch_;
+  std::string urdf_, base_link_ = "base_link", tip_link_ = "tool0";
   double tool_mm_ = kDefaultToolLength_m * 1e3, k1_ = 0, k2_ = 0;
   bool json_ = false, list_ = false;
 };

@@ -1,0 +1,265 @@
+// URDF input: an arm written here as a URDF from its published joint origins (the KR 6 R700 sixx, as
+// ROS-Industrial's kuka_kr6_support describes it, fixed joints and all) reads back as the built-in OPW
+// arm; the UR5's DH table written as a URDF (rpy twists) reads as a general chain with numerical IK; and
+// every kind of bad file gives one line naming the file and the problem, exit 4.
+#include "pipeline/io/load_urdf.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <sstream>
+
+#include "kinematics/forward_kinematics.h"
+#include "kinematics/inverse_kinematics.h"
+#include "pipeline/io/errors.h"
+#include "test_files.h"
+
+namespace surfcap {
+namespace {
+
+struct JointSpec {
+  std::string name, parent, child, type = "revolute";
+  Eigen::Vector3d xyz = Eigen::Vector3d::Zero(), rpy = Eigen::Vector3d::Zero(),
+                  axis = Eigen::Vector3d::UnitZ();
+  double lower = -3, upper = 3, velocity = 2;
+};
+
+std::string Urdf(const std::vector<JointSpec>& joints, const std::string& extra_links = "") {
+  std::ostringstream s;
+  s.precision(17);
+  s << "<?xml version=\"1.0\"?>\n<robot name=\"test_arm\">\n  <link name=\"base_link\"/>\n" << extra_links;
+  for (const JointSpec& j : joints) s << "  <link name=\"" << j.child << "\"/>\n";
+  for (const JointSpec& j : joints) {
+    s << "  <joint name=\"" << j.name << "\" type=\"" << j.type << "\">\n"
+      << "    <origin xyz=\"" << j.xyz.x() << " " << j.xyz.y() << " " << j.xyz.z() << "\" rpy=\"" << j.rpy.x()
+      << " " << j.rpy.y() << " " << j.rpy.z() << "\"/>\n"
+      << "    <parent link=\"" << j.parent << "\"/><child link=\"" << j.child << "\"/>\n";
+    if (j.type != "fixed") {
+      s << "    <axis xyz=\"" << j.axis.x() << " " << j.axis.y() << " " << j.axis.z() << "\"/>\n"
+        << "    <limit lower=\"" << j.lower << "\" upper=\"" << j.upper << "\" effort=\"0\" velocity=\""
+        << j.velocity << "\"/>\n";
+    }
+    s << "  </joint>\n";
+  }
+  s << "</robot>\n";
+  return s.str();
+}
+
+std::vector<JointSpec> Kr6Joints() {
+  const double d = M_PI / 180;
+  std::vector<JointSpec> j = {
+      {"joint_a1",
+       "base_link",
+       "link_1",
+       "revolute",
+       {0, 0, 0.4},
+       {0, 0, 0},
+       {0, 0, -1},
+       -170 * d,
+       170 * d,
+       360 * d},
+      {"joint_a2",
+       "link_1",
+       "link_2",
+       "revolute",
+       {0.025, 0, 0},
+       {0, 0, 0},
+       {0, 1, 0},
+       -190 * d,
+       45 * d,
+       300 * d},
+      {"joint_a3",
+       "link_2",
+       "link_3",
+       "revolute",
+       {0.315, 0, 0},
+       {0, 0, 0},
+       {0, 1, 0},
+       -120 * d,
+       156 * d,
+       360 * d},
+      {"joint_a4",
+       "link_3",
+       "link_4",
+       "revolute",
+       {0, 0, 0.035},
+       {0, 0, 0},
+       {-1, 0, 0},
+       -185 * d,
+       185 * d,
+       381 * d},
+      {"joint_a5",
+       "link_4",
+       "link_5",
+       "revolute",
+       {0.365, 0, 0},
+       {0, 0, 0},
+       {0, 1, 0},
+       -120 * d,
+       120 * d,
+       388 * d},
+      {"joint_a6",
+       "link_5",
+       "link_6",
+       "revolute",
+       {0.080, 0, 0},
+       {0, 0, 0},
+       {-1, 0, 0},
+       -350 * d,
+       350 * d,
+       615 * d},
+  };
+  j.push_back({"joint_a6-flange", "link_6", "flange", "fixed"});
+  j.push_back({"flange-tool0", "flange", "tool0", "fixed", {0, 0, 0}, {0, M_PI / 2, 0}});
+  return j;
+}
+
+// The UR5's DH table as a URDF: joint i+1 sits at Tz(d) Tx(a) Rx(alpha) of row i, axis z.
+std::vector<JointSpec> Ur5Joints() {
+  const RobotModel ur5 = BuiltInRobot("ur5");
+  std::vector<JointSpec> j;
+  std::string parent = "base_link";
+  for (int i = 0; i < 6; ++i) {
+    JointSpec s;
+    s.name = "j" + std::to_string(i + 1);
+    s.parent = parent;
+    s.child = "l" + std::to_string(i + 1);
+    if (i > 0) {
+      s.xyz = Eigen::Vector3d(ur5.a_m[i - 1], 0, ur5.d_m[i - 1]);
+      s.rpy = Eigen::Vector3d(ur5.alpha_rad[i - 1], 0, 0);
+    }
+    s.lower = -2 * M_PI;
+    s.upper = 2 * M_PI;
+    s.velocity = M_PI;
+    j.push_back(s);
+    parent = s.child;
+  }
+  JointSpec flange{"j6-flange", parent, "tool0", "fixed"};
+  flange.xyz = Eigen::Vector3d(0, 0, ur5.d_m[5]);
+  j.push_back(flange);
+  return j;
+}
+
+UrdfArm Load(const std::string& text, const std::string& base = "base_link",
+             const std::string& tip = "tool0") {
+  test::TempDir dir;
+  const std::string path = dir.File("arm.urdf");
+  test::WriteFile(path, text);
+  return LoadUrdfArm(path, base, tip);
+}
+
+std::string ErrorOf(const std::string& text, const std::string& base = "base_link",
+                    const std::string& tip = "tool0") {
+  try {
+    Load(text, base, tip);
+  } catch (const SurfcapError& e) {
+    EXPECT_EQ(e.code(), kExitBadConfig) << e.what();
+    EXPECT_NE(std::string(e.what()).find("arm.urdf: "), std::string::npos) << e.what();
+    return e.what();
+  }
+  return "";
+}
+
+TEST(LoadUrdf, KukaUrdfIsTheBuiltInOpwArm) {
+  const UrdfArm arm = Load(Urdf(Kr6Joints()));
+  EXPECT_EQ(arm.urdf_name, "test_arm");
+  EXPECT_EQ(arm.joint_names[0], "joint_a1");
+  EXPECT_EQ(arm.robot.structure, RobotStructure::kOpw);
+  const RobotModel builtin = BuiltInRobot("kr6_r700_sixx");
+  std::mt19937 rng(2);
+  double worst = 0;
+  for (int k = 0; k < 1000; ++k) {
+    Joints q;
+    for (int i = 0; i < 6; ++i)
+      q[i] =
+          std::uniform_real_distribution<double>(builtin.lower_limit_rad[i], builtin.upper_limit_rad[i])(rng);
+    worst = std::max(worst,
+                     (TcpPose(arm.robot, q).matrix() - TcpPose(builtin, q).matrix()).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(worst, 1e-9);
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_NEAR(arm.robot.lower_limit_rad[i], builtin.lower_limit_rad[i], 1e-12);
+    EXPECT_NEAR(arm.robot.upper_limit_rad[i], builtin.upper_limit_rad[i], 1e-12);
+    EXPECT_NEAR(arm.robot.max_speed_rad_s[i], builtin.max_speed_rad_s[i], 1e-12);
+  }
+}
+
+TEST(LoadUrdf, UrDhAsUrdfIsAGeneralChain) {
+  const UrdfArm arm = Load(Urdf(Ur5Joints()));
+  EXPECT_EQ(arm.robot.structure, RobotStructure::kGeneral);
+  const RobotModel ur5 = BuiltInRobot("ur5");
+  Joints q;
+  q << 0.1, -1.2, 1.3, -0.5, 1.1, 0.3;
+  EXPECT_LT((TcpPose(arm.robot, q).matrix() - TcpPose(ur5, q).matrix()).cwiseAbs().maxCoeff(), 1e-12);
+  bool found = false;
+  for (const IkSolution& s : InverseKinematics(arm.robot, TcpPose(ur5, q))) {
+    double d = 0;
+    for (int i = 0; i < 6; ++i) d = std::max(d, std::abs(std::remainder(s.q[i] - q[i], 2 * M_PI)));
+    found = found || d < 1e-7;
+  }
+  EXPECT_TRUE(found);
+}
+
+TEST(LoadUrdf, ChainBetweenOtherLinks) {
+  // Base and tip inside a longer tree: a world link above base_link, a tool beyond tool0.
+  std::vector<JointSpec> j = Kr6Joints();
+  j.push_back({"tool0-tcp", "tool0", "tcp", "fixed", {0, 0, 0.1}});
+  std::string text = Urdf(j, "  <link name=\"world\"/>\n");
+  text.insert(text.find("</robot>"),
+              "  <joint name=\"world-base\" type=\"fixed\"><origin xyz=\"1 2 0\"/><parent link=\"world\"/>"
+              "<child link=\"base_link\"/></joint>\n");
+  const UrdfArm arm = Load(text, "base_link", "tcp");
+  EXPECT_EQ(arm.robot.structure, RobotStructure::kOpw);
+  const Eigen::Isometry3d zero = TcpPose(BuiltInRobot("kr6_r700_sixx"), Joints::Zero());
+  RobotModel no_tool = arm.robot;
+  no_tool.flange_from_tcp = Eigen::Isometry3d::Identity();
+  EXPECT_LT((TcpPose(no_tool, Joints::Zero()).translation() -
+             (zero * Eigen::Translation3d(0, 0, 0.1 - kDefaultToolLength_m)).translation())
+                .norm(),
+            1e-12);
+}
+
+TEST(LoadUrdf, BadFilesSayWhatIsWrong) {
+  const std::string good = Urdf(Kr6Joints());
+  EXPECT_NE(ErrorOf("<robot").find("not a valid URDF"), std::string::npos);
+  EXPECT_NE(ErrorOf("").find("not a valid URDF"), std::string::npos);
+  EXPECT_NE(
+      ErrorOf("<robot name=\"a\" xmlns:xacro=\"http://ros.org/wiki/xacro\"><xacro:macro name=\"m\"/></robot>")
+          .find("xacro"),
+      std::string::npos);
+  EXPECT_NE(ErrorOf(good, "base_link", "nowhere").find("no link named 'nowhere'"), std::string::npos);
+  EXPECT_NE(ErrorOf(good, "tool0", "base_link").find("is not below"), std::string::npos);
+  EXPECT_NE(ErrorOf(good, "base_link", "link_5").find("has 5 revolute joints, not 6"), std::string::npos);
+  std::vector<JointSpec> j = Kr6Joints();
+  j[2].type = "prismatic";
+  EXPECT_NE(ErrorOf(Urdf(j)).find("joint 'joint_a3' is not revolute"), std::string::npos);
+  j = Kr6Joints();
+  j[4].velocity = 0;
+  EXPECT_NE(ErrorOf(Urdf(j)).find("joint 'joint_a5' has no velocity limit"), std::string::npos);
+  j = Kr6Joints();
+  j[1].lower = j[1].upper = 0;
+  EXPECT_NE(ErrorOf(Urdf(j)).find("joint 'joint_a2' has no position range"), std::string::npos);
+  j = Kr6Joints();
+  j.insert(j.begin() + 3, JointSpec{"extra", "link_3", "link_3b"});
+  j[4].parent = "link_3b";
+  EXPECT_NE(ErrorOf(Urdf(j)).find("more than 6 revolute joints"), std::string::npos);
+  // A missing file is a configuration problem here (exit 4), not an input one.
+  EXPECT_THROW(LoadUrdfArm("/nonexistent/arm.urdf", "base_link", "tool0"), SurfcapError);
+  try {
+    LoadUrdfArm("/nonexistent/arm.urdf", "base_link", "tool0");
+  } catch (const SurfcapError& e) {
+    EXPECT_EQ(e.code(), kExitBadConfig);
+  }
+}
+
+// Continuous joints get +-360 deg.
+TEST(LoadUrdf, ContinuousJointsGetFullTurns) {
+  std::vector<JointSpec> j = Kr6Joints();
+  j[5].type = "continuous";
+  const UrdfArm arm = Load(Urdf(j));
+  EXPECT_DOUBLE_EQ(arm.robot.lower_limit_rad[5], -2 * M_PI);
+  EXPECT_DOUBLE_EQ(arm.robot.upper_limit_rad[5], 2 * M_PI);
+}
+
+}  // namespace
+}  // namespace surfcap
