@@ -117,6 +117,34 @@ std::vector<std::string> ReachWarnings(const SurfaceAnalysis& analysis, const Ro
   return {text};
 }
 
+// When many analysed points fail on joint limits (industrial arms have them; UR arms' +-360 deg rarely
+// bind): which joints, and how often, so that the user knows what to move.
+std::vector<std::string> LimitWarnings(const SurfaceAnalysis& analysis, const RobotStage& stage,
+                                       const RobotJobOptions& ro) {
+  const int outside = stage.status_counts[static_cast<int>(PointStatus::kOutsideJointLimits)];
+  const int analysed = analysis.status_counts[static_cast<int>(SurfaceStatus::kOk)];
+  if (outside == 0 || outside * 10 < analysed) return {};
+  const RobotModel& r = ro.robot;
+  std::array<int, 6> by_joint{};
+  for (size_t v = 0; v < stage.points.size(); ++v) {
+    const PointKinematics& k = stage.points[v];
+    if (k.status != PointStatus::kOutsideJointLimits) continue;
+    for (int i = 0; i < 6; ++i) by_joint[i] += k.q[i] < r.lower_limit_rad[i] || k.q[i] > r.upper_limit_rad[i];
+  }
+  std::string joints;
+  for (int i = 0; i < 6; ++i) {
+    if (by_joint[i] == 0) continue;
+    char part[160];
+    std::snprintf(part, sizeof part, "%sjoint %d for %d (limits %.0f..%.0f deg)", joints.empty() ? "" : ", ",
+                  i + 1, by_joint[i], r.lower_limit_rad[i] * 180 / M_PI, r.upper_limit_rad[i] * 180 / M_PI);
+    joints += part;
+  }
+  const std::string branch = stage.branch >= 0 ? " on branch " + BranchName(stage.branch, r.structure) : "";
+  return {Percent(outside, analysed) + " of the points need a joint beyond its limits" + branch + ": " +
+          joints +
+          "; move or turn the part (--bottom-centre, --rotation-rpy) or try --branch best_per_point"};
+}
+
 void RequireSomeOkPoint(const SurfaceAnalysis& analysis, int n, const JobOptions& options) {
   if (analysis.status_counts[static_cast<int>(SurfaceStatus::kOk)] > 0) return;
   const int selected = n - analysis.status_counts[static_cast<int>(SurfaceStatus::kNotSelected)];
@@ -266,6 +294,7 @@ RobotStage RunRobotStage(const SurfaceAnalysis& analysis, const PartBounds& boun
   AnalyzeEveryPoint(analysis, ro, stage.branch, options.quiet, stage);
   stage.kinematics_seconds = Seconds(t);
   stage.warnings = ReachWarnings(analysis, stage, ro);
+  for (std::string& w : LimitWarnings(analysis, stage, ro)) stage.warnings.push_back(std::move(w));
   return stage;
 }
 

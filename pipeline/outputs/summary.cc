@@ -75,6 +75,7 @@ Json RobotJson(const RobotSummary& r) {
     for (int j = 0; j < 4; ++j) pose.push_back(r.base_from_part.matrix()(i, j));
   }
   Json j = {{"model", r.robot.name},
+            {"structure", RobotStructureName(r.robot.structure)},
             {"tcp_in_flange_m", Vector(r.robot.flange_from_tcp.translation())},
             {"max_speed_rad_s", speeds},
             {"base_from_part", pose},

@@ -13,6 +13,7 @@
 #include "kinematics/forward_kinematics.h"
 #include "pipeline/io/json.h"
 #include "test_files.h"
+#include "test_urdf.h"
 
 namespace surfcap {
 namespace {
@@ -383,6 +384,59 @@ TEST(Cli, InterruptLeavesNothingBehind) {
   EXPECT_NE(r.out.find("temporaries=12"), std::string::npos) << r.out << r.err;  // 12 outputs, none committed
   EXPECT_NE(r.out.find("rc=130"), std::string::npos) << r.out << r.err;
   EXPECT_EQ(test::CountEntries(out), 0) << test::Run("ls -la " + out).out;
+}
+
+}  // namespace
+}  // namespace surfcap
+
+namespace surfcap {
+namespace {
+
+// An industrial arm end to end: the KR 6 R700 sixx built in and the same arm from a URDF give the same
+// statuses and feeds at every point (to 1e-9 relative), every ok point's q puts the TCP on the point with
+// the tool along -n (FK of the built-in model, 1e-9 m), the branch is named the OPW way, and the summary
+// says the structure.
+TEST(Cli, IndustrialArmBuiltInAndFromUrdf) {
+  test::TempDir dir;
+  ASSERT_EQ(test::Run(kSurfcap + " workpiece wp1 --spacing 10 -o " + dir.File("wp1.stl")).exit_code, 0);
+  test::WriteFile(dir.File("kr6.urdf"), test::Urdf(test::Kr6Joints()));
+  const std::string common = " analyze " + dir.File("wp1.stl") + " --bottom-centre 450,0,0 -q -o ";
+  const auto builtin = test::Run(kSurfcap + common + dir.File("a") + " --robot kr6_r700_sixx");
+  ASSERT_EQ(builtin.exit_code, 0) << builtin.err;
+  const auto urdf = test::Run(kSurfcap + common + dir.File("b") + " --robot-urdf " + dir.File("kr6.urdf"));
+  ASSERT_EQ(urdf.exit_code, 0) << urdf.err;
+  const JsonValue summary = ParseJson(test::ReadFile(dir.File("a/wp1_summary.json")));
+  EXPECT_EQ(Member(Member(summary, "robot"), "structure").string, "opw");
+  EXPECT_EQ(Member(Member(summary, "robot"), "branch").string.rfind("front-", 0), 0u);
+  const Table a = ReadCsv(dir.File("a/wp1_points.csv")), b = ReadCsv(dir.File("b/wp1_points.csv"));
+  ASSERT_EQ(a.rows.size(), b.rows.size());
+  const RobotModel kr6 = BuiltInRobot("kr6_r700_sixx");
+  int ok = 0;
+  for (size_t i = 0; i < a.rows.size(); ++i) {
+    ASSERT_EQ(a.Str(i, "status"), b.Str(i, "status")) << i;
+    EXPECT_EQ(a.Str(i, "branch"), b.Str(i, "branch")) << i;
+    if (a.Str(i, "status") != "ok") continue;
+    ++ok;
+    EXPECT_NEAR(a.Num(i, "feed_min"), b.Num(i, "feed_min"), 1e-9 * a.Num(i, "feed_min")) << i;
+    Joints q;
+    for (int j = 0; j < 6; ++j) q[j] = a.Num(i, "q" + std::to_string(j + 1));
+    const Eigen::Isometry3d T = TcpPose(kr6, q);
+    const Eigen::Vector3d p(a.Num(i, "px"), a.Num(i, "py"), a.Num(i, "pz"));
+    const Eigen::Vector3d n(a.Num(i, "nx"), a.Num(i, "ny"), a.Num(i, "nz"));
+    EXPECT_LT((T.translation() - p).norm(), 1e-9) << i;
+    EXPECT_LT((T.linear().col(2) + n).norm(), 1e-9) << i;
+    for (int j = 0; j < 6; ++j) {
+      EXPECT_GE(q[j], kr6.lower_limit_rad[j]);
+      EXPECT_LE(q[j], kr6.upper_limit_rad[j]);
+    }
+  }
+  EXPECT_GT(ok, static_cast<int>(a.rows.size()) / 2);
+  // A bad URDF: one line naming it, exit 4, nothing written.
+  test::WriteFile(dir.File("bad.urdf"), "<robot name=\"x\"><link name=\"base_link\"/></robot>");
+  const auto bad = test::Run(kSurfcap + common + dir.File("c") + " --robot-urdf " + dir.File("bad.urdf"));
+  EXPECT_EQ(bad.exit_code, 4);
+  EXPECT_NE(bad.err.find("bad.urdf: no link named 'tool0'"), std::string::npos) << bad.err;
+  EXPECT_FALSE(test::Exists(dir.File("c/wp1_summary.json")));
 }
 
 }  // namespace

@@ -13,106 +13,14 @@
 #include "kinematics/inverse_kinematics.h"
 #include "pipeline/io/errors.h"
 #include "test_files.h"
+#include "test_urdf.h"
 
 namespace surfcap {
 namespace {
 
-struct JointSpec {
-  std::string name, parent, child, type = "revolute";
-  Eigen::Vector3d xyz = Eigen::Vector3d::Zero(), rpy = Eigen::Vector3d::Zero(),
-                  axis = Eigen::Vector3d::UnitZ();
-  double lower = -3, upper = 3, velocity = 2;
-};
-
-std::string Urdf(const std::vector<JointSpec>& joints, const std::string& extra_links = "") {
-  std::ostringstream s;
-  s.precision(17);
-  s << "<?xml version=\"1.0\"?>\n<robot name=\"test_arm\">\n  <link name=\"base_link\"/>\n" << extra_links;
-  for (const JointSpec& j : joints) s << "  <link name=\"" << j.child << "\"/>\n";
-  for (const JointSpec& j : joints) {
-    s << "  <joint name=\"" << j.name << "\" type=\"" << j.type << "\">\n"
-      << "    <origin xyz=\"" << j.xyz.x() << " " << j.xyz.y() << " " << j.xyz.z() << "\" rpy=\"" << j.rpy.x()
-      << " " << j.rpy.y() << " " << j.rpy.z() << "\"/>\n"
-      << "    <parent link=\"" << j.parent << "\"/><child link=\"" << j.child << "\"/>\n";
-    if (j.type != "fixed") {
-      s << "    <axis xyz=\"" << j.axis.x() << " " << j.axis.y() << " " << j.axis.z() << "\"/>\n"
-        << "    <limit lower=\"" << j.lower << "\" upper=\"" << j.upper << "\" effort=\"0\" velocity=\""
-        << j.velocity << "\"/>\n";
-    }
-    s << "  </joint>\n";
-  }
-  s << "</robot>\n";
-  return s.str();
-}
-
-std::vector<JointSpec> Kr6Joints() {
-  const double d = M_PI / 180;
-  std::vector<JointSpec> j = {
-      {"joint_a1",
-       "base_link",
-       "link_1",
-       "revolute",
-       {0, 0, 0.4},
-       {0, 0, 0},
-       {0, 0, -1},
-       -170 * d,
-       170 * d,
-       360 * d},
-      {"joint_a2",
-       "link_1",
-       "link_2",
-       "revolute",
-       {0.025, 0, 0},
-       {0, 0, 0},
-       {0, 1, 0},
-       -190 * d,
-       45 * d,
-       300 * d},
-      {"joint_a3",
-       "link_2",
-       "link_3",
-       "revolute",
-       {0.315, 0, 0},
-       {0, 0, 0},
-       {0, 1, 0},
-       -120 * d,
-       156 * d,
-       360 * d},
-      {"joint_a4",
-       "link_3",
-       "link_4",
-       "revolute",
-       {0, 0, 0.035},
-       {0, 0, 0},
-       {-1, 0, 0},
-       -185 * d,
-       185 * d,
-       381 * d},
-      {"joint_a5",
-       "link_4",
-       "link_5",
-       "revolute",
-       {0.365, 0, 0},
-       {0, 0, 0},
-       {0, 1, 0},
-       -120 * d,
-       120 * d,
-       388 * d},
-      {"joint_a6",
-       "link_5",
-       "link_6",
-       "revolute",
-       {0.080, 0, 0},
-       {0, 0, 0},
-       {-1, 0, 0},
-       -350 * d,
-       350 * d,
-       615 * d},
-  };
-  j.push_back({"joint_a6-flange", "link_6", "flange", "fixed"});
-  j.push_back({"flange-tool0", "flange", "tool0", "fixed", {0, 0, 0}, {0, M_PI / 2, 0}});
-  return j;
-}
+using test::JointSpec;
+using test::Kr6Joints;
+using test::Urdf;
 
 // The UR5's DH table as a URDF: joint i+1 sits at Tz(d) Tx(a) Rx(alpha) of row i, axis z.
 std::vector<JointSpec> Ur5Joints() {
