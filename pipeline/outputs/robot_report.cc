@@ -121,6 +121,7 @@ Json PointJson(const PointKinematics& kin, RobotStructure structure) {
 
 std::string ReportJson(const RobotModel& robot, const Figures& fig) {
   Json j = {{"model", robot.name},
+            {"structure", RobotStructureName(robot.structure)},
             {"tcp_in_flange_m", JsonMatrix(robot.flange_from_tcp.translation().transpose())},
             {"tcp", JsonMatrix(fig.pose.matrix())}};
   if (fig.have_q) {
@@ -140,13 +141,31 @@ std::string ReportJson(const RobotModel& robot, const Figures& fig) {
   return PrettyJson(j);
 }
 
+// What kind of arm and IK: for an OPW arm its seven lengths, as read off a URDF or built in.
+std::string StructureText(const RobotModel& robot) {
+  std::ostringstream t;
+  switch (robot.structure) {
+    case RobotStructure::kUr:
+      return "UR arm, closed-form IK";
+    case RobotStructure::kGeneral:
+      return "general 6R chain, numerical IK";
+    case RobotStructure::kOpw: {
+      const OpwGeometry& g = robot.opw;
+      t << "OPW arm, closed-form IK; a1 " << g.a1_m << " a2 " << g.a2_m << " b " << g.b_m << " c1 " << g.c1_m
+        << " c2 " << g.c2_m << " c3 " << g.c3_m << " c4 " << g.c4_m << " m";
+      return t.str();
+    }
+  }
+  return "";
+}
+
 std::string ReportText(const RobotModel& robot, const Figures& fig) {
   const Joints& q = fig.q;
   const PointKinematics& kin = fig.kin;
   std::ostringstream t;
   t.precision(9);
-  t << "robot " << robot.name << ", TCP " << robot.flange_from_tcp.translation().transpose()
-    << " m from the flange\n";
+  t << "robot " << robot.name << " (" << StructureText(robot) << "), TCP "
+    << robot.flange_from_tcp.translation().transpose() << " m from the flange\n";
   t << "base_from_tcp (m):\n" << TextMatrix(fig.pose.matrix(), "  ");
   if (fig.have_q) {
     t << "q (rad): " << q.transpose() << "\n";
