@@ -16,6 +16,8 @@ add_library(surfcap_kinematics
   branch_choice.cc
   part_placement.cc
   workspace_reach.cc
+  placement_objective.cc
+  placement_search.cc
 )
 target_include_directories(surfcap_kinematics PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(surfcap_kinematics PUBLIC Eigen3::Eigen TBB::tbb)
+target_link_libraries(surfcap_kinematics PUBLIC Eigen3::Eigen TBB::tbb PRIVATE NLopt::nlopt)

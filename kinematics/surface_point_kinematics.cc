@@ -31,12 +31,21 @@ void PointKinematicsOptions::Check() const {
   if (!(roll_reference_in_base.norm() > 0) || !roll_reference_in_base.allFinite()) {
     throw std::invalid_argument("roll reference must be a non-zero vector");
   }
+  if (!std::isfinite(tool_roll_rad)) throw std::invalid_argument("tool roll must be finite");
   if (!(singular_threshold >= 0) || !std::isfinite(singular_threshold)) {
     throw std::invalid_argument("singular threshold must be >= 0");
   }
 }
 
 namespace {
+
+Eigen::Isometry3d ToolPose(const SurfacePointInBase& point, const PointKinematicsOptions& options) {
+  Eigen::Isometry3d pose =
+      ToolPoseAtSurfacePoint(point.position_m, point.normal, options.roll_reference_in_base);
+  if (options.tool_roll_rad != 0)
+    pose.linear() = pose.linear() * Eigen::AngleAxisd(options.tool_roll_rad, Eigen::Vector3d::UnitZ());
+  return pose;
+}
 
 PointStatus StatusOf(IkStatus s) {
   switch (s) {
@@ -57,8 +66,7 @@ std::array<PointStatus, kBranchCount> BranchStatuses(const RobotModel& robot, co
                                                      const PointKinematicsOptions& options) {
   std::array<PointStatus, kBranchCount> out;
   out.fill(PointStatus::kUnreachable);
-  const Eigen::Isometry3d pose =
-      ToolPoseAtSurfacePoint(point.position_m, point.normal, options.roll_reference_in_base);
+  const Eigen::Isometry3d pose = ToolPose(point, options);
   const std::array<IkStatus, kBranchCount> ik = BranchIkStatuses(robot, pose);  // no verification:
   for (int b = 0; b < kBranchCount; ++b)
     out[b] = StatusOf(ik[b]);  // counting only: AnalyzeSurfacePoint
@@ -69,8 +77,7 @@ std::array<PointStatus, kBranchCount> BranchStatuses(const RobotModel& robot, co
 PointKinematics AnalyzeSurfacePoint(const RobotModel& robot, const SurfacePointInBase& point, Branch branch,
                                     const PointKinematicsOptions& options) {
   PointKinematics k;
-  const Eigen::Isometry3d base_from_tcp =
-      ToolPoseAtSurfacePoint(point.position_m, point.normal, options.roll_reference_in_base);
+  const Eigen::Isometry3d base_from_tcp = ToolPose(point, options);
   // Candidates unverified: their forward kinematics is computed once below, for the verification
   // and for J together.
   IkOptions ik;

@@ -29,7 +29,8 @@ struct SurfacePointInBase {
 };
 
 struct PointKinematicsOptions {
-  Eigen::Vector3d roll_reference_in_base = Eigen::Vector3d::UnitX();  ///< Tool x = its tangent projection.
+  Eigen::Vector3d roll_reference_in_base = Eigen::Vector3d::UnitX();  ///< Tool x = its tangent projection...
+  double tool_roll_rad = 0;          ///< ...turned by this about the tool axis (z = -n), right-handed, rad.
   double singular_threshold = 0.01;  ///< Points with sigma_min(J) below this are kSingular (J in m and rad).
   void Check() const;
 };

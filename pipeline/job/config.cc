@@ -347,6 +347,8 @@ void ApplyKinematicsSection(Section& sec, RobotJobOptions& robot) {
   std::string s;
   if (sec.String("branch", s)) robot.branch = sec.Parse("branch", s, ParseBranchSetting);
   sec.Vector3("roll_reference", robot.point.roll_reference_in_base, true);
+  double roll_deg;
+  if (sec.Number("tool_roll_deg", roll_deg, -360, 360)) robot.point.tool_roll_rad = roll_deg * kDeg;
   sec.Number("singular_threshold", robot.point.singular_threshold, 0, 10);
   sec.Integer("branch_sample_points", robot.branch_sample_points, 0, 1 << 30);
   sec.Finish();
@@ -479,6 +481,7 @@ std::string ConfigJson(const JobOptions& job) {
   }
   j["kinematics"] = {{"branch", BranchSettingName(ro.branch, r.structure)},
                      {"roll_reference", Array(ro.point.roll_reference_in_base)},
+                     {"tool_roll_deg", Rounded(ro.point.tool_roll_rad / kDeg)},
                      {"singular_threshold", ro.point.singular_threshold},
                      {"branch_sample_points", ro.branch_sample_points}};
   j["output"] = {{"table", job.write_table},

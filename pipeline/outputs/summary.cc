@@ -83,6 +83,7 @@ Json RobotJson(const RobotSummary& r) {
   if (r.branch >= 0) j["branch"] = BranchName(r.branch, r.robot.structure);
   j["singular_threshold"] = r.point.singular_threshold;
   j["roll_reference"] = Vector(r.point.roll_reference_in_base);
+  if (r.point.tool_roll_rad != 0) j["tool_roll_deg"] = r.point.tool_roll_rad * 180 / M_PI;
   if (r.reach) {
     Json reached = Json::object();
     for (int b = 0; b < kBranchCount; ++b)

@@ -1,0 +1,54 @@
+// The placement search behind `surfcap place`: where to put the part, how to turn it and the tool, so
+// that the objective (placement_objective.h) is largest under the coverage constraint.
+//
+// Two stages: a global one evaluates `global_samples` candidates of a Halton sequence over the bounds
+// (in parallel; the result does not depend on the thread count), then a local one runs NLopt's BOBYQA
+// (derivative-free, bounded) from the `local_starts` best global candidates, each with its branch
+// fixed. Every evaluated candidate is kept, in evaluation order.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "kinematics/placement_objective.h"
+
+namespace surfcap {
+
+/// A closed interval; lo == hi fixes the parameter.
+struct Interval {
+  double lo = 0, hi = 0;
+};
+
+struct PlacementBounds {
+  Interval x_m, y_m, z_m;  ///< Bottom-face centre in the base frame.
+  Interval yaw_rad, roll_rad, pitch_rad, tool_roll_rad;
+  /// Throws std::invalid_argument for an empty or non-finite interval or a rotation range over one turn.
+  void Check() const;
+};
+
+struct PlacementSearchOptions {
+  int global_samples = 512;     ///< Halton candidates over the bounds.
+  int local_starts = 3;         ///< Best global candidates refined locally.
+  int local_evaluations = 150;  ///< Per local start.
+  void Check() const;
+};
+
+struct EvaluatedCandidate {
+  PlacementParameters parameters;
+  PlacementScore score;
+  int stage = 0;  ///< 0 global, 1.. the local start it came from.
+};
+
+struct PlacementSearchResult {
+  std::vector<EvaluatedCandidate> candidates;  ///< Every one evaluated, in order.
+  int best = -1;                               ///< Index of the best (PlacementRank) in candidates.
+};
+
+PlacementSearchResult SearchPlacement(const RobotModel& robot, const std::vector<SurfacePointInPart>& points,
+                                      const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                                      const PlacementBounds& bounds,
+                                      const PlacementEvaluationOptions& evaluation,
+                                      const PlacementSearchOptions& options);
+
+}  // namespace surfcap
