@@ -105,15 +105,28 @@ PlacementSearchResult SearchPlacement(const RobotModel& robot, const std::vector
     if (space.interval[d].hi > space.interval[d].lo) space.free.push_back(d);
   static constexpr int kPrimes[kDims] = {2, 3, 5, 7, 11, 13, 17};
 
-  // Global: Halton candidates, evaluated in parallel into fixed slots.
+  // Global: the initial candidates inside the bounds, then Halton candidates, evaluated in parallel into
+  // fixed slots.
   PlacementSearchResult result;
-  const int n_global = space.free.empty() ? 1 : options.global_samples;
-  result.candidates.resize(n_global);
-  tbb::parallel_for(0, n_global, [&](int i) {
+  std::vector<PlacementParameters> global;
+  for (const PlacementParameters& p : options.initial) {
+    const std::array<double, kDims> v = ToVector(p);
+    bool inside = true;
+    for (int d = 0; d < kDims; ++d)
+      inside = inside && v[d] >= space.interval[d].lo && v[d] <= space.interval[d].hi;
+    if (inside) global.push_back(p);
+  }
+  const int n_halton = space.free.empty() ? (global.empty() ? 1 : 0) : options.global_samples;
+  for (int i = 0; i < n_halton; ++i) {
     std::vector<double> unit;
     for (size_t k = 0; k < space.free.size(); ++k) unit.push_back(Halton(i + 1, kPrimes[k]));
+    global.push_back(FromVector(space.At(unit)));
+  }
+  const int n_global = static_cast<int>(global.size());
+  result.candidates.resize(n_global);
+  tbb::parallel_for(0, n_global, [&](int i) {
     EvaluatedCandidate& c = result.candidates[i];
-    c.parameters = FromVector(space.At(unit));
+    c.parameters = global[i];
     c.score = EvaluatePlacement(robot, points, lo, hi, c.parameters, evaluation);
   });
 

@@ -31,6 +31,9 @@ struct PlacementSearchOptions {
   int global_samples = 512;     ///< Halton candidates over the bounds.
   int local_starts = 3;         ///< Best global candidates refined locally.
   int local_evaluations = 150;  ///< Per local start.
+  /// Also evaluated in the global stage (first), where inside the bounds: e.g. the current placement,
+  /// so that the search never reports worse than it.
+  std::vector<PlacementParameters> initial;
   void Check() const;
 };
 

@@ -36,6 +36,7 @@ add_library(surfcap_pipeline
   job/config.cc
   job/job_options.cc
   job/job_stages.cc
+  job/place_job.cc
 )
 target_include_directories(surfcap_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(surfcap_pipeline PRIVATE SURFCAP_VERSION="${PROJECT_VERSION}")

@@ -9,6 +9,7 @@ add_executable(surfcap
   commands/robot.cc
   commands/bench.cc
   commands/faces.cc
+  commands/place.cc
 )
 target_compile_definitions(surfcap PRIVATE SURFCAP_VERSION_STRING="${PROJECT_VERSION}")
 target_link_libraries(surfcap PRIVATE surfcap_pipeline surfcap_bench CLI11::CLI11)

@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
   all.push_back(commands::MakeWorkpieceCommand());
   all.push_back(commands::MakeRobotCommand());
   all.push_back(commands::MakeFacesCommand());
+  all.push_back(commands::MakePlaceCommand());
   all.push_back(commands::MakeBenchCommand());
   try {
     for (const auto& command : all) command->Register(app);

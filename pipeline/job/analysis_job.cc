@@ -35,10 +35,13 @@ std::string OutputName(const JobOptions& options) {
   return name.empty() ? "surface" : name;
 }
 
-// The outputs' common prefix, DIR/NAME.
+}  // namespace
+
 std::string OutputPrefix(const JobOptions& options) {
   return (options.output_dir.empty() ? std::string(".") : options.output_dir) + "/" + OutputName(options);
 }
+
+namespace {
 
 struct Outputs {
   SurfaceMaps surface;

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "pipeline/io/load_surface.h"
 #include "pipeline/job/job_options.h"
 
 namespace surfcap {
@@ -36,6 +37,13 @@ struct JobResult {
   Eigen::Vector3d approach = Eigen::Vector3d::UnitZ();  ///< The approach used (unit).
   bool approach_auto = false;                           ///< It was found from the part.
 };
+
+/// The outputs' common prefix, DIR/NAME (NAME: --name, or the input's file name without extension).
+std::string OutputPrefix(const JobOptions& options);
+
+/// --approach auto: sets options.surface.approach to the part's dominant outward direction, or throws
+/// InputError saying what to give instead.
+void FindApproach(const LoadedSurface& loaded, JobOptions& options);
 
 /// Runs the job; throws SurfcapError (bad input, bad configuration, I/O) and leaves no output behind
 /// when it does.

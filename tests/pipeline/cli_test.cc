@@ -441,3 +441,41 @@ TEST(Cli, IndustrialArmBuiltInAndFromUrdf) {
 
 }  // namespace
 }  // namespace surfcap
+
+namespace surfcap {
+namespace {
+
+// surfcap place: the optimum is no worse than the starting (paper's) placement, its configuration file
+// re-run through analyze gives the same min feed to 1e-9 (relative), every candidate is in the CSV, and
+// bad bounds are refused before any work (exit 2).
+TEST(Cli, PlaceFindsABetterPlacementAndWritesItsConfig) {
+  test::TempDir dir;
+  ASSERT_EQ(test::Run(kSurfcap + " workpiece wp1 --spacing 10 -o " + dir.File("wp1.stl")).exit_code, 0);
+  const auto place = test::Run(kSurfcap + " place " + dir.File("wp1.stl") +
+                               " --samples 48 --local-evaluations 25 --no-png -q -o " + dir.File("p"));
+  ASSERT_EQ(place.exit_code, 0) << place.err;
+  const JsonValue placed = ParseJson(test::ReadFile(dir.File("p/wp1_summary.json")));
+  const double best = Member(Member(Member(placed, "robot_maps"), "feed_min_m_s"), "min").number;
+  const auto paper =
+      test::Run(kSurfcap + " analyze " + dir.File("wp1.stl") + " --no-png -q -o " + dir.File("a"));
+  ASSERT_EQ(paper.exit_code, 0);
+  const JsonValue analysed = ParseJson(test::ReadFile(dir.File("a/wp1_summary.json")));
+  EXPECT_GE(best, Member(Member(Member(analysed, "robot_maps"), "feed_min_m_s"), "min").number);
+  const auto rerun = test::Run(kSurfcap + " analyze " + dir.File("wp1.stl") + " --config " +
+                               dir.File("p/wp1_placement.json") + " --no-png -q -o " + dir.File("r"));
+  ASSERT_EQ(rerun.exit_code, 0) << rerun.err;
+  const JsonValue again = ParseJson(test::ReadFile(dir.File("r/wp1_summary.json")));
+  EXPECT_NEAR(Member(Member(Member(again, "robot_maps"), "feed_min_m_s"), "min").number, best, 1e-9 * best);
+  const Table candidates = ReadCsv(dir.File("p/wp1_placement.csv"));
+  EXPECT_GE(candidates.rows.size(), 49u);  // the starting placement, 48 Halton, the local stage
+  EXPECT_NE(place.out.find("best placement"), std::string::npos) << place.out;
+  for (const char* bad :
+       {" --x 5,1", " --yaw -200,200", " --x nan", " --objective fastest", " --min-coverage 2"}) {
+    const auto r = test::Run(kSurfcap + " place " + dir.File("wp1.stl") + bad + " -q -o " + dir.File("bad"));
+    EXPECT_EQ(r.exit_code, 2) << bad << ": " << r.err;
+    EXPECT_FALSE(test::Exists(dir.File("bad/wp1_summary.json"))) << bad;
+  }
+}
+
+}  // namespace
+}  // namespace surfcap

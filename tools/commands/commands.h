@@ -32,5 +32,6 @@ std::unique_ptr<Command> MakeWorkpieceCommand();
 std::unique_ptr<Command> MakeRobotCommand();
 std::unique_ptr<Command> MakeBenchCommand();
 std::unique_ptr<Command> MakeFacesCommand();
+std::unique_ptr<Command> MakePlaceCommand();
 
 }  // namespace surfcap::commands

@@ -44,4 +44,21 @@ void ApplySurfaceFlags(JobOptions& job, const SurfaceFlags& f, CLI::App* app);
 /// One line of counts per status and the files written (stdout), warnings (stderr).
 void PrintResult(const JobResult& r);
 
+// Robot options of analyze and place (all in the base frame; lengths in mm as robot people give them).
+struct RobotFlags {
+  std::string model, bottom_centre, translation, rpy, branch, roll_reference;
+  std::string urdf, base_link = "base_link", tip_link = "tool0";
+  double tool_mm = 0;
+  bool print_config = false;
+  std::string config;
+};
+/// --config, --print-config, the robot (--robot, --robot-urdf --base --tip, --tool-mm), the placement
+/// (--bottom-centre | --translation, --rotation-rpy), --branch, --roll-reference, --singular-threshold,
+/// --velocity-scale.
+void AddRobotFlags(CLI::App* app, JobOptions& job, RobotFlags& f);
+/// Applies what was given, over the configuration file; throws SurfcapError(kExitUsage).
+void ApplyRobotFlags(JobOptions& job, const RobotFlags& f, CLI::App* app);
+/// The value of --config, found before parsing so that the flags can override the file.
+std::string FindConfigArgument(int argc, char** argv);
+
 }  // namespace surfcap::commands

@@ -1,0 +1,179 @@
+#include "pipeline/job/place_job.h"
+
+#include <tbb/global_control.h>
+#include <tbb/info.h>
+
+#include <cstdio>
+
+#include "kinematics/branch_choice.h"
+#include "kinematics/part_placement.h"
+#include "kinematics/workspace_reach.h"
+#include "pipeline/io/errors.h"
+#include "pipeline/io/file_io.h"
+#include "pipeline/job/config.h"
+#include "pipeline/job/job_stages.h"
+
+namespace surfcap {
+namespace {
+
+constexpr double kDeg = M_PI / 180;
+
+// Every ok point of Phase A, part frame.
+std::vector<SurfacePointInPart> OkPoints(const SurfaceAnalysis& analysis) {
+  std::vector<SurfacePointInPart> points;
+  for (const SurfacePoint& p : analysis.points) {
+    if (p.status != SurfaceStatus::kOk) continue;
+    const SurfaceFrame f = FullFrame(p);
+    points.push_back({f.position_m, f.normal, f.S_v, f.S_w});
+  }
+  return points;
+}
+
+PlacementBounds WithDefaults(const PlaceOptions& place, const RobotModel& robot) {
+  PlacementBounds b = place.bounds;
+  const double R = MaxTcpReach(robot);
+  if (!place.has_x) b.x_m = {-0.75 * R, 0.75 * R};
+  if (!place.has_y) b.y_m = {-0.75 * R, 0.75 * R};
+  if (!place.has_z) b.z_m = {-0.4 * R, 0.4 * R};
+  if (!place.has_yaw) b.yaw_rad = {-M_PI, M_PI};
+  return b;
+}
+
+// The job at a candidate: the arm, the part's bottom-face centre and rotation, the tool roll and the
+// branch, as `surfcap analyze --config NAME_placement.json` will run it.
+JobOptions JobAt(JobOptions job, const RobotModel& robot, const PlacementParameters& p, Branch branch) {
+  const Eigen::Isometry3d tool = job.robot.robot.flange_from_tcp;
+  job.robot.robot = robot;
+  job.robot.robot.flange_from_tcp = tool;
+  BottomCentrePlacement placement;
+  placement.bottom_centre_in_base_m = p.bottom_centre_in_base_m;
+  placement.base_from_part_rotation =
+      RotationFromRpyDeg(Eigen::Vector3d(p.roll_rad, p.pitch_rad, p.yaw_rad) / kDeg);
+  job.robot.placement = placement;
+  job.robot.point.tool_roll_rad = p.tool_roll_rad;
+  job.robot.branch = {BranchPolicy::kNamed, branch};
+  return job;
+}
+
+std::string CsvRow(const std::string& robot, const EvaluatedCandidate& c, RobotStructure structure) {
+  const PlacementParameters& p = c.parameters;
+  const PlacementScore& s = c.score;
+  char row[512];
+  std::snprintf(row, sizeof row, "%s,%s,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%s,%.9g,%.9g,%.9g,%.6f,%d\n",
+                robot.c_str(), c.stage == 0 ? "global" : ("local" + std::to_string(c.stage)).c_str(),
+                p.bottom_centre_in_base_m.x() * 1e3, p.bottom_centre_in_base_m.y() * 1e3,
+                p.bottom_centre_in_base_m.z() * 1e3, p.yaw_rad / kDeg, p.roll_rad / kDeg, p.pitch_rad / kDeg,
+                p.tool_roll_rad / kDeg, s.branch >= 0 ? BranchName(s.branch, structure).c_str() : "",
+                s.objective, s.min_feed_m_s, s.mean_capability_m_s, s.coverage, s.feasible ? 1 : 0);
+  return row;
+}
+
+}  // namespace
+
+PlaceResult RunPlaceJob(const JobOptions& requested, const PlaceOptions& place) {
+  JobOptions options = requested;
+  CheckJobOptions(options);
+  try {
+    place.evaluation.Check();
+    place.search.Check();
+  } catch (const std::invalid_argument& e) {
+    throw SurfcapError(kExitUsage, e.what());
+  }
+  if (place.sample_points < 1) throw SurfcapError(kExitUsage, "--sample-points must be >= 1");
+  const int threads =
+      options.surface.threads > 0 ? options.surface.threads : tbb::info::default_concurrency();
+  tbb::global_control thread_limit(tbb::global_control::max_allowed_parallelism, threads);
+
+  std::vector<RobotModel> robots;
+  if (place.robots.empty()) robots.push_back(options.robot.robot);
+  for (const std::string& name : place.robots) {
+    try {
+      robots.push_back(BuiltInRobot(name));
+    } catch (const std::invalid_argument& e) {
+      throw SurfcapError(kExitUsage, std::string("--robots: ") + e.what());
+    }
+    robots.back().flange_from_tcp = options.robot.robot.flange_from_tcp;
+  }
+
+  for (const RobotModel& robot : robots) {
+    try {
+      WithDefaults(place, robot).Check();
+    } catch (const std::invalid_argument& e) {
+      throw SurfcapError(kExitUsage, std::string("placement bounds: ") + e.what());
+    }
+  }
+
+  // The part and Phase A, as the analyze job does them.
+  const LoadedSurface loaded =
+      LoadSurface(options.input, ReadWholeFile(options.input), options.unit, options.cad);
+  if (options.approach_auto) FindApproach(loaded, options);
+  const SurfaceStage surface = RunSurfaceStage(loaded.samples, options);
+  const PartBounds part = BoundsOf(loaded.samples.positions_m);
+  const std::vector<SurfacePointInPart> all = OkPoints(surface.analysis);
+  std::vector<int> indices(all.size());
+  for (size_t i = 0; i < all.size(); ++i) indices[i] = static_cast<int>(i);
+  std::vector<SurfacePointInPart> sample;
+  for (int i : BranchCountSample(indices, place.sample_points)) sample.push_back(all[i]);
+
+  std::string csv =
+      "robot,stage,x_mm,y_mm,z_mm,yaw_deg,roll_deg,pitch_deg,tool_roll_deg,branch,objective,min_feed_m_s,"
+      "mean_capability_m_s,coverage,feasible\n";
+  PlacementEvaluationOptions evaluation = place.evaluation;
+  evaluation.point = options.robot.point;
+  // The job's own placement joins the candidates (where inside the bounds): the search never reports
+  // worse than what the user has.
+  PlacementSearchOptions search = place.search;
+  if (const auto* by_centre = std::get_if<BottomCentrePlacement>(&options.robot.placement)) {
+    const Eigen::Vector3d rpy = RpyDegFromRotation(by_centre->base_from_part_rotation) * kDeg;
+    PlacementParameters current;
+    current.bottom_centre_in_base_m = by_centre->bottom_centre_in_base_m;
+    current.roll_rad = rpy.x();
+    current.pitch_rad = rpy.y();
+    current.yaw_rad = rpy.z();
+    current.tool_roll_rad = options.robot.point.tool_roll_rad;
+    search.initial.push_back(current);
+  }
+  PlaceResult result;
+  int best_robot = -1;
+  EvaluatedCandidate best;
+  for (size_t r = 0; r < robots.size(); ++r) {
+    const PlacementBounds bounds = WithDefaults(place, robots[r]);
+    if (!options.quiet)
+      std::fprintf(stderr, "surfcap place: %s, %d candidates on %zu of %zu points...\n",
+                   robots[r].name.c_str(), place.search.global_samples, sample.size(), all.size());
+    const PlacementSearchResult found =
+        SearchPlacement(robots[r], sample, part.lo, part.hi, bounds, evaluation, search);
+    for (const EvaluatedCandidate& c : found.candidates)
+      csv += CsvRow(robots[r].name, c, robots[r].structure);
+    result.evaluations += static_cast<int>(found.candidates.size());
+    const EvaluatedCandidate& b = found.candidates[found.best];
+    if (best_robot < 0 || PlacementRank(b.score, evaluation) > PlacementRank(best.score, evaluation)) {
+      best_robot = static_cast<int>(r);
+      best = b;
+    }
+  }
+  const RobotModel& robot = robots[best_robot];
+  result.robot = robot.name;
+  result.best = best.parameters;
+  // The optimum and the default placement on every point, on the optimum's branch.
+  PlacementEvaluationOptions on_branch = evaluation;
+  on_branch.branches = {best.score.branch};
+  result.best_on_all_points = EvaluatePlacement(robot, all, part.lo, part.hi, best.parameters, on_branch);
+  result.default_on_all_points =
+      EvaluatePlacement(robot, all, part.lo, part.hi,
+                        search.initial.empty() ? PlacementParameters() : search.initial[0], evaluation);
+
+  // The full job at the optimum, then the placement files beside its outputs.
+  JobOptions at = JobAt(options, robot, best.parameters, best.score.branch);
+  if (!place.robots.empty()) at.robot.urdf = {};
+  result.analysis = RunJob(at);
+  OutputSet files(at.output_dir, at.input);
+  const std::string prefix = OutputPrefix(at);
+  files.Add(prefix + "_placement.json", ConfigJson(at));
+  files.Add(prefix + "_placement.csv", csv);
+  files.Commit();
+  result.files = files.paths();
+  return result;
+}
+
+}  // namespace surfcap

@@ -1,0 +1,42 @@
+// surfcap place: where to put the part, how to turn it and the tool, and which arm, so that the robot
+// moves its tool fastest (kinematics/placement_search.h), then the full analysis at the optimum.
+//
+// Outputs (besides the analyze outputs at the optimum, NAME_*):
+//   NAME_placement.json  the optimum as a configuration file that `surfcap analyze --config` takes as is
+//   NAME_placement.csv   every evaluated candidate of every robot: parameters, branch, scores
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "kinematics/placement_search.h"
+#include "pipeline/job/analysis_job.h"
+
+namespace surfcap {
+
+struct PlaceOptions {
+  /// Search bounds; those not set by the user (has_* false) default from the robot's reach R (TCP,
+  /// with the tool): x, y in [-0.75 R, 0.75 R], z in [-0.4 R, 0.4 R], yaw +-180 deg; tilts and the
+  /// tool roll fixed at 0.
+  PlacementBounds bounds;
+  bool has_x = false, has_y = false, has_z = false, has_yaw = false;
+  PlacementEvaluationOptions evaluation;  ///< Objective, min coverage, allowed branches.
+  PlacementSearchOptions search;
+  int sample_points = 1000;         ///< The search runs on an even random sample of this many ok points.
+  std::vector<std::string> robots;  ///< Built-in models to compare; empty: the job's robot.
+};
+
+struct PlaceResult {
+  std::string robot;
+  PlacementParameters best;
+  /// On every ok point: the optimum (on its branch) and the job's own placement (the paper's by default).
+  PlacementScore best_on_all_points, default_on_all_points;
+  int evaluations = 0;
+  JobResult analysis;              ///< The full job at the optimum.
+  std::vector<std::string> files;  ///< NAME_placement.json and .csv.
+};
+
+/// Throws SurfcapError as RunJob does.
+PlaceResult RunPlaceJob(const JobOptions& job, const PlaceOptions& place);
+
+}  // namespace surfcap
