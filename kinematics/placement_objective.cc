@@ -65,9 +65,10 @@ PlacementScore EvaluatePlacement(const RobotModel& robot, const std::vector<Surf
   }
   PointKinematicsOptions point = options.point;
   point.tool_roll_rad = p.tool_roll_rad;
-  // The branch: the allowed one reaching most points (ties to the lower index).
+  // The branch: the allowed one reaching most points (ties to the lower index); no count for one.
   std::array<int, kBranchCount> reached{};
   for (const SurfacePointInBase& s : in_base) {
+    if (options.branches.size() == 1) break;
     const std::array<PointStatus, kBranchCount> st = BranchStatuses(robot, s, point);
     for (int b = 0; b < kBranchCount; ++b) reached[b] += st[b] == PointStatus::kOk;
   }

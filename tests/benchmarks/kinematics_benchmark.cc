@@ -7,6 +7,7 @@
 
 #include "geometry/workpiece.h"
 #include "kinematics/numerical_inverse_kinematics.h"
+#include "kinematics/placement_objective.h"
 #include "kinematics/surface_point_kinematics.h"
 #include "kinematics/tool_pose.h"
 
@@ -101,6 +102,29 @@ void BM_NumericalInverseKinematics(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_NumericalInverseKinematics)->Arg(0)->Arg(1);
+
+// One placement candidate of `surfcap place` on 1,024 WP2 points (the default sample size), UR5:
+// Arg(0) choosing the branch (the global stage: 8 IK statuses per point, then Phase B on the branch),
+// Arg(1) on a fixed branch (the local stage).
+void BM_EvaluatePlacement(benchmark::State& state) {
+  const RobotModel ur5 = BuiltInRobot("ur5");
+  std::vector<SurfacePointInPart> points;
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = -lo;
+  for (int j = 0; j < 32; ++j) {
+    for (int i = 0; i < 32; ++i) {
+      const SurfaceFrame s = WorkpieceSurfaceFrame(Workpiece::kWp2, -0.12 + 0.24 * i / 31, -0.12 + 0.24 * j / 31);
+      points.push_back({s.position_m, s.normal, s.S_v, s.S_w});
+      lo = lo.cwiseMin(s.position_m);
+      hi = hi.cwiseMax(s.position_m);
+    }
+  }
+  PlacementEvaluationOptions options;
+  if (state.range(0) == 1) options.branches = {0};
+  const PlacementParameters p;
+  for (auto _ : state) benchmark::DoNotOptimize(EvaluatePlacement(ur5, points, lo, hi, p, options));
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_EvaluatePlacement)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace surfcap
