@@ -124,6 +124,14 @@ TEST(Config, OpwTableMakesThatArm) {
   EXPECT_EQ(ConfigJson(again), printed);
 }
 
+TEST(Config, UrdfSectionErrors) {
+  EXPECT_NE(ErrorOf("{\"robot\": {\"urdf\": {}}}").find("needs \"file\""), std::string::npos);
+  EXPECT_NE(ErrorOf("{\"robot\": {\"model\": \"ur5\", \"urdf\": {\"file\": \"a.urdf\"}}}").find("not both"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("{\"robot\": {\"urdf\": {\"file\": \"/nonexistent/a.urdf\"}}}").find("a.urdf: cannot open"),
+            std::string::npos);
+}
+
 TEST(Config, OpwTableErrorsSayWhatIsMissing) {
   const std::string lengths =
       R"("a1_m": 0.1, "a2_m": -0.135, "b_m": 0, "c1_m": 0.615, "c2_m": 0.705, "c3_m": 0.755, "c4_m": 0.085)";
@@ -141,7 +149,7 @@ TEST(Config, OpwTableErrorsSayWhatIsMissing) {
   zero_c2.replace(zero_c2.find("0.705"), 5, "0");
   EXPECT_NE(ErrorOf("{\"robot\": {\"opw\": {" + zero_c2 + "}, " + limits + "}}").find("c2"),
             std::string::npos);
-  EXPECT_NE(ErrorOf("{\"robot\": {\"opw\": {" + lengths + "}, \"dh\": {}, " + limits + "}}").find("not both"),
+  EXPECT_NE(ErrorOf("{\"robot\": {\"opw\": {" + lengths + "}, \"dh\": {}, " + limits + "}}").find("not several"),
             std::string::npos);
 }
 
