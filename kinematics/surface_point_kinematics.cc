@@ -77,6 +77,7 @@ std::array<PointStatus, kBranchCount> BranchStatuses(const RobotModel& robot, co
 PointKinematics AnalyzeSurfacePoint(const RobotModel& robot, const SurfacePointInBase& point, Branch branch,
                                     const PointKinematicsOptions& options) {
   PointKinematics k;
+  k.tool_roll_rad = options.tool_roll_rad;
   const Eigen::Isometry3d base_from_tcp = ToolPose(point, options);
   // Candidates unverified: their forward kinematics is computed once below, for the verification
   // and for J together.

@@ -89,14 +89,43 @@ Outputs WriteOutputs(OutputSet& files, const LoadedSurface& loaded, const Surfac
   return out;
 }
 
+// --roll best: feed_min at the best and at the fixed roll, the median gain, and the roll's largest jump
+// across a mesh edge whose ends are both ok (where a path could connect them).
+RollSummary SummarizeRoll(const RobotStage& robot, const SurfaceSamples& samples, double sweep_step_deg) {
+  RollSummary s;
+  Values best, fixed, gain;
+  for (size_t v = 0; v < robot.points.size(); ++v) {
+    const PointKinematics& k = robot.points[v];
+    const double f = robot.fixed_roll_feed_min_m_s[v];
+    if (k.status == PointStatus::kOk) best.push_back(k.capability.feed_min_m_s);
+    if (std::isfinite(f)) fixed.push_back(f);
+    if (k.status == PointStatus::kOk && std::isfinite(f) && f > 0) gain.push_back(k.capability.feed_min_m_s / f);
+  }
+  s.feed_min_best_m_s = StatsOf(best);
+  s.feed_min_fixed_m_s = StatsOf(fixed);
+  s.median_gain = gain.empty() ? 0 : StatsOf(gain).median;
+  for (const auto& f : samples.faces) {
+    for (int e = 0; e < 3; ++e) {
+      const PointKinematics& a = robot.points[f[e]];
+      const PointKinematics& b = robot.points[f[(e + 1) % 3]];
+      if (a.status != PointStatus::kOk || b.status != PointStatus::kOk) continue;
+      const double jump = std::abs(std::remainder(a.tool_roll_rad - b.tool_roll_rad, 2 * M_PI)) * 180 / M_PI;
+      s.largest_neighbour_jump_deg = std::max(s.largest_neighbour_jump_deg, jump);
+      s.edges_over_sweep_step += jump > sweep_step_deg;
+    }
+  }
+  return s;
+}
+
 std::string Summary(const JobOptions& options, const LoadedSurface& loaded, const SurfaceStage& surface,
                     const RobotStage* robot, const Outputs& out, const JobResult& result,
                     const std::vector<std::string>& files, double elapsed_s) {
   std::optional<RobotSummary> robot_summary;
+  const std::optional<RollSummary>& roll = robot ? robot->roll : std::nullopt;
   if (robot) {
     robot_summary.emplace(RobotSummary{options.robot.robot, robot->base_from_part, options.robot.branch,
                                        robot->branch, robot->reach, options.robot.point, robot->status_counts,
-                                       *out.robot});
+                                       *out.robot, roll ? &*roll : nullptr});
   }
   SummaryInputs in{options.command_line,
                    options.input,
@@ -189,6 +218,19 @@ JobResult RunJob(const JobOptions& requested) {
     seconds["kinematics"] = robot->kinematics_seconds;
     result.point_counts = robot->status_counts;
     result.warnings.insert(result.warnings.end(), robot->warnings.begin(), robot->warnings.end());
+    if (options.robot.best_roll) {
+      robot->roll = SummarizeRoll(*robot, loaded.samples, options.robot.roll.sweep_step_deg);
+      if (robot->roll->edges_over_sweep_step > 0) {
+        char text[320];
+        std::snprintf(text, sizeof text,
+                      "the best tool roll jumps by up to %.0f deg between neighbouring points (%d mesh edges by "
+                      "more than %.0f deg): a path across them would have to turn the tool; the table's "
+                      "tool_roll column shows where",
+                      robot->roll->largest_neighbour_jump_deg, robot->roll->edges_over_sweep_step,
+                      options.robot.roll.sweep_step_deg);
+        result.warnings.push_back(text);
+      }
+    }
   }
 
   // 6. Outputs, written as temporaries.

@@ -348,7 +348,15 @@ void ApplyKinematicsSection(Section& sec, RobotJobOptions& robot) {
   if (sec.String("branch", s)) robot.branch = sec.Parse("branch", s, ParseBranchSetting);
   sec.Vector3("roll_reference", robot.point.roll_reference_in_base, true);
   double roll_deg;
-  if (sec.Number("tool_roll_deg", roll_deg, -360, 360)) robot.point.tool_roll_rad = roll_deg * kDeg;
+  if (sec.IsString("tool_roll_deg")) {
+    std::string text;
+    sec.String("tool_roll_deg", text);
+    if (text != "best") sec.Fail(*sec.Get("tool_roll_deg"), "must be a number (deg) or \"best\"", "tool_roll_deg");
+    robot.best_roll = true;
+  } else if (sec.Number("tool_roll_deg", roll_deg, -360, 360)) {
+    robot.point.tool_roll_rad = roll_deg * kDeg;
+    robot.best_roll = false;
+  }
   sec.Number("singular_threshold", robot.point.singular_threshold, 0, 10);
   sec.Integer("branch_sample_points", robot.branch_sample_points, 0, 1 << 30);
   sec.Finish();
@@ -481,7 +489,7 @@ std::string ConfigJson(const JobOptions& job) {
   }
   j["kinematics"] = {{"branch", BranchSettingName(ro.branch, r.structure)},
                      {"roll_reference", Array(ro.point.roll_reference_in_base)},
-                     {"tool_roll_deg", Rounded(ro.point.tool_roll_rad / kDeg)},
+                     {"tool_roll_deg", ro.best_roll ? Json("best") : Json(Rounded(ro.point.tool_roll_rad / kDeg))},
                      {"singular_threshold", ro.point.singular_threshold},
                      {"branch_sample_points", ro.branch_sample_points}};
   j["output"] = {{"table", job.write_table},

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "geometry/surface_analysis.h"
+#include "kinematics/best_tool_roll.h"
 #include "kinematics/branch_choice.h"
 #include "kinematics/part_placement.h"
 #include "kinematics/robot_model.h"
@@ -29,7 +30,11 @@ struct RobotJobOptions {
   /// (An even stride was tried and aliased with grid-ordered meshes: on a 1001 x 1001 WP2 it missed
   /// the 4.4 % that left-up-noflip cannot reach.)
   int branch_sample_points = 0;
-  PointKinematicsOptions point;  ///< Roll reference (base axes) and singularity threshold.
+  PointKinematicsOptions point;  ///< Roll reference (base axes), tool roll and singularity threshold.
+  /// --roll best: at each point the tool roll that maximises feed_min (kinematics/best_tool_roll.h)
+  /// instead of point.tool_roll_rad.
+  bool best_roll = false;
+  BestRollOptions roll;
   /// Where `robot` was read from when it came from a URDF (path empty otherwise), so that
   /// --print-config can say so.
   struct UrdfSource {

@@ -188,6 +188,7 @@ void AnalyzeEveryPoint(const SurfaceAnalysis& analysis, const RobotJobOptions& r
                        RobotStage& stage) {
   const int n = static_cast<int>(analysis.points.size());
   stage.points.resize(n);
+  if (ro.best_roll) stage.fixed_roll_feed_min_m_s.assign(n, std::nan(""));
   Progress progress("kinematics", quiet);
   std::atomic<long> done{0};
   std::mutex m;
@@ -199,8 +200,15 @@ void AnalyzeEveryPoint(const SurfaceAnalysis& analysis, const RobotJobOptions& r
             sp.status == SurfaceStatus::kNotSelected ? PointStatus::kNotSelected : PointStatus::kFitFailed;
         continue;
       }
-      stage.points[v] =
-          AnalyzeSurfacePoint(ro.robot, InBase(FullFrame(sp), stage.base_from_part), branch, ro.point);
+      const SurfacePointInBase point = InBase(FullFrame(sp), stage.base_from_part);
+      if (!ro.best_roll) {
+        stage.points[v] = AnalyzeSurfacePoint(ro.robot, point, branch, ro.point);
+        continue;
+      }
+      const BestRoll best = AnalyzeSurfacePointAtBestRoll(ro.robot, point, branch, ro.point, ro.roll);
+      stage.points[v] = best.kinematics;
+      stage.points[v].tool_roll_rad = best.tool_roll_rad;
+      if (best.fixed.status == PointStatus::kOk) stage.fixed_roll_feed_min_m_s[v] = best.fixed.capability.feed_min_m_s;
     }
     const long now = done.fetch_add(r.size()) + r.size();
     std::lock_guard<std::mutex> lock(m);

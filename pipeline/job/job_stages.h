@@ -11,6 +11,7 @@
 #include "geometry/curvature_agreement.h"
 #include "geometry/parallel_touch_allocator.h"
 #include "pipeline/job/job_options.h"
+#include "pipeline/outputs/summary.h"
 
 namespace surfcap {
 
@@ -40,6 +41,9 @@ struct RobotStage {
   Branch branch = -1;                           ///< For every point; -1 for best_per_point.
   std::optional<BranchReach> reach;             ///< most_reached: the count that chose the branch.
   ParallelTouchVector<PointKinematics> points;  ///< One per sample, status as reported.
+  /// --roll best: each point's feed_min at the fixed roll (NaN where not ok there), for the comparison.
+  std::vector<double> fixed_roll_feed_min_m_s;
+  std::optional<RollSummary> roll;  ///< --roll best: set by the job once the mesh is at hand.
   std::array<int, kPointStatusCount> status_counts{};
   double branch_seconds = 0, kinematics_seconds = 0;
   std::vector<std::string> warnings;  ///< Most points unreachable: how far the part is from the reach.

@@ -83,7 +83,15 @@ Json RobotJson(const RobotSummary& r) {
   if (r.branch >= 0) j["branch"] = BranchName(r.branch, r.robot.structure);
   j["singular_threshold"] = r.point.singular_threshold;
   j["roll_reference"] = Vector(r.point.roll_reference_in_base);
-  if (r.point.tool_roll_rad != 0) j["tool_roll_deg"] = r.point.tool_roll_rad * 180 / M_PI;
+  if (r.point.tool_roll_rad != 0 && !r.roll) j["tool_roll_deg"] = r.point.tool_roll_rad * 180 / M_PI;
+  if (r.roll) {
+    j["tool_roll"] = {{"policy", "best"},
+                      {"feed_min_at_best_roll_m_s", StatsJson(r.roll->feed_min_best_m_s)},
+                      {"feed_min_at_fixed_roll_m_s", StatsJson(r.roll->feed_min_fixed_m_s)},
+                      {"median_gain", r.roll->median_gain},
+                      {"largest_neighbour_jump_deg", r.roll->largest_neighbour_jump_deg},
+                      {"edges_jumping_over_a_sweep_step", r.roll->edges_over_sweep_step}};
+  }
   if (r.reach) {
     Json reached = Json::object();
     for (int b = 0; b < kBranchCount; ++b)

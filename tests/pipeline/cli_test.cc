@@ -479,3 +479,41 @@ TEST(Cli, PlaceFindsABetterPlacementAndWritesItsConfig) {
 
 }  // namespace
 }  // namespace surfcap
+
+namespace surfcap {
+namespace {
+
+// --roll best with a TCP 60 mm off the flange axis: every point's feed_min at least the fixed roll's,
+// the summary's gain above 1, the chosen roll in the table; with the tool on the axis nothing changes.
+TEST(Cli, BestToolRoll) {
+  test::TempDir dir;
+  ASSERT_EQ(test::Run(kSurfcap + " workpiece wp1 --spacing 10 -o " + dir.File("wp1.stl")).exit_code, 0);
+  test::WriteFile(dir.File("offset.json"), "{\"robot\": {\"tool_mm\": [60, 0, 250]}}");
+  const auto r = test::Run(kSurfcap + " analyze " + dir.File("wp1.stl") + " --config " + dir.File("offset.json") +
+                           " --roll best --no-png -q -o " + dir.File("b"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const JsonValue roll =
+      Member(Member(ParseJson(test::ReadFile(dir.File("b/wp1_summary.json"))), "robot"), "tool_roll");
+  EXPECT_GT(Member(roll, "median_gain").number, 1.0);
+  EXPECT_GE(Member(Member(roll, "feed_min_at_best_roll_m_s"), "min").number,
+            Member(Member(roll, "feed_min_at_fixed_roll_m_s"), "min").number);
+  const Table t = ReadCsv(dir.File("b/wp1_points.csv"));
+  int turned = 0;
+  for (size_t i = 0; i < t.rows.size(); ++i) {
+    if (t.Str(i, "status") == "ok" && std::abs(t.Num(i, "tool_roll")) > 1e-6) ++turned;
+  }
+  EXPECT_GT(turned, 0);
+  const auto axial = test::Run(kSurfcap + " analyze " + dir.File("wp1.stl") + " --roll best --no-png -q -o " +
+                               dir.File("c"));
+  ASSERT_EQ(axial.exit_code, 0);
+  const JsonValue axial_roll =
+      Member(Member(ParseJson(test::ReadFile(dir.File("c/wp1_summary.json"))), "robot"), "tool_roll");
+  EXPECT_EQ(Member(axial_roll, "median_gain").number, 1.0);
+  EXPECT_EQ(Member(axial_roll, "largest_neighbour_jump_deg").number, 0.0);
+  EXPECT_EQ(test::Run(kSurfcap + " analyze " + dir.File("wp1.stl") + " --roll sideways -q -o " + dir.File("d"))
+                .exit_code,
+            2);
+}
+
+}  // namespace
+}  // namespace surfcap

@@ -238,6 +238,10 @@ void AddRobotFlags(CLI::App* app, JobOptions& job, RobotFlags& f) {
       "best_per_point, or a branch such as left-up-noflip (UR arms) or front-up-noflip (OPW arms: shoulder "
       "front/back, "
       "elbow up/down, wrist noflip/flip)");
+  app->add_option("--roll", f.roll,
+                  "Tool roll about its axis from the roll reference, degrees (default 0), or best: at each point "
+                  "the roll that maximises feed_min (a sweep in 15 deg steps, refined); the table's tool_roll "
+                  "column and the summary's robot.tool_roll say what was chosen and gained");
   app->add_option("--roll-reference", f.roll_reference,
                   "Tool x = projection of this base-frame direction onto the tangent plane (default 1,0,0)");
   app->add_option("--singular-threshold", job.robot.point.singular_threshold,
@@ -287,6 +291,20 @@ void ApplyRobotFlags(JobOptions& job, const RobotFlags& f, CLI::App* app) {
   }
   ApplyPlacementFlags(job, f, app);
   if (app->count("--branch")) job.robot.branch = ParseFlag("--branch", f.branch, ParseBranchSetting);
+  if (app->count("--roll")) {
+    if (f.roll == "best") {
+      job.robot.best_roll = true;
+    } else {
+      job.robot.best_roll = false;
+      std::vector<double> deg;
+      try {
+        deg = ParseList(f.roll, 1, "--roll");
+      } catch (const SurfcapError&) {
+        throw SurfcapError(kExitUsage, "--roll: expected degrees or best, got '" + f.roll + "'");
+      }
+      job.robot.point.tool_roll_rad = deg[0] * M_PI / 180;
+    }
+  }
   if (app->count("--roll-reference")) {
     job.robot.point.roll_reference_in_base = ParseVector(f.roll_reference, "--roll-reference");
   }

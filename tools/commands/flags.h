@@ -47,7 +47,7 @@ void PrintResult(const JobResult& r);
 // Robot options of analyze and place (all in the base frame; lengths in mm as robot people give them).
 struct RobotFlags {
   std::string model, bottom_centre, translation, rpy, branch, roll_reference;
-  std::string urdf, base_link = "base_link", tip_link = "tool0";
+  std::string urdf, base_link = "base_link", tip_link = "tool0", roll;
   double tool_mm = 0;
   bool print_config = false;
   std::string config;

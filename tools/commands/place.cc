@@ -46,8 +46,8 @@ class PlaceCommand : public Command {
     app_->add_option("--y", y_, "... y, mm (default +-0.75 of the reach)");
     app_->add_option("--z", z_, "... z, mm (default +-0.4 of the reach)");
     app_->add_option("--yaw", yaw_, "Part yaw about base z, MIN,MAX deg (default -180,180)");
-    app_->add_option("--roll", roll_, "Part tilt about base x, MIN,MAX deg (default 0)");
-    app_->add_option("--pitch", pitch_, "Part tilt about base y, MIN,MAX deg (default 0)");
+    app_->add_option("--part-roll", roll_, "Part tilt about base x, MIN,MAX deg (default 0)");
+    app_->add_option("--part-pitch", pitch_, "Part tilt about base y, MIN,MAX deg (default 0)");
     app_->add_option("--tool-roll", tool_roll_, "Tool roll about its axis, MIN,MAX deg (default 0)");
     app_->add_option("--objective", objective_,
                      "min_feed (default: the largest feed safe in every direction at every point), "
@@ -85,8 +85,8 @@ class PlaceCommand : public Command {
     if ((place_.has_y = !y_.empty())) b.y_m = ParseInterval(y_, "--y", 1e-3);
     if ((place_.has_z = !z_.empty())) b.z_m = ParseInterval(z_, "--z", 1e-3);
     if ((place_.has_yaw = !yaw_.empty())) b.yaw_rad = ParseInterval(yaw_, "--yaw", kDeg);
-    if (!roll_.empty()) b.roll_rad = ParseInterval(roll_, "--roll", kDeg);
-    if (!pitch_.empty()) b.pitch_rad = ParseInterval(pitch_, "--pitch", kDeg);
+    if (!roll_.empty()) b.roll_rad = ParseInterval(roll_, "--part-roll", kDeg);
+    if (!pitch_.empty()) b.pitch_rad = ParseInterval(pitch_, "--part-pitch", kDeg);
     if (!tool_roll_.empty()) b.tool_roll_rad = ParseInterval(tool_roll_, "--tool-roll", kDeg);
     place_.evaluation.objective = ParseFlag("--objective", objective_, ParsePlacementObjective);
     for (const std::string& name : Split(robots_)) place_.robots.push_back(name);
