@@ -7,7 +7,9 @@ namespace surfcap {
 namespace {
 
 // feed_min where ok, below any feed elsewhere: the sweep prefers ok.
-double Score(const PointKinematics& k) { return k.status == PointStatus::kOk ? k.capability.feed_min_m_s : -1; }
+double Score(const PointKinematics& k) {
+  return k.status == PointStatus::kOk ? k.capability.feed_min_m_s : -1;
+}
 
 // Better by more than rounding: a tool along the flange axis makes every roll tie (only joint 6 turns,
 // J does not change), and then the roll stays at 0.
@@ -18,12 +20,15 @@ bool Better(const PointKinematics& a, const PointKinematics& b) {
 }  // namespace
 
 void BestRollOptions::Check() const {
-  if (!(sweep_step_deg > 0 && sweep_step_deg <= 180)) throw std::invalid_argument("roll sweep step must be in (0, 180] deg");
-  if (refine_iterations < 0 || refine_iterations > 100) throw std::invalid_argument("roll refinement steps must be 0..100");
+  if (!(sweep_step_deg > 0 && sweep_step_deg <= 180))
+    throw std::invalid_argument("roll sweep step must be in (0, 180] deg");
+  if (refine_iterations < 0 || refine_iterations > 100)
+    throw std::invalid_argument("roll refinement steps must be 0..100");
 }
 
-BestRoll AnalyzeSurfacePointAtBestRoll(const RobotModel& robot, const SurfacePointInBase& point, Branch branch,
-                                       const PointKinematicsOptions& options, const BestRollOptions& roll) {
+BestRoll AnalyzeSurfacePointAtBestRoll(const RobotModel& robot, const SurfacePointInBase& point,
+                                       Branch branch, const PointKinematicsOptions& options,
+                                       const BestRollOptions& roll) {
   PointKinematicsOptions at = options;
   auto evaluate = [&](double r) {
     at.tool_roll_rad = r;
@@ -34,7 +39,8 @@ BestRoll AnalyzeSurfacePointAtBestRoll(const RobotModel& robot, const SurfacePoi
   best.kinematics = best.fixed;
   const double step = roll.sweep_step_deg * M_PI / 180;
   const int samples = static_cast<int>(std::floor(2 * M_PI / step + 1e-9));
-  for (int k = 1; k < samples; ++k) {  // k = 0 is roll 0, done; alternate sides so ties keep the roll nearer 0
+  for (int k = 1; k < samples;
+       ++k) {  // k = 0 is roll 0, done; alternate sides so ties keep the roll nearer 0
     const double r = (k % 2 ? 1 : -1) * ((k + 1) / 2) * step;
     if (std::abs(r) > M_PI + 1e-12) continue;
     const PointKinematics kin = evaluate(r);

@@ -21,13 +21,14 @@ struct BestRollOptions {
 };
 
 struct BestRoll {
-  PointKinematics kinematics;     ///< At the best roll (status not ok: no roll reaches the point ok).
-  double tool_roll_rad = 0;       ///< The best roll about the tool axis, in (-pi, pi].
-  PointKinematics fixed;          ///< At roll 0 (options.tool_roll_rad ignored): the reference.
+  PointKinematics kinematics;  ///< At the best roll (status not ok: no roll reaches the point ok).
+  double tool_roll_rad = 0;    ///< The best roll about the tool axis, in (-pi, pi].
+  PointKinematics fixed;       ///< At roll 0 (options.tool_roll_rad ignored): the reference.
 };
 
 /// `options.tool_roll_rad` is ignored (the roll is what is chosen).
-BestRoll AnalyzeSurfacePointAtBestRoll(const RobotModel& robot, const SurfacePointInBase& point, Branch branch,
-                                       const PointKinematicsOptions& options, const BestRollOptions& roll = {});
+BestRoll AnalyzeSurfacePointAtBestRoll(const RobotModel& robot, const SurfacePointInBase& point,
+                                       Branch branch, const PointKinematicsOptions& options,
+                                       const BestRollOptions& roll = {});
 
 }  // namespace surfcap

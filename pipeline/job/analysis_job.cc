@@ -99,7 +99,8 @@ RollSummary SummarizeRoll(const RobotStage& robot, const SurfaceSamples& samples
     const double f = robot.fixed_roll_feed_min_m_s[v];
     if (k.status == PointStatus::kOk) best.push_back(k.capability.feed_min_m_s);
     if (std::isfinite(f)) fixed.push_back(f);
-    if (k.status == PointStatus::kOk && std::isfinite(f) && f > 0) gain.push_back(k.capability.feed_min_m_s / f);
+    if (k.status == PointStatus::kOk && std::isfinite(f) && f > 0)
+      gain.push_back(k.capability.feed_min_m_s / f);
   }
   s.feed_min_best_m_s = StatsOf(best);
   s.feed_min_fixed_m_s = StatsOf(fixed);
@@ -222,12 +223,13 @@ JobResult RunJob(const JobOptions& requested) {
       robot->roll = SummarizeRoll(*robot, loaded.samples, options.robot.roll.sweep_step_deg);
       if (robot->roll->edges_over_sweep_step > 0) {
         char text[320];
-        std::snprintf(text, sizeof text,
-                      "the best tool roll jumps by up to %.0f deg between neighbouring points (%d mesh edges by "
-                      "more than %.0f deg): a path across them would have to turn the tool; the table's "
-                      "tool_roll column shows where",
-                      robot->roll->largest_neighbour_jump_deg, robot->roll->edges_over_sweep_step,
-                      options.robot.roll.sweep_step_deg);
+        std::snprintf(
+            text, sizeof text,
+            "the best tool roll jumps by up to %.0f deg between neighbouring points (%d mesh edges by "
+            "more than %.0f deg): a path across them would have to turn the tool; the table's "
+            "tool_roll column shows where",
+            robot->roll->largest_neighbour_jump_deg, robot->roll->edges_over_sweep_step,
+            options.robot.roll.sweep_step_deg);
         result.warnings.push_back(text);
       }
     }

@@ -208,7 +208,8 @@ void AnalyzeEveryPoint(const SurfaceAnalysis& analysis, const RobotJobOptions& r
       const BestRoll best = AnalyzeSurfacePointAtBestRoll(ro.robot, point, branch, ro.point, ro.roll);
       stage.points[v] = best.kinematics;
       stage.points[v].tool_roll_rad = best.tool_roll_rad;
-      if (best.fixed.status == PointStatus::kOk) stage.fixed_roll_feed_min_m_s[v] = best.fixed.capability.feed_min_m_s;
+      if (best.fixed.status == PointStatus::kOk)
+        stage.fixed_roll_feed_min_m_s[v] = best.fixed.capability.feed_min_m_s;
     }
     const long now = done.fetch_add(r.size()) + r.size();
     std::lock_guard<std::mutex> lock(m);

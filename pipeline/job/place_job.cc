@@ -147,6 +147,7 @@ PlaceResult RunPlaceJob(const JobOptions& requested, const PlaceOptions& place) 
       csv += CsvRow(robots[r].name, c, robots[r].structure);
     result.evaluations += static_cast<int>(found.candidates.size());
     const EvaluatedCandidate& b = found.candidates[found.best];
+    result.per_robot.emplace_back(robots[r].name, b);
     if (best_robot < 0 || PlacementRank(b.score, evaluation) > PlacementRank(best.score, evaluation)) {
       best_robot = static_cast<int>(r);
       best = b;

@@ -32,6 +32,8 @@ struct PlaceResult {
   /// On every ok point: the optimum (on its branch) and the job's own placement (the paper's by default).
   PlacementScore best_on_all_points, default_on_all_points;
   int evaluations = 0;
+  /// Each compared arm's best candidate (on the search's sample of points), in --robots order.
+  std::vector<std::pair<std::string, EvaluatedCandidate>> per_robot;
   JobResult analysis;              ///< The full job at the optimum.
   std::vector<std::string> files;  ///< NAME_placement.json and .csv.
 };

@@ -123,7 +123,8 @@ void RobotColumns(std::vector<TableColumn>& c, RobotStructure structure) {
     c.push_back(Real("q" + std::to_string(i + 1), "rad",
                      [i](const PointRow& r) { return HasJoints(r) ? r.robot->q[i] : kEmpty; }));
   }
-  c.push_back(Real("tool_roll", "rad", [](const PointRow& r) { return HasJoints(r) ? r.robot->tool_roll_rad : kEmpty; }));
+  c.push_back(Real("tool_roll", "rad",
+                   [](const PointRow& r) { return HasJoints(r) ? r.robot->tool_roll_rad : kEmpty; }));
   c.push_back({"branch", "text", [structure](const PointRow& r, std::string& out) {
                  if (HasJoints(r)) out += BranchName(r.robot->branch, structure);
                }});

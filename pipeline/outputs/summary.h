@@ -22,7 +22,7 @@ namespace surfcap {
 /// --roll best: what the per-point tool roll gained over the fixed roll, and how smooth it is.
 struct RollSummary {
   Stats feed_min_best_m_s, feed_min_fixed_m_s;  ///< Over the points ok at the best / at the fixed roll.
-  double median_gain = 0;               ///< Median over points ok at both of feed_min(best) / feed_min(fixed).
+  double median_gain = 0;  ///< Median over points ok at both of feed_min(best) / feed_min(fixed).
   double largest_neighbour_jump_deg = 0;  ///< Largest roll difference across a mesh edge (both ends ok).
   int edges_over_sweep_step = 0;          ///< Edges whose roll jumps by more than one sweep step.
 };

@@ -39,8 +39,8 @@ TEST(BestToolRoll, AgainstOneDegreeSweepWithAnOffsetTool) {
     EXPECT_GE(best.kinematics.capability.feed_min_m_s, 0.999 * brute);
     EXPECT_GE(best.kinematics.capability.feed_min_m_s, best.fixed.capability.feed_min_m_s);
     at.tool_roll_rad = best.tool_roll_rad;
-    EXPECT_NEAR(AnalyzeSurfacePoint(ur5, p, 0, at).capability.feed_min_m_s, best.kinematics.capability.feed_min_m_s,
-                1e-12);
+    EXPECT_NEAR(AnalyzeSurfacePoint(ur5, p, 0, at).capability.feed_min_m_s,
+                best.kinematics.capability.feed_min_m_s, 1e-12);
     gained = std::max(gained, best.kinematics.capability.feed_min_m_s / best.fixed.capability.feed_min_m_s);
   }
   EXPECT_GT(gained, 1.05);  // the roll matters with an offset TCP

@@ -489,8 +489,8 @@ TEST(Cli, BestToolRoll) {
   test::TempDir dir;
   ASSERT_EQ(test::Run(kSurfcap + " workpiece wp1 --spacing 10 -o " + dir.File("wp1.stl")).exit_code, 0);
   test::WriteFile(dir.File("offset.json"), "{\"robot\": {\"tool_mm\": [60, 0, 250]}}");
-  const auto r = test::Run(kSurfcap + " analyze " + dir.File("wp1.stl") + " --config " + dir.File("offset.json") +
-                           " --roll best --no-png -q -o " + dir.File("b"));
+  const auto r = test::Run(kSurfcap + " analyze " + dir.File("wp1.stl") + " --config " +
+                           dir.File("offset.json") + " --roll best --no-png -q -o " + dir.File("b"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const JsonValue roll =
       Member(Member(ParseJson(test::ReadFile(dir.File("b/wp1_summary.json"))), "robot"), "tool_roll");
@@ -510,9 +510,10 @@ TEST(Cli, BestToolRoll) {
       Member(Member(ParseJson(test::ReadFile(dir.File("c/wp1_summary.json"))), "robot"), "tool_roll");
   EXPECT_EQ(Member(axial_roll, "median_gain").number, 1.0);
   EXPECT_EQ(Member(axial_roll, "largest_neighbour_jump_deg").number, 0.0);
-  EXPECT_EQ(test::Run(kSurfcap + " analyze " + dir.File("wp1.stl") + " --roll sideways -q -o " + dir.File("d"))
-                .exit_code,
-            2);
+  EXPECT_EQ(
+      test::Run(kSurfcap + " analyze " + dir.File("wp1.stl") + " --roll sideways -q -o " + dir.File("d"))
+          .exit_code,
+      2);
 }
 
 }  // namespace

@@ -238,10 +238,11 @@ void AddRobotFlags(CLI::App* app, JobOptions& job, RobotFlags& f) {
       "best_per_point, or a branch such as left-up-noflip (UR arms) or front-up-noflip (OPW arms: shoulder "
       "front/back, "
       "elbow up/down, wrist noflip/flip)");
-  app->add_option("--roll", f.roll,
-                  "Tool roll about its axis from the roll reference, degrees (default 0), or best: at each point "
-                  "the roll that maximises feed_min (a sweep in 15 deg steps, refined); the table's tool_roll "
-                  "column and the summary's robot.tool_roll say what was chosen and gained");
+  app->add_option(
+      "--roll", f.roll,
+      "Tool roll about its axis from the roll reference, degrees (default 0), or best: at each point "
+      "the roll that maximises feed_min (a sweep in 15 deg steps, refined); the table's tool_roll "
+      "column and the summary's robot.tool_roll say what was chosen and gained");
   app->add_option("--roll-reference", f.roll_reference,
                   "Tool x = projection of this base-frame direction onto the tangent plane (default 1,0,0)");
   app->add_option("--singular-threshold", job.robot.point.singular_threshold,

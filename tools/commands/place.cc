@@ -127,6 +127,13 @@ class PlaceCommand : public Command {
         "  the starting placement (--bottom-centre, default the paper's): min feed %.4f m/s, mean capability "
         "%.4f, coverage %.1f %%\n",
         d.min_feed_m_s, d.mean_capability_m_s, 100 * d.coverage);
+    if (r.per_robot.size() > 1) {
+      for (const auto& [name, c] : r.per_robot)
+        std::printf(
+            "  %-16s best on the sample: min feed %.4f m/s, mean capability %.4f, coverage %.1f %%%s\n",
+            name.c_str(), c.score.min_feed_m_s, c.score.mean_capability_m_s, 100 * c.score.coverage,
+            c.score.feasible ? "" : " (infeasible)");
+    }
     for (const std::string& f : r.files) std::printf("  %s\n", f.c_str());
     PrintResult(r.analysis);
   }
