@@ -29,6 +29,7 @@ PlacementObjective ParsePlacementObjective(const std::string& text) {
 }
 
 void PlacementEvaluationOptions::Check() const {
+  if (branch_count_points < 0) throw std::invalid_argument("branch count points must be >= 0");
   if (!(min_coverage >= 0 && min_coverage <= 1))
     throw std::invalid_argument("min coverage must be in [0, 1]");
   for (Branch b : branches)
@@ -67,8 +68,11 @@ PlacementScore EvaluatePlacement(const RobotModel& robot, const std::vector<Surf
   point.tool_roll_rad = p.tool_roll_rad;
   // The branch: the allowed one reaching most points (ties to the lower index); no count for one.
   std::array<int, kBranchCount> reached{};
-  for (const SurfacePointInBase& s : in_base) {
-    if (options.branches.size() == 1) break;
+  const size_t n_count = options.branch_count_points > 0
+                             ? std::min(in_base.size(), static_cast<size_t>(options.branch_count_points))
+                             : in_base.size();
+  for (size_t i = 0; i < n_count && options.branches.size() != 1; ++i) {
+    const SurfacePointInBase& s = in_base[i * in_base.size() / n_count];
     const std::array<PointStatus, kBranchCount> st = BranchStatuses(robot, s, point);
     for (int b = 0; b < kBranchCount; ++b) reached[b] += st[b] == PointStatus::kOk;
   }

@@ -50,9 +50,10 @@ struct PlacementScore {
 struct PlacementEvaluationOptions {
   PlacementObjective objective = PlacementObjective::kMinFeed;
   double min_coverage = 1;       ///< Feasible when at least this share of the points is ok.
-  std::vector<Branch> branches;  ///< Allowed branches (empty: all 8); the one reaching most points is used.
-  PointKinematicsOptions point;  ///< Roll reference and singularity threshold (its tool roll is overridden).
-  void Check() const;            ///< Throws std::invalid_argument.
+  std::vector<Branch> branches;  ///< Allowed branches (empty: all 8); the one reaching most points is used...
+  int branch_count_points = 128;  ///< ...counted on this many of the points (evenly strided; 0: all).
+  PointKinematicsOptions point;   ///< Roll reference and singularity threshold (its tool roll is overridden).
+  void Check() const;             ///< Throws std::invalid_argument.
 };
 
 /// base_from_part of a candidate for a part whose bounding box (part frame, m) is [lo, hi].
