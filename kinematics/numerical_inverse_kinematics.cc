@@ -4,21 +4,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "kinematics/halton_sequence.h"
+
 namespace surfcap {
 namespace {
 
 using Vector6d = Eigen::Matrix<double, 6, 1>;
 using Matrix6d = Eigen::Matrix<double, 6, 6>;
-
-// The radical-inverse (Halton) coordinate of index i in base b, in [0, 1).
-double Halton(int i, int b) {
-  double f = 1, r = 0;
-  for (int n = i; n > 0; n /= b) {
-    f /= b;
-    r += f * (n % b);
-  }
-  return r;
-}
 
 double WrapToPi(double x) { return std::remainder(x, 2 * M_PI); }
 

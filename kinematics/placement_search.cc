@@ -8,6 +8,8 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "kinematics/halton_sequence.h"
+
 namespace surfcap {
 namespace {
 
@@ -35,15 +37,6 @@ std::array<double, kDims> ToVector(const PlacementParameters& p) {
           p.roll_rad,
           p.pitch_rad,
           p.tool_roll_rad};
-}
-
-double Halton(int i, int base) {
-  double f = 1, r = 0;
-  for (int n = i; n > 0; n /= base) {
-    f /= base;
-    r += f * (n % base);
-  }
-  return r;
 }
 
 // The free dimensions (lo < hi) and a map from [0, 1]^free to parameters.
