@@ -147,6 +147,10 @@ PlaceResult RunPlaceJob(const JobOptions& requested, const PlaceOptions& place) 
       csv += CsvRow(robots[r].name, c, robots[r].structure);
     result.evaluations += static_cast<int>(found.candidates.size());
     const EvaluatedCandidate& b = found.candidates[found.best];
+    if (!search.initial.empty() && found.candidates[0].stage == 0 &&
+        found.candidates[0].parameters.bottom_centre_in_base_m == search.initial[0].bottom_centre_in_base_m &&
+        found.candidates[0].parameters.yaw_rad == search.initial[0].yaw_rad)
+      result.start_in_bounds = true;
     result.per_robot.emplace_back(robots[r].name, b);
     if (best_robot < 0 || PlacementRank(b.score, evaluation) > PlacementRank(best.score, evaluation)) {
       best_robot = static_cast<int>(r);

@@ -32,6 +32,7 @@ struct PlaceResult {
   /// On every ok point: the optimum (on its branch) and the job's own placement (the paper's by default).
   PlacementScore best_on_all_points, default_on_all_points;
   int evaluations = 0;
+  bool start_in_bounds = false;  ///< The starting placement was among the candidates (inside the bounds).
   /// Each compared arm's best candidate (on the search's sample of points), in --robots order.
   std::vector<std::pair<std::string, EvaluatedCandidate>> per_robot;
   JobResult analysis;              ///< The full job at the optimum.

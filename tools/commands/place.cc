@@ -123,10 +123,16 @@ class PlaceCommand : public Command {
         "\n  every point: min feed %.4f m/s, mean capability %.4f m/s per rad/s, coverage %.1f %%%s\n",
         s.min_feed_m_s, s.mean_capability_m_s, 100 * s.coverage,
         s.feasible ? "" : " (NOT feasible: below --min-coverage)");
+    if (!s.feasible)
+      std::printf(
+          "  no placement within the bounds reaches --min-coverage %.3g: the best one found is shown\n",
+          place_.evaluation.min_coverage);
     std::printf(
-        "  the starting placement (--bottom-centre, default the paper's): min feed %.4f m/s, mean capability "
+        "  the starting placement%s (--bottom-centre, default the paper's): min feed %.4f m/s, mean "
+        "capability "
         "%.4f, coverage %.1f %%\n",
-        d.min_feed_m_s, d.mean_capability_m_s, 100 * d.coverage);
+        r.start_in_bounds ? "" : " (outside the bounds)", d.min_feed_m_s, d.mean_capability_m_s,
+        100 * d.coverage);
     if (r.per_robot.size() > 1) {
       for (const auto& [name, c] : r.per_robot)
         std::printf(
