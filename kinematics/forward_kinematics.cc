@@ -47,15 +47,7 @@ Matrix6d GeometricJacobian(const RobotModel& robot, const Joints& q) {
 }
 
 Matrix6d GeometricJacobian(const LinkFrames& f) {
-  const Eigen::Vector3d p = f.base_from_tcp.translation();
-  Matrix6d J;
-  for (int i = 0; i < 6; ++i) {
-    const Eigen::Vector3d& z = f.axis_in_base[i];
-    const Eigen::Vector3d& o = f.point_in_base[i];
-    J.block<3, 1>(0, i) = z.cross(p - o);
-    J.block<3, 1>(3, i) = z;
-  }
-  return J;
+  return JacobianAtPoint(f.axis_in_base, f.point_in_base, f.base_from_tcp.translation());
 }
 
 }  // namespace surfcap

@@ -14,6 +14,17 @@ Eigen::Matrix3d AxisRotation(const Eigen::Vector3d& axis, double angle) {
   return r;
 }
 
+Eigen::Matrix<double, 6, 6> JacobianAtPoint(const std::array<Eigen::Vector3d, 6>& axis_in_base,
+                                            const std::array<Eigen::Vector3d, 6>& point_in_base,
+                                            const Eigen::Vector3d& p_in_base_m) {
+  Eigen::Matrix<double, 6, 6> J;
+  for (int i = 0; i < 6; ++i) {
+    J.block<3, 1>(0, i) = axis_in_base[i].cross(p_in_base_m - point_in_base[i]);
+    J.block<3, 1>(3, i) = axis_in_base[i];
+  }
+  return J;
+}
+
 ChainFrames EvaluateChain(const JointChain& chain, const Eigen::Matrix<double, 6, 1>& q) {
   ChainFrames f;
   Eigen::Isometry3d base_from_link = Eigen::Isometry3d::Identity();

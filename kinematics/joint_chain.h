@@ -31,6 +31,12 @@ struct ChainFrames {
 /// @param[in] q  joint angles q1..q6, rad (no limits applied).
 ChainFrames EvaluateChain(const JointChain& chain, const Eigen::Matrix<double, 6, 1>& q);
 
+/// The geometric Jacobian at the point `p_in_base_m` of the last link: column i is
+/// [axis_i x (p - point_i); axis_i] (linear m/s and angular rad/s per rad/s, base axes).
+Eigen::Matrix<double, 6, 6> JacobianAtPoint(const std::array<Eigen::Vector3d, 6>& axis_in_base,
+                                            const std::array<Eigen::Vector3d, 6>& point_in_base,
+                                            const Eigen::Vector3d& p_in_base_m);
+
 /// Rotation by `angle` (rad) about the unit vector `axis`, written out (Rodrigues).
 Eigen::Matrix3d AxisRotation(const Eigen::Vector3d& axis, double angle);
 

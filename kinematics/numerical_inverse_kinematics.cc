@@ -23,16 +23,6 @@ Vector6d PoseError(const Eigen::Isometry3d& target, const Eigen::Isometry3d& act
   return e;
 }
 
-Matrix6d FlangeJacobian(const ChainFrames& f) {
-  Matrix6d J;
-  const Eigen::Vector3d p = f.base_from_flange.translation();
-  for (int i = 0; i < 6; ++i) {
-    J.block<3, 1>(0, i) = f.axis_in_base[i].cross(p - f.point_in_base[i]);
-    J.block<3, 1>(3, i) = f.axis_in_base[i];
-  }
-  return J;
-}
-
 bool Converged(const Vector6d& e, double tolerance) {
   return e.head<3>().norm() <= tolerance && e.tail<3>().norm() <= tolerance;
 }
@@ -46,7 +36,7 @@ bool Solve(const JointChain& chain, const Eigen::Isometry3d& target, const Numer
   for (int it = 0; it < options.max_iterations; ++it) {
     if (Converged(e, options.tolerance)) return true;
     if (it == options.stall_iterations && cost > options.stall_error_m * options.stall_error_m) return false;
-    const Matrix6d J = FlangeJacobian(f);
+    const Matrix6d J = JacobianAtPoint(f.axis_in_base, f.point_in_base, f.base_from_flange.translation());
     const Matrix6d JtJ = J.transpose() * J;
     const Vector6d g = J.transpose() * e;
     for (int attempt = 0; attempt < 8; ++attempt) {

@@ -98,19 +98,6 @@ const OpwTable kOpwTables[] = {
      "KUKA KR QUANTEC pro specification (KR 120 R2500 pro); ROS-Industrial kuka_kr120_support"},
 };
 
-// The chain and the geometry's own chain agree at 16 fixed joint vectors spread over +-pi, to 1e-9 m.
-bool ChainMatchesOpw(const JointChain& chain, const OpwGeometry& g) {
-  const JointChain expected = OpwChain(g);
-  for (int k = 0; k < 16; ++k) {
-    Eigen::Matrix<double, 6, 1> q;
-    for (int i = 0; i < 6; ++i) q[i] = k == 0 ? 0 : std::sin(1.7 * k + 2.3 * i) * M_PI;
-    const Eigen::Matrix4d a = EvaluateChain(chain, q).base_from_flange.matrix();
-    const Eigen::Matrix4d b = EvaluateChain(expected, q).base_from_flange.matrix();
-    if (!((a - b).cwiseAbs().maxCoeff() <= 1e-9)) return false;
-  }
-  return true;
-}
-
 }  // namespace
 
 const char* RobotStructureName(RobotStructure s) {
@@ -187,7 +174,7 @@ void RobotModel::Check() const {
     }
     if (!g.base_from_opw_base.matrix().allFinite() || !g.opw_flange_from_flange.matrix().allFinite())
       fail("non-finite OPW base or flange transform");
-    if (!ChainMatchesOpw(chain, g))
+    if (!(ChainDifference(chain, OpwChain(g), 16) <= 1e-9))
       fail("the joint chain does not follow the OPW geometry (build it with OpwRobot)");
     return;
   }

@@ -38,7 +38,8 @@ struct PointKinematicsOptions {
 struct PointKinematics {
   PointStatus status = PointStatus::kUnreachable;
   Branch branch = -1;
-  double tool_roll_rad = 0;  ///< The tool's roll about its axis used here (PointKinematicsOptions::tool_roll_rad).
+  double tool_roll_rad =
+      0;  ///< The tool's roll about its axis used here (PointKinematicsOptions::tool_roll_rad).
   Joints q = Joints::Zero();
   double sigma_min_J = 0;
   Matrix63d JC = Matrix63d::Zero();  ///< Valid when status is kOk.

@@ -179,21 +179,19 @@ void FindApproach(const LoadedSurface& loaded, JobOptions& options) {
   options.surface.approach = *found;
 }
 
-JobResult RunJob(const JobOptions& requested) {
-  JobOptions options = requested;  // --approach auto fills in the approach once the part is loaded
-  const auto t_start = Clock::now();
+AnalysedPart LoadAndAnalyse(const JobOptions& requested) {
+  AnalysedPart part{requested, {}, {}, Clock::now(), {}};
+  JobOptions& options = part.options;  // --approach auto fills in the approach once the part is loaded
   CheckJobOptions(options);
-  const int threads =
-      options.surface.threads > 0 ? options.surface.threads : tbb::info::default_concurrency();
-  JobResult result;
+  JobResult& result = part.result;
   std::map<std::string, double>& seconds = result.stage_seconds;
 
   // 1. Load. The input is read while TBB starts (~1.5 ms on this project's VMs; reading 1 MB ~5 ms).
   auto t = Clock::now();
   std::future<std::string> input_bytes =
       std::async(std::launch::async, [&options] { return ReadWholeFile(options.input); });
-  tbb::global_control thread_limit(tbb::global_control::max_allowed_parallelism, threads);
-  const LoadedSurface loaded = LoadSurface(options.input, input_bytes.get(), options.unit, options.cad);
+  part.loaded = LoadSurface(options.input, input_bytes.get(), options.unit, options.cad);
+  const LoadedSurface& loaded = part.loaded;
   if (options.approach_auto) FindApproach(loaded, options);
   result.approach = options.surface.approach.normalized();
   result.approach_auto = options.approach_auto;
@@ -203,11 +201,37 @@ JobResult RunJob(const JobOptions& requested) {
 
   // 2. Surface: Phase A.
   t = Clock::now();
-  const SurfaceStage surface = RunSurfaceStage(loaded.samples, options);
+  part.surface = RunSurfaceStage(loaded.samples, options);
+  const SurfaceStage& surface = part.surface;
   seconds["surface"] = Seconds(t);
   result.warnings.insert(result.warnings.end(), surface.warnings.begin(), surface.warnings.end());
   result.surface_counts = surface.analysis.status_counts;
   result.surface_timings = surface.timings;
+  return part;
+}
+
+int JobThreads(const JobOptions& options) {
+  return options.surface.threads > 0 ? options.surface.threads : tbb::info::default_concurrency();
+}
+
+JobResult RunJob(const JobOptions& options) {
+  tbb::global_control thread_limit(tbb::global_control::max_allowed_parallelism, JobThreads(options));
+  return RunJobOnPart(options, LoadAndAnalyse(options));
+}
+
+JobResult RunJobOnPart(const JobOptions& requested, const AnalysedPart& part) {
+  JobOptions options = requested;
+  options.surface.approach = part.options.surface.approach;  // as resolved when the part was loaded
+  options.approach_auto = part.options.approach_auto;
+  CheckJobOptions(options);
+  const int threads = JobThreads(options);
+  tbb::global_control thread_limit(tbb::global_control::max_allowed_parallelism, threads);
+  const auto t_start = part.t_start;
+  JobResult result = part.result;
+  std::map<std::string, double>& seconds = result.stage_seconds;
+  const LoadedSurface& loaded = part.loaded;
+  const SurfaceStage& surface = part.surface;
+  auto t = Clock::now();
   const PartBounds bounds = BoundsOf(loaded.samples.positions_m);
 
   // 3.-5. Placement, branch, kinematics: Phase B.

@@ -15,12 +15,14 @@
 #pragma once
 
 #include <array>
+#include <chrono>
 #include <map>
 #include <string>
 #include <vector>
 
 #include "pipeline/io/load_surface.h"
 #include "pipeline/job/job_options.h"
+#include "pipeline/job/job_stages.h"
 
 namespace surfcap {
 
@@ -33,7 +35,7 @@ struct JobResult {
   double seconds_total = 0;
   /// Wall time: load, surface, branches, kinematics, table, encode, total_before_write, write.
   std::map<std::string, double> stage_seconds;
-  SurfaceTimings surface_timings;  ///< Inside the surface stage.
+  SurfaceTimings surface_timings;                       ///< Inside the surface stage.
   Eigen::Vector3d approach = Eigen::Vector3d::UnitZ();  ///< The approach used (unit).
   bool approach_auto = false;                           ///< It was found from the part.
 };
@@ -44,6 +46,21 @@ std::string OutputPrefix(const JobOptions& options);
 /// --approach auto: sets options.surface.approach to the part's dominant outward direction, or throws
 /// InputError saying what to give instead.
 void FindApproach(const LoadedSurface& loaded, JobOptions& options);
+
+/// Steps 1-2 of a job: the part loaded (with --approach auto resolved into `options`) and Phase A, with
+/// their times and warnings in `result`. Runs within the caller's thread limit.
+struct AnalysedPart {
+  JobOptions options;
+  LoadedSurface loaded;
+  SurfaceStage surface;
+  std::chrono::steady_clock::time_point t_start;
+  JobResult result;  ///< So far: load and surface.
+};
+AnalysedPart LoadAndAnalyse(const JobOptions& options);
+
+/// The rest of the job (Phase B and every output) on a part already analysed with the same input,
+/// unit, CAD and surface options (surfcap place runs Phase A once for its search and this).
+JobResult RunJobOnPart(const JobOptions& options, const AnalysedPart& part);
 
 /// Runs the job; throws SurfcapError (bad input, bad configuration, I/O) and leaves no output behind
 /// when it does.

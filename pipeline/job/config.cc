@@ -351,7 +351,8 @@ void ApplyKinematicsSection(Section& sec, RobotJobOptions& robot) {
   if (sec.IsString("tool_roll_deg")) {
     std::string text;
     sec.String("tool_roll_deg", text);
-    if (text != "best") sec.Fail(*sec.Get("tool_roll_deg"), "must be a number (deg) or \"best\"", "tool_roll_deg");
+    if (text != "best")
+      sec.Fail(*sec.Get("tool_roll_deg"), "must be a number (deg) or \"best\"", "tool_roll_deg");
     robot.best_roll = true;
   } else if (sec.Number("tool_roll_deg", roll_deg, -360, 360)) {
     robot.point.tool_roll_rad = roll_deg * kDeg;
@@ -487,11 +488,12 @@ std::string ConfigJson(const JobOptions& job) {
     j["placement"] = {{"translation_mm", Array(Eigen::Vector3d(T.translation()), 1e3)},
                       {"rotation_rpy_deg", Array(RpyDegFromRotation(T.linear()))}};
   }
-  j["kinematics"] = {{"branch", BranchSettingName(ro.branch, r.structure)},
-                     {"roll_reference", Array(ro.point.roll_reference_in_base)},
-                     {"tool_roll_deg", ro.best_roll ? Json("best") : Json(Rounded(ro.point.tool_roll_rad / kDeg))},
-                     {"singular_threshold", ro.point.singular_threshold},
-                     {"branch_sample_points", ro.branch_sample_points}};
+  j["kinematics"] = {
+      {"branch", BranchSettingName(ro.branch, r.structure)},
+      {"roll_reference", Array(ro.point.roll_reference_in_base)},
+      {"tool_roll_deg", ro.best_roll ? Json("best") : Json(Rounded(ro.point.tool_roll_rad / kDeg))},
+      {"singular_threshold", ro.point.singular_threshold},
+      {"branch_sample_points", ro.branch_sample_points}};
   j["output"] = {{"table", job.write_table},
                  {"name", job.name},
                  {"glyph_spacing_mm", job.glyphs.spacing_m * 1e3},

@@ -228,6 +228,7 @@ void CheckJobOptions(const JobOptions& options) {
     if (options.robot.enabled) {
       options.robot.robot.Check();
       options.robot.point.Check();
+      options.robot.roll.Check();
     }
   } catch (const std::invalid_argument& e) {
     throw ConfigError(e.what());

@@ -95,19 +95,21 @@ PlaceResult RunPlaceJob(const JobOptions& requested, const PlaceOptions& place) 
     robots.back().flange_from_tcp = options.robot.robot.flange_from_tcp;
   }
 
+  std::vector<PlacementBounds> bounds_per_robot;  // the default bounds cost a reach search each: once
   for (const RobotModel& robot : robots) {
+    bounds_per_robot.push_back(WithDefaults(place, robot));
     try {
-      WithDefaults(place, robot).Check();
+      bounds_per_robot.back().Check();
     } catch (const std::invalid_argument& e) {
       throw SurfcapError(kExitUsage, std::string("placement bounds: ") + e.what());
     }
   }
 
   // The part and Phase A, as the analyze job does them.
-  const LoadedSurface loaded =
-      LoadSurface(options.input, ReadWholeFile(options.input), options.unit, options.cad);
-  if (options.approach_auto) FindApproach(loaded, options);
-  const SurfaceStage surface = RunSurfaceStage(loaded.samples, options);
+  const AnalysedPart analysed = LoadAndAnalyse(options);
+  options = analysed.options;  // the approach, if auto, as found
+  const SurfaceStage& surface = analysed.surface;
+  const LoadedSurface& loaded = analysed.loaded;
   const PartBounds part = BoundsOf(loaded.samples.positions_m);
   const std::vector<SurfacePointInPart> all = OkPoints(surface.analysis);
   std::vector<int> indices(all.size());
@@ -137,7 +139,7 @@ PlaceResult RunPlaceJob(const JobOptions& requested, const PlaceOptions& place) 
   int best_robot = -1;
   EvaluatedCandidate best;
   for (size_t r = 0; r < robots.size(); ++r) {
-    const PlacementBounds bounds = WithDefaults(place, robots[r]);
+    const PlacementBounds& bounds = bounds_per_robot[r];
     if (!options.quiet)
       std::fprintf(stderr, "surfcap place: %s, %d candidates on %zu of %zu points...\n",
                    robots[r].name.c_str(), place.search.global_samples, sample.size(), all.size());
@@ -171,7 +173,7 @@ PlaceResult RunPlaceJob(const JobOptions& requested, const PlaceOptions& place) 
   // The full job at the optimum, then the placement files beside its outputs.
   JobOptions at = JobAt(options, robot, best.parameters, best.score.branch);
   if (!place.robots.empty()) at.robot.urdf = {};
-  result.analysis = RunJob(at);
+  result.analysis = RunJobOnPart(at, analysed);  // Phase A once, for the search and this
   OutputSet files(at.output_dir, at.input);
   const std::string prefix = OutputPrefix(at);
   files.Add(prefix + "_placement.json", ConfigJson(at));
