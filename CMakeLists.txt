@@ -31,7 +31,8 @@ find_package(assimp REQUIRED)
 find_package(MPI COMPONENTS C QUIET)
 find_package(PCL 1.13 REQUIRED COMPONENTS common io)
 find_package(CLI11 REQUIRED)
-find_package(ZLIB REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)  # the pictures (pipeline/outputs/figure.cc)
 find_package(NLopt REQUIRED)  # the placement search (kinematics/placement_search.cc)
 # OpenCASCADE (CAD input): only the reader module links it (pipeline/io/load_cad_occt.cc), and the
 # CAD tests. No components: DataExchange alone fails without Visualization (DESIGN.md).

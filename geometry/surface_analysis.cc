@@ -41,6 +41,25 @@ const char* SurfaceStatusName(SurfaceStatus s) {
   return "unknown";
 }
 
+const char* SurfaceStatusMeaning(SurfaceStatus s) {
+  switch (s) {
+    case SurfaceStatus::kOk:
+      return "normal and curvature fitted and checked against the mesh";
+    case SurfaceStatus::kNotSelected:
+      return "outside the analysed surface: the normal is outside the approach cone (--approach, --select)";
+    case SurfaceStatus::kTooFewNeighbours:
+      return "too few neighbours for the jet (an isolated point or a tiny sheet; try --neighbors)";
+    case SurfaceStatus::kIllConditioned:
+      return "the neighbourhood does not determine the surface (condition number or PCA ratio too high)";
+    case SurfaceStatus::kNonFiniteInput:
+      return "the point, or the fit's result, is not a finite number";
+    case SurfaceStatus::kFitOffMesh:
+      return "the fit disagrees with the mesh: normal outside the incident faces', or the patch beyond the "
+             "fitted curvature radius";
+  }
+  return "unknown";
+}
+
 void SurfaceAnalysisOptions::Check() const {
   auto fail = [](const std::string& what) { throw std::invalid_argument(what); };
   if (jet_degree < 2 || jet_degree > 4) fail("jet_degree must be 2, 3 or 4");

@@ -28,6 +28,8 @@ enum class SurfaceStatus {
 constexpr int kSurfaceStatusCount = 6;
 /// Stable snake_case name used in every output ("ok", "not_selected", ...).
 const char* SurfaceStatusName(SurfaceStatus s);
+/// One sentence for people: what the status means and what to do about it.
+const char* SurfaceStatusMeaning(SurfaceStatus s);
 
 enum class Selection { kApproachCone, kAll };
 

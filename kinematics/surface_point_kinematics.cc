@@ -27,6 +27,24 @@ const char* PointStatusName(PointStatus s) {
   return "unknown";
 }
 
+const char* PointStatusMeaning(PointStatus s) {
+  switch (s) {
+    case PointStatus::kOk:
+      return "reached with the tool normal to the surface; capability and feed computed";
+    case PointStatus::kUnreachable:
+      return "no inverse-kinematics solution on the branch: out of reach (move the part: surfcap place)";
+    case PointStatus::kOutsideJointLimits:
+      return "the branch's solution violates a joint position limit (the summary's warnings name the joints)";
+    case PointStatus::kSingular:
+      return "near a shoulder, elbow or wrist singularity: sigma_min(J) below the threshold";
+    case PointStatus::kFitFailed:
+      return "Phase A could not fit the surface here (see surface_status)";
+    case PointStatus::kNotSelected:
+      return "not on the analysed surface";
+  }
+  return "unknown";
+}
+
 void PointKinematicsOptions::Check() const {
   if (!(roll_reference_in_base.norm() > 0) || !roll_reference_in_base.allFinite()) {
     throw std::invalid_argument("roll reference must be a non-zero vector");

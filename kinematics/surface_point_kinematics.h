@@ -20,6 +20,8 @@ enum class PointStatus {
 };
 constexpr int kPointStatusCount = 6;
 const char* PointStatusName(PointStatus s);
+/// One sentence for people: what the status means and what to do about it.
+const char* PointStatusMeaning(PointStatus s);
 
 /// The surface at the point, in base axes, SI.
 struct SurfacePointInBase {

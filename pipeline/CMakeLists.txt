@@ -17,13 +17,15 @@ add_library(surfcap_pipeline
   io/load_urdf.cc
   io/parallel_writer.cc
   io/ply_writer.cc
-  io/png_writer.cc
   io/reader_modules.cc
   io/stl_reader.cc
   io/stl_writer.cc
   io/cad_writer.cc
   outputs/colormap.cc
+  outputs/figure.cc
   outputs/glyphs.cc
+  outputs/html_report.cc
+  outputs/map_picture.cc
   outputs/map_statistics.cc
   outputs/point_table.cc
   outputs/robot_maps.cc
@@ -41,7 +43,7 @@ add_library(surfcap_pipeline
 target_include_directories(surfcap_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(surfcap_pipeline PRIVATE SURFCAP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(surfcap_pipeline PUBLIC surfcap_geometry surfcap_kinematics TBB::tbb nlohmann_json::nlohmann_json
-  PRIVATE ZLIB::ZLIB urdfdom::urdfdom_model ${CMAKE_DL_LIBS})
+  PRIVATE urdfdom::urdfdom_model PkgConfig::CAIRO ${CMAKE_DL_LIBS})
 
 # The benchmark harness: `surfcap bench` and its timed runs (each a new surfcap process).
 add_library(surfcap_bench bench/benchmark.cc)

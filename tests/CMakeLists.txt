@@ -52,8 +52,10 @@ add_executable(pipeline_tests
   pipeline/reader_modules_test.cc
   pipeline/hard_inputs_test.cc
   pipeline/fuzz_regression_test.cc
+  pipeline/figure_test.cc
+  pipeline/html_report_test.cc
 )
-target_link_libraries(pipeline_tests PRIVATE surfcap_pipeline GTest::gtest_main)
+target_link_libraries(pipeline_tests PRIVATE surfcap_pipeline GTest::gtest_main PkgConfig::CAIRO)
 target_compile_definitions(pipeline_tests PRIVATE SURFCAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(pipeline_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
@@ -62,11 +64,12 @@ add_executable(end_to_end_tests
   pipeline/analysis_job_test.cc
   pipeline/cli_test.cc
   pipeline/golden_outputs_test.cc
+  pipeline/report_test.cc
 )
 # MeshLab reading every output (needs meshlabserver and xvfb-run).
 add_executable(meshlab_tests pipeline/meshlab_test.cc)
 foreach(target end_to_end_tests meshlab_tests)
-  target_link_libraries(${target} PRIVATE surfcap_pipeline GTest::gtest_main)
+  target_link_libraries(${target} PRIVATE surfcap_pipeline GTest::gtest_main PkgConfig::CAIRO)
   target_compile_definitions(${target} PRIVATE SURFCAP_BINARY="$<TARGET_FILE:surfcap>"
     SURFCAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(${target} surfcap)

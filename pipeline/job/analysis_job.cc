@@ -14,7 +14,9 @@
 #include "pipeline/io/errors.h"
 #include "pipeline/io/file_io.h"
 #include "pipeline/io/parallel_writer.h"
+#include "pipeline/job/config.h"
 #include "pipeline/job/job_stages.h"
+#include "pipeline/outputs/html_report.h"
 #include "pipeline/outputs/point_table.h"
 #include "pipeline/outputs/robot_maps.h"
 #include "pipeline/outputs/summary.h"
@@ -68,13 +70,17 @@ Outputs WriteOutputs(OutputSet& files, const LoadedSurface& loaded, const Surfac
                            options.surface.approach,
                            bounds.hi - bounds.lo,
                            options.glyphs,
-                           options.write_png};
+                           options.write_png,
+                           options.plot_format,
+                           options.write_report};
   Outputs out;
   out.layout = LayOutGlyphs(options.glyphs, sources.extent_m);
   ParallelWriter writer(files, threads);
   out.surface = WriteSurfaceMaps(writer, sources, out.layout, prefix);
   if (robot) {
-    const RobotMapSources robot_sources{robot->points, robot->base_from_part, options.robot.robot.name};
+    const std::string branch = robot->branch >= 0 ? BranchName(robot->branch, options.robot.robot.structure)
+                                                  : std::string("best per point");
+    const RobotMapSources robot_sources{robot->points, robot->base_from_part, options.robot.robot.name, branch};
     out.robot = WriteRobotMaps(writer, sources, robot_sources, out.layout, prefix, out.surface.spare_meshes);
   }
   out.surface.spare_meshes[0] = out.surface.spare_meshes[1] = PlyMesh();  // free them before the table
@@ -154,6 +160,18 @@ std::string Summary(const JobOptions& options, const LoadedSurface& loaded, cons
     if (robot) in.robot_points = &robot->points;
   }
   return SummaryJson(in);
+}
+
+// NAME_report.html: the summary and the pictures, maps first, then the histograms.
+std::string Report(const JobOptions& options, const Outputs& out, const std::string& summary) {
+  std::vector<ReportPicture> maps, histograms;
+  const auto sort = [&](const std::vector<ReportPicture>& pictures) {
+    for (const ReportPicture& p : pictures) (p.histogram ? histograms : maps).push_back(p);
+  };
+  sort(out.surface.pictures);
+  if (out.robot) sort(out.robot->pictures);
+  maps.insert(maps.end(), histograms.begin(), histograms.end());
+  return HtmlReport({summary, ConfigJson(options), std::move(maps)});
 }
 
 // A pause point for the interrupt test (tests/pipeline/cli_test.cc, InterruptLeavesNothingBehind):
@@ -267,8 +285,11 @@ JobResult RunJobOnPart(const JobOptions& requested, const AnalysedPart& part) {
       WriteOutputs(files, loaded, surface, robot_stage, bounds, options, threads, seconds);
   seconds["encode"] = Seconds(t);
   seconds["total_before_write"] = Seconds(t_start);
-  const std::string summary =
-      Summary(options, loaded, surface, robot_stage, outputs, result, files.paths(), Seconds(t_start));
+  std::vector<std::string> listed = files.paths();
+  const std::string report_path = OutputPrefix(options) + "_report.html";
+  if (options.write_report) listed.push_back(report_path);
+  const std::string summary = Summary(options, loaded, surface, robot_stage, outputs, result, listed, Seconds(t_start));
+  if (options.write_report) files.Add(report_path, Report(options, outputs, summary));
   files.Add(OutputPrefix(options) + "_summary.json", summary);
 
   // 7. Commit: every output renamed into place, or none.

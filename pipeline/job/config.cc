@@ -372,6 +372,10 @@ void ApplyCadSection(Section& sec, CadMeshOptions& cad) {
 
 void ApplyOutputSection(Section& sec, JobOptions& job) {
   sec.Bool("table", job.write_table);
+  sec.Bool("pictures", job.write_png);
+  sec.Bool("report", job.write_report);
+  std::string format;
+  if (sec.String("plot_format", format)) job.plot_format = sec.Parse("plot_format", format, ParsePlotFormat);
   sec.String("name", job.name);
   double mm;
   if (sec.Number("glyph_spacing_mm", mm, 0, 1e6)) job.glyphs.spacing_m = mm / 1000.0;
@@ -495,6 +499,9 @@ std::string ConfigJson(const JobOptions& job) {
       {"singular_threshold", ro.point.singular_threshold},
       {"branch_sample_points", ro.branch_sample_points}};
   j["output"] = {{"table", job.write_table},
+                 {"pictures", job.write_png},
+                 {"report", job.write_report},
+                 {"plot_format", PlotFormatName(job.plot_format)},
                  {"name", job.name},
                  {"glyph_spacing_mm", job.glyphs.spacing_m * 1e3},
                  {"surface_scale", job.glyphs.surface_scale},

@@ -11,6 +11,7 @@
 #include "kinematics/robot_model.h"
 #include "kinematics/surface_point_kinematics.h"
 #include "pipeline/io/load_surface.h"
+#include "pipeline/outputs/figure.h"
 #include "pipeline/outputs/glyphs.h"
 
 namespace surfcap {
@@ -55,7 +56,9 @@ struct JobOptions {
   GlyphOptions glyphs;
   RobotJobOptions robot;
   bool write_table = true;   ///< NAME_points.csv
-  bool write_png = true;     ///< NAME_curvature.png, NAME_velocity.png, NAME_feed.png (top views)
+  bool write_png = true;     ///< The map pictures NAME_curvature, NAME_velocity, NAME_feed (top views)
+  PlotFormat plot_format = PlotFormat::kPng;  ///< Of the map pictures: png, svg or pdf.
+  bool write_report = true;  ///< NAME_report.html (its pictures are PNGs, whatever plot_format)
   bool quiet = false;        ///< No progress on stderr.
   std::string command_line;  ///< Recorded in the summary.
 };

@@ -22,4 +22,22 @@ double Percentile(std::vector<double> v, double p) {
   return v[k];
 }
 
+Histogram HistogramOf(const Values& value, const std::vector<bool>& ok, double lo, double hi, int bins) {
+  Histogram h;
+  h.counts.assign(std::max(bins, 1), 0);
+  const double width = (hi - lo) / h.counts.size();
+  for (size_t v = 0; v < value.size(); ++v) {
+    if (!ok[v]) continue;
+    if (value[v] < lo) {
+      ++h.below;
+    } else if (value[v] > hi) {
+      ++h.above;
+    } else {
+      const size_t bin = width > 0 ? static_cast<size_t>((value[v] - lo) / width) : 0;
+      ++h.counts[std::min(bin, h.counts.size() - 1)];
+    }
+  }
+  return h;
+}
+
 }  // namespace surfcap

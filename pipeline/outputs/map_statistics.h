@@ -25,6 +25,14 @@ Stats StatsOf(Values& v);
 /// The element at rank p (0..1) of `v`, 0 for an empty list.
 double Percentile(std::vector<double> v, double p);
 
+/// Counts of the values where ok in `bins` equal bins over [lo, hi] (the top edge in the last bin),
+/// and of those below lo and above hi.
+struct Histogram {
+  std::vector<int> counts;
+  int below = 0, above = 0;
+};
+Histogram HistogramOf(const Values& value, const std::vector<bool>& ok, double lo, double hi, int bins);
+
 /// value(v) at every point v with ok[v], 0 elsewhere; in parallel.
 template <typename Value>
 Values MapValues(const std::vector<bool>& ok, const Value& value) {

@@ -3,10 +3,12 @@
 #include <tbb/parallel_invoke.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <functional>
 
 #include "kinematics/ellipse_verification.h"
 #include "pipeline/io/text_format.h"
-#include "pipeline/outputs/top_view.h"
+#include "pipeline/outputs/map_picture.h"
 
 #ifndef SURFCAP_VERSION
 #define SURFCAP_VERSION "dev"
@@ -107,20 +109,61 @@ RobotMaps WriteRobotMaps(ParallelWriter& writer, const MapSources& sources, cons
   out.worst_verification_misfit = glyphs.worst_misfit;
   writer.Ply(prefix + "_velocity_ellipses.ply", glyphs.ellipses);
   writer.Ply(prefix + "_verification.ply", glyphs.verification);
-  if (sources.write_png) {
-    TopViewOptions view;
-    view.view_direction = -sources.approach;
-    view.map = ColourMap::kViridis;
-    view.range = cap_range;
-    view.colour_bar = !ok_cap.empty();  // an unreachable part's grey map has no scale
-    view.caption =
-        sources.part_name + ": velocity capability (m/s per rad/s), J_C# ellipses and eq. 68 vectors";
-    writer.File(prefix + "_velocity.png", [&, view] {
-      return RenderTopView(velocity_mesh, {&glyphs.ellipses, &glyphs.verification}, view);
-    });
-    view.range = feed_range;
-    view.caption = sources.part_name + ": feed safe in every direction under the joint speed limits (m/s)";
-    writer.File(prefix + "_feed.png", [&, view] { return RenderTopView(feed_mesh, {}, view); });
+  if (sources.write_png || sources.report_pictures) {
+    const int not_ok = n - out.capability_m_s.count;
+    const std::string setup = "robot " + robot.robot_name + ", branch " + robot.branch;
+    MapPicture picture;
+    picture.base_in_part_m = robot.base_from_part.inverse().translation();
+    picture.legend = {NotOkLegend(not_ok, "not ok (grey; NAME_points.csv status says why)")};
+    MapPicture velocity = picture, feed_picture = picture;
+    velocity.title = {sources.part_name + ": velocity capability (paper Fig. 10)",
+                      "mean semi-axis of the J_C# ellipse, per rad/s of joint-speed 2-norm; " + setup};
+    feed_picture.title = {sources.part_name + ": feed safe in every tangent direction",
+                          "under the joint speed limits, min over directions u of 1/||W^-1 J_C# u||_inf; " + setup};
+    if (out.capability_m_s.count > 0) {
+      velocity.colour_bar = ColourBar{ColourMap::kViridis, cap_range, "velocity capability (m/s per rad/s)"};
+      feed_picture.colour_bar = ColourBar{ColourMap::kViridis, feed_range, "feed (m/s)"};
+    }
+    char scale[160];
+    std::snprintf(scale, sizeof scale, "J_C# ellipses (paper Figs. 8-9): 1 %s of semi-axis = %.3g m/s per rad/s",
+                  sources.unit.c_str(), sources.metres_per_unit / out.velocity_scale);
+    velocity.legend.push_back({LegendEntry::Mark::kLine, {20, 20, 20, 255}, scale});
+    velocity.legend.push_back({LegendEntry::Mark::kLine, {255, 160, 200, 255},
+                               "eq. 68 check vectors (paper Fig. 11): 8 directions, they end on the ellipse"});
+    const bool values = out.capability_m_s.count > 0;
+    if (sources.report_pictures) out.pictures.resize(values ? 4 : 2);
+    const auto slot = [&](int i) { return sources.report_pictures ? &out.pictures[i] : nullptr; };
+    const std::array<std::function<MapFigure()>, 2> make = {
+        [&, velocity] {
+          return MapPictureFigure(velocity_mesh, {&glyphs.ellipses, &glyphs.verification}, -sources.approach,
+                                  sources.unit, sources.metres_per_unit, velocity);
+        },
+        [&, feed_picture] {
+          return MapPictureFigure(feed_mesh, {}, -sources.approach, sources.unit, sources.metres_per_unit,
+                                  feed_picture);
+        }};
+    const char* files[2] = {"_velocity", "_feed"};
+    const char* captions[2] = {"velocity capability with the J_C# ellipses and the eq. 68 check vectors",
+                               "feed safe in every tangent direction under the joint speed limits"};
+    for (int i = 0; i < 2; ++i) {
+      ReportPicture* report = slot(i);
+      if (report) report->title = captions[i];
+      if (sources.write_png) {
+        WriteMapPicture(writer, prefix + files[i], sources.plot_format, make[i], report);
+      } else if (report) {
+        report->png = DrawMap(make[i](), PlotFormat::kPng);
+      }
+    }
+    if (sources.report_pictures && values) {
+      const std::string points = ", " + std::to_string(out.capability_m_s.count) + " points ok";
+      out.pictures[2] = HistogramPicture("distribution of the velocity capability",
+                                         sources.part_name + ": velocity capability" + points,
+                                         "velocity capability (m/s per rad/s)", cap, ok, cap_range,
+                                         ColourMap::kViridis);
+      out.pictures[3] = HistogramPicture("distribution of the feed safe in every direction",
+                                         sources.part_name + ": feed safe in every tangent direction" + points,
+                                         "feed (m/s)", feed, ok, feed_range, ColourMap::kViridis);
+    }
   }
   writer.Flush();
   return out;

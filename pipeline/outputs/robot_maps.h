@@ -8,6 +8,7 @@
 #include "geometry/parallel_touch_allocator.h"
 #include "kinematics/surface_point_kinematics.h"
 #include "pipeline/io/parallel_writer.h"
+#include "pipeline/outputs/html_report.h"
 #include "pipeline/outputs/scalar_map.h"
 
 namespace surfcap {
@@ -16,12 +17,16 @@ struct RobotMapSources {
   const ParallelTouchVector<PointKinematics>& points;  ///< One per sample; status as reported.
   Eigen::Isometry3d base_from_part;
   std::string robot_name;
+  std::string branch;  ///< How the IK branch was chosen, for the pictures' titles: "right-up-noflip", ...
 };
 
 struct RobotMaps {
   Stats capability_m_s, minor_m_s, major_m_s, feed_min_m_s, feed_max_m_s, sigma_min_J;  ///< Over ok points.
   double velocity_scale = 0;             ///< Metres of ellipse per (m/s per rad/s) (as used).
   double worst_verification_misfit = 0;  ///< Largest eq. 68 misfit over the drawn ellipses (VerifyEllipse).
+  /// With sources.report_pictures: the velocity and feed pictures (when sources.write_png) and their
+  /// histograms.
+  std::vector<ReportPicture> pictures;
 };
 
 /// Builds and writes the robot maps through `writer`, in `spare_meshes` (storage reused); returns when

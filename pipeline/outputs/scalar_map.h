@@ -10,6 +10,7 @@
 #include "geometry/surface_samples.h"
 #include "pipeline/io/ply_writer.h"
 #include "pipeline/outputs/colormap.h"
+#include "pipeline/outputs/figure.h"
 #include "pipeline/outputs/glyphs.h"
 #include "pipeline/outputs/map_statistics.h"
 
@@ -25,7 +26,9 @@ struct MapSources {
   Eigen::Vector3d approach = Eigen::Vector3d::UnitZ();  ///< Part frame: glyph subsets and views along it.
   Eigen::Vector3d extent_m = Eigen::Vector3d::Zero();   ///< The part's bounding-box size.
   GlyphOptions glyphs;
-  bool write_png = true;
+  bool write_png = true;              ///< The map pictures, as files.
+  PlotFormat plot_format = PlotFormat::kPng;
+  bool report_pictures = false;       ///< Keep PNGs of the pictures and histograms for the report.
 };
 
 /// Glyph spacing, ribbon width and lift, m (shared by every glyph file so that they overlay).

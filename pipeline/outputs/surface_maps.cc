@@ -3,9 +3,10 @@
 #include <tbb/parallel_invoke.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "pipeline/io/text_format.h"
-#include "pipeline/outputs/top_view.h"
+#include "pipeline/outputs/map_picture.h"
 
 #ifndef SURFCAP_VERSION
 #define SURFCAP_VERSION "dev"
@@ -89,15 +90,37 @@ SurfaceMaps WriteSurfaceMaps(ParallelWriter& writer, const MapSources& sources, 
   out.surface_scale = SurfaceGlyphScale(sources, glyph_points, layout.spacing_m);
   const PlyMesh glyphs = SurfaceEllipses(sources, glyph_points, layout, out.surface_scale);
   writer.Ply(prefix + "_surface_ellipses.ply", glyphs);
-  if (sources.write_png) {
-    TopViewOptions view;
-    view.view_direction = -sources.approach;
-    view.map = ColourMap::kCoolWarm;
-    view.range = H_range;
-    view.colour_bar = !ok_H.empty();
-    view.caption = sources.part_name + ": mean curvature H (1/m), surface velocity ellipses";
-    writer.File(prefix + "_curvature.png",
-                [&, view] { return RenderTopView(curvature_mesh, {&glyphs}, view); });
+  if (sources.write_png || sources.report_pictures) {
+    const int not_ok = n - out.H_per_m.count;
+    MapPicture picture;
+    picture.title = {sources.part_name + ": mean curvature H",
+                     "H > 0 where the surface curves towards the outward normal (a valley), H < 0 on a bump"};
+    if (out.H_per_m.count > 0) picture.colour_bar = ColourBar{ColourMap::kCoolWarm, H_range, "H (1/m)"};
+    char scale[160];
+    std::snprintf(scale, sizeof scale,
+                  "surface velocity ellipses (paper Figs. 5-7): semi-axes |k2| along d1, |k1| along d2; "
+                  "1 %s = %.3g 1/m",
+                  sources.unit.c_str(), sources.metres_per_unit / out.surface_scale);
+    picture.legend = {NotOkLegend(not_ok, "not analysed (grey; NAME_points.csv surface_status says why)"),
+                      {LegendEntry::Mark::kLine, {20, 20, 20, 255}, scale}};
+    if (sources.report_pictures) out.pictures.resize(out.H_per_m.count > 0 ? 2 : 1);
+    ReportPicture* report = sources.report_pictures ? &out.pictures[0] : nullptr;
+    if (report) report->title = "mean curvature H with the surface velocity ellipses, seen from the approach side";
+    const auto make = [&, picture] {
+      return MapPictureFigure(curvature_mesh, {&glyphs}, -sources.approach, sources.unit, sources.metres_per_unit,
+                              picture);
+    };
+    if (sources.write_png) {
+      WriteMapPicture(writer, prefix + "_curvature", sources.plot_format, make, report);
+    } else if (report) {
+      report->png = DrawMap(make(), PlotFormat::kPng);
+    }
+    if (report && out.H_per_m.count > 0) {
+      out.pictures[1] = HistogramPicture("distribution of H over the analysed points",
+                                         sources.part_name + ": mean curvature H, " +
+                                             std::to_string(out.H_per_m.count) + " points analysed",
+                                         "H (1/m)", H, ok, H_range, ColourMap::kCoolWarm);
+    }
   }
   writer.Flush();
   return out;

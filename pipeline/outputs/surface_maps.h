@@ -5,6 +5,7 @@
 #include <string>
 
 #include "pipeline/io/parallel_writer.h"
+#include "pipeline/outputs/html_report.h"
 #include "pipeline/outputs/scalar_map.h"
 
 namespace surfcap {
@@ -13,6 +14,8 @@ struct SurfaceMaps {
   Stats H_per_m, K_per_m2, k1_per_m, k2_per_m;  ///< Over the ok points.
   int glyph_points = 0;                         ///< Surface ellipses drawn.
   double surface_scale = 0;                     ///< Metres of ellipse per 1/m of curvature (as used).
+  /// With sources.report_pictures: the curvature picture (when sources.write_png) and H's histogram.
+  std::vector<ReportPicture> pictures;
   /// The curvature and Gauss meshes, written: their storage, for the next maps to reuse.
   PlyMesh spare_meshes[2];
 };

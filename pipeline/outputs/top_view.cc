@@ -2,76 +2,37 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
-#include <map>
 
-#include "pipeline/io/png_writer.h"
 
 namespace surfcap {
 namespace {
 
-// 5 x 7 glyphs for the colour bar's numbers.
-const std::map<char, std::array<const char*, 7>>& Font() {
-  static const std::map<char, std::array<const char*, 7>> font = {
-      {'0', {" ### ", "#   #", "#  ##", "# # #", "##  #", "#   #", " ### "}},
-      {'1', {"  #  ", " ##  ", "  #  ", "  #  ", "  #  ", "  #  ", " ### "}},
-      {'2', {" ### ", "#   #", "    #", "   # ", "  #  ", " #   ", "#####"}},
-      {'3', {"#####", "   # ", "  #  ", "   # ", "    #", "#   #", " ### "}},
-      {'4', {"   # ", "  ## ", " # # ", "#  # ", "#####", "   # ", "   # "}},
-      {'5', {"#####", "#    ", "#### ", "    #", "    #", "#   #", " ### "}},
-      {'6', {"  ## ", " #   ", "#    ", "#### ", "#   #", "#   #", " ### "}},
-      {'7', {"#####", "    #", "   # ", "  #  ", " #   ", " #   ", " #   "}},
-      {'8', {" ### ", "#   #", "#   #", " ### ", "#   #", "#   #", " ### "}},
-      {'9', {" ### ", "#   #", "#   #", " ####", "    #", "   # ", " ##  "}},
-      {'.', {"     ", "     ", "     ", "     ", "     ", " ##  ", " ##  "}},
-      {'-', {"     ", "     ", "     ", "#####", "     ", "     ", "     "}},
-      {'+', {"     ", "  #  ", "  #  ", "#####", "  #  ", "  #  ", "     "}},
-      {'e', {"     ", "     ", " ### ", "#   #", "#####", "#    ", " ### "}},
-  };
-  return font;
-}
-
 struct Image {
   int w, h;
-  std::vector<std::uint8_t> rgb;
+  std::vector<std::uint32_t> argb;
   std::vector<float> depth;
   Image(int w_, int h_)
       : w(w_),
         h(h_),
-        rgb(static_cast<size_t>(w_) * h_ * 3, 255),
+        argb(static_cast<size_t>(w_) * h_, 0),
         depth(static_cast<size_t>(w_) * h_, -std::numeric_limits<float>::infinity()) {}
   void Set(int x, int y, const std::array<double, 3>& c) {
     if (x < 0 || y < 0 || x >= w || y >= h) return;
-    for (int k = 0; k < 3; ++k) {
-      rgb[(static_cast<size_t>(y) * w + x) * 3 + k] = static_cast<std::uint8_t>(std::clamp(c[k], 0.0, 255.0));
-    }
-  }
-  void Text(int x, int y, const std::string& s, int scale) {
-    for (char ch : s) {
-      auto it = Font().find(ch);
-      if (it != Font().end()) {
-        for (int r = 0; r < 7; ++r) {
-          for (int c = 0; c < 5; ++c) {
-            if (it->second[r][c] != '#') continue;
-            for (int dy = 0; dy < scale; ++dy) {
-              for (int dx = 0; dx < scale; ++dx) Set(x + c * scale + dx, y + r * scale + dy, {0, 0, 0});
-            }
-          }
-        }
-      }
-      x += 6 * scale;
-    }
+    std::uint32_t pixel = 0xff000000u;
+    for (int k = 0; k < 3; ++k)
+      pixel |= static_cast<std::uint32_t>(std::clamp(c[k], 0.0, 255.0)) << (16 - 8 * k);
+    argb[static_cast<size_t>(y) * w + x] = pixel;
   }
 };
 
 struct Projector {
   Eigen::Vector3d e1, e2, towards_viewer;
   double scale = 1, u0 = 0, v0 = 0;
-  int margin = 20, size = 900;
+  int size = 800;
   Eigen::Vector3d Project(const Eigen::Vector3f& p) const {
     const Eigen::Vector3d q = p.cast<double>();
-    return {margin + (q.dot(e1) - u0) * scale, margin + size - (q.dot(e2) - v0) * scale,
+    return {(q.dot(e1) - u0) * scale, size - (q.dot(e2) - v0) * scale,
             q.dot(towards_viewer)};
   }
 };
@@ -156,16 +117,10 @@ void Draw(Image& img, const Projector& pr, const PlyMesh& m, bool shade) {
   for (const auto& f : m.faces) FillTriangle(img, p[f[0]], p[f[1]], p[f[2]], {c[f[0]], c[f[1]], c[f[2]]});
 }
 
-std::string Label(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.3g", v);
-  return buffer;
-}
-
 }  // namespace
 
-std::string RenderTopView(const PlyMesh& surface, const std::vector<const PlyMesh*>& overlays,
-                          const TopViewOptions& options) {
+TopView RenderTopView(const PlyMesh& surface, const std::vector<const PlyMesh*>& overlays,
+                      const TopViewOptions& options) {
   Projector pr;
   pr.size = options.size_px;
   const Eigen::Vector3d d = options.view_direction.normalized();
@@ -182,26 +137,24 @@ std::string RenderTopView(const PlyMesh& surface, const std::vector<const PlyMes
     vmin = std::min(vmin, q.dot(pr.e2));
     vmax = std::max(vmax, q.dot(pr.e2));
   }
-  const double extent = std::max({umax - umin, vmax - vmin, 1e-12});
+  if (surface.positions.empty()) umin = vmin = 0, umax = vmax = 1;
+  // A 4 % border so that the part does not touch the axes.
+  const double extent = 1.04 * std::max({umax - umin, vmax - vmin, 1e-12});
   pr.scale = pr.size / extent;
   pr.u0 = umin - 0.5 * (extent - (umax - umin));
   pr.v0 = vmin - 0.5 * (extent - (vmax - vmin));
-  const int bar_w = 150;
-  Image img(pr.size + 2 * pr.margin + bar_w, pr.size + 2 * pr.margin);
+  Image img(pr.size, pr.size);
   Draw(img, pr, surface, true);
   for (const PlyMesh* o : overlays) Draw(img, pr, *o, false);
-  if (!options.colour_bar) return EncodePng(img.w, img.h, img.rgb, options.caption);
-  // Colour bar with labels at the ends and the middle.
-  const int bx = pr.size + 2 * pr.margin + 10, by0 = pr.margin + 40, by1 = pr.margin + pr.size - 40;
-  for (int y = by0; y <= by1; ++y) {
-    const Rgba c = MapColour(options.map, 1.0 - static_cast<double>(y - by0) / (by1 - by0));
-    for (int xx = bx; xx < bx + 30; ++xx) img.Set(xx, y, {double(c[0]), double(c[1]), double(c[2])});
-  }
-  const double lo = options.range[0], hi = options.range[1];
-  img.Text(bx + 36, by0 - 7, Label(hi), 2);
-  img.Text(bx + 36, (by0 + by1) / 2 - 7, Label(0.5 * (lo + hi)), 2);
-  img.Text(bx + 36, by1 - 7, Label(lo), 2);
-  return EncodePng(img.w, img.h, img.rgb, options.caption);
+  TopView view;
+  view.raster = {img.w, img.h, std::move(img.argb)};
+  view.right = pr.e1;
+  view.up = pr.e2;
+  view.right_lo = pr.u0;
+  view.right_hi = pr.u0 + extent;
+  view.up_lo = pr.v0;
+  view.up_hi = pr.v0 + extent;
+  return view;
 }
 
 }  // namespace surfcap

@@ -6,7 +6,8 @@
 // The summary is compared in a canonical form: parsed, the wall-clock timings removed
 // ("seconds", "points_per_second", "table_mb_per_s"), the run's temporary folder replaced by
 // "<DIR>" (the program's path by "<SURFCAP>", the source tree's by "<SOURCE>"), and printed again with
-// shortest round-trip numbers. Its layout may change; its values may not.
+// shortest round-trip numbers. Its layout may change; its values may not. The report (which has no
+// timings) is compared with the same paths replaced.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -50,10 +51,16 @@ void DropTimings(JsonValue& v) {
   for (JsonValue& element : v.array) DropTimings(element);
 }
 
-std::string CanonicalSummary(std::string text, const std::string& dir) {
+// `text` with the program's, the source tree's and the run's folder's paths replaced.
+std::string WithoutPaths(std::string text, const std::string& dir) {
   Replace(text, kSurfcap, "<SURFCAP>");
   Replace(text, kSource, "<SOURCE>");
   Replace(text, dir, "<DIR>");
+  return text;
+}
+
+std::string CanonicalSummary(std::string text, const std::string& dir) {
+  text = WithoutPaths(text, dir);
   JsonValue summary = ParseJson(text);
   DropTimings(summary);
   return WriteJson(summary);
@@ -92,6 +99,8 @@ std::map<std::string, std::string> RunCases(const test::TempDir& dir) {
         std::string bytes = test::ReadFile(out + "/" + file);
         if (file.size() > 13 && file.compare(file.size() - 13, 13, "_summary.json") == 0)
           bytes = CanonicalSummary(bytes, dir.path());
+        if (file.size() > 12 && file.compare(file.size() - 12, 12, "_report.html") == 0)
+          bytes = WithoutPaths(bytes, dir.path());  // it has no timings
         char entry[64];
         std::snprintf(entry, sizeof entry, "%zu %016llx", bytes.size(),
                       static_cast<unsigned long long>(Fnv1a(bytes)));

@@ -114,7 +114,13 @@ void AddSurfaceFlags(CLI::App* app, JobOptions& job, SurfaceFlags& f) {
       "--surface-scale", job.glyphs.surface_scale,
       "Surface ellipse size, metres per 1/m of curvature (default: automatic; the paper: 0.00075)");
   app->add_flag("--no-table", f.no_table, "Do not write NAME_points.csv");
-  app->add_flag("--no-png", f.no_png, "Do not write the PNG top views");
+  app->add_flag("--no-png,--no-pictures", f.no_png,
+                "Do not write the map pictures (NAME_curvature, NAME_velocity, NAME_feed)");
+  app->add_option("--plot-format", f.plot_format,
+                  "Format of the map pictures: png (default), svg or pdf (vector axes and text; the\n"
+                  "rendered part inside stays a raster)");
+  app->add_flag("--no-report", f.no_report,
+                "Do not write NAME_report.html (the self-contained page with the figures and pictures)");
   app->add_option("--threads", job.surface.threads,
                   "Worker threads (default 0: all cores); results do not depend on it");
   app->add_flag("-q,--quiet", job.quiet, "No progress on stderr");
@@ -171,6 +177,8 @@ void ApplySurfaceFlags(JobOptions& job, const SurfaceFlags& f, CLI::App* app) {
   if (app->count("--glyph-spacing")) job.glyphs.spacing_m = f.glyph_spacing * m;
   if (f.no_table) job.write_table = false;
   if (f.no_png) job.write_png = false;
+  if (f.no_report) job.write_report = false;
+  if (app->count("--plot-format")) job.plot_format = ParseFlag("--plot-format", f.plot_format, ParsePlotFormat);
   try {
     CheckJobOptions(job);  // a configuration file was checked when read: what fails now is a flag's
   } catch (const SurfcapError& e) {

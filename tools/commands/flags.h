@@ -35,7 +35,8 @@ struct SurfaceFlags {
   std::string unit, select, approach, viewpoint;
   double radius = 0, glyph_spacing = 0;
   std::string curvature, faces;
-  bool no_table = false, no_png = false;
+  bool no_table = false, no_png = false, no_report = false;
+  std::string plot_format;
 };
 void AddSurfaceFlags(CLI::App* app, JobOptions& job, SurfaceFlags& f);
 /// The flags that need converting (units, vectors, names), after parsing.
