@@ -18,6 +18,7 @@ add_library(surfcap_kinematics
   workspace_reach.cc
   placement_objective.cc
   placement_search.cc
+  placement_grid.cc
   best_tool_roll.cc
 )
 target_include_directories(surfcap_kinematics PUBLIC ${PROJECT_SOURCE_DIR})

@@ -27,6 +27,7 @@ add_library(surfcap_pipeline
   outputs/html_report.cc
   outputs/map_picture.cc
   outputs/map_statistics.cc
+  outputs/placement_picture.cc
   outputs/point_table.cc
   outputs/robot_maps.cc
   outputs/robot_report.cc

@@ -30,14 +30,13 @@ double Seconds(Clock::time_point since) {
   return std::chrono::duration<double>(Clock::now() - since).count();
 }
 
-// NAME: as given, or the input's file name without its extension.
+}  // namespace
+
 std::string OutputName(const JobOptions& options) {
   std::string name = options.name;
   if (name.empty()) name = std::filesystem::path(options.input).stem().string();
   return name.empty() ? "surface" : name;
 }
-
-}  // namespace
 
 std::string OutputPrefix(const JobOptions& options) {
   return (options.output_dir.empty() ? std::string(".") : options.output_dir) + "/" + OutputName(options);

@@ -42,6 +42,8 @@ struct JobResult {
 
 /// The outputs' common prefix, DIR/NAME (NAME: --name, or the input's file name without extension).
 std::string OutputPrefix(const JobOptions& options);
+/// NAME: options.name, or the input's file name without its extension ("surface" if that is empty).
+std::string OutputName(const JobOptions& options);
 
 /// --approach auto: sets options.surface.approach to the part's dominant outward direction, or throws
 /// InputError saying what to give instead.

@@ -4,6 +4,7 @@
 #include <tbb/info.h>
 
 #include <cstdio>
+#include <optional>
 
 #include "kinematics/branch_choice.h"
 #include "kinematics/part_placement.h"
@@ -12,6 +13,7 @@
 #include "pipeline/io/file_io.h"
 #include "pipeline/job/config.h"
 #include "pipeline/job/job_stages.h"
+#include "pipeline/outputs/placement_picture.h"
 
 namespace surfcap {
 namespace {
@@ -80,6 +82,8 @@ PlaceResult RunPlaceJob(const JobOptions& requested, const PlaceOptions& place) 
     throw SurfcapError(kExitUsage, e.what());
   }
   if (place.sample_points < 1) throw SurfcapError(kExitUsage, "--sample-points must be >= 1");
+  if (place.picture_cells < 0 || place.picture_cells > 1000)
+    throw SurfcapError(kExitUsage, "--picture-cells must be in [0, 1000] (0: no picture)");
   const int threads =
       options.surface.threads > 0 ? options.surface.threads : tbb::info::default_concurrency();
   tbb::global_control thread_limit(tbb::global_control::max_allowed_parallelism, threads);
@@ -178,6 +182,19 @@ PlaceResult RunPlaceJob(const JobOptions& requested, const PlaceOptions& place) 
   const std::string prefix = OutputPrefix(at);
   files.Add(prefix + "_placement.json", ConfigJson(at));
   files.Add(prefix + "_placement.csv", csv);
+  if (at.write_png && place.picture_cells > 0) {
+    if (!options.quiet)
+      std::fprintf(stderr, "surfcap place: the objective over %d x %d positions for NAME_placement.%s...\n",
+                   place.picture_cells, place.picture_cells, PlotFormatName(at.plot_format));
+    const PlacementBounds& bounds = bounds_per_robot[best_robot];
+    const PlacementGrid grid = ScoreOverXy(robot, sample, part.lo, part.hi, best.parameters, bounds.x_m, bounds.y_m,
+                                           place.picture_cells, place.picture_cells, evaluation);
+    std::optional<PlacementParameters> start;
+    if (result.start_in_bounds) start = search.initial[0];
+    const MapFigure figure = PlacementFigure({grid, evaluation.objective, OutputName(at), robot.name, best.parameters,
+                                              start, static_cast<int>(sample.size())});
+    files.Add(prefix + "_placement." + PlotFormatName(at.plot_format), DrawMap(figure, at.plot_format));
+  }
   files.Commit();
   result.files = files.paths();
   return result;

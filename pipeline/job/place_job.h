@@ -4,6 +4,7 @@
 // Outputs (besides the analyze outputs at the optimum, NAME_*):
 //   NAME_placement.json  the optimum as a configuration file that `surfcap analyze --config` takes as is
 //   NAME_placement.csv   every evaluated candidate of every robot: parameters, branch, scores
+//   NAME_placement.png   the objective over x-y at the optimum's z and rotations (or .svg, .pdf)
 #pragma once
 
 #include <string>
@@ -24,6 +25,9 @@ struct PlaceOptions {
   PlacementSearchOptions search;
   int sample_points = 1000;         ///< The search runs on an even random sample of this many ok points.
   std::vector<std::string> robots;  ///< Built-in models to compare; empty: the job's robot.
+  /// NAME_placement.png (with the job's pictures): the objective over this many x and y cells of the
+  /// bounds, at the optimum's other parameters (cells x cells evaluations more); 0: no picture.
+  int picture_cells = 31;
 };
 
 struct PlaceResult {

@@ -288,7 +288,52 @@ void DrawBaseArrow(cairo_t* cr, const Eigen::Vector2d& towards, const std::strin
   Text(cr, map.left + 13, map.top + 102, label, 13);
 }
 
+// `note` on a white card in the middle of the map.
+void DrawCentreNote(cairo_t* cr, const std::string& note, const Box& map) {
+  cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
+  cairo_set_font_size(cr, 15);
+  cairo_text_extents_t e;
+  cairo_text_extents(cr, note.c_str(), &e);
+  const double cx = map.left + map.width / 2, cy = map.top + map.height / 2;
+  cairo_set_source_rgba(cr, 1, 1, 1, 0.9);
+  cairo_rectangle(cr, cx - e.x_advance / 2 - 12, cy - 22, e.x_advance + 24, 34);
+  cairo_fill(cr);
+  cairo_set_source_rgb(cr, 0.6, 0.1, 0);
+  Text(cr, cx, cy, note, 15, Align::kCentre, true);
+}
+
 constexpr double kLeftMargin = 95, kSideMargin = 24;
+
+// The width of the widest of `lines` in the font at `size` (bold or not), px.
+double WidestText(const std::vector<std::string>& lines, double size, bool bold) {
+  cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
+  cairo_t* cr = cairo_create(s);
+  cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL,
+                         bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, size);
+  double widest = 0;
+  for (const std::string& line : lines) {
+    cairo_text_extents_t e;
+    cairo_text_extents(cr, line.c_str(), &e);
+    widest = std::max(widest, e.x_advance);
+  }
+  cairo_destroy(cr);
+  cairo_surface_destroy(s);
+  return widest;
+}
+
+// Wide enough for the title, the legend and the footnote as they are placed.
+double TextWidth(const MapFigure& f) {
+  double w = 0;
+  if (!f.title.empty()) {
+    w = kSideMargin + WidestText({f.title[0]}, 17, true);
+    w = std::max(w, kSideMargin + WidestText({f.title.begin() + 1, f.title.end()}, 13.5, false));
+  }
+  std::vector<std::string> legend;
+  for (const LegendEntry& e : f.legend) legend.push_back(e.text);
+  w = std::max(w, kLeftMargin + 34 + WidestText(legend, 13, false));
+  return std::max(w, kLeftMargin + WidestText({f.footnote}, 12.5, false)) + 16;
+}
 
 }  // namespace
 
@@ -297,7 +342,7 @@ std::string DrawMap(const MapFigure& f, PlotFormat format) {
   const double title_h = 16 + 20 + 18.0 * (std::max<size_t>(f.title.size(), 1) - 1) + 14;
   const double bar_w = f.colour_bar ? 150 : 0;
   const double legend_h = 20.0 * f.legend.size() + (f.footnote.empty() ? 0 : 22);
-  const int width = static_cast<int>(kLeftMargin + map_w + kSideMargin + bar_w + 20);
+  const int width = static_cast<int>(std::ceil(std::max(kLeftMargin + map_w + kSideMargin + bar_w + 20, TextWidth(f))));
   const int height = static_cast<int>(title_h + map_h + 62 + legend_h + 14);
   Canvas canvas(format, width, height);
   cairo_t* cr = canvas.cr;
@@ -322,6 +367,7 @@ std::string DrawMap(const MapFigure& f, PlotFormat format) {
     Text(cr, px + 12, py - 8, m.label, 13, Align::kLeft, true);
   }
   if (f.towards_base) DrawBaseArrow(cr, *f.towards_base, f.base_label, map);
+  if (!f.centre_note.empty()) DrawCentreNote(cr, f.centre_note, map);
   DrawAxes(cr, map, f.x, f.y);
   if (f.colour_bar) DrawColourBar(cr, *f.colour_bar, {map.right() + kSideMargin, map.top, 28, map.height});
   const double below = DrawLegend(cr, f.legend, map.left, map.bottom() + 56);

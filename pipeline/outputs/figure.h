@@ -74,6 +74,7 @@ struct MapFigure {
   std::optional<Eigen::Vector2d> towards_base;
   std::string base_label;  ///< Next to the arrow, e.g. "robot base, 0.53 m away".
   std::string footnote;    ///< The view: direction and projection.
+  std::string centre_note;  ///< On a card in the map's middle, e.g. why no point has a value.
 };
 
 /// The figure as bytes of `format`. A map whose raster is empty is drawn as an empty frame.

@@ -88,6 +88,7 @@ MapFigure MapPictureFigure(const PlyMesh& surface, const std::vector<const PlyMe
   figure.raster = std::move(view.raster);
   figure.colour_bar = picture.colour_bar;
   figure.legend = picture.legend;
+  figure.centre_note = picture.centre_note;
   if (picture.base_in_part_m)
     PointToBase(figure, view, view_direction.normalized(), surface, metres_per_unit, *picture.base_in_part_m);
   figure.footnote = "orthographic view along " + DirectionName(view_direction) +

@@ -21,6 +21,7 @@ struct MapPicture {
   std::optional<ColourBar> colour_bar;  ///< Absent when no point has a value.
   std::vector<LegendEntry> legend;
   std::optional<Eigen::Vector3d> base_in_part_m;  ///< The robot base's origin in the part frame, m.
+  std::string centre_note;                        ///< MapFigure::centre_note.
 };
 
 /// The part-frame view of `surface` and its `overlays` (positions in `unit`, `metres_per_unit` m

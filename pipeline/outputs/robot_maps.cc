@@ -120,7 +120,10 @@ RobotMaps WriteRobotMaps(ParallelWriter& writer, const MapSources& sources, cons
                       "mean semi-axis of the J_C# ellipse, per rad/s of joint-speed 2-norm; " + setup};
     feed_picture.title = {sources.part_name + ": feed safe in every tangent direction",
                           "under the joint speed limits, min over directions u of 1/||W^-1 J_C# u||_inf; " + setup};
-    if (out.capability_m_s.count > 0) {
+    if (out.capability_m_s.count == 0) {
+      velocity.centre_note = feed_picture.centre_note =
+          "no point is ok: the summary's status counts and warnings say why";
+    } else {
       velocity.colour_bar = ColourBar{ColourMap::kViridis, cap_range, "velocity capability (m/s per rad/s)"};
       feed_picture.colour_bar = ColourBar{ColourMap::kViridis, feed_range, "feed (m/s)"};
     }

@@ -95,7 +95,11 @@ SurfaceMaps WriteSurfaceMaps(ParallelWriter& writer, const MapSources& sources, 
     MapPicture picture;
     picture.title = {sources.part_name + ": mean curvature H",
                      "H > 0 where the surface curves towards the outward normal (a valley), H < 0 on a bump"};
-    if (out.H_per_m.count > 0) picture.colour_bar = ColourBar{ColourMap::kCoolWarm, H_range, "H (1/m)"};
+    if (out.H_per_m.count > 0) {
+      picture.colour_bar = ColourBar{ColourMap::kCoolWarm, H_range, "H (1/m)"};
+    } else {
+      picture.centre_note = "no point analysed: the summary's surface status counts say why";
+    }
     char scale[160];
     std::snprintf(scale, sizeof scale,
                   "surface velocity ellipses (paper Figs. 5-7): semi-axes |k2| along d1, |k1| along d2; "

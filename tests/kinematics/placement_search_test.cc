@@ -2,6 +2,8 @@
 // score under moving the part in its own file, thread-count independence, and bounds checking.
 #include "kinematics/placement_search.h"
 
+#include "kinematics/placement_grid.h"
+
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
@@ -44,14 +46,10 @@ TEST(PlacementSearch, WithinOnePercentOfBruteForce) {
   const RobotModel ur5 = BuiltInRobot("ur5");
   const PlacementEvaluationOptions evaluation;
   double brute = -1e9;
-  for (int j = 0; j <= 40; ++j) {
-    for (int i = 0; i <= 40; ++i) {
-      PlacementParameters p;
-      p.bottom_centre_in_base_m = Eigen::Vector3d(-0.3 + 0.6 * i / 40, -0.75 + 0.4 * j / 40, -0.097);
-      brute =
-          std::max(brute, PlacementRank(EvaluatePlacement(ur5, points, lo, hi, p, evaluation), evaluation));
-    }
-  }
+  PlacementParameters at;
+  at.bottom_centre_in_base_m.z() = -0.097;
+  const PlacementGrid grid = ScoreOverXy(ur5, points, lo, hi, at, {-0.3, 0.3}, {-0.75, -0.35}, 41, 41, evaluation);
+  for (const PlacementScore& s : grid.scores) brute = std::max(brute, PlacementRank(s, evaluation));
   ASSERT_GT(brute, 0);  // some placement reaches every point
   PlacementSearchOptions options;
   options.global_samples = 64;

@@ -13,6 +13,7 @@
 #include "kinematics/forward_kinematics.h"
 #include "pipeline/io/json.h"
 #include "test_files.h"
+#include "test_png.h"
 #include "test_urdf.h"
 
 namespace surfcap {
@@ -446,14 +447,18 @@ namespace surfcap {
 namespace {
 
 // surfcap place: the optimum is no worse than the starting (paper's) placement, its configuration file
-// re-run through analyze gives the same min feed to 1e-9 (relative), every candidate is in the CSV, and
-// bad bounds are refused before any work (exit 2).
+// re-run through analyze gives the same min feed to 1e-9 (relative), every candidate is in the CSV, the
+// objective's picture is drawn, and bad bounds are refused before any work (exit 2).
 TEST(Cli, PlaceFindsABetterPlacementAndWritesItsConfig) {
   test::TempDir dir;
   ASSERT_EQ(test::Run(kSurfcap + " workpiece wp1 --spacing 10 -o " + dir.File("wp1.stl")).exit_code, 0);
   const auto place = test::Run(kSurfcap + " place " + dir.File("wp1.stl") +
-                               " --samples 48 --local-evaluations 25 --no-png -q -o " + dir.File("p"));
+                               " --samples 48 --local-evaluations 25 --picture-cells 7 -q -o " + dir.File("p"));
   ASSERT_EQ(place.exit_code, 0) << place.err;
+  // The objective over x-y: a picture with coloured (feasible) cells.
+  const test::PngContent picture = test::InspectPng(test::ReadFile(dir.File("p/wp1_placement.png")));
+  EXPECT_TRUE(picture.valid);
+  EXPECT_GT(picture.colourful_share, 0.01);
   const JsonValue placed = ParseJson(test::ReadFile(dir.File("p/wp1_summary.json")));
   const double best = Member(Member(Member(placed, "robot_maps"), "feed_min_m_s"), "min").number;
   const auto paper =

@@ -35,7 +35,8 @@ class PlaceCommand : public Command {
         "how to roll the tool about its axis, which IK branch and (--robots) which arm, so that the robot\n"
         "moves its tool fastest: a global Halton stage and a local NLopt BOBYQA stage on a sample of the\n"
         "surface, then the full analysis at the optimum; writes NAME_placement.json (a config for\n"
-        "`surfcap analyze --config`), NAME_placement.csv (every candidate) and the analyze outputs");
+        "`surfcap analyze --config`), NAME_placement.csv (every candidate), NAME_placement.png (the\n"
+        "objective over x-y at the optimum's z and yaw) and the analyze outputs");
     AddSurfaceFlags(app_, job_, surface_flags_);
     AddRobotFlags(app_, job_, robot_flags_);
     app_->add_option("--robots", robots_,
@@ -62,6 +63,9 @@ class PlaceCommand : public Command {
                      "Evaluations per local start (default 150; 3 starts)");
     app_->add_option("--sample-points", place_.sample_points,
                      "Surface points the search evaluates (an even random sample; default 1000)");
+    app_->add_option("--picture-cells", place_.picture_cells,
+                     "NAME_placement.png: the objective on N x N positions over the x-y bounds (default 31,\n"
+                     "about 1 s more; 0: no picture; --no-png also skips it)");
   }
   void BeforeParse(int argc, char** argv) override {
     if (argc < 2 || std::string(argv[1]) != "place") return;
