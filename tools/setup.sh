@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # surfcap set-up on Debian 12: installs what is missing (as root), builds (Release), then
 #   run  [INPUT]  runs the main job (surfcap analyze) on INPUT (default meshes/wp2.stl) into out/
-#   test          runs the whole test suite (ctest), then again under ASan + UBSan (build folder BUILD_DIR-asan)
+#   test          runs the whole test suite (ctest), then again under ASan + UBSan (build folder BUILD_DIR-asan);
+#                 also installs Chromium, in which a test looks at NAME_report.html as a browser shows it
+#                 (without Chromium that test is skipped)
 #   build         only builds
+#   chromium      only installs Chromium (for the report test)
 # Environment: BUILD_DIR (default build), JOBS (default 2: CGAL and PCL need ~1 GB per compile).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -14,6 +17,11 @@ jobs="${JOBS:-2}"
 packages=(build-essential cmake pkg-config libcgal-dev libassimp-dev libeigen3-dev libpcl-dev libtbb-dev
   libcli11-dev libcairo2-dev fonts-dejavu-core nlohmann-json3-dev libjemalloc-dev libocct-data-exchange-dev libocct-modeling-algorithms-dev
   liburdfdom-dev libconsole-bridge-dev libnlopt-dev libnlopt-cxx-dev libgtest-dev libgmock-dev libbenchmark-dev meshlab xvfb xauth)
+
+case "$mode" in
+  test) packages+=(chromium) ;;
+  chromium) packages=(chromium) ;;
+esac
 
 missing=()
 for p in "${packages[@]}"; do
@@ -30,6 +38,8 @@ if [ "${#missing[@]}" -gt 0 ]; then
   apt-get install -y -q --no-install-recommends "${missing[@]}"
 fi
 
+[ "$mode" = chromium ] && exit 0
+
 mkdir -p "$build_dir"
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release > "$build_dir/cmake.log" 2>&1 || { cat "$build_dir/cmake.log"; exit 1; }
 cmake --build "$build_dir" -j "$jobs"
@@ -40,7 +50,7 @@ case "$mode" in
     shift || true
     input="${1:-meshes/wp2.stl}"
     "$build_dir/tools/surfcap" analyze "$input" -o out
-    echo "surfcap setup: outputs are in $(pwd)/out (open the .ply files in MeshLab; out/*_summary.json has the figures)"
+    echo "surfcap setup: outputs are in $(pwd)/out (open out/*_report.html in a browser, the .ply files in MeshLab)"
     ;;
   test)
     (cd "$build_dir" && ctest --output-on-failure -j "$jobs")
@@ -56,7 +66,7 @@ case "$mode" in
       LSAN_OPTIONS="suppressions=$suppressions:print_suppressions=0" ctest --output-on-failure -j "$jobs")
     ;;
   *)
-    echo "usage: tools/setup.sh [run [INPUT] | test | build]" >&2
+    echo "usage: tools/setup.sh [run [INPUT] | test | build | chromium]" >&2
     exit 2
     ;;
 esac

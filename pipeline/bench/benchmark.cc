@@ -205,6 +205,7 @@ JobOptions BenchJob(const std::string& input, const std::string& output_dir, con
   job.output_dir = output_dir;
   job.quiet = true;
   job.write_png = false;
+  job.write_report = false;  // the maps and the table, as the README's bench tables have always timed them
   job.write_table = options.table;
   job.surface.jet_degree = options.jet_degree;
   job.surface.neighbours = options.neighbours;
