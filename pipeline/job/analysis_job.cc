@@ -80,9 +80,11 @@ Outputs WriteOutputs(OutputSet& files, const LoadedSurface& loaded, const Surfac
     const std::string branch = robot->branch >= 0 ? BranchName(robot->branch, options.robot.robot.structure)
                                                   : std::string("best per point");
     const RobotMapSources robot_sources{robot->points, robot->base_from_part, options.robot.robot.name, branch};
-    out.robot = WriteRobotMaps(writer, sources, robot_sources, out.layout, prefix, out.surface.spare_meshes);
+    out.robot = WriteRobotMaps(writer, sources, robot_sources, out.layout, prefix, out.surface.spare_meshes,
+                               out.surface.view.get());
   }
   out.surface.spare_meshes[0] = out.surface.spare_meshes[1] = PlyMesh();  // free them before the table
+  out.surface.view.reset();
   if (options.write_table) {
     const auto t_table = Clock::now();
     out.table_mb = WritePointTable(files, prefix + "_points.csv", surface.analysis, loaded.samples.cad_face,

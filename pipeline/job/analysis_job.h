@@ -9,7 +9,8 @@
 //   NAME_feed.ply              (robot) coloured by the feed safe in every direction, m/s
 //   NAME_velocity_ellipses.ply (robot) the manipulability ellipses of J_C#
 //   NAME_verification.ply      (robot) the 8 verification vectors of eq. 68 per ellipse
-//   NAME_*.png                 top views of the curvature, velocity and feed maps with colour bars
+//   NAME_*.png (svg, pdf)      the curvature, Gauss, velocity and feed maps seen from the approach side
+//   NAME_report.html           one self-contained page: checks, statuses, statistics, pictures, configuration
 //   NAME_points.csv            one row per input point
 //   NAME_summary.json          configuration, counts per status, ranges of every map, stage times
 #pragma once

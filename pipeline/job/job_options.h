@@ -56,7 +56,7 @@ struct JobOptions {
   GlyphOptions glyphs;
   RobotJobOptions robot;
   bool write_table = true;   ///< NAME_points.csv
-  bool write_png = true;     ///< The map pictures NAME_curvature, NAME_velocity, NAME_feed (top views)
+  bool write_png = true;     ///< The map pictures NAME_curvature, NAME_gauss, NAME_velocity, NAME_feed (top views)
   PlotFormat plot_format = PlotFormat::kPng;  ///< Of the map pictures: png, svg or pdf.
   bool write_report = true;  ///< NAME_report.html (its pictures are PNGs, whatever plot_format)
   bool quiet = false;        ///< No progress on stderr.

@@ -3,7 +3,6 @@
 #include <cmath>
 #include <cstdio>
 
-#include "pipeline/outputs/top_view.h"
 
 namespace surfcap {
 namespace {
@@ -18,21 +17,15 @@ std::string Rounded(double v) {
 }
 
 // Where the base is as seen in the picture, and its distance from the part's centre.
-void PointToBase(MapFigure& figure, const TopView& view, const Eigen::Vector3d& view_direction,
-                 const PlyMesh& surface, double metres_per_unit, const Eigen::Vector3d& base_in_part_m) {
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
-  for (const Eigen::Vector3f& p : surface.positions) {
-    lo = lo.cwiseMin(p.cast<double>());
-    hi = hi.cwiseMax(p.cast<double>());
-  }
-  if (surface.positions.empty()) lo = hi = Eigen::Vector3d::Zero();
-  const Eigen::Vector3d to_base = base_in_part_m - 0.5 * (lo + hi) * metres_per_unit;
+void PointToBase(MapFigure& figure, const SurfaceView& view, double metres_per_unit,
+                 const Eigen::Vector3d& base_in_part_m) {
+  const Eigen::Vector3d to_base = base_in_part_m - view.centre * metres_per_unit;
   const Eigen::Vector2d in_view(to_base.dot(view.right), to_base.dot(view.up));
   char text[96];
   if (in_view.norm() <= 0.02 * to_base.norm()) {
     figure.towards_base = Eigen::Vector2d::Zero();
     std::snprintf(text, sizeof text, "robot base %s the part, %.2f m",
-                  to_base.dot(view_direction) > 0 ? "behind" : "in front of", to_base.norm());
+                  to_base.dot(view.towards_viewer) < 0 ? "behind" : "in front of", to_base.norm());
   } else {
     figure.towards_base = in_view;
     std::snprintf(text, sizeof text, "robot base, %.2f m", to_base.norm());
@@ -42,9 +35,15 @@ void PointToBase(MapFigure& figure, const TopView& view, const Eigen::Vector3d& 
 
 }  // namespace
 
-void WriteMapPicture(ParallelWriter& writer, const std::string& path, PlotFormat format,
-                     std::function<MapFigure()> make, ReportPicture* report) {
+void WriteMapPicture(ParallelWriter& writer, const std::string& path, const MapSources& sources,
+                     ReportPicture* report, const std::string& caption, std::function<MapFigure()> make) {
+  const PlotFormat format = sources.plot_format;
   const std::string file = path + "." + PlotFormatName(format);
+  if (report) report->title = caption;
+  if (!sources.write_png) {
+    if (report) report->png = DrawMap(make(), PlotFormat::kPng);
+    return;
+  }
   if (report) report->file = file;
   writer.File(file, [make = std::move(make), format, report] {
     const MapFigure figure = make();
@@ -75,12 +74,10 @@ std::string DirectionName(const Eigen::Vector3d& direction) {
   return "(" + Rounded(d.x()) + ", " + Rounded(d.y()) + ", " + Rounded(d.z()) + ")";
 }
 
-MapFigure MapPictureFigure(const PlyMesh& surface, const std::vector<const PlyMesh*>& overlays,
-                           const Eigen::Vector3d& view_direction, const std::string& unit,
+MapFigure MapPictureFigure(const SurfaceView& surface, const std::vector<Rgba>& colours,
+                           const std::vector<const PlyMesh*>& overlays, const std::string& unit,
                            double metres_per_unit, const MapPicture& picture) {
-  TopViewOptions options;
-  options.view_direction = view_direction;
-  TopView view = RenderTopView(surface, overlays, options);
+  TopView view = ShadeTopView(surface, colours, overlays);
   MapFigure figure;
   figure.title = picture.title;
   figure.x = {DirectionName(view.right) + " (" + unit + ")", view.right_lo, view.right_hi};
@@ -89,9 +86,8 @@ MapFigure MapPictureFigure(const PlyMesh& surface, const std::vector<const PlyMe
   figure.colour_bar = picture.colour_bar;
   figure.legend = picture.legend;
   figure.centre_note = picture.centre_note;
-  if (picture.base_in_part_m)
-    PointToBase(figure, view, view_direction.normalized(), surface, metres_per_unit, *picture.base_in_part_m);
-  figure.footnote = "orthographic view along " + DirectionName(view_direction) +
+  if (picture.base_in_part_m) PointToBase(figure, surface, metres_per_unit, *picture.base_in_part_m);
+  figure.footnote = "orthographic view along " + DirectionName(-surface.towards_viewer) +
                     " of the part frame, from the approach side; shaded by the surface normal";
   return figure;
 }

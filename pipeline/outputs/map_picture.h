@@ -13,6 +13,8 @@
 #include "pipeline/outputs/figure.h"
 #include "pipeline/outputs/html_report.h"
 #include "pipeline/outputs/map_statistics.h"
+#include "pipeline/outputs/scalar_map.h"
+#include "pipeline/outputs/top_view.h"
 
 namespace surfcap {
 
@@ -24,17 +26,18 @@ struct MapPicture {
   std::string centre_note;                        ///< MapFigure::centre_note.
 };
 
-/// The part-frame view of `surface` and its `overlays` (positions in `unit`, `metres_per_unit` m
-/// each) seen along `view_direction`, ready to draw.
-MapFigure MapPictureFigure(const PlyMesh& surface, const std::vector<const PlyMesh*>& overlays,
-                           const Eigen::Vector3d& view_direction, const std::string& unit,
+/// The rasterised surface (pipeline/outputs/top_view.h) in `colours` (one per vertex) with `overlays`
+/// (positions in `unit`, `metres_per_unit` m each), ready to draw. The view is from the approach side.
+MapFigure MapPictureFigure(const SurfaceView& view, const std::vector<Rgba>& colours,
+                           const std::vector<const PlyMesh*>& overlays, const std::string& unit,
                            double metres_per_unit, const MapPicture& picture);
 
-/// Draws what `make` returns into `path` + "." + the format's name through `writer`; with `report`,
-/// keeps a PNG of the same figure there (titled `title`) for NAME_report.html. `make` runs on the
-/// writer's thread: what it reads must stay unchanged until writer.Flush().
-void WriteMapPicture(ParallelWriter& writer, const std::string& path, PlotFormat format,
-                     std::function<MapFigure()> make, ReportPicture* report);
+/// With sources.write_png, draws what `make` returns into `path` + "." + the plot format's name through
+/// `writer`; with `report`, keeps a PNG of the same figure there, captioned `caption`, for
+/// NAME_report.html. `make` runs on the writer's thread: what it reads must stay unchanged until
+/// writer.Flush().
+void WriteMapPicture(ParallelWriter& writer, const std::string& path, const MapSources& sources,
+                     ReportPicture* report, const std::string& caption, std::function<MapFigure()> make);
 
 /// The histogram of `value` where ok over the colour range `range`, 60 bins coloured by `map`, as a PNG
 /// for the report: captioned `caption`, titled `title`, its x axis `axis_label`.

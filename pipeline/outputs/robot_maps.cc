@@ -68,7 +68,8 @@ double VelocityGlyphScale(const MapSources& sources, const RobotMapSources& robo
 }  // namespace
 
 RobotMaps WriteRobotMaps(ParallelWriter& writer, const MapSources& sources, const RobotMapSources& robot,
-                         const GlyphLayout& layout, const std::string& prefix, PlyMesh (&spare_meshes)[2]) {
+                         const GlyphLayout& layout, const std::string& prefix, PlyMesh (&spare_meshes)[2],
+                         const SurfaceView* view) {
   const int n = sources.samples.VertexCount();
   std::vector<bool> ok(n, false);
   for (int v = 0; v < n; ++v) ok[v] = robot.points[v].status == PointStatus::kOk;
@@ -109,7 +110,7 @@ RobotMaps WriteRobotMaps(ParallelWriter& writer, const MapSources& sources, cons
   out.worst_verification_misfit = glyphs.worst_misfit;
   writer.Ply(prefix + "_velocity_ellipses.ply", glyphs.ellipses);
   writer.Ply(prefix + "_verification.ply", glyphs.verification);
-  if (sources.write_png || sources.report_pictures) {
+  if (view && (sources.write_png || sources.report_pictures)) {
     const int not_ok = n - out.capability_m_s.count;
     const std::string setup = "robot " + robot.robot_name + ", branch " + robot.branch;
     MapPicture picture;
@@ -136,27 +137,16 @@ RobotMaps WriteRobotMaps(ParallelWriter& writer, const MapSources& sources, cons
     const bool values = out.capability_m_s.count > 0;
     if (sources.report_pictures) out.pictures.resize(values ? 4 : 2);
     const auto slot = [&](int i) { return sources.report_pictures ? &out.pictures[i] : nullptr; };
-    const std::array<std::function<MapFigure()>, 2> make = {
-        [&, velocity] {
-          return MapPictureFigure(velocity_mesh, {&glyphs.ellipses, &glyphs.verification}, -sources.approach,
-                                  sources.unit, sources.metres_per_unit, velocity);
-        },
-        [&, feed_picture] {
-          return MapPictureFigure(feed_mesh, {}, -sources.approach, sources.unit, sources.metres_per_unit,
-                                  feed_picture);
-        }};
-    const char* files[2] = {"_velocity", "_feed"};
-    const char* captions[2] = {"velocity capability with the J_C# ellipses and the eq. 68 check vectors",
-                               "feed safe in every tangent direction under the joint speed limits"};
-    for (int i = 0; i < 2; ++i) {
-      ReportPicture* report = slot(i);
-      if (report) report->title = captions[i];
-      if (sources.write_png) {
-        WriteMapPicture(writer, prefix + files[i], sources.plot_format, make[i], report);
-      } else if (report) {
-        report->png = DrawMap(make[i](), PlotFormat::kPng);
-      }
-    }
+    WriteMapPicture(writer, prefix + "_velocity", sources, slot(0),
+                    "velocity capability with the J_C# ellipses and the eq. 68 check vectors", [&, velocity] {
+                      return MapPictureFigure(*view, velocity_mesh.colours, {&glyphs.ellipses, &glyphs.verification},
+                                              sources.unit, sources.metres_per_unit, velocity);
+                    });
+    WriteMapPicture(writer, prefix + "_feed", sources, slot(1),
+                    "feed safe in every tangent direction under the joint speed limits", [&, feed_picture] {
+                      return MapPictureFigure(*view, feed_mesh.colours, {}, sources.unit, sources.metres_per_unit,
+                                              feed_picture);
+                    });
     if (sources.report_pictures && values) {
       const std::string points = ", " + std::to_string(out.capability_m_s.count) + " points ok";
       out.pictures[2] = HistogramPicture("distribution of the velocity capability",

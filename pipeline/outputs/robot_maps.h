@@ -9,6 +9,7 @@
 #include "kinematics/surface_point_kinematics.h"
 #include "pipeline/io/parallel_writer.h"
 #include "pipeline/outputs/html_report.h"
+#include "pipeline/outputs/top_view.h"
 #include "pipeline/outputs/scalar_map.h"
 
 namespace surfcap {
@@ -30,8 +31,9 @@ struct RobotMaps {
 };
 
 /// Builds and writes the robot maps through `writer`, in `spare_meshes` (storage reused); returns when
-/// they are written.
+/// they are written. The pictures shade `view` (the surface maps' rasterisation; null: no pictures).
 RobotMaps WriteRobotMaps(ParallelWriter& writer, const MapSources& sources, const RobotMapSources& robot,
-                         const GlyphLayout& layout, const std::string& prefix, PlyMesh (&spare_meshes)[2]);
+                         const GlyphLayout& layout, const std::string& prefix, PlyMesh (&spare_meshes)[2],
+                         const SurfaceView* view);
 
 }  // namespace surfcap

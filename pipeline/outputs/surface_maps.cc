@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
 #include "pipeline/io/text_format.h"
 #include "pipeline/outputs/map_picture.h"
@@ -76,7 +77,7 @@ SurfaceMaps WriteSurfaceMaps(ParallelWriter& writer, const MapSources& sources, 
                      {convention, "grey = not analysed (see NAME_points.csv status)"},
                      CurvatureColourFloor(sources.extent_m)});
   writer.Ply(prefix + "_curvature.ply", curvature_mesh);
-  MakeScalarMap(out.spare_meshes[1], sources, K, ok, ok_K, ColourMap::kCoolWarm,
+  const std::array<double, 2> K_range = MakeScalarMap(out.spare_meshes[1], sources, K, ok, ok_K, ColourMap::kCoolWarm,
                 {"Gauss curvature K",
                  "K in 1/m^2",
                  "1/m^2",
@@ -91,36 +92,45 @@ SurfaceMaps WriteSurfaceMaps(ParallelWriter& writer, const MapSources& sources, 
   const PlyMesh glyphs = SurfaceEllipses(sources, glyph_points, layout, out.surface_scale);
   writer.Ply(prefix + "_surface_ellipses.ply", glyphs);
   if (sources.write_png || sources.report_pictures) {
-    const int not_ok = n - out.H_per_m.count;
-    MapPicture picture;
-    picture.title = {sources.part_name + ": mean curvature H",
-                     "H > 0 where the surface curves towards the outward normal (a valley), H < 0 on a bump"};
-    if (out.H_per_m.count > 0) {
-      picture.colour_bar = ColourBar{ColourMap::kCoolWarm, H_range, "H (1/m)"};
+    TopViewOptions view_options;
+    view_options.view_direction = -sources.approach;
+    out.view = std::make_shared<const SurfaceView>(RasteriseSurface(curvature_mesh, view_options));
+    const bool values = out.H_per_m.count > 0;
+    MapPicture H_picture;
+    H_picture.title = {sources.part_name + ": mean curvature H",
+                       "H > 0 where the surface curves towards the outward normal (a valley), H < 0 on a bump"};
+    H_picture.legend = {NotOkLegend(n - out.H_per_m.count, "not analysed (grey; NAME_points.csv surface_status says why)")};
+    MapPicture K_picture = H_picture;
+    K_picture.title = {sources.part_name + ": Gauss curvature K = k1 k2",
+                       "K > 0 where the surface is dome- or bowl-shaped, K < 0 on a saddle, 0 on a cylinder or plane"};
+    if (values) {
+      H_picture.colour_bar = ColourBar{ColourMap::kCoolWarm, H_range, "H (1/m)"};
+      K_picture.colour_bar = ColourBar{ColourMap::kCoolWarm, K_range, "K (1/m^2)"};
     } else {
-      picture.centre_note = "no point analysed: the summary's surface status counts say why";
+      H_picture.centre_note = K_picture.centre_note = "no point analysed: the summary's surface status counts say why";
     }
     char scale[160];
     std::snprintf(scale, sizeof scale,
                   "surface velocity ellipses (paper Figs. 5-7): semi-axes |k2| along d1, |k1| along d2; "
                   "1 %s = %.3g 1/m",
                   sources.unit.c_str(), sources.metres_per_unit / out.surface_scale);
-    picture.legend = {NotOkLegend(not_ok, "not analysed (grey; NAME_points.csv surface_status says why)"),
-                      {LegendEntry::Mark::kLine, {20, 20, 20, 255}, scale}};
-    if (sources.report_pictures) out.pictures.resize(out.H_per_m.count > 0 ? 2 : 1);
-    ReportPicture* report = sources.report_pictures ? &out.pictures[0] : nullptr;
-    if (report) report->title = "mean curvature H with the surface velocity ellipses, seen from the approach side";
-    const auto make = [&, picture] {
-      return MapPictureFigure(curvature_mesh, {&glyphs}, -sources.approach, sources.unit, sources.metres_per_unit,
-                              picture);
-    };
-    if (sources.write_png) {
-      WriteMapPicture(writer, prefix + "_curvature", sources.plot_format, make, report);
-    } else if (report) {
-      report->png = DrawMap(make(), PlotFormat::kPng);
-    }
-    if (report && out.H_per_m.count > 0) {
-      out.pictures[1] = HistogramPicture("distribution of H over the analysed points",
+    H_picture.legend.push_back({LegendEntry::Mark::kLine, {20, 20, 20, 255}, scale});
+    if (sources.report_pictures) out.pictures.resize(values ? 3 : 2);
+    const auto slot = [&](int i) { return sources.report_pictures ? &out.pictures[i] : nullptr; };
+    const SurfaceView& view = *out.view;
+    WriteMapPicture(writer, prefix + "_curvature", sources, slot(0),
+                    "mean curvature H with the surface velocity ellipses, seen from the approach side",
+                    [&, H_picture] {
+                      return MapPictureFigure(view, curvature_mesh.colours, {&glyphs}, sources.unit,
+                                              sources.metres_per_unit, H_picture);
+                    });
+    WriteMapPicture(writer, prefix + "_gauss", sources, slot(1), "Gauss curvature K, seen from the approach side",
+                    [&, K_picture] {
+                      return MapPictureFigure(view, out.spare_meshes[1].colours, {}, sources.unit,
+                                              sources.metres_per_unit, K_picture);
+                    });
+    if (sources.report_pictures && values) {
+      out.pictures[2] = HistogramPicture("distribution of H over the analysed points",
                                          sources.part_name + ": mean curvature H, " +
                                              std::to_string(out.H_per_m.count) + " points analysed",
                                          "H (1/m)", H, ok, H_range, ColourMap::kCoolWarm);

@@ -1,11 +1,14 @@
 // The outputs of Phase A: NAME_curvature.ply (mean curvature H), NAME_gauss.ply (Gauss curvature K),
-// NAME_surface_ellipses.ply (the surface velocity ellipses, paper Figs. 5-7) and NAME_curvature.png.
+// NAME_surface_ellipses.ply (the surface velocity ellipses, paper Figs. 5-7), NAME_curvature.png and
+// NAME_gauss.png.
 #pragma once
 
+#include <memory>
 #include <string>
 
 #include "pipeline/io/parallel_writer.h"
 #include "pipeline/outputs/html_report.h"
+#include "pipeline/outputs/top_view.h"
 #include "pipeline/outputs/scalar_map.h"
 
 namespace surfcap {
@@ -14,8 +17,10 @@ struct SurfaceMaps {
   Stats H_per_m, K_per_m2, k1_per_m, k2_per_m;  ///< Over the ok points.
   int glyph_points = 0;                         ///< Surface ellipses drawn.
   double surface_scale = 0;                     ///< Metres of ellipse per 1/m of curvature (as used).
-  /// With sources.report_pictures: the curvature picture (when sources.write_png) and H's histogram.
+  /// With sources.report_pictures: the curvature and Gauss pictures and H's histogram.
   std::vector<ReportPicture> pictures;
+  /// With pictures: the surface rasterised along the view, which every map's picture shades.
+  std::shared_ptr<const SurfaceView> view;
   /// The curvature and Gauss meshes, written: their storage, for the next maps to reuse.
   PlyMesh spare_meshes[2];
 };

@@ -4,53 +4,36 @@
 #include <cmath>
 #include <limits>
 
-
 namespace surfcap {
 namespace {
 
-struct Image {
-  int w, h;
-  std::vector<std::uint32_t> argb;
-  std::vector<float> depth;
-  Image(int w_, int h_)
-      : w(w_),
-        h(h_),
-        argb(static_cast<size_t>(w_) * h_, 0),
-        depth(static_cast<size_t>(w_) * h_, -std::numeric_limits<float>::infinity()) {}
-  void Set(int x, int y, const std::array<double, 3>& c) {
-    if (x < 0 || y < 0 || x >= w || y >= h) return;
-    std::uint32_t pixel = 0xff000000u;
-    for (int k = 0; k < 3; ++k)
-      pixel |= static_cast<std::uint32_t>(std::clamp(c[k], 0.0, 255.0)) << (16 - 8 * k);
-    argb[static_cast<size_t>(y) * w + x] = pixel;
-  }
-};
-
+// Part-frame point -> pixel x, pixel y (down), depth (towards the viewer).
 struct Projector {
   Eigen::Vector3d e1, e2, towards_viewer;
   double scale = 1, u0 = 0, v0 = 0;
   int size = 800;
   Eigen::Vector3d Project(const Eigen::Vector3f& p) const {
     const Eigen::Vector3d q = p.cast<double>();
-    return {(q.dot(e1) - u0) * scale, size - (q.dot(e2) - v0) * scale,
-            q.dot(towards_viewer)};
+    return {(q.dot(e1) - u0) * scale, size - (q.dot(e2) - v0) * scale, q.dot(towards_viewer)};
   }
 };
 
-// Fills the pixels whose centres lie in the triangle (barycentric colour, depth test). The barycentric
-// weights are affine in the pixel centre: evaluated as w = A x + B y + C, with the bounding box
-// limited to the pixel centres it contains (a dense mesh has about one triangle per pixel).
-void FillTriangle(Image& img, const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
-                  const std::array<std::array<double, 3>, 3>& colour) {
+// Calls pixel(x, y, w0, w1, w2, z) for the pixels of a w x h image whose centres lie in the
+// triangle, with their barycentric weights and interpolated depth. The weights are affine in the pixel
+// centre: evaluated as w = A x + B y + C, with the bounding box limited to the pixel centres it contains
+// (a dense mesh has about one triangle per pixel).
+template <typename Pixel>
+void ScanTriangle(int w, int h, const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+                  const Pixel& pixel) {
   const double area = (b.x() - a.x()) * (c.y() - a.y()) - (c.x() - a.x()) * (b.y() - a.y());
   if (!(std::abs(area) >= 1e-12)) return;
   const double lo_x = std::min({a.x(), b.x(), c.x()}), hi_x = std::max({a.x(), b.x(), c.x()});
   const double lo_y = std::min({a.y(), b.y(), c.y()}), hi_y = std::max({a.y(), b.y(), c.y()});
   // Pixel x has its centre at x + 0.5 (a margin of 1e-9 px keeps centres on an edge, as below).
   const int x0 = std::max(0, static_cast<int>(std::ceil(lo_x - 0.5 - 1e-9)));
-  const int x1 = std::min(img.w - 1, static_cast<int>(std::floor(hi_x - 0.5 + 1e-9)));
+  const int x1 = std::min(w - 1, static_cast<int>(std::floor(hi_x - 0.5 + 1e-9)));
   const int y0 = std::max(0, static_cast<int>(std::ceil(lo_y - 0.5 - 1e-9)));
-  const int y1 = std::min(img.h - 1, static_cast<int>(std::floor(hi_y - 0.5 + 1e-9)));
+  const int y1 = std::min(h - 1, static_cast<int>(std::floor(hi_y - 0.5 + 1e-9)));
   if (x0 > x1 || y0 > y1) return;
   const double inv = 1 / area;
   // w0 = ((b - p) x (c - p)) / area and w1 = ((c - p) x (a - p)) / area, expanded in p = (px, py).
@@ -84,77 +67,162 @@ void FillTriangle(Image& img, const Eigen::Vector3d& a, const Eigen::Vector3d& b
       const double px = x + 0.5;
       const double w0 = A0 * px + B0 * py + C0, w1 = A1 * px + B1 * py + C1, w2 = 1 - w0 - w1;
       if (w0 < -1e-9 || w1 < -1e-9 || w2 < -1e-9) continue;
-      const float z = static_cast<float>(w0 * a.z() + w1 * b.z() + w2 * c.z());
-      float& d = img.depth[static_cast<size_t>(y) * img.w + x];
-      if (z < d) continue;
-      d = z;
-      img.Set(x, y,
-              {w0 * colour[0][0] + w1 * colour[1][0] + w2 * colour[2][0],
-               w0 * colour[0][1] + w1 * colour[1][1] + w2 * colour[2][1],
-               w0 * colour[0][2] + w1 * colour[1][2] + w2 * colour[2][2]});
+      pixel(x, y, w0, w1, w2, static_cast<float>(w0 * a.z() + w1 * b.z() + w2 * c.z()));
     }
   }
 }
 
-void Draw(Image& img, const Projector& pr, const PlyMesh& m, bool shade) {
+std::uint32_t Argb(double r, double g, double b) {
+  const auto channel = [](double v) { return static_cast<std::uint32_t>(std::clamp(v, 0.0, 255.0)); };
+  return 0xff000000u | channel(r) << 16 | channel(g) << 8 | channel(b);
+}
+
+Projector ProjectorOf(const SurfaceView& v) {
+  Projector pr;
+  pr.e1 = v.right;
+  pr.e2 = v.up;
+  pr.towards_viewer = v.towards_viewer;
+  pr.size = v.size;
+  pr.scale = v.size / (v.right_hi - v.right_lo);
+  pr.u0 = v.right_lo;
+  pr.v0 = v.up_lo;
+  return pr;
+}
+
+// An overlay in its own colours, unlit, where it is nearer than what `depth` holds.
+void DrawOverlay(std::vector<std::uint32_t>& argb, std::vector<float>& depth, int size, const Projector& pr,
+                 const PlyMesh& m) {
   std::vector<Eigen::Vector3d> p(m.positions.size());
-  std::vector<std::array<double, 3>> c(m.positions.size());
-  for (size_t i = 0; i < m.positions.size(); ++i) {
-    p[i] = pr.Project(m.positions[i]);
-    const double light =
-        shade ? 0.55 + 0.45 * std::abs(m.normals[i].cast<double>().dot(pr.towards_viewer)) : 1.0;
-    for (int k = 0; k < 3; ++k) c[i][k] = m.colours[i][k] * light;
+  for (size_t i = 0; i < p.size(); ++i) p[i] = pr.Project(m.positions[i]);
+  for (const auto& f : m.faces) {
+    const Rgba &ca = m.colours[f[0]], &cb = m.colours[f[1]], &cc = m.colours[f[2]];
+    ScanTriangle(size, size, p[f[0]], p[f[1]], p[f[2]],
+                 [&](int x, int y, double w0, double w1, double w2, float z) {
+                   const size_t at = static_cast<size_t>(y) * size + x;
+                   if (z < depth[at]) return;
+                   depth[at] = z;
+                   argb[at] = Argb(w0 * ca[0] + w1 * cb[0] + w2 * cc[0], w0 * ca[1] + w1 * cb[1] + w2 * cc[1],
+                                   w0 * ca[2] + w1 * cb[2] + w2 * cc[2]);
+                 });
   }
-  if (m.faces.empty()) {
-    for (size_t i = 0; i < p.size(); ++i) {
-      for (int dy = -1; dy <= 1; ++dy) {
-        for (int dx = -1; dx <= 1; ++dx)
-          img.Set(static_cast<int>(p[i].x()) + dx, static_cast<int>(p[i].y()) + dy, c[i]);
-      }
-    }
-    return;
-  }
-  for (const auto& f : m.faces) FillTriangle(img, p[f[0]], p[f[1]], p[f[2]], {c[f[0]], c[f[1]], c[f[2]]});
 }
 
 }  // namespace
 
-TopView RenderTopView(const PlyMesh& surface, const std::vector<const PlyMesh*>& overlays,
-                      const TopViewOptions& options) {
-  Projector pr;
-  pr.size = options.size_px;
+SurfaceView RasteriseSurface(const PlyMesh& surface, const TopViewOptions& options) {
+  SurfaceView v;
+  v.size = options.size_px;
   const Eigen::Vector3d d = options.view_direction.normalized();
-  pr.towards_viewer = -d;
+  v.towards_viewer = -d;
   Eigen::Vector3d x = Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitX().dot(d) * d;
   if (x.norm() < 1e-6) x = Eigen::Vector3d::UnitY() - Eigen::Vector3d::UnitY().dot(d) * d;
-  pr.e1 = x.normalized();
-  pr.e2 = pr.towards_viewer.cross(pr.e1);
+  v.right = x.normalized();
+  v.up = v.towards_viewer.cross(v.right);
   double umin = 1e300, umax = -1e300, vmin = 1e300, vmax = -1e300;
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
   for (const Eigen::Vector3f& p : surface.positions) {
     const Eigen::Vector3d q = p.cast<double>();
-    umin = std::min(umin, q.dot(pr.e1));
-    umax = std::max(umax, q.dot(pr.e1));
-    vmin = std::min(vmin, q.dot(pr.e2));
-    vmax = std::max(vmax, q.dot(pr.e2));
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+    umin = std::min(umin, q.dot(v.right));
+    umax = std::max(umax, q.dot(v.right));
+    vmin = std::min(vmin, q.dot(v.up));
+    vmax = std::max(vmax, q.dot(v.up));
   }
-  if (surface.positions.empty()) umin = vmin = 0, umax = vmax = 1;
+  if (surface.positions.empty()) umin = vmin = 0, umax = vmax = 1, lo = hi = Eigen::Vector3d::Zero();
+  v.centre = 0.5 * (lo + hi);
   // A 4 % border so that the part does not touch the axes.
   const double extent = 1.04 * std::max({umax - umin, vmax - vmin, 1e-12});
-  pr.scale = pr.size / extent;
-  pr.u0 = umin - 0.5 * (extent - (umax - umin));
-  pr.v0 = vmin - 0.5 * (extent - (vmax - vmin));
-  Image img(pr.size, pr.size);
-  Draw(img, pr, surface, true);
-  for (const PlyMesh* o : overlays) Draw(img, pr, *o, false);
-  TopView view;
-  view.raster = {img.w, img.h, std::move(img.argb)};
-  view.right = pr.e1;
-  view.up = pr.e2;
-  view.right_lo = pr.u0;
-  view.right_hi = pr.u0 + extent;
-  view.up_lo = pr.v0;
-  view.up_hi = pr.v0 + extent;
-  return view;
+  v.right_lo = umin - 0.5 * (extent - (umax - umin));
+  v.right_hi = v.right_lo + extent;
+  v.up_lo = vmin - 0.5 * (extent - (vmax - vmin));
+  v.up_hi = v.up_lo + extent;
+  const Projector pr = ProjectorOf(v);
+
+  const size_t pixels = static_cast<size_t>(v.size) * v.size;
+  v.element.assign(pixels, -1);
+  v.w0.assign(pixels, 0);
+  v.w1.assign(pixels, 0);
+  v.depth.assign(pixels, -std::numeric_limits<float>::infinity());
+  v.vertex_count = static_cast<int>(surface.positions.size());
+  v.light.resize(surface.positions.size());
+  std::vector<Eigen::Vector3d> p(surface.positions.size());
+  for (size_t i = 0; i < p.size(); ++i) {
+    p[i] = pr.Project(surface.positions[i]);
+    v.light[i] = static_cast<float>(0.55 + 0.45 * std::abs(surface.normals[i].cast<double>().dot(v.towards_viewer)));
+  }
+  v.faces = surface.faces;
+  v.cloud = surface.faces.empty();
+  if (v.cloud) {
+    for (size_t i = 0; i < p.size(); ++i) {
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int px = static_cast<int>(p[i].x()) + dx, py = static_cast<int>(p[i].y()) + dy;
+          if (px < 0 || py < 0 || px >= v.size || py >= v.size) continue;
+          const size_t at = static_cast<size_t>(py) * v.size + px;
+          if (p[i].z() < v.depth[at]) continue;
+          v.depth[at] = static_cast<float>(p[i].z());
+          v.element[at] = static_cast<int>(i);
+        }
+      }
+    }
+    return v;
+  }
+  for (size_t f = 0; f < surface.faces.size(); ++f) {
+    const auto& t = surface.faces[f];
+    ScanTriangle(v.size, v.size, p[t[0]], p[t[1]], p[t[2]], [&](int x, int y, double w0, double w1, double, float z) {
+      const size_t at = static_cast<size_t>(y) * v.size + x;
+      if (z < v.depth[at]) return;
+      v.depth[at] = z;
+      v.element[at] = static_cast<int>(f);
+      v.w0[at] = static_cast<float>(w0);
+      v.w1[at] = static_cast<float>(w1);
+    });
+  }
+  return v;
+}
+
+TopView ShadeTopView(const SurfaceView& v, const std::vector<Rgba>& colours,
+                     const std::vector<const PlyMesh*>& overlays) {
+  TopView out;
+  out.raster.width = out.raster.height = v.size;
+  out.raster.argb.assign(static_cast<size_t>(v.size) * v.size, 0);
+  std::vector<std::uint32_t>& argb = out.raster.argb;
+  for (size_t at = 0; at < argb.size(); ++at) {
+    const int e = v.element[at];
+    if (e < 0) continue;
+    if (v.cloud) {
+      const Rgba& c = colours[e];
+      argb[at] = Argb(c[0] * v.light[e], c[1] * v.light[e], c[2] * v.light[e]);
+      continue;
+    }
+    const auto& f = v.faces[e];
+    const double w[3] = {v.w0[at], v.w1[at], 1.0 - v.w0[at] - v.w1[at]};
+    double rgb[3] = {0, 0, 0};
+    for (int k = 0; k < 3; ++k) {
+      const Rgba& c = colours[f[k]];
+      const double lit = w[k] * v.light[f[k]];
+      for (int ch = 0; ch < 3; ++ch) rgb[ch] += lit * c[ch];
+    }
+    argb[at] = Argb(rgb[0], rgb[1], rgb[2]);
+  }
+  if (!overlays.empty()) {
+    std::vector<float> depth = v.depth;
+    const Projector pr = ProjectorOf(v);
+    for (const PlyMesh* o : overlays) DrawOverlay(argb, depth, v.size, pr, *o);
+  }
+  out.right = v.right;
+  out.up = v.up;
+  out.right_lo = v.right_lo;
+  out.right_hi = v.right_hi;
+  out.up_lo = v.up_lo;
+  out.up_hi = v.up_hi;
+  return out;
+}
+
+TopView RenderTopView(const PlyMesh& surface, const std::vector<const PlyMesh*>& overlays,
+                      const TopViewOptions& options) {
+  return ShadeTopView(RasteriseSurface(surface, options), surface.colours, overlays);
 }
 
 }  // namespace surfcap

@@ -382,7 +382,7 @@ TEST(Cli, InterruptLeavesNothingBehind) {
                            "/meshes/wp2.stl -o " + out + " -q & pid=$!; for i in $(seq 1200); do [ -e " +
                            ready + " ] && break; sleep 0.05; done; echo temporaries=$(ls -A " + out +
                            " | grep -c .tmp-); kill -INT $pid; wait $pid; echo rc=$?)");
-  EXPECT_NE(r.out.find("temporaries=13"), std::string::npos) << r.out << r.err;  // 13 outputs, none committed
+  EXPECT_NE(r.out.find("temporaries=14"), std::string::npos) << r.out << r.err;  // 14 outputs, none committed
   EXPECT_NE(r.out.find("rc=130"), std::string::npos) << r.out << r.err;
   EXPECT_EQ(test::CountEntries(out), 0) << test::Run("ls -la " + out).out;
 }

@@ -27,15 +27,15 @@ TEST(Report, Wp2SelfContainedWithEveryPicture) {
   const std::string html = test::ReadFile(dir.File("wp2_report.html"));
   EXPECT_GT(html.size(), 100000u);
   EXPECT_LT(html.size(), 3000000u);  // the issue's limit for wp2
-  // Three maps and three histograms, all as data: nothing fetched, nothing run.
-  EXPECT_EQ(Count(html, "<img "), 6);
-  EXPECT_EQ(Count(html, "src=\"data:image/png;base64,"), 6);
+  // Four maps and three histograms, all as data: nothing fetched, nothing run.
+  EXPECT_EQ(Count(html, "<img "), 7);
+  EXPECT_EQ(Count(html, "src=\"data:image/png;base64,"), 7);
   EXPECT_EQ(Count(html, "http"), 0);
   EXPECT_EQ(Count(html, "<script"), 0);
   EXPECT_NE(html.find("Robot (Phase B)"), std::string::npos);
   EXPECT_NE(test::ReadFile(dir.File("wp2_summary.json")).find("wp2_report.html"), std::string::npos);
   // The pictures themselves: PNGs with a coloured map.
-  for (const char* name : {"wp2_curvature.png", "wp2_velocity.png", "wp2_feed.png"}) {
+  for (const char* name : {"wp2_curvature.png", "wp2_gauss.png", "wp2_velocity.png", "wp2_feed.png"}) {
     const test::PngContent c = test::InspectPng(test::ReadFile(dir.File(name)));
     EXPECT_TRUE(c.valid) << name;
     EXPECT_GT(c.colourful_share, 0.05) << name;  // coolwarm's middle is grey: H's map has the fewest
@@ -47,12 +47,12 @@ TEST(Report, PlotFormatSvgAndNoReport) {
   auto r = test::Run(kSurfcap + " analyze " + kSource + "/meshes/wp1.stl -q --no-table --plot-format svg -o " +
                      dir.File("svg"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* name : {"wp1_curvature", "wp1_velocity", "wp1_feed"}) {
+  for (const char* name : {"wp1_curvature", "wp1_gauss", "wp1_velocity", "wp1_feed"}) {
     EXPECT_EQ(test::ReadFile(dir.File(std::string("svg/") + name + ".svg")).rfind("<?xml", 0), 0u) << name;
     EXPECT_FALSE(test::Exists(dir.File(std::string("svg/") + name + ".png"))) << name;
   }
   // The report embeds PNGs whatever the pictures' format (a browser shows them all the same).
-  EXPECT_EQ(Count(test::ReadFile(dir.File("svg/wp1_report.html")), "src=\"data:image/png;base64,"), 6);
+  EXPECT_EQ(Count(test::ReadFile(dir.File("svg/wp1_report.html")), "src=\"data:image/png;base64,"), 7);
   r = test::Run(kSurfcap + " curvature " + kSource + "/meshes/wp1.stl -q --no-table --no-report -o " +
                 dir.File("none"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -69,7 +69,7 @@ TEST(Report, CurvatureRunHasNoRobotSection) {
                            dir.path());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string html = test::ReadFile(dir.File("wp1_report.html"));
-  EXPECT_EQ(Count(html, "src=\"data:image/png;base64,"), 2);  // H's map and histogram, report-only
+  EXPECT_EQ(Count(html, "src=\"data:image/png;base64,"), 3);  // H's and K's maps, H's histogram: report-only
   EXPECT_EQ(html.find("Robot (Phase B)"), std::string::npos);
   EXPECT_FALSE(test::Exists(dir.File("wp1_curvature.png")));
 }

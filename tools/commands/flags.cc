@@ -115,7 +115,7 @@ void AddSurfaceFlags(CLI::App* app, JobOptions& job, SurfaceFlags& f) {
       "Surface ellipse size, metres per 1/m of curvature (default: automatic; the paper: 0.00075)");
   app->add_flag("--no-table", f.no_table, "Do not write NAME_points.csv");
   app->add_flag("--no-png,--no-pictures", f.no_png,
-                "Do not write the map pictures (NAME_curvature, NAME_velocity, NAME_feed)");
+                "Do not write the map pictures (NAME_curvature, NAME_gauss, NAME_velocity, NAME_feed)");
   app->add_option("--plot-format", f.plot_format,
                   "Format of the map pictures: png (default), svg or pdf (vector axes and text; the\n"
                   "rendered part inside stays a raster)");
