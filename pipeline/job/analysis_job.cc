@@ -49,6 +49,7 @@ struct Outputs {
   std::optional<RobotMaps> robot;
   std::optional<double> table_mb;
   GlyphLayout layout;
+  Eigen::Vector3d extent_m = Eigen::Vector3d::Zero();  ///< The part's bounding-box size.
 };
 
 // The unit of the outputs' positions: the input's; a CAD model's is mm (OpenCASCADE's).
@@ -73,6 +74,7 @@ Outputs WriteOutputs(OutputSet& files, const LoadedSurface& loaded, const Surfac
                            options.plot_format,
                            options.write_report};
   Outputs out;
+  out.extent_m = sources.extent_m;
   out.layout = LayOutGlyphs(options.glyphs, sources.extent_m);
   ParallelWriter writer(files, threads);
   out.surface = WriteSurfaceMaps(writer, sources, out.layout, prefix);
@@ -141,6 +143,7 @@ std::string Summary(const JobOptions& options, const LoadedSurface& loaded, cons
                    LengthUnitName(PositionsUnit(options, loaded)),
                    loaded.samples.VertexCount(),
                    static_cast<int>(loaded.samples.faces.size()),
+                   out.extent_m,
                    surface.analysis,
                    options.surface,
                    out.surface,

@@ -31,6 +31,7 @@ Json InputJson(const SummaryInputs& in) {
           {"unit", in.unit},
           {"points", in.points},
           {"faces", in.faces},
+          {"size_m", Vector(in.size_m)},
           {"median_spacing_m", a.median_spacing_m},
           {"sheets", a.sheet_count},
           {"sharp_edges", a.sharp_edge_count},

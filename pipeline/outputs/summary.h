@@ -42,6 +42,7 @@ struct RobotSummary {
 struct SummaryInputs {
   std::string command_line, input_file, input_format, unit;
   int points = 0, faces = 0;
+  Eigen::Vector3d size_m = Eigen::Vector3d::Zero();  ///< The bounding box's size, part axes.
   const SurfaceAnalysis& analysis;
   const SurfaceAnalysisOptions& surface_options;
   const SurfaceMaps& surface_maps;
