@@ -12,6 +12,7 @@ add_library(surfcap_geometry
   determined_jet_fit.cc
   fit_plausibility.cc
   surface_analysis.cc
+  surface_path.cc
   curvature_agreement.cc
   cad_faces.cc
   cad_seams.cc

@@ -19,6 +19,7 @@ add_library(surfcap_kinematics
   placement_objective.cc
   placement_search.cc
   placement_grid.cc
+  path_feed.cc
   best_tool_roll.cc
 )
 target_include_directories(surfcap_kinematics PUBLIC ${PROJECT_SOURCE_DIR})

@@ -19,6 +19,7 @@ add_executable(kinematics_tests
   kinematics/workspace_reach_test.cc
   kinematics/placement_search_test.cc
   kinematics/placement_grid_test.cc
+  kinematics/path_feed_test.cc
   kinematics/best_tool_roll_test.cc
 )
 target_link_libraries(kinematics_tests PRIVATE surfcap_kinematics surfcap_geometry GTest::gtest_main)

@@ -1,0 +1,134 @@
+#include "geometry/surface_path.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+namespace surfcap {
+
+NearestSurfacePoint::NearestSurfacePoint(const std::vector<Eigen::Vector3d>& positions_m, double cell_m, bool planar)
+    : positions_(positions_m), cell_(cell_m > 0 ? cell_m : 1e-3), planar_(planar) {
+  std::vector<std::pair<long long, int>> keyed(positions_m.size());
+  for (size_t i = 0; i < positions_m.size(); ++i) {
+    const Eigen::Vector3d c = (positions_m[i] / cell_).array().floor();
+    keyed[i] = {Key(static_cast<long long>(c.x()), static_cast<long long>(c.y()),
+                    planar ? 0 : static_cast<long long>(c.z())),
+                static_cast<int>(i)};
+  }
+  std::sort(keyed.begin(), keyed.end());
+  for (const auto& [key, index] : keyed) {
+    keys_.push_back(key);
+    order_.push_back(index);
+  }
+}
+
+long long NearestSurfacePoint::Key(long long ix, long long iy, long long iz) const {
+  // 21 bits per axis: cells of a part up to 2^21 cells across (2 km at 1 mm).
+  const long long m = (1LL << 21) - 1;
+  return ((ix & m) << 42) | ((iy & m) << 21) | (iz & m);
+}
+
+std::optional<int> NearestSurfacePoint::Find(const Eigen::Vector3d& q, double max_distance_m) const {
+  if (!q.allFinite()) return std::nullopt;
+  const int reach = static_cast<int>(std::ceil(max_distance_m / cell_));
+  const Eigen::Vector3d c = (q / cell_).array().floor();
+  const long long cx = static_cast<long long>(c.x()), cy = static_cast<long long>(c.y()),
+                  cz = planar_ ? 0 : static_cast<long long>(c.z());
+  const int zreach = planar_ ? 0 : reach;
+  double best = max_distance_m * max_distance_m;
+  std::optional<int> found;
+  for (long long ix = cx - reach; ix <= cx + reach; ++ix) {
+    for (long long iy = cy - reach; iy <= cy + reach; ++iy) {
+      for (long long iz = cz - zreach; iz <= cz + zreach; ++iz) {
+        const long long key = Key(ix, iy, iz);
+        for (auto it = std::lower_bound(keys_.begin(), keys_.end(), key); it != keys_.end() && *it == key; ++it) {
+          const int i = order_[it - keys_.begin()];
+          Eigen::Vector3d d = positions_[i] - q;
+          if (planar_) d.z() = 0;
+          const double d2 = d.squaredNorm();
+          if (d2 < best || (d2 == best && found && i < *found)) best = d2, found = i;
+        }
+      }
+    }
+  }
+  return found;
+}
+
+namespace {
+
+Eigen::Vector3d OnTangentPlane(const PathSurface& s, int i, const Eigen::Vector3d& p) {
+  return p - (p - s.positions_m[i]).dot(s.normals[i]) * s.normals[i];
+}
+
+}  // namespace
+
+std::vector<PathPoint> SnapPathToSurface(const PathSurface& surface, const std::vector<Eigen::Vector3d>& points_m,
+                                         const SnapOptions& options, int first_row) {
+  const double lateral = options.max_lateral_spacings * surface.spacing_m;
+  const double reach = std::hypot(lateral, options.max_normal_distance_m);
+  const NearestSurfacePoint nearest(surface.positions_m, std::max(reach, 1e-6), false);
+  std::vector<PathPoint> path;
+  for (size_t r = 0; r < points_m.size(); ++r) {
+    const std::string row = "row " + std::to_string(first_row + static_cast<int>(r)) + ": ";
+    const Eigen::Vector3d& p = points_m[r];
+    if (!p.allFinite()) throw std::invalid_argument(row + "the point is not finite");
+    const std::optional<int> i = nearest.Find(p, reach);
+    if (!i) {
+      throw std::invalid_argument(row + "no analysed surface point within " + std::to_string(reach * 1e3) +
+                                  " mm: the path leaves the analysed surface (or is in another unit or frame)");
+    }
+    const double off = std::abs((p - surface.positions_m[*i]).dot(surface.normals[*i]));
+    if (off > options.max_normal_distance_m) {
+      throw std::invalid_argument(row + "the point is " + std::to_string(off * 1e3) +
+                                  " mm off the surface (at most " +
+                                  std::to_string(options.max_normal_distance_m * 1e3) + " mm)");
+    }
+    path.push_back({OnTangentPlane(surface, *i, p), *i, false});
+  }
+  return path;
+}
+
+std::vector<PathPoint> RasterPath(const PathSurface& surface, const RasterOptions& options) {
+  const double h = options.point_spacing_m > 0 ? options.point_spacing_m : surface.spacing_m;
+  if (!(h > 0) || !(options.step_m > 0) || surface.positions_m.empty()) return {};
+  const Eigen::Vector3d along(std::cos(options.angle_rad), std::sin(options.angle_rad), 0);
+  const Eigen::Vector3d across(-along.y(), along.x(), 0);
+  double a_lo = 1e300, a_hi = -1e300, b_lo = 1e300, b_hi = -1e300;
+  for (const Eigen::Vector3d& p : surface.positions_m) {
+    a_lo = std::min(a_lo, p.dot(along));
+    a_hi = std::max(a_hi, p.dot(along));
+    b_lo = std::min(b_lo, p.dot(across));
+    b_hi = std::max(b_hi, p.dot(across));
+  }
+  const NearestSurfacePoint nearest(surface.positions_m, 1.5 * h, true);
+  const int lines = std::max(1, static_cast<int>(std::floor((b_hi - b_lo) / options.step_m)) + 1);
+  const double b0 = 0.5 * (b_lo + b_hi) - 0.5 * (lines - 1) * options.step_m;  // centred across
+  const int steps = static_cast<int>(std::ceil((a_hi - a_lo) / h));
+  std::vector<PathPoint> path;
+  bool gap = false;
+  for (int k = 0; k < lines; ++k) {
+    const double b = b0 + k * options.step_m;
+    for (int j = 0; j <= steps; ++j) {
+      const double a = k % 2 == 0 ? a_lo + j * h : a_hi - j * h;
+      const Eigen::Vector3d xy = a * along + b * across;
+      const std::optional<int> i = nearest.Find(xy, 1.5 * h);
+      if (!i) {
+        gap = !path.empty();
+        continue;
+      }
+      // Lifted along part z onto the nearest point's tangent plane (n_z > 0 on a surface seen from above).
+      const Eigen::Vector3d& n = surface.normals[*i];
+      const Eigen::Vector3d& q = surface.positions_m[*i];
+      Eigen::Vector3d p(xy.x(), xy.y(), q.z());
+      if (std::abs(n.z()) > 1e-6) p.z() = q.z() - ((p - q).dot(n)) / n.z();
+      path.push_back({p, *i, gap});
+      gap = false;
+    }
+    gap = !path.empty();  // the move to the next line is a link, not machining
+  }
+  if (!path.empty()) path.front().gap_before = false;
+  return path;
+}
+
+}  // namespace surfcap
