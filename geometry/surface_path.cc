@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 #include <stdexcept>
 
@@ -57,6 +58,12 @@ std::optional<int> NearestSurfacePoint::Find(const Eigen::Vector3d& q, double ma
 
 namespace {
 
+std::string Mm(double metres) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g mm", metres * 1e3);
+  return text;
+}
+
 Eigen::Vector3d OnTangentPlane(const PathSurface& s, int i, const Eigen::Vector3d& p) {
   return p - (p - s.positions_m[i]).dot(s.normals[i]) * s.normals[i];
 }
@@ -64,25 +71,25 @@ Eigen::Vector3d OnTangentPlane(const PathSurface& s, int i, const Eigen::Vector3
 }  // namespace
 
 std::vector<PathPoint> SnapPathToSurface(const PathSurface& surface, const std::vector<Eigen::Vector3d>& points_m,
-                                         const SnapOptions& options, int first_row) {
+                                         const SnapOptions& options, const std::vector<int>& lines) {
   const double lateral = options.max_lateral_spacings * surface.spacing_m;
   const double reach = std::hypot(lateral, options.max_normal_distance_m);
   const NearestSurfacePoint nearest(surface.positions_m, std::max(reach, 1e-6), false);
   std::vector<PathPoint> path;
   for (size_t r = 0; r < points_m.size(); ++r) {
-    const std::string row = "row " + std::to_string(first_row + static_cast<int>(r)) + ": ";
+    const std::string row =
+        "line " + std::to_string(r < lines.size() ? lines[r] : static_cast<int>(r) + 1) + ": ";
     const Eigen::Vector3d& p = points_m[r];
     if (!p.allFinite()) throw std::invalid_argument(row + "the point is not finite");
     const std::optional<int> i = nearest.Find(p, reach);
     if (!i) {
-      throw std::invalid_argument(row + "no analysed surface point within " + std::to_string(reach * 1e3) +
-                                  " mm: the path leaves the analysed surface (or is in another unit or frame)");
+      throw std::invalid_argument(row + "no analysed surface point within " + Mm(reach) +
+                                  ": the path leaves the analysed surface (or is in another unit or frame)");
     }
     const double off = std::abs((p - surface.positions_m[*i]).dot(surface.normals[*i]));
     if (off > options.max_normal_distance_m) {
-      throw std::invalid_argument(row + "the point is " + std::to_string(off * 1e3) +
-                                  " mm off the surface (at most " +
-                                  std::to_string(options.max_normal_distance_m * 1e3) + " mm)");
+      throw std::invalid_argument(row + "the point is " + Mm(off) + " off the surface (at most " +
+                                  Mm(options.max_normal_distance_m) + ", --tolerance)");
     }
     path.push_back({OnTangentPlane(surface, *i, p), *i, false});
   }

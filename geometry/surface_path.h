@@ -46,10 +46,10 @@ struct SnapOptions {
 };
 
 /// Each of `points_m` (part frame) on the tangent plane of its nearest analysed point. Throws
-/// std::invalid_argument("row N: ...") for the first point farther than the options allow, or not
-/// finite (rows counted from `first_row`).
+/// std::invalid_argument("line N: ...") for the first point farther than the options allow, or not
+/// finite; N is lines[i] (the file's line), or i + 1 where `lines` is empty.
 std::vector<PathPoint> SnapPathToSurface(const PathSurface& surface, const std::vector<Eigen::Vector3d>& points_m,
-                                         const SnapOptions& options, int first_row = 1);
+                                         const SnapOptions& options, const std::vector<int>& lines = {});
 
 struct RasterOptions {
   double angle_rad = 0;  ///< Direction of the raster lines in the part's x-y plane, from x towards y.

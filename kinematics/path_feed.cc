@@ -31,6 +31,10 @@ const char* PathEventName(PathEventKind kind) {
 
 namespace {
 
+double Commanded(const PathPointInBase& p, const PathFeedOptions& options) {
+  return p.commanded_feed_m_s > 0 ? p.commanded_feed_m_s : options.commanded_feed_m_s;
+}
+
 // Arc length and the unit tangent at every point: the chord through its neighbours in the same run
 // (links split runs), projected onto the tangent plane.
 void ArcLengthAndTangents(const std::vector<PathPointInBase>& path, std::vector<PathPointFeed>& out) {
@@ -111,9 +115,10 @@ void FindEvents(const std::vector<PathPointInBase>& path, const PathFeedOptions&
 }
 
 void Totals(const std::vector<PathPointInBase>& path, const PathFeedOptions& options, PathFeed& r) {
-  const double commanded = options.commanded_feed_m_s;
-  const auto feed = [&](const PathPointFeed& p) {
-    return commanded > 0 ? std::min(commanded, p.feed_limit_m_s) : p.feed_limit_m_s;
+  const auto feed = [&](size_t i) {
+    const double commanded = Commanded(path[i], options);
+    const double limit = r.points[i].feed_limit_m_s;
+    return commanded > 0 ? std::min(commanded, limit) : limit;
   };
   r.min_feed_m_s = 0;
   bool first = true, held = true;
@@ -122,16 +127,16 @@ void Totals(const std::vector<PathPointInBase>& path, const PathFeedOptions& opt
     r.links += i > 0 && path[i].gap_before;
     if (p.status != PointStatus::kOk) continue;
     ++r.ok_points;
-    r.min_feed_m_s = first ? feed(p) : std::min(r.min_feed_m_s, feed(p));
+    r.min_feed_m_s = first ? feed(i) : std::min(r.min_feed_m_s, feed(i));
     first = false;
-    held = held && !(commanded > 0 && p.feed_limit_m_s < commanded);
+    held = held && !(Commanded(path[i], options) > p.feed_limit_m_s);
   }
   for (size_t i = 1; i < r.points.size(); ++i) {
     if (path[i].gap_before) continue;
     const double ds = r.points[i].s_m - r.points[i - 1].s_m;
     r.length_m += ds;
     if (r.points[i].status == PointStatus::kOk && r.points[i - 1].status == PointStatus::kOk)
-      r.time_profile_s += ds / std::min(feed(r.points[i]), feed(r.points[i - 1]));
+      r.time_profile_s += ds / std::min(feed(i), feed(i - 1));
   }
   r.time_constant_s = r.min_feed_m_s > 0 ? r.length_m / r.min_feed_m_s : 0;
   r.feasible = !r.points.empty() && r.ok_points == static_cast<int>(r.points.size()) && held;
@@ -155,7 +160,7 @@ PathFeed AnalyzePathFeed(const RobotModel& robot, const std::vector<PathPointInB
     p.status = branch >= 0 ? k.status : PointStatus::kUnreachable;
     p.q = k.q;
     p.sigma_min_J = k.sigma_min_J;
-    if (p.status == PointStatus::kOk) FeedAlongTangent(robot, k, options.commanded_feed_m_s, p);
+    if (p.status == PointStatus::kOk) FeedAlongTangent(robot, k, Commanded(path[i], options), p);
   });
   FindEvents(path, options, r);
   Totals(path, options, r);

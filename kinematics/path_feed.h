@@ -30,6 +30,7 @@ struct PathFeedOptions {
 struct PathPointInBase {
   SurfacePointInBase surface;
   bool gap_before = false;
+  double commanded_feed_m_s = 0;  ///< This point's commanded feed; 0: PathFeedOptions::commanded_feed_m_s.
 };
 
 struct PathPointFeed {

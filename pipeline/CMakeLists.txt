@@ -16,6 +16,7 @@ add_library(surfcap_pipeline
   io/load_surface.cc
   io/load_urdf.cc
   io/parallel_writer.cc
+  io/path_csv.cc
   io/ply_writer.cc
   io/reader_modules.cc
   io/stl_reader.cc
@@ -27,6 +28,7 @@ add_library(surfcap_pipeline
   outputs/html_report.cc
   outputs/map_picture.cc
   outputs/map_statistics.cc
+  outputs/path_outputs.cc
   outputs/placement_picture.cc
   outputs/point_table.cc
   outputs/robot_maps.cc
@@ -40,6 +42,7 @@ add_library(surfcap_pipeline
   job/job_options.cc
   job/job_stages.cc
   job/place_job.cc
+  job/path_job.cc
 )
 target_include_directories(surfcap_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(surfcap_pipeline PRIVATE SURFCAP_VERSION="${PROJECT_VERSION}")

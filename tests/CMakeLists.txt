@@ -39,6 +39,7 @@ add_executable(geometry_tests
   geometry/cad_faces_test.cc
   geometry/approach_direction_test.cc
   geometry/cad_seams_test.cc
+  geometry/surface_path_test.cc
 )
 target_link_libraries(geometry_tests PRIVATE surfcap_geometry GTest::gtest_main)
 gtest_discover_tests(geometry_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
@@ -56,6 +57,7 @@ add_executable(pipeline_tests
   pipeline/fuzz_regression_test.cc
   pipeline/figure_test.cc
   pipeline/html_report_test.cc
+  pipeline/path_csv_test.cc
 )
 target_link_libraries(pipeline_tests PRIVATE surfcap_pipeline GTest::gtest_main PkgConfig::CAIRO)
 target_compile_definitions(pipeline_tests PRIVATE SURFCAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -416,4 +416,43 @@ std::string DrawHistogram(const HistogramFigure& f, PlotFormat format) {
   return canvas.Finish();
 }
 
+std::string DrawLinePlot(const LinePlotFigure& f, PlotFormat format) {
+  const int width = 1000, plot_h = 420;
+  const double title_h = 16 + 20 + 18.0 * (std::max<size_t>(f.title.size(), 1) - 1) + 14;
+  const double legend_h = 20.0 * f.legend.size() + (f.footnote.empty() ? 0 : 22);
+  const int height = static_cast<int>(title_h + plot_h + 62 + legend_h + 14);
+  Canvas canvas(format, width, height);
+  cairo_t* cr = canvas.cr;
+  const double top = DrawTitle(cr, f.title, kSideMargin, 10);
+  const Box box{kLeftMargin, top, width - kLeftMargin - 30, static_cast<double>(plot_h)};
+  cairo_save(cr);
+  cairo_rectangle(cr, box.left, box.top, box.width, box.height);
+  cairo_clip(cr);
+  for (const LineSeries& line : f.series) {
+    cairo_set_line_width(cr, line.width);
+    if (line.dashed) {
+      const double dash[2] = {8, 5};
+      cairo_set_dash(cr, dash, 2, 0);
+    } else {
+      cairo_set_dash(cr, nullptr, 0, 0);
+    }
+    for (size_t i = 0; i + 1 < line.x.size(); ++i) {
+      if (!std::isfinite(line.y[i]) || !std::isfinite(line.y[i + 1])) continue;
+      SetColour(cr, i < line.segment_colours.size() ? line.segment_colours[i] : line.colour);
+      cairo_move_to(cr, ToPixel(line.x[i], f.x, box.left, box.right()), ToPixel(line.y[i], f.y, box.bottom(), box.top));
+      cairo_line_to(cr, ToPixel(line.x[i + 1], f.x, box.left, box.right()),
+                    ToPixel(line.y[i + 1], f.y, box.bottom(), box.top));
+      cairo_stroke(cr);
+    }
+  }
+  cairo_restore(cr);
+  DrawAxes(cr, box, f.x, f.y);
+  const double below = DrawLegend(cr, f.legend, box.left, box.bottom() + 56);
+  if (!f.footnote.empty()) {
+    cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
+    Text(cr, box.left, below + 22, f.footnote, 12.5);
+  }
+  return canvas.Finish();
+}
+
 }  // namespace surfcap

@@ -91,4 +91,25 @@ struct HistogramFigure {
 /// The histogram as bytes of `format`: bars, axes with ticks (points on y), the title and the note.
 std::string DrawHistogram(const HistogramFigure& figure, PlotFormat format);
 
+/// A polyline; a NaN y breaks it. Segment i (from point i to i + 1) in segment_colours[i] where given,
+/// else in `colour`.
+struct LineSeries {
+  std::vector<double> x, y;
+  Rgba colour{0, 0, 0, 255};
+  std::vector<Rgba> segment_colours;
+  bool dashed = false;
+  double width = 2;
+};
+
+struct LinePlotFigure {
+  std::vector<std::string> title;
+  PlotAxis x, y;
+  std::vector<LineSeries> series;  ///< Drawn in order, clipped to the axes.
+  std::vector<LegendEntry> legend;
+  std::string footnote;
+};
+
+/// The plot as bytes of `format`: axes with ticks, the series, the legend below.
+std::string DrawLinePlot(const LinePlotFigure& figure, PlotFormat format);
+
 }  // namespace surfcap

@@ -523,3 +523,102 @@ TEST(Cli, BestToolRoll) {
 
 }  // namespace
 }  // namespace surfcap
+
+namespace surfcap {
+namespace {
+
+// surfcap path: a raster and a file path on WP1, their table's fixed columns and first principles
+// (the limiting joint at its speed limit), the raster's best angle, a part out of reach (statuses and
+// events, exit 0), and bad paths (exit 3 naming the line) and bad flags (exit 2).
+TEST(Cli, PathRasterFileAndBadPaths) {
+  test::TempDir dir;
+  ASSERT_EQ(test::Run(kSurfcap + " workpiece wp1 --spacing 5 -o " + dir.File("wp1.stl")).exit_code, 0);
+  const std::string common = " --no-table -q --no-report";
+  auto r = test::Run(kSurfcap + " path " + dir.File("wp1.stl") + " --raster 0 --step 20" + common + " -o " +
+                     dir.File("r"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* f : {"wp1_path.csv", "wp1_path.ply", "wp1_path_feed.png", "wp1_directions.ply", "wp1_path_summary.json"})
+    EXPECT_TRUE(test::Exists(dir.File(std::string("r/") + f))) << f;
+  EXPECT_TRUE(test::InspectPng(test::ReadFile(dir.File("r/wp1_path_feed.png"))).valid);
+  const Table t = ReadCsv(dir.File("r/wp1_path.csv"));
+  for (const char* c : {"index", "s_mm", "status", "px", "py", "pz", "tx", "ty", "tz", "q1", "q6", "branch",
+                        "feed_limit_m_s", "feed_2norm_m_s", "limiting_joint", "qdot1", "qdot6"})
+    EXPECT_TRUE(t.column.count(c)) << c;
+  ASSERT_GT(t.rows.size(), 50u);
+  for (size_t i = 0; i < t.rows.size(); ++i) {
+    ASSERT_EQ(t.Str(i, "status"), "ok") << i;
+    const int j = static_cast<int>(t.Num(i, "limiting_joint"));
+    ASSERT_GE(j, 1);
+    ASSERT_LE(j, 6);
+    // No commanded feed: the joint rates are at the limit feed, the limiting joint at UR5's pi rad/s.
+    EXPECT_NEAR(std::abs(t.Num(i, "qdot" + std::to_string(j))), M_PI, 1e-6) << i;
+    EXPECT_GE(t.Num(i, "feed_limit_m_s"), t.Num(i, "feed_2norm_m_s") * (1 - 1e-9)) << i;  // inf-norm <= 2-norm
+  }
+  JsonValue summary = ParseJson(test::ReadFile(dir.File("r/wp1_path_summary.json")));
+  EXPECT_TRUE(Member(summary, "feasible").boolean);
+  EXPECT_GT(Member(summary, "time_profile_s").number, 0);
+
+  // A line across the part from its exact surface (part frame, mm), with a commanded feed per point.
+  std::string path = "x,y,z,feed_mm_s\n";
+  for (int i = 0; i <= 100; ++i) {
+    const SurfaceFrame s = WorkpieceSurfaceFrame(Workpiece::kWp1, -0.1 + 0.002 * i, 0.01);
+    path += std::to_string(s.position_m.x() * 1e3) + "," + std::to_string(s.position_m.y() * 1e3) + "," +
+            std::to_string(s.position_m.z() * 1e3) + ",100\n";
+  }
+  test::WriteFile(dir.File("line.csv"), path);
+  r = test::Run(kSurfcap + " path " + dir.File("wp1.stl") + " --path " + dir.File("line.csv") + common + " -o " +
+                dir.File("f"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Table line = ReadCsv(dir.File("f/wp1_path.csv"));
+  ASSERT_EQ(line.rows.size(), 101u);
+  EXPECT_NEAR(line.Num(50, "commanded_feed_m_s"), 0.1, 1e-12);
+  summary = ParseJson(test::ReadFile(dir.File("f/wp1_path_summary.json")));
+  EXPECT_NEAR(Member(summary, "min_feed_m_s").number, 0.1, 1e-12);  // 100 mm/s is held everywhere
+  EXPECT_NEAR(Member(summary, "time_profile_s").number, Member(summary, "length_mm").number / 100, 1e-6);
+
+  // The best raster angle: 12 tried, the kept one the fastest.
+  r = test::Run(kSurfcap + " path " + dir.File("wp1.stl") + " --raster best --step 25" + common + " --no-png -o " +
+                dir.File("b"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  summary = ParseJson(test::ReadFile(dir.File("b/wp1_path_summary.json")));
+  const JsonValue& angles = Member(summary, "raster_angles");
+  ASSERT_EQ(angles.array.size(), 12u);
+  for (const JsonValue& a : angles.array)
+    EXPECT_GE(Member(a, "time_profile_s").number, Member(summary, "time_profile_s").number * (1 - 1e-12));
+
+  // Out of reach: statuses and events, not an error.
+  r = test::Run(kSurfcap + " path " + dir.File("wp1.stl") + " --raster 0 --step 20 --bottom-centre 0,-1300,-97" +
+                common + " --no-png -o " + dir.File("far"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  summary = ParseJson(test::ReadFile(dir.File("far/wp1_path_summary.json")));
+  EXPECT_FALSE(Member(summary, "feasible").boolean);
+  EXPECT_LT(Member(summary, "ok_points").number, Member(summary, "points").number);
+  EXPECT_FALSE(Member(summary, "events").array.empty());
+
+  // Bad paths: exit 3 with the file and the line; bad flags: exit 2.
+  const SurfaceFrame on = WorkpieceSurfaceFrame(Workpiece::kWp1, 0.0, 0.0);
+  const Eigen::Vector3d off = on.position_m * 1e3 + 3 * on.normal;  // 3 mm along the normal
+  test::WriteFile(dir.File("off.csv"), "x,y,z\n0,0," + std::to_string(on.position_m.z() * 1e3) + "\n" +
+                                           std::to_string(off.x()) + "," + std::to_string(off.y()) + "," +
+                                           std::to_string(off.z()) + "\n");
+  r = test::Run(kSurfcap + " path " + dir.File("wp1.stl") + " --path " + dir.File("off.csv") + common + " -o " +
+                dir.File("x"));
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.err.find("off.csv: line 3: the point is 3 mm off the surface"), std::string::npos) << r.err;
+  EXPECT_FALSE(test::Exists(dir.File("x")));  // nothing written: the analysis outputs wait for the path
+  test::WriteFile(dir.File("empty.csv"), "");
+  r = test::Run(kSurfcap + " path " + dir.File("wp1.stl") + " --path " + dir.File("empty.csv") + common + " -o " +
+                dir.File("x"));
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.err.find("empty.csv: empty"), std::string::npos) << r.err;
+  EXPECT_FALSE(test::Exists(dir.File("x")));  // refused before any work: no output folder
+  r = test::Run(kSurfcap + " path " + dir.File("wp1.stl") + " --path " + dir.File("line.csv") + " --raster 0" +
+                common + " -o " + dir.File("x"));
+  EXPECT_EQ(r.exit_code, 2);
+  r = test::Run(kSurfcap + " path " + dir.File("wp1.stl") + " --raster sideways" + common + " -o " + dir.File("x"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--raster"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace surfcap

@@ -33,5 +33,6 @@ std::unique_ptr<Command> MakeRobotCommand();
 std::unique_ptr<Command> MakeBenchCommand();
 std::unique_ptr<Command> MakeFacesCommand();
 std::unique_ptr<Command> MakePlaceCommand();
+std::unique_ptr<Command> MakePathCommand();
 
 }  // namespace surfcap::commands

@@ -1,0 +1,22 @@
+// A tool path as a CSV file: a header line naming the columns (x, y, z required, in the part frame and
+// the input's unit; feed_mm_s optional, the commanded feed), then one row per point. Blank lines and
+// lines starting with '#' are skipped. Commas separate the fields; spaces around them are allowed.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace surfcap {
+
+struct PathCsv {
+  std::vector<Eigen::Vector3d> points;  ///< As in the file (its unit).
+  std::vector<double> feed_mm_s;        ///< Per point, when the file has the column; else empty.
+  std::vector<int> lines;               ///< The file's line number of each point (1-based).
+};
+
+/// Throws SurfcapError(kExitBadInput) "FILE: line N: ..." for a missing column, a field that is not a
+/// finite number, a row with too few fields, a negative feed or a file without points.
+PathCsv ParsePathCsv(const std::string& file, const std::string& text);
+
+}  // namespace surfcap

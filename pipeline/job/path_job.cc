@@ -1,0 +1,265 @@
+#include "pipeline/job/path_job.h"
+
+#include <tbb/global_control.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "kinematics/part_placement.h"
+#include "pipeline/io/errors.h"
+#include "pipeline/io/file_io.h"
+#include "pipeline/io/input_validation.h"
+#include "pipeline/io/path_csv.h"
+#include "pipeline/job/job_stages.h"
+#include "pipeline/outputs/colormap.h"
+#include "pipeline/outputs/glyphs.h"
+#include "pipeline/outputs/path_outputs.h"
+#include "pipeline/outputs/scalar_map.h"
+
+namespace surfcap {
+namespace {
+
+using Json = nlohmann::ordered_json;
+constexpr double kDeg = M_PI / 180;
+
+PathSurface OkSurface(const SurfaceAnalysis& analysis) {
+  PathSurface s;
+  for (int v = 0; v < static_cast<int>(analysis.points.size()); ++v) {
+    if (analysis.points[v].status != SurfaceStatus::kOk) continue;
+    s.positions_m.push_back(analysis.points[v].frame.position_m);
+    s.normals.push_back(analysis.points[v].frame.normal);
+    s.sample.push_back(v);
+  }
+  s.spacing_m = analysis.median_spacing_m;
+  return s;
+}
+
+// Each path point with its nearest sample's frame, in the base frame.
+std::vector<PathPointInBase> InBase(const std::vector<PathPoint>& points, const PathSurface& surface,
+                                    const SurfaceAnalysis& analysis, const Eigen::Isometry3d& base_from_part,
+                                    const std::vector<double>& feed_m_s) {
+  std::vector<PathPointInBase> out;
+  const Eigen::Matrix3d R = base_from_part.linear();
+  for (size_t i = 0; i < points.size(); ++i) {
+    const SurfaceFrame f = FullFrame(analysis.points[surface.sample[points[i].nearest]]);
+    out.push_back({{base_from_part * points[i].position_m, R * f.normal, R * f.S_v, R * f.S_w},
+                   points[i].gap_before,
+                   i < feed_m_s.size() ? feed_m_s[i] : 0.0});
+  }
+  return out;
+}
+
+struct PathRun {
+  std::vector<PathPoint> points;
+  std::vector<PathPointInBase> in_base;
+  PathFeed feed;
+};
+
+// Lower is better: every point ok first, then the higher share of ok points, then the shorter time.
+bool Faster(const PathFeed& a, const PathFeed& b) {
+  const double share_a = a.points.empty() ? 0 : static_cast<double>(a.ok_points) / a.points.size();
+  const double share_b = b.points.empty() ? 0 : static_cast<double>(b.ok_points) / b.points.size();
+  if (share_a != share_b) return share_a > share_b;
+  return a.time_profile_s < b.time_profile_s;
+}
+
+Json EventsJson(const PathFeed& feed, const std::vector<PathPointInBase>& path) {
+  Json events = Json::array();
+  for (const PathEvent& e : feed.events) {
+    if (events.size() == 200) break;
+    Json j = {{"kind", PathEventName(e.kind)}, {"index", e.index}, {"s_mm", feed.points[e.index].s_m * 1e3}};
+    const Eigen::Vector3d& p = path[e.index].surface.position_m;
+    j["position_in_base_m"] = {p.x(), p.y(), p.z()};
+    if (e.kind == PathEventKind::kJointJump) {
+      j["joint"] = e.joint + 1;
+      j["jump_deg"] = e.value / kDeg;
+    }
+    if (e.kind == PathEventKind::kNearSingular || e.kind == PathEventKind::kSingular) j["sigma_min_J"] = e.value;
+    events.push_back(j);
+  }
+  return events;
+}
+
+// NAME_directions.ply: at evenly spaced ok points, a ribbon along the direction of the largest feed
+// the joint speed limits allow (both ways: a direction, not a sense), coloured by that feed.
+PlyMesh Directions(const AnalysedPart& part, const JobOptions& options, const Eigen::Isometry3d& base_from_part,
+                   Branch branch, double metres_per_unit) {
+  const SurfaceAnalysis& analysis = part.surface.analysis;
+  const int n = static_cast<int>(analysis.points.size());
+  std::vector<bool> ok(n);
+  for (int v = 0; v < n; ++v) ok[v] = analysis.points[v].status == SurfaceStatus::kOk;
+  const PartBounds bounds = BoundsOf(part.loaded.samples.positions_m);
+  const GlyphLayout layout = LayOutGlyphs(options.glyphs, bounds.hi - bounds.lo);
+  const std::vector<int> at = EvenlySpacedSubset(part.loaded.samples.positions_m, ok, layout.spacing_m,
+                                                 options.surface.approach);
+  std::vector<std::pair<int, Capability>> found;
+  double top = 0;
+  for (int v : at) {
+    const SurfaceFrame f = FullFrame(analysis.points[v]);
+    const Eigen::Matrix3d R = base_from_part.linear();
+    const PointKinematics k = AnalyzeSurfacePoint(
+        options.robot.robot, {base_from_part * f.position_m, R * f.normal, R * f.S_v, R * f.S_w}, branch,
+        options.robot.point);
+    if (k.status != PointStatus::kOk) continue;
+    found.emplace_back(v, k.capability);
+    top = std::max(top, k.capability.feed_max_m_s);
+  }
+  PlyMesh m;
+  m.comments = {"surfcap: direction of the largest feed under the joint speed limits (the machining direction "
+                "field), coloured by that feed over 0 .. " + std::to_string(top) + " m/s (viridis)"};
+  const double m_u = metres_per_unit;
+  for (const auto& [v, c] : found) {
+    const MongeFrame& f = analysis.points[v].frame;
+    const Eigen::Vector3d d = base_from_part.linear().transpose() * c.feed_max_direction * 0.4 * layout.spacing_m;
+    AddSegmentRibbon(m, (f.position_m - d) / m_u, (f.position_m + d) / m_u, f.normal, layout.width_m / m_u,
+                     layout.lift_m / m_u, MapColour(ColourMap::kViridis, top > 0 ? c.feed_max_m_s / top : 0));
+  }
+  return m;
+}
+
+Json SummaryJson(const PathJobResult& r, const PathJobOptions& po, const std::vector<PathPointInBase>& path,
+                 const RobotModel& robot) {
+  const PathFeed& f = r.feed;
+  Json j;
+  j["source"] = po.path_file.empty() ? Json("raster") : Json(po.path_file);
+  if (r.angle_deg) {
+    j["raster_angle_deg"] = *r.angle_deg;
+    j["raster_step_mm"] = po.step_m * 1e3;
+  }
+  j["robot"] = robot.name;
+  j["branch"] = f.branch >= 0 ? BranchName(f.branch, robot.structure) : std::string("none reaches the path");
+  j["points"] = f.points.size();
+  j["ok_points"] = f.ok_points;
+  j["links"] = f.links;
+  j["length_mm"] = f.length_m * 1e3;
+  j["commanded_feed_m_s"] = po.commanded_feed_m_s > 0 ? Json(po.commanded_feed_m_s) : Json(nullptr);
+  j["min_feed_m_s"] = f.min_feed_m_s;
+  j["time_profile_s"] = f.time_profile_s;
+  j["time_constant_min_feed_s"] = f.time_constant_s;
+  j["feasible"] = f.feasible;
+  j["note"] = "times: machined segments with both ends ok, at the joint-speed limit feed (capped by the commanded "
+              "feed); links between raster lines and acceleration limits are not included";
+  j["events"] = EventsJson(f, path);
+  if (!r.angles.empty()) {
+    Json angles = Json::array();
+    for (const RasterAngle& a : r.angles)
+      angles.push_back({{"angle_deg", a.angle_deg}, {"points", a.points}, {"ok_points", a.ok_points},
+                        {"length_mm", a.length_m * 1e3}, {"time_profile_s", a.time_profile_s}});
+    j["raster_angles"] = angles;
+  }
+  return j;
+}
+
+}  // namespace
+
+PathJobResult RunPathJob(const JobOptions& requested, const PathJobOptions& po) {
+  JobOptions options = requested;
+  CheckJobOptions(options);
+  try {
+    PathFeedOptions check = po.feed;
+    check.point = options.robot.point;
+    check.commanded_feed_m_s = po.commanded_feed_m_s;
+    check.Check();
+  } catch (const std::invalid_argument& e) {
+    throw SurfcapError(kExitUsage, e.what());
+  }
+  if (po.path_file.empty() && !(po.step_m > 0)) throw SurfcapError(kExitUsage, "--step must be > 0 mm");
+  const int threads = options.surface.threads > 0 ? options.surface.threads : 0;
+  std::optional<tbb::global_control> limit;
+  if (threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, threads);
+
+  // A bad path file fails before any work.
+  PathCsv csv;
+  if (!po.path_file.empty()) csv = ParsePathCsv(po.path_file, ReadWholeFile(po.path_file));
+
+  const AnalysedPart part = LoadAndAnalyse(options);
+  options = part.options;
+  PathJobResult result;
+  const SurfaceAnalysis& analysis = part.surface.analysis;
+  const PathSurface surface = OkSurface(analysis);
+  const PartBounds bounds = BoundsOf(part.loaded.samples.positions_m);
+  const Eigen::Isometry3d base_from_part = BaseFromPart(options.robot.placement, bounds.lo, bounds.hi);
+  const double m_u = MetresPerUnit(IsCadFormat(part.loaded.info.format) ? LengthUnit::kMillimetre : options.unit);
+  PathFeedOptions feed_options = po.feed;
+  feed_options.point = options.robot.point;
+  feed_options.commanded_feed_m_s = po.commanded_feed_m_s;
+
+  const auto run = [&](std::vector<PathPoint> points, const std::vector<double>& feed_m_s) {
+    PathRun r;
+    r.points = std::move(points);
+    r.in_base = InBase(r.points, surface, analysis, base_from_part, feed_m_s);
+    const Branch branch = options.robot.branch.policy == BranchPolicy::kNamed
+                              ? options.robot.branch.named
+                              : MostReachedPathBranch(options.robot.robot, r.in_base, options.robot.point);
+    r.feed = AnalyzePathFeed(options.robot.robot, r.in_base, branch, feed_options);
+    return r;
+  };
+  PathRun best;
+  if (!po.path_file.empty()) {
+    std::vector<Eigen::Vector3d> points_m;
+    for (const Eigen::Vector3d& p : csv.points) points_m.push_back(p * m_u);
+    std::vector<double> feed_m_s;
+    for (double f : csv.feed_mm_s) feed_m_s.push_back(f * 1e-3);
+    try {
+      best = run(SnapPathToSurface(surface, points_m, po.snap, csv.lines), feed_m_s);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(po.path_file, e.what());
+    }
+  } else {
+    std::vector<double> angles;
+    if (po.raster_angle_deg) {
+      angles.push_back(*po.raster_angle_deg);
+    } else {
+      for (int a = 0; a < 180; a += 15) angles.push_back(a);
+    }
+    for (double angle : angles) {
+      RasterOptions ro;
+      ro.angle_rad = angle * kDeg;
+      ro.step_m = po.step_m;
+      PathRun r = run(RasterPath(surface, ro), {});
+      if (!po.raster_angle_deg)
+        result.angles.push_back({angle, static_cast<int>(r.points.size()), r.feed.ok_points, r.feed.time_profile_s,
+                                 r.feed.length_m});
+      if (best.points.empty() || Faster(r.feed, best.feed)) {
+        best = std::move(r);
+        result.angle_deg = angle;
+      }
+    }
+  }
+  if (best.points.empty()) throw InputError(options.input, "the raster has no point on the analysed surface");
+  result.feed = best.feed;
+  result.analysis = RunJobOnPart(options, part);  // only once the path is known to be good
+
+  // The path's files beside the analysis outputs.
+  OutputSet files(options.output_dir, options.input);
+  const std::string prefix = OutputPrefix(options);
+  files.Add(prefix + "_path.csv", PathTable(best.in_base, best.feed, options.robot.robot, po.commanded_feed_m_s));
+  double lo = 1e300, hi = 0;
+  for (const PathPointFeed& p : best.feed.points) {
+    if (p.status != PointStatus::kOk) continue;
+    lo = std::min(lo, p.feed_limit_m_s);
+    hi = std::max(hi, p.feed_limit_m_s);
+  }
+  const double width_m = std::max(1.5 * surface.spacing_m, po.path_file.empty() ? 0.25 * po.step_m : 0.0);
+  files.Add(prefix + "_path.ply",
+            EncodePly(PathRibbon(best.points, surface, best.feed, m_u, width_m, 0.3 * surface.spacing_m,
+                                 {lo <= hi ? lo : 0, hi})));
+  files.Add(prefix + "_directions.ply",
+            EncodePly(Directions(part, options, base_from_part, best.feed.branch, m_u)));
+  if (options.write_png) {
+    const std::string title = OutputName(options) + ": feed along the " +
+                              (result.angle_deg ? "raster at " + std::to_string(static_cast<int>(*result.angle_deg)) + " deg"
+                                                : std::string("path")) +
+                              ", robot " + options.robot.robot.name;
+    files.Add(prefix + "_path_feed." + PlotFormatName(options.plot_format),
+              DrawLinePlot(PathFeedPlot(best.feed, best.in_base, title, po.commanded_feed_m_s), options.plot_format));
+  }
+  files.Add(prefix + "_path_summary.json", SummaryJson(result, po, best.in_base, options.robot.robot).dump(2) + "\n");
+  files.Commit();
+  result.files = files.paths();
+  return result;
+}
+
+}  // namespace surfcap

@@ -1,0 +1,49 @@
+// surfcap path: the feed a robot can hold along a tool path on the part (a CSV file, or a zig-zag
+// raster at an angle or at the best of 12), after the main job's full analysis (whose maps are the
+// layers the path is seen on in MeshLab).
+//
+// Outputs (besides the analyze outputs, NAME_*):
+//   NAME_path.csv           one row per path point (pipeline/outputs/path_outputs.h)
+//   NAME_path.ply           the path as a ribbon coloured by the feed it can hold
+//   NAME_path_feed.png      feed against arc length, the limiting joint by colour (or .svg, .pdf)
+//   NAME_directions.ply     the direction of the largest feasible feed at evenly spaced points
+//   NAME_path_summary.json  totals, events, and for --raster best the time per angle
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "geometry/surface_path.h"
+#include "kinematics/path_feed.h"
+#include "pipeline/job/analysis_job.h"
+
+namespace surfcap {
+
+struct PathJobOptions {
+  std::string path_file;                ///< --path: a CSV (pipeline/io/path_csv.h); else a raster.
+  std::optional<double> raster_angle_deg;  ///< --raster ANGLE; absent with a file or --raster best.
+  double step_m = 0.01;                 ///< --step: between raster lines.
+  double commanded_feed_m_s = 0;        ///< --feed (the file's feed_mm_s column overrides it per point).
+  SnapOptions snap;                     ///< How far a file's point may be from the analysed surface.
+  PathFeedOptions feed;                 ///< Jump threshold (its point options come from the job).
+};
+
+struct RasterAngle {
+  double angle_deg = 0;
+  int points = 0, ok_points = 0;
+  double time_profile_s = 0, length_m = 0;
+};
+
+struct PathJobResult {
+  PathFeed feed;                    ///< Of the path written (for --raster best: the fastest angle's).
+  std::optional<double> angle_deg;  ///< The raster's angle.
+  std::vector<RasterAngle> angles;  ///< --raster best: every angle tried.
+  JobResult analysis;
+  std::vector<std::string> files;
+};
+
+/// Throws SurfcapError: kExitBadInput for a bad path file (naming the line), kExitUsage for bad options.
+PathJobResult RunPathJob(const JobOptions& job, const PathJobOptions& path);
+
+}  // namespace surfcap

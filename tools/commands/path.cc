@@ -1,0 +1,109 @@
+// surfcap path: the feed the robot can hold along a tool path on the part, and the raster direction
+// that machines it fastest.
+#include <cmath>
+#include <cstdio>
+
+#include "pipeline/job/config.h"
+#include "pipeline/job/path_job.h"
+#include "tools/commands/commands.h"
+#include "tools/commands/flags.h"
+
+namespace surfcap::commands {
+namespace {
+
+class PathCommand : public Command {
+ public:
+  void Register(CLI::App& app) override {
+    app_ = app.add_subcommand(
+        "path",
+        "The feed the robot can hold along a tool path on the part under its joint speed limits, with the\n"
+        "tool normal to the surface: --path FILE.csv (x,y,z in the part frame and the input's unit, optional\n"
+        "feed_mm_s) or a zig-zag --raster ANGLE|best --step MM over the analysed surface. Per point: the\n"
+        "feed limit along the path tangent, the paper's 2-norm figure, the limiting joint and the joint\n"
+        "speeds; along the path: joint jumps, points out of reach, outside limits or near singularities,\n"
+        "and the path's time. Writes NAME_path.csv, NAME_path.ply, NAME_path_feed.png,\n"
+        "NAME_directions.ply, NAME_path_summary.json and the analyze outputs");
+    AddSurfaceFlags(app_, job_, surface_flags_);
+    AddRobotFlags(app_, job_, robot_flags_);
+    app_->add_option("--path", path_.path_file, "Tool path CSV: header naming x, y, z (and feed_mm_s), one row per point");
+    app_->add_option("--raster", raster_,
+                     "Instead of --path: lines at ANGLE deg in the part's x-y plane (from x towards y), or best:\n"
+                     "every 15 deg, the fastest kept");
+    app_->add_option("--step", step_mm_, "Distance between raster lines, mm (default 10)");
+    app_->add_option("--feed", feed_mm_s_, "Commanded feed, mm/s (default: none; the file's feed_mm_s overrides it)");
+    app_->add_option("--tolerance", tolerance_mm_,
+                     "A path file's point may be this far from the analysed surface, mm (default 0.5)");
+    app_->add_option("--jump", jump_deg_,
+                     "A joint moving more than this between consecutive points is reported as a jump, deg "
+                     "(default 20)");
+  }
+  void BeforeParse(int argc, char** argv) override {
+    if (argc < 2 || std::string(argv[1]) != "path") return;
+    const std::string config = FindConfigArgument(argc, argv);
+    if (!config.empty()) ApplyConfigFile(config, job_);
+  }
+  int Run(const std::string& command_line) override {
+    ApplySurfaceFlags(job_, surface_flags_, app_);
+    ApplyRobotFlags(job_, robot_flags_, app_);
+    job_.command_line = command_line;
+    if (path_.path_file.empty() == raster_.empty())
+      throw SurfcapError(kExitUsage, "path: give exactly one of --path FILE.csv and --raster ANGLE|best");
+    if (!raster_.empty() && raster_ != "best") {
+      char* end = nullptr;
+      const double angle = std::strtod(raster_.c_str(), &end);
+      if (*end != '\0' || !std::isfinite(angle))
+        throw SurfcapError(kExitUsage, "--raster: expected an angle in degrees or best, got '" + raster_ + "'");
+      path_.raster_angle_deg = angle;
+    }
+    if (!(step_mm_ > 0)) throw SurfcapError(kExitUsage, "--step must be > 0 mm");
+    if (!(feed_mm_s_ >= 0)) throw SurfcapError(kExitUsage, "--feed must be >= 0 mm/s");
+    if (!(tolerance_mm_ > 0)) throw SurfcapError(kExitUsage, "--tolerance must be > 0 mm");
+    path_.step_m = step_mm_ * 1e-3;
+    path_.commanded_feed_m_s = feed_mm_s_ * 1e-3;
+    path_.snap.max_normal_distance_m = tolerance_mm_ * 1e-3;
+    path_.feed.max_joint_step_rad = jump_deg_ * M_PI / 180;
+    const PathJobResult r = RunPathJob(job_, path_);
+    Print(r);
+    return kExitOk;
+  }
+
+ private:
+  void Print(const PathJobResult& r) const {
+    PrintResult(r.analysis);
+    const PathFeed& f = r.feed;
+    if (!r.angles.empty()) {
+      std::printf("raster every 15 deg (step %.1f mm):\n", step_mm_);
+      for (const RasterAngle& a : r.angles)
+        std::printf("  %5.0f deg: %6d points, %6d ok, %8.1f mm, %8.2f s\n", a.angle_deg, a.points, a.ok_points,
+                    a.length_m * 1e3, a.time_profile_s);
+    }
+    if (r.angle_deg) std::printf("raster at %.0f deg:\n", *r.angle_deg);
+    std::printf("%zu points (%d ok, %d links), %.1f mm machined; min feed %.4f m/s; time %.2f s at the fastest "
+                "feasible feed profile, %.2f s at the constant min feed%s\n",
+                f.points.size(), f.ok_points, f.links, f.length_m * 1e3, f.min_feed_m_s, f.time_profile_s,
+                f.time_constant_s, f.feasible ? "" : " (NOT feasible everywhere: see the events)");
+    int shown = 0;
+    for (const PathEvent& e : f.events) {
+      if (shown++ == 10) {
+        std::printf("  ... %zu events in all (NAME_path_summary.json)\n", f.events.size());
+        break;
+      }
+      std::printf("  %s at point %d (s = %.1f mm)", PathEventName(e.kind), e.index, f.points[e.index].s_m * 1e3);
+      if (e.kind == PathEventKind::kJointJump) std::printf(": joint %d by %.1f deg", e.joint + 1, e.value * 180 / M_PI);
+      std::printf("\n");
+    }
+    for (const std::string& file : r.files) std::printf("  %s\n", file.c_str());
+  }
+  JobOptions job_ = DefaultAnalyzeJob();
+  SurfaceFlags surface_flags_;
+  RobotFlags robot_flags_;
+  PathJobOptions path_;
+  std::string raster_;
+  double step_mm_ = 10, feed_mm_s_ = 0, tolerance_mm_ = 0.5, jump_deg_ = 20;
+};
+
+}  // namespace
+
+std::unique_ptr<Command> MakePathCommand() { return std::make_unique<PathCommand>(); }
+
+}  // namespace surfcap::commands
