@@ -88,6 +88,29 @@ void FeedAlongTangent(const RobotModel& robot, const PointKinematics& k, double 
   p.qdot_rad_s = rate * feed;
 }
 
+// Each ok point's joints moved by whole turns to the values nearest the previous ok point's that the
+// joint limits allow: IK reports angles in one canonical range, but a joint with a range over one turn
+// (UR arms: +-360 deg) passes through the range's ends without a jump. J_C# does not change.
+void UnwrapJoints(const RobotModel& robot, const std::vector<PathPointInBase>& path, PathFeed& r) {
+  const Joints* previous = nullptr;
+  for (size_t i = 0; i < r.points.size(); ++i) {
+    PathPointFeed& p = r.points[i];
+    if (p.status != PointStatus::kOk) continue;
+    if (previous && !path[i].gap_before) {
+      for (int j = 0; j < 6; ++j) {
+        const double nearest = (*previous)[j] + std::remainder(p.q[j] - (*previous)[j], 2 * M_PI);
+        for (double candidate : {nearest, nearest - 2 * M_PI, nearest + 2 * M_PI}) {
+          if (candidate >= robot.lower_limit_rad[j] && candidate <= robot.upper_limit_rad[j]) {
+            p.q[j] = candidate;
+            break;
+          }
+        }
+      }
+    }
+    previous = &p.q;
+  }
+}
+
 // Joint jumps between consecutive ok points, and the first point of each run of one status.
 void FindEvents(const std::vector<PathPointInBase>& path, const PathFeedOptions& options, PathFeed& r) {
   const double near = options.near_singular_factor * options.point.singular_threshold;
@@ -162,6 +185,7 @@ PathFeed AnalyzePathFeed(const RobotModel& robot, const std::vector<PathPointInB
     p.sigma_min_J = k.sigma_min_J;
     if (p.status == PointStatus::kOk) FeedAlongTangent(robot, k, Commanded(path[i], options), p);
   });
+  UnwrapJoints(robot, path, r);
   FindEvents(path, options, r);
   Totals(path, options, r);
   return r;

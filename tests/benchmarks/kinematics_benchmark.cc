@@ -7,6 +7,7 @@
 
 #include "geometry/workpiece.h"
 #include "kinematics/numerical_inverse_kinematics.h"
+#include "kinematics/path_feed.h"
 #include "kinematics/placement_objective.h"
 #include "kinematics/surface_point_kinematics.h"
 #include "kinematics/tool_pose.h"
@@ -125,6 +126,28 @@ void BM_EvaluatePlacement(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_EvaluatePlacement)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// The path feed (kinematics/path_feed.h) on 10^4 points of a wavy line across WP1, on all cores:
+// points per second in the counter (the target: >= 10^5 on 2 cores). Arg 1: the branch
+// count (MostReachedPathBranch) included.
+void BM_PathFeed(benchmark::State& state) {
+  const RobotModel ur5 = BuiltInRobot("ur5");
+  std::vector<PathPointInBase> path;
+  const int n = 10000;
+  for (int i = 0; i < n; ++i) {
+    const double t = static_cast<double>(i) / (n - 1);
+    const SurfaceFrame s = WorkpieceSurfaceFrame(Workpiece::kWp1, -0.09 + 0.18 * t, 0.03 * std::sin(6 * t));
+    path.push_back({{s.position_m + Eigen::Vector3d(0, -0.525, -0.097), s.normal, s.S_v, s.S_w}, false});
+  }
+  const PathFeedOptions options;
+  for (auto _ : state) {
+    const Branch branch = state.range(0) ? MostReachedPathBranch(ur5, path, options.point) : 0;
+    benchmark::DoNotOptimize(AnalyzePathFeed(ur5, path, branch, options));
+  }
+  state.counters["points_per_second"] =
+      benchmark::Counter(static_cast<double>(n) * state.iterations(), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_PathFeed)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace surfcap

@@ -125,3 +125,38 @@ TEST(PathFeed, BadOptionsAreRefused) {
 
 }  // namespace
 }  // namespace surfcap
+
+namespace surfcap {
+namespace {
+
+// Joint 6 of a UR arm turns +-360 deg: a path along which its IK angle passes +-180 deg is followed
+// without a jump (the angles are unwrapped within the limits), and the rates stay right.
+TEST(PathFeed, NoJumpWhereAJointAnglePassesHalfATurn) {
+  const RobotModel ur5 = BuiltInRobot("ur5");
+  const std::vector<PathPointInBase> path = WavyPath(801);
+  PathFeedOptions options;
+  const Branch branch = MostReachedPathBranch(ur5, path, options.point);
+  // Roll the tool so that joint 6 starts 0.01 rad short of +-pi, on the side the path moves it across.
+  const PathFeed plain = AnalyzePathFeed(ur5, path, branch, options);
+  const double q6_start = plain.points.front().q[5], q6_end = plain.points.back().q[5];
+  ASSERT_GT(std::abs(q6_end - q6_start), 0.05) << "the path must turn joint 6";
+  const double target = q6_end > q6_start ? M_PI - 0.01 : -M_PI + 0.01;
+  for (double sign : {1.0, -1.0}) {
+    options.point.tool_roll_rad = sign * (target - q6_start);
+    const PathFeed r = AnalyzePathFeed(ur5, path, branch, options);
+    if (std::abs(std::remainder(r.points.front().q[5] - target, 2 * M_PI)) > 1e-6) continue;
+    ASSERT_EQ(r.ok_points, 801);
+    EXPECT_TRUE(r.events.empty()) << PathEventName(r.events.front().kind) << " at " << r.events.front().index;
+    bool crossed = false;
+    for (size_t i = 1; i < r.points.size(); ++i) {
+      EXPECT_LT((r.points[i].q - r.points[i - 1].q).cwiseAbs().maxCoeff(), 0.05) << i;
+      crossed = crossed || std::abs(r.points[i].q[5]) > M_PI;
+    }
+    EXPECT_TRUE(crossed) << "joint 6 should have passed half a turn";
+    return;
+  }
+  FAIL() << "no tool roll put joint 6 where the test needs it";
+}
+
+}  // namespace
+}  // namespace surfcap
