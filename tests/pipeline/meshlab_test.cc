@@ -20,10 +20,13 @@ TEST(MeshLab, ReadsEveryOutput) {
   }
   test::TempDir dir;
   ASSERT_EQ(test::Run(kSurfcap + " workpiece wp2 --spacing 10 -o " + dir.File("wp2.stl")).exit_code, 0);
-  ASSERT_EQ(test::Run(kSurfcap + " analyze " + dir.File("wp2.stl") + " -o " + dir.path() + " -q").exit_code,
+  // surfcap path writes the analyze outputs and the path's.
+  ASSERT_EQ(test::Run(kSurfcap + " path " + dir.File("wp2.stl") + " --raster 0 --step 20 -o " + dir.path() + " -q")
+                .exit_code,
             0);
   for (const std::string suffix : {"_curvature.ply", "_gauss.ply", "_surface_ellipses.ply", "_velocity.ply",
-                                   "_feed.ply", "_velocity_ellipses.ply", "_verification.ply"}) {
+                                   "_feed.ply", "_velocity_ellipses.ply", "_verification.ply", "_path.ply",
+                                   "_directions.ply"}) {
     const std::string file = dir.File("wp2" + suffix), resaved = dir.File("resaved" + suffix);
     const std::string original = test::ReadFile(file);
     const size_t v = original.find("element vertex "), f = original.find("element face ");
