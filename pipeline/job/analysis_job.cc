@@ -167,8 +167,9 @@ std::string Summary(const JobOptions& options, const LoadedSurface& loaded, cons
 }
 
 // NAME_report.html: the summary and the pictures, maps first, then the histograms.
-std::string Report(const JobOptions& options, const Outputs& out, const std::string& summary) {
-  std::vector<ReportPicture> maps, histograms;
+std::string Report(const JobOptions& options, const Outputs& out, const std::string& summary,
+                   const std::vector<ReportPicture>& first_pictures) {
+  std::vector<ReportPicture> maps = first_pictures, histograms;
   const auto sort = [&](const std::vector<ReportPicture>& pictures) {
     for (const ReportPicture& p : pictures) (p.histogram ? histograms : maps).push_back(p);
   };
@@ -241,7 +242,8 @@ JobResult RunJob(const JobOptions& options) {
   return RunJobOnPart(options, LoadAndAnalyse(options));
 }
 
-JobResult RunJobOnPart(const JobOptions& requested, const AnalysedPart& part) {
+JobResult RunJobOnPart(const JobOptions& requested, const AnalysedPart& part,
+                       const std::vector<ReportPicture>& first_pictures) {
   JobOptions options = requested;
   options.surface.approach = part.options.surface.approach;  // as resolved when the part was loaded
   options.approach_auto = part.options.approach_auto;
@@ -293,7 +295,7 @@ JobResult RunJobOnPart(const JobOptions& requested, const AnalysedPart& part) {
   const std::string report_path = OutputPrefix(options) + "_report.html";
   if (options.write_report) listed.push_back(report_path);
   const std::string summary = Summary(options, loaded, surface, robot_stage, outputs, result, listed, Seconds(t_start));
-  if (options.write_report) files.Add(report_path, Report(options, outputs, summary));
+  if (options.write_report) files.Add(report_path, Report(options, outputs, summary, first_pictures));
   files.Add(OutputPrefix(options) + "_summary.json", summary);
 
   // 7. Commit: every output renamed into place, or none.

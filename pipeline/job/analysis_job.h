@@ -23,6 +23,7 @@
 
 #include "pipeline/io/load_surface.h"
 #include "pipeline/job/job_options.h"
+#include "pipeline/outputs/html_report.h"
 #include "pipeline/job/job_stages.h"
 
 namespace surfcap {
@@ -63,7 +64,9 @@ AnalysedPart LoadAndAnalyse(const JobOptions& options);
 
 /// The rest of the job (Phase B and every output) on a part already analysed with the same input,
 /// unit, CAD and surface options (surfcap place runs Phase A once for its search and this).
-JobResult RunJobOnPart(const JobOptions& options, const AnalysedPart& part);
+/// `first_pictures`: what NAME_report.html shows before the maps (the place and path jobs' own pictures).
+JobResult RunJobOnPart(const JobOptions& options, const AnalysedPart& part,
+                       const std::vector<ReportPicture>& first_pictures = {});
 
 /// Runs the job; throws SurfcapError (bad input, bad configuration, I/O) and leaves no output behind
 /// when it does.

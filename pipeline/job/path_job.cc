@@ -230,11 +230,20 @@ PathJobResult RunPathJob(const JobOptions& requested, const PathJobOptions& po) 
   }
   if (best.points.empty()) throw InputError(options.input, "the raster has no point on the analysed surface");
   result.feed = best.feed;
-  result.analysis = RunJobOnPart(options, part);  // only once the path is known to be good
+  const std::string title = OutputName(options) + ": feed along the " +
+                            (result.angle_deg ? "raster at " + std::to_string(static_cast<int>(*result.angle_deg)) + " deg"
+                                              : std::string("path")) +
+                            ", robot " + options.robot.robot.name;
+  const LinePlotFigure plot = PathFeedPlot(best.feed, best.in_base, title, po.commanded_feed_m_s);
+  const std::string prefix = OutputPrefix(options);
+  const std::string plot_file = prefix + "_path_feed." + PlotFormatName(options.plot_format);
+  std::vector<ReportPicture> report;
+  if (options.write_report)
+    report.push_back({"feed along the path", options.write_png ? plot_file : "", DrawLinePlot(plot, PlotFormat::kPng)});
+  result.analysis = RunJobOnPart(options, part, report);  // only once the path is known to be good
 
   // The path's files beside the analysis outputs.
   OutputSet files(options.output_dir, options.input);
-  const std::string prefix = OutputPrefix(options);
   files.Add(prefix + "_path.csv", PathTable(best.in_base, best.feed, options.robot.robot, po.commanded_feed_m_s));
   double lo = 1e300, hi = 0;
   for (const PathPointFeed& p : best.feed.points) {
@@ -249,12 +258,8 @@ PathJobResult RunPathJob(const JobOptions& requested, const PathJobOptions& po) 
   files.Add(prefix + "_directions.ply",
             EncodePly(Directions(part, options, base_from_part, best.feed.branch, m_u)));
   if (options.write_png) {
-    const std::string title = OutputName(options) + ": feed along the " +
-                              (result.angle_deg ? "raster at " + std::to_string(static_cast<int>(*result.angle_deg)) + " deg"
-                                                : std::string("path")) +
-                              ", robot " + options.robot.robot.name;
-    files.Add(prefix + "_path_feed." + PlotFormatName(options.plot_format),
-              DrawLinePlot(PathFeedPlot(best.feed, best.in_base, title, po.commanded_feed_m_s), options.plot_format));
+    files.Add(plot_file, options.plot_format == PlotFormat::kPng && !report.empty() ? report[0].png
+                                                                                    : DrawLinePlot(plot, options.plot_format));
   }
   files.Add(prefix + "_path_summary.json", SummaryJson(result, po, best.in_base, options.robot.robot).dump(2) + "\n");
   files.Commit();

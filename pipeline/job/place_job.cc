@@ -174,15 +174,13 @@ PlaceResult RunPlaceJob(const JobOptions& requested, const PlaceOptions& place) 
       EvaluatePlacement(robot, all, part.lo, part.hi,
                         search.initial.empty() ? PlacementParameters() : search.initial[0], evaluation);
 
-  // The full job at the optimum, then the placement files beside its outputs.
+  // The objective over x-y (for NAME_placement.png and the report), the full job at the optimum, then
+  // the placement files beside its outputs.
   JobOptions at = JobAt(options, robot, best.parameters, best.score.branch);
   if (!place.robots.empty()) at.robot.urdf = {};
-  result.analysis = RunJobOnPart(at, analysed);  // Phase A once, for the search and this
-  OutputSet files(at.output_dir, at.input);
-  const std::string prefix = OutputPrefix(at);
-  files.Add(prefix + "_placement.json", ConfigJson(at));
-  files.Add(prefix + "_placement.csv", csv);
-  if (at.write_png && place.picture_cells > 0) {
+  std::optional<MapFigure> figure;
+  std::vector<ReportPicture> report;
+  if ((at.write_png || at.write_report) && place.picture_cells > 0) {
     if (!options.quiet)
       std::fprintf(stderr, "surfcap place: the objective over %d x %d positions for NAME_placement.%s...\n",
                    place.picture_cells, place.picture_cells, PlotFormatName(at.plot_format));
@@ -191,9 +189,22 @@ PlaceResult RunPlaceJob(const JobOptions& requested, const PlaceOptions& place) 
                                            place.picture_cells, place.picture_cells, evaluation);
     std::optional<PlacementParameters> start;
     if (result.start_in_bounds) start = search.initial[0];
-    const MapFigure figure = PlacementFigure({grid, evaluation.objective, OutputName(at), robot.name, best.parameters,
-                                              start, static_cast<int>(sample.size())});
-    files.Add(prefix + "_placement." + PlotFormatName(at.plot_format), DrawMap(figure, at.plot_format));
+    figure = PlacementFigure({grid, evaluation.objective, OutputName(at), robot.name, best.parameters, start,
+                              static_cast<int>(sample.size())});
+    if (at.write_report) {
+      report.push_back({"the placement objective over x-y at the optimum's z and rotations",
+                        at.write_png ? OutputPrefix(at) + "_placement." + PlotFormatName(at.plot_format) : "",
+                        DrawMap(*figure, PlotFormat::kPng)});
+    }
+  }
+  result.analysis = RunJobOnPart(at, analysed, report);  // Phase A once, for the search and this
+  OutputSet files(at.output_dir, at.input);
+  const std::string prefix = OutputPrefix(at);
+  files.Add(prefix + "_placement.json", ConfigJson(at));
+  files.Add(prefix + "_placement.csv", csv);
+  if (figure && at.write_png) {
+    files.Add(prefix + "_placement." + PlotFormatName(at.plot_format),
+              at.plot_format == PlotFormat::kPng && !report.empty() ? report[0].png : DrawMap(*figure, at.plot_format));
   }
   files.Commit();
   result.files = files.paths();
