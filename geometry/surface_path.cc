@@ -98,17 +98,28 @@ std::vector<PathPoint> SnapPathToSurface(const PathSurface& surface, const std::
 
 std::vector<PathPoint> RasterPath(const PathSurface& surface, const RasterOptions& options) {
   const double h = options.point_spacing_m > 0 ? options.point_spacing_m : surface.spacing_m;
-  if (!(h > 0) || !(options.step_m > 0) || surface.positions_m.empty()) return {};
-  const Eigen::Vector3d along(std::cos(options.angle_rad), std::sin(options.angle_rad), 0);
-  const Eigen::Vector3d across(-along.y(), along.x(), 0);
+  if (!(h > 0) || !(options.step_m > 0) || surface.positions_m.empty() || !(options.approach.norm() > 0)) return {};
+  // The plane's axes: e1 the part's x projected on it (y where x is the approach), e2 = approach x e1.
+  const Eigen::Vector3d w = options.approach.normalized();
+  Eigen::Vector3d e1 = Eigen::Vector3d::UnitX() - w.x() * w;
+  if (e1.norm() < 1e-6) e1 = Eigen::Vector3d::UnitY() - w.y() * w;
+  e1.normalize();
+  const Eigen::Vector3d e2 = w.cross(e1);
+  const Eigen::Vector3d along = std::cos(options.angle_rad) * e1 + std::sin(options.angle_rad) * e2;
+  const Eigen::Vector3d across = w.cross(along);
+  // Positions in (along, across, approach) coordinates: the nearest point as seen from the approach
+  // side is the nearest in the first two.
+  std::vector<Eigen::Vector3d> seen(surface.positions_m.size());
   double a_lo = 1e300, a_hi = -1e300, b_lo = 1e300, b_hi = -1e300;
-  for (const Eigen::Vector3d& p : surface.positions_m) {
-    a_lo = std::min(a_lo, p.dot(along));
-    a_hi = std::max(a_hi, p.dot(along));
-    b_lo = std::min(b_lo, p.dot(across));
-    b_hi = std::max(b_hi, p.dot(across));
+  for (size_t i = 0; i < seen.size(); ++i) {
+    const Eigen::Vector3d& p = surface.positions_m[i];
+    seen[i] = Eigen::Vector3d(p.dot(along), p.dot(across), p.dot(w));
+    a_lo = std::min(a_lo, seen[i].x());
+    a_hi = std::max(a_hi, seen[i].x());
+    b_lo = std::min(b_lo, seen[i].y());
+    b_hi = std::max(b_hi, seen[i].y());
   }
-  const NearestSurfacePoint nearest(surface.positions_m, 1.5 * h, true);
+  const NearestSurfacePoint nearest(seen, 1.5 * h, true);
   const int lines = std::max(1, static_cast<int>(std::floor((b_hi - b_lo) / options.step_m)) + 1);
   const double b0 = 0.5 * (b_lo + b_hi) - 0.5 * (lines - 1) * options.step_m;  // centred across
   const int steps = static_cast<int>(std::ceil((a_hi - a_lo) / h));
@@ -118,17 +129,16 @@ std::vector<PathPoint> RasterPath(const PathSurface& surface, const RasterOption
     const double b = b0 + k * options.step_m;
     for (int j = 0; j <= steps; ++j) {
       const double a = k % 2 == 0 ? a_lo + j * h : a_hi - j * h;
-      const Eigen::Vector3d xy = a * along + b * across;
-      const std::optional<int> i = nearest.Find(xy, 1.5 * h);
+      const std::optional<int> i = nearest.Find(Eigen::Vector3d(a, b, 0), 1.5 * h);
       if (!i) {
         gap = !path.empty();
         continue;
       }
-      // Lifted along part z onto the nearest point's tangent plane (n_z > 0 on a surface seen from above).
+      // Along the approach onto the nearest point's tangent plane (n . w > 0 on a surface seen from it).
       const Eigen::Vector3d& n = surface.normals[*i];
       const Eigen::Vector3d& q = surface.positions_m[*i];
-      Eigen::Vector3d p(xy.x(), xy.y(), q.z());
-      if (std::abs(n.z()) > 1e-6) p.z() = q.z() - ((p - q).dot(n)) / n.z();
+      Eigen::Vector3d p = a * along + b * across + q.dot(w) * w;
+      if (std::abs(n.dot(w)) > 1e-6) p -= ((p - q).dot(n)) / n.dot(w) * w;
       path.push_back({p, *i, gap});
       gap = false;
     }

@@ -3,7 +3,7 @@
 // with that sample's frame (normal, curvature): the jet's first-order surface there.
 #pragma once
 
-#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <optional>
 #include <string>
 #include <vector>
@@ -52,15 +52,20 @@ std::vector<PathPoint> SnapPathToSurface(const PathSurface& surface, const std::
                                          const SnapOptions& options, const std::vector<int>& lines = {});
 
 struct RasterOptions {
-  double angle_rad = 0;  ///< Direction of the raster lines in the part's x-y plane, from x towards y.
+  /// The raster is laid out on the plane normal to this (part frame; the tool's side), seen from it:
+  /// with the default, the part's x-y plane seen from above.
+  Eigen::Vector3d approach = Eigen::Vector3d::UnitZ();
+  /// Direction of the lines on that plane, from its x axis (the part's x projected on it, or y where x
+  /// is the approach) towards its y axis (approach x x-axis); for the default, from x towards y.
+  double angle_rad = 0;
   double step_m = 0.01;  ///< Distance between lines.
   double point_spacing_m = 0;  ///< Along a line; 0: the surface's spacing.
 };
 
-/// A zig-zag over the part seen from above (along -z of the part frame): lines at `angle_rad`, `step_m`
-/// apart, walked alternately forwards and backwards, each point lifted onto the tangent plane of the
-/// analysed point nearest it in x-y. Where a line leaves the surface (no analysed point within 1.5
-/// point spacings) the next point on the surface gets gap_before.
+/// A zig-zag over the part seen from the approach side: lines at `angle_rad`, `step_m` apart, walked
+/// alternately forwards and backwards, each point moved along the approach onto the tangent plane of
+/// the analysed point nearest it as seen from there. Where a line leaves the surface (no analysed point
+/// within 1.5 point spacings) the next point on the surface gets gap_before.
 std::vector<PathPoint> RasterPath(const PathSurface& surface, const RasterOptions& options);
 
 }  // namespace surfcap

@@ -217,6 +217,7 @@ PathJobResult RunPathJob(const JobOptions& requested, const PathJobOptions& po) 
     for (double angle : angles) {
       RasterOptions ro;
       ro.angle_rad = angle * kDeg;
+      ro.approach = options.surface.approach;
       ro.step_m = po.step_m;
       PathRun r = run(RasterPath(surface, ro), {});
       if (!po.raster_angle_deg)

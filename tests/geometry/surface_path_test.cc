@@ -108,5 +108,29 @@ TEST(RasterPath, ZigZagOverThePlate) {
   EXPECT_EQ(lines, 11);
 }
 
+// A plate standing upright (normals along -y) rastered from its side: the same zig-zag, on the plate.
+TEST(RasterPath, UprightPlateFromTheApproachSide) {
+  PathSurface flat = Plate();
+  PathSurface upright;
+  for (size_t i = 0; i < flat.positions_m.size(); ++i) {
+    const Eigen::Vector3d& p = flat.positions_m[i];
+    upright.positions_m.emplace_back(p.x(), -p.z(), p.y());  // turned +90 deg about x: z up, facing -y
+    upright.normals.emplace_back(flat.normals[i].x(), -flat.normals[i].z(), flat.normals[i].y());
+    upright.sample.push_back(static_cast<int>(i));
+  }
+  upright.spacing_m = 1e-3;
+  RasterOptions o;
+  o.step_m = 0.01;
+  o.approach = Eigen::Vector3d(0, -1, 0);
+  const std::vector<PathPoint> p = RasterPath(upright, o);
+  ASSERT_FALSE(p.empty());
+  int lines = 1;
+  for (size_t i = 1; i < p.size(); ++i) lines += p[i].gap_before;
+  EXPECT_EQ(lines, 7);  // the plate's 60 mm, now along z, at 10 mm
+  for (const PathPoint& q : p) EXPECT_NEAR(-q.position_m.y(), 0.1 * q.position_m.x(), 1e-12);  // on the plate
+  o.approach = Eigen::Vector3d::UnitZ();  // from above it is a line of points: nothing sensible
+  EXPECT_LT(RasterPath(upright, o).size(), p.size() / 5);
+}
+
 }  // namespace
 }  // namespace surfcap
