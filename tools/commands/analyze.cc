@@ -22,11 +22,7 @@ class AnalyzeCommand : public Command {
     AddSurfaceFlags(app_, job_, surface_flags_);
     AddRobotFlags(app_, job_, robot_flags_);
   }
-  void BeforeParse(int argc, char** argv) override {
-    if (argc < 2 || std::string(argv[1]) != "analyze") return;
-    const std::string config = FindConfigArgument(argc, argv);
-    if (!config.empty()) ApplyConfigFile(config, job_);
-  }
+  void BeforeParse(int argc, char** argv) override { ApplyConfigArgument("analyze", argc, argv, job_); }
   int Run(const std::string& command_line) override {
     ApplySurfaceFlags(job_, surface_flags_, app_);
     ApplyRobotFlags(job_, robot_flags_, app_);

@@ -8,6 +8,7 @@
 
 #include "pipeline/io/errors.h"
 #include "pipeline/io/load_urdf.h"
+#include "pipeline/job/config.h"
 #include "pipeline/job/job_stages.h"
 
 namespace surfcap::commands {
@@ -327,6 +328,12 @@ std::string FindConfigArgument(int argc, char** argv) {
     if (arg.rfind("--config=", 0) == 0) return arg.substr(9);
   }
   return "";
+}
+
+void ApplyConfigArgument(const std::string& command, int argc, char** argv, JobOptions& job) {
+  if (argc < 2 || std::string(argv[1]) != command) return;
+  const std::string config = FindConfigArgument(argc, argv);
+  if (!config.empty()) ApplyConfigFile(config, job);
 }
 
 }  // namespace surfcap::commands

@@ -61,5 +61,7 @@ void AddRobotFlags(CLI::App* app, JobOptions& job, RobotFlags& f);
 void ApplyRobotFlags(JobOptions& job, const RobotFlags& f, CLI::App* app);
 /// The value of --config, found before parsing so that the flags can override the file.
 std::string FindConfigArgument(int argc, char** argv);
+/// Before parsing `command`'s flags: its --config file into `job` (the flags then override it).
+void ApplyConfigArgument(const std::string& command, int argc, char** argv, JobOptions& job);
 
 }  // namespace surfcap::commands

@@ -37,11 +37,7 @@ class PathCommand : public Command {
                      "A joint moving more than this between consecutive points is reported as a jump, deg "
                      "(default 20)");
   }
-  void BeforeParse(int argc, char** argv) override {
-    if (argc < 2 || std::string(argv[1]) != "path") return;
-    const std::string config = FindConfigArgument(argc, argv);
-    if (!config.empty()) ApplyConfigFile(config, job_);
-  }
+  void BeforeParse(int argc, char** argv) override { ApplyConfigArgument("path", argc, argv, job_); }
   int Run(const std::string& command_line) override {
     ApplySurfaceFlags(job_, surface_flags_, app_);
     ApplyRobotFlags(job_, robot_flags_, app_);

@@ -67,11 +67,7 @@ class PlaceCommand : public Command {
                      "NAME_placement.png: the objective on N x N positions over the x-y bounds (default 31,\n"
                      "about 1 s more; 0: no picture; --no-png also skips it)");
   }
-  void BeforeParse(int argc, char** argv) override {
-    if (argc < 2 || std::string(argv[1]) != "place") return;
-    const std::string config = FindConfigArgument(argc, argv);
-    if (!config.empty()) ApplyConfigFile(config, job_);
-  }
+  void BeforeParse(int argc, char** argv) override { ApplyConfigArgument("place", argc, argv, job_); }
   int Run(const std::string& command_line) override {
     ApplySurfaceFlags(job_, surface_flags_, app_);
     ApplyRobotFlags(job_, robot_flags_, app_);
