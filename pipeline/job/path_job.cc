@@ -152,99 +152,73 @@ Json SummaryJson(const PathJobResult& r, const PathJobOptions& po, const std::ve
   return j;
 }
 
-}  // namespace
+// What every path of one job is analysed on.
+struct PathContext {
+  const JobOptions& options;
+  const AnalysedPart& part;
+  const PathSurface& surface;
+  Eigen::Isometry3d base_from_part;
+  PathFeedOptions feed;
+  double metres_per_unit;
+};
 
-PathJobResult RunPathJob(const JobOptions& requested, const PathJobOptions& po) {
-  JobOptions options = requested;
-  CheckJobOptions(options);
+PathRun Analyse(const PathContext& c, std::vector<PathPoint> points, const std::vector<double>& feed_m_s) {
+  const RobotJobOptions& ro = c.options.robot;
+  PathRun r;
+  r.points = std::move(points);
+  r.in_base = InBase(r.points, c.surface, c.part.surface.analysis, c.base_from_part, feed_m_s);
+  const Branch branch = ro.branch.policy == BranchPolicy::kNamed ? ro.branch.named
+                                                                : MostReachedPathBranch(ro.robot, r.in_base, ro.point);
+  r.feed = AnalyzePathFeed(ro.robot, r.in_base, branch, c.feed);
+  return r;
+}
+
+// The file's path, snapped onto the surface (InputError naming the line where it is not on it).
+PathRun FilePath(const PathContext& c, const PathCsv& csv, const PathJobOptions& po) {
+  std::vector<Eigen::Vector3d> points_m;
+  for (const Eigen::Vector3d& p : csv.points) points_m.push_back(p * c.metres_per_unit);
+  std::vector<double> feed_m_s;
+  for (double f : csv.feed_mm_s) feed_m_s.push_back(f * 1e-3);
   try {
-    PathFeedOptions check = po.feed;
-    check.point = options.robot.point;
-    check.commanded_feed_m_s = po.commanded_feed_m_s;
-    check.Check();
+    return Analyse(c, SnapPathToSurface(c.surface, points_m, po.snap, csv.lines), feed_m_s);
   } catch (const std::invalid_argument& e) {
-    throw SurfcapError(kExitUsage, e.what());
+    throw InputError(po.path_file, e.what());
   }
-  if (po.path_file.empty() && !(po.step_m > 0)) throw SurfcapError(kExitUsage, "--step must be > 0 mm");
-  const int threads = options.surface.threads > 0 ? options.surface.threads : 0;
-  std::optional<tbb::global_control> limit;
-  if (threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, threads);
+}
 
-  // A bad path file fails before any work.
-  PathCsv csv;
-  if (!po.path_file.empty()) csv = ParsePathCsv(po.path_file, ReadWholeFile(po.path_file));
-
-  const AnalysedPart part = LoadAndAnalyse(options);
-  options = part.options;
-  PathJobResult result;
-  const SurfaceAnalysis& analysis = part.surface.analysis;
-  const PathSurface surface = OkSurface(analysis);
-  const PartBounds bounds = BoundsOf(part.loaded.samples.positions_m);
-  const Eigen::Isometry3d base_from_part = BaseFromPart(options.robot.placement, bounds.lo, bounds.hi);
-  const double m_u = MetresPerUnit(IsCadFormat(part.loaded.info.format) ? LengthUnit::kMillimetre : options.unit);
-  PathFeedOptions feed_options = po.feed;
-  feed_options.point = options.robot.point;
-  feed_options.commanded_feed_m_s = po.commanded_feed_m_s;
-
-  const auto run = [&](std::vector<PathPoint> points, const std::vector<double>& feed_m_s) {
-    PathRun r;
-    r.points = std::move(points);
-    r.in_base = InBase(r.points, surface, analysis, base_from_part, feed_m_s);
-    const Branch branch = options.robot.branch.policy == BranchPolicy::kNamed
-                              ? options.robot.branch.named
-                              : MostReachedPathBranch(options.robot.robot, r.in_base, options.robot.point);
-    r.feed = AnalyzePathFeed(options.robot.robot, r.in_base, branch, feed_options);
-    return r;
-  };
-  PathRun best;
-  if (!po.path_file.empty()) {
-    std::vector<Eigen::Vector3d> points_m;
-    for (const Eigen::Vector3d& p : csv.points) points_m.push_back(p * m_u);
-    std::vector<double> feed_m_s;
-    for (double f : csv.feed_mm_s) feed_m_s.push_back(f * 1e-3);
-    try {
-      best = run(SnapPathToSurface(surface, points_m, po.snap, csv.lines), feed_m_s);
-    } catch (const std::invalid_argument& e) {
-      throw InputError(po.path_file, e.what());
-    }
+// The raster at the given angle, or the fastest of every 15 deg (each recorded in result.angles).
+PathRun BestRaster(const PathContext& c, const PathJobOptions& po, PathJobResult& result) {
+  std::vector<double> angles;
+  if (po.raster_angle_deg) {
+    angles.push_back(*po.raster_angle_deg);
   } else {
-    std::vector<double> angles;
-    if (po.raster_angle_deg) {
-      angles.push_back(*po.raster_angle_deg);
-    } else {
-      for (int a = 0; a < 180; a += 15) angles.push_back(a);
-    }
-    for (double angle : angles) {
-      RasterOptions ro;
-      ro.angle_rad = angle * kDeg;
-      ro.approach = options.surface.approach;
-      ro.step_m = po.step_m;
-      PathRun r = run(RasterPath(surface, ro), {});
-      if (!po.raster_angle_deg)
-        result.angles.push_back({angle, static_cast<int>(r.points.size()), r.feed.ok_points, r.feed.time_profile_s,
-                                 r.feed.length_m});
-      if (best.points.empty() || Faster(r.feed, best.feed)) {
-        best = std::move(r);
-        result.angle_deg = angle;
-      }
+    for (int a = 0; a < 180; a += 15) angles.push_back(a);
+  }
+  PathRun best;
+  for (double angle : angles) {
+    RasterOptions ro;
+    ro.angle_rad = angle * kDeg;
+    ro.approach = c.options.surface.approach;
+    ro.step_m = po.step_m;
+    PathRun r = Analyse(c, RasterPath(c.surface, ro), {});
+    if (!po.raster_angle_deg)
+      result.angles.push_back({angle, static_cast<int>(r.points.size()), r.feed.ok_points, r.feed.time_profile_s,
+                               r.feed.length_m});
+    if (best.points.empty() || Faster(r.feed, best.feed)) {
+      best = std::move(r);
+      result.angle_deg = angle;
     }
   }
-  if (best.points.empty()) throw InputError(options.input, "the raster has no point on the analysed surface");
-  result.feed = best.feed;
-  const std::string title = OutputName(options) + ": feed along the " +
-                            (result.angle_deg ? "raster at " + std::to_string(static_cast<int>(*result.angle_deg)) + " deg"
-                                              : std::string("path")) +
-                            ", robot " + options.robot.robot.name;
-  const LinePlotFigure plot = PathFeedPlot(best.feed, best.in_base, title, po.commanded_feed_m_s);
-  const std::string prefix = OutputPrefix(options);
-  const std::string plot_file = prefix + "_path_feed." + PlotFormatName(options.plot_format);
-  std::vector<ReportPicture> report;
-  if (options.write_report)
-    report.push_back({"feed along the path", options.write_png ? plot_file : "", DrawLinePlot(plot, PlotFormat::kPng)});
-  result.analysis = RunJobOnPart(options, part, report);  // only once the path is known to be good
+  return best;
+}
 
-  // The path's files beside the analysis outputs.
+// NAME_path.csv, NAME_path.ply, NAME_directions.ply, the feed plot (`plot_png` if PNG) and the summary;
+// returns their paths.
+std::vector<std::string> WritePathFiles(const PathContext& c, const PathJobOptions& po, const PathRun& best, const PathJobResult& result,
+                    const LinePlotFigure& plot, const std::string& plot_png) {
+  const JobOptions& options = c.options;
   OutputSet files(options.output_dir, options.input);
+  const std::string prefix = OutputPrefix(options);
   files.Add(prefix + "_path.csv", PathTable(best.in_base, best.feed, options.robot.robot, po.commanded_feed_m_s));
   double lo = 1e300, hi = 0;
   for (const PathPointFeed& p : best.feed.points) {
@@ -252,19 +226,68 @@ PathJobResult RunPathJob(const JobOptions& requested, const PathJobOptions& po) 
     lo = std::min(lo, p.feed_limit_m_s);
     hi = std::max(hi, p.feed_limit_m_s);
   }
-  const double width_m = std::max(1.5 * surface.spacing_m, po.path_file.empty() ? 0.25 * po.step_m : 0.0);
-  files.Add(prefix + "_path.ply",
-            EncodePly(PathRibbon(best.points, surface, best.feed, m_u, width_m, 0.3 * surface.spacing_m,
-                                 {lo <= hi ? lo : 0, hi})));
+  const double spacing = c.surface.spacing_m;
+  const double width_m = std::max(1.5 * spacing, po.path_file.empty() ? 0.25 * po.step_m : 0.0);
+  files.Add(prefix + "_path.ply", EncodePly(PathRibbon(best.points, c.surface, best.feed, c.metres_per_unit, width_m,
+                                                       0.3 * spacing, {lo <= hi ? lo : 0, hi})));
   files.Add(prefix + "_directions.ply",
-            EncodePly(Directions(part, options, base_from_part, best.feed.branch, m_u)));
+            EncodePly(Directions(c.part, options, c.base_from_part, best.feed.branch, c.metres_per_unit)));
   if (options.write_png) {
-    files.Add(plot_file, options.plot_format == PlotFormat::kPng && !report.empty() ? report[0].png
-                                                                                    : DrawLinePlot(plot, options.plot_format));
+    files.Add(prefix + "_path_feed." + PlotFormatName(options.plot_format),
+              options.plot_format == PlotFormat::kPng && !plot_png.empty() ? plot_png
+                                                                           : DrawLinePlot(plot, options.plot_format));
   }
   files.Add(prefix + "_path_summary.json", SummaryJson(result, po, best.in_base, options.robot.robot).dump(2) + "\n");
   files.Commit();
-  result.files = files.paths();
+  return files.paths();
+}
+
+}  // namespace
+
+PathJobResult RunPathJob(const JobOptions& requested, const PathJobOptions& po) {
+  JobOptions options = requested;
+  CheckJobOptions(options);
+  PathFeedOptions feed = po.feed;
+  feed.point = options.robot.point;
+  feed.commanded_feed_m_s = po.commanded_feed_m_s;
+  try {
+    feed.Check();
+  } catch (const std::invalid_argument& e) {
+    throw SurfcapError(kExitUsage, e.what());
+  }
+  if (po.path_file.empty() && !(po.step_m > 0)) throw SurfcapError(kExitUsage, "--step must be > 0 mm");
+  std::optional<tbb::global_control> limit;
+  if (options.surface.threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, options.surface.threads);
+
+  // A bad path file fails before any work.
+  PathCsv csv;
+  if (!po.path_file.empty()) csv = ParsePathCsv(po.path_file, ReadWholeFile(po.path_file));
+
+  const AnalysedPart part = LoadAndAnalyse(options);
+  options = part.options;
+  feed.point = options.robot.point;
+  const PathSurface surface = OkSurface(part.surface.analysis);
+  const PartBounds bounds = BoundsOf(part.loaded.samples.positions_m);
+  const PathContext c{options, part, surface, BaseFromPart(options.robot.placement, bounds.lo, bounds.hi), feed,
+                      MetresPerUnit(IsCadFormat(part.loaded.info.format) ? LengthUnit::kMillimetre : options.unit)};
+  PathJobResult result;
+  const PathRun best = po.path_file.empty() ? BestRaster(c, po, result) : FilePath(c, csv, po);
+  if (best.points.empty()) throw InputError(options.input, "the raster has no point on the analysed surface");
+  result.feed = best.feed;
+
+  const std::string what = result.angle_deg
+                               ? "raster at " + std::to_string(static_cast<int>(*result.angle_deg)) + " deg"
+                               : std::string("path");
+  const LinePlotFigure plot = PathFeedPlot(
+      best.feed, best.in_base, OutputName(options) + ": feed along the " + what + ", robot " + options.robot.robot.name,
+      po.commanded_feed_m_s);
+  std::vector<ReportPicture> report;
+  if (options.write_report || options.write_png) {
+    const std::string file = OutputPrefix(options) + "_path_feed." + PlotFormatName(options.plot_format);
+    report.push_back({"feed along the path", options.write_png ? file : "", DrawLinePlot(plot, PlotFormat::kPng)});
+  }
+  result.analysis = RunJobOnPart(options, part, options.write_report ? report : std::vector<ReportPicture>{});
+  result.files = WritePathFiles(c, po, best, result, plot, report.empty() ? "" : report[0].png);
   return result;
 }
 

@@ -70,11 +70,8 @@ std::string CsvRow(const std::string& robot, const EvaluatedCandidate& c, RobotS
   return row;
 }
 
-}  // namespace
-
-PlaceResult RunPlaceJob(const JobOptions& requested, const PlaceOptions& place) {
-  JobOptions options = requested;
-  CheckJobOptions(options);
+// Throws SurfcapError(kExitUsage) for options no search can run with.
+void CheckPlaceOptions(const PlaceOptions& place) {
   try {
     place.evaluation.Check();
     place.search.Check();
@@ -84,38 +81,81 @@ PlaceResult RunPlaceJob(const JobOptions& requested, const PlaceOptions& place) 
   if (place.sample_points < 1) throw SurfcapError(kExitUsage, "--sample-points must be >= 1");
   if (place.picture_cells < 0 || place.picture_cells > 1000)
     throw SurfcapError(kExitUsage, "--picture-cells must be in [0, 1000] (0: no picture)");
-  const int threads =
-      options.surface.threads > 0 ? options.surface.threads : tbb::info::default_concurrency();
-  tbb::global_control thread_limit(tbb::global_control::max_allowed_parallelism, threads);
+}
 
+// The job's own placement as a candidate, where it is given by the bottom-face centre.
+std::optional<PlacementParameters> StartingPlacement(const RobotJobOptions& ro) {
+  const auto* by_centre = std::get_if<BottomCentrePlacement>(&ro.placement);
+  if (!by_centre) return std::nullopt;
+  const Eigen::Vector3d rpy = RpyDegFromRotation(by_centre->base_from_part_rotation) * kDeg;
+  PlacementParameters current;
+  current.bottom_centre_in_base_m = by_centre->bottom_centre_in_base_m;
+  current.roll_rad = rpy.x();
+  current.pitch_rad = rpy.y();
+  current.yaw_rad = rpy.z();
+  current.tool_roll_rad = ro.point.tool_roll_rad;
+  return current;
+}
+
+// --robots (with the job's tool), or the job's arm.
+std::vector<RobotModel> ArmsToCompare(const PlaceOptions& place, const RobotModel& job_robot) {
   std::vector<RobotModel> robots;
-  if (place.robots.empty()) robots.push_back(options.robot.robot);
+  if (place.robots.empty()) robots.push_back(job_robot);
   for (const std::string& name : place.robots) {
     try {
       robots.push_back(BuiltInRobot(name));
     } catch (const std::invalid_argument& e) {
       throw SurfcapError(kExitUsage, std::string("--robots: ") + e.what());
     }
-    robots.back().flange_from_tcp = options.robot.robot.flange_from_tcp;
+    robots.back().flange_from_tcp = job_robot.flange_from_tcp;
   }
+  return robots;
+}
 
-  std::vector<PlacementBounds> bounds_per_robot;  // the default bounds cost a reach search each: once
-  for (const RobotModel& robot : robots) {
-    bounds_per_robot.push_back(WithDefaults(place, robot));
-    try {
-      bounds_per_robot.back().Check();
-    } catch (const std::invalid_argument& e) {
-      throw SurfcapError(kExitUsage, std::string("placement bounds: ") + e.what());
-    }
+PlacementBounds CheckedBounds(const PlaceOptions& place, const RobotModel& robot) {
+  PlacementBounds b = WithDefaults(place, robot);
+  try {
+    b.Check();
+  } catch (const std::invalid_argument& e) {
+    throw SurfcapError(kExitUsage, std::string("placement bounds: ") + e.what());
   }
+  return b;
+}
+
+// NAME_placement.png's figure: the objective on picture_cells^2 positions over the x-y bounds, every
+// other parameter at the optimum's.
+MapFigure ObjectiveOverXy(const RobotModel& robot, const std::vector<SurfacePointInPart>& sample,
+                          const PartBounds& part, const PlacementBounds& bounds, const PlacementParameters& best,
+                          const std::optional<PlacementParameters>& start, const JobOptions& at,
+                          const PlaceOptions& place, const PlacementEvaluationOptions& evaluation) {
+  if (!at.quiet)
+    std::fprintf(stderr, "surfcap place: the objective over %d x %d positions for NAME_placement.%s...\n",
+                 place.picture_cells, place.picture_cells, PlotFormatName(at.plot_format));
+  const PlacementGrid grid = ScoreOverXy(robot, sample, part.lo, part.hi, best, bounds.x_m, bounds.y_m,
+                                         place.picture_cells, place.picture_cells, evaluation);
+  return PlacementFigure({grid, evaluation.objective, OutputName(at), robot.name, best, start,
+                          static_cast<int>(sample.size())});
+}
+
+}  // namespace
+
+PlaceResult RunPlaceJob(const JobOptions& requested, const PlaceOptions& place) {
+  JobOptions options = requested;
+  CheckJobOptions(options);
+  CheckPlaceOptions(place);
+  const int threads =
+      options.surface.threads > 0 ? options.surface.threads : tbb::info::default_concurrency();
+  tbb::global_control thread_limit(tbb::global_control::max_allowed_parallelism, threads);
+
+  const std::vector<RobotModel> robots = ArmsToCompare(place, options.robot.robot);
+  std::vector<PlacementBounds> bounds_per_robot;  // the default bounds cost a reach search each: once
+  for (const RobotModel& robot : robots) bounds_per_robot.push_back(CheckedBounds(place, robot));
 
   // The part and Phase A, as the analyze job does them.
   const AnalysedPart analysed = LoadAndAnalyse(options);
   options = analysed.options;  // the approach, if auto, as found
-  const SurfaceStage& surface = analysed.surface;
-  const LoadedSurface& loaded = analysed.loaded;
-  const PartBounds part = BoundsOf(loaded.samples.positions_m);
-  const std::vector<SurfacePointInPart> all = OkPoints(surface.analysis);
+  const PartBounds part = BoundsOf(analysed.loaded.samples.positions_m);
+  const std::vector<SurfacePointInPart> all = OkPoints(analysed.surface.analysis);
   std::vector<int> indices(all.size());
   for (size_t i = 0; i < all.size(); ++i) indices[i] = static_cast<int>(i);
   std::vector<SurfacePointInPart> sample;
@@ -129,16 +169,7 @@ PlaceResult RunPlaceJob(const JobOptions& requested, const PlaceOptions& place) 
   // The job's own placement joins the candidates (where inside the bounds): the search never reports
   // worse than what the user has.
   PlacementSearchOptions search = place.search;
-  if (const auto* by_centre = std::get_if<BottomCentrePlacement>(&options.robot.placement)) {
-    const Eigen::Vector3d rpy = RpyDegFromRotation(by_centre->base_from_part_rotation) * kDeg;
-    PlacementParameters current;
-    current.bottom_centre_in_base_m = by_centre->bottom_centre_in_base_m;
-    current.roll_rad = rpy.x();
-    current.pitch_rad = rpy.y();
-    current.yaw_rad = rpy.z();
-    current.tool_roll_rad = options.robot.point.tool_roll_rad;
-    search.initial.push_back(current);
-  }
+  if (const std::optional<PlacementParameters> start = StartingPlacement(options.robot)) search.initial.push_back(*start);
   PlaceResult result;
   int best_robot = -1;
   EvaluatedCandidate best;
@@ -181,16 +212,9 @@ PlaceResult RunPlaceJob(const JobOptions& requested, const PlaceOptions& place) 
   std::optional<MapFigure> figure;
   std::vector<ReportPicture> report;
   if ((at.write_png || at.write_report) && place.picture_cells > 0) {
-    if (!options.quiet)
-      std::fprintf(stderr, "surfcap place: the objective over %d x %d positions for NAME_placement.%s...\n",
-                   place.picture_cells, place.picture_cells, PlotFormatName(at.plot_format));
-    const PlacementBounds& bounds = bounds_per_robot[best_robot];
-    const PlacementGrid grid = ScoreOverXy(robot, sample, part.lo, part.hi, best.parameters, bounds.x_m, bounds.y_m,
-                                           place.picture_cells, place.picture_cells, evaluation);
-    std::optional<PlacementParameters> start;
-    if (result.start_in_bounds) start = search.initial[0];
-    figure = PlacementFigure({grid, evaluation.objective, OutputName(at), robot.name, best.parameters, start,
-                              static_cast<int>(sample.size())});
+    figure = ObjectiveOverXy(robot, sample, part, bounds_per_robot[best_robot], best.parameters,
+                             result.start_in_bounds ? std::optional(search.initial[0]) : std::nullopt, at, place,
+                             evaluation);
     if (at.write_report) {
       report.push_back({"the placement objective over x-y at the optimum's z and rotations",
                         at.write_png ? OutputPrefix(at) + "_placement." + PlotFormatName(at.plot_format) : "",
