@@ -83,10 +83,10 @@ Outputs WriteOutputs(OutputSet& files, const LoadedSurface& loaded, const Surfac
                                                   : std::string("best per point");
     const RobotMapSources robot_sources{robot->points, robot->base_from_part, options.robot.robot.name, branch};
     out.robot = WriteRobotMaps(writer, sources, robot_sources, out.layout, prefix, out.surface.spare_meshes,
-                               out.surface.view.get());
+                               out.surface.view.valid() ? &out.surface.view.get() : nullptr);
   }
   out.surface.spare_meshes[0] = out.surface.spare_meshes[1] = PlyMesh();  // free them before the table
-  out.surface.view.reset();
+  out.surface.view = {};
   if (options.write_table) {
     const auto t_table = Clock::now();
     out.table_mb = WritePointTable(files, prefix + "_points.csv", surface.analysis, loaded.samples.cad_face,

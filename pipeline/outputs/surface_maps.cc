@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <future>
 #include <memory>
 
 #include "pipeline/io/text_format.h"
@@ -77,6 +78,14 @@ SurfaceMaps WriteSurfaceMaps(ParallelWriter& writer, const MapSources& sources, 
                      {convention, "grey = not analysed (see NAME_points.csv status)"},
                      CurvatureColourFloor(sources.extent_m)});
   writer.Ply(prefix + "_curvature.ply", curvature_mesh);
+  if (sources.write_png || sources.report_pictures) {
+    // The pictures' rasterisation (~0.2 s at 10^6 vertices) runs beside the other maps and the glyphs.
+    TopViewOptions view_options;
+    view_options.view_direction = -sources.approach;
+    out.view = std::async(std::launch::async, [&curvature_mesh, view_options] {
+                 return RasteriseSurface(curvature_mesh, view_options);
+               }).share();
+  }
   const std::array<double, 2> K_range = MakeScalarMap(out.spare_meshes[1], sources, K, ok, ok_K, ColourMap::kCoolWarm,
                 {"Gauss curvature K",
                  "K in 1/m^2",
@@ -92,9 +101,6 @@ SurfaceMaps WriteSurfaceMaps(ParallelWriter& writer, const MapSources& sources, 
   const PlyMesh glyphs = SurfaceEllipses(sources, glyph_points, layout, out.surface_scale);
   writer.Ply(prefix + "_surface_ellipses.ply", glyphs);
   if (sources.write_png || sources.report_pictures) {
-    TopViewOptions view_options;
-    view_options.view_direction = -sources.approach;
-    out.view = std::make_shared<const SurfaceView>(RasteriseSurface(curvature_mesh, view_options));
     const bool values = out.H_per_m.count > 0;
     MapPicture H_picture;
     H_picture.title = {sources.part_name + ": mean curvature H",
@@ -117,16 +123,16 @@ SurfaceMaps WriteSurfaceMaps(ParallelWriter& writer, const MapSources& sources, 
     H_picture.legend.push_back({LegendEntry::Mark::kLine, {20, 20, 20, 255}, scale});
     if (sources.report_pictures) out.pictures.resize(values ? 3 : 2);
     const auto slot = [&](int i) { return sources.report_pictures ? &out.pictures[i] : nullptr; };
-    const SurfaceView& view = *out.view;
+    const std::shared_future<SurfaceView>& view = out.view;
     WriteMapPicture(writer, prefix + "_curvature", sources, slot(0),
                     "mean curvature H with the surface velocity ellipses, seen from the approach side",
                     [&, H_picture] {
-                      return MapPictureFigure(view, curvature_mesh.colours, {&glyphs}, sources.unit,
+                      return MapPictureFigure(view.get(), curvature_mesh.colours, {&glyphs}, sources.unit,
                                               sources.metres_per_unit, H_picture);
                     });
     WriteMapPicture(writer, prefix + "_gauss", sources, slot(1), "Gauss curvature K, seen from the approach side",
                     [&, K_picture] {
-                      return MapPictureFigure(view, out.spare_meshes[1].colours, {}, sources.unit,
+                      return MapPictureFigure(view.get(), out.spare_meshes[1].colours, {}, sources.unit,
                                               sources.metres_per_unit, K_picture);
                     });
     if (sources.report_pictures && values) {

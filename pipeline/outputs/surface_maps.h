@@ -3,6 +3,7 @@
 // NAME_gauss.png.
 #pragma once
 
+#include <future>
 #include <memory>
 #include <string>
 
@@ -19,8 +20,9 @@ struct SurfaceMaps {
   double surface_scale = 0;                     ///< Metres of ellipse per 1/m of curvature (as used).
   /// With sources.report_pictures: the curvature and Gauss pictures and H's histogram.
   std::vector<ReportPicture> pictures;
-  /// With pictures: the surface rasterised along the view, which every map's picture shades.
-  std::shared_ptr<const SurfaceView> view;
+  /// With pictures: the surface rasterised along the view, which every map's picture shades (on a
+  /// thread of its own while the maps are built and written; ready once WriteSurfaceMaps returns).
+  std::shared_future<SurfaceView> view;
   /// The curvature and Gauss meshes, written: their storage, for the next maps to reuse.
   PlyMesh spare_meshes[2];
 };
