@@ -27,8 +27,9 @@ class PathCommand : public Command {
     AddRobotFlags(app_, job_, robot_flags_);
     app_->add_option("--path", path_.path_file, "Tool path CSV: header naming x, y, z (and feed_mm_s), one row per point");
     app_->add_option("--raster", raster_,
-                     "Instead of --path: lines at ANGLE deg in the part's x-y plane (from x towards y), or best:\n"
-                     "every 15 deg, the fastest kept");
+                     "Instead of --path: lines at ANGLE deg on the plane normal to --approach (the part's x-y\n"
+                     "plane by default, from x towards y), or best: every 15 deg, the fastest kept. The tool\n"
+                     "keeps the roll it starts with (--roll-reference, --roll DEG); --roll best is for the maps");
     app_->add_option("--step", step_mm_, "Distance between raster lines, mm (default 10)");
     app_->add_option("--feed", feed_mm_s_, "Commanded feed, mm/s (default: none; the file's feed_mm_s overrides it)");
     app_->add_option("--tolerance", tolerance_mm_,
