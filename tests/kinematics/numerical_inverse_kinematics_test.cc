@@ -34,7 +34,11 @@ TEST(NumericalInverseKinematics, Ur5ChainAgainstClosedForm) {
   general.flange_from_tcp = ur5.flange_from_tcp;
   std::mt19937 rng(8);
   std::uniform_real_distribution<double> angle(-M_PI, M_PI);
+#ifdef __SANITIZE_ADDRESS__
+  const int kPoses = 2000;  // under ASan each pose costs ~12 ms: the CI run's longest test otherwise
+#else
   const int kPoses = 10000;
+#endif
   int solved = 0, original_found = 0;
   long solutions = 0;
   double worst = 0;
