@@ -47,7 +47,7 @@ void ArcLengthAndTangents(const std::vector<PathPointInBase>& path, std::vector<
     const Eigen::Vector3d& normal = path[i].surface.normal;
     Eigen::Vector3d chord = path[next].surface.position_m - path[prev].surface.position_m;
     chord -= chord.dot(normal) * normal;
-    out[i].tangent = chord.norm() > 0 ? chord.normalized() : Eigen::Vector3d::Zero();
+    out[i].tangent_in_base = chord.norm() > 0 ? chord.normalized() : Eigen::Vector3d::Zero();
   }
 }
 
@@ -71,7 +71,7 @@ std::vector<Eigen::Vector3d> TransportedToolX(const std::vector<PathPointInBase>
 
 // Joint rates per unit feed along the tangent, and the feeds they allow.
 void FeedAlongTangent(const RobotModel& robot, const PointKinematics& k, double commanded, PathPointFeed& p) {
-  const Joints rate = k.JC * p.tangent;  // rad/s per m/s
+  const Joints rate = k.JC * p.tangent_in_base;  // rad/s per m/s
   double worst = 0;
   for (int j = 0; j < 6; ++j) {
     const double r = std::abs(rate[j]) / robot.max_speed_rad_s[j];

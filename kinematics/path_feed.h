@@ -36,7 +36,7 @@ struct PathPointInBase {
 struct PathPointFeed {
   PointStatus status = PointStatus::kUnreachable;
   double s_m = 0;                                   ///< Arc length from the first point (links included).
-  Eigen::Vector3d tangent = Eigen::Vector3d::Zero();  ///< Unit path tangent in the tangent plane, base.
+  Eigen::Vector3d tangent_in_base = Eigen::Vector3d::Zero();  ///< Unit path tangent in the tangent plane.
   Joints q = Joints::Zero();
   double sigma_min_J = 0;
   double feed_limit_m_s = 0, feed_2norm_m_s = 0;  ///< 0 where not ok.

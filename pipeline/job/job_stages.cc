@@ -158,12 +158,6 @@ void RequireSomeOkPoint(const SurfaceAnalysis& analysis, int n, const JobOptions
                                       " selected; too few neighbours or degenerate geometry)");
 }
 
-// The surface record of an ok point, moved into the base frame.
-SurfacePointInBase InBase(const SurfaceFrame& f, const Eigen::Isometry3d& base_from_part) {
-  const Eigen::Matrix3d R = base_from_part.linear();
-  return {base_from_part * f.position_m, R * f.normal, R * f.S_v, R * f.S_w};
-}
-
 // Position and normal only (what the IK branch count needs), without rebuilding the full frame.
 SurfacePointInBase PoseInBase(const MongeFrame& m, const Eigen::Isometry3d& base_from_part) {
   return {base_from_part * m.position_m, base_from_part.linear() * m.normal, Matrix32d::Zero(),
@@ -219,6 +213,11 @@ void AnalyzeEveryPoint(const SurfaceAnalysis& analysis, const RobotJobOptions& r
 }
 
 }  // namespace
+
+SurfacePointInBase InBase(const SurfaceFrame& f, const Eigen::Isometry3d& base_from_part) {
+  const Eigen::Matrix3d R = base_from_part.linear();
+  return {base_from_part * f.position_m, R * f.normal, R * f.S_v, R * f.S_w};
+}
 
 void CheckJobOptions(const JobOptions& options) {
   try {

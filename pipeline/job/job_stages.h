@@ -35,6 +35,9 @@ struct SurfaceStage {
 /// Throws InputError when no point could be analysed, saying why.
 SurfaceStage RunSurfaceStage(const SurfaceSamples& samples, const JobOptions& options);
 
+/// The surface record of an ok point (position, normal, S_v, S_w), moved into the base frame.
+SurfacePointInBase InBase(const SurfaceFrame& f, const Eigen::Isometry3d& base_from_part);
+
 /// Placement, branch choice and Phase B at every point.
 struct RobotStage {
   Eigen::Isometry3d base_from_part = Eigen::Isometry3d::Identity();

@@ -37,15 +37,14 @@ PathSurface OkSurface(const SurfaceAnalysis& analysis) {
 }
 
 // Each path point with its nearest sample's frame, in the base frame.
-std::vector<PathPointInBase> InBase(const std::vector<PathPoint>& points, const PathSurface& surface,
+std::vector<PathPointInBase> PathInBase(const std::vector<PathPoint>& points, const PathSurface& surface,
                                     const SurfaceAnalysis& analysis, const Eigen::Isometry3d& base_from_part,
                                     const std::vector<double>& feed_m_s) {
   std::vector<PathPointInBase> out;
-  const Eigen::Matrix3d R = base_from_part.linear();
   for (size_t i = 0; i < points.size(); ++i) {
-    const SurfaceFrame f = FullFrame(analysis.points[surface.sample[points[i].nearest]]);
-    out.push_back({{base_from_part * points[i].position_m, R * f.normal, R * f.S_v, R * f.S_w},
-                   points[i].gap_before,
+    SurfaceFrame f = FullFrame(analysis.points[surface.sample[points[i].nearest]]);
+    f.position_m = points[i].position_m;  // on the nearest point's tangent plane, with its frame
+    out.push_back({InBase(f, base_from_part), points[i].gap_before,
                    i < feed_m_s.size() ? feed_m_s[i] : 0.0});
   }
   return out;
@@ -97,11 +96,8 @@ PlyMesh Directions(const AnalysedPart& part, const JobOptions& options, const Ei
   std::vector<std::pair<int, Capability>> found;
   double top = 0;
   for (int v : at) {
-    const SurfaceFrame f = FullFrame(analysis.points[v]);
-    const Eigen::Matrix3d R = base_from_part.linear();
-    const PointKinematics k = AnalyzeSurfacePoint(
-        options.robot.robot, {base_from_part * f.position_m, R * f.normal, R * f.S_v, R * f.S_w}, branch,
-        options.robot.point);
+    const PointKinematics k = AnalyzeSurfacePoint(options.robot.robot, InBase(FullFrame(analysis.points[v]), base_from_part),
+                                                  branch, options.robot.point);
     if (k.status != PointStatus::kOk) continue;
     found.emplace_back(v, k.capability);
     top = std::max(top, k.capability.feed_max_m_s);
@@ -119,7 +115,7 @@ PlyMesh Directions(const AnalysedPart& part, const JobOptions& options, const Ei
   return m;
 }
 
-Json SummaryJson(const PathJobResult& r, const PathJobOptions& po, const std::vector<PathPointInBase>& path,
+Json PathSummaryJson(const PathJobResult& r, const PathJobOptions& po, const std::vector<PathPointInBase>& path,
                  const RobotModel& robot) {
   const PathFeed& f = r.feed;
   Json j;
@@ -166,7 +162,7 @@ PathRun Analyse(const PathContext& c, std::vector<PathPoint> points, const std::
   const RobotJobOptions& ro = c.options.robot;
   PathRun r;
   r.points = std::move(points);
-  r.in_base = InBase(r.points, c.surface, c.part.surface.analysis, c.base_from_part, feed_m_s);
+  r.in_base = PathInBase(r.points, c.surface, c.part.surface.analysis, c.base_from_part, feed_m_s);
   const Branch branch = ro.branch.policy == BranchPolicy::kNamed ? ro.branch.named
                                                                 : MostReachedPathBranch(ro.robot, r.in_base, ro.point);
   r.feed = AnalyzePathFeed(ro.robot, r.in_base, branch, c.feed);
@@ -237,7 +233,7 @@ std::vector<std::string> WritePathFiles(const PathContext& c, const PathJobOptio
               options.plot_format == PlotFormat::kPng && !plot_png.empty() ? plot_png
                                                                            : DrawLinePlot(plot, options.plot_format));
   }
-  files.Add(prefix + "_path_summary.json", SummaryJson(result, po, best.in_base, options.robot.robot).dump(2) + "\n");
+  files.Add(prefix + "_path_summary.json", PathSummaryJson(result, po, best.in_base, options.robot.robot).dump(2) + "\n");
   files.Commit();
   return files.paths();
 }

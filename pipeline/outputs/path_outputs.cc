@@ -37,7 +37,7 @@ std::string PathTable(const std::vector<PathPointInBase>& path, const PathFeed& 
     add(",%.6f", p.s_m * 1e3);
     out += std::string(",") + PointStatusName(p.status);
     for (int k = 0; k < 3; ++k) add(",%.9g", path[i].surface.position_m[k]);
-    for (int k = 0; k < 3; ++k) add(",%.9g", p.tangent[k]);
+    for (int k = 0; k < 3; ++k) add(",%.9g", p.tangent_in_base[k]);
     for (int k = 0; k < 6; ++k) ok ? add(",%.12g", p.q[k]) : void(out += ",");
     out += "," + (ok ? BranchName(feed.branch, robot.structure) : std::string());
     ok ? add(",%.9g", p.feed_limit_m_s) : void(out += ",");
