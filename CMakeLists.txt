@@ -27,8 +27,13 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CGAL REQUIRED)
 find_package(TBB REQUIRED)
 find_package(assimp REQUIRED)
-# PCL 1.13's config loads VTK 9, whose targets name MPI::MPI_C (Debian): find MPI first.
+# MPI: `mpirun -np N surfcap place` (pipeline/parallel/mpi_tasks.h); optional. PCL 1.13's config loads
+# VTK 9, whose targets name MPI::MPI_C (Debian): find MPI first.
 find_package(MPI COMPONENTS C QUIET)
+find_program(SURFCAP_MPIRUN NAMES mpirun mpiexec)
+if(NOT MPI_C_FOUND OR NOT SURFCAP_MPIRUN)
+  set(SURFCAP_MPIRUN "")  # the MPI test skips
+endif()
 find_package(PCL 1.13 REQUIRED COMPONENTS common io)
 find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)

@@ -18,9 +18,11 @@ struct PlacementGrid {
 };
 
 /// Scores `at` with its bottom-face centre moved to every node of an nx x ny grid over [x_m] x [y_m]
-/// (z and the rotations as in `at`), in parallel; the result does not depend on the thread count.
+/// (z and the rotations as in `at`), one task per node (`tasks`, empty: RunTasksOnThreads); the result
+/// does not depend on the thread or process count.
 PlacementGrid ScoreOverXy(const RobotModel& robot, const std::vector<SurfacePointInPart>& points,
                           const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, const PlacementParameters& at,
-                          Interval x_m, Interval y_m, int nx, int ny, const PlacementEvaluationOptions& options);
+                          Interval x_m, Interval y_m, int nx, int ny, const PlacementEvaluationOptions& options,
+                          const CandidateTasks& tasks = {});
 
 }  // namespace surfcap

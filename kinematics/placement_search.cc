@@ -65,6 +65,12 @@ bool Better(const EvaluatedCandidate& a, const EvaluatedCandidate& b, const Plac
 
 }  // namespace
 
+std::vector<std::vector<EvaluatedCandidate>> RunTasksOnThreads(int n, const CandidateTask& task) {
+  std::vector<std::vector<EvaluatedCandidate>> out(std::max(n, 0));
+  tbb::parallel_for(0, n, [&](int i) { out[i] = task(i); });
+  return out;
+}
+
 void PlacementBounds::Check() const {
   const char* names[kDims] = {"x", "y", "z", "yaw", "roll", "pitch", "tool roll"};
   const std::array<Interval, kDims> in = Intervals(*this);
@@ -115,13 +121,15 @@ PlacementSearchResult SearchPlacement(const RobotModel& robot, const std::vector
     for (size_t k = 0; k < space.free.size(); ++k) unit.push_back(Halton(i + 1, kPrimes[k]));
     global.push_back(FromVector(space.At(unit)));
   }
+  const CandidateTasks run = options.tasks ? options.tasks : CandidateTasks(RunTasksOnThreads);
   const int n_global = static_cast<int>(global.size());
-  result.candidates.resize(n_global);
-  tbb::parallel_for(0, n_global, [&](int i) {
-    EvaluatedCandidate& c = result.candidates[i];
-    c.parameters = global[i];
-    c.score = EvaluatePlacement(robot, points, lo, hi, c.parameters, evaluation);
-  });
+  for (std::vector<EvaluatedCandidate>& one : run(n_global, [&](int i) {
+         EvaluatedCandidate c;
+         c.parameters = global[i];
+         c.score = EvaluatePlacement(robot, points, lo, hi, c.parameters, evaluation);
+         return std::vector<EvaluatedCandidate>{c};
+       }))
+    result.candidates.insert(result.candidates.end(), one.begin(), one.end());
 
   // Local: BOBYQA from the best global candidates, branch fixed to the start's.
   std::vector<int> order(n_global);
@@ -130,13 +138,12 @@ PlacementSearchResult SearchPlacement(const RobotModel& robot, const std::vector
     return Better(result.candidates[a], result.candidates[b], evaluation);
   });
   const int starts = space.free.empty() ? 0 : std::min(options.local_starts, n_global);
-  std::vector<std::vector<EvaluatedCandidate>> local(starts);
-  tbb::parallel_for(0, starts, [&](int s) {
+  const std::vector<std::vector<EvaluatedCandidate>> local = run(starts, [&](int s) {
+    std::vector<EvaluatedCandidate> trail;
     const EvaluatedCandidate start = result.candidates[order[s]];
-    if (start.score.branch < 0) return;
+    if (start.score.branch < 0) return trail;
     PlacementEvaluationOptions fixed = evaluation;
     fixed.branches = {start.score.branch};
-    std::vector<EvaluatedCandidate>& trail = local[s];
     nlopt::opt opt(nlopt::LN_BOBYQA, static_cast<unsigned>(space.free.size()));
     opt.set_lower_bounds(std::vector<double>(space.free.size(), 0.0));
     opt.set_upper_bounds(std::vector<double>(space.free.size(), 1.0));
@@ -170,6 +177,7 @@ PlacementSearchResult SearchPlacement(const RobotModel& robot, const std::vector
     } catch (const std::exception&) {
       // NLopt's roundoff-limited or forced stops: the trail so far is the result.
     }
+    return trail;
   });
   for (const auto& trail : local)
     result.candidates.insert(result.candidates.end(), trail.begin(), trail.end());

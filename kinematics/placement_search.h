@@ -8,6 +8,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,22 @@ struct PlacementBounds {
   void Check() const;
 };
 
+struct EvaluatedCandidate {
+  PlacementParameters parameters;
+  PlacementScore score;
+  int stage = 0;  ///< 0 global, 1.. the local start it came from.
+};
+
+/// The search's independent pieces of work (one global candidate, one local start, one grid node) are
+/// tasks 0..n-1, each returning the candidates it evaluated. A CandidateTasks runs all n and returns
+/// every task's candidates in task order, whichever thread or process ran it: RunTasksOnThreads on this
+/// process's threads, or (`mpirun ... surfcap place`) split over the ranks (pipeline/parallel/mpi_tasks.h).
+/// Either way the tasks' results, and so the search's, are the same.
+using CandidateTask = std::function<std::vector<EvaluatedCandidate>(int task)>;
+using CandidateTasks =
+    std::function<std::vector<std::vector<EvaluatedCandidate>>(int n, const CandidateTask& task)>;
+std::vector<std::vector<EvaluatedCandidate>> RunTasksOnThreads(int n, const CandidateTask& task);
+
 struct PlacementSearchOptions {
   int global_samples = 512;     ///< Halton candidates over the bounds.
   int local_starts = 3;         ///< Best global candidates refined locally.
@@ -34,13 +51,8 @@ struct PlacementSearchOptions {
   /// Also evaluated in the global stage (first), where inside the bounds: e.g. the current placement,
   /// so that the search never reports worse than it.
   std::vector<PlacementParameters> initial;
+  CandidateTasks tasks;  ///< Who runs the evaluations (empty: RunTasksOnThreads).
   void Check() const;
-};
-
-struct EvaluatedCandidate {
-  PlacementParameters parameters;
-  PlacementScore score;
-  int stage = 0;  ///< 0 global, 1.. the local start it came from.
 };
 
 struct PlacementSearchResult {

@@ -2,6 +2,7 @@
 #   io/       validation, readers, the isolated parser and the reader modules, writers of each format
 #   outputs/  what a run writes: maps, glyphs, pictures, the table, the summary (uses io/)
 #   job/      options, configuration and the job's stages (uses io/ and outputs/)
+#   parallel/ `mpirun ... surfcap place`: the search's tasks over MPI ranks (MPI when CMake finds it)
 #   bench/    the benchmark harness behind `surfcap bench` (its own library, not in the job's)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(urdfdom REQUIRED)
@@ -43,11 +44,17 @@ add_library(surfcap_pipeline
   job/job_stages.cc
   job/place_job.cc
   job/path_job.cc
+  parallel/mpi_tasks.cc
 )
 target_include_directories(surfcap_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(surfcap_pipeline PRIVATE SURFCAP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(surfcap_pipeline PUBLIC surfcap_geometry surfcap_kinematics TBB::tbb nlohmann_json::nlohmann_json
   PRIVATE urdfdom::urdfdom_model PkgConfig::CAIRO ${CMAKE_DL_LIBS})
+
+if(MPI_C_FOUND)
+  target_compile_definitions(surfcap_pipeline PRIVATE SURFCAP_HAVE_MPI=1)
+  target_link_libraries(surfcap_pipeline PRIVATE MPI::MPI_C)
+endif()
 
 # The benchmark harness: `surfcap bench` and its timed runs (each a new surfcap process).
 add_library(surfcap_bench bench/benchmark.cc)

@@ -69,9 +69,12 @@ add_executable(end_to_end_tests
   pipeline/cli_test.cc
   pipeline/golden_outputs_test.cc
   pipeline/report_test.cc
+  pipeline/mpi_place_test.cc
 )
 # MeshLab reading every output (needs meshlabserver and xvfb-run).
 add_executable(meshlab_tests pipeline/meshlab_test.cc)
+target_compile_definitions(end_to_end_tests PRIVATE SURFCAP_MPIRUN="${SURFCAP_MPIRUN}"
+  $<$<BOOL:${MPI_C_FOUND}>:SURFCAP_HAVE_MPI=1>)
 foreach(target end_to_end_tests meshlab_tests)
   target_link_libraries(${target} PRIVATE surfcap_pipeline GTest::gtest_main PkgConfig::CAIRO)
   target_compile_definitions(${target} PRIVATE SURFCAP_BINARY="$<TARGET_FILE:surfcap>"

@@ -7,6 +7,7 @@
 
 #include "pipeline/io/errors.h"
 #include "pipeline/io/file_io.h"
+#include "pipeline/parallel/mpi_tasks.h"
 #include "tools/commands/commands.h"
 
 namespace {
@@ -45,6 +46,7 @@ int main(int argc, char** argv) {
     try {
       app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
+      if (LaunchedRank() > 0) return e.get_exit_code() == 0 ? kExitOk : kExitUsage;  // rank 0 says it
       const int rc = app.exit(e);
       return rc == 0 ? kExitOk : kExitUsage;
     }

@@ -132,7 +132,7 @@ MapFigure ObjectiveOverXy(const RobotModel& robot, const std::vector<SurfacePoin
     std::fprintf(stderr, "surfcap place: the objective over %d x %d positions for NAME_placement.%s...\n",
                  place.picture_cells, place.picture_cells, PlotFormatName(at.plot_format));
   const PlacementGrid grid = ScoreOverXy(robot, sample, part.lo, part.hi, best, bounds.x_m, bounds.y_m,
-                                         place.picture_cells, place.picture_cells, evaluation);
+                                         place.picture_cells, place.picture_cells, evaluation, place.tasks);
   return PlacementFigure({grid, evaluation.objective, OutputName(at), robot.name, best, start,
                           static_cast<int>(sample.size())});
 }
@@ -150,6 +150,11 @@ PlaceResult RunPlaceJob(const JobOptions& requested, const PlaceOptions& place) 
   const std::vector<RobotModel> robots = ArmsToCompare(place, options.robot.robot);
   std::vector<PlacementBounds> bounds_per_robot;  // the default bounds cost a reach search each: once
   for (const RobotModel& robot : robots) bounds_per_robot.push_back(CheckedBounds(place, robot));
+
+  // MPI ranks on one machine share its cores until the search's tasks are done.
+  std::optional<tbb::global_control> shared_cores;
+  if (place.search_threads > 0)
+    shared_cores.emplace(tbb::global_control::max_allowed_parallelism, std::min(threads, place.search_threads));
 
   // The part and Phase A, as the analyze job does them.
   const AnalysedPart analysed = LoadAndAnalyse(options);
@@ -169,6 +174,7 @@ PlaceResult RunPlaceJob(const JobOptions& requested, const PlaceOptions& place) 
   // The job's own placement joins the candidates (where inside the bounds): the search never reports
   // worse than what the user has.
   PlacementSearchOptions search = place.search;
+  search.tasks = place.tasks;
   if (const std::optional<PlacementParameters> start = StartingPlacement(options.robot)) search.initial.push_back(*start);
   PlaceResult result;
   int best_robot = -1;
@@ -197,13 +203,6 @@ PlaceResult RunPlaceJob(const JobOptions& requested, const PlaceOptions& place) 
   const RobotModel& robot = robots[best_robot];
   result.robot = robot.name;
   result.best = best.parameters;
-  // The optimum and the default placement on every point, on the optimum's branch.
-  PlacementEvaluationOptions on_branch = evaluation;
-  on_branch.branches = {best.score.branch};
-  result.best_on_all_points = EvaluatePlacement(robot, all, part.lo, part.hi, best.parameters, on_branch);
-  result.default_on_all_points =
-      EvaluatePlacement(robot, all, part.lo, part.hi,
-                        search.initial.empty() ? PlacementParameters() : search.initial[0], evaluation);
 
   // The objective over x-y (for NAME_placement.png and the report), the full job at the optimum, then
   // the placement files beside its outputs.
@@ -215,12 +214,22 @@ PlaceResult RunPlaceJob(const JobOptions& requested, const PlaceOptions& place) 
     figure = ObjectiveOverXy(robot, sample, part, bounds_per_robot[best_robot], best.parameters,
                              result.start_in_bounds ? std::optional(search.initial[0]) : std::nullopt, at, place,
                              evaluation);
-    if (at.write_report) {
+    if (at.write_report && place.lead) {
       report.push_back({"the placement objective over x-y at the optimum's z and rotations",
                         at.write_png ? OutputPrefix(at) + "_placement." + PlotFormatName(at.plot_format) : "",
                         DrawMap(*figure, PlotFormat::kPng)});
     }
   }
+  if (!place.lead) return result;  // the other MPI ranks' part ends with the grid's tasks
+  shared_cores.reset();
+
+  // The optimum and the default placement on every point, on the optimum's branch.
+  PlacementEvaluationOptions on_branch = evaluation;
+  on_branch.branches = {best.score.branch};
+  result.best_on_all_points = EvaluatePlacement(robot, all, part.lo, part.hi, best.parameters, on_branch);
+  result.default_on_all_points =
+      EvaluatePlacement(robot, all, part.lo, part.hi,
+                        search.initial.empty() ? PlacementParameters() : search.initial[0], evaluation);
   result.analysis = RunJobOnPart(at, analysed, report);  // Phase A once, for the search and this
   OutputSet files(at.output_dir, at.input);
   const std::string prefix = OutputPrefix(at);

@@ -28,6 +28,16 @@ struct PlaceOptions {
   /// NAME_placement.png (with the job's pictures): the objective over this many x and y cells of the
   /// bounds, at the optimum's other parameters (cells x cells evaluations more); 0: no picture.
   int picture_cells = 31;
+  /// Who evaluates the candidates and the picture's grid (empty: this process's threads; under mpirun
+  /// MpiSession::Tasks, pipeline/parallel/mpi_tasks.h).
+  CandidateTasks tasks;
+  /// False on the MPI ranks other than 0: they take part in the search and the picture's grid, then
+  /// return without the analysis at the optimum and without writing anything.
+  bool lead = true;
+  /// Threads per process for Phase A, the search and the picture's grid (0: the job's); the lead then
+  /// runs the analysis at the optimum on the job's threads. Under mpirun: the cores of the machine
+  /// divided by the ranks on it.
+  int search_threads = 0;
 };
 
 struct PlaceResult {

@@ -1,10 +1,13 @@
 // surfcap place: the placement of the part (and the tool roll, the IK branch, the arm) that lets the
 // robot move its tool fastest, then the full analysis there.
+#include <tbb/info.h>
+
 #include <cmath>
 #include <cstdio>
 
 #include "pipeline/job/config.h"
 #include "pipeline/job/place_job.h"
+#include "pipeline/parallel/mpi_tasks.h"
 #include "tools/commands/commands.h"
 #include "tools/commands/flags.h"
 
@@ -36,7 +39,10 @@ class PlaceCommand : public Command {
         "moves its tool fastest: a global Halton stage and a local NLopt BOBYQA stage on a sample of the\n"
         "surface, then the full analysis at the optimum; writes NAME_placement.json (a config for\n"
         "`surfcap analyze --config`), NAME_placement.csv (every candidate), NAME_placement.png (the\n"
-        "objective over x-y at the optimum's z and yaw) and the analyze outputs");
+        "objective over x-y at the optimum's z and yaw) and the analyze outputs.\n"
+        "On many processes or machines: `mpirun -np N surfcap place ...` splits the candidates over the N\n"
+        "processes (each uses its machine's cores divided by the processes there; rank 0 prints and writes,\n"
+        "and the files are the same as one process's)");
     AddSurfaceFlags(app_, job_, surface_flags_);
     AddRobotFlags(app_, job_, robot_flags_);
     app_->add_option("--robots", robots_,
@@ -73,8 +79,29 @@ class PlaceCommand : public Command {
     ApplyRobotFlags(job_, robot_flags_, app_);
     job_.command_line = command_line;
     ApplyPlaceFlags();
-    const PlaceResult r = RunPlaceJob(job_, place_);
-    Print(r);
+    const MpiSession mpi;  // under mpirun: the search's tasks split over the ranks
+    const MpiWorld& world = mpi.world();
+    place_.tasks = mpi.Tasks();
+    place_.lead = world.rank == 0;
+    // Ranks sharing a machine share its cores for the search (unless --threads says otherwise).
+    const int cores = job_.surface.threads > 0 ? job_.surface.threads : tbb::info::default_concurrency();
+    if (world.active) place_.search_threads = std::max(1, cores / world.local_size);
+    if (!place_.lead) job_.quiet = true;
+    if (world.size > 1 && !job_.quiet)
+      std::fprintf(stderr,
+                   "surfcap place: %d MPI processes (%d on this machine), %d thread(s) each for the search; "
+                   "%d for the analysis at the optimum\n",
+                   world.size, world.local_size, place_.search_threads, cores);
+    try {
+      const PlaceResult r = RunPlaceJob(job_, place_);
+      if (place_.lead) Print(r);
+    } catch (const SurfcapError& e) {
+      if (!world.active) throw;
+      // Every rank meets the same error (same input and options); rank 0 says it, before MPI_Finalize
+      // lets mpirun end the others.
+      if (place_.lead) std::fprintf(stderr, "surfcap: %s\n", e.what());
+      return e.code();
+    }
     return kExitOk;
   }
 
