@@ -6,6 +6,24 @@
 
 namespace surfcap {
 
+namespace {
+
+// Row i of W^-1 J_C# in the tangent basis (t1, t2), 1/m.
+Eigen::Vector2d TangentRow(const Matrix63d& JC, const std::array<double, 6>& max_speed_rad_s, int i,
+                           const Eigen::Vector3d& t1, const Eigen::Vector3d& t2) {
+  const Eigen::Vector3d row = JC.row(i).transpose() / max_speed_rad_s[i];
+  return Eigen::Vector2d(row.dot(t1), row.dot(t2));
+}
+
+}  // namespace
+
+double FeedMin(const Matrix63d& JC, const VelocityEllipse& ellipse, const std::array<double, 6>& max_speed_rad_s) {
+  double max_row = 0;
+  for (int i = 0; i < 6; ++i)
+    max_row = std::max(max_row, TangentRow(JC, max_speed_rad_s, i, ellipse.minor_axis, ellipse.major_axis).norm());
+  return 1 / max_row;
+}
+
 double SpeedAlongDirection(const Matrix63d& JC, const Eigen::Vector3d& u) { return 1 / (JC * u).norm(); }
 
 double FeedAlongDirection(const Matrix63d& JC, const std::array<double, 6>& max_speed_rad_s,
@@ -26,13 +44,8 @@ Capability ComputeCapability(const Matrix63d& JC, const VelocityEllipse& ellipse
   // b_i: row i of W^-1 J_C# in the tangent basis (t1, t2), 1/m.
   const Eigen::Vector3d t1 = ellipse.minor_axis, t2 = ellipse.major_axis;
   std::array<Eigen::Vector2d, 6> b;
-  double max_row = 0;
-  for (int i = 0; i < 6; ++i) {
-    const Eigen::Vector3d row = JC.row(i).transpose() / max_speed_rad_s[i];
-    b[i] = Eigen::Vector2d(row.dot(t1), row.dot(t2));
-    max_row = std::max(max_row, b[i].norm());
-  }
-  c.feed_min_m_s = 1 / max_row;
+  for (int i = 0; i < 6; ++i) b[i] = TangentRow(JC, max_speed_rad_s, i, t1, t2);
+  c.feed_min_m_s = FeedMin(JC, ellipse, max_speed_rad_s);
 
   auto worst_rate = [&](const Eigen::Vector2d& u) {
     double w = 0;

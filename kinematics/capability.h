@@ -28,6 +28,10 @@ struct Capability {
   Eigen::Vector3d feed_max_direction = Eigen::Vector3d::UnitX();  ///< ...and its unit direction (base).
 };
 
+/// feed_min alone, as ComputeCapability gives it: 1 / max_i ||row_i(W^-1 J_C#)|| in the ellipse's tangent
+/// basis (the placement search needs no more).
+double FeedMin(const Matrix63d& JC, const VelocityEllipse& ellipse, const std::array<double, 6>& max_speed_rad_s);
+
 /// `tangent1`, `tangent2`: an orthonormal basis of the tangent plane (base axes), e.g. the ellipse axes.
 /// feed_min = 1 / max_i ||row_i(W^-1 J_C#)||_2 (exact); feed_max minimises the piecewise-linear
 /// max_i |b_i . u| over the unit circle by testing every direction where it can be minimal

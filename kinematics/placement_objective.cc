@@ -87,11 +87,11 @@ PlacementScore EvaluatePlacement(const RobotModel& robot, const std::vector<Surf
   int ok = 0;
   double min_feed = 1e300, capability_sum = 0;
   for (const SurfacePointInBase& s : in_base) {
-    const PointKinematics k = AnalyzeSurfacePoint(robot, s, branch, point);
+    const PointScore k = ScoreSurfacePoint(robot, s, branch, point);
     if (k.status != PointStatus::kOk) continue;
     ++ok;
-    min_feed = std::min(min_feed, k.capability.feed_min_m_s);
-    capability_sum += k.capability.capability_m_s;
+    min_feed = std::min(min_feed, k.feed_min_m_s);
+    capability_sum += k.capability_m_s;
   }
   const double n = static_cast<double>(points.size());
   score.coverage = ok / n;

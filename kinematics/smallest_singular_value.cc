@@ -1,5 +1,6 @@
 #include "kinematics/smallest_singular_value.h"
 
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 
@@ -86,6 +87,12 @@ double SmallestSingularValue(const Matrix6d& J) {
   }
   const double lambda = SmallestTridiagonalEigenvalue(d, e, lower);
   return std::sqrt(std::max(0.0, lambda * scale));
+}
+
+bool SmallestSingularValueAtLeast(const Matrix6d& J, double threshold) {
+  if (!(threshold > 0) || !J.allFinite()) return true;
+  const Matrix6d A = J.transpose() * J - threshold * threshold * Matrix6d::Identity();
+  return Eigen::LLT<Matrix6d>(A).info() == Eigen::Success;
 }
 
 }  // namespace surfcap

@@ -15,4 +15,10 @@ namespace surfcap {
 /// J^T J), e.g. 1e-12 at sigma_min = 1e-4 sigma_max; NaN if J is not finite.
 double SmallestSingularValue(const Matrix6d& J);
 
+/// Whether sigma_min(J) >= threshold, without computing it: J^T J - threshold^2 I is positive definite
+/// (its Cholesky factorisation exists), about 5x cheaper than SmallestSingularValue. Agrees with
+/// SmallestSingularValue(J) >= threshold except where sigma_min is within rounding of the threshold;
+/// true for threshold <= 0 or a J that is not finite (as SmallestSingularValue's NaN compares).
+bool SmallestSingularValueAtLeast(const Matrix6d& J, double threshold);
+
 }  // namespace surfcap

@@ -154,4 +154,33 @@ PointKinematics AnalyzeSurfacePoint(const RobotModel& robot, const SurfacePointI
   return k;
 }
 
+PointScore ScoreSurfacePoint(const RobotModel& robot, const SurfacePointInBase& point, Branch branch,
+                             const PointKinematicsOptions& options) {
+  PointScore score;
+  if (branch < 0) return score;
+  const Eigen::Isometry3d base_from_tcp = ToolPose(point, options);
+  IkOptions ik;
+  ik.verify = false;  // verified below, by the forward kinematics that gives J
+  const std::optional<IkSolution> s = InverseKinematicsOnBranch(robot, base_from_tcp, branch, ik);
+  if (!s) return score;
+  const LinkFrames frames = ForwardKinematics(robot, s->q);
+  if (!PoseMatches(frames.base_from_tcp, base_from_tcp, IkOptions().verify_tolerance)) return score;
+  score.status = StatusOf(s->status);
+  if (score.status != PointStatus::kOk) return score;
+  const Matrix6d J = GeometricJacobian(frames);
+  if (!SmallestSingularValueAtLeast(J, options.singular_threshold)) {
+    score.status = PointStatus::kSingular;
+    return score;
+  }
+  const Matrix63d JC = AugmentedInverseJacobian(J, point.S_v, point.S_w);
+  const VelocityEllipse ellipse = ComputeVelocityEllipse(JC, point.normal);
+  if (!JC.allFinite() || !(ellipse.sigma2 > 0)) {
+    score.status = PointStatus::kSingular;
+    return score;
+  }
+  score.feed_min_m_s = FeedMin(JC, ellipse, robot.max_speed_rad_s);
+  score.capability_m_s = 0.5 * (ellipse.minor_m_s() + ellipse.major_m_s());
+  return score;
+}
+
 }  // namespace surfcap

@@ -60,4 +60,14 @@ std::array<PointStatus, kBranchCount> BranchStatuses(const RobotModel& robot, co
 PointKinematics AnalyzeSurfacePoint(const RobotModel& robot, const SurfacePointInBase& point, Branch branch,
                                     const PointKinematicsOptions& options);
 
+/// What the placement search needs of a point on a named branch: AnalyzeSurfacePoint's status,
+/// feed_min and capability (equal to them), without the ellipse's axes, feed_max or sigma_min(J)'s value
+/// (only whether it is above the threshold: SmallestSingularValueAtLeast), about 1.6x cheaper.
+struct PointScore {
+  PointStatus status = PointStatus::kUnreachable;
+  double feed_min_m_s = 0, capability_m_s = 0;  ///< Valid when status is kOk.
+};
+PointScore ScoreSurfacePoint(const RobotModel& robot, const SurfacePointInBase& point, Branch branch,
+                             const PointKinematicsOptions& options);
+
 }  // namespace surfcap

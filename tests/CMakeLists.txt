@@ -6,6 +6,7 @@ include(GoogleTest)
 add_executable(kinematics_tests
   kinematics/forward_kinematics_test.cc
   kinematics/inverse_kinematics_test.cc
+  kinematics/surface_point_kinematics_test.cc
   kinematics/opw_kinematics_test.cc
   kinematics/opw_detection_test.cc
   kinematics/numerical_inverse_kinematics_test.cc

@@ -9,6 +9,7 @@
 #include "kinematics/numerical_inverse_kinematics.h"
 #include "kinematics/path_feed.h"
 #include "kinematics/placement_objective.h"
+#include "kinematics/placement_search.h"
 #include "kinematics/surface_point_kinematics.h"
 #include "kinematics/tool_pose.h"
 
@@ -107,18 +108,27 @@ BENCHMARK(BM_NumericalInverseKinematics)->Arg(0)->Arg(1);
 // One placement candidate of `surfcap place` on 1,024 WP2 points (the default sample size), UR5:
 // Arg(0) choosing the branch (the global stage: 8 IK statuses per point, then Phase B on the branch),
 // Arg(1) on a fixed branch (the local stage).
-void BM_EvaluatePlacement(benchmark::State& state) {
-  const RobotModel ur5 = BuiltInRobot("ur5");
+struct PlacementProblem {
   std::vector<SurfacePointInPart> points;
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = -lo;
+};
+
+PlacementProblem Wp2Placement() {
+  PlacementProblem p;
   for (int j = 0; j < 32; ++j) {
     for (int i = 0; i < 32; ++i) {
       const SurfaceFrame s = WorkpieceSurfaceFrame(Workpiece::kWp2, -0.12 + 0.24 * i / 31, -0.12 + 0.24 * j / 31);
-      points.push_back({s.position_m, s.normal, s.S_v, s.S_w});
-      lo = lo.cwiseMin(s.position_m);
-      hi = hi.cwiseMax(s.position_m);
+      p.points.push_back({s.position_m, s.normal, s.S_v, s.S_w});
+      p.lo = p.lo.cwiseMin(s.position_m);
+      p.hi = p.hi.cwiseMax(s.position_m);
     }
   }
+  return p;
+}
+
+void BM_EvaluatePlacement(benchmark::State& state) {
+  const RobotModel ur5 = BuiltInRobot("ur5");
+  const auto [points, lo, hi] = Wp2Placement();
   PlacementEvaluationOptions options;
   if (state.range(0) == 1) options.branches = {0};
   const PlacementParameters p;
@@ -126,6 +136,26 @@ void BM_EvaluatePlacement(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_EvaluatePlacement)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// The search's global stage on all cores: 256 Halton candidates over `surfcap place`'s default bounds
+// for the UR5 (x, y +-0.75 R, z +-0.4 R, yaw +-180 deg), on the 1,024 WP2 points: candidates per second
+// in the counter (the target: >= 1,000 on 2 cores).
+void BM_PlacementGlobalStage(benchmark::State& state) {
+  const RobotModel ur5 = BuiltInRobot("ur5");
+  const auto [points, lo, hi] = Wp2Placement();
+  const double R = 1.13;  // about the UR5's reach with the paper's tool, m
+  PlacementBounds bounds;
+  bounds.x_m = bounds.y_m = {-0.75 * R, 0.75 * R};
+  bounds.z_m = {-0.4 * R, 0.4 * R};
+  bounds.yaw_rad = {-M_PI, M_PI};
+  PlacementSearchOptions search;
+  search.global_samples = 256;
+  search.local_starts = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(SearchPlacement(ur5, points, lo, hi, bounds, {}, search));
+  state.counters["candidates_per_second"] =
+      benchmark::Counter(256.0 * state.iterations(), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_PlacementGlobalStage)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The path feed (kinematics/path_feed.h) on 10^4 points of a wavy line across WP1, on all cores:
 // points per second in the counter (the target: >= 10^5 on 2 cores). Arg 1: the branch
