@@ -18,6 +18,8 @@ add_library(surfcap_pipeline
   io/load_urdf.cc
   io/parallel_writer.cc
   io/path_csv.cc
+  io/ply_header.cc
+  io/ply_reader.cc
   io/ply_writer.cc
   io/reader_modules.cc
   io/stl_reader.cc

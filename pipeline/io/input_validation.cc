@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "pipeline/io/errors.h"
+#include "pipeline/io/ply_header.h"
 
 namespace surfcap {
 namespace {
@@ -32,7 +33,9 @@ std::string Extension(const std::string& path) {
   return Lower(path.substr(dot + 1));
 }
 
-bool ParseCount(const std::string& token, std::int64_t& out) {
+}  // namespace
+
+bool ParseHeaderCount(const std::string& token, std::int64_t& out) {
   if (token.empty() || token.size() > 12) return false;
   for (char c : token) {
     if (!std::isdigit(static_cast<unsigned char>(c))) return false;
@@ -40,6 +43,8 @@ bool ParseCount(const std::string& token, std::int64_t& out) {
   out = std::stoll(token);
   return out < kMaxCount;
 }
+
+namespace {
 
 // Non-empty lines in data[from, end).
 std::int64_t CountLines(const std::string& data, size_t from) {
@@ -60,15 +65,6 @@ std::int64_t CountLines(const std::string& data, size_t from) {
 bool LooksBinary(const std::string& data, size_t limit = 4096) {
   const size_t n = std::min(limit, data.size());
   return std::memchr(data.data(), '\0', n) != nullptr;
-}
-
-int PlyTypeSize(const std::string& t) {
-  static const std::map<std::string, int> sizes = {
-      {"char", 1},   {"int8", 1},    {"uchar", 1},  {"uint8", 1},  {"short", 2}, {"int16", 2},
-      {"ushort", 2}, {"uint16", 2},  {"int", 4},    {"int32", 4},  {"uint", 4},  {"uint32", 4},
-      {"float", 4},  {"float32", 4}, {"double", 8}, {"float64", 8}};
-  auto it = sizes.find(t);
-  return it == sizes.end() ? 0 : it->second;
 }
 
 InputInfo ValidateStl(const std::string& path, const std::string& data) {
@@ -136,87 +132,10 @@ InputInfo ValidateStl(const std::string& path, const std::string& data) {
   throw InputError(path, "not an STL file (too short for binary, no 'solid' for ASCII)");
 }
 
-namespace {
-
-// A PLY header's format and elements (with the byte sizes their records need at least).
-struct PlyElement {
-  std::string name;
-  std::int64_t count = 0;
-  std::int64_t fixed_size = 0, list_min_size = 0;
-  std::vector<std::string> properties;
-};
-struct PlyHeader {
-  std::string format;
-  std::vector<PlyElement> elements;
-};
-
-PlyHeader ParsePlyHeader(const std::string& path, const std::string& header_text) {
-  PlyHeader h;
-  std::vector<PlyElement>& elements = h.elements;
-  std::string& format = h.format;
-  std::istringstream header(header_text);
-  std::string line;
-  std::getline(header, line);  // ply
-  while (std::getline(header, line)) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    std::istringstream ls(line);
-    std::string key;
-    ls >> key;
-    if (key.empty() || key == "comment" || key == "obj_info") continue;
-    if (key == "format") {
-      ls >> format;
-    } else if (key == "element") {
-      PlyElement e;
-      std::string count;
-      ls >> e.name >> count;
-      if (!ParseCount(count, e.count))
-        throw InputError(path, "PLY element '" + e.name + "' has a bad count '" + count + "'");
-      elements.push_back(e);
-    } else if (key == "property") {
-      if (elements.empty()) throw InputError(path, "PLY property before any element");
-      std::string type;
-      ls >> type;
-      PlyElement& e = elements.back();
-      if (type == "list") {
-        std::string count_type, item_type, name;
-        ls >> count_type >> item_type >> name;
-        const int cs = PlyTypeSize(count_type), is = PlyTypeSize(item_type);
-        if (!cs || !is) throw InputError(path, "PLY list property '" + name + "' has an unknown type");
-        e.list_min_size += cs + (e.name == "face" ? 3 * is : 0);
-        e.properties.push_back(name);
-      } else {
-        std::string name;
-        ls >> name;
-        const int s = PlyTypeSize(type);
-        if (!s) throw InputError(path, "PLY property '" + name + "' has unknown type '" + type + "'");
-        e.fixed_size += s;
-        e.properties.push_back(name);
-      }
-    } else {
-      throw InputError(path, "PLY header has an unknown line '" + line.substr(0, 40) + "'");
-    }
-  }
-  return h;
-}
-
-}  // namespace
-
 InputInfo ValidatePly(const std::string& path, const std::string& data) {
-  if (data.compare(0, 4, "ply\n") != 0 && data.compare(0, 5, "ply\r\n") != 0) {
-    throw InputError(path, "not a PLY file (no 'ply' magic line)");
-  }
-  const size_t header_end = data.find("end_header");
-  if (header_end == std::string::npos || header_end > (1 << 20))
-    throw InputError(path, "PLY header has no end_header");
-  size_t body = data.find('\n', header_end);
-  if (body == std::string::npos) throw InputError(path, "PLY header has no line break after end_header");
-  ++body;
-  const PlyHeader h = ParsePlyHeader(path, data.substr(0, header_end));
-  const std::string& format = h.format;
+  const PlyHeader h = ParsePlyHeader(path, data);
+  const size_t body = h.body_offset;
   const std::vector<PlyElement>& elements = h.elements;
-  if (format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian") {
-    throw InputError(path, "PLY format '" + format + "' is not ascii or binary");
-  }
   InputInfo info;
   info.format = InputFormat::kPly;
   const PlyElement* vertex = nullptr;
@@ -229,16 +148,14 @@ InputInfo ValidatePly(const std::string& path, const std::string& data) {
   }
   if (!vertex) throw InputError(path, "PLY has no vertex element");
   for (const char* axis : {"x", "y", "z"}) {
-    if (std::find(vertex->properties.begin(), vertex->properties.end(), axis) == vertex->properties.end()) {
+    if (vertex->Find(axis) < 0 || vertex->properties[vertex->Find(axis)].is_list)
       throw InputError(path, std::string("PLY vertex element has no '") + axis + "' property");
-    }
   }
-  info.has_normals =
-      std::find(vertex->properties.begin(), vertex->properties.end(), "nx") != vertex->properties.end();
+  info.has_normals = vertex->Find("nx") >= 0 || vertex->Find("normal_x") >= 0;
   info.vertex_count = vertex->count;
   if (vertex->count == 0) throw InputError(path, "PLY has no vertices");
   const std::int64_t available = static_cast<std::int64_t>(data.size() - body);
-  if (format == "ascii") {
+  if (h.format == PlyFormat::kAscii) {
     std::int64_t records = 0;
     for (const PlyElement& e : elements) records += e.count;
     const std::int64_t lines = CountLines(data, body);
@@ -313,7 +230,7 @@ InputInfo ValidateOff(const std::string& path, const std::string& data) {
   std::string sv, sf, se;
   in >> sv >> sf >> se;
   std::int64_t nv, nf, ne;
-  if (!ParseCount(sv, nv) || !ParseCount(sf, nf) || !ParseCount(se, ne))
+  if (!ParseHeaderCount(sv, nv) || !ParseHeaderCount(sf, nf) || !ParseHeaderCount(se, ne))
     throw InputError(path, "OFF header has bad counts");
   if (nv == 0) throw InputError(path, "OFF has no vertices");
   double x;
@@ -373,14 +290,14 @@ InputInfo ValidatePcd(const std::string& path, const std::string& data) {
     throw InputError(path, "PCD header's FIELDS, SIZE, TYPE and COUNT lines disagree in length");
   }
   std::int64_t points;
-  if (!ParseCount(fields["POINTS"][0], points) || points == 0)
+  if (!ParseHeaderCount(fields["POINTS"][0], points) || points == 0)
     throw InputError(path, "PCD has no points or a bad POINTS count");
   std::int64_t row = 0;
   for (size_t i = 0; i < names.size(); ++i) {
     std::int64_t s, c = 1;
-    if (!ParseCount(fields["SIZE"][i], s) || (s != 1 && s != 2 && s != 4 && s != 8))
+    if (!ParseHeaderCount(fields["SIZE"][i], s) || (s != 1 && s != 2 && s != 4 && s != 8))
       throw InputError(path, "PCD has a bad SIZE");
-    if (!fields["COUNT"].empty() && (!ParseCount(fields["COUNT"][i], c) || c == 0))
+    if (!fields["COUNT"].empty() && (!ParseHeaderCount(fields["COUNT"][i], c) || c == 0))
       throw InputError(path, "PCD has a bad COUNT");
     row += s * c;
   }

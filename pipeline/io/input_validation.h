@@ -24,6 +24,9 @@ struct InputInfo {
   bool has_normals = false;  ///< Clouds: normal_x/nx fields present.
 };
 
+/// A header's element count: decimal digits only, below 2^31 (what surfcap accepts in every header).
+bool ParseHeaderCount(const std::string& token, std::int64_t& out);
+
 /// Validates the contents `data` of the file `path` and tells how to load it. Throws
 /// SurfcapError(kExitBadInput) naming the file and the problem: missing, empty, unknown extension, truncated,
 /// malformed header, counts the file is too short to hold.

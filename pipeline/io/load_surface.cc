@@ -9,6 +9,7 @@
 #include "pipeline/io/errors.h"
 #include "pipeline/io/file_io.h"
 #include "pipeline/io/isolated_parse.h"
+#include "pipeline/io/ply_reader.h"
 #include "pipeline/io/stl_reader.h"
 
 namespace surfcap {
@@ -134,6 +135,13 @@ LoadedSurface LoadSurface(const std::string& path, const std::string& data, Leng
     WeldResult weld;
     out.samples = ReadBinaryStl(path, data, scale, &weld);  // fully validated already; welded as it is read
     out.dropped_faces = weld.dropped_faces;
+  } else if (out.info.format == InputFormat::kPly && PlyReaderTakes(ParsePlyHeader(path, data))) {
+    int dropped = 0;
+    out.samples = ReadPly(path, data, scale, &dropped);  // bounds-checked: no isolation needed
+    if (out.info.has_faces && !out.samples.IsMesh())
+      throw InputError(path, "PLY with no triangles (every face has fewer than 3 corners)");
+    // Exact weld, as for assimp's meshes: exports repeat a vertex where its normals or colours differ.
+    out.dropped_faces = dropped + (out.samples.IsMesh() ? WeldIdenticalVertices(out.samples).dropped_faces : 0);
   } else if (out.info.has_faces) {
     out.samples = ParseIsolated(path, data.size(), "assimp",
                                 [&] { return LoadMeshWithAssimp(path, data, out.info, scale); });

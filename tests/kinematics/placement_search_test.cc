@@ -1,5 +1,6 @@
 // The placement search: its optimum against a brute-force grid on a small problem, invariance of every
-// score under moving the part in its own file, thread-count independence, and bounds checking.
+// score under moving the part in its own file and under turning robot and part together, thread-count
+// independence, and bounds checking.
 #include "kinematics/placement_search.h"
 
 #include "kinematics/placement_grid.h"
@@ -84,6 +85,36 @@ TEST(PlacementSearch, ScoresDoNotDependOnThePartsFileOrigin) {
   EXPECT_EQ(sa.branch, sb.branch);
   EXPECT_NEAR(sa.min_feed_m_s, sb.min_feed_m_s, 1e-9 * sa.min_feed_m_s);
   EXPECT_NEAR(sa.mean_capability_m_s, sb.mean_capability_m_s, 1e-9 * sa.mean_capability_m_s);
+}
+
+// The whole cell turned about the base's z axis (the part's position and yaw, and the tool's roll
+// reference, turned together; the UR5's joint 1 turns through the angle within its +-360 deg): joint
+// rates are those of the unturned cell, so every score is the same (to rounding).
+TEST(PlacementSearch, ScoresDoNotChangeWhenRobotAndPartTurnTogether) {
+  Eigen::Vector3d lo, hi;
+  const std::vector<SurfacePointInPart> points = Wp1Points(7, lo, hi);
+  const RobotModel ur5 = BuiltInRobot("ur5");
+  PlacementEvaluationOptions evaluation;
+  evaluation.min_coverage = 0.5;
+  PlacementParameters p;
+  p.bottom_centre_in_base_m = Eigen::Vector3d(0.15, -0.5, -0.05);
+  p.yaw_rad = 0.3;
+  const PlacementScore reference = EvaluatePlacement(ur5, points, lo, hi, p, evaluation);
+  EXPECT_GT(reference.coverage, 0.5);
+  for (double turn : {-2.5, -0.7, 0.4, 1.9, 3.0}) {
+    const Eigen::AngleAxisd Rz(turn, Eigen::Vector3d::UnitZ());
+    PlacementParameters q = p;
+    q.bottom_centre_in_base_m = Rz * p.bottom_centre_in_base_m;
+    q.yaw_rad = p.yaw_rad + turn;
+    PlacementEvaluationOptions turned = evaluation;
+    turned.point.roll_reference_in_base = Rz * evaluation.point.roll_reference_in_base;
+    const PlacementScore s = EvaluatePlacement(ur5, points, lo, hi, q, turned);
+    EXPECT_EQ(s.coverage, reference.coverage) << turn;
+    EXPECT_EQ(s.branch, reference.branch) << turn;
+    EXPECT_NEAR(s.min_feed_m_s, reference.min_feed_m_s, 1e-9 * reference.min_feed_m_s) << turn;
+    EXPECT_NEAR(s.mean_capability_m_s, reference.mean_capability_m_s, 1e-9 * reference.mean_capability_m_s)
+        << turn;
+  }
 }
 
 TEST(PlacementSearch, SameResultOnOneThread) {

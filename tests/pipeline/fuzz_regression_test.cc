@@ -1,9 +1,13 @@
 // Every input the fuzzers found that crashed (SIGSEGV, abort) or hung assimp or PCL, kept in
-// tests/corpus/fuzz/: surfcap refuses each with a one-line message and exit code 3, and survives.
+// tests/corpus/fuzz/: surfcap refuses each with a one-line message and exit code 3, and survives; and
+// assimp, still used for OBJ and OFF, run on the PLY ones in isolation, ends each in a clean error.
 #include <dirent.h>
 #include <gtest/gtest.h>
 
 #include "pipeline/io/errors.h"
+#include "pipeline/io/file_io.h"
+#include "pipeline/io/input_validation.h"
+#include "pipeline/io/isolated_parse.h"
 #include "pipeline/io/load_surface.h"
 #include "test_files.h"
 
@@ -29,13 +33,39 @@ TEST(FuzzRegression, EveryFoundCrashIsACleanError) {
       const std::string what = e.what();
       EXPECT_EQ(what.rfind(path + ": ", 0), 0u) << what;
       EXPECT_EQ(what.find('\n'), std::string::npos) << what;
-      // What each file did to the library it was meant for (its name says).
       if (name.rfind("pcl-segv", 0) == 0) {
         EXPECT_NE(what.find("crashed on it (signal 11"), std::string::npos) << what;
       }
+      // The assimp-* files are PLY, which surfcap's own reader now reads: it refuses them itself.
+      if (name.rfind("assimp", 0) == 0) EXPECT_NE(what.find("PLY"), std::string::npos) << what;
+    }
+  }
+  ::closedir(dir);
+  EXPECT_GE(files, 7);
+}
+
+// What each assimp-* file does to assimp itself, run as surfcap runs it for OBJ and OFF (in a child
+// process, ParseIsolated): a crash, an abort or a hang, each a clean one-line error.
+TEST(FuzzRegression, AssimpsCrashesAreCaughtByTheIsolation) {
+  DIR* dir = ::opendir(kCorpus.c_str());
+  ASSERT_NE(dir, nullptr);
+  int files = 0;
+  while (const dirent* entry = ::readdir(dir)) {
+    const std::string name = entry->d_name;
+    if (name.rfind("assimp", 0) != 0) continue;
+    ++files;
+    const std::string path = kCorpus + "/" + name;
+    const std::string data = ReadWholeFile(path);
+    try {
+      const InputInfo info = ValidateInput(path, data);
+      ParseIsolated(path, data.size(), "assimp", [&] { return LoadMeshWithAssimp(path, data, info, 1e-3); });
+      ADD_FAILURE() << name << " was accepted";
+    } catch (const SurfcapError& e) {
+      EXPECT_EQ(e.code(), kExitBadInput) << name;
+      const std::string what = e.what();
+      EXPECT_EQ(what.find('\n'), std::string::npos) << what;
       // assimp reads out of bounds on these: whether that faults depends on the memory layout of the
-      // parser's process (assimp-segv-1 crashed it in this test's process, and gives faces that point
-      // past the vertices in surfcap's), so either outcome is the clean refusal.
+      // parser's process, so either outcome is the clean refusal.
       if (name.rfind("assimp-segv", 0) == 0) {
         EXPECT_TRUE(what.find("crashed on it (signal 11") != std::string::npos ||
                     what.find("a face refers to a vertex that does not exist") != std::string::npos)
@@ -50,7 +80,7 @@ TEST(FuzzRegression, EveryFoundCrashIsACleanError) {
     }
   }
   ::closedir(dir);
-  EXPECT_GE(files, 7);
+  EXPECT_GE(files, 4);
 }
 
 }  // namespace
