@@ -18,6 +18,7 @@
 #include "pipeline/io/stl_reader.h"
 #include "pipeline/io/stl_writer.h"
 #include "test_files.h"
+#include "test_ply.h"
 
 namespace surfcap {
 namespace {
@@ -79,18 +80,6 @@ std::string Pcd(const SurfaceSamples& m) {
   return s.str();
 }
 
-PlyMesh AsPly(const SurfaceSamples& m, bool faces) {
-  PlyMesh ply;
-  for (const auto& p : m.positions_m) {
-    ply.positions.push_back((p * 1e3).cast<float>());
-    ply.normals.emplace_back(0, 0, 1);
-    ply.colours.push_back({128, 128, 128, 255});
-    ply.quality.push_back(0);
-  }
-  if (faces) ply.faces = m.faces;
-  return ply;
-}
-
 // Every supported format of the same surface loads to the same points (float precision) and gives
 // the same curvature, meshes against the binary STL and clouds against the XYZ file.
 TEST(LoadSurface, AllFormatsAgree) {
@@ -99,10 +88,10 @@ TEST(LoadSurface, AllFormatsAgree) {
   const std::vector<std::pair<std::string, std::string>> files = {
       {"p.stl", EncodeBinaryStl(patch, 1e-3, "binary")},
       {"a.stl", AsciiStl(patch)},
-      {"p.ply", EncodePly(AsPly(patch, true))},
+      {"p.ply", EncodePly(test::AsPlyMesh(patch, true))},
       {"p.obj", Obj(patch)},
       {"p.off", Off(patch)},
-      {"c.ply", EncodePly(AsPly(patch, false))},
+      {"c.ply", EncodePly(test::AsPlyMesh(patch, false))},
       {"c.pcd", Pcd(patch)},
       {"c.xyz", Xyz(patch)}};
   std::map<std::string, std::map<std::pair<long, long>, double>> H;  // file -> (x, y in 0.1 mm) -> H

@@ -16,6 +16,7 @@
 #include "pipeline/io/input_validation.h"
 #include "pipeline/io/load_surface.h"
 #include "pipeline/io/ply_writer.h"
+#include "test_ply.h"
 
 namespace surfcap {
 namespace {
@@ -122,20 +123,13 @@ TEST(PlyReader, AsciiAndBothByteOrdersGiveTheFilesMeshInItsOrder) {
 // as assimp reads (with its weld), the vertices in the file's order.
 TEST(PlyReader, AgreesWithAssimpOnTheMapsSurfcapWrites) {
   const SurfaceSamples patch = test::SampleHeightField(test::WorkpieceTop(Workpiece::kWp2), 0.06, 61, true);
-  PlyMesh ply;
-  for (const auto& p : patch.positions_m) {
-    ply.positions.push_back((p * 1e3).cast<float>());
-    ply.normals.emplace_back(0, 0, 1);
-    ply.colours.push_back({10, 20, 30, 255});
-    ply.quality.push_back(1.5f);
-  }
-  ply.faces = patch.faces;
+  PlyMesh ply = test::AsPlyMesh(patch, true);
   ply.extra.push_back({"feed", std::vector<float>(patch.positions_m.size(), 0.25f)});
   const std::string data = EncodePly(ply);
   const InputInfo info = ValidateInput("wp2.ply", data);
   const SurfaceSamples own = ReadPly("wp2.ply", data, 1.0);
   ASSERT_EQ(own.VertexCount(), patch.VertexCount());
-  for (int v = 0; v < own.VertexCount(); ++v) ASSERT_EQ(own.positions_m[v], ply.positions[v].cast<double>());
+  for (int v = 0; v < own.VertexCount(); ++v) ASSERT_EQ(own.positions_m[v], ply.positions[v].cast<double>()) << v;
   EXPECT_EQ(own.faces, patch.faces);
   SurfaceSamples theirs = LoadMeshWithAssimp("wp2.ply", data, info, 1.0);
   WeldIdenticalVertices(theirs);
