@@ -51,7 +51,16 @@ int main(int argc, char** argv) {
       return rc == 0 ? kExitOk : kExitUsage;
     }
     for (const auto& command : all) {
-      if (command->app()->parsed()) return command->Run(CommandLine(argc, argv));
+      if (!command->app()->parsed()) continue;
+      // Only place splits its work over mpirun's processes; N copies of another job would write the
+      // same files at once.
+      if (LaunchedWorldSize() > 1 && command->app()->get_name() != "place") {
+        if (LaunchedRank() == 0)
+          std::fprintf(stderr, "surfcap: %s does not use MPI: run it without mpirun (surfcap place does)\n",
+                       command->app()->get_name().c_str());
+        return kExitUsage;
+      }
+      return command->Run(CommandLine(argc, argv));
     }
     return kExitOk;
   } catch (const SurfcapError& e) {

@@ -2,6 +2,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -16,15 +17,6 @@
 
 namespace surfcap {
 namespace {
-
-// The world size mpirun announces in the environment (Open MPI, MPICH/Hydra, PMIx), 0 when not launched
-// by mpirun.
-int LaunchedWorldSize() {
-  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE"}) {
-    if (const char* value = std::getenv(name)) return std::max(1, std::atoi(value));
-  }
-  return std::getenv("PMIX_RANK") ? 1 : 0;
-}
 
 #ifdef SURFCAP_HAVE_MPI
 
@@ -107,6 +99,13 @@ std::vector<std::vector<EvaluatedCandidate>> RunOverRanks(const MpiWorld& world,
 #endif  // SURFCAP_HAVE_MPI
 
 }  // namespace
+
+int LaunchedWorldSize() {
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE"}) {
+    if (const char* value = std::getenv(name)) return std::max(1, std::atoi(value));
+  }
+  return std::getenv("PMIX_RANK") ? 1 : 0;
+}
 
 int LaunchedRank() {
   for (const char* name : {"OMPI_COMM_WORLD_RANK", "PMI_RANK", "PMIX_RANK"}) {

@@ -26,6 +26,10 @@ struct MpiWorld {
 /// True when this build can run under mpirun.
 bool MpiBuilt();
 
+/// The process count mpirun announces in the environment (OMPI_COMM_WORLD_SIZE, PMI_SIZE, PMIX_SIZE),
+/// 0 when not launched by mpirun.
+int LaunchedWorldSize();
+
 /// This process's rank as mpirun announces it in the environment (0 when not launched by mpirun),
 /// readable before MPI starts: the ranks but 0 keep quiet about a bad command line they all share.
 int LaunchedRank();

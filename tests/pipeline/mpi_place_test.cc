@@ -1,5 +1,6 @@
 // `mpirun -np 2 surfcap place`: the search's tasks split over two processes give byte-identical files
-// to one process's (pipeline/parallel/mpi_tasks.h). Needs a build with MPI and mpirun; skipped otherwise.
+// to one process's (pipeline/parallel/mpi_tasks.h); a bad bound or another command under mpirun is
+// refused with one message. Needs a build with MPI and mpirun; skipped otherwise.
 #include <gtest/gtest.h>
 
 #include <regex>
@@ -64,6 +65,13 @@ TEST(Mpi, TwoRanksWriteTheSameFilesAsOneProcess) {
   EXPECT_EQ(bad.err.find("bounds are empty"), bad.err.rfind("bounds are empty")) << bad.err;
   EXPECT_NE(bad.err.find("bounds are empty"), std::string::npos) << bad.err;
   EXPECT_FALSE(test::Exists(dir.File("two/bad")));
+  // Another command under mpirun would run N times into the same files: refused, once.
+  const auto analyze =
+      test::Run("cd " + dir.File("two") + " && " + mpirun + kSurfcap + " analyze ../wp1.stl -o analysed");
+  EXPECT_NE(analyze.exit_code, 0);
+  EXPECT_NE(analyze.err.find("analyze does not use MPI"), std::string::npos) << analyze.err;
+  EXPECT_EQ(analyze.err.find("does not use MPI"), analyze.err.rfind("does not use MPI")) << analyze.err;
+  EXPECT_FALSE(test::Exists(dir.File("two/analysed")));
 }
 
 }  // namespace

@@ -42,7 +42,8 @@ class PlaceCommand : public Command {
         "objective over x-y at the optimum's z and yaw) and the analyze outputs.\n"
         "On many processes or machines: `mpirun -np N surfcap place ...` splits the candidates over the N\n"
         "processes (each uses its machine's cores divided by the processes there; rank 0 prints and writes,\n"
-        "and the files are the same as one process's)");
+        "and the files are the same as one process's); on one machine add --bind-to none so that rank 0\n"
+        "uses every core for the analysis at the optimum");
     AddSurfaceFlags(app_, job_, surface_flags_);
     AddRobotFlags(app_, job_, robot_flags_);
     app_->add_option("--robots", robots_,
