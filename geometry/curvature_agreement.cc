@@ -42,4 +42,29 @@ CurvatureAgreement CompareCurvature(const SurfaceAnalysis& analysis, const Surfa
   return out;
 }
 
+WorkpieceCurvatureError CompareWithWorkpiece(Workpiece w, const std::vector<Eigen::Vector3d>& positions_m,
+                                             const std::vector<double>& H_per_m, double margin_m) {
+  WorkpieceCurvatureError out;
+  std::vector<double> dH;
+  const double inside = kWorkpieceHalfWidth_m - margin_m;
+  for (size_t v = 0; v < positions_m.size() && v < H_per_m.size(); ++v) {
+    const Eigen::Vector3d& p = positions_m[v];
+    if (!(std::abs(p.x()) <= inside && std::abs(p.y()) <= inside)) continue;
+    if (!(std::abs(p.z() - WorkpieceHeight(w, p.x(), p.y()).z_m) < 1e-6)) continue;  // a side or the bottom
+    if (!std::isfinite(H_per_m[v])) {
+      ++out.missing;
+      continue;
+    }
+    const double exact = WorkpieceSurfaceFrame(w, p.x(), p.y()).mean_curvature_per_m;
+    out.max_abs_H_per_m = std::max(out.max_abs_H_per_m, std::abs(exact));
+    dH.push_back(std::abs(H_per_m[v] - exact));
+  }
+  out.points = static_cast<int>(dH.size());
+  const double scale = out.max_abs_H_per_m > 0 ? out.max_abs_H_per_m : 1;
+  for (double& d : dH) d /= scale;
+  out.H_median = Rank(dH, 0.5);
+  out.H_p95 = Rank(dH, 0.95);
+  return out;
+}
+
 }  // namespace surfcap

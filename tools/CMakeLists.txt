@@ -11,6 +11,7 @@ add_executable(surfcap
   commands/faces.cc
   commands/place.cc
   commands/path.cc
+  commands/curvature_error.cc
 )
 target_compile_definitions(surfcap PRIVATE SURFCAP_VERSION_STRING="${PROJECT_VERSION}")
 target_link_libraries(surfcap PRIVATE surfcap_pipeline surfcap_bench CLI11::CLI11)

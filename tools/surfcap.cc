@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
   all.push_back(commands::MakeFacesCommand());
   all.push_back(commands::MakePlaceCommand());
   all.push_back(commands::MakePathCommand());
+  all.push_back(commands::MakeCurvatureErrorCommand());
   all.push_back(commands::MakeBenchCommand());
   try {
     for (const auto& command : all) command->Register(app);

@@ -212,4 +212,29 @@ SurfaceSamples ReadPly(const std::string& path, const std::string& data, double 
   return s;
 }
 
+std::vector<double> ReadPlyVertexProperty(const std::string& path, const std::string& data,
+                                          const std::string& name) {
+  const PlyHeader header = ParsePlyHeader(path, data);
+  const PlyElement* vertex = header.Find("vertex");
+  const int wanted = vertex ? vertex->Find(name) : -1;
+  if (wanted < 0 || vertex->properties[wanted].is_list)
+    throw InputError(path, "PLY vertices have no property '" + name + "'");
+  Body body(path, data, header);
+  std::vector<double> values;
+  values.reserve(vertex->count);
+  for (const PlyElement& e : header.elements) {
+    for (std::int64_t r = 0; r < e.count; ++r) {
+      body.At(e, r);
+      for (int k = 0; k < static_cast<int>(e.properties.size()); ++k) {
+        if (&e == vertex && k == wanted)
+          values.push_back(body.Number(e.properties[k].type));
+        else
+          body.Skip(e.properties[k]);
+      }
+    }
+    if (&e == vertex) break;  // what follows the vertices is not needed
+  }
+  return values;
+}
+
 }  // namespace surfcap

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "geometry/surface_samples.h"
 #include "pipeline/io/ply_header.h"
@@ -25,5 +26,11 @@ bool PlyReaderTakes(const PlyHeader& header);
 /// record for a truncated body, an unreadable number or a face naming a vertex the file does not have.
 SurfaceSamples ReadPly(const std::string& path, const std::string& data, double metres_per_unit,
                        int* dropped_faces = nullptr);
+
+/// One scalar property of the vertex element per vertex, e.g. `quality` (the H that surfcap's and
+/// MeshLab's curvature files hold). Throws InputError naming `path` if the vertex element has no
+/// scalar property `name`, or as ReadPly.
+std::vector<double> ReadPlyVertexProperty(const std::string& path, const std::string& data,
+                                          const std::string& name);
 
 }  // namespace surfcap

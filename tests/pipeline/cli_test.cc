@@ -622,3 +622,46 @@ TEST(Cli, PathRasterFileAndBadPaths) {
 
 }  // namespace
 }  // namespace surfcap
+
+namespace surfcap {
+namespace {
+
+// surfcap curvature-error on surfcap's own curvature map of meshes/wp2.stl: the README's accuracy
+// (median 1.1e-5 of max|H|); with the sign turned the error is of order 1; bad inputs exit 2 or 3.
+TEST(Cli, CurvatureErrorMeasuresAMapAgainstTheWorkpiece) {
+  test::TempDir dir;
+  ASSERT_EQ(test::Run(kSurfcap + " curvature " + kSource + "/meshes/wp2.stl --no-table --no-png --no-report -q -o " +
+                      dir.path())
+                .exit_code,
+            0);
+  const std::string map = dir.File("wp2_curvature.ply");
+  auto median = [](const std::string& out) {
+    const size_t at = out.find("median ");
+    return at == std::string::npos ? -1.0 : std::stod(out.substr(at + 7));
+  };
+  const auto r = test::Run(kSurfcap + " curvature-error " + map + " --reference wp2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("(0 without a value)"), std::string::npos) << r.out;
+  EXPECT_GT(median(r.out), 1e-7) << r.out;
+  EXPECT_LT(median(r.out), 3e-5) << r.out;
+  const auto flipped = test::Run(kSurfcap + " curvature-error " + map + " --reference wp2 --quality-scale -1");
+  EXPECT_GT(median(flipped.out), 0.05) << flipped.out;
+  const auto wrong = test::Run(kSurfcap + " curvature-error " + map + " --reference wp1");
+  EXPECT_NE(wrong.out.find(" 0 interior top vertices"), std::string::npos) << wrong.out;  // not WP1's top
+  test::WriteFile(dir.File("no_quality.ply"),
+                  "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\n"
+                  "end_header\n0 0 0\n");
+  for (const auto& [args, code] : std::vector<std::pair<std::string, int>>{
+           {kSource + "/meshes/wp2.stl --reference wp2", 3},
+           {dir.File("no_quality.ply") + " --reference wp2", 3},
+           {map + " --reference wp3", 2},
+           {map + " --reference wp2 --margin 200", 2},
+           {map + " --reference wp2 --quality-scale 0", 2}}) {
+    const auto bad = test::Run(kSurfcap + " curvature-error " + args);
+    EXPECT_EQ(bad.exit_code, code) << args << ": " << bad.err;
+    EXPECT_EQ(std::count(bad.err.begin(), bad.err.end(), '\n'), 1) << bad.err;
+  }
+}
+
+}  // namespace
+}  // namespace surfcap

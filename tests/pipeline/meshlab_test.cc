@@ -11,13 +11,16 @@ namespace surfcap {
 namespace {
 
 const std::string kSurfcap = SURFCAP_BINARY;
+const std::string kSource = SURFCAP_SOURCE_DIR;
+
+bool HaveMeshLab() {
+  return std::system("command -v meshlabserver > /dev/null && command -v xvfb-run > /dev/null") == 0;
+}
 
 // MeshLab (the viewer our users have) reads every file with the right counts, and re-saving with
 // colours and quality keeps them.
 TEST(MeshLab, ReadsEveryOutput) {
-  if (std::system("command -v meshlabserver > /dev/null && command -v xvfb-run > /dev/null") != 0) {
-    GTEST_SKIP() << "meshlabserver or xvfb-run not installed (tools/setup.sh installs them)";
-  }
+  if (!HaveMeshLab()) GTEST_SKIP() << "meshlabserver or xvfb-run not installed (tools/setup.sh installs them)";
   test::TempDir dir;
   ASSERT_EQ(test::Run(kSurfcap + " workpiece wp2 --spacing 10 -o " + dir.File("wp2.stl")).exit_code, 0);
   // surfcap path writes the analyze outputs and the path's.
@@ -49,6 +52,32 @@ TEST(MeshLab, ReadsEveryOutput) {
       EXPECT_EQ(original.compare(body1, vn * record, again, body2, vn * record), 0) << suffix;
     }
   }
+}
+
+// tools/compare_meshlab.sh on WP2 at 2 mm: both times, and both errors against the exact H, MeshLab's
+// (1/mm, opposite sign, read through --quality-scale -1000) the larger by far (DESIGN.md: MeshLab's
+// median 4.4e-5 at 1 mm; surfcap's 1.1e-5 on meshes/wp2.stl).
+TEST(MeshLab, CompareScriptTimesBothAndMeasuresBothErrors) {
+  if (!HaveMeshLab()) GTEST_SKIP() << "meshlabserver or xvfb-run not installed (tools/setup.sh installs them)";
+  const auto r = test::Run("SURFCAP=" + kSurfcap + " ROUNDS=1 " + kSource + "/tools/compare_meshlab.sh " + kSource +
+                           "/meshes/wp2.stl wp2");
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("MeshLab Discrete Curvatures (mean), 1 thread:"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("surfcap curvature, all cores:"), std::string::npos) << r.out;
+  auto median = [&](const std::string& tool) {
+    const size_t line = r.out.find("    " + tool + ": ");
+    if (line == std::string::npos) return -1.0;
+    const size_t at = r.out.find("median ", line);
+    return std::stod(r.out.substr(at + 7));
+  };
+  const double meshlab = median("MeshLab"), surfcap = median("surfcap");
+  EXPECT_GT(meshlab, 0) << r.out;
+  EXPECT_GT(surfcap, 0) << r.out;
+  EXPECT_LT(surfcap, 2e-5) << r.out;
+  EXPECT_GT(meshlab, 3 * surfcap) << r.out;
+  EXPECT_LT(meshlab, 1e-2) << r.out;  // the sign and the unit read right (else ~2)
+  const auto bad = test::Run(kSource + "/tools/compare_meshlab.sh /nonexistent.stl");
+  EXPECT_EQ(bad.exit_code, 3) << bad.err;
 }
 
 }  // namespace

@@ -34,5 +34,6 @@ std::unique_ptr<Command> MakeBenchCommand();
 std::unique_ptr<Command> MakeFacesCommand();
 std::unique_ptr<Command> MakePlaceCommand();
 std::unique_ptr<Command> MakePathCommand();
+std::unique_ptr<Command> MakeCurvatureErrorCommand();
 
 }  // namespace surfcap::commands

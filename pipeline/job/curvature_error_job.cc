@@ -1,0 +1,26 @@
+#include "pipeline/job/curvature_error_job.h"
+
+#include <cmath>
+
+#include "pipeline/io/errors.h"
+#include "pipeline/io/file_io.h"
+#include "pipeline/io/input_validation.h"
+#include "pipeline/io/ply_reader.h"
+
+namespace surfcap {
+
+WorkpieceCurvatureError RunCurvatureErrorJob(const CurvatureErrorOptions& options) {
+  if (!(options.margin_mm >= 0 && options.margin_mm < 125))
+    throw SurfcapError(kExitUsage, "--margin must be in [0, 125) mm");
+  if (!std::isfinite(options.quality_scale) || options.quality_scale == 0)
+    throw SurfcapError(kExitUsage, "--quality-scale must be finite and not 0");
+  const std::string data = ReadWholeFile(options.input);
+  if (ValidateInput(options.input, data).format != InputFormat::kPly)
+    throw InputError(options.input, "not a PLY file (the per-vertex H is read from its 'quality')");
+  const SurfaceSamples mesh = ReadPly(options.input, data, MetresPerUnit(options.unit));
+  std::vector<double> H = ReadPlyVertexProperty(options.input, data, "quality");
+  for (double& h : H) h *= options.quality_scale;
+  return CompareWithWorkpiece(options.reference, mesh.positions_m, H, options.margin_mm * 1e-3);
+}
+
+}  // namespace surfcap
