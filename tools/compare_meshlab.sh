@@ -58,7 +58,9 @@ vertices=$(grep -m1 -o '[0-9]* points' "$work/surfcap.log" || true)
 echo "$(basename "$file") (${vertices:-? points}), fastest of $rounds rounds:"
 printf '  MeshLab Discrete Curvatures (mean), 1 thread: %6.2f s (xvfb-run alone, %.2f s, left out)\n' \
   "$(minus "$m" "$d")" "$d"
-printf '  surfcap curvature, %s:            %6.2f s\n' "${THREADS:+$THREADS thread(s)}${THREADS:-all cores}" "$s"
+label="all cores"
+[ -n "${THREADS:-}" ] && label="$THREADS thread(s)"
+printf '  surfcap curvature, %s:%*s%6.2f s\n' "$label" $((14 - ${#label})) "" "$s"
 if [ -n "$reference" ]; then
   echo "  H against the exact $reference (interior of the top, 5 mm margin):"
   "$surfcap" curvature-error "$work/meshlab.ply" --reference "$reference" --quality-scale -1000 |
