@@ -39,7 +39,10 @@ TEST(Mpi, TwoRanksWriteTheSameFilesAsOneProcess) {
   // The same command line in two folders (the summary and the report name the command and the files).
   const std::string args = " place " + dir.File("wp1.stl") +
                            " --samples 40 --local-evaluations 20 --picture-cells 5 --no-table -o out";
-  const std::string mpirun = kMpirun + " --allow-run-as-root --oversubscribe -np 2 ";
+  // Under ASan: Open MPI's allocations kept past MPI_Finalize come through frames the fast unwinder
+  // cannot walk; the full unwinder attributes them to its libraries (tests/lsan-suppressions.txt).
+  const std::string mpirun = "ASAN_OPTIONS=\"$ASAN_OPTIONS:fast_unwind_on_malloc=0\" " + kMpirun +
+                             " --allow-run-as-root --oversubscribe -np 2 ";
   ASSERT_EQ(test::Run("mkdir " + dir.File("one") + " " + dir.File("two")).exit_code, 0);
   const auto one = test::Run("cd " + dir.File("one") + " && " + kSurfcap + args);
   ASSERT_EQ(one.exit_code, 0) << one.err;
