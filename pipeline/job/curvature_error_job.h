@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "geometry/curvature_agreement.h"
 #include "pipeline/io/load_surface.h"
@@ -20,8 +21,14 @@ struct CurvatureErrorOptions {
   double margin_mm = 5;  ///< Vertices nearer than this to the top's border are left out.
 };
 
-/// Throws SurfcapError: kExitBadInput for a file that is not a PLY with `quality`, kExitUsage for a bad
-/// margin or scale.
-WorkpieceCurvatureError RunCurvatureErrorJob(const CurvatureErrorOptions& options);
+struct CurvatureErrorResult {
+  WorkpieceCurvatureError error;
+  int vertices = 0;                   ///< In the file.
+  std::vector<std::string> warnings;  ///< E.g. few of the vertices on the reference's top.
+};
+
+/// Throws SurfcapError: kExitBadInput for a file that is not a PLY with `quality` or has no valued vertex
+/// on the reference's top interior, kExitUsage for a bad margin or scale.
+CurvatureErrorResult RunCurvatureErrorJob(const CurvatureErrorOptions& options);
 
 }  // namespace surfcap

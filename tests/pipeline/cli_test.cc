@@ -642,12 +642,17 @@ TEST(Cli, CurvatureErrorMeasuresAMapAgainstTheWorkpiece) {
   const auto r = test::Run(kSurfcap + " curvature-error " + map + " --reference wp2");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("(0 without a value)"), std::string::npos) << r.out;
+  EXPECT_EQ(r.err, "");  // no warning: most vertices are on the top
   EXPECT_GT(median(r.out), 1e-7) << r.out;
   EXPECT_LT(median(r.out), 3e-5) << r.out;
   const auto flipped = test::Run(kSurfcap + " curvature-error " + map + " --reference wp2 --quality-scale -1");
   EXPECT_GT(median(flipped.out), 0.05) << flipped.out;
-  const auto wrong = test::Run(kSurfcap + " curvature-error " + map + " --reference wp1");
-  EXPECT_NE(wrong.out.find(" 0 interior top vertices"), std::string::npos) << wrong.out;  // not WP1's top
+  const auto wrong = test::Run(kSurfcap + " curvature-error " + map + " --reference wp1");  // not WP1's top
+  EXPECT_EQ(wrong.exit_code, 3) << wrong.out;
+  EXPECT_NE(wrong.err.find("no vertex with a value lies on the interior of wp1's top"), std::string::npos)
+      << wrong.err;
+  const auto metres = test::Run(kSurfcap + " curvature-error " + map + " --reference wp2 --unit m");
+  EXPECT_EQ(metres.exit_code, 3) << metres.out;
   test::WriteFile(dir.File("no_quality.ply"),
                   "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\n"
                   "end_header\n0 0 0\n");

@@ -30,7 +30,9 @@ class CurvatureErrorCommand : public Command {
   int Run(const std::string&) override {
     options_.reference = ParseFlag("--reference", reference_, ParseWorkpiece);
     options_.unit = ParseFlag("--unit", unit_, ParseLengthUnit);
-    const WorkpieceCurvatureError e = RunCurvatureErrorJob(options_);
+    const CurvatureErrorResult result = RunCurvatureErrorJob(options_);
+    for (const std::string& w : result.warnings) std::fprintf(stderr, "surfcap curvature-error: warning: %s\n", w.c_str());
+    const WorkpieceCurvatureError& e = result.error;
     std::printf("%s: %d interior top vertices compared with %s (%d without a value): |H - H_exact| / "
                 "max|H_exact| median %.2e, 95th percentile %.2e (max|H_exact| %.4g 1/m)\n",
                 options_.input.c_str(), e.points, reference_.c_str(), e.missing, e.H_median, e.H_p95,
