@@ -78,6 +78,16 @@ PointStatus StatusOf(IkStatus s) {
   }
 }
 
+// J at `s`, when the forward kinematics of s.q reaches `target` (as InverseKinematics verifies: a
+// candidate that misses the pose does not exist); records the pose errors in `s`.
+std::optional<Matrix6d> VerifiedJacobian(const RobotModel& robot, IkSolution& s, const Eigen::Isometry3d& target) {
+  const LinkFrames frames = ForwardKinematics(robot, s.q);
+  if (!PoseMatches(frames.base_from_tcp, target, IkOptions().verify_tolerance, &s.position_error_m,
+                   &s.rotation_error_rad))
+    return std::nullopt;
+  return GeometricJacobian(frames);
+}
+
 }  // namespace
 
 std::array<PointStatus, kBranchCount> BranchStatuses(const RobotModel& robot, const SurfacePointInBase& point,
@@ -123,11 +133,9 @@ PointKinematics AnalyzeSurfacePoint(const RobotModel& robot, const SurfacePointI
   for (IkSolution* candidate = first; candidate != last; ++candidate) {
     IkSolution& s = *candidate;
     if (branch >= 0 && s.branch != branch) continue;
-    const LinkFrames frames = ForwardKinematics(robot, s.q);
-    if (!PoseMatches(frames.base_from_tcp, base_from_tcp, IkOptions().verify_tolerance, &s.position_error_m,
-                     &s.rotation_error_rad))
-      continue;  // as InverseKinematics with verification: a candidate that misses the pose does not exist
-    const Matrix6d J = GeometricJacobian(frames);
+    const std::optional<Matrix6d> verified = VerifiedJacobian(robot, s, base_from_tcp);
+    if (!verified) continue;
+    const Matrix6d& J = *verified;
     const double sigma = SmallestSingularValue(J);
     PointStatus st = StatusOf(s.status);
     if (st == PointStatus::kOk && sigma < options.singular_threshold) st = PointStatus::kSingular;
@@ -161,18 +169,17 @@ PointScore ScoreSurfacePoint(const RobotModel& robot, const SurfacePointInBase& 
   const Eigen::Isometry3d base_from_tcp = ToolPose(point, options);
   IkOptions ik;
   ik.verify = false;  // verified below, by the forward kinematics that gives J
-  const std::optional<IkSolution> s = InverseKinematicsOnBranch(robot, base_from_tcp, branch, ik);
+  std::optional<IkSolution> s = InverseKinematicsOnBranch(robot, base_from_tcp, branch, ik);
   if (!s) return score;
-  const LinkFrames frames = ForwardKinematics(robot, s->q);
-  if (!PoseMatches(frames.base_from_tcp, base_from_tcp, IkOptions().verify_tolerance)) return score;
+  const std::optional<Matrix6d> J = VerifiedJacobian(robot, *s, base_from_tcp);
+  if (!J) return score;
   score.status = StatusOf(s->status);
   if (score.status != PointStatus::kOk) return score;
-  const Matrix6d J = GeometricJacobian(frames);
-  if (!SmallestSingularValueAtLeast(J, options.singular_threshold)) {
+  if (!SmallestSingularValueAtLeast(*J, options.singular_threshold)) {
     score.status = PointStatus::kSingular;
     return score;
   }
-  const Matrix63d JC = AugmentedInverseJacobian(J, point.S_v, point.S_w);
+  const Matrix63d JC = AugmentedInverseJacobian(*J, point.S_v, point.S_w);
   const VelocityEllipse ellipse = ComputeVelocityEllipse(JC, point.normal);
   if (!JC.allFinite() || !(ellipse.sigma2 > 0)) {
     score.status = PointStatus::kSingular;

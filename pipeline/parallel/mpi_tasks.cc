@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <initializer_list>
 #include <string>
 
 #include "pipeline/io/errors.h"
@@ -98,20 +99,24 @@ std::vector<std::vector<EvaluatedCandidate>> RunOverRanks(const MpiWorld& world,
 
 #endif  // SURFCAP_HAVE_MPI
 
+// The first of `names` set in the environment, as an integer; -1 when none is.
+int FirstEnvironmentInteger(std::initializer_list<const char*> names) {
+  for (const char* name : names) {
+    if (const char* value = std::getenv(name)) return std::atoi(value);
+  }
+  return -1;
+}
+
 }  // namespace
 
 int LaunchedWorldSize() {
-  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE"}) {
-    if (const char* value = std::getenv(name)) return std::max(1, std::atoi(value));
-  }
+  const int size = FirstEnvironmentInteger({"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE"});
+  if (size >= 0) return std::max(1, size);
   return std::getenv("PMIX_RANK") ? 1 : 0;
 }
 
 int LaunchedRank() {
-  for (const char* name : {"OMPI_COMM_WORLD_RANK", "PMI_RANK", "PMIX_RANK"}) {
-    if (const char* value = std::getenv(name)) return std::max(0, std::atoi(value));
-  }
-  return 0;
+  return std::max(0, FirstEnvironmentInteger({"OMPI_COMM_WORLD_RANK", "PMI_RANK", "PMIX_RANK"}));
 }
 
 bool MpiBuilt() {
