@@ -9,6 +9,7 @@ add_library(surfcap_geometry
   jet_fit.cc
   small_least_squares.cc
   native_jet_fit.cc
+  scale_selection.cc
   determined_jet_fit.cc
   fit_plausibility.cc
   surface_analysis.cc

@@ -54,6 +54,10 @@ struct JetFitResult {
   /// RMS distance of the points from the fitted jet, m (along the fitting frame's normal); -1 where the
   /// fitter does not report it (kCgalDefault). Large against the point spacing: a noisy scan.
   double residual_rms_m = -1;
+  /// Standard deviation of the fitted H per unit standard deviation of independent errors in the
+  /// points' heights over the fitting plane, 1/m^2 (sqrt of w^T (A^T A)^-1 w, w picking H from the
+  /// jet's second-order coefficients); 0 where the fitter does not report it (only FitJetNative does).
+  double mean_curvature_noise_gain = 0;
 };
 
 /// Fits the neighbourhood `points_m` (the query point first: CGAL evaluates at it) and orients the

@@ -126,6 +126,10 @@ JetFitResult FitJetNative(const std::vector<Eigen::Vector3d>& points_m, const Ei
   }
   const LeastSquaresSolution solution = SolveLeastSquares(system);
   result.condition = solution.condition;
+  // H = (f_xx + f_yy) / 2 at a level origin; the unknowns are the derivatives times precond^order.
+  double w[kLeastSquaresMaxColumns] = {};
+  w[3] = w[5] = 0.5 / (precond * precond);
+  const double noise_gain = std::sqrt(InverseGramQuadraticForm(system, solution, w));
   Eigen::Matrix<double, 15, 1> A = solution.x;
   double scale = 1;
   for (int k = 0; k <= 2; ++k) {  // only orders 0..2 enter a Monge form of degree 2
@@ -141,6 +145,7 @@ JetFitResult FitJetNative(const std::vector<Eigen::Vector3d>& points_m, const Ei
   result.condition = condition;
   result.pca_ratio = pca_ratio;
   result.residual_rms_m = residual_rms_m;
+  result.mean_curvature_noise_gain = noise_gain;
   return ClassifyFit(result, options);
 }
 

@@ -79,6 +79,14 @@ std::vector<int> PointIndex::WithinRadius(int query, double radius_m, int max_co
   return result;
 }
 
+std::vector<int> PointIndex::AllWithinRadius(const Eigen::Vector3d& centre_m, double radius_m) const {
+  const Point q(centre_m.x(), centre_m.y(), centre_m.z());
+  Sphere sphere(q, radius_m, 0.0, Traits(CGAL::make_property_map(impl_->points)));
+  std::vector<std::size_t> found;
+  impl_->tree->search(std::back_inserter(found), sphere);
+  return std::vector<int>(found.begin(), found.end());
+}
+
 double PointIndex::MedianSpacing(int sample) const {
   const int point_count = static_cast<int>(impl_->points.size());
   if (point_count < 2) return 0;

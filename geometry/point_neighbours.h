@@ -24,6 +24,10 @@ class PointIndex {
   /// even subsample of them by distance rank (every m-th), always keeping the query first.
   std::vector<int> WithinRadius(int query, double radius_m, int max_count) const;
 
+  /// Every point within radius_m of `centre_m`, in the tree's order (deterministic for a given index
+  /// and query; points near each other come near each other).
+  std::vector<int> AllWithinRadius(const Eigen::Vector3d& centre_m, double radius_m) const;
+
   /// Median distance from a point to its nearest other point, over an even subsample of at most
   /// `sample` points: the spacing of a cloud or mesh, used for defaults and plausibility checks.
   double MedianSpacing(int sample = 2000) const;

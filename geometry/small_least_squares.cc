@@ -115,9 +115,26 @@ LeastSquaresSolution SolveLeastSquares(SmallLeastSquares& system) {
     c[i] = s / a[i][i];
   }
   for (int i = 0; i < out.rank; ++i) out.x[permutation[i]] = c[i];
+  std::copy(permutation, permutation + cols, out.permutation);
   // Q^T b below the pivots is what no combination of the columns reaches: the residual.
   out.residual_norm = std::sqrt(SquaredNorm(system.b + out.rank, rows - out.rank));
   return out;
+}
+
+double InverseGramQuadraticForm(const SmallLeastSquares& solved, const LeastSquaresSolution& solution,
+                                const double* w) {
+  const int cols = solved.columns;
+  if (solution.rank < cols) return std::numeric_limits<double>::infinity();
+  // A P = Q R, so w^T (A^T A)^-1 w = |z|^2 with R^T z = P^T w (forward substitution; R_ji = a[i][j]).
+  double z[kLeastSquaresMaxColumns];
+  double sum = 0;
+  for (int i = 0; i < cols; ++i) {
+    double s = w[solution.permutation[i]];
+    for (int j = 0; j < i; ++j) s -= solved.a[i][j] * z[j];
+    z[i] = s / solved.a[i][i];
+    sum += z[i] * z[i];
+  }
+  return sum;
 }
 
 }  // namespace surfcap

@@ -29,10 +29,18 @@ struct LeastSquaresSolution {
   /// Pivots Eigen's rule counts as non-zero; the unknowns beyond them are set to 0, as Eigen does.
   int rank = 0;
   double residual_norm = 0;  ///< ||A x - b||, from Q^T b (no second pass over A).
+  /// Column k of R is column permutation[k] of A.
+  int permutation[kLeastSquaresMaxColumns] = {};
 };
 
 /// Solves `system` in place (1 <= columns <= rows <= kLeastSquaresMaxRows, columns <=
 /// kLeastSquaresMaxColumns; otherwise throws std::invalid_argument).
 LeastSquaresSolution SolveLeastSquares(SmallLeastSquares& system);
+
+/// w^T (A^T A)^-1 w for the system `solved` by SolveLeastSquares (R is left in its upper triangle):
+/// the variance of w . x per unit variance of independent errors in b. Infinity when A is rank
+/// deficient and w reaches the undetermined unknowns' directions (any w, for simplicity).
+double InverseGramQuadraticForm(const SmallLeastSquares& solved, const LeastSquaresSolution& solution,
+                                const double* w);
 
 }  // namespace surfcap

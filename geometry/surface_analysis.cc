@@ -14,11 +14,13 @@
 #include <mutex>
 #include <optional>
 #include <stdexcept>
+#include <unordered_map>
 
 #include "geometry/determined_jet_fit.h"
 #include "geometry/fit_plausibility.h"
 #include "geometry/mesh_sheets.h"
 #include "geometry/name_table.h"
+#include "geometry/native_jet_fit.h"
 #include "geometry/point_neighbours.h"
 
 namespace surfcap {
@@ -85,6 +87,9 @@ void SurfaceAnalysisOptions::Check() const {
   if (!(max_patch_normal_angle_deg > 0 && max_patch_normal_angle_deg <= 180))
     fail("the patch's normal angle must be in (0, 180]");
   if (threads < 0) fail("threads must be >= 0");
+  scale.Check();
+  if (!(pilot_cell_in_spacings > 0) || !std::isfinite(pilot_cell_in_spacings))
+    fail("the pilots' cell must be > 0 spacings");
 }
 
 namespace {
@@ -144,6 +149,17 @@ SurfaceFrame FullFrame(const SurfacePoint& point) {
 
 namespace {
 
+// A subsample of the finite points for gathering large patches cheaply: the first vertex (in input
+// order) of each (cube of `cell_m`, sheet). Level 0 holds every finite point.
+struct PointLevel {
+  double cell_m = 0;
+  double area_per_point_m2 = 0;  // surface area per point: spacing^2 x (all points / this level's)
+  std::vector<int> vertices;  // index slot -> vertex
+  std::vector<Eigen::Vector3d> points;
+  std::unique_ptr<PointIndex> owned;
+  const PointIndex* index = nullptr;
+};
+
 // What every point's analysis reads: the input, the options and the search structures.
 struct Setup {
   Setup(const SurfaceSamples& s, const SurfaceAnalysisOptions& o) : samples(s), options(o) {}
@@ -165,6 +181,9 @@ struct Setup {
   double min_patch_normal_cos = -1;
   bool use_exact = false;         // CAD input with CurvatureSource::kExact
   std::vector<char> face_wanted;  // CAD input with cad_faces: per CAD face, whether it is analysed
+  bool select_scale = false;      // options.select_scale, where it applies
+  std::vector<PointLevel> levels;  // by increasing cell; levels[0] is every finite point
+  std::vector<float> patch_radius_m;  // per vertex: the selected patch radius (0: the base neighbourhood)
 };
 
 // The outward normal known before the fit: the mesh sheet's, the file's, or zero (none).
@@ -179,6 +198,7 @@ Eigen::Vector3d PriorNormal(const Setup& setup, int v) {
 
 // The vertices the fit at v uses: within the radius, on the mesh rings, or the k nearest.
 std::vector<int> Neighbourhood(const Setup& setup, int v, Scratch& s) {
+  const auto t_start = Clock::now();
   const SurfaceAnalysisOptions& options = setup.options;
   const auto& sheets = setup.sheets;
   std::vector<int> ids;
@@ -201,6 +221,46 @@ std::vector<int> Neighbourhood(const Setup& setup, int v, Scratch& s) {
     }
     ids.swap(kept);
   }
+  s.neighbourhood_s += Since(t_start);
+  return ids;
+}
+
+int SheetOf(const Setup& setup, int v) { return setup.sheets ? setup.sheets->vertex_sheet[v] : 0; }
+
+// Whether vertex w may join v's patch: on v's sheet, its normal within the patch's angle of v's.
+bool JoinsPatch(const Setup& setup, int v, int w) {
+  if (!setup.sheets) return true;
+  const MeshSheets& sheets = *setup.sheets;
+  return sheets.vertex_sheet[w] == sheets.vertex_sheet[v] &&
+         sheets.vertex_normals[w].dot(sheets.vertex_normals[v]) >= setup.min_patch_normal_cos;
+}
+
+// A patch of radius r is gathered on the coarsest level that still puts 1.25 times the points per
+// fit on a disc of radius r (its area per point measured when it was built).
+const PointLevel& LevelFor(const Setup& setup, double radius_m, int points) {
+  const double wanted = 1.25 * points;
+  const PointLevel* level = &setup.levels[0];
+  for (const PointLevel& l : setup.levels) {
+    if (M_PI * radius_m * radius_m >= wanted * l.area_per_point_m2) level = &l;
+  }
+  return *level;
+}
+
+// The vertices within radius_m of v that may join its patch, v first, evenly subsampled (every k-th
+// in the search tree's order, which keeps neighbours together) to the scale selection's points per fit.
+std::vector<int> PatchAtRadius(const Setup& setup, int v, double radius_m, int points, Scratch& s) {
+  const auto t_start = Clock::now();
+  const PointLevel* level = &LevelFor(setup, radius_m, points);
+  std::vector<int>& found = s.ring.ring;  // (scratch: the ring's buffers are free here)
+  found.clear();
+  for (int slot : level->index->AllWithinRadius(setup.samples.positions_m[v], radius_m)) {
+    const int w = level->vertices[slot];
+    if (w != v && JoinsPatch(setup, v, w)) found.push_back(w);
+  }
+  const size_t keep = std::min<size_t>(found.size(), points - 1);
+  std::vector<int> ids{v};
+  for (size_t j = 0; j < keep; ++j) ids.push_back(found[j * found.size() / keep]);
+  s.neighbourhood_s += Since(t_start);
   return ids;
 }
 
@@ -329,31 +389,217 @@ void RefitCloser(const Setup& setup, int v, const Eigen::Vector3d& prior_normal,
   FitPoint(setup, v, prior_normal, s, point);
 }
 
-// Selection, neighbourhood and fit at vertex v (times added to s).
-void AnalysePoint(const Setup& setup, int v, Scratch& s, SurfacePoint& point) {
-  if (point.status == SurfaceStatus::kNonFiniteInput) return;
-  if (!setup.face_wanted.empty()) {
-    const int face = setup.samples.cad_face[v];
-    if (face < 0 || face >= static_cast<int>(setup.face_wanted.size()) || !setup.face_wanted[face]) return;
-  }
-  if (setup.use_exact) return ExactPoint(setup, v, point);
-  if (setup.sheets && setup.sheets->vertex_sheet[v] < 0) return;  // isolated vertex: nothing to analyse on
-  const Eigen::Vector3d prior_normal = PriorNormal(setup, v);
-  const bool has_prior = prior_normal.squaredNorm() > 0;
-  if (setup.options.selection == Selection::kApproachCone && has_prior &&
-      prior_normal.dot(setup.approach) < setup.cos_cone) {
-    return;  // kNotSelected
-  }
-  const auto t_neighbours = Clock::now();
-  const std::vector<int> ids = Neighbourhood(setup, v, s);
+// The fit of vertex v on the vertices `ids` (v first); a fit off the mesh is tried once more closer.
+void FitOnPatch(const Setup& setup, int v, const Eigen::Vector3d& prior_normal, const std::vector<int>& ids,
+                Scratch& s, SurfacePoint& point) {
   point.neighbour_count = static_cast<int>(ids.size());
   const auto t_fit = Clock::now();
-  s.neighbourhood_s += std::chrono::duration<double>(t_fit - t_neighbours).count();
   s.points.clear();
   for (int id : ids) s.points.push_back(setup.samples.positions_m[id]);
   FitPoint(setup, v, prior_normal, s, point);
   if (point.status == SurfaceStatus::kFitOffMesh) RefitCloser(setup, v, prior_normal, s, point);
   s.fit_s += Since(t_fit);
+}
+
+// Selection, neighbourhood and fit at vertex v (times added to s).
+// CAD input with cad_faces: whether v's face is analysed.
+bool IsWantedFace(const Setup& setup, int v) {
+  const int face = setup.samples.cad_face[v];
+  return face >= 0 && face < static_cast<int>(setup.face_wanted.size()) && setup.face_wanted[face];
+}
+
+// Whether vertex v is fitted: finite, on an analysed face and sheet, facing the approach cone where
+// its normal is known before the fit (else it stays kNotSelected or kNonFiniteInput).
+bool IsFitted(const Setup& setup, int v) {
+  if (setup.finite_slot[v] < 0 || setup.use_exact) return false;
+  if (!setup.face_wanted.empty() && !IsWantedFace(setup, v)) return false;
+  if (setup.sheets && setup.sheets->vertex_sheet[v] < 0) return false;  // isolated vertex
+  const Eigen::Vector3d prior_normal = PriorNormal(setup, v);
+  return !(setup.options.selection == Selection::kApproachCone && prior_normal.squaredNorm() > 0 &&
+           prior_normal.dot(setup.approach) < setup.cos_cone);
+}
+
+void AnalysePoint(const Setup& setup, int v, Scratch& s, SurfacePoint& point) {
+  if (point.status == SurfaceStatus::kNonFiniteInput) return;
+  if (setup.use_exact) {
+    if (setup.face_wanted.empty() || IsWantedFace(setup, v)) ExactPoint(setup, v, point);
+    return;
+  }
+  if (!IsFitted(setup, v)) return;
+  const Eigen::Vector3d prior_normal = PriorNormal(setup, v);
+  const double selected_radius = setup.select_scale ? setup.patch_radius_m[v] : 0.0;
+  if (selected_radius > 0) {
+    FitOnPatch(setup, v, prior_normal, PatchAtRadius(setup, v, selected_radius, setup.options.scale.points_per_fit, s), s, point);
+    if (point.status == SurfaceStatus::kOk) {
+      point.patch_radius_m = static_cast<float>(selected_radius);
+      return;
+    }
+    const Eigen::Vector3d position = point.frame.position_m;
+    point = SurfacePoint{};  // the base neighbourhood instead
+    point.frame.position_m = position;
+  }
+  FitOnPatch(setup, v, prior_normal, Neighbourhood(setup, v, s), s, point);
+}
+
+// Scale selection (geometry/scale_selection.h) -------------------------------------------------
+
+// One fit of the ladder: the native fit (it reports its noise gain), kept only where the final fit
+// would also be ok on it without the determined fit's help.
+std::optional<JetFitResult> LadderFit(const Setup& setup, int v, const Eigen::Vector3d& prior_normal,
+                                      const std::vector<int>& ids, Scratch& s) {
+  s.points.clear();
+  for (int id : ids) s.points.push_back(setup.samples.positions_m[id]);
+  JetFitOptions options = setup.fit_options;
+  options.fitter = JetFitter::kNative;
+  const Eigen::Vector3d orient = prior_normal.squaredNorm() > 0 ? prior_normal : setup.approach;
+  const JetFitResult fit = FitJetNative(s.points, orient, options);
+  if (fit.status != JetFitStatus::kOk || !(fit.condition <= setup.determined_above_condition) ||
+      fit.pca_ratio > setup.options.max_pca_ratio || !(fit.mean_curvature_noise_gain > 0)) {
+    return std::nullopt;
+  }
+  if (!FitIsPlausible(setup, v, prior_normal, fit, s)) return std::nullopt;
+  return fit;
+}
+
+ScaleEstimate EstimateOf(const JetFitResult& fit, double noise_m) {
+  return {0.5 * (fit.k1_per_m + fit.k2_per_m), noise_m * fit.mean_curvature_noise_gain};
+}
+
+// The patch radius the ladder selects at pilot v, m (0: the base neighbourhood). The noise of the
+// heights is estimated from the base fit's residual (the smallest patch, the least truncation).
+double PilotRadius(const Setup& setup, int v, Scratch& s) {
+  const Eigen::Vector3d prior_normal = PriorNormal(setup, v);
+  const std::vector<int> base = Neighbourhood(setup, v, s);
+  const std::optional<JetFitResult> first = LadderFit(setup, v, prior_normal, base, s);
+  if (!first) return 0;
+  const auto& positions = setup.samples.positions_m;
+  const int coefficients = JetCoefficientCount(setup.options.jet_degree);
+  // The residual per degree of freedom: an unbiased estimate of the heights' noise.
+  auto noise_of = [coefficients](const JetFitResult& fit, size_t n) {
+    return fit.residual_rms_m * std::sqrt(double(n) / std::max<double>(1, double(n) - coefficients));
+  };
+  const double noise_m =
+      std::max(noise_of(*first, base.size()), 1e-3 * setup.determined_options.coordinate_precision_m);
+  double base_radius = 0;
+  for (int id : base) base_radius = std::max(base_radius, (positions[id] - positions[v]).norm());
+  std::vector<ScaleEstimate> ladder{EstimateOf(*first, noise_m)};
+  const ScaleSelectionOptions& scale = setup.options.scale;
+  double chosen = 0;
+  for (int step = 1; step <= scale.steps; ++step) {
+    const double radius = base_radius * std::pow(2.0, 0.5 * step);
+    const std::vector<int> ids = PatchAtRadius(setup, v, radius, setup.options.scale.points_per_fit, s);
+    if (static_cast<int>(ids.size()) < 2 * coefficients) break;
+    const std::optional<JetFitResult> fit = LadderFit(setup, v, prior_normal, ids, s);
+    if (!fit || noise_of(*fit, ids.size()) > scale.max_residual_growth * noise_m) break;
+    ladder.push_back(EstimateOf(*fit, noise_m));
+    if (LargestConsistentScale(ladder, scale.interval_half_width) < step) break;
+    chosen = radius;
+  }
+  return chosen;
+}
+
+struct CellKey {
+  long long x, y, z;
+  int sheet;
+  bool operator==(const CellKey& o) const { return x == o.x && y == o.y && z == o.z && sheet == o.sheet; }
+};
+struct CellKeyHash {
+  size_t operator()(const CellKey& k) const {
+    return std::hash<long long>()(k.x * 73856093LL ^ k.y * 19349663LL ^ k.z * 83492791LL ^ k.sheet * 2654435761LL);
+  }
+};
+CellKey CellOf(const Eigen::Vector3d& p, double cell_m, int sheet) {
+  return {static_cast<long long>(std::floor(p.x() / cell_m)), static_cast<long long>(std::floor(p.y() / cell_m)),
+          static_cast<long long>(std::floor(p.z() / cell_m)), sheet};
+}
+
+// The first of `vertices` (in their order) in each (cube of cell_m, sheet).
+std::vector<int> FirstPerCell(const Setup& setup, const std::vector<int>& vertices, double cell_m) {
+  std::unordered_map<CellKey, int, CellKeyHash> first;
+  std::vector<int> out;
+  for (int v : vertices) {
+    if (first.try_emplace(CellOf(setup.samples.positions_m[v], cell_m, SheetOf(setup, v)), v).second) {
+      out.push_back(v);
+    }
+  }
+  return out;
+}
+
+// levels[0] every finite point, then subsamples at cells growing by sqrt(2) from 2 spacings, up to
+// what the ladder's largest patches need.
+void BuildLevels(Setup& setup, double spacing_m) {
+  PointLevel all;
+  all.vertices = setup.finite_ids;
+  all.index = setup.index.get();
+  all.area_per_point_m2 = spacing_m * spacing_m;
+  setup.levels.push_back(std::move(all));
+  const ScaleSelectionOptions& scale = setup.options.scale;
+  const double base_radius = 1.3 * spacing_m * std::sqrt(std::max(setup.options.neighbours, 32) / M_PI);
+  const double largest_radius = base_radius * std::pow(2.0, 0.5 * scale.steps);
+  std::vector<int> usable;
+  for (int v : setup.finite_ids) {
+    if (SheetOf(setup, v) >= 0) usable.push_back(v);
+  }
+  const double total_area_m2 = spacing_m * spacing_m * static_cast<double>(setup.finite_ids.size());
+  for (double cell = 2 * spacing_m; cell <= 0.5 * largest_radius; cell *= std::sqrt(2.0)) {
+    PointLevel level;
+    level.cell_m = cell;
+    level.vertices = FirstPerCell(setup, usable, cell);
+    if (level.vertices.empty()) break;
+    level.area_per_point_m2 = total_area_m2 / static_cast<double>(level.vertices.size());
+    for (int v : level.vertices) level.points.push_back(setup.samples.positions_m[v]);
+    level.owned = std::make_unique<PointIndex>(level.points);
+    level.index = level.owned.get();
+    setup.levels.push_back(std::move(level));
+  }
+}
+
+// Every fitted vertex's patch radius: the (lower) median of those chosen by the pilots of its cube and
+// of the 26 around it, on its sheet (0 where none is).
+void SpreadPilotRadii(Setup& setup, const std::vector<int>& pilots, const std::vector<double>& radii,
+                      double cell_m, const std::vector<int>& fitted) {
+  std::unordered_map<CellKey, double, CellKeyHash> by_cell;
+  for (size_t i = 0; i < pilots.size(); ++i) {
+    by_cell.emplace(CellOf(setup.samples.positions_m[pilots[i]], cell_m, SheetOf(setup, pilots[i])), radii[i]);
+  }
+  setup.patch_radius_m.assign(setup.samples.VertexCount(), 0.f);
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, fitted.size(), 4096), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t i = r.begin(); i != r.end(); ++i) {
+      const int v = fitted[i];
+      const CellKey c = CellOf(setup.samples.positions_m[v], cell_m, SheetOf(setup, v));
+      double around[27];
+      int count = 0;
+      for (int dz = -1; dz <= 1; ++dz) {
+        for (int dy = -1; dy <= 1; ++dy) {
+          for (int dx = -1; dx <= 1; ++dx) {
+            const auto it = by_cell.find({c.x + dx, c.y + dy, c.z + dz, c.sheet});
+            if (it != by_cell.end()) around[count++] = it->second;
+          }
+        }
+      }
+      // The lower median: robust to a pilot whose ladder stopped early by chance or ran long.
+      std::nth_element(around, around + (count - 1) / 2, around + count);
+      setup.patch_radius_m[v] = count > 0 ? static_cast<float>(around[(count - 1) / 2]) : 0.f;
+    }
+  });
+}
+
+// The pilots' ladders, then every fitted vertex's patch radius; returns the pilot count.
+int SelectPatchRadii(Setup& setup, double spacing_m, tbb::enumerable_thread_specific<Scratch>& scratch) {
+  BuildLevels(setup, spacing_m);
+  std::vector<int> fitted;
+  for (int v : setup.finite_ids) {
+    if (IsFitted(setup, v)) fitted.push_back(v);
+  }
+  const double cell_m = setup.options.pilot_cell_in_spacings * spacing_m;
+  const std::vector<int> pilots = FirstPerCell(setup, fitted, cell_m);
+  std::vector<double> radii(pilots.size());
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, pilots.size(), 16), [&](const tbb::blocked_range<size_t>& r) {
+    Scratch& s = scratch.local();
+    for (size_t i = r.begin(); i != r.end(); ++i) radii[i] = PilotRadius(setup, pilots[i], s);
+  });
+  SpreadPilotRadii(setup, pilots, radii, cell_m, fitted);
+  return static_cast<int>(pilots.size());
 }
 
 // The finite points and their slots; marks the others kNonFiniteInput.
@@ -390,7 +636,8 @@ void BuildSearchStructures(Setup& setup, SurfaceAnalysis& out, tbb::task_group& 
     out.non_manifold_edge_count = setup.sheets->non_manifold_edge_count;
     out.inconsistent_edge_count = setup.sheets->inconsistent_edge_count;
   }
-  const bool rings_only = setup.sheets && options.radius_m <= 0 && options.radius_in_spacings <= 0;
+  const bool rings_only =
+      setup.sheets && options.radius_m <= 0 && options.radius_in_spacings <= 0 && !setup.select_scale;
   auto build_index = [&setup, &out] {
     if (setup.finite_points.empty()) return;
     setup.index = std::make_unique<PointIndex>(setup.finite_points);
@@ -415,6 +662,19 @@ double MedianResidual(const ParallelTouchVector<SurfacePoint>& points) {
   if (residuals.empty()) return -1;
   std::nth_element(residuals.begin(), residuals.begin() + residuals.size() / 2, residuals.end());
   return residuals[residuals.size() / 2];
+}
+
+// How many ok points were fitted on a selected patch, and those patches' radii.
+void SummariseSelectedRadii(SurfaceAnalysis& out) {
+  std::vector<float> radii;
+  for (const SurfacePoint& p : out.points) {
+    if (p.status == SurfaceStatus::kOk && p.patch_radius_m > 0) radii.push_back(p.patch_radius_m);
+  }
+  out.scale_selected_count = static_cast<int>(radii.size());
+  if (radii.empty()) return;
+  std::sort(radii.begin(), radii.end());
+  out.selected_radius_median_m = radii[radii.size() / 2];
+  out.selected_radius_p95_m = radii[std::min(radii.size() - 1, radii.size() * 95 / 100)];
 }
 
 // Coordinates are taken to carry float32's precision (STL, PLY, PCD and most exports store float32;
@@ -458,10 +718,17 @@ SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnaly
   setup.use_exact = samples.exact.size() == samples.positions_m.size() && !samples.exact.empty() &&
                     options.curvature == CurvatureSource::kExact;
   SortOutNonFinite(setup, out);
+  setup.select_scale = options.select_scale && !setup.use_exact && options.radius_m <= 0 &&
+                       options.radius_in_spacings <= 0;
   tbb::task_group spacing_task;
   BuildSearchStructures(setup, out, spacing_task);
-
   tbb::enumerable_thread_specific<Scratch> scratch;
+  if (setup.select_scale && out.median_spacing_m > 0) {
+    out.scale_pilot_count = SelectPatchRadii(setup, out.median_spacing_m, scratch);
+  } else {
+    setup.select_scale = false;
+  }
+
   std::atomic<long> done{0};
   std::mutex progress_mutex;
   const double setup_s = Since(t_setup);
@@ -478,6 +745,7 @@ SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnaly
   spacing_task.wait();
   for (const SurfacePoint& p : out.points) ++out.status_counts[static_cast<int>(p.status)];
   out.median_residual_rms_m = MedianResidual(out.points);
+  SummariseSelectedRadii(out);
   if (timings) {
     *timings = SurfaceTimings{};
     timings->setup_s = setup_s;

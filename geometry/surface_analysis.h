@@ -11,6 +11,7 @@
 
 #include "geometry/jet_fit.h"
 #include "geometry/parallel_touch_allocator.h"
+#include "geometry/scale_selection.h"
 #include "geometry/surface_frame.h"
 #include "geometry/surface_samples.h"
 
@@ -73,6 +74,13 @@ struct SurfaceAnalysisOptions {
   std::vector<int> cad_faces;  ///< CAD input: analyse only the points of these faces (empty: all).
   JetFitter fitter =
       JetFitter::kFixedQr;  ///< The linear algebra under CGAL's jet fit (kCgalDefault: the baseline).
+  /// Choose each region's patch from the data (geometry/scale_selection.h): at pilot points, one per
+  /// (cube of `pilot_cell_in_spacings` median spacings, sheet), fits on patches growing from the
+  /// ring or k-nearest neighbourhood; every point then takes the smallest patch radius chosen around
+  /// it (the pilots of its cube and the 26 next to it, on its sheet). Not with a fixed radius.
+  bool select_scale = true;
+  ScaleSelectionOptions scale;
+  double pilot_cell_in_spacings = 8;  ///< Size of the pilots' cubes, in median spacings.
   void Check() const;       ///< Throws std::invalid_argument naming the bad field.
 };
 
@@ -115,6 +123,8 @@ struct SurfacePoint {
                                        ///< points did not determine the higher one).
   std::int8_t dropped_directions = 0;  ///< Jet coefficients the points left undetermined (strips).
   float residual_rms_m = -1;           ///< The fit's RMS residual, m (-1: not reported by the fitter).
+  float patch_radius_m = 0;  ///< The patch radius scale selection chose for the fit, m (0: the base
+                             ///< neighbourhood, rings or k nearest).
 };
 
 /// The full surface record (eqs. 8-46) of a point, from its Monge frame: meaningful when status == kOk.
@@ -130,6 +140,10 @@ struct SurfaceAnalysis {
   double median_residual_rms_m = -1;
   int sheet_count = 0, sharp_edge_count = 0, non_manifold_edge_count = 0;  ///< Meshes only.
   int inconsistent_edge_count = 0;  ///< Meshes: edges between faces of opposite orientation.
+  /// Scale selection: pilots that ran the ladder, ok points fitted on a selected (larger) patch, and
+  /// the median and 95th percentile of those patches' radii, m (0 when none).
+  int scale_pilot_count = 0, scale_selected_count = 0;
+  double selected_radius_median_m = 0, selected_radius_p95_m = 0;
 };
 
 /// Where AnalyzeSurface spent its time (for the bench and the summary).

@@ -31,6 +31,7 @@ add_executable(geometry_tests
   geometry/workpiece_test.cc
   geometry/jet_fit_test.cc
   geometry/native_jet_fit_test.cc
+  geometry/scale_selection_test.cc
   geometry/determined_jet_fit_test.cc
   geometry/small_least_squares_test.cc
   geometry/mesh_sheets_test.cc

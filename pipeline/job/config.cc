@@ -164,6 +164,12 @@ void ApplySurfaceSection(Section& sec, SurfaceAnalysisOptions& so, bool& approac
   if (sec.Number("radius_mm", mm, 0, 1e6)) so.radius_m = mm / 1000.0;
   sec.Number("radius_in_spacings", so.radius_in_spacings, 0, 1000);
   sec.Integer("max_radius_points", so.max_radius_points, 6, 4096);
+  if (sec.String("scale", s)) {
+    so.select_scale = sec.Parse("scale", s, [](const std::string& text) {
+      if (text != "auto" && text != "fixed") throw std::invalid_argument("expected \"auto\" or \"fixed\"");
+      return text == "auto";
+    });
+  }
   if (sec.String("selection", s)) so.selection = sec.Parse("selection", s, ParseSelection);
   sec.Number("cone_half_angle_deg", so.cone_half_angle_deg, 1e-6, 180);
   if (sec.IsString("approach")) {  // "auto", or [x, y, z]
@@ -438,6 +444,7 @@ std::string ConfigJson(const JobOptions& job) {
                   {"radius_mm", so.radius_m * 1e3},
                   {"radius_in_spacings", so.radius_in_spacings},
                   {"max_radius_points", so.max_radius_points},
+                  {"scale", so.select_scale ? "auto" : "fixed"},
                   {"selection", SelectionName(so.selection)},
                   {"cone_half_angle_deg", so.cone_half_angle_deg},
                   {"approach", job.approach_auto ? Json("auto") : Array(so.approach)}};

@@ -41,6 +41,18 @@ Json InputJson(const SummaryInputs& in) {
 
 // The neighbourhood each fit actually used: every point within the radius (as set, or as the
 // preset's multiple of the measured spacing), mesh rings, or the nearest points of a cloud.
+// What scale selection did: the base neighbourhood above is where it kept the base patch.
+Json ScaleSelectionJson(const SurfaceAnalysisOptions& so, const SurfaceAnalysis& analysis) {
+  return {{"pilots", analysis.scale_pilot_count},
+          {"pilot_cell_in_spacings", so.pilot_cell_in_spacings},
+          {"interval_half_width", so.scale.interval_half_width},
+          {"steps", so.scale.steps},
+          {"points_per_fit", so.scale.points_per_fit},
+          {"points_on_selected_patches", analysis.scale_selected_count},
+          {"selected_radius_median_m", analysis.selected_radius_median_m},
+          {"selected_radius_p95_m", analysis.selected_radius_p95_m}};
+}
+
 Json NeighbourhoodJson(const SurfaceAnalysisOptions& so, const SurfaceAnalysis& analysis, bool mesh) {
   if (analysis.radius_m > 0) {
     Json j = {{"kind", "radius"}, {"radius_m", analysis.radius_m}};
@@ -49,13 +61,13 @@ Json NeighbourhoodJson(const SurfaceAnalysisOptions& so, const SurfaceAnalysis& 
     if (mesh) j["same_sheet_only"] = true;
     return j;
   }
-  if (mesh) {
-    return {{"kind", "mesh_rings"},
-            {"min_points", so.neighbours},
-            {"max_points", so.max_neighbours},
-            {"max_patch_normal_angle_deg", so.max_patch_normal_angle_deg}};
-  }
-  return {{"kind", "nearest"}, {"points", so.neighbours}};
+  Json j = mesh ? Json{{"kind", "mesh_rings"},
+                       {"min_points", so.neighbours},
+                       {"max_points", so.max_neighbours},
+                       {"max_patch_normal_angle_deg", so.max_patch_normal_angle_deg}}
+                : Json{{"kind", "nearest"}, {"points", so.neighbours}};
+  if (so.select_scale) j["scale_selection"] = ScaleSelectionJson(so, analysis);
+  return j;
 }
 
 Json SurfaceOptionsJson(const SurfaceAnalysisOptions& so, const SurfaceAnalysis& analysis, bool mesh) {

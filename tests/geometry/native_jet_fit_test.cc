@@ -76,5 +76,41 @@ TEST(NativeJetFit, DegenerateInputs) {
   EXPECT_EQ(FitJet(nan, Eigen::Vector3d::UnitZ(), o).status, JetFitStatus::kNonFinite);
 }
 
+// The reported noise gain predicts the scatter of H: 2,000 fits of a sphere cap's 7 x 7 grid with
+// independent Gaussian height errors (sigma 1 um); the sample standard deviation of H against
+// gain x sigma, within 8 % (the sample's own error is 1.6 %; the rest is the linearisation about a
+// level origin on a patch tilted by up to 4 deg).
+TEST(NativeJetFit, NoiseGainPredictsTheScatterOfH) {
+  const double sigma = 1e-6, radius = 0.05, h = 0.001;
+  for (int degree : {2, 4}) {
+    std::mt19937 rng(5 + degree);
+    std::normal_distribution<double> noise(0, sigma);
+    JetFitOptions options;
+    options.jet_degree = degree;
+    options.fitter = JetFitter::kNative;
+    double sum = 0, sum2 = 0, gain = 0;
+    const int trials = 2000;
+    for (int t = 0; t < trials; ++t) {
+      std::vector<Eigen::Vector3d> pts;
+      for (int k = 0; k < 49; ++k) {
+        const int i = (k % 7 + 3) % 7 - 3, j = (k / 7 + 3) % 7 - 3;  // the centre (0, 0) first
+        const double x = 0.002 + i * h, y = j * h;
+        pts.emplace_back(x, y, radius - std::sqrt(radius * radius - x * x - y * y) + noise(rng));
+      }
+      const JetFitResult fit = FitJetNative(pts, Eigen::Vector3d(0, 0, 1), options);
+      ASSERT_EQ(fit.status, JetFitStatus::kOk);
+      const double H = 0.5 * (fit.k1_per_m + fit.k2_per_m);
+      sum += H;
+      sum2 += H * H;
+      gain = fit.mean_curvature_noise_gain;
+    }
+    const double mean = sum / trials, scatter = std::sqrt(sum2 / trials - mean * mean);
+    EXPECT_NEAR(mean, 1 / radius, 5 * scatter + 1e-3) << "degree " << degree;
+    EXPECT_GT(gain, 0);
+    EXPECT_NEAR(scatter / (gain * sigma), 1, 0.08) << "degree " << degree;
+  }
+}
+
 }  // namespace
 }  // namespace surfcap
+

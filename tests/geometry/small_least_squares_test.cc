@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
 #include <Eigen/QR>
 #include <cmath>
 #include <random>
@@ -164,5 +165,39 @@ TEST(SmallLeastSquares, RefusesBadShapes) {
   EXPECT_THROW(SolveLeastSquares(s), std::invalid_argument);
 }
 
+// The variance factor w^T (A^T A)^-1 w against the explicit inverse of the Gram matrix, on random
+// tall systems with columns of very different scales (as the jet's monomials): agreement to 1e-9
+// relative, where the Gram matrix's own inverse carries the squared condition number's rounding.
+TEST(InverseGramQuadraticForm, MatchesTheExplicitInverse) {
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> uniform(-1, 1);
+  for (int trial = 0; trial < 50; ++trial) {
+    const int rows = 20 + trial % 40, cols = 3 + trial % 13;
+    Matrix A(rows, cols);
+    for (int j = 0; j < cols; ++j) {
+      for (int i = 0; i < rows; ++i) A(i, j) = uniform(random) * std::pow(2.0, j % 5);
+    }
+    const Eigen::VectorXd b = Eigen::VectorXd::Random(rows);
+    Eigen::VectorXd w(cols);
+    for (int j = 0; j < cols; ++j) w(j) = uniform(random);
+    SmallLeastSquares system = SystemOf(A, b);
+    const LeastSquaresSolution solution = SolveLeastSquares(system);
+    const Matrix gram = A.transpose() * A;
+    const double expected = w.dot(gram.inverse() * w);
+    EXPECT_NEAR(InverseGramQuadraticForm(system, solution, w.data()), expected, 1e-9 * std::abs(expected))
+        << "trial " << trial;
+  }
+}
+
+TEST(InverseGramQuadraticForm, IsInfiniteOnARankDeficientSystem) {
+  Matrix A(10, 3);
+  for (int i = 0; i < 10; ++i) A.row(i) << 1, i, 2 * i;  // third column = 2 x second
+  SmallLeastSquares system = SystemOf(A, Eigen::VectorXd::Ones(10));
+  const LeastSquaresSolution solution = SolveLeastSquares(system);
+  const double w[3] = {1, 0, 0};
+  EXPECT_TRUE(std::isinf(InverseGramQuadraticForm(system, solution, w)));
+}
+
 }  // namespace
 }  // namespace surfcap
+

@@ -224,5 +224,58 @@ TEST(SurfaceAnalysis, NoisyScanPreset) {
   }
 }
 
+// A sphere cap of radius R sampled as a mesh at spacing h over a square of half-width `half`, then
+// moved `offset_m` along x and y and rounded to float32 (as an STL or PLY stores it); the median of
+// ||H| - 1/R| R over the central square of half-width half / 2, with and without scale selection.
+struct ScaleErrors {
+  double fixed = 0, selected = 0;
+  int on_selected_patches = 0;
+};
+ScaleErrors SphereErrorsWithAndWithoutScale(double R, double half, int n, double offset_m) {
+  SurfaceSamples mesh = test::SampleHeightField(test::SphereCap(R), half, n, true);
+  std::vector<Eigen::Vector2d> xy;
+  for (Eigen::Vector3d& p : mesh.positions_m) {
+    xy.emplace_back(p.x(), p.y());
+    p = (p + Eigen::Vector3d(offset_m, offset_m, 0)).cast<float>().cast<double>();
+  }
+  ScaleErrors out;
+  for (bool select : {false, true}) {
+    SurfaceAnalysisOptions o;
+    o.select_scale = select;
+    const SurfaceAnalysis a = AnalyzeSurface(mesh, o);
+    std::vector<double> err;
+    for (int v = 0; v < mesh.VertexCount(); ++v) {
+      if (std::abs(xy[v].x()) > half / 2 || std::abs(xy[v].y()) > half / 2) continue;
+      EXPECT_EQ(a.points[v].status, SurfaceStatus::kOk);
+      err.push_back(std::abs(std::abs(a.points[v].frame.mean_curvature_per_m) - 1 / R) * R);
+    }
+    std::nth_element(err.begin(), err.begin() + err.size() / 2, err.end());
+    (select ? out.selected : out.fixed) = err[err.size() / 2];
+    if (select) out.on_selected_patches = a.scale_selected_count;
+  }
+  return out;
+}
+
+// Fine float32 mesh (R 20 mm at 0.2 mm, 0.2 m from the origin, so the rounding is ~1e-8 m): the
+// rings' fits see the rounding as curvature, and scale selection's larger patches cut the median
+// error by more than 4 (measured: 8.7e-5 -> 1.4e-5).
+TEST(SurfaceAnalysis, ScaleSelectionBeatsRoundingOnAFineFloatMesh) {
+  const ScaleErrors e = SphereErrorsWithAndWithoutScale(0.02, 0.008, 81, 0.2);
+  std::printf("fine float32 sphere: median relative H error %.2e fixed, %.2e with scale selection\n", e.fixed,
+              e.selected);
+  EXPECT_GT(e.on_selected_patches, 3000);
+  EXPECT_LT(e.selected, e.fixed / 4);
+}
+
+// Coarse mesh (R 5 mm at 0.5 mm: the rings span +-40 deg): larger patches would be truncation, and
+// the ladder stops at once, so the result is the fixed one's.
+TEST(SurfaceAnalysis, ScaleSelectionKeepsTheRingsOnACoarseMesh) {
+  const ScaleErrors e = SphereErrorsWithAndWithoutScale(0.005, 0.003, 13, 0);
+  std::printf("coarse sphere: median relative H error %.2e fixed, %.2e with scale selection\n", e.fixed,
+              e.selected);
+  EXPECT_LE(e.selected, e.fixed * 1.001);
+}
+
 }  // namespace
 }  // namespace surfcap
+

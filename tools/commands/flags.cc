@@ -88,6 +88,17 @@ void AddSurfaceFlags(CLI::App* app, JobOptions& job, SurfaceFlags& f) {
       "SVD "
       "traits (slow, the reference); native: surfcap's fixed-size re-implementation (same results to ~1e-13, "
       "faster)");
+  app->add_option_function<std::string>(
+      "--scale",
+      [&job](const std::string& name) {
+        if (name != "auto" && name != "fixed") throw CLI::ValidationError("--scale", "expected auto or fixed");
+        job.surface.select_scale = name == "auto";
+      },
+      "auto (default): each region's patch grows from the rings (or k nearest) while fits on larger\n"
+      "patches agree within their noise, by up to 8x in radius (fine meshes: float32 rounding weighs\n"
+      "less on a larger patch); the summary's surface_options.neighbourhood.scale_selection says what\n"
+      "was chosen. fixed: the rings or k nearest alone (faster on fine meshes, less accurate).\n"
+      "--radius always fixes the patch");
   app->add_option("--neighbors", job.surface.neighbours,
                   "k: at least k points per fit: mesh rings or k nearest (default 32)");
   app->add_option("--radius", f.radius,
