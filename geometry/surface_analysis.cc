@@ -478,8 +478,10 @@ double PilotRadius(const Setup& setup, int v, Scratch& s) {
   auto noise_of = [coefficients](const JetFitResult& fit, size_t n) {
     return fit.residual_rms_m * std::sqrt(double(n) / std::max<double>(1, double(n) - coefficients));
   };
-  const double noise_m =
-      std::max(noise_of(*first, base.size()), 1e-3 * setup.determined_options.coordinate_precision_m);
+  // The intervals' noise has a floor (an exact fit's residual may be 0); the residual's growth is
+  // judged against the first fit's own, so that exact (double) samples keep their rings.
+  const double first_noise_m = noise_of(*first, base.size());
+  const double noise_m = std::max(first_noise_m, 1e-3 * setup.determined_options.coordinate_precision_m);
   double base_radius = 0;
   for (int id : base) base_radius = std::max(base_radius, (positions[id] - positions[v]).norm());
   std::vector<ScaleEstimate> ladder{EstimateOf(*first, noise_m)};
@@ -490,7 +492,7 @@ double PilotRadius(const Setup& setup, int v, Scratch& s) {
     const std::vector<int> ids = PatchAtRadius(setup, v, radius, setup.options.scale.points_per_fit, s);
     if (static_cast<int>(ids.size()) < 2 * coefficients) break;
     const std::optional<JetFitResult> fit = LadderFit(setup, v, prior_normal, ids, s);
-    if (!fit || noise_of(*fit, ids.size()) > scale.max_residual_growth * noise_m) break;
+    if (!fit || noise_of(*fit, ids.size()) > scale.max_residual_growth * first_noise_m) break;
     ladder.push_back(EstimateOf(*fit, noise_m));
     if (LargestConsistentScale(ladder, scale.interval_half_width) < step) break;
     chosen = radius;
