@@ -78,17 +78,21 @@ JetFitResult ResultInWorld(const MongeForm& monge, const Eigen::Matrix3d& world_
   return result;
 }
 
-JetFitResult FitJetNative(const std::vector<Eigen::Vector3d>& points_m, const Eigen::Vector3d& orient_towards,
-                          const JetFitOptions& options) {
+JetPolynomial FitJetPolynomial(const std::vector<Eigen::Vector3d>& points_m, const Eigen::Vector3d& orient_towards,
+                               const JetFitOptions& options) {
+  JetPolynomial jet;
   const int n = static_cast<int>(points_m.size());
   const int d = options.jet_degree;
   const int coefficients = JetCoefficientCount(d);
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> pca;
-  if (auto failure = CheckNeighbourhood(points_m, d, pca)) return *failure;
-  JetFitResult result;
+  if (auto failure = CheckNeighbourhood(points_m, d, pca)) {
+    jet.at_origin = *failure;
+    return jet;
+  }
+  JetFitResult& result = jet.at_origin;
   if (n > kNativeJetMaxPoints || d < 2 || d > 4) {
     result.status = JetFitStatus::kIllConditioned;
-    return result;
+    return jet;
   }
   const Eigen::Vector3d eigenvalues = pca.eigenvalues();  // ascending
   result.pca_ratio = eigenvalues[0] / eigenvalues[1];
@@ -104,7 +108,7 @@ JetFitResult FitJetNative(const std::vector<Eigen::Vector3d>& points_m, const Ei
   precond /= 2 * n;
   if (!(precond > 0)) {
     result.status = JetFitStatus::kIllConditioned;
-    return result;
+    return jet;
   }
   // Vandermonde matrix of the scaled monomials, without std::pow, solved by the same column-pivoting
   // Householder QR as the default fitter's (geometry/small_least_squares.h).
@@ -130,6 +134,10 @@ JetFitResult FitJetNative(const std::vector<Eigen::Vector3d>& points_m, const Ei
   double w[kLeastSquaresMaxColumns] = {};
   w[3] = w[5] = 0.5 / (precond * precond);
   const double noise_gain = std::sqrt(InverseGramQuadraticForm(system, solution, w));
+  jet.world_to_fitting = world_to_fitting;
+  jet.origin_m = points_m[0];
+  jet.precond = precond;
+  jet.coefficients = solution.x;
   Eigen::Matrix<double, 15, 1> A = solution.x;
   double scale = 1;
   for (int k = 0; k <= 2; ++k) {  // only orders 0..2 enter a Monge form of degree 2
@@ -146,7 +154,57 @@ JetFitResult FitJetNative(const std::vector<Eigen::Vector3d>& points_m, const Ei
   result.pca_ratio = pca_ratio;
   result.residual_rms_m = residual_rms_m;
   result.mean_curvature_noise_gain = noise_gain;
-  return ClassifyFit(result, options);
+  result = ClassifyFit(result, options);
+  return jet;
+}
+
+JetFitResult FitJetNative(const std::vector<Eigen::Vector3d>& points_m, const Eigen::Vector3d& orient_towards,
+                          const JetFitOptions& options) {
+  return FitJetPolynomial(points_m, orient_towards, options).at_origin;
+}
+
+JetFitResult EvaluateJet(const JetPolynomial& jet, const Eigen::Vector3d& point_m,
+                         const Eigen::Vector3d& orient_towards) {
+  const Eigen::Vector3d local = jet.world_to_fitting * (point_m - jet.origin_m);
+  const double p = jet.precond, x = local.x() / p, y = local.y() / p;
+  // The scaled monomials' derivatives are scaled monomials of lower degree: d/dx [x^a y^b / (a! b!)]
+  // = x^(a-1) y^b / ((a-1)! b!). m[a][b] = x^a y^b / (a! b!) for a + b <= 4.
+  double m[5][5] = {};
+  double xa = 1;
+  for (int a = 0; a <= 4; ++a) {
+    double term = xa;
+    for (int b = 0; a + b <= 4; ++b) {
+      m[a][b] = term;
+      term *= y / (b + 1);
+    }
+    xa *= x / (a + 1);
+  }
+  double f = 0, fx = 0, fy = 0, fxx = 0, fxy = 0, fyy = 0;
+  for (int k = 0; k <= 4; ++k) {
+    for (int b = 0; b <= k; ++b) {
+      const int a = k - b;
+      const double c = jet.coefficients[k * (k + 1) / 2 + b];
+      if (c == 0) continue;
+      f += c * m[a][b];
+      if (a >= 1) fx += c * m[a - 1][b];
+      if (b >= 1) fy += c * m[a][b - 1];
+      if (a >= 2) fxx += c * m[a - 2][b];
+      if (a >= 1 && b >= 1) fxy += c * m[a - 1][b - 1];
+      if (b >= 2) fyy += c * m[a][b - 2];
+    }
+  }
+  Eigen::Matrix<double, 15, 1> A = Eigen::Matrix<double, 15, 1>::Zero();
+  A << f, fx / p, fy / p, fxx / (p * p), fxy / (p * p), fyy / (p * p), 0, 0, 0, 0, 0, 0, 0, 0, 0;
+  const MongeForm monge = MongeFromCoefficients(A);
+  const Eigen::Vector3d on_jet = jet.origin_m + jet.world_to_fitting.transpose() * Eigen::Vector3d(local.x(), local.y(), f);
+  JetFitResult result = ResultInWorld(monge, jet.world_to_fitting, on_jet, orient_towards);
+  const JetFitResult& fit = jet.at_origin;
+  result.status = fit.status;
+  result.condition = fit.condition;
+  result.pca_ratio = fit.pca_ratio;
+  result.residual_rms_m = fit.residual_rms_m;
+  result.mean_curvature_noise_gain = fit.mean_curvature_noise_gain;
+  return result;
 }
 
 }  // namespace surfcap

@@ -160,6 +160,14 @@ struct PointLevel {
   const PointIndex* index = nullptr;
 };
 
+// A jet fitted once on a selected patch and read off at every vertex of its site's cell.
+struct SharedJet {
+  JetPolynomial jet;
+  double radius_m = 0;  // the patch's radius
+  int point_count = 0;  // the patch's points
+  bool usable = false;  // ok, and conditioned well enough not to need the determined fit
+};
+
 // What every point's analysis reads: the input, the options and the search structures.
 struct Setup {
   Setup(const SurfaceSamples& s, const SurfaceAnalysisOptions& o) : samples(s), options(o) {}
@@ -184,6 +192,8 @@ struct Setup {
   bool select_scale = false;      // options.select_scale, where it applies
   std::vector<PointLevel> levels;  // by increasing cell; levels[0] is every finite point
   std::vector<float> patch_radius_m;  // per vertex: the selected patch radius (0: the base neighbourhood)
+  std::vector<SharedJet> shared_jets;  // one per site (below)
+  std::vector<int> vertex_jet;         // per vertex: its site's shared jet, -1: none (fitted on its own)
 };
 
 // The outward normal known before the fit: the mesh sheet's, the file's, or zero (none).
@@ -408,6 +418,39 @@ bool IsWantedFace(const Setup& setup, int v) {
   return face >= 0 && face < static_cast<int>(setup.face_wanted.size()) && setup.face_wanted[face];
 }
 
+// Vertex v's record read off its site's jet, when the jet is usable there and passes the checks a
+// fit of v's own would (else false, and `point` untouched).
+bool PointFromSharedJet(const Setup& setup, int v, const Eigen::Vector3d& prior_normal, const SharedJet& shared,
+                        Scratch& s, SurfacePoint& point) {
+  if (!shared.usable) return false;
+  const auto t_fit = Clock::now();
+  const Eigen::Vector3d& p = setup.samples.positions_m[v];
+  const bool has_prior = prior_normal.squaredNorm() > 0;
+  const Eigen::Vector3d orient = has_prior                      ? prior_normal
+                                 : setup.options.use_viewpoint ? Eigen::Vector3d(setup.options.viewpoint_m - p)
+                                                               : setup.approach;
+  const JetFitResult fit = EvaluateJet(shared.jet, p, orient);
+  const double k_max = std::max(std::abs(fit.k1_per_m), std::abs(fit.k2_per_m));
+  const double reach = (shared.radius_m + (p - shared.jet.origin_m).norm()) * k_max;
+  s.points.clear();  // the patch's reach is checked here, from its radius
+  bool ok = fit.normal.allFinite() && std::isfinite(k_max) && reach <= FitPlausibilityOptions{}.max_reach_in_radii;
+  if (ok && setup.options.selection == Selection::kApproachCone && !has_prior) {
+    ok = fit.normal.dot(setup.approach) >= setup.cos_cone;
+  }
+  ok = ok && FitIsPlausible(setup, v, prior_normal, fit, s);
+  if (ok) {
+    point.fit_condition = fit.condition;
+    point.pca_ratio = fit.pca_ratio;
+    point.residual_rms_m = static_cast<float>(fit.residual_rms_m);
+    point.neighbour_count = shared.point_count;
+    point.fit_degree = static_cast<std::int8_t>(setup.options.jet_degree);
+    point.patch_radius_m = static_cast<float>(shared.radius_m);
+    SetOkFrame(fit.normal, fit.d1, fit.d2, fit.k1_per_m, fit.k2_per_m, point);
+  }
+  s.fit_s += Since(t_fit);
+  return ok;
+}
+
 // Whether vertex v is fitted: finite, on an analysed face and sheet, facing the approach cone where
 // its normal is known before the fit (else it stays kNotSelected or kNonFiniteInput).
 bool IsFitted(const Setup& setup, int v) {
@@ -428,6 +471,10 @@ void AnalysePoint(const Setup& setup, int v, Scratch& s, SurfacePoint& point) {
   if (!IsFitted(setup, v)) return;
   const Eigen::Vector3d prior_normal = PriorNormal(setup, v);
   const double selected_radius = setup.select_scale ? setup.patch_radius_m[v] : 0.0;
+  if (selected_radius > 0 && setup.vertex_jet[v] >= 0 &&
+      PointFromSharedJet(setup, v, prior_normal, setup.shared_jets[setup.vertex_jet[v]], s, point)) {
+    return;
+  }
   if (selected_radius > 0) {
     FitOnPatch(setup, v, prior_normal, PatchAtRadius(setup, v, selected_radius, setup.options.scale.points_per_fit, s), s, point);
     if (point.status == SurfaceStatus::kOk) {
@@ -586,6 +633,59 @@ void SpreadPilotRadii(Setup& setup, const std::vector<int>& pilots, const std::v
   });
 }
 
+// Sites: the vertices of a selected patch of radius r share one jet per (cube of at most
+// kSiteCellPerRadius r, sheet), fitted on the patch around the cube's first vertex. Within a cube
+// the vertices lie within 0.35 r of that centre (on a surface), where the jet's derivatives are as
+// good as at its centre (tests/geometry/native_jet_fit_test.cc).
+constexpr double kSiteCellPerRadius = 0.25;
+
+void FitSharedJets(Setup& setup, const std::vector<int>& fitted,
+                   tbb::enumerable_thread_specific<Scratch>& scratch) {
+  struct SiteKey {
+    int level;
+    CellKey cell;
+    bool operator==(const SiteKey& o) const { return level == o.level && cell == o.cell; }
+  };
+  struct SiteKeyHash {
+    size_t operator()(const SiteKey& k) const { return CellKeyHash()(k.cell) ^ (size_t(k.level) << 40); }
+  };
+  std::unordered_map<SiteKey, int, SiteKeyHash> site_of;
+  std::vector<int> site_vertex;
+  setup.vertex_jet.assign(setup.samples.VertexCount(), -1);
+  for (int v : fitted) {
+    const double r = setup.patch_radius_m[v];
+    int level = 0;
+    for (int l = 1; l < static_cast<int>(setup.levels.size()); ++l) {
+      if (setup.levels[l].cell_m <= kSiteCellPerRadius * r) level = l;
+    }
+    if (level == 0) continue;  // too small a patch to share
+    const SiteKey key{level, CellOf(setup.samples.positions_m[v], setup.levels[level].cell_m, SheetOf(setup, v))};
+    const auto [it, added] = site_of.try_emplace(key, static_cast<int>(site_vertex.size()));
+    if (added) site_vertex.push_back(v);
+    setup.vertex_jet[v] = it->second;
+  }
+  setup.shared_jets.resize(site_vertex.size());
+  JetFitOptions options = setup.fit_options;
+  options.fitter = JetFitter::kNative;
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, site_vertex.size(), 64), [&](const tbb::blocked_range<size_t>& r) {
+    Scratch& s = scratch.local();
+    for (size_t i = r.begin(); i != r.end(); ++i) {
+      const int v = site_vertex[i];
+      SharedJet& shared = setup.shared_jets[i];
+      shared.radius_m = setup.patch_radius_m[v];
+      const std::vector<int> ids = PatchAtRadius(setup, v, shared.radius_m, setup.options.scale.points_per_fit, s);
+      s.points.clear();
+      for (int id : ids) s.points.push_back(setup.samples.positions_m[id]);
+      const Eigen::Vector3d prior = PriorNormal(setup, v);
+      shared.jet = FitJetPolynomial(s.points, prior.squaredNorm() > 0 ? prior : setup.approach, options);
+      shared.point_count = static_cast<int>(ids.size());
+      const JetFitResult& fit = shared.jet.at_origin;
+      shared.usable = fit.status == JetFitStatus::kOk && fit.condition <= setup.determined_above_condition &&
+                      fit.pca_ratio <= setup.options.max_pca_ratio;
+    }
+  });
+}
+
 // The pilots' ladders, then every fitted vertex's patch radius; returns the pilot count.
 int SelectPatchRadii(Setup& setup, double spacing_m, tbb::enumerable_thread_specific<Scratch>& scratch) {
   BuildLevels(setup, spacing_m);
@@ -601,6 +701,7 @@ int SelectPatchRadii(Setup& setup, double spacing_m, tbb::enumerable_thread_spec
     for (size_t i = r.begin(); i != r.end(); ++i) radii[i] = PilotRadius(setup, pilots[i], s);
   });
   SpreadPilotRadii(setup, pilots, radii, cell_m, fitted);
+  FitSharedJets(setup, fitted, scratch);
   return static_cast<int>(pilots.size());
 }
 

@@ -111,6 +111,44 @@ TEST(NativeJetFit, NoiseGainPredictsTheScatterOfH) {
   }
 }
 
+// The kept jet, evaluated: at the first point it is FitJetNative's result; at the other points of a
+// saddle's and a WP2 patch (7 x 7 points at 1 mm, degree 4, exact samples) it gives their exact normal
+// and curvatures there to the jet's truncation (checked to 2e-3 of the curvature scale within half
+// the patch's radius, and 1e-12 of it at the origin).
+TEST(NativeJetFit, EvaluatedJetMatchesTheSurfaceAcrossThePatch) {
+  for (const auto& f : {test::Saddle(0.05), test::WorkpieceTop(Workpiece::kWp2), test::SphereCap(0.03)}) {
+    const double h = 0.001, x0 = 0.004, y0 = -0.003;
+    std::vector<Eigen::Vector3d> pts;
+    for (int k = 0; k < 49; ++k) {
+      const int i = (k % 7 + 3) % 7 - 3, j = (k / 7 + 3) % 7 - 3;  // (0, 0) first
+      const double x = x0 + i * h, y = y0 + j * h;
+      pts.emplace_back(x, y, f(x, y).z_m);
+    }
+    JetFitOptions options;
+    options.fitter = JetFitter::kNative;
+    const Eigen::Vector3d up(0, 0, 1);
+    const JetPolynomial jet = FitJetPolynomial(pts, up, options);
+    ASSERT_EQ(jet.at_origin.status, JetFitStatus::kOk);
+    const JetFitResult at0 = EvaluateJet(jet, pts[0], up);
+    const double scale0 = std::abs(at0.k1_per_m) + std::abs(at0.k2_per_m) + 1;
+    EXPECT_NEAR(at0.k1_per_m, jet.at_origin.k1_per_m, 1e-12 * scale0);
+    EXPECT_NEAR(at0.k2_per_m, jet.at_origin.k2_per_m, 1e-12 * scale0);
+    EXPECT_LT((at0.normal - jet.at_origin.normal).norm(), 1e-12);
+    EXPECT_LT((at0.origin_m - jet.at_origin.origin_m).norm(), 1e-12);
+    for (const Eigen::Vector3d& p : pts) {
+      if (std::hypot(p.x() - x0, p.y() - y0) > 1.6 * h) continue;
+      const JetFitResult e = EvaluateJet(jet, p, up);
+      const SurfaceFrame exact = test::ExactFrame(f, p.x(), p.y());
+      const double scale = std::abs(exact.k1_per_m) + std::abs(exact.k2_per_m) + 1;
+      EXPECT_NEAR(e.k1_per_m, exact.k1_per_m, 2e-3 * scale);
+      EXPECT_NEAR(e.k2_per_m, exact.k2_per_m, 2e-3 * scale);
+      EXPECT_LT((e.normal - exact.normal).norm(), 1e-5);
+      EXPECT_LT((e.origin_m - p).norm(), 2e-8);  // the jet's residual on this patch: up to 6e-9 m
+      EXPECT_NEAR(e.d1.cross(e.d2).dot(e.normal), 1, 1e-12);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace surfcap
 
