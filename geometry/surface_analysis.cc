@@ -604,18 +604,20 @@ void BuildLevels(Setup& setup, double spacing_m) {
 }
 
 // Every fitted vertex's patch radius: the (lower) median of those chosen by the pilots of its cube and
-// of the 26 around it, on its sheet (0 where none is).
+// of the 26 around it, on its sheet (0 where none is). Every vertex of a cube has the same, so it is
+// worked out once per cube.
 void SpreadPilotRadii(Setup& setup, const std::vector<int>& pilots, const std::vector<double>& radii,
                       double cell_m, const std::vector<int>& fitted) {
   std::unordered_map<CellKey, double, CellKeyHash> by_cell;
+  std::vector<CellKey> cells;
   for (size_t i = 0; i < pilots.size(); ++i) {
-    by_cell.emplace(CellOf(setup.samples.positions_m[pilots[i]], cell_m, SheetOf(setup, pilots[i])), radii[i]);
+    cells.push_back(CellOf(setup.samples.positions_m[pilots[i]], cell_m, SheetOf(setup, pilots[i])));
+    by_cell.emplace(cells.back(), radii[i]);
   }
-  setup.patch_radius_m.assign(setup.samples.VertexCount(), 0.f);
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, fitted.size(), 4096), [&](const tbb::blocked_range<size_t>& r) {
+  std::vector<double> median(cells.size());
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, cells.size(), 256), [&](const tbb::blocked_range<size_t>& r) {
     for (size_t i = r.begin(); i != r.end(); ++i) {
-      const int v = fitted[i];
-      const CellKey c = CellOf(setup.samples.positions_m[v], cell_m, SheetOf(setup, v));
+      const CellKey& c = cells[i];
       double around[27];
       int count = 0;
       for (int dz = -1; dz <= 1; ++dz) {
@@ -628,16 +630,27 @@ void SpreadPilotRadii(Setup& setup, const std::vector<int>& pilots, const std::v
       }
       // The lower median: robust to a pilot whose ladder stopped early by chance or ran long.
       std::nth_element(around, around + (count - 1) / 2, around + count);
-      setup.patch_radius_m[v] = count > 0 ? static_cast<float>(around[(count - 1) / 2]) : 0.f;
+      median[i] = around[(count - 1) / 2];  // count >= 1: the cube's own pilot
+    }
+  });
+  for (size_t i = 0; i < cells.size(); ++i) by_cell[cells[i]] = median[i];
+  setup.patch_radius_m.assign(setup.samples.VertexCount(), 0.f);
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, fitted.size(), 4096), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t i = r.begin(); i != r.end(); ++i) {
+      const int v = fitted[i];
+      const auto it = by_cell.find(CellOf(setup.samples.positions_m[v], cell_m, SheetOf(setup, v)));
+      // Every fitted vertex's cube has a pilot: the pilots are the cubes' first fitted vertices.
+      setup.patch_radius_m[v] = it != by_cell.end() ? static_cast<float>(it->second) : 0.f;
     }
   });
 }
 
 // Sites: the vertices of a selected patch of radius r share one jet per (cube of at most
 // kSiteCellPerRadius r, sheet), fitted on the patch around the cube's first vertex. Within a cube
-// the vertices lie within 0.35 r of that centre (on a surface), where the jet's derivatives are as
-// good as at its centre (tests/geometry/native_jet_fit_test.cc).
-constexpr double kSiteCellPerRadius = 0.25;
+// the vertices lie within 0.5 r of that centre (on a surface), where the jet's derivatives are nearly
+// as good as at its centre (tests/geometry/native_jet_fit_test.cc). WP2 at 0.25 mm: 0.25 r gave a
+// median / p95 error of 5.2e-6 / 2.3e-5, 0.35 r 5.4e-6 / 2.4e-5 in 15 % less time.
+constexpr double kSiteCellPerRadius = 0.35;
 
 void FitSharedJets(Setup& setup, const std::vector<int>& fitted,
                    tbb::enumerable_thread_specific<Scratch>& scratch) {
