@@ -201,6 +201,29 @@ TEST(SurfaceAnalysis, NoisyScanPreset) {
   for (Eigen::Vector3d& p : clean.positions_m) p.z() = std::sqrt(R * R - p.x() * p.x() - p.y() * p.y());
   const SurfaceAnalysis clean_default = AnalyzeSurface(clean, SurfaceAnalysisOptions{});
   EXPECT_LT(clean_default.median_residual_rms_m, 1e-4 * clean_default.median_spacing_m);
+  // The default preset's scale selection sees the noise in the rings' residuals and grows the patches
+  // against it: measured 13.8 (fixed rings) -> 0.19 (selected) here. Noise of 0.2 spacings is heavy
+  // for a degree-4 jet on 8x the rings' radius: the scan preset's 0.044 below stays better (the job's
+  // noisy-scan warning says so).
+  auto median_error = [&](const SurfaceAnalysis& a) {
+    std::vector<double> err;
+    for (int v = 0; v < cloud.VertexCount(); ++v) {
+      const Eigen::Vector3d& p = cloud.positions_m[v];
+      if (std::abs(p.x()) > 0.005 || std::abs(p.y()) > 0.005 || a.points[v].status != SurfaceStatus::kOk)
+        continue;
+      err.push_back(std::abs(a.points[v].frame.mean_curvature_per_m + 1 / R) * R);
+    }
+    std::nth_element(err.begin(), err.begin() + err.size() / 2, err.end());
+    return err.empty() ? INFINITY : err[err.size() / 2];
+  };
+  SurfaceAnalysisOptions fixed;
+  fixed.select_scale = false;
+  const double fixed_error = median_error(AnalyzeSurface(cloud, fixed));
+  const double selected_error = median_error(noisy_default);
+  std::printf("noisy sphere, default preset: median |dH|/|H| = %.3f fixed rings, %.3f with scale selection\n",
+              fixed_error, selected_error);
+  EXPECT_LT(selected_error, 0.3);
+  EXPECT_LT(selected_error, fixed_error / 20);
   for (double spacings : {6.0, 10.0, 20.0}) {
     SurfaceAnalysisOptions o = ScanPreset();
     o.radius_in_spacings = spacings;

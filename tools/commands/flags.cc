@@ -72,7 +72,8 @@ void AddSurfaceFlags(CLI::App* app, JobOptions& job, SurfaceFlags& f) {
           throw CLI::ValidationError("--preset", e.what());
         }
       },
-      "cad (default): jet degree 4 on mesh rings of >= 32 points, for exact CAD tessellations; "
+      "cad (default): jet degree 4 on mesh rings of >= 32 points, grown where the data allow (--scale), for "
+      "exact CAD tessellations; "
       "scan: jet degree 2 on every point within 20 median spacings (up to 128), for noisy scans");
   app->add_option("--jet-degree", job.surface.jet_degree, "Degree d of the fitted jet, 2..4 (default 4)");
   app->add_option_function<std::string>(
@@ -87,7 +88,8 @@ void AddSurfaceFlags(CLI::App* app, JobOptions& job, SurfaceFlags& f) {
       "cgal (default): CGAL's Monge_via_jet_fitting on fixed-size QR traits; cgal-default: with CGAL's own "
       "SVD "
       "traits (slow, the reference); native: surfcap's fixed-size re-implementation (same results to ~1e-13, "
-      "faster)");
+      "faster). Under --scale auto the shared fits on grown patches always use the native solver, "
+      "which keeps the jet's polynomial");
   app->add_option_function<std::string>(
       "--scale",
       [&job](const std::string& name) {
@@ -96,9 +98,9 @@ void AddSurfaceFlags(CLI::App* app, JobOptions& job, SurfaceFlags& f) {
       },
       "auto (default): each region's patch grows from the rings (or k nearest) while fits on larger\n"
       "patches agree within their noise, by up to 8x in radius (fine meshes: float32 rounding weighs\n"
-      "less on a larger patch); the summary's surface_options.neighbourhood.scale_selection says what\n"
-      "was chosen. fixed: the rings or k nearest alone (faster on fine meshes, less accurate).\n"
-      "--radius always fixes the patch");
+      "less on a larger patch), and nearby points share one fit of it; the summary's\n"
+      "surface_options.neighbourhood.scale_selection says what was chosen. fixed: the rings or k\n"
+      "nearest alone, one fit per point. --radius always fixes the patch");
   app->add_option("--neighbors", job.surface.neighbours,
                   "k: at least k points per fit: mesh rings or k nearest (default 32)");
   app->add_option("--radius", f.radius,
