@@ -290,6 +290,23 @@ TEST(SurfaceAnalysis, ScaleSelectionBeatsRoundingOnAFineFloatMesh) {
   EXPECT_LT(e.selected, e.fixed / 4);
 }
 
+// The pilots, the spread radii and the shared jets do not depend on the thread count.
+TEST(SurfaceAnalysis, ScaleSelectionIsDeterministic) {
+  SurfaceSamples mesh = test::SampleHeightField(test::WorkpieceTop(Workpiece::kWp2), 0.01, 81, true);
+  for (Eigen::Vector3d& p : mesh.positions_m) p = (p + Eigen::Vector3d(0.1, 0.1, 0)).cast<float>().cast<double>();
+  SurfaceAnalysisOptions one, two;
+  one.threads = 1;
+  two.threads = 2;
+  const SurfaceAnalysis a = AnalyzeSurface(mesh, one), b = AnalyzeSurface(mesh, two);
+  EXPECT_GT(a.scale_selected_count, 1000);
+  EXPECT_EQ(a.scale_selected_count, b.scale_selected_count);
+  for (int v = 0; v < mesh.VertexCount(); ++v) {
+    ASSERT_EQ(a.points[v].status, b.points[v].status);
+    EXPECT_EQ(a.points[v].patch_radius_m, b.points[v].patch_radius_m);
+    EXPECT_EQ(a.points[v].frame.mean_curvature_per_m, b.points[v].frame.mean_curvature_per_m);
+  }
+}
+
 // Coarse mesh (R 5 mm at 0.5 mm: the rings span +-40 deg): larger patches would be truncation, and
 // the ladder stops at once, so the result is the fixed one's.
 TEST(SurfaceAnalysis, ScaleSelectionKeepsTheRingsOnACoarseMesh) {
