@@ -149,6 +149,23 @@ SurfaceFrame FullFrame(const SurfacePoint& point) {
 
 namespace {
 
+struct CellKey {
+  long long x, y, z;
+  int sheet;
+  bool operator==(const CellKey& o) const { return x == o.x && y == o.y && z == o.z && sheet == o.sheet; }
+};
+struct CellKeyHash {
+  size_t operator()(const CellKey& k) const {
+    return std::hash<long long>()(k.x * 73856093LL ^ k.y * 19349663LL ^ k.z * 83492791LL ^ k.sheet * 2654435761LL);
+  }
+};
+CellKey CellOf(const Eigen::Vector3d& p, double cell_m, int sheet) {
+  return {static_cast<long long>(std::floor(p.x() / cell_m)), static_cast<long long>(std::floor(p.y() / cell_m)),
+          static_cast<long long>(std::floor(p.z() / cell_m)), sheet};
+}
+
+using CellMap = std::unordered_map<CellKey, int, CellKeyHash>;
+
 // A subsample of the finite points for gathering large patches cheaply: the first vertex (in input
 // order) of each (cube of `cell_m`, sheet). Level 0 holds every finite point.
 struct PointLevel {
@@ -158,6 +175,7 @@ struct PointLevel {
   std::vector<Eigen::Vector3d> points;
   std::unique_ptr<PointIndex> owned;
   const PointIndex* index = nullptr;
+  CellMap cell_slot;  // levels >= 1: (cube, sheet) -> the slot of its first vertex
 };
 
 // A jet fitted once on a selected patch and read off at every vertex of its site's cell.
@@ -547,35 +565,22 @@ double PilotRadius(const Setup& setup, int v, Scratch& s) {
   return chosen;
 }
 
-struct CellKey {
-  long long x, y, z;
-  int sheet;
-  bool operator==(const CellKey& o) const { return x == o.x && y == o.y && z == o.z && sheet == o.sheet; }
-};
-struct CellKeyHash {
-  size_t operator()(const CellKey& k) const {
-    return std::hash<long long>()(k.x * 73856093LL ^ k.y * 19349663LL ^ k.z * 83492791LL ^ k.sheet * 2654435761LL);
-  }
-};
-CellKey CellOf(const Eigen::Vector3d& p, double cell_m, int sheet) {
-  return {static_cast<long long>(std::floor(p.x() / cell_m)), static_cast<long long>(std::floor(p.y() / cell_m)),
-          static_cast<long long>(std::floor(p.z() / cell_m)), sheet};
-}
-
-// The first of `vertices` (in their order) in each (cube of cell_m, sheet).
-std::vector<int> FirstPerCell(const Setup& setup, const std::vector<int>& vertices, double cell_m) {
-  std::unordered_map<CellKey, int, CellKeyHash> first;
+// The first of `vertices` (in their order) in each (cube of cell_m, sheet); `cells`, when given,
+// receives each cube's index in the result.
+std::vector<int> FirstPerCell(const Setup& setup, const std::vector<int>& vertices, double cell_m,
+                              CellMap* cells = nullptr) {
+  CellMap local;
+  CellMap& first = cells ? *cells : local;
   std::vector<int> out;
   for (int v : vertices) {
-    if (first.try_emplace(CellOf(setup.samples.positions_m[v], cell_m, SheetOf(setup, v)), v).second) {
-      out.push_back(v);
-    }
+    const CellKey key = CellOf(setup.samples.positions_m[v], cell_m, SheetOf(setup, v));
+    if (first.try_emplace(key, static_cast<int>(out.size())).second) out.push_back(v);
   }
   return out;
 }
 
-// levels[0] every finite point, then subsamples at cells growing by sqrt(2) from 2 spacings, up to
-// what the ladder's largest patches need.
+// levels[0] every finite point, then subsamples at cells doubling from 2 spacings, up to what the
+// ladder's largest patches need.
 void BuildLevels(Setup& setup, double spacing_m) {
   PointLevel all;
   all.vertices = setup.finite_ids;
@@ -590,10 +595,10 @@ void BuildLevels(Setup& setup, double spacing_m) {
     if (SheetOf(setup, v) >= 0) usable.push_back(v);
   }
   const double total_area_m2 = spacing_m * spacing_m * static_cast<double>(setup.finite_ids.size());
-  for (double cell = 2 * spacing_m; cell <= 0.5 * largest_radius; cell *= std::sqrt(2.0)) {
+  for (double cell = 2 * spacing_m; cell <= 0.5 * largest_radius; cell *= 2) {
     PointLevel level;
     level.cell_m = cell;
-    level.vertices = FirstPerCell(setup, usable, cell);
+    level.vertices = FirstPerCell(setup, usable, cell, &level.cell_slot);
     if (level.vertices.empty()) break;
     level.area_per_point_m2 = total_area_m2 / static_cast<double>(level.vertices.size());
     for (int v : level.vertices) level.points.push_back(setup.samples.positions_m[v]);
@@ -654,28 +659,35 @@ constexpr double kSiteCellPerRadius = 0.35;
 
 void FitSharedJets(Setup& setup, const std::vector<int>& fitted,
                    tbb::enumerable_thread_specific<Scratch>& scratch) {
-  struct SiteKey {
-    int level;
-    CellKey cell;
-    bool operator==(const SiteKey& o) const { return level == o.level && cell == o.cell; }
-  };
-  struct SiteKeyHash {
-    size_t operator()(const SiteKey& k) const { return CellKeyHash()(k.cell) ^ (size_t(k.level) << 40); }
-  };
-  std::unordered_map<SiteKey, int, SiteKeyHash> site_of;
+  // Each vertex's site: the level of its patch's cubes and the slot of its cube's first vertex there.
+  std::vector<std::pair<int, int>> level_slot(fitted.size(), {0, -1});
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, fitted.size(), 4096), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t i = r.begin(); i != r.end(); ++i) {
+      const int v = fitted[i];
+      int level = 0;
+      for (int l = 1; l < static_cast<int>(setup.levels.size()); ++l) {
+        if (setup.levels[l].cell_m <= kSiteCellPerRadius * setup.patch_radius_m[v]) level = l;
+      }
+      if (level == 0) continue;  // too small a patch to share
+      const PointLevel& l = setup.levels[level];
+      const auto it = l.cell_slot.find(CellOf(setup.samples.positions_m[v], l.cell_m, SheetOf(setup, v)));
+      if (it != l.cell_slot.end()) level_slot[i] = {level, it->second};
+    }
+  });
+  // Sites numbered in the order of their first vertex (deterministic).
+  std::vector<std::vector<int>> site_of_slot(setup.levels.size());
   std::vector<int> site_vertex;
   setup.vertex_jet.assign(setup.samples.VertexCount(), -1);
-  for (int v : fitted) {
-    const double r = setup.patch_radius_m[v];
-    int level = 0;
-    for (int l = 1; l < static_cast<int>(setup.levels.size()); ++l) {
-      if (setup.levels[l].cell_m <= kSiteCellPerRadius * r) level = l;
+  for (size_t i = 0; i < fitted.size(); ++i) {
+    const auto [level, slot] = level_slot[i];
+    if (slot < 0) continue;
+    std::vector<int>& ids = site_of_slot[level];
+    if (ids.empty()) ids.assign(setup.levels[level].vertices.size(), -1);
+    if (ids[slot] < 0) {
+      ids[slot] = static_cast<int>(site_vertex.size());
+      site_vertex.push_back(setup.levels[level].vertices[slot]);
     }
-    if (level == 0) continue;  // too small a patch to share
-    const SiteKey key{level, CellOf(setup.samples.positions_m[v], setup.levels[level].cell_m, SheetOf(setup, v))};
-    const auto [it, added] = site_of.try_emplace(key, static_cast<int>(site_vertex.size()));
-    if (added) site_vertex.push_back(v);
-    setup.vertex_jet[v] = it->second;
+    setup.vertex_jet[fitted[i]] = ids[slot];
   }
   setup.shared_jets.resize(site_vertex.size());
   JetFitOptions options = setup.fit_options;
