@@ -512,17 +512,18 @@ void AnalysePoint(const Setup& setup, int v, Scratch& s, SurfacePoint& point) {
 // would also be ok on it without the determined fit's help.
 std::optional<JetFitResult> LadderFit(const Setup& setup, int v, const Eigen::Vector3d& prior_normal,
                                       const std::vector<int>& ids, Scratch& s) {
+  const auto t_fit = Clock::now();
   s.points.clear();
   for (int id : ids) s.points.push_back(setup.samples.positions_m[id]);
   JetFitOptions options = setup.fit_options;
   options.fitter = JetFitter::kNative;
   const Eigen::Vector3d orient = prior_normal.squaredNorm() > 0 ? prior_normal : setup.approach;
   const JetFitResult fit = FitJetNative(s.points, orient, options);
-  if (fit.status != JetFitStatus::kOk || !(fit.condition <= setup.determined_above_condition) ||
-      fit.pca_ratio > setup.options.max_pca_ratio || !(fit.mean_curvature_noise_gain > 0)) {
-    return std::nullopt;
-  }
-  if (!FitIsPlausible(setup, v, prior_normal, fit, s)) return std::nullopt;
+  const bool ok = fit.status == JetFitStatus::kOk && fit.condition <= setup.determined_above_condition &&
+                  fit.pca_ratio <= setup.options.max_pca_ratio && fit.mean_curvature_noise_gain > 0 &&
+                  FitIsPlausible(setup, v, prior_normal, fit, s);
+  s.fit_s += Since(t_fit);
+  if (!ok) return std::nullopt;
   return fit;
 }
 
@@ -702,7 +703,9 @@ void FitSharedJets(Setup& setup, const std::vector<int>& fitted,
       s.points.clear();
       for (int id : ids) s.points.push_back(setup.samples.positions_m[id]);
       const Eigen::Vector3d prior = PriorNormal(setup, v);
+      const auto t_fit = Clock::now();
       shared.jet = FitJetPolynomial(s.points, prior.squaredNorm() > 0 ? prior : setup.approach, options);
+      s.fit_s += Since(t_fit);
       shared.point_count = static_cast<int>(ids.size());
       const JetFitResult& fit = shared.jet.at_origin;
       shared.usable = fit.status == JetFitStatus::kOk && fit.condition <= setup.determined_above_condition &&
@@ -851,6 +854,7 @@ SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnaly
   tbb::task_group spacing_task;
   BuildSearchStructures(setup, out, spacing_task);
   tbb::enumerable_thread_specific<Scratch> scratch;
+  const double setup_s = Since(t_setup);  // scale selection's work is the points' (timed in scratch)
   if (setup.select_scale && out.median_spacing_m > 0) {
     out.scale_pilot_count = SelectPatchRadii(setup, out.median_spacing_m, scratch);
   } else {
@@ -859,7 +863,6 @@ SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnaly
 
   std::atomic<long> done{0};
   std::mutex progress_mutex;
-  const double setup_s = Since(t_setup);
   constexpr int kGrain = 256;
   tbb::parallel_for(tbb::blocked_range<int>(0, nv, kGrain), [&](const tbb::blocked_range<int>& r) {
     Scratch& s = scratch.local();

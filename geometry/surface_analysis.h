@@ -150,8 +150,10 @@ struct SurfaceAnalysis {
 struct SurfaceTimings {
   double setup_s = 0;  ///< Wall time building the neighbourhood structures before the fits start (mesh
                        ///< sheets, and the kd-tree unless it is built beside the fits).
-  double neighbourhood_cpu_s = 0;  ///< CPU time spent gathering neighbourhoods, summed over threads.
-  double fit_cpu_s = 0;            ///< CPU time spent in the jet fits and the surface records.
+  double neighbourhood_cpu_s = 0;  ///< CPU time spent gathering neighbourhoods, summed over threads
+                                   ///< (scale selection's pilots and shared patches included).
+  double fit_cpu_s = 0;            ///< CPU time spent in the jet fits and the surface records (scale
+                                   ///< selection's ladders and shared jets included).
 };
 
 /// Called with (points done, points total) from worker threads, serialised; may be empty.
