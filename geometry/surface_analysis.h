@@ -80,7 +80,7 @@ struct SurfaceAnalysisOptions {
   /// it (the pilots of its cube and the 26 next to it, on its sheet). Not with a fixed radius.
   bool select_scale = true;
   ScaleSelectionOptions scale;
-  double pilot_cell_in_spacings = 12; ///< Size of the pilots' cubes, in median spacings.
+  double pilot_cell_in_spacings = 16; ///< Size of the pilots' cubes, in median spacings.
   void Check() const;       ///< Throws std::invalid_argument naming the bad field.
 };
 
