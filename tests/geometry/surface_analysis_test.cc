@@ -227,16 +227,7 @@ TEST(SurfaceAnalysis, NoisyScanPreset) {
   for (double spacings : {6.0, 10.0, 20.0}) {
     SurfaceAnalysisOptions o = ScanPreset();
     o.radius_in_spacings = spacings;
-    const SurfaceAnalysis a = AnalyzeSurface(cloud, o);
-    std::vector<double> err;
-    for (int v = 0; v < cloud.VertexCount(); ++v) {
-      const Eigen::Vector3d& p = cloud.positions_m[v];
-      if (std::abs(p.x()) > 0.005 || std::abs(p.y()) > 0.005 || a.points[v].status != SurfaceStatus::kOk)
-        continue;
-      err.push_back(std::abs(a.points[v].frame.mean_curvature_per_m + 1 / R) * R);
-    }
-    std::sort(err.begin(), err.end());
-    const double median = err[err.size() / 2];
+    const double median = median_error(AnalyzeSurface(cloud, o));
     std::printf("noisy sphere, d = 2, radius %.0f spacings (%.1f mm), 128 points: median |dH|/|H| = %.3f\n",
                 spacings, spacings * h * 1e3, median);
     if (spacings == ScanPreset().radius_in_spacings) {
