@@ -78,8 +78,8 @@ JetFitResult ResultInWorld(const MongeForm& monge, const Eigen::Matrix3d& world_
   return result;
 }
 
-JetPolynomial FitJetPolynomial(const std::vector<Eigen::Vector3d>& points_m, const Eigen::Vector3d& orient_towards,
-                               const JetFitOptions& options) {
+JetPolynomial FitJetPolynomial(const std::vector<Eigen::Vector3d>& points_m,
+                               const Eigen::Vector3d& orient_towards, const JetFitOptions& options) {
   JetPolynomial jet;
   const int n = static_cast<int>(points_m.size());
   const int d = options.jet_degree;
@@ -196,7 +196,8 @@ JetFitResult EvaluateJet(const JetPolynomial& jet, const Eigen::Vector3d& point_
   Eigen::Matrix<double, 15, 1> A = Eigen::Matrix<double, 15, 1>::Zero();
   A << f, fx / p, fy / p, fxx / (p * p), fxy / (p * p), fyy / (p * p), 0, 0, 0, 0, 0, 0, 0, 0, 0;
   const MongeForm monge = MongeFromCoefficients(A);
-  const Eigen::Vector3d on_jet = jet.origin_m + jet.world_to_fitting.transpose() * Eigen::Vector3d(local.x(), local.y(), f);
+  const Eigen::Vector3d on_jet =
+      jet.origin_m + jet.world_to_fitting.transpose() * Eigen::Vector3d(local.x(), local.y(), f);
   JetFitResult result = ResultInWorld(monge, jet.world_to_fitting, on_jet, orient_towards);
   const JetFitResult& fit = jet.at_origin;
   result.status = fit.status;

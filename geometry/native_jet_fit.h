@@ -25,14 +25,14 @@ struct JetPolynomial {
   JetFitResult at_origin;  ///< FitJetNative's result (status, condition, residual, noise gain, ...).
   Eigen::Matrix3d world_to_fitting = Eigen::Matrix3d::Identity();  ///< Rows: the fitting frame's axes.
   Eigen::Vector3d origin_m = Eigen::Vector3d::Zero();  ///< The first point: the fitting frame's origin.
-  double precond = 1;                                  ///< The monomials' variables are u / precond, v / precond.
+  double precond = 1;  ///< The monomials' variables are u / precond, v / precond.
   /// Column k (k + 1) / 2 + i: x^(k-i) y^i / ((k-i)! i!), x = u / precond, heights w in m; unused ones 0.
   Eigen::Matrix<double, 15, 1> coefficients = Eigen::Matrix<double, 15, 1>::Zero();
 };
 
 /// FitJetNative, keeping the jet (at_origin is exactly FitJetNative's result).
-JetPolynomial FitJetPolynomial(const std::vector<Eigen::Vector3d>& points_m, const Eigen::Vector3d& orient_towards,
-                               const JetFitOptions& options);
+JetPolynomial FitJetPolynomial(const std::vector<Eigen::Vector3d>& points_m,
+                               const Eigen::Vector3d& orient_towards, const JetFitOptions& options);
 
 /// The jet's surface above `point_m` (projected along the fitting frame's normal w): origin_m there,
 /// the normal (towards orient_towards), the principal frame and curvatures; status, condition, pca

@@ -156,11 +156,13 @@ struct CellKey {
 };
 struct CellKeyHash {
   size_t operator()(const CellKey& k) const {
-    return std::hash<long long>()(k.x * 73856093LL ^ k.y * 19349663LL ^ k.z * 83492791LL ^ k.sheet * 2654435761LL);
+    return std::hash<long long>()(k.x * 73856093LL ^ k.y * 19349663LL ^ k.z * 83492791LL ^
+                                  k.sheet * 2654435761LL);
   }
 };
 CellKey CellOf(const Eigen::Vector3d& p, double cell_m, int sheet) {
-  return {static_cast<long long>(std::floor(p.x() / cell_m)), static_cast<long long>(std::floor(p.y() / cell_m)),
+  return {static_cast<long long>(std::floor(p.x() / cell_m)),
+          static_cast<long long>(std::floor(p.y() / cell_m)),
           static_cast<long long>(std::floor(p.z() / cell_m)), sheet};
 }
 
@@ -171,7 +173,7 @@ using CellMap = std::unordered_map<CellKey, int, CellKeyHash>;
 struct PointLevel {
   double cell_m = 0;
   double area_per_point_m2 = 0;  // surface area per point: spacing^2 x (all points / this level's)
-  std::vector<int> vertices;  // index slot -> vertex
+  std::vector<int> vertices;     // index slot -> vertex
   std::vector<Eigen::Vector3d> points;
   std::unique_ptr<PointIndex> owned;
   const PointIndex* index = nullptr;
@@ -205,11 +207,11 @@ struct Setup {
   DeterminedFitOptions determined_options;
   double determined_above_condition = 0;  // QR fits above this condition are redone by FitJetDetermined
   double min_patch_normal_cos = -1;
-  bool use_exact = false;         // CAD input with CurvatureSource::kExact
-  std::vector<char> face_wanted;  // CAD input with cad_faces: per CAD face, whether it is analysed
-  bool select_scale = false;      // options.select_scale, where it applies
-  std::vector<PointLevel> levels;  // by increasing cell; levels[0] is every finite point
-  std::vector<float> patch_radius_m;  // per vertex: the selected patch radius (0: the base neighbourhood)
+  bool use_exact = false;              // CAD input with CurvatureSource::kExact
+  std::vector<char> face_wanted;       // CAD input with cad_faces: per CAD face, whether it is analysed
+  bool select_scale = false;           // options.select_scale, where it applies
+  std::vector<PointLevel> levels;      // by increasing cell; levels[0] is every finite point
+  std::vector<float> patch_radius_m;   // per vertex: the selected patch radius (0: the base neighbourhood)
   std::vector<SharedJet> shared_jets;  // one per site (below)
   std::vector<int> vertex_jet;         // per vertex: its site's shared jet, -1: none (fitted on its own)
 };
@@ -438,20 +440,22 @@ bool IsWantedFace(const Setup& setup, int v) {
 
 // Vertex v's record read off its site's jet, when the jet is usable there and passes the checks a
 // fit of v's own would (else false, and `point` untouched).
-bool PointFromSharedJet(const Setup& setup, int v, const Eigen::Vector3d& prior_normal, const SharedJet& shared,
-                        Scratch& s, SurfacePoint& point) {
+bool PointFromSharedJet(const Setup& setup, int v, const Eigen::Vector3d& prior_normal,
+                        const SharedJet& shared, Scratch& s, SurfacePoint& point) {
   if (!shared.usable) return false;
   const auto t_fit = Clock::now();
   const Eigen::Vector3d& p = setup.samples.positions_m[v];
   const bool has_prior = prior_normal.squaredNorm() > 0;
-  const Eigen::Vector3d orient = has_prior                      ? prior_normal
-                                 : setup.options.use_viewpoint ? Eigen::Vector3d(setup.options.viewpoint_m - p)
-                                                               : setup.approach;
+  const Eigen::Vector3d orient = has_prior ? prior_normal
+                                 : setup.options.use_viewpoint
+                                     ? Eigen::Vector3d(setup.options.viewpoint_m - p)
+                                     : setup.approach;
   const JetFitResult fit = EvaluateJet(shared.jet, p, orient);
   const double k_max = std::max(std::abs(fit.k1_per_m), std::abs(fit.k2_per_m));
   const double reach = (shared.radius_m + (p - shared.jet.origin_m).norm()) * k_max;
   s.points.clear();  // the patch's reach is checked here, from its radius
-  bool ok = fit.normal.allFinite() && std::isfinite(k_max) && reach <= FitPlausibilityOptions{}.max_reach_in_radii;
+  bool ok =
+      fit.normal.allFinite() && std::isfinite(k_max) && reach <= FitPlausibilityOptions{}.max_reach_in_radii;
   if (ok && setup.options.selection == Selection::kApproachCone && !has_prior) {
     ok = fit.normal.dot(setup.approach) >= setup.cos_cone;
   }
@@ -494,7 +498,8 @@ void AnalysePoint(const Setup& setup, int v, Scratch& s, SurfacePoint& point) {
     return;
   }
   if (selected_radius > 0) {
-    FitOnPatch(setup, v, prior_normal, PatchAtRadius(setup, v, selected_radius, setup.options.scale.points_per_fit, s), s, point);
+    FitOnPatch(setup, v, prior_normal,
+               PatchAtRadius(setup, v, selected_radius, setup.options.scale.points_per_fit, s), s, point);
     if (point.status == SurfaceStatus::kOk) {
       point.patch_radius_m = static_cast<float>(selected_radius);
       return;
@@ -621,34 +626,37 @@ void SpreadPilotRadii(Setup& setup, const std::vector<int>& pilots, const std::v
     by_cell.emplace(cells.back(), radii[i]);
   }
   std::vector<double> median(cells.size());
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, cells.size(), 256), [&](const tbb::blocked_range<size_t>& r) {
-    for (size_t i = r.begin(); i != r.end(); ++i) {
-      const CellKey& c = cells[i];
-      double around[27];
-      int count = 0;
-      for (int dz = -1; dz <= 1; ++dz) {
-        for (int dy = -1; dy <= 1; ++dy) {
-          for (int dx = -1; dx <= 1; ++dx) {
-            const auto it = by_cell.find({c.x + dx, c.y + dy, c.z + dz, c.sheet});
-            if (it != by_cell.end()) around[count++] = it->second;
-          }
-        }
-      }
-      // The lower median: robust to a pilot whose ladder stopped early by chance or ran long.
-      std::nth_element(around, around + (count - 1) / 2, around + count);
-      median[i] = around[(count - 1) / 2];  // count >= 1: the cube's own pilot
-    }
-  });
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, cells.size(), 256),
+                    [&](const tbb::blocked_range<size_t>& r) {
+                      for (size_t i = r.begin(); i != r.end(); ++i) {
+                        const CellKey& c = cells[i];
+                        double around[27];
+                        int count = 0;
+                        for (int dz = -1; dz <= 1; ++dz) {
+                          for (int dy = -1; dy <= 1; ++dy) {
+                            for (int dx = -1; dx <= 1; ++dx) {
+                              const auto it = by_cell.find({c.x + dx, c.y + dy, c.z + dz, c.sheet});
+                              if (it != by_cell.end()) around[count++] = it->second;
+                            }
+                          }
+                        }
+                        // The lower median: robust to a pilot whose ladder stopped early by chance or ran
+                        // long.
+                        std::nth_element(around, around + (count - 1) / 2, around + count);
+                        median[i] = around[(count - 1) / 2];  // count >= 1: the cube's own pilot
+                      }
+                    });
   for (size_t i = 0; i < cells.size(); ++i) by_cell[cells[i]] = median[i];
   setup.patch_radius_m.assign(setup.samples.VertexCount(), 0.f);
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, fitted.size(), 4096), [&](const tbb::blocked_range<size_t>& r) {
-    for (size_t i = r.begin(); i != r.end(); ++i) {
-      const int v = fitted[i];
-      const auto it = by_cell.find(CellOf(setup.samples.positions_m[v], cell_m, SheetOf(setup, v)));
-      // Every fitted vertex's cube has a pilot: the pilots are the cubes' first fitted vertices.
-      setup.patch_radius_m[v] = it != by_cell.end() ? static_cast<float>(it->second) : 0.f;
-    }
-  });
+  tbb::parallel_for(
+      tbb::blocked_range<size_t>(0, fitted.size(), 4096), [&](const tbb::blocked_range<size_t>& r) {
+        for (size_t i = r.begin(); i != r.end(); ++i) {
+          const int v = fitted[i];
+          const auto it = by_cell.find(CellOf(setup.samples.positions_m[v], cell_m, SheetOf(setup, v)));
+          // Every fitted vertex's cube has a pilot: the pilots are the cubes' first fitted vertices.
+          setup.patch_radius_m[v] = it != by_cell.end() ? static_cast<float>(it->second) : 0.f;
+        }
+      });
 }
 
 // Sites: the vertices of a selected patch of radius r share one jet per (cube of at most
@@ -662,19 +670,20 @@ void FitSharedJets(Setup& setup, const std::vector<int>& fitted,
                    tbb::enumerable_thread_specific<Scratch>& scratch) {
   // Each vertex's site: the level of its patch's cubes and the slot of its cube's first vertex there.
   std::vector<std::pair<int, int>> level_slot(fitted.size(), {0, -1});
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, fitted.size(), 4096), [&](const tbb::blocked_range<size_t>& r) {
-    for (size_t i = r.begin(); i != r.end(); ++i) {
-      const int v = fitted[i];
-      int level = 0;
-      for (int l = 1; l < static_cast<int>(setup.levels.size()); ++l) {
-        if (setup.levels[l].cell_m <= kSiteCellPerRadius * setup.patch_radius_m[v]) level = l;
-      }
-      if (level == 0) continue;  // too small a patch to share
-      const PointLevel& l = setup.levels[level];
-      const auto it = l.cell_slot.find(CellOf(setup.samples.positions_m[v], l.cell_m, SheetOf(setup, v)));
-      if (it != l.cell_slot.end()) level_slot[i] = {level, it->second};
-    }
-  });
+  tbb::parallel_for(
+      tbb::blocked_range<size_t>(0, fitted.size(), 4096), [&](const tbb::blocked_range<size_t>& r) {
+        for (size_t i = r.begin(); i != r.end(); ++i) {
+          const int v = fitted[i];
+          int level = 0;
+          for (int l = 1; l < static_cast<int>(setup.levels.size()); ++l) {
+            if (setup.levels[l].cell_m <= kSiteCellPerRadius * setup.patch_radius_m[v]) level = l;
+          }
+          if (level == 0) continue;  // too small a patch to share
+          const PointLevel& l = setup.levels[level];
+          const auto it = l.cell_slot.find(CellOf(setup.samples.positions_m[v], l.cell_m, SheetOf(setup, v)));
+          if (it != l.cell_slot.end()) level_slot[i] = {level, it->second};
+        }
+      });
   // Sites numbered in the order of their first vertex (deterministic).
   std::vector<std::vector<int>> site_of_slot(setup.levels.size());
   std::vector<int> site_vertex;
@@ -693,25 +702,28 @@ void FitSharedJets(Setup& setup, const std::vector<int>& fitted,
   setup.shared_jets.resize(site_vertex.size());
   JetFitOptions options = setup.fit_options;
   options.fitter = JetFitter::kNative;
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, site_vertex.size(), 64), [&](const tbb::blocked_range<size_t>& r) {
-    Scratch& s = scratch.local();
-    for (size_t i = r.begin(); i != r.end(); ++i) {
-      const int v = site_vertex[i];
-      SharedJet& shared = setup.shared_jets[i];
-      shared.radius_m = setup.patch_radius_m[v];
-      const std::vector<int> ids = PatchAtRadius(setup, v, shared.radius_m, setup.options.scale.points_per_fit, s);
-      s.points.clear();
-      for (int id : ids) s.points.push_back(setup.samples.positions_m[id]);
-      const Eigen::Vector3d prior = PriorNormal(setup, v);
-      const auto t_fit = Clock::now();
-      shared.jet = FitJetPolynomial(s.points, prior.squaredNorm() > 0 ? prior : setup.approach, options);
-      s.fit_s += Since(t_fit);
-      shared.point_count = static_cast<int>(ids.size());
-      const JetFitResult& fit = shared.jet.at_origin;
-      shared.usable = fit.status == JetFitStatus::kOk && fit.condition <= setup.determined_above_condition &&
-                      fit.pca_ratio <= setup.options.max_pca_ratio;
-    }
-  });
+  tbb::parallel_for(
+      tbb::blocked_range<size_t>(0, site_vertex.size(), 64), [&](const tbb::blocked_range<size_t>& r) {
+        Scratch& s = scratch.local();
+        for (size_t i = r.begin(); i != r.end(); ++i) {
+          const int v = site_vertex[i];
+          SharedJet& shared = setup.shared_jets[i];
+          shared.radius_m = setup.patch_radius_m[v];
+          const std::vector<int> ids =
+              PatchAtRadius(setup, v, shared.radius_m, setup.options.scale.points_per_fit, s);
+          s.points.clear();
+          for (int id : ids) s.points.push_back(setup.samples.positions_m[id]);
+          const Eigen::Vector3d prior = PriorNormal(setup, v);
+          const auto t_fit = Clock::now();
+          shared.jet = FitJetPolynomial(s.points, prior.squaredNorm() > 0 ? prior : setup.approach, options);
+          s.fit_s += Since(t_fit);
+          shared.point_count = static_cast<int>(ids.size());
+          const JetFitResult& fit = shared.jet.at_origin;
+          shared.usable = fit.status == JetFitStatus::kOk &&
+                          fit.condition <= setup.determined_above_condition &&
+                          fit.pca_ratio <= setup.options.max_pca_ratio;
+        }
+      });
 }
 
 // The pilots' ladders, then every fitted vertex's patch radius; returns the pilot count.
@@ -724,10 +736,12 @@ int SelectPatchRadii(Setup& setup, double spacing_m, tbb::enumerable_thread_spec
   const double cell_m = setup.options.pilot_cell_in_spacings * spacing_m;
   const std::vector<int> pilots = FirstPerCell(setup, fitted, cell_m);
   std::vector<double> radii(pilots.size());
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, pilots.size(), 16), [&](const tbb::blocked_range<size_t>& r) {
-    Scratch& s = scratch.local();
-    for (size_t i = r.begin(); i != r.end(); ++i) radii[i] = PilotRadius(setup, pilots[i], s);
-  });
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, pilots.size(), 16),
+                    [&](const tbb::blocked_range<size_t>& r) {
+                      Scratch& s = scratch.local();
+                      for (size_t i = r.begin(); i != r.end(); ++i)
+                        radii[i] = PilotRadius(setup, pilots[i], s);
+                    });
   SpreadPilotRadii(setup, pilots, radii, cell_m, fitted);
   FitSharedJets(setup, fitted, scratch);
   return static_cast<int>(pilots.size());
@@ -849,8 +863,8 @@ SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnaly
   setup.use_exact = samples.exact.size() == samples.positions_m.size() && !samples.exact.empty() &&
                     options.curvature == CurvatureSource::kExact;
   SortOutNonFinite(setup, out);
-  setup.select_scale = options.select_scale && !setup.use_exact && options.radius_m <= 0 &&
-                       options.radius_in_spacings <= 0;
+  setup.select_scale =
+      options.select_scale && !setup.use_exact && options.radius_m <= 0 && options.radius_in_spacings <= 0;
   tbb::task_group spacing_task;
   BuildSearchStructures(setup, out, spacing_task);
   tbb::enumerable_thread_specific<Scratch> scratch;

@@ -80,8 +80,8 @@ struct SurfaceAnalysisOptions {
   /// it (the pilots of its cube and the 26 next to it, on its sheet). Not with a fixed radius.
   bool select_scale = true;
   ScaleSelectionOptions scale;
-  double pilot_cell_in_spacings = 16; ///< Size of the pilots' cubes, in median spacings.
-  void Check() const;       ///< Throws std::invalid_argument naming the bad field.
+  double pilot_cell_in_spacings = 16;  ///< Size of the pilots' cubes, in median spacings.
+  void Check() const;                  ///< Throws std::invalid_argument naming the bad field.
 };
 
 /// The preset for noisy scans (measured in tests/geometry/surface_analysis_test.cc, NoisyScanPreset:
@@ -123,8 +123,8 @@ struct SurfacePoint {
                                        ///< points did not determine the higher one).
   std::int8_t dropped_directions = 0;  ///< Jet coefficients the points left undetermined (strips).
   float residual_rms_m = -1;           ///< The fit's RMS residual, m (-1: not reported by the fitter).
-  float patch_radius_m = 0;  ///< The patch radius scale selection chose for the fit, m (0: the base
-                             ///< neighbourhood, rings or k nearest).
+  float patch_radius_m = 0;            ///< The patch radius scale selection chose for the fit, m (0: the base
+                                       ///< neighbourhood, rings or k nearest).
 };
 
 /// The full surface record (eqs. 8-46) of a point, from its Monge frame: meaningful when status == kOk.

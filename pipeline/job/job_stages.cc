@@ -68,14 +68,15 @@ std::vector<std::string> StatusWarnings(const SurfaceAnalysis& analysis, int n, 
       options.surface.radius_m <= 0) {
     char text[480];
     if (analysis.scale_selected_count > 0) {
-      std::snprintf(text, sizeof text,
-                    "the fits' residuals (median %.3g mm) are large against the point spacing (%.3g mm): the "
-                    "input looks like a noisy scan. Scale selection grew the patches of %s of the points to "
-                    "a median radius of %.3g mm (95 %%: %.3g mm) against the noise, which also smooths every "
-                    "feature narrower than that; on heavy noise (residuals of a fifth of the spacing and more) "
-                    "--preset scan (degree 2 within 20 spacings) does better",
-                    residual * 1e3, spacing * 1e3, Percent(analysis.scale_selected_count, n).c_str(),
-                    analysis.selected_radius_median_m * 1e3, analysis.selected_radius_p95_m * 1e3);
+      std::snprintf(
+          text, sizeof text,
+          "the fits' residuals (median %.3g mm) are large against the point spacing (%.3g mm): the "
+          "input looks like a noisy scan. Scale selection grew the patches of %s of the points to "
+          "a median radius of %.3g mm (95 %%: %.3g mm) against the noise, which also smooths every "
+          "feature narrower than that; on heavy noise (residuals of a fifth of the spacing and more) "
+          "--preset scan (degree 2 within 20 spacings) does better",
+          residual * 1e3, spacing * 1e3, Percent(analysis.scale_selected_count, n).c_str(),
+          analysis.selected_radius_median_m * 1e3, analysis.selected_radius_p95_m * 1e3);
     } else {
       std::snprintf(text, sizeof text,
                     "the fits' residuals (median %.3g mm) are large against the point spacing (%.3g mm): the "

@@ -151,4 +151,3 @@ TEST(NativeJetFit, EvaluatedJetMatchesTheSurfaceAcrossThePatch) {
 
 }  // namespace
 }  // namespace surfcap
-

@@ -200,4 +200,3 @@ TEST(InverseGramQuadraticForm, IsInfiniteOnARankDeficientSystem) {
 
 }  // namespace
 }  // namespace surfcap
-

@@ -284,7 +284,8 @@ TEST(SurfaceAnalysis, ScaleSelectionBeatsRoundingOnAFineFloatMesh) {
 // The pilots, the spread radii and the shared jets do not depend on the thread count.
 TEST(SurfaceAnalysis, ScaleSelectionIsDeterministic) {
   SurfaceSamples mesh = test::SampleHeightField(test::WorkpieceTop(Workpiece::kWp2), 0.01, 81, true);
-  for (Eigen::Vector3d& p : mesh.positions_m) p = (p + Eigen::Vector3d(0.1, 0.1, 0)).cast<float>().cast<double>();
+  for (Eigen::Vector3d& p : mesh.positions_m)
+    p = (p + Eigen::Vector3d(0.1, 0.1, 0)).cast<float>().cast<double>();
   SurfaceAnalysisOptions one, two;
   one.threads = 1;
   two.threads = 2;
@@ -309,4 +310,3 @@ TEST(SurfaceAnalysis, ScaleSelectionKeepsTheRingsOnACoarseMesh) {
 
 }  // namespace
 }  // namespace surfcap
-

@@ -93,7 +93,8 @@ void AddSurfaceFlags(CLI::App* app, JobOptions& job, SurfaceFlags& f) {
   app->add_option_function<std::string>(
       "--scale",
       [&job](const std::string& name) {
-        if (name != "auto" && name != "fixed") throw CLI::ValidationError("--scale", "expected auto or fixed");
+        if (name != "auto" && name != "fixed")
+          throw CLI::ValidationError("--scale", "expected auto or fixed");
         job.surface.select_scale = name == "auto";
       },
       "auto (default): each region's patch grows from the rings (or k nearest) while fits on larger\n"
@@ -192,7 +193,8 @@ void ApplySurfaceFlags(JobOptions& job, const SurfaceFlags& f, CLI::App* app) {
   if (f.no_table) job.write_table = false;
   if (f.no_png) job.write_png = false;
   if (f.no_report) job.write_report = false;
-  if (app->count("--plot-format")) job.plot_format = ParseFlag("--plot-format", f.plot_format, ParsePlotFormat);
+  if (app->count("--plot-format"))
+    job.plot_format = ParseFlag("--plot-format", f.plot_format, ParsePlotFormat);
   try {
     CheckJobOptions(job);  // a configuration file was checked when read: what fails now is a flag's
   } catch (const SurfcapError& e) {
