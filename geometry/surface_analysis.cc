@@ -226,6 +226,14 @@ Eigen::Vector3d PriorNormal(const Setup& setup, int v) {
   return Eigen::Vector3d::Zero();
 }
 
+// The side a fit at v is oriented towards: the known outward normal, else the viewpoint (clouds
+// without normals, when given), else the approach direction.
+Eigen::Vector3d OrientTowards(const Setup& setup, int v, const Eigen::Vector3d& prior_normal) {
+  if (prior_normal.squaredNorm() > 0) return prior_normal;
+  if (setup.options.use_viewpoint) return setup.options.viewpoint_m - setup.samples.positions_m[v];
+  return setup.approach;
+}
+
 // The vertices the fit at v uses: within the radius, on the mesh rings, or the k nearest.
 std::vector<int> Neighbourhood(const Setup& setup, int v, Scratch& s) {
   const auto t_start = Clock::now();
@@ -340,12 +348,7 @@ void FitPoint(const Setup& setup, int v, const Eigen::Vector3d& prior_normal, Sc
               SurfacePoint& point) {
   const SurfaceAnalysisOptions& options = setup.options;
   const bool has_prior = prior_normal.squaredNorm() > 0;
-  Eigen::Vector3d orient = setup.approach;
-  if (has_prior) {
-    orient = prior_normal;
-  } else if (options.use_viewpoint) {
-    orient = options.viewpoint_m - setup.samples.positions_m[v];
-  }
+  const Eigen::Vector3d orient = OrientTowards(setup, v, prior_normal);
   JetFitResult fit = FitJet(s.points, orient, setup.fit_options);
   point.fit_degree = static_cast<std::int8_t>(options.jet_degree);
   // Where the QR fit failed or may be rank deficient (a strip's neighbourhood may also have fewer
@@ -446,11 +449,7 @@ bool PointFromSharedJet(const Setup& setup, int v, const Eigen::Vector3d& prior_
   const auto t_fit = Clock::now();
   const Eigen::Vector3d& p = setup.samples.positions_m[v];
   const bool has_prior = prior_normal.squaredNorm() > 0;
-  const Eigen::Vector3d orient = has_prior ? prior_normal
-                                 : setup.options.use_viewpoint
-                                     ? Eigen::Vector3d(setup.options.viewpoint_m - p)
-                                     : setup.approach;
-  const JetFitResult fit = EvaluateJet(shared.jet, p, orient);
+  const JetFitResult fit = EvaluateJet(shared.jet, p, OrientTowards(setup, v, prior_normal));
   const double k_max = std::max(std::abs(fit.k1_per_m), std::abs(fit.k2_per_m));
   const double reach = (shared.radius_m + (p - shared.jet.origin_m).norm()) * k_max;
   s.points.clear();  // the patch's reach is checked here, from its radius
@@ -522,8 +521,7 @@ std::optional<JetFitResult> LadderFit(const Setup& setup, int v, const Eigen::Ve
   for (int id : ids) s.points.push_back(setup.samples.positions_m[id]);
   JetFitOptions options = setup.fit_options;
   options.fitter = JetFitter::kNative;
-  const Eigen::Vector3d orient = prior_normal.squaredNorm() > 0 ? prior_normal : setup.approach;
-  const JetFitResult fit = FitJetNative(s.points, orient, options);
+  const JetFitResult fit = FitJetNative(s.points, OrientTowards(setup, v, prior_normal), options);
   const bool ok = fit.status == JetFitStatus::kOk && fit.condition <= setup.determined_above_condition &&
                   fit.pca_ratio <= setup.options.max_pca_ratio && fit.mean_curvature_noise_gain > 0 &&
                   FitIsPlausible(setup, v, prior_normal, fit, s);
@@ -666,6 +664,26 @@ void SpreadPilotRadii(Setup& setup, const std::vector<int>& pilots, const std::v
 // median / p95 error of 5.2e-6 / 2.3e-5, 0.35 r 5.4e-6 / 2.4e-5 in 15 % less time.
 constexpr double kSiteCellPerRadius = 0.35;
 
+// The jet on the selected patch around site vertex v.
+SharedJet SharedJetAt(const Setup& setup, int v, Scratch& s) {
+  SharedJet shared;
+  shared.radius_m = setup.patch_radius_m[v];
+  const std::vector<int> ids =
+      PatchAtRadius(setup, v, shared.radius_m, setup.options.scale.points_per_fit, s);
+  shared.point_count = static_cast<int>(ids.size());
+  s.points.clear();
+  for (int id : ids) s.points.push_back(setup.samples.positions_m[id]);
+  JetFitOptions options = setup.fit_options;
+  options.fitter = JetFitter::kNative;
+  const auto t_fit = Clock::now();
+  shared.jet = FitJetPolynomial(s.points, OrientTowards(setup, v, PriorNormal(setup, v)), options);
+  s.fit_s += Since(t_fit);
+  const JetFitResult& fit = shared.jet.at_origin;
+  shared.usable = fit.status == JetFitStatus::kOk && fit.condition <= setup.determined_above_condition &&
+                  fit.pca_ratio <= setup.options.max_pca_ratio;
+  return shared;
+}
+
 void FitSharedJets(Setup& setup, const std::vector<int>& fitted,
                    tbb::enumerable_thread_specific<Scratch>& scratch) {
   // Each vertex's site: the level of its patch's cubes and the slot of its cube's first vertex there.
@@ -700,30 +718,11 @@ void FitSharedJets(Setup& setup, const std::vector<int>& fitted,
     setup.vertex_jet[fitted[i]] = ids[slot];
   }
   setup.shared_jets.resize(site_vertex.size());
-  JetFitOptions options = setup.fit_options;
-  options.fitter = JetFitter::kNative;
-  tbb::parallel_for(
-      tbb::blocked_range<size_t>(0, site_vertex.size(), 64), [&](const tbb::blocked_range<size_t>& r) {
-        Scratch& s = scratch.local();
-        for (size_t i = r.begin(); i != r.end(); ++i) {
-          const int v = site_vertex[i];
-          SharedJet& shared = setup.shared_jets[i];
-          shared.radius_m = setup.patch_radius_m[v];
-          const std::vector<int> ids =
-              PatchAtRadius(setup, v, shared.radius_m, setup.options.scale.points_per_fit, s);
-          s.points.clear();
-          for (int id : ids) s.points.push_back(setup.samples.positions_m[id]);
-          const Eigen::Vector3d prior = PriorNormal(setup, v);
-          const auto t_fit = Clock::now();
-          shared.jet = FitJetPolynomial(s.points, prior.squaredNorm() > 0 ? prior : setup.approach, options);
-          s.fit_s += Since(t_fit);
-          shared.point_count = static_cast<int>(ids.size());
-          const JetFitResult& fit = shared.jet.at_origin;
-          shared.usable = fit.status == JetFitStatus::kOk &&
-                          fit.condition <= setup.determined_above_condition &&
-                          fit.pca_ratio <= setup.options.max_pca_ratio;
-        }
-      });
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, site_vertex.size(), 64), [&](const auto& r) {
+    Scratch& s = scratch.local();
+    for (size_t i = r.begin(); i != r.end(); ++i)
+      setup.shared_jets[i] = SharedJetAt(setup, site_vertex[i], s);
+  });
 }
 
 // The pilots' ladders, then every fitted vertex's patch radius; returns the pilot count.
