@@ -177,7 +177,6 @@ struct PointLevel {
   std::vector<Eigen::Vector3d> points;
   std::unique_ptr<PointIndex> owned;
   const PointIndex* index = nullptr;
-  CellMap cell_slot;  // levels >= 1: (cube, sheet) -> the slot of its first vertex
 };
 
 // A jet fitted once on a selected patch and read off at every vertex of its site's cell.
@@ -569,12 +568,9 @@ double PilotRadius(const Setup& setup, int v, Scratch& s) {
   return chosen;
 }
 
-// The first of `vertices` (in their order) in each (cube of cell_m, sheet); `cells`, when given,
-// receives each cube's index in the result.
-std::vector<int> FirstPerCell(const Setup& setup, const std::vector<int>& vertices, double cell_m,
-                              CellMap* cells = nullptr) {
-  CellMap local;
-  CellMap& first = cells ? *cells : local;
+// The first of `vertices` (in their order) in each (cube of cell_m, sheet).
+std::vector<int> FirstPerCell(const Setup& setup, const std::vector<int>& vertices, double cell_m) {
+  CellMap first;
   std::vector<int> out;
   for (int v : vertices) {
     const CellKey key = CellOf(setup.samples.positions_m[v], cell_m, SheetOf(setup, v));
@@ -584,7 +580,8 @@ std::vector<int> FirstPerCell(const Setup& setup, const std::vector<int>& vertic
 }
 
 // levels[0] every finite point, then subsamples at cells doubling from 2 spacings, up to what the
-// ladder's largest patches need.
+// ladder's largest patches need. Each level is taken from the one before: the cubes nest (halving a
+// double is exact), so the first vertex of a cube is the first of its sub-cubes' first vertices.
 void BuildLevels(Setup& setup, double spacing_m) {
   PointLevel all;
   all.vertices = setup.finite_ids;
@@ -594,16 +591,17 @@ void BuildLevels(Setup& setup, double spacing_m) {
   const ScaleSelectionOptions& scale = setup.options.scale;
   const double base_radius = 1.3 * spacing_m * std::sqrt(std::max(setup.options.neighbours, 32) / M_PI);
   const double largest_radius = base_radius * std::pow(2.0, 0.5 * scale.steps);
-  std::vector<int> usable;
+  std::vector<int> previous;
   for (int v : setup.finite_ids) {
-    if (SheetOf(setup, v) >= 0) usable.push_back(v);
+    if (SheetOf(setup, v) >= 0) previous.push_back(v);
   }
   const double total_area_m2 = spacing_m * spacing_m * static_cast<double>(setup.finite_ids.size());
   for (double cell = 2 * spacing_m; cell <= 0.5 * largest_radius; cell *= 2) {
     PointLevel level;
     level.cell_m = cell;
-    level.vertices = FirstPerCell(setup, usable, cell, &level.cell_slot);
+    level.vertices = FirstPerCell(setup, previous, cell);
     if (level.vertices.empty()) break;
+    previous = level.vertices;
     level.area_per_point_m2 = total_area_m2 / static_cast<double>(level.vertices.size());
     for (int v : level.vertices) level.points.push_back(setup.samples.positions_m[v]);
     level.owned = std::make_unique<PointIndex>(level.points);
@@ -657,12 +655,36 @@ void SpreadPilotRadii(Setup& setup, const std::vector<int>& pilots, const std::v
       });
 }
 
-// Sites: the vertices of a selected patch of radius r share one jet per (cube of at most
-// kSiteCellPerRadius r, sheet), fitted on the patch around the cube's first vertex. Within a cube
-// the vertices lie within 0.5 r of that centre (on a surface), where the jet's derivatives are nearly
-// as good as at its centre (tests/geometry/native_jet_fit_test.cc). WP2 at 0.25 mm: 0.25 r gave a
-// median / p95 error of 5.2e-6 / 2.3e-5, 0.35 r 5.4e-6 / 2.4e-5 in 15 % less time.
-constexpr double kSiteCellPerRadius = 0.35;
+// Sites: the vertices of a selected patch of radius r share one jet per (site cube, sheet), fitted on
+// the patch around the cube's vertex nearest its centre. The site cubes split each pilot cube evenly
+// into cubes of at most kSiteCellPerRadius r (so a site lies within one pilot cube and holds one patch
+// radius), and their vertices lie within half a diagonal, 0.61 r, of the centre (on a plane through
+// it, within 0.49 r), where the jet's derivatives are nearly as good as at its origin
+// (tests/geometry/native_jet_fit_test.cc).
+constexpr double kSiteCellPerRadius = 0.7;
+
+struct SiteKey {
+  CellKey cell;
+  float radius_m;
+  bool operator==(const SiteKey& o) const { return cell == o.cell && radius_m == o.radius_m; }
+};
+struct SiteKeyHash {
+  size_t operator()(const SiteKey& k) const {
+    return CellKeyHash()(k.cell) ^ std::hash<float>()(k.radius_m) * 0x9e3779b97f4a7c15ULL;
+  }
+};
+
+// Vertex v's site cube (patch radius r > 0, pilot cubes of pilot_cell_m) and its squared distance
+// from the cube's centre.
+std::pair<SiteKey, double> SiteOf(const Setup& setup, int v, float radius_m, double pilot_cell_m) {
+  const double per_pilot_cell = std::ceil(pilot_cell_m / (kSiteCellPerRadius * radius_m));
+  const double cell_m = pilot_cell_m / per_pilot_cell;
+  const Eigen::Vector3d& p = setup.samples.positions_m[v];
+  const CellKey cell = CellOf(p, cell_m, SheetOf(setup, v));
+  const Eigen::Vector3d centre = cell_m * (Eigen::Vector3d(double(cell.x), double(cell.y), double(cell.z)) +
+                                           Eigen::Vector3d::Constant(0.5));
+  return {{cell, radius_m}, (p - centre).squaredNorm()};
+}
 
 // The jet on the selected patch around site vertex v.
 SharedJet SharedJetAt(const Setup& setup, int v, Scratch& s) {
@@ -684,44 +706,36 @@ SharedJet SharedJetAt(const Setup& setup, int v, Scratch& s) {
   return shared;
 }
 
-void FitSharedJets(Setup& setup, const std::vector<int>& fitted,
+void FitSharedJets(Setup& setup, const std::vector<int>& fitted, double pilot_cell_m,
                    tbb::enumerable_thread_specific<Scratch>& scratch) {
-  // Each vertex's site: the level of its patch's cubes and the slot of its cube's first vertex there.
-  std::vector<std::pair<int, int>> level_slot(fitted.size(), {0, -1});
-  tbb::parallel_for(
-      tbb::blocked_range<size_t>(0, fitted.size(), 4096), [&](const tbb::blocked_range<size_t>& r) {
-        for (size_t i = r.begin(); i != r.end(); ++i) {
-          const int v = fitted[i];
-          int level = 0;
-          for (int l = 1; l < static_cast<int>(setup.levels.size()); ++l) {
-            if (setup.levels[l].cell_m <= kSiteCellPerRadius * setup.patch_radius_m[v]) level = l;
-          }
-          if (level == 0) continue;  // too small a patch to share
-          const PointLevel& l = setup.levels[level];
-          const auto it = l.cell_slot.find(CellOf(setup.samples.positions_m[v], l.cell_m, SheetOf(setup, v)));
-          if (it != l.cell_slot.end()) level_slot[i] = {level, it->second};
-        }
-      });
-  // Sites numbered in the order of their first vertex (deterministic).
-  std::vector<std::vector<int>> site_of_slot(setup.levels.size());
-  std::vector<int> site_vertex;
+  std::vector<std::pair<SiteKey, double>> site_of(fitted.size());
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, fitted.size(), 4096),
+                    [&](const tbb::blocked_range<size_t>& r) {
+                      for (size_t i = r.begin(); i != r.end(); ++i) {
+                        const float radius_m = setup.patch_radius_m[fitted[i]];
+                        if (radius_m > 0) site_of[i] = SiteOf(setup, fitted[i], radius_m, pilot_cell_m);
+                      }
+                    });
+  // Sites numbered in the order of their first vertex; each centred on its vertex nearest the cube's
+  // centre (the first of them on a tie): deterministic.
+  std::unordered_map<SiteKey, int, SiteKeyHash> site_index;
+  std::vector<std::pair<int, double>> site_centre;  // vertex, squared distance from the cube's centre
   setup.vertex_jet.assign(setup.samples.VertexCount(), -1);
   for (size_t i = 0; i < fitted.size(); ++i) {
-    const auto [level, slot] = level_slot[i];
-    if (slot < 0) continue;
-    std::vector<int>& ids = site_of_slot[level];
-    if (ids.empty()) ids.assign(setup.levels[level].vertices.size(), -1);
-    if (ids[slot] < 0) {
-      ids[slot] = static_cast<int>(site_vertex.size());
-      site_vertex.push_back(setup.levels[level].vertices[slot]);
+    if (!(setup.patch_radius_m[fitted[i]] > 0)) continue;
+    const auto [it, added] = site_index.try_emplace(site_of[i].first, static_cast<int>(site_centre.size()));
+    if (added) {
+      site_centre.emplace_back(fitted[i], site_of[i].second);
+    } else if (site_of[i].second < site_centre[it->second].second) {
+      site_centre[it->second] = {fitted[i], site_of[i].second};
     }
-    setup.vertex_jet[fitted[i]] = ids[slot];
+    setup.vertex_jet[fitted[i]] = it->second;
   }
-  setup.shared_jets.resize(site_vertex.size());
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, site_vertex.size(), 64), [&](const auto& r) {
+  setup.shared_jets.resize(site_centre.size());
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, site_centre.size(), 16), [&](const auto& r) {
     Scratch& s = scratch.local();
     for (size_t i = r.begin(); i != r.end(); ++i)
-      setup.shared_jets[i] = SharedJetAt(setup, site_vertex[i], s);
+      setup.shared_jets[i] = SharedJetAt(setup, site_centre[i].first, s);
   });
 }
 
@@ -742,7 +756,7 @@ int SelectPatchRadii(Setup& setup, double spacing_m, tbb::enumerable_thread_spec
                         radii[i] = PilotRadius(setup, pilots[i], s);
                     });
   SpreadPilotRadii(setup, pilots, radii, cell_m, fitted);
-  FitSharedJets(setup, fitted, scratch);
+  FitSharedJets(setup, fitted, cell_m, scratch);
   return static_cast<int>(pilots.size());
 }
 
