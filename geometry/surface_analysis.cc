@@ -884,6 +884,7 @@ SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnaly
   const double setup_s = Since(t_setup);  // scale selection's work is the points' (timed in scratch)
   if (setup.select_scale && out.median_spacing_m > 0) {
     out.scale_pilot_count = SelectPatchRadii(setup, out.median_spacing_m, scratch);
+    out.scale_shared_jet_count = static_cast<int>(setup.shared_jets.size());
   } else {
     setup.select_scale = false;
   }

@@ -140,9 +140,10 @@ struct SurfaceAnalysis {
   double median_residual_rms_m = -1;
   int sheet_count = 0, sharp_edge_count = 0, non_manifold_edge_count = 0;  ///< Meshes only.
   int inconsistent_edge_count = 0;  ///< Meshes: edges between faces of opposite orientation.
-  /// Scale selection: pilots that ran the ladder, ok points fitted on a selected (larger) patch, and
-  /// the median and 95th percentile of those patches' radii, m (0 when none).
-  int scale_pilot_count = 0, scale_selected_count = 0;
+  /// Scale selection: pilots that ran the ladder, shared jets fitted (one per site cube), ok points
+  /// fitted on a selected (larger) patch, and the median and 95th percentile of those patches'
+  /// radii, m (0 when none).
+  int scale_pilot_count = 0, scale_shared_jet_count = 0, scale_selected_count = 0;
   double selected_radius_median_m = 0, selected_radius_p95_m = 0;
 };
 

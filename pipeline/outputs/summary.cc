@@ -48,6 +48,7 @@ Json ScaleSelectionJson(const SurfaceAnalysisOptions& so, const SurfaceAnalysis&
           {"interval_half_width", so.scale.interval_half_width},
           {"steps", so.scale.steps},
           {"points_per_fit", so.scale.points_per_fit},
+          {"shared_jets", analysis.scale_shared_jet_count},
           {"points_on_selected_patches", analysis.scale_selected_count},
           {"selected_radius_median_m", analysis.selected_radius_median_m},
           {"selected_radius_p95_m", analysis.selected_radius_p95_m}};
