@@ -26,6 +26,7 @@ option(SURFCAP_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" ON)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CGAL REQUIRED)
 find_package(TBB REQUIRED)
+include(CGAL_TBB_support)  # CGAL::TBB_support: the kd-trees are built in parallel (Kd_tree::build<Parallel_tag>)
 find_package(assimp REQUIRED)
 # MPI: `mpirun -np N surfcap place` (pipeline/parallel/mpi_tasks.h); optional. PCL 1.13's config loads
 # VTK 9, whose targets name MPI::MPI_C (Debian): find MPI first.

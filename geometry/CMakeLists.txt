@@ -20,4 +20,4 @@ add_library(surfcap_geometry
   approach_direction.cc
 )
 target_include_directories(surfcap_geometry PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(surfcap_geometry PUBLIC Eigen3::Eigen TBB::tbb PRIVATE CGAL::CGAL)
+target_link_libraries(surfcap_geometry PUBLIC Eigen3::Eigen TBB::tbb PRIVATE CGAL::CGAL CGAL::TBB_support)

@@ -37,7 +37,9 @@ PointIndex::PointIndex(const std::vector<Eigen::Vector3d>& points_m) : impl_(std
   for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = i;
   PointMap map = CGAL::make_property_map(impl_->points);
   impl_->tree = std::make_unique<Tree>(ids.begin(), ids.end(), Splitter(), Traits(map));
-  impl_->tree->build();  // before any parallel query
+  // Built before any parallel query, in parallel (CGAL's documented Parallel_tag build, which splits
+  // exactly as the serial one does: the same tree, so the same query orders).
+  impl_->tree->build<CGAL::Parallel_tag>();
 }
 
 PointIndex::~PointIndex() = default;

@@ -1,10 +1,11 @@
 // Time of the serial-looking steps that turn a 10^6-vertex part into what Phase A reads: welding an
-// STL triangle soup and finding the mesh's sheets, on 1 and on 2 threads. A benchmark, not a test:
-// run build/tests/mesh_setup_benchmark (Google Benchmark prints ms per call).
+// STL triangle soup, finding the mesh's sheets and building the kd-tree, on 1 and on 2 threads. A benchmark,
+// not a test: run build/tests/mesh_setup_benchmark (Google Benchmark prints ms per call).
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
 
 #include "geometry/mesh_sheets.h"
+#include "geometry/point_neighbours.h"
 #include "geometry/weld_vertices.h"
 #include "geometry/workpiece.h"
 
@@ -51,6 +52,18 @@ void BM_MeshSheets(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * mesh.positions_m.size());
 }
 BENCHMARK(BM_MeshSheets)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// On 1 thread CGAL's Parallel_tag build runs as the serial one: the ratio is what the parallel build buys.
+void BM_PointIndex(benchmark::State& state) {
+  tbb::global_control threads(tbb::global_control::max_allowed_parallelism, state.range(0));
+  const SurfaceSamples& mesh = Wp2Mesh();
+  for (auto _ : state) {
+    PointIndex index(mesh.positions_m);
+    benchmark::DoNotOptimize(&index);
+  }
+  state.SetItemsProcessed(state.iterations() * mesh.positions_m.size());
+}
+BENCHMARK(BM_PointIndex)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace surfcap
