@@ -133,7 +133,8 @@ struct Scratch {
   RingScratch ring;
   std::vector<Eigen::Vector3d> points;
   FitContext context;
-  double fitted_k_max = 0;  // of the last fit, 1/m
+  double fitted_k_max = 0;    // of the last fit, 1/m
+  double refit_radius_m = 0;  // > 0 while RefitCloser refits on the points this close (see there)
   double neighbourhood_s = 0, fit_s = 0;
 };
 
@@ -335,11 +336,25 @@ bool FitIsPlausible(const Setup& setup, int v, const Eigen::Vector3d& prior_norm
       c.face_normals.push_back(
           (positions[t[1]] - positions[t[0]]).cross(positions[t[2]] - positions[t[0]]).normalized());
       for (int u : t) {
-        if (u != v) c.mesh_neighbours_m.push_back(positions[u]);
+        if (u == v) continue;
+        if (s.refit_radius_m > 0 && (positions[u] - positions[v]).norm() > s.refit_radius_m) continue;
+        c.mesh_neighbours_m.push_back(positions[u]);
       }
     }
   }
   return CheckFitPlausibility(fit, c, FitPlausibilityOptions{}) == FitDoubt::kNone;
+}
+
+// On a mesh fitted on rings or selected patches, a refit's patch is a subset of vertices whose
+// normals are all within max_patch_normal_angle_deg (35) of the vertex's: a height function. Its
+// l3/l2 may then exceed the smooth-patch limit on a strongly curved face (a corner sphere of r 10 mm,
+// its patch 12 mm across: 0.14-0.19, where the fit is within 0.5 % of the sphere's curvature).
+constexpr double kRefitMaxPcaRatio = 0.25;
+
+double MaxPcaRatio(const Setup& setup, const Scratch& s) {
+  const bool height_function_refit = s.refit_radius_m > 0 && setup.sheets && setup.radius_m <= 0;
+  const double limit = setup.options.max_pca_ratio;
+  return height_function_refit ? std::max(limit, kRefitMaxPcaRatio) : limit;
 }
 
 // The jet fit on s.points and the point's record; the status says what failed.
@@ -374,7 +389,7 @@ void FitPoint(const Setup& setup, int v, const Eigen::Vector3d& prior_normal, Sc
     case JetFitStatus::kOk:
       break;
   }
-  if (fit.pca_ratio > options.max_pca_ratio) {
+  if (fit.pca_ratio > MaxPcaRatio(setup, s)) {
     point.status = SurfaceStatus::kIllConditioned;
     return;
   }
@@ -404,8 +419,9 @@ void ExactPoint(const Setup& setup, int v, SurfacePoint& point) {
 }
 
 // A fit that disagreed with the mesh, once more on the points within the distance its curvature
-// allows a height function (FitPlausibilityOptions::max_reach_in_radii radii): a vertex of a corner
-// sphere whose rings ran out along a fillet's strip, 100 mm long, is fitted on the sphere alone.
+// allows a height function (FitPlausibilityOptions::max_reach_in_radii radii), and checked against
+// the mesh within that distance (the quadric claims nothing beyond): a vertex of a corner sphere
+// whose rings ran out along a fillet's strip, 100 mm long, is fitted on the sphere alone.
 void RefitCloser(const Setup& setup, int v, const Eigen::Vector3d& prior_normal, Scratch& s,
                  SurfacePoint& point) {
   if (!(s.fitted_k_max > 0)) return;
@@ -418,10 +434,34 @@ void RefitCloser(const Setup& setup, int v, const Eigen::Vector3d& prior_normal,
   if (s.points.size() == before) return;
   point.status = SurfaceStatus::kNotSelected;  // FitPoint sets it
   point.neighbour_count = static_cast<int>(s.points.size());
+  s.refit_radius_m = radius;
   FitPoint(setup, v, prior_normal, s, point);
+  s.refit_radius_m = 0;
 }
 
-// The fit of vertex v on the vertices `ids` (v first); a fit off the mesh is tried once more closer.
+// The largest curvature the mesh shows at v: the angle between v's normal and each mesh neighbour's
+// on its sheet, over their distance, 1/m (0 on a cloud).
+double MeshCurvature(const Setup& setup, int v) {
+  if (!setup.sheets) return 0;
+  const MeshSheets& sheets = *setup.sheets;
+  const auto& positions = setup.samples.positions_m;
+  double k_max = 0;
+  for (int k = sheets.vertex_face_offsets[v]; k < sheets.vertex_face_offsets[v + 1]; ++k) {
+    const int f = sheets.vertex_faces[k];
+    if (sheets.face_sheet[f] != sheets.vertex_sheet[v]) continue;
+    for (int u : setup.samples.faces[f]) {
+      const double d = (positions[u] - positions[v]).norm();
+      if (u == v || !(d > 0) || sheets.vertex_sheet[u] != sheets.vertex_sheet[v]) continue;
+      const double cos = std::clamp(sheets.vertex_normals[u].dot(sheets.vertex_normals[v]), -1.0, 1.0);
+      k_max = std::max(k_max, std::acos(cos) / d);
+    }
+  }
+  return k_max;
+}
+
+// The fit of vertex v on the vertices `ids` (v first). A fit off the mesh is tried once more closer,
+// and so is one the patch did not determine, within the reach the mesh's own curvature allows (a
+// corner sphere's vertex whose rings ran out along a fillet's strips).
 void FitOnPatch(const Setup& setup, int v, const Eigen::Vector3d& prior_normal, const std::vector<int>& ids,
                 Scratch& s, SurfacePoint& point) {
   point.neighbour_count = static_cast<int>(ids.size());
@@ -429,7 +469,12 @@ void FitOnPatch(const Setup& setup, int v, const Eigen::Vector3d& prior_normal, 
   s.points.clear();
   for (int id : ids) s.points.push_back(setup.samples.positions_m[id]);
   FitPoint(setup, v, prior_normal, s, point);
-  if (point.status == SurfaceStatus::kFitOffMesh) RefitCloser(setup, v, prior_normal, s, point);
+  if (point.status == SurfaceStatus::kIllConditioned && setup.sheets) {
+    s.fitted_k_max = MeshCurvature(setup, v);
+    RefitCloser(setup, v, prior_normal, s, point);
+  } else if (point.status == SurfaceStatus::kFitOffMesh) {
+    RefitCloser(setup, v, prior_normal, s, point);
+  }
   s.fit_s += Since(t_fit);
 }
 

@@ -52,6 +52,22 @@ ExportedMesh ExportAsStl(const SurfaceSamples& cad) {
   for (size_t v = 0; v < cad.positions_m.size(); ++v) {
     if (cad.exact[v].defined) out.truth[to_welded[v]].push_back(cad.exact[v]);
   }
+  // A sphere's pole has no exact values (OpenCASCADE's), but the sphere's curvature is the same
+  // everywhere: where the pole is a junction, the sphere joins the other faces' truth with their normal.
+  std::vector<const ExactCurvature*> sphere_curvature(cad.cad_face_types.size(), nullptr);
+  for (size_t v = 0; v < cad.positions_m.size(); ++v) {
+    const int f = cad.cad_face[v];
+    if (cad.exact[v].defined && cad.cad_face_types[f] == static_cast<int>(CadSurfaceType::kSphere))
+      sphere_curvature[f] = &cad.exact[v];
+  }
+  for (size_t v = 0; v < cad.positions_m.size(); ++v) {
+    std::vector<ExactCurvature>& truth = out.truth[to_welded[v]];
+    const ExactCurvature* sphere = sphere_curvature[cad.cad_face[v]];
+    if (cad.exact[v].defined || !sphere || truth.empty()) continue;
+    ExactCurvature pole = *sphere;
+    pole.normal = truth.front().normal;
+    truth.push_back(pole);
+  }
   return out;
 }
 
@@ -92,8 +108,18 @@ bool IsCrease(const std::vector<ExactCurvature>& truth) {
   return false;
 }
 
+// On a smooth junction: on faces of different curvature whose normals agree (a fillet's tangent line).
+bool IsSmoothJunction(const std::vector<ExactCurvature>& truth) {
+  if (IsCrease(truth)) return false;
+  for (const ExactCurvature& a : truth) {
+    if (std::abs(Mean(a) - Mean(truth.front())) > 1e-6 * (1 + std::abs(Mean(a)))) return true;
+  }
+  return false;
+}
+
 struct Judgement {
   int vertices = 0, ok = 0, wrong_ok = 0, flagged = 0, creases = 0, wrong_creases = 0, within_2_percent = 0;
+  int junctions = 0, right_junctions = 0;  // smooth junctions, and those ok and right
   int flat_ok = 0;
   double flat_max_h = 0;  // |H| at ok vertices all of whose faces are flat
   double WrongShare() const { return vertices ? double(wrong_ok) / vertices : 0; }
@@ -107,8 +133,9 @@ Judgement Judge(const ExportedMesh& exported, const SurfaceAnalysis& analysis) {
     if (truth.empty()) continue;  // a pole: no exact value to judge by
     const SurfacePoint& p = analysis.points[v];
     ++j.vertices;
-    const bool crease = IsCrease(truth);
+    const bool crease = IsCrease(truth), junction = IsSmoothJunction(truth);
     j.creases += crease;
+    j.junctions += junction;
     if (p.status != SurfaceStatus::kOk) {
       ++j.flagged;
       continue;
@@ -118,6 +145,8 @@ Judgement Judge(const ExportedMesh& exported, const SurfaceAnalysis& analysis) {
     if (!IsRight(p, truth)) {
       ++j.wrong_ok;
       j.wrong_creases += crease;
+    } else {
+      j.right_junctions += junction;
     }
     bool flat = true;
     for (const ExactCurvature& e : truth) flat &= e.k1_per_m == 0 && e.k2_per_m == 0;
@@ -135,7 +164,10 @@ Judgement Measure(const std::string& path, const std::string& name, double defle
   CadMeshOptions cad;
   cad.deflection_mm = deflection_mm;
   const LoadedSurface loaded = LoadSurface(path, LengthUnit::kMillimetre, cad);
-  const ExportedMesh exported = ExportAsStl(loaded.samples);
+  // Every face's own nodes (the loader welds them where faces meet smoothly and keeps the first
+  // face's values), welded by position here as an STL reader would: a vertex on a junction knows
+  // every face it lies on. The mesh is the same as the loader's.
+  const ExportedMesh exported = ExportAsStl(LoadCadWithOcct(path, loaded.info, cad));
   SurfaceAnalysisOptions options;
   options.selection = Selection::kAll;
   const SurfaceAnalysis analysis = AnalyzeSurface(exported.mesh, options);
@@ -147,10 +179,10 @@ Judgement Measure(const std::string& path, const std::string& name, double defle
                   std::to_string(analysis.status_counts[k]);
   }
   std::printf(
-      "%-28s vertices %5d  ok %5d  wrong-but-ok %4d (%.1f %%; creases %d of %d)  flagged %4d (%s)  flat max "
-      "|H| %.3g\n",
+      "%-28s vertices %5d  ok %5d  wrong-but-ok %4d (%.1f %%; creases %d of %d)  flagged %4d (%s)  smooth "
+      "junctions right %d of %d  flat max |H| %.3g\n",
       name.c_str(), j.vertices, j.ok, j.wrong_ok, 100.0 * j.WrongShare(), j.wrong_creases, j.creases,
-      j.flagged, statuses.c_str(), j.flat_max_h);
+      j.flagged, statuses.c_str(), j.right_junctions, j.junctions, j.flat_max_h);
   return j;
 }
 
@@ -172,6 +204,9 @@ TEST(CadExport, NoPartHasWrongButOkVertices) {
     const Judgement j = Measure(path, part.name);
     EXPECT_LE(j.WrongShare(), 0.005) << part.name;
     EXPECT_LE(j.flat_max_h, 0.01) << part.name;
+    // Smooth junctions (the filleted box's fillets meeting its corner spheres and faces): the normal
+    // right and H between the faces' values, not only flagged (before the refits: 0 of 288; now 261).
+    if (j.junctions > 0) EXPECT_GE(j.right_junctions, 0.85 * j.junctions) << part.name;
   }
   // The reference workpieces as STEP solids (B-spline tops), as the "B-spline faces" row.
   for (const Workpiece w : {Workpiece::kWp1, Workpiece::kWp2}) {
