@@ -39,6 +39,8 @@ const char* SurfaceStatusName(SurfaceStatus s) {
       return "non_finite_input";
     case SurfaceStatus::kFitOffMesh:
       return "fit_off_mesh";
+    case SurfaceStatus::kCrease:
+      return "crease";
   }
   return "unknown";
 }
@@ -58,6 +60,9 @@ const char* SurfaceStatusMeaning(SurfaceStatus s) {
     case SurfaceStatus::kFitOffMesh:
       return "the fit disagrees with the mesh: normal outside the incident faces', or the patch beyond the "
              "fitted curvature radius";
+    case SurfaceStatus::kCrease:
+      return "on a sharp edge (faces meeting at more than --sharp-edge degrees) where the fit on one side's "
+             "faces failed: a crease has no single normal or curvature (the faces on either side do)";
   }
   return "unknown";
 }
@@ -348,7 +353,7 @@ bool FitIsPlausible(const Setup& setup, int v, const Eigen::Vector3d& prior_norm
 // On a mesh fitted on rings or selected patches, a refit's patch is a subset of vertices whose
 // normals are all within max_patch_normal_angle_deg (35) of the vertex's: a height function. Its
 // l3/l2 may then exceed the smooth-patch limit on a strongly curved face (a corner sphere of r 10 mm,
-// its patch 12 mm across: 0.14-0.19, where the fit is within 0.5 % of the sphere's curvature).
+// its patch 12 mm across: 0.14-0.19, where the fit is within 1 % of the sphere's curvature).
 constexpr double kRefitMaxPcaRatio = 0.25;
 
 double MaxPcaRatio(const Setup& setup, const Scratch& s) {
@@ -527,6 +532,17 @@ bool IsFitted(const Setup& setup, int v) {
            prior_normal.dot(setup.approach) < setup.cos_cone);
 }
 
+// Whether a face around mesh vertex v lies on another sheet than v (across a sharp edge).
+bool IsOnSharpEdge(const Setup& setup, int v) {
+  if (!setup.sheets) return false;
+  const MeshSheets& sheets = *setup.sheets;
+  for (int k = sheets.vertex_face_offsets[v]; k < sheets.vertex_face_offsets[v + 1]; ++k) {
+    const int sheet = sheets.face_sheet[sheets.vertex_faces[k]];
+    if (sheet >= 0 && sheet != sheets.vertex_sheet[v]) return true;
+  }
+  return false;
+}
+
 void AnalysePoint(const Setup& setup, int v, Scratch& s, SurfacePoint& point) {
   if (point.status == SurfaceStatus::kNonFiniteInput) return;
   if (setup.use_exact) {
@@ -552,6 +568,10 @@ void AnalysePoint(const Setup& setup, int v, Scratch& s, SurfacePoint& point) {
     point.frame.position_m = position;
   }
   FitOnPatch(setup, v, prior_normal, Neighbourhood(setup, v, s), s, point);
+  if ((point.status == SurfaceStatus::kFitOffMesh || point.status == SurfaceStatus::kIllConditioned) &&
+      IsOnSharpEdge(setup, v)) {
+    point.status = SurfaceStatus::kCrease;
+  }
 }
 
 // Scale selection (geometry/scale_selection.h) -------------------------------------------------

@@ -25,8 +25,10 @@ enum class SurfaceStatus {
   kNonFiniteInput,    ///< The point or the fit's result is NaN or infinite.
   kFitOffMesh,        ///< The fit disagrees with the samples: its normal is outside the incident faces'
                       ///< normals, or the patch reaches beyond the fitted curvature radius.
+  kCrease,            ///< On a sharp edge of a mesh, and the fit on its sheet failed (off the mesh or
+                      ///< ill-conditioned): a crease has the values of the faces on either side.
 };
-constexpr int kSurfaceStatusCount = 6;
+constexpr int kSurfaceStatusCount = 7;
 /// Stable snake_case name used in every output ("ok", "not_selected", ...).
 const char* SurfaceStatusName(SurfaceStatus s);
 /// One sentence for people: what the status means and what to do about it.

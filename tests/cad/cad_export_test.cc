@@ -120,6 +120,7 @@ bool IsSmoothJunction(const std::vector<ExactCurvature>& truth) {
 struct Judgement {
   int vertices = 0, ok = 0, wrong_ok = 0, flagged = 0, creases = 0, wrong_creases = 0, within_2_percent = 0;
   int junctions = 0, right_junctions = 0;  // smooth junctions, and those ok and right
+  int creases_flagged_otherwise = 0;       // crease vertices flagged with another status than crease
   int flat_ok = 0;
   double flat_max_h = 0;  // |H| at ok vertices all of whose faces are flat
   double WrongShare() const { return vertices ? double(wrong_ok) / vertices : 0; }
@@ -138,6 +139,7 @@ Judgement Judge(const ExportedMesh& exported, const SurfaceAnalysis& analysis) {
     j.junctions += junction;
     if (p.status != SurfaceStatus::kOk) {
       ++j.flagged;
+      j.creases_flagged_otherwise += crease && p.status != SurfaceStatus::kCrease;
       continue;
     }
     ++j.ok;
@@ -204,6 +206,7 @@ TEST(CadExport, NoPartHasWrongButOkVertices) {
     const Judgement j = Measure(path, part.name);
     EXPECT_LE(j.WrongShare(), 0.005) << part.name;
     EXPECT_LE(j.flat_max_h, 0.01) << part.name;
+    EXPECT_EQ(j.creases_flagged_otherwise, 0) << part.name << ": a crease's failed fit is status crease";
     // Smooth junctions (the filleted box's fillets meeting its corner spheres and faces): the normal
     // right and H between the faces' values, not only flagged (before the refits: 0 of 288; now 261).
     if (j.junctions > 0) EXPECT_GE(j.right_junctions, 0.85 * j.junctions) << part.name;
@@ -220,6 +223,7 @@ TEST(CadExport, NoPartHasWrongButOkVertices) {
     const Judgement j = Measure(path, WorkpieceName(w) + " STEP solid");
     EXPECT_LE(j.WrongShare(), 0.005) << WorkpieceName(w);
     EXPECT_LE(j.flat_max_h, 0.01) << WorkpieceName(w);
+    EXPECT_EQ(j.creases_flagged_otherwise, 0) << WorkpieceName(w);
   }
 }
 
