@@ -465,8 +465,9 @@ double MeshCurvature(const Setup& setup, int v) {
 }
 
 // The fit of vertex v on the vertices `ids` (v first). A fit off the mesh is tried once more closer,
-// and so is one the patch did not determine, within the reach the mesh's own curvature allows (a
-// corner sphere's vertex whose rings ran out along a fillet's strips).
+// within the reach of the larger of its own curvature and the mesh's; so is one the patch did not
+// determine, within the reach of the mesh's (a corner sphere's vertex whose rings ran out along a
+// fillet's strips).
 void FitOnPatch(const Setup& setup, int v, const Eigen::Vector3d& prior_normal, const std::vector<int>& ids,
                 Scratch& s, SurfacePoint& point) {
   point.neighbour_count = static_cast<int>(ids.size());
@@ -478,6 +479,9 @@ void FitOnPatch(const Setup& setup, int v, const Eigen::Vector3d& prior_normal, 
     s.fitted_k_max = MeshCurvature(setup, v);
     RefitCloser(setup, v, prior_normal, s, point);
   } else if (point.status == SurfaceStatus::kFitOffMesh) {
+    // The fit's own curvature may be too low to bound the patch (a corner sphere's vertex fitted
+    // with a fillet's strip: |k| 5 1/m instead of 100); the mesh's shows it.
+    s.fitted_k_max = std::max(s.fitted_k_max, MeshCurvature(setup, v));
     RefitCloser(setup, v, prior_normal, s, point);
   }
   s.fit_s += Since(t_fit);

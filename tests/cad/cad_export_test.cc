@@ -30,6 +30,8 @@ using test::Primitive;
 struct ExportedMesh {
   SurfaceSamples mesh;
   std::vector<std::vector<ExactCurvature>> truth;
+  std::vector<std::vector<int>> cad_faces;  // per vertex, the CAD faces it lies on
+  int cad_face_count = 0;
 };
 
 ExportedMesh ExportAsStl(const SurfaceSamples& cad) {
@@ -49,8 +51,13 @@ ExportedMesh ExportAsStl(const SurfaceSamples& cad) {
     if (t[0] != t[1] && t[1] != t[2] && t[0] != t[2]) out.mesh.faces.push_back(t);
   }
   out.truth.resize(out.mesh.positions_m.size());
+  out.cad_faces.resize(out.mesh.positions_m.size());
+  out.cad_face_count = static_cast<int>(cad.cad_face_types.size());
   for (size_t v = 0; v < cad.positions_m.size(); ++v) {
     if (cad.exact[v].defined) out.truth[to_welded[v]].push_back(cad.exact[v]);
+    std::vector<int>& faces = out.cad_faces[to_welded[v]];
+    if (std::find(faces.begin(), faces.end(), cad.cad_face[v]) == faces.end())
+      faces.push_back(cad.cad_face[v]);
   }
   // A sphere's pole has no exact values (OpenCASCADE's), but the sphere's curvature is the same
   // everywhere: where the pole is a junction, the sphere joins the other faces' truth with their normal.
@@ -121,6 +128,10 @@ struct Judgement {
   int vertices = 0, ok = 0, wrong_ok = 0, flagged = 0, creases = 0, wrong_creases = 0, within_2_percent = 0;
   int junctions = 0, right_junctions = 0;  // smooth junctions, and those ok and right
   int creases_flagged_otherwise = 0;       // crease vertices flagged with another status than crease
+  // Over the CAD faces with at least 10 interior vertices (on no other face), how many were judged,
+  // and the smallest share of their interior vertices that are ok and right.
+  double worst_face_interior_right = 1;
+  int judged_faces = 0;
   int flat_ok = 0;
   double flat_max_h = 0;  // |H| at ok vertices all of whose faces are flat
   double WrongShare() const { return vertices ? double(wrong_ok) / vertices : 0; }
@@ -129,6 +140,20 @@ struct Judgement {
 
 Judgement Judge(const ExportedMesh& exported, const SurfaceAnalysis& analysis) {
   Judgement j;
+  std::vector<int> interior(exported.cad_face_count, 0), interior_right(exported.cad_face_count, 0);
+  for (size_t v = 0; v < exported.truth.size(); ++v) {
+    if (exported.cad_faces[v].size() != 1 || exported.truth[v].empty()) continue;
+    const int f = exported.cad_faces[v][0];
+    ++interior[f];
+    const SurfacePoint& p = analysis.points[v];
+    interior_right[f] += p.status == SurfaceStatus::kOk && IsRight(p, exported.truth[v]);
+  }
+  for (int f = 0; f < exported.cad_face_count; ++f) {
+    if (interior[f] < 10) continue;
+    ++j.judged_faces;
+    j.worst_face_interior_right =
+        std::min(j.worst_face_interior_right, double(interior_right[f]) / interior[f]);
+  }
   for (size_t v = 0; v < exported.truth.size(); ++v) {
     const std::vector<ExactCurvature>& truth = exported.truth[v];
     if (truth.empty()) continue;  // a pole: no exact value to judge by
@@ -182,9 +207,11 @@ Judgement Measure(const std::string& path, const std::string& name, double defle
   }
   std::printf(
       "%-28s vertices %5d  ok %5d  wrong-but-ok %4d (%.1f %%; creases %d of %d)  flagged %4d (%s)  smooth "
-      "junctions right %d of %d  flat max |H| %.3g\n",
+      "junctions right %d of %d  interiors right >= %.1f %% (%d faces)  flat max |H| "
+      "%.3g\n",
       name.c_str(), j.vertices, j.ok, j.wrong_ok, 100.0 * j.WrongShare(), j.wrong_creases, j.creases,
-      j.flagged, statuses.c_str(), j.right_junctions, j.junctions, j.flat_max_h);
+      j.flagged, statuses.c_str(), j.right_junctions, j.junctions, 100 * j.worst_face_interior_right,
+      j.judged_faces, j.flat_max_h);
   return j;
 }
 
@@ -207,6 +234,7 @@ TEST(CadExport, NoPartHasWrongButOkVertices) {
     EXPECT_LE(j.WrongShare(), 0.005) << part.name;
     EXPECT_LE(j.flat_max_h, 0.01) << part.name;
     EXPECT_EQ(j.creases_flagged_otherwise, 0) << part.name << ": a crease's failed fit is status crease";
+    EXPECT_GE(j.worst_face_interior_right, 0.95) << part.name << ": every smooth face's interior";
     // Smooth junctions (the filleted box's fillets meeting its corner spheres and faces): the normal
     // right and H between the faces' values, not only flagged (before the refits: 0 of 288; now 261).
     if (j.junctions > 0) EXPECT_GE(j.right_junctions, 0.85 * j.junctions) << part.name;
@@ -224,6 +252,7 @@ TEST(CadExport, NoPartHasWrongButOkVertices) {
     EXPECT_LE(j.WrongShare(), 0.005) << WorkpieceName(w);
     EXPECT_LE(j.flat_max_h, 0.01) << WorkpieceName(w);
     EXPECT_EQ(j.creases_flagged_otherwise, 0) << WorkpieceName(w);
+    EXPECT_GE(j.worst_face_interior_right, 0.95) << WorkpieceName(w);
   }
 }
 
