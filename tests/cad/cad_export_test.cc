@@ -17,6 +17,7 @@
 #include "geometry/weld_vertices.h"
 #include "geometry/workpiece.h"
 #include "pipeline/io/cad_writer.h"
+#include "pipeline/io/input_validation.h"
 #include "pipeline/io/load_surface.h"
 #include "test_shapes.h"
 
@@ -190,11 +191,12 @@ Judgement Judge(const ExportedMesh& exported, const SurfaceAnalysis& analysis) {
 Judgement Measure(const std::string& path, const std::string& name, double deflection_mm = 0.05) {
   CadMeshOptions cad;
   cad.deflection_mm = deflection_mm;
-  const LoadedSurface loaded = LoadSurface(path, LengthUnit::kMillimetre, cad);
-  // Every face's own nodes (the loader welds them where faces meet smoothly and keeps the first
-  // face's values), welded by position here as an STL reader would: a vertex on a junction knows
-  // every face it lies on. The mesh is the same as the loader's.
-  const ExportedMesh exported = ExportAsStl(LoadCadWithOcct(path, loaded.info, cad));
+  // Every face's own nodes, read in-process (LoadSurface would weld them where faces meet smoothly
+  // and keep the first face's values), welded by position here as an STL reader would: a vertex on a
+  // junction knows every face it lies on. The mesh is the same as LoadSurface's, welded.
+  InputInfo info;
+  info.format = InputFormat::kStep;
+  const ExportedMesh exported = ExportAsStl(LoadCadWithOcct(path, info, cad));
   SurfaceAnalysisOptions options;
   options.selection = Selection::kAll;
   const SurfaceAnalysis analysis = AnalyzeSurface(exported.mesh, options);
