@@ -31,7 +31,7 @@ double CornerAngle(const SurfaceSamples& mesh, const std::array<int, 3>& f, int 
 }
 
 struct EdgeCounts {
-  int sharp = 0, non_manifold = 0, inconsistent = 0;
+  int sharp = 0, non_manifold = 0, inconsistent = 0, smooth = 0, near_sharp = 0;
 };
 
 // Unit normals of the usable faces (distinct corners, non-zero finite area), zero for the others.
@@ -74,8 +74,8 @@ void VertexFaces(const SurfaceSamples& mesh, const std::vector<char>& usable, Me
 // The edges of usable face f that it is the first face of, classified: `across[3 f + c]` gets the face
 // joined to f across edge t[c] -> t[c+1] when that edge is smooth and has exactly two faces.
 void ClassifyFaceEdges(const SurfaceSamples& mesh, const MeshSheets& out,
-                       const ParallelTouchVector<Eigen::Vector3d>& face_normals, double cos_sharp, int f,
-                       ParallelTouchVector<int>& across, EdgeCounts& n) {
+                       const ParallelTouchVector<Eigen::Vector3d>& face_normals, double cos_sharp,
+                       double cos_near_sharp, int f, ParallelTouchVector<int>& across, EdgeCounts& n) {
   const auto& t = mesh.faces[f];
   for (int c = 0; c < 3; ++c) {
     const int a = t[c], b = t[(c + 1) % 3];
@@ -102,8 +102,11 @@ void ClassifyFaceEdges(const SurfaceSamples& mesh, const MeshSheets& out,
       bool same_direction = false;  // does `other` also run a -> b?
       for (int k = 0; k < 3; ++k) same_direction |= u[k] == a && u[(k + 1) % 3] == b;
       if (same_direction) ++n.inconsistent;
-      if (face_normals[f].dot(face_normals[other]) >= cos_sharp) {
+      const double cos = face_normals[f].dot(face_normals[other]);
+      if (cos >= cos_sharp) {
         across[3 * size_t(f) + c] = other;
+        ++n.smooth;
+        n.near_sharp += cos < cos_near_sharp;
       } else {
         ++n.sharp;
       }
@@ -198,13 +201,14 @@ MeshSheets ComputeMeshSheets(const SurfaceSamples& mesh, const MeshSheetsOptions
   // holds, for that face's corner c, the face joined to it across the edge t[c] -> t[c+1] when the
   // edge is smooth and has exactly two faces, else -1.
   const double cos_sharp = std::cos(options.sharp_edge_angle_deg * M_PI / 180.0);
+  const double cos_near_sharp = std::cos(kNearSharpShare * options.sharp_edge_angle_deg * M_PI / 180.0);
   ParallelTouchVector<int> across(3 * static_cast<size_t>(nf));
   const EdgeCounts counts = tbb::parallel_reduce(
       tbb::blocked_range<int>(0, nf, 1 << 12), EdgeCounts{},
       [&](const tbb::blocked_range<int>& r, EdgeCounts n) {
         for (int f = r.begin(); f != r.end(); ++f) {
           for (int c = 0; c < 3; ++c) across[3 * size_t(f) + c] = -1;
-          if (usable[f]) ClassifyFaceEdges(mesh, out, face_normals, cos_sharp, f, across, n);
+          if (usable[f]) ClassifyFaceEdges(mesh, out, face_normals, cos_sharp, cos_near_sharp, f, across, n);
         }
         return n;
       },
@@ -212,9 +216,13 @@ MeshSheets ComputeMeshSheets(const SurfaceSamples& mesh, const MeshSheetsOptions
         a.sharp += b.sharp;
         a.non_manifold += b.non_manifold;
         a.inconsistent += b.inconsistent;
+        a.smooth += b.smooth;
+        a.near_sharp += b.near_sharp;
         return a;
       });
   out.sharp_edge_count = counts.sharp;
+  out.smooth_edge_count = counts.smooth;
+  out.near_sharp_edge_count = counts.near_sharp;
   out.non_manifold_edge_count = counts.non_manifold;
   out.inconsistent_edge_count = counts.inconsistent;
 

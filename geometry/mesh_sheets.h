@@ -28,9 +28,16 @@ struct MeshSheets {
   std::vector<int> vertex_faces;                ///< Faces incident to each vertex.
   int sheet_count = 0;
   int sharp_edge_count = 0;
+  int smooth_edge_count = 0;        ///< Edges of two faces within the sharp-edge angle ...
+  int near_sharp_edge_count = 0;    ///< ... of which turn by more than kNearSharpShare of it (a coarse mesh).
   int non_manifold_edge_count = 0;  ///< Edges shared by more than two faces (treated as sharp).
   int inconsistent_edge_count = 0;  ///< Edges whose two faces run them the same way (opposite orientation).
 };
+
+/// A smooth edge turning by more than this share of the sharp-edge angle (20 of 30 deg) is near sharp:
+/// on a mesh with many of them the facets stand in for the surface, and faces meeting at about the
+/// sharp-edge angle are joined or split by chance.
+constexpr double kNearSharpShare = 2.0 / 3.0;
 
 MeshSheets ComputeMeshSheets(const SurfaceSamples& mesh, const MeshSheetsOptions& options);
 

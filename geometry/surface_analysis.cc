@@ -860,6 +860,8 @@ void BuildSearchStructures(Setup& setup, SurfaceAnalysis& out, tbb::task_group& 
     setup.sheets = ComputeMeshSheets(setup.samples, sheet_options);
     out.sheet_count = setup.sheets->sheet_count;
     out.sharp_edge_count = setup.sheets->sharp_edge_count;
+    out.smooth_edge_count = setup.sheets->smooth_edge_count;
+    out.near_sharp_edge_count = setup.sheets->near_sharp_edge_count;
     out.non_manifold_edge_count = setup.sheets->non_manifold_edge_count;
     out.inconsistent_edge_count = setup.sheets->inconsistent_edge_count;
   }

@@ -9,6 +9,7 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "geometry/mesh_sheets.h"
 #include "kinematics/workspace_reach.h"
 #include "pipeline/io/errors.h"
 #include "pipeline/job/progress.h"
@@ -84,6 +85,20 @@ std::vector<std::string> StatusWarnings(const SurfaceAnalysis& analysis, int n, 
                     "curvature; --preset scan fits a jet of degree 2 on every point within 20 spacings",
                     residual * 1e3, spacing * 1e3);
     }
+    warnings.push_back(text);
+  }
+  const int near_sharp = analysis.near_sharp_edge_count, smooth = analysis.smooth_edge_count;
+  if (smooth > 0 && near_sharp > smooth / 20) {
+    const double sharp_deg = options.surface.sharp_edge_angle_deg;
+    char text[480];
+    std::snprintf(
+        text, sizeof text,
+        "%d of the mesh's %d smooth edges (%s) turn by %.0f-%.0f deg: a coarse tessellation, whose "
+        "facets stand in for the surface; curvature next to them is the facets', and faces meeting "
+        "at about %.0f deg are joined or split by chance (--sharp-edge); export it finer (an angular "
+        "tolerance below %.0f deg)",
+        near_sharp, smooth, Percent(near_sharp, smooth).c_str(), kNearSharpShare * sharp_deg, sharp_deg,
+        sharp_deg, 0.5 * sharp_deg);
     warnings.push_back(text);
   }
   const int off = analysis.status_counts[static_cast<int>(SurfaceStatus::kFitOffMesh)];

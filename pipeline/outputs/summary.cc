@@ -35,6 +35,8 @@ Json InputJson(const SummaryInputs& in) {
           {"median_spacing_m", a.median_spacing_m},
           {"sheets", a.sheet_count},
           {"sharp_edges", a.sharp_edge_count},
+          {"smooth_edges", a.smooth_edge_count},
+          {"near_sharp_edges", a.near_sharp_edge_count},
           {"non_manifold_edges", a.non_manifold_edge_count},
           {"inconsistently_oriented_edges", a.inconsistent_edge_count}};
 }

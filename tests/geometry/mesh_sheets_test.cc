@@ -4,7 +4,9 @@
 #include <tbb/global_control.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
+#include <tuple>
 
 #include "geometry/workpiece.h"
 
@@ -46,6 +48,30 @@ TEST(MeshSheets, RingsStayOnTheSheet) {
   EXPECT_EQ(MeshRingNeighbourhood(m, s, centre, 8, 96, -1, scratch).size(), 19u);
   EXPECT_EQ(MeshRingNeighbourhood(m, s, centre, 32, 96, -1, scratch).size(), 37u);
   EXPECT_EQ(MeshRingNeighbourhood(m, s, centre, 32, 30, -1, scratch).size(), 30u);
+}
+
+// Two triangles folded about their shared edge by `fold_deg`.
+SurfaceSamples Fold(double fold_deg) {
+  SurfaceSamples m;
+  const double a = fold_deg * M_PI / 180;
+  m.positions_m = {{0, 0, 0}, {1, 0, 0}, {0.5, 1, 0}, {0.5, -std::cos(a), std::sin(a)}};
+  m.faces = {{0, 1, 2}, {1, 0, 3}};
+  return m;
+}
+
+// A smooth edge turning by more than 2/3 of the sharp-edge angle is near sharp; one beyond it is sharp.
+TEST(MeshSheets, CountsNearSharpEdges) {
+  for (const auto& [fold_deg, smooth, near_sharp, sharp] :
+       {std::tuple{10.0, 1, 0, 0}, {19.0, 1, 0, 0}, {21.0, 1, 1, 0}, {29.0, 1, 1, 0}, {31.0, 0, 0, 1}}) {
+    const MeshSheets s = ComputeMeshSheets(Fold(fold_deg), {});
+    EXPECT_EQ(s.smooth_edge_count, smooth) << fold_deg;
+    EXPECT_EQ(s.near_sharp_edge_count, near_sharp) << fold_deg;
+    EXPECT_EQ(s.sharp_edge_count, sharp) << fold_deg;
+  }
+  // A fine mesh has none: WP2's top at 2 mm.
+  const MeshSheets wp2 = ComputeMeshSheets(MakeWorkpieceMesh(Workpiece::kWp2, {0.002, false}), {});
+  EXPECT_GT(wp2.smooth_edge_count, 0);
+  EXPECT_EQ(wp2.near_sharp_edge_count, 0);
 }
 
 TEST(MeshSheets, DegenerateAndNonManifoldFaces) {
