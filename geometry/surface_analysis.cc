@@ -350,16 +350,30 @@ bool FitIsPlausible(const Setup& setup, int v, const Eigen::Vector3d& prior_norm
   return CheckFitPlausibility(fit, c, FitPlausibilityOptions{}) == FitDoubt::kNone;
 }
 
-// On a mesh fitted on rings or selected patches, a refit's patch is a subset of vertices whose
-// normals are all within max_patch_normal_angle_deg (35) of the vertex's: a height function. Its
-// l3/l2 may then exceed the smooth-patch limit on a strongly curved face (a corner sphere of r 10 mm,
-// its patch 12 mm across: 0.14-0.19, where the fit is within 1 % of the sphere's curvature).
-constexpr double kRefitMaxPcaRatio = 0.25;
+// Whether a face around mesh vertex v lies on another sheet than v (across a sharp edge).
+bool IsOnSharpEdge(const Setup& setup, int v) {
+  if (!setup.sheets) return false;
+  const MeshSheets& sheets = *setup.sheets;
+  for (int k = sheets.vertex_face_offsets[v]; k < sheets.vertex_face_offsets[v + 1]; ++k) {
+    const int sheet = sheets.face_sheet[sheets.vertex_faces[k]];
+    if (sheet >= 0 && sheet != sheets.vertex_sheet[v]) return true;
+  }
+  return false;
+}
 
-double MaxPcaRatio(const Setup& setup, const Scratch& s) {
-  const bool height_function_refit = s.refit_radius_m > 0 && setup.sheets && setup.radius_m <= 0;
+// On a mesh fitted on rings or selected patches, a patch is made of vertices whose normals are all
+// within max_patch_normal_angle_deg (35) of the vertex's: a height function. Its l3/l2 may then exceed
+// the smooth-patch limit on a strongly curved or a short face, and the fit still be right: a corner
+// sphere of r 10 mm on a 12 mm refit patch, 0.14-0.19 (the fit within 1 % of the sphere's curvature);
+// a chamfer cone R 37.5 -> 31.5 mm, 7 mm long, tessellated at 0.1 mm, 0.2 on its rings of two arcs.
+// Not at a vertex on a sharp edge, whose patch lies on one side of it only (on a coarse real mesh the
+// looser limit turned creases into mixtures of both sides).
+constexpr double kHeightFunctionMaxPcaRatio = 0.25;
+
+double MaxPcaRatio(const Setup& setup, int v) {
+  const bool height_function = setup.sheets && setup.radius_m <= 0 && !IsOnSharpEdge(setup, v);
   const double limit = setup.options.max_pca_ratio;
-  return height_function_refit ? std::max(limit, kRefitMaxPcaRatio) : limit;
+  return height_function ? std::max(limit, kHeightFunctionMaxPcaRatio) : limit;
 }
 
 // The jet fit on s.points and the point's record; the status says what failed.
@@ -394,7 +408,7 @@ void FitPoint(const Setup& setup, int v, const Eigen::Vector3d& prior_normal, Sc
     case JetFitStatus::kOk:
       break;
   }
-  if (fit.pca_ratio > MaxPcaRatio(setup, s)) {
+  if (fit.pca_ratio > MaxPcaRatio(setup, v)) {
     point.status = SurfaceStatus::kIllConditioned;
     return;
   }
@@ -534,17 +548,6 @@ bool IsFitted(const Setup& setup, int v) {
   const Eigen::Vector3d prior_normal = PriorNormal(setup, v);
   return !(setup.options.selection == Selection::kApproachCone && prior_normal.squaredNorm() > 0 &&
            prior_normal.dot(setup.approach) < setup.cos_cone);
-}
-
-// Whether a face around mesh vertex v lies on another sheet than v (across a sharp edge).
-bool IsOnSharpEdge(const Setup& setup, int v) {
-  if (!setup.sheets) return false;
-  const MeshSheets& sheets = *setup.sheets;
-  for (int k = sheets.vertex_face_offsets[v]; k < sheets.vertex_face_offsets[v + 1]; ++k) {
-    const int sheet = sheets.face_sheet[sheets.vertex_faces[k]];
-    if (sheet >= 0 && sheet != sheets.vertex_sheet[v]) return true;
-  }
-  return false;
 }
 
 void AnalysePoint(const Setup& setup, int v, Scratch& s, SurfacePoint& point) {

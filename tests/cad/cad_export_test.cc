@@ -285,5 +285,22 @@ TEST(CadExport, StripTessellatedTubesAreAnalysed) {
   }
 }
 
+// A short chamfer cone (R 37.5 -> 31.5 mm over 7 mm, as on a machined flange), its vertices only on its
+// two rims: its rings are two arcs, whose l3/l2 (0.2 at 0.1 mm) exceeded the smooth-patch limit of 0.1
+// until a height-function patch was allowed 0.25 (before: 0 of 161 right at 0.1 mm, all
+// ill_conditioned).
+TEST(CadExport, ShortChamferConesAreAnalysed) {
+  test::TempDir dir;
+  for (double deflection : {0.01, 0.05, 0.1}) {
+    const std::string path = dir.File("chamfer.step");
+    ASSERT_TRUE(test::WriteOpenTube(37.5, 31.5, 7, path));
+    char name[64];
+    std::snprintf(name, sizeof name, "chamfer R37.5-31.5 x7 defl %g", deflection);
+    const Judgement j = Measure(path, name, deflection);
+    EXPECT_GE(j.RightShare(), 0.95) << name;
+    EXPECT_LE(j.WrongShare(), 0.005) << name;
+  }
+}
+
 }  // namespace
 }  // namespace surfcap
