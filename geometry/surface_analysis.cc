@@ -370,10 +370,11 @@ bool IsOnSharpEdge(const Setup& setup, int v) {
 // looser limit turned creases into mixtures of both sides).
 constexpr double kHeightFunctionMaxPcaRatio = 0.25;
 
-double MaxPcaRatio(const Setup& setup, int v) {
+// Whether a fit's l3/l2 is too high for its patch (the sharp-edge test only where the limit matters).
+bool PcaRatioTooHigh(const Setup& setup, int v, double pca_ratio) {
+  if (pca_ratio <= setup.options.max_pca_ratio) return false;
   const bool height_function = setup.sheets && setup.radius_m <= 0 && !IsOnSharpEdge(setup, v);
-  const double limit = setup.options.max_pca_ratio;
-  return height_function ? std::max(limit, kHeightFunctionMaxPcaRatio) : limit;
+  return !height_function || pca_ratio > kHeightFunctionMaxPcaRatio;
 }
 
 // The jet fit on s.points and the point's record; the status says what failed.
@@ -408,7 +409,7 @@ void FitPoint(const Setup& setup, int v, const Eigen::Vector3d& prior_normal, Sc
     case JetFitStatus::kOk:
       break;
   }
-  if (fit.pca_ratio > MaxPcaRatio(setup, v)) {
+  if (PcaRatioTooHigh(setup, v, fit.pca_ratio)) {
     point.status = SurfaceStatus::kIllConditioned;
     return;
   }
