@@ -377,6 +377,34 @@ bool PcaRatioTooHigh(const Setup& setup, int v, double pca_ratio) {
   return !height_function || pca_ratio > kHeightFunctionMaxPcaRatio;
 }
 
+// A fit at a vertex on a sharp edge extrapolates: its patch lies on one side of the vertex. Where the
+// fit's own residual (per degree of freedom, an estimate of the heights' error), propagated to H by
+// the native fit's noise gain, gives a 2-sigma band wider than the accuracy claimed on CAD meshes
+// (kOneSidedShareOfK of max |k| + kOneSidedFloorPerM), the patch does not determine H. WP2's STEP
+// solid at 0.05 mm deflection (6 mm triangles on its top) had 21 ok vertices along the top's rim
+// off by up to 4.7 1/m. Determined fits (strips, lower degree) are not judged: the native fit has
+// no noise gain for them, and a strip's straight edges are what the CAD tessellator meant.
+constexpr double kOneSidedShareOfK = 0.05;
+constexpr double kOneSidedFloorPerM = 0.5;
+
+bool OneSidedFitIsDetermined(const Setup& setup, int v, const std::vector<Eigen::Vector3d>& points,
+                             const Eigen::Vector3d& orient, const JetFitResult& fit,
+                             const SurfacePoint& point) {
+  if (point.dropped_directions > 0 || point.fit_degree < setup.options.jet_degree ||
+      !IsOnSharpEdge(setup, v)) {
+    return true;
+  }
+  JetFitOptions options = setup.fit_options;
+  options.fitter = JetFitter::kNative;
+  const JetFitResult native = FitJetNative(points, orient, options);
+  if (native.status != JetFitStatus::kOk || !(native.mean_curvature_noise_gain > 0)) return true;
+  const double n = static_cast<double>(points.size()), coefficients = JetCoefficientCount(options.jet_degree);
+  const double height_error_m = native.residual_rms_m * std::sqrt(n / std::max(1.0, n - coefficients));
+  const double k_max = std::max(std::abs(fit.k1_per_m), std::abs(fit.k2_per_m));
+  return 2 * height_error_m * native.mean_curvature_noise_gain <=
+         kOneSidedShareOfK * k_max + kOneSidedFloorPerM;
+}
+
 // The jet fit on s.points and the point's record; the status says what failed.
 void FitPoint(const Setup& setup, int v, const Eigen::Vector3d& prior_normal, Scratch& s,
               SurfacePoint& point) {
@@ -409,7 +437,8 @@ void FitPoint(const Setup& setup, int v, const Eigen::Vector3d& prior_normal, Sc
     case JetFitStatus::kOk:
       break;
   }
-  if (PcaRatioTooHigh(setup, v, fit.pca_ratio)) {
+  if (PcaRatioTooHigh(setup, v, fit.pca_ratio) ||
+      !OneSidedFitIsDetermined(setup, v, s.points, orient, fit, point)) {
     point.status = SurfaceStatus::kIllConditioned;
     return;
   }

@@ -3,12 +3,13 @@
 // against the exact curvature of the CAD faces it lies on (issue 15's measurement). A vertex is
 // "wrong" when its status is ok but its normal is more than 5 deg from every adjacent face's, or its
 // mean curvature is outside the adjacent faces' range (faces whose normal agrees) by more than
-// 5 % of their max |k| + 0.5 1/m.
+// 5 % of their max |k| + 0.5 1/m. SURFCAP_PRINT_WRONG=1 prints every wrong vertex.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -125,6 +126,20 @@ bool IsSmoothJunction(const std::vector<ExactCurvature>& truth) {
   return false;
 }
 
+// One line on a wrong-but-ok vertex (with SURFCAP_PRINT_WRONG set: where the judge's figures come
+// from): position in mm, the fit's H and normal, every adjacent CAD face's exact values.
+void PrintWrong(const ExportedMesh& exported, const SurfacePoint& p, size_t v) {
+  const Eigen::Vector3d mm = 1e3 * exported.mesh.positions_m[v];
+  std::printf("  wrong v%zu at (%.2f %.2f %.2f) mm: H %.3f 1/m, n (%.3f %.3f %.3f); faces:", v, mm.x(),
+              mm.y(), mm.z(), p.frame.mean_curvature_per_m, p.frame.normal.x(), p.frame.normal.y(),
+              p.frame.normal.z());
+  for (const ExactCurvature& e : exported.truth[v]) {
+    std::printf(" [H %.3f, k %.2f %.2f, n (%.3f %.3f %.3f)]", Mean(e), e.k1_per_m, e.k2_per_m, e.normal.x(),
+                e.normal.y(), e.normal.z());
+  }
+  std::printf("\n");
+}
+
 struct Judgement {
   int vertices = 0, ok = 0, wrong_ok = 0, flagged = 0, creases = 0, wrong_creases = 0, within_2_percent = 0;
   int junctions = 0, right_junctions = 0;  // smooth junctions, and those ok and right
@@ -171,6 +186,7 @@ Judgement Judge(const ExportedMesh& exported, const SurfaceAnalysis& analysis) {
     ++j.ok;
     j.within_2_percent += IsWithin2Percent(p, truth);
     if (!IsRight(p, truth)) {
+      if (std::getenv("SURFCAP_PRINT_WRONG")) PrintWrong(exported, p, v);
       ++j.wrong_ok;
       j.wrong_creases += crease;
     } else {
@@ -238,8 +254,10 @@ TEST(CadExport, NoPartHasWrongButOkVertices) {
     EXPECT_EQ(j.creases_flagged_otherwise, 0) << part.name << ": a crease's failed fit is status crease";
     EXPECT_GE(j.worst_face_interior_right, 0.95) << part.name << ": every smooth face's interior";
     // Smooth junctions (the filleted box's fillets meeting its corner spheres and faces): the normal
-    // right and H between the faces' values, not only flagged (before the refits: 0 of 288; now 261).
-    if (j.junctions > 0) EXPECT_GE(j.right_junctions, 0.85 * j.junctions) << part.name;
+    // right and H between the faces' values, not only flagged (before the refits: 0 of 288; now 263).
+    if (j.junctions > 0) {
+      EXPECT_GE(j.right_junctions, 0.85 * j.junctions) << part.name;
+    }
   }
   // The reference workpieces as STEP solids (B-spline tops), as the issue's "B-spline faces" row.
   for (const Workpiece w : {Workpiece::kWp1, Workpiece::kWp2}) {
@@ -255,6 +273,10 @@ TEST(CadExport, NoPartHasWrongButOkVertices) {
     EXPECT_LE(j.flat_max_h, 0.01) << WorkpieceName(w);
     EXPECT_EQ(j.creases_flagged_otherwise, 0) << WorkpieceName(w);
     EXPECT_GE(j.worst_face_interior_right, 0.95) << WorkpieceName(w);
+    // The top's rim, where it meets the walls: a one-sided fit there extrapolates, and one the patch
+    // does not determine is a crease (before that check: 21 of WP2's 68 crease vertices wrong, H off by
+    // up to 4.7 1/m; now 1, and WP1 2 of 183, each within 0.12 1/m of the tolerance).
+    EXPECT_LE(j.wrong_creases, 0.02 * j.creases) << WorkpieceName(w) << ": crease vertices wrong but ok";
   }
 }
 
@@ -278,7 +300,9 @@ TEST(CadExport, StripTessellatedTubesAreAnalysed) {
         const double chord_rad = 2 * std::acos(1 - deflection / std::min(radius, top));
         std::printf("    H within 2 %% of max|k|: %.1f %% of the vertices (chords of %.2f rad)\n",
                     100.0 * j.within_2_percent / j.vertices, chord_rad);
-        if (chord_rad <= 0.35) EXPECT_GE(j.within_2_percent, 0.95 * j.vertices) << name << ": H within 2 %";
+        if (chord_rad <= 0.35) {
+          EXPECT_GE(j.within_2_percent, 0.95 * j.vertices) << name << ": H within 2 %";
+        }
         EXPECT_LE(j.WrongShare(), 0.005) << name;
       }
     }
