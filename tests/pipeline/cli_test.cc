@@ -160,7 +160,9 @@ TEST(Cli, BadInputsAndOptions) {
       {"analyze " + kSource + "/meshes/wp1.stl --config " + dir.File("nothere.json") + " -o " + out, 4,
        "cannot open"},
       {"curvature " + kSource + "/meshes/wp1.stl --jet-degree 7 -o " + out, 2,
-       "jet_degree must be 2, 3 or 4"},
+       "--jet-degree must be 2, 3 or 4"},
+      {"curvature " + kSource + "/meshes/wp1.stl --neighbors 8 -o " + out, 2,
+       "--neighbors (neighbours) must be at least 15 for a jet of degree 4 (--jet-degree)"},
       {"curvature " + kSource + "/meshes/wp1.stl --unit furlong -o " + out, 2,
        "--unit: expected mm, m or in, got 'furlong'"},
       {"curvature " + kSource + "/meshes/wp1.stl --bogus -o " + out, 2, "bogus"},
@@ -452,8 +454,9 @@ namespace {
 TEST(Cli, PlaceFindsABetterPlacementAndWritesItsConfig) {
   test::TempDir dir;
   ASSERT_EQ(test::Run(kSurfcap + " workpiece wp1 --spacing 10 -o " + dir.File("wp1.stl")).exit_code, 0);
-  const auto place = test::Run(kSurfcap + " place " + dir.File("wp1.stl") +
-                               " --samples 48 --local-evaluations 25 --picture-cells 7 -q -o " + dir.File("p"));
+  const auto place =
+      test::Run(kSurfcap + " place " + dir.File("wp1.stl") +
+                " --samples 48 --local-evaluations 25 --picture-cells 7 -q -o " + dir.File("p"));
   ASSERT_EQ(place.exit_code, 0) << place.err;
   // The objective over x-y: a picture with coloured (feasible) cells.
   const test::PngContent picture = test::InspectPng(test::ReadFile(dir.File("p/wp1_placement.png")));
@@ -537,7 +540,8 @@ TEST(Cli, PathRasterFileAndBadPaths) {
   auto r = test::Run(kSurfcap + " path " + dir.File("wp1.stl") + " --raster 0 --step 20" + common + " -o " +
                      dir.File("r"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* f : {"wp1_path.csv", "wp1_path.ply", "wp1_path_feed.png", "wp1_directions.ply", "wp1_path_summary.json"})
+  for (const char* f :
+       {"wp1_path.csv", "wp1_path.ply", "wp1_path_feed.png", "wp1_directions.ply", "wp1_path_summary.json"})
     EXPECT_TRUE(test::Exists(dir.File(std::string("r/") + f))) << f;
   EXPECT_TRUE(test::InspectPng(test::ReadFile(dir.File("r/wp1_path_feed.png"))).valid);
   const Table t = ReadCsv(dir.File("r/wp1_path.csv"));
@@ -552,7 +556,8 @@ TEST(Cli, PathRasterFileAndBadPaths) {
     ASSERT_LE(j, 6);
     // No commanded feed: the joint rates are at the limit feed, the limiting joint at UR5's pi rad/s.
     EXPECT_NEAR(std::abs(t.Num(i, "qdot" + std::to_string(j))), M_PI, 1e-6) << i;
-    EXPECT_GE(t.Num(i, "feed_limit_m_s"), t.Num(i, "feed_2norm_m_s") * (1 - 1e-9)) << i;  // inf-norm <= 2-norm
+    EXPECT_GE(t.Num(i, "feed_limit_m_s"), t.Num(i, "feed_2norm_m_s") * (1 - 1e-9))
+        << i;  // inf-norm <= 2-norm
   }
   JsonValue summary = ParseJson(test::ReadFile(dir.File("r/wp1_path_summary.json")));
   EXPECT_TRUE(Member(summary, "feasible").boolean);
@@ -566,8 +571,8 @@ TEST(Cli, PathRasterFileAndBadPaths) {
             std::to_string(s.position_m.z() * 1e3) + ",100\n";
   }
   test::WriteFile(dir.File("line.csv"), path);
-  r = test::Run(kSurfcap + " path " + dir.File("wp1.stl") + " --path " + dir.File("line.csv") + common + " -o " +
-                dir.File("f"));
+  r = test::Run(kSurfcap + " path " + dir.File("wp1.stl") + " --path " + dir.File("line.csv") + common +
+                " -o " + dir.File("f"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Table line = ReadCsv(dir.File("f/wp1_path.csv"));
   ASSERT_EQ(line.rows.size(), 101u);
@@ -577,8 +582,8 @@ TEST(Cli, PathRasterFileAndBadPaths) {
   EXPECT_NEAR(Member(summary, "time_profile_s").number, Member(summary, "length_mm").number / 100, 1e-6);
 
   // The best raster angle: 12 tried, the kept one the fastest.
-  r = test::Run(kSurfcap + " path " + dir.File("wp1.stl") + " --raster best --step 25" + common + " --no-png -o " +
-                dir.File("b"));
+  r = test::Run(kSurfcap + " path " + dir.File("wp1.stl") + " --raster best --step 25" + common +
+                " --no-png -o " + dir.File("b"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   summary = ParseJson(test::ReadFile(dir.File("b/wp1_path_summary.json")));
   const JsonValue& angles = Member(summary, "raster_angles");
@@ -587,8 +592,9 @@ TEST(Cli, PathRasterFileAndBadPaths) {
     EXPECT_GE(Member(a, "time_profile_s").number, Member(summary, "time_profile_s").number * (1 - 1e-12));
 
   // Out of reach: statuses and events, not an error.
-  r = test::Run(kSurfcap + " path " + dir.File("wp1.stl") + " --raster 0 --step 20 --bottom-centre 0,-1300,-97" +
-                common + " --no-png -o " + dir.File("far"));
+  r = test::Run(kSurfcap + " path " + dir.File("wp1.stl") +
+                " --raster 0 --step 20 --bottom-centre 0,-1300,-97" + common + " --no-png -o " +
+                dir.File("far"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   summary = ParseJson(test::ReadFile(dir.File("far/wp1_path_summary.json")));
   EXPECT_FALSE(Member(summary, "feasible").boolean);
@@ -601,21 +607,22 @@ TEST(Cli, PathRasterFileAndBadPaths) {
   test::WriteFile(dir.File("off.csv"), "x,y,z\n0,0," + std::to_string(on.position_m.z() * 1e3) + "\n" +
                                            std::to_string(off.x()) + "," + std::to_string(off.y()) + "," +
                                            std::to_string(off.z()) + "\n");
-  r = test::Run(kSurfcap + " path " + dir.File("wp1.stl") + " --path " + dir.File("off.csv") + common + " -o " +
-                dir.File("x"));
+  r = test::Run(kSurfcap + " path " + dir.File("wp1.stl") + " --path " + dir.File("off.csv") + common +
+                " -o " + dir.File("x"));
   EXPECT_EQ(r.exit_code, 3);
   EXPECT_NE(r.err.find("off.csv: line 3: the point is 3 mm off the surface"), std::string::npos) << r.err;
   EXPECT_FALSE(test::Exists(dir.File("x")));  // nothing written: the analysis outputs wait for the path
   test::WriteFile(dir.File("empty.csv"), "");
-  r = test::Run(kSurfcap + " path " + dir.File("wp1.stl") + " --path " + dir.File("empty.csv") + common + " -o " +
-                dir.File("x"));
+  r = test::Run(kSurfcap + " path " + dir.File("wp1.stl") + " --path " + dir.File("empty.csv") + common +
+                " -o " + dir.File("x"));
   EXPECT_EQ(r.exit_code, 3);
   EXPECT_NE(r.err.find("empty.csv: empty"), std::string::npos) << r.err;
   EXPECT_FALSE(test::Exists(dir.File("x")));  // refused before any work: no output folder
-  r = test::Run(kSurfcap + " path " + dir.File("wp1.stl") + " --path " + dir.File("line.csv") + " --raster 0" +
-                common + " -o " + dir.File("x"));
+  r = test::Run(kSurfcap + " path " + dir.File("wp1.stl") + " --path " + dir.File("line.csv") +
+                " --raster 0" + common + " -o " + dir.File("x"));
   EXPECT_EQ(r.exit_code, 2);
-  r = test::Run(kSurfcap + " path " + dir.File("wp1.stl") + " --raster sideways" + common + " -o " + dir.File("x"));
+  r = test::Run(kSurfcap + " path " + dir.File("wp1.stl") + " --raster sideways" + common + " -o " +
+                dir.File("x"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--raster"), std::string::npos) << r.err;
 }
@@ -630,8 +637,8 @@ namespace {
 // (median 1.1e-5 of max|H|); with the sign turned the error is of order 1; bad inputs exit 2 or 3.
 TEST(Cli, CurvatureErrorMeasuresAMapAgainstTheWorkpiece) {
   test::TempDir dir;
-  ASSERT_EQ(test::Run(kSurfcap + " curvature " + kSource + "/meshes/wp2.stl --no-table --no-png --no-report -q -o " +
-                      dir.path())
+  ASSERT_EQ(test::Run(kSurfcap + " curvature " + kSource +
+                      "/meshes/wp2.stl --no-table --no-png --no-report -q -o " + dir.path())
                 .exit_code,
             0);
   const std::string map = dir.File("wp2_curvature.ply");
@@ -645,7 +652,8 @@ TEST(Cli, CurvatureErrorMeasuresAMapAgainstTheWorkpiece) {
   EXPECT_EQ(r.err, "");  // no warning: most vertices are on the top
   EXPECT_GT(median(r.out), 1e-7) << r.out;
   EXPECT_LT(median(r.out), 3e-5) << r.out;
-  const auto flipped = test::Run(kSurfcap + " curvature-error " + map + " --reference wp2 --quality-scale -1");
+  const auto flipped =
+      test::Run(kSurfcap + " curvature-error " + map + " --reference wp2 --quality-scale -1");
   EXPECT_GT(median(flipped.out), 0.05) << flipped.out;
   const auto wrong = test::Run(kSurfcap + " curvature-error " + map + " --reference wp1");  // not WP1's top
   EXPECT_EQ(wrong.exit_code, 3) << wrong.out;
@@ -653,15 +661,16 @@ TEST(Cli, CurvatureErrorMeasuresAMapAgainstTheWorkpiece) {
       << wrong.err;
   const auto metres = test::Run(kSurfcap + " curvature-error " + map + " --reference wp2 --unit m");
   EXPECT_EQ(metres.exit_code, 3) << metres.out;
-  test::WriteFile(dir.File("no_quality.ply"),
-                  "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\n"
-                  "end_header\n0 0 0\n");
-  for (const auto& [args, code] : std::vector<std::pair<std::string, int>>{
-           {kSource + "/meshes/wp2.stl --reference wp2", 3},
-           {dir.File("no_quality.ply") + " --reference wp2", 3},
-           {map + " --reference wp3", 2},
-           {map + " --reference wp2 --margin 200", 2},
-           {map + " --reference wp2 --quality-scale 0", 2}}) {
+  test::WriteFile(
+      dir.File("no_quality.ply"),
+      "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\n"
+      "end_header\n0 0 0\n");
+  for (const auto& [args, code] :
+       std::vector<std::pair<std::string, int>>{{kSource + "/meshes/wp2.stl --reference wp2", 3},
+                                                {dir.File("no_quality.ply") + " --reference wp2", 3},
+                                                {map + " --reference wp3", 2},
+                                                {map + " --reference wp2 --margin 200", 2},
+                                                {map + " --reference wp2 --quality-scale 0", 2}}) {
     const auto bad = test::Run(kSurfcap + " curvature-error " + args);
     EXPECT_EQ(bad.exit_code, code) << args << ": " << bad.err;
     EXPECT_EQ(std::count(bad.err.begin(), bad.err.end(), '\n'), 1) << bad.err;

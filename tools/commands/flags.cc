@@ -141,6 +141,42 @@ void AddSurfaceFlags(CLI::App* app, JobOptions& job, SurfaceFlags& f) {
   app->add_flag("-q,--quiet", job.quiet, "No progress on stderr");
 }
 
+namespace {
+
+// A range check's message names the configuration key (options' Check()); on the command line the
+// user set a flag: "--neighbors (neighbours) must be at least 15 for a jet of degree 4 (--jet-degree)".
+std::string WithFlagNames(std::string message) {
+  static const std::pair<const char*, const char*> kFlagOfKey[] = {
+      {"max_neighbours", "--neighbors"},
+      {"neighbours", "--neighbors"},
+      {"jet_degree", "--jet-degree"},
+      {"max_radius_points", "--max-radius-points"},
+      {"radius", "--radius"},
+      {"cone half-angle", "--cone"},
+      {"sharp-edge angle", "--sharp-edge"},
+      {"max_condition", "--max-condition"},
+      {"threads", "--threads"},
+      {"viewpoint", "--viewpoint"}};
+  for (const auto& [key, flag] : kFlagOfKey) {
+    if (message.rfind(key, 0) == 0) {
+      std::string spelled = key;  // the key as a flag would spell it
+      std::replace(spelled.begin(), spelled.end(), '_', '-');
+      const std::string named = "--" + spelled == flag ? "" : std::string(" (") + key + ")";
+      message = flag + named + message.substr(std::string(key).size());
+      break;
+    }
+  }
+  const std::string degree = "a jet of degree ";
+  const size_t at = message.find(degree);
+  if (at != std::string::npos) {
+    const size_t end = std::min(message.size(), message.find_first_not_of("0123456789", at + degree.size()));
+    message.insert(end, " (--jet-degree)");
+  }
+  return message;
+}
+
+}  // namespace
+
 void ApplySurfaceFlags(JobOptions& job, const SurfaceFlags& f, CLI::App* app) {
   if (job.input.empty() && !(app->get_option_no_throw("--print-config") && app->count("--print-config"))) {
     throw SurfcapError(
@@ -198,7 +234,7 @@ void ApplySurfaceFlags(JobOptions& job, const SurfaceFlags& f, CLI::App* app) {
   try {
     CheckJobOptions(job);  // a configuration file was checked when read: what fails now is a flag's
   } catch (const SurfcapError& e) {
-    throw SurfcapError(kExitUsage, e.what());
+    throw SurfcapError(kExitUsage, WithFlagNames(e.what()));
   }
 }
 
