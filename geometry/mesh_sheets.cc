@@ -71,8 +71,9 @@ void VertexFaces(const SurfaceSamples& mesh, const std::vector<char>& usable, Me
   }
 }
 
-// The edges of usable face f that it is the first face of, classified: `across[3 f + c]` gets the face
-// joined to f across edge t[c] -> t[c+1] when that edge is smooth and has exactly two faces.
+// The edges of usable face f that it is the first face of, classified: when edge t[c] -> t[c+1] is
+// smooth and has exactly two faces, `across[3 f + c]` gets 1 + the other face, and the other face's
+// slot for the edge gets 1 + f.
 void ClassifyFaceEdges(const SurfaceSamples& mesh, const MeshSheets& out,
                        const ParallelTouchVector<Eigen::Vector3d>& face_normals, double cos_sharp,
                        double cos_near_sharp, int f, ParallelTouchVector<int>& across, EdgeCounts& n) {
@@ -100,11 +101,16 @@ void ClassifyFaceEdges(const SurfaceSamples& mesh, const MeshSheets& out,
     if (shared == 2) {
       const auto& u = mesh.faces[other];
       bool same_direction = false;  // does `other` also run a -> b?
-      for (int k = 0; k < 3; ++k) same_direction |= u[k] == a && u[(k + 1) % 3] == b;
+      int other_corner = 0;         // the edge's corner in `other`
+      for (int k = 0; k < 3; ++k) {
+        same_direction |= u[k] == a && u[(k + 1) % 3] == b;
+        if ((u[k] == a || u[k] == b) && (u[(k + 1) % 3] == a || u[(k + 1) % 3] == b)) other_corner = k;
+      }
       if (same_direction) ++n.inconsistent;
       const double cos = face_normals[f].dot(face_normals[other]);
-      if (cos >= cos_sharp) {
-        across[3 * size_t(f) + c] = other;
+      if (cos >= cos_sharp) {  // both faces' slots: no other face writes them (each edge has one first face)
+        across[3 * size_t(f) + c] = other + 1;
+        across[3 * size_t(other) + other_corner] = f + 1;
         ++n.smooth;
         n.near_sharp += cos < cos_near_sharp;
       } else {
@@ -123,7 +129,7 @@ void NumberSheets(const std::vector<char>& usable, const ParallelTouchVector<int
   std::vector<int> parent(nf);
   std::iota(parent.begin(), parent.end(), 0);
   for (size_t i = 0; i < across.size(); ++i) {
-    if (across[i] >= 0) parent[FindRoot(parent, static_cast<int>(i / 3))] = FindRoot(parent, across[i]);
+    if (across[i] > 0) parent[FindRoot(parent, static_cast<int>(i / 3))] = FindRoot(parent, across[i] - 1);
   }
   out.face_sheet.assign(nf, -1);
   std::vector<int> root_id(nf, -1);
@@ -135,41 +141,75 @@ void NumberSheets(const std::vector<char>& usable, const ParallelTouchVector<int
   }
 }
 
-// Each vertex: angle-weighted normal per incident sheet; keep the sheet facing the approach most.
+// The sectors of vertex v's fan: its faces (slots of vertex_faces) joined across the smooth edges at
+// v (`across`). sector[i] is the root slot of slot offsets[v] + i.
+void FanSectors(const SurfaceSamples& mesh, const ParallelTouchVector<int>& across, const MeshSheets& out,
+                int v, std::vector<int>& sector) {
+  const int first = out.vertex_face_offsets[v], count = out.vertex_face_offsets[v + 1] - first;
+  sector.resize(count);
+  std::iota(sector.begin(), sector.end(), 0);
+  for (int i = 0; i < count; ++i) {
+    const int f = out.vertex_faces[first + i];
+    const auto& t = mesh.faces[f];
+    const int corner = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
+    for (int c : {corner, (corner + 2) % 3}) {  // the edges v -> next and previous -> v
+      const int g = across[3 * size_t(f) + c] - 1;
+      if (g < f) continue;  // none, or joined from g's side
+      for (int j = 0; j < count; ++j) {
+        if (out.vertex_faces[first + j] == g) sector[FindRoot(sector, i)] = FindRoot(sector, j);
+      }
+    }
+  }
+  for (int i = 0; i < count; ++i) sector[i] = FindRoot(sector, i);
+}
+
+// Each vertex: the angle-weighted normal of each sector of its fan (faces joined across smooth edges
+// at the vertex); keep the sector facing the approach most. A sector, not a sheet: a sheet may wrap
+// round a sharp edge that fades out (a low-poly mesh's crease between a cylinder and its chamfer
+// that turns smooth near a pad), and the faces across it must not blend into the vertex's normal.
 void VertexSheets(const SurfaceSamples& mesh, const ParallelTouchVector<Eigen::Vector3d>& face_normals,
-                  const Eigen::Vector3d& approach_direction, MeshSheets& out) {
+                  const ParallelTouchVector<int>& across, const Eigen::Vector3d& approach_direction,
+                  MeshSheets& out) {
   const int nv = mesh.VertexCount();
   const Eigen::Vector3d approach = approach_direction.normalized();
   out.vertex_sheet.assign(nv, -1);
   out.vertex_normals.assign(nv, Eigen::Vector3d::Zero());
+  out.vertex_face_in_sector.assign(out.vertex_faces.size(), 0);
   tbb::parallel_for(tbb::blocked_range<int>(0, nv, 1 << 12), [&](const tbb::blocked_range<int>& r) {
-    std::vector<std::pair<int, Eigen::Vector3d>> per_sheet;
+    std::vector<int> sector;
+    std::vector<std::pair<int, Eigen::Vector3d>> per_sector;  // sector's root slot, its normal sum
     for (int v = r.begin(); v != r.end(); ++v) {
-      per_sheet.clear();
-      for (int k = out.vertex_face_offsets[v]; k < out.vertex_face_offsets[v + 1]; ++k) {
-        const int f = out.vertex_faces[k];
-        const auto& t = mesh.faces[f];
+      FanSectors(mesh, across, out, v, sector);
+      per_sector.clear();
+      const int first = out.vertex_face_offsets[v];
+      for (int i = 0; i < static_cast<int>(sector.size()); ++i) {
+        const auto& t = mesh.faces[out.vertex_faces[first + i]];
         const int corner = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
-        const Eigen::Vector3d weighted = CornerAngle(mesh, t, corner) * face_normals[f];
-        auto it = std::find_if(per_sheet.begin(), per_sheet.end(),
-                               [&](const auto& s) { return s.first == out.face_sheet[f]; });
-        if (it == per_sheet.end()) {
-          per_sheet.emplace_back(out.face_sheet[f], weighted);
+        const Eigen::Vector3d weighted =
+            CornerAngle(mesh, t, corner) * face_normals[out.vertex_faces[first + i]];
+        auto it = std::find_if(per_sector.begin(), per_sector.end(),
+                               [&](const auto& s) { return s.first == sector[i]; });
+        if (it == per_sector.end()) {
+          per_sector.emplace_back(sector[i], weighted);
         } else {
           it->second += weighted;
         }
       }
       double best = -2;
-      for (const auto& [sheet, sum] : per_sheet) {
+      int chosen = -1;
+      for (const auto& [root, sum] : per_sector) {
         const double norm = sum.norm();
         if (!(norm > 0)) continue;
         const double facing = sum.dot(approach) / norm;
         if (facing > best) {
           best = facing;
-          out.vertex_sheet[v] = sheet;
+          chosen = root;
+          out.vertex_sheet[v] = out.face_sheet[out.vertex_faces[first + root]];
           out.vertex_normals[v] = sum / norm;
         }
       }
+      for (int i = 0; i < static_cast<int>(sector.size()); ++i)
+        out.vertex_face_in_sector[first + i] = chosen >= 0 && sector[i] == chosen;
     }
   });
 }
@@ -198,8 +238,8 @@ MeshSheets ComputeMeshSheets(const SurfaceSamples& mesh, const MeshSheetsOptions
   VertexFaces(mesh, usable, out);
   // The faces of an edge a-b are the usable faces incident to both a and b (in a triangle any two
   // corners are joined by an edge). Each edge is classified once, from its first face; `across`
-  // holds, for that face's corner c, the face joined to it across the edge t[c] -> t[c+1] when the
-  // edge is smooth and has exactly two faces, else -1.
+  // holds, for each face's corner c, 1 + the face joined to it across the edge t[c] -> t[c+1] when the
+  // edge is smooth and has exactly two faces, else 0 (as the vector starts).
   const double cos_sharp = std::cos(options.sharp_edge_angle_deg * M_PI / 180.0);
   const double cos_near_sharp = std::cos(kNearSharpShare * options.sharp_edge_angle_deg * M_PI / 180.0);
   ParallelTouchVector<int> across(3 * static_cast<size_t>(nf));
@@ -207,7 +247,6 @@ MeshSheets ComputeMeshSheets(const SurfaceSamples& mesh, const MeshSheetsOptions
       tbb::blocked_range<int>(0, nf, 1 << 12), EdgeCounts{},
       [&](const tbb::blocked_range<int>& r, EdgeCounts n) {
         for (int f = r.begin(); f != r.end(); ++f) {
-          for (int c = 0; c < 3; ++c) across[3 * size_t(f) + c] = -1;
           if (usable[f]) ClassifyFaceEdges(mesh, out, face_normals, cos_sharp, cos_near_sharp, f, across, n);
         }
         return n;
@@ -227,7 +266,7 @@ MeshSheets ComputeMeshSheets(const SurfaceSamples& mesh, const MeshSheetsOptions
   out.inconsistent_edge_count = counts.inconsistent;
 
   NumberSheets(usable, across, out);
-  VertexSheets(mesh, face_normals, options.approach, out);
+  VertexSheets(mesh, face_normals, across, options.approach, out);
   return out;
 }
 
@@ -271,6 +310,7 @@ std::vector<int> MeshRingNeighbourhood(const SurfaceSamples& mesh, const MeshShe
       for (int k = sheets.vertex_face_offsets[w]; k < sheets.vertex_face_offsets[w + 1]; ++k) {
         const int f = sheets.vertex_faces[k];
         if (sheets.face_sheet[f] != sheet) continue;
+        if (w == vertex && !sheets.vertex_face_in_sector[k]) continue;  // across a sharp edge at it
         if (!FaceJoinsPatch(mesh, mesh.faces[f], normal, min_normal_cos, scratch.stamp, mark)) continue;
         for (int u : mesh.faces[f]) {
           if (scratch.stamp[u] != mark) {

@@ -2,9 +2,9 @@
 //
 // A closed CAD block has a free-form top and flat side walls meeting it at a sharp edge. Faces
 // joined across edges whose dihedral angle is below a threshold form a sheet; each vertex is
-// analysed on one sheet (the one of its incident sheets that faces the approach direction most),
-// and its neighbourhood is grown through that sheet's faces only, so the walls never bend the fit
-// of the top.
+// analysed on one sector of its fan (its faces joined across the smooth edges at it: the sector that
+// faces the approach direction most) and that sector's sheet, and its neighbourhood is grown through
+// that sheet's faces only, so the walls never bend the fit of the top.
 #pragma once
 
 #include <Eigen/Core>
@@ -23,9 +23,13 @@ struct MeshSheetsOptions {
 struct MeshSheets {
   std::vector<int> face_sheet;    ///< #F sheet id per face; -1 for a degenerate (zero-area) face.
   std::vector<int> vertex_sheet;  ///< #V sheet each vertex is analysed on; -1 if it has no usable face.
-  std::vector<Eigen::Vector3d> vertex_normals;  ///< #V angle-weighted outward normal over that sheet.
+  std::vector<Eigen::Vector3d> vertex_normals;  ///< #V angle-weighted outward normal over its sector.
   std::vector<int> vertex_face_offsets;         ///< #V + 1 CSR offsets into vertex_faces.
   std::vector<int> vertex_faces;                ///< Faces incident to each vertex.
+  /// Per slot of vertex_faces: 1 where the face is in the vertex's sector, the faces around it joined
+  /// across smooth edges at the vertex that its normal and sheet come from. The others lie across a
+  /// sharp edge at the vertex, on another sheet or (where a crease fades out) on the same one.
+  std::vector<char> vertex_face_in_sector;
   int sheet_count = 0;
   int sharp_edge_count = 0;
   int smooth_edge_count = 0;        ///< Edges of two faces within the sharp-edge angle ...

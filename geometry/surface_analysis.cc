@@ -335,8 +335,8 @@ bool FitIsPlausible(const Setup& setup, int v, const Eigen::Vector3d& prior_norm
   if (setup.sheets) {
     const MeshSheets& sheets = *setup.sheets;
     for (int k = sheets.vertex_face_offsets[v]; k < sheets.vertex_face_offsets[v + 1]; ++k) {
+      if (!sheets.vertex_face_in_sector[k]) continue;
       const int f = sheets.vertex_faces[k];
-      if (sheets.face_sheet[f] != sheets.vertex_sheet[v]) continue;
       const auto& t = setup.samples.faces[f];
       c.face_normals.push_back(
           (positions[t[1]] - positions[t[0]]).cross(positions[t[2]] - positions[t[0]]).normalized());
@@ -350,13 +350,12 @@ bool FitIsPlausible(const Setup& setup, int v, const Eigen::Vector3d& prior_norm
   return CheckFitPlausibility(fit, c, FitPlausibilityOptions{}) == FitDoubt::kNone;
 }
 
-// Whether a face around mesh vertex v lies on another sheet than v (across a sharp edge).
+// Whether a face around mesh vertex v lies outside its sector (across a sharp edge at v).
 bool IsOnSharpEdge(const Setup& setup, int v) {
   if (!setup.sheets) return false;
   const MeshSheets& sheets = *setup.sheets;
   for (int k = sheets.vertex_face_offsets[v]; k < sheets.vertex_face_offsets[v + 1]; ++k) {
-    const int sheet = sheets.face_sheet[sheets.vertex_faces[k]];
-    if (sheet >= 0 && sheet != sheets.vertex_sheet[v]) return true;
+    if (sheets.face_sheet[sheets.vertex_faces[k]] >= 0 && !sheets.vertex_face_in_sector[k]) return true;
   }
   return false;
 }
@@ -496,9 +495,8 @@ double MeshCurvature(const Setup& setup, int v) {
   const auto& positions = setup.samples.positions_m;
   double k_max = 0;
   for (int k = sheets.vertex_face_offsets[v]; k < sheets.vertex_face_offsets[v + 1]; ++k) {
-    const int f = sheets.vertex_faces[k];
-    if (sheets.face_sheet[f] != sheets.vertex_sheet[v]) continue;
-    for (int u : setup.samples.faces[f]) {
+    if (!sheets.vertex_face_in_sector[k]) continue;
+    for (int u : setup.samples.faces[sheets.vertex_faces[k]]) {
       const double d = (positions[u] - positions[v]).norm();
       if (u == v || !(d > 0) || sheets.vertex_sheet[u] != sheets.vertex_sheet[v]) continue;
       const double cos = std::clamp(sheets.vertex_normals[u].dot(sheets.vertex_normals[v]), -1.0, 1.0);

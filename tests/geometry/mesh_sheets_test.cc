@@ -9,6 +9,7 @@
 #include <tuple>
 
 #include "geometry/workpiece.h"
+#include "test_surfaces.h"
 
 namespace surfcap {
 namespace {
@@ -74,6 +75,33 @@ TEST(MeshSheets, CountsNearSharpEdges) {
   EXPECT_EQ(wp2.near_sharp_edge_count, 0);
 }
 
+// Where a crease fades out, its two sides are one sheet; a vertex on it still takes its normal from
+// one side of the crease (its fan's sector facing the approach most), not a blend of both (20 deg
+// off either side before sectors).
+TEST(MeshSheets, VertexOnAFadingCreaseTakesOneSide) {
+  const SurfaceSamples m = test::FadingCrease();
+  const MeshSheets s = ComputeMeshSheets(m, {});
+  EXPECT_EQ(s.sheet_count, 1);
+  EXPECT_GT(s.sharp_edge_count, 0);
+  for (int j = 6; j < 17; ++j) {  // x = 0, y from -2 to 8 mm: on the crease
+    const int v = 8 + 17 * j;
+    EXPECT_NEAR(s.vertex_normals[v].z(), 1, 1e-12) << "y " << j - 8 << " mm";
+    int outside = 0;
+    for (int k = s.vertex_face_offsets[v]; k < s.vertex_face_offsets[v + 1]; ++k) {
+      outside += !s.vertex_face_in_sector[k];
+      if (s.vertex_face_in_sector[k]) {
+        for (int u : m.faces[s.vertex_faces[k]]) EXPECT_LE(m.positions_m[u].x(), 0) << "a tilted face";
+      }
+    }
+    EXPECT_GT(outside, 0) << "y " << j - 8 << " mm: the tilted faces lie outside the sector";
+  }
+  // Away from the crease a vertex's whole fan is its sector.
+  const int flat = 2 + 17 * 12;
+  for (int k = s.vertex_face_offsets[flat]; k < s.vertex_face_offsets[flat + 1]; ++k) {
+    EXPECT_TRUE(s.vertex_face_in_sector[k]);
+  }
+}
+
 TEST(MeshSheets, DegenerateAndNonManifoldFaces) {
   SurfaceSamples m;
   m.positions_m = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0, -1, 0.5}, {2, 0, 0}};
@@ -115,6 +143,7 @@ TEST(MeshSheets, SameResultOnAnyThreadCount) {
   EXPECT_EQ(parallel.vertex_sheet, serial.vertex_sheet);
   EXPECT_EQ(parallel.vertex_face_offsets, serial.vertex_face_offsets);
   EXPECT_EQ(parallel.vertex_faces, serial.vertex_faces);
+  EXPECT_EQ(parallel.vertex_face_in_sector, serial.vertex_face_in_sector);
   ASSERT_EQ(parallel.vertex_normals.size(), serial.vertex_normals.size());
   for (size_t v = 0; v < serial.vertex_normals.size(); ++v) {
     ASSERT_EQ(parallel.vertex_normals[v], serial.vertex_normals[v]) << v;

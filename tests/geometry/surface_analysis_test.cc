@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "geometry/workpiece.h"
@@ -126,6 +127,26 @@ TEST(SurfaceAnalysis, ClosedBlockMatchesOpenTop) {
     EXPECT_EQ(ac.points[v].status, SurfaceStatus::kNotSelected) << v;
   }
   EXPECT_EQ(ac.status_counts[static_cast<int>(SurfaceStatus::kOk)], n * n);
+}
+
+// A crease that fades out (test::FadingCrease: both sides planar, one sheet): every vertex on it is
+// `crease` or has one side's values (that side's normal, H of a plane), never a fold fitted across
+// it. Before vertices took their fan's sector, the rings crossed the crease inside the sheet.
+TEST(SurfaceAnalysis, FadingCreaseIsNeverBlended) {
+  SurfaceAnalysisOptions options;
+  options.selection = Selection::kAll;
+  const SurfaceSamples m = test::FadingCrease();
+  const SurfaceAnalysis a = AnalyzeSurface(m, options);
+  int ok = 0;
+  for (int j = 6; j < 17; ++j) {  // x = 0, y from -2 to 8 mm: the edges there are sharp
+    const SurfacePoint& p = a.points[8 + 17 * j];
+    if (p.status == SurfaceStatus::kCrease) continue;
+    ASSERT_EQ(p.status, SurfaceStatus::kOk) << "y " << j - 8 << " mm";
+    ++ok;
+    EXPECT_GT(p.frame.normal.z(), std::cos(5 * M_PI / 180)) << "y " << j - 8 << " mm: the flat side's normal";
+    EXPECT_LT(std::abs(p.frame.mean_curvature_per_m), 0.5) << "y " << j - 8 << " mm: a plane's H";
+  }
+  EXPECT_GT(ok, 0);
 }
 
 // Translated, rotated and rescaled copies give the same SI curvatures; threads do not matter.

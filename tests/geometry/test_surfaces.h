@@ -69,4 +69,29 @@ inline SurfaceSamples SampleHeightField(const HeightFn& f, double half, int n, b
   return s;
 }
 
+/// A crease that fades out: a grid of 1 mm over [-8, 8]^2 mm, flat for x <= 0, and for x > 0 a plane
+/// through the y axis tilted by 40 deg where y >= 0, the tilt falling linearly to 10 deg at y = -8 mm.
+/// The edges along x = 0 are sharp (> 30 deg) for y above about -2.7 mm and smooth below, so the two
+/// sides are one sheet, joined round the crease's end.
+inline SurfaceSamples FadingCrease() {
+  auto tilt_rad = [](double y_mm) { return (y_mm >= 0 ? 40 : 40 + 30 * y_mm / 8) * M_PI / 180; };
+  SurfaceSamples s;
+  const int n = 17;
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      const double x_mm = i - 8.0, y_mm = j - 8.0;
+      const double z_mm = x_mm > 0 ? x_mm * std::tan(tilt_rad(y_mm)) : 0;
+      s.positions_m.emplace_back(1e-3 * x_mm, 1e-3 * y_mm, 1e-3 * z_mm);
+    }
+  }
+  for (int j = 0; j + 1 < n; ++j) {
+    for (int i = 0; i + 1 < n; ++i) {
+      const int a = i + j * n;
+      s.faces.push_back({a, a + 1, a + 1 + n});
+      s.faces.push_back({a, a + 1 + n, a + n});
+    }
+  }
+  return s;
+}
+
 }  // namespace surfcap::test
