@@ -71,12 +71,17 @@ void VertexFaces(const SurfaceSamples& mesh, const std::vector<char>& usable, Me
   }
 }
 
+// edge_kind of a face's corner c (the edge t[c] -> t[c+1], from the edge's first face): 0 otherwise.
+constexpr char kSharpEdge = 1;      // two faces turning by more than the sharp-edge angle
+constexpr char kNearSharpEdge = 2;  // two faces turning by kNearSharpShare of it to it
+
 // The edges of usable face f that it is the first face of, classified: when edge t[c] -> t[c+1] is
 // smooth and has exactly two faces, `across[3 f + c]` gets 1 + the other face, and the other face's
-// slot for the edge gets 1 + f.
+// slot for the edge gets 1 + f; edge_kind[3 f + c] marks sharp and near-sharp edges.
 void ClassifyFaceEdges(const SurfaceSamples& mesh, const MeshSheets& out,
                        const ParallelTouchVector<Eigen::Vector3d>& face_normals, double cos_sharp,
-                       double cos_near_sharp, int f, ParallelTouchVector<int>& across, EdgeCounts& n) {
+                       double cos_near_sharp, int f, ParallelTouchVector<int>& across,
+                       ParallelTouchVector<char>& edge_kind, EdgeCounts& n) {
   const auto& t = mesh.faces[f];
   for (int c = 0; c < 3; ++c) {
     const int a = t[c], b = t[(c + 1) % 3];
@@ -113,13 +118,74 @@ void ClassifyFaceEdges(const SurfaceSamples& mesh, const MeshSheets& out,
         across[3 * size_t(other) + other_corner] = f + 1;
         ++n.smooth;
         n.near_sharp += cos < cos_near_sharp;
+        if (cos < cos_near_sharp) edge_kind[3 * size_t(f) + c] = kNearSharpEdge;
       } else {
         ++n.sharp;
+        edge_kind[3 * size_t(f) + c] = kSharpEdge;
       }
     } else if (shared > 2) {
       ++n.non_manifold;
     }
   }
+}
+
+// A near-sharp edge that continues a sharp one (sharing a vertex, its direction within
+// kCreaseContinuationDeg of the sharp edge's) is sharp too, and so on along a chain: a crease whose
+// facets turn by 25-32 deg round a small low-poly pad, or a chamfer's 40-deg edge whose last facets
+// turn by 25, is one crease, not a crease broken by smooth edges where a fit would mix both sides
+// (hysteresis, as in Canny's edge detector). A coarse smooth surface's near-sharp edges (a strip's
+// rulings) meet sharp edges across, not along. Returns how many edges it made sharp.
+constexpr double kCreaseContinuationDeg = 30;
+
+int ContinueCreases(const SurfaceSamples& mesh, const ParallelTouchVector<char>& edge_kind,
+                    ParallelTouchVector<int>& across) {
+  const auto& p = mesh.positions_m;
+  std::vector<std::pair<int, int>> sharp;  // both directions of each sharp edge, by first vertex
+  std::vector<std::pair<int, int>> near;   // (face, corner) of each near-sharp edge
+  for (size_t i = 0; i < edge_kind.size(); ++i) {
+    if (!edge_kind[i]) continue;
+    const auto& t = mesh.faces[i / 3];
+    const int a = t[i % 3], b = t[(i % 3 + 1) % 3];
+    if (edge_kind[i] == kSharpEdge) {
+      sharp.emplace_back(a, b);
+      sharp.emplace_back(b, a);
+    } else {
+      near.emplace_back(static_cast<int>(i / 3), static_cast<int>(i % 3));
+    }
+  }
+  std::sort(sharp.begin(), sharp.end());
+  const double cos_continuation = std::cos(kCreaseContinuationDeg * M_PI / 180);
+  // Whether a -> b continues a sharp edge c -> a.
+  auto continues = [&](int a, int b) {
+    const Eigen::Vector3d ab = (p[b] - p[a]).normalized();
+    for (auto it = std::lower_bound(sharp.begin(), sharp.end(), std::pair{a, -1});
+         it != sharp.end() && it->first == a; ++it) {
+      if ((p[a] - p[it->second]).normalized().dot(ab) >= cos_continuation) return true;
+    }
+    return false;
+  };
+  std::vector<char> promoted(near.size(), 0);
+  int count = 0;
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (size_t e = 0; e < near.size(); ++e) {
+      if (promoted[e]) continue;
+      const auto [f, c] = near[e];
+      const int a = mesh.faces[f][c], b = mesh.faces[f][(c + 1) % 3];
+      if (!continues(a, b) && !continues(b, a)) continue;
+      promoted[e] = 1;
+      ++count;
+      changed = true;
+      sharp.insert(std::upper_bound(sharp.begin(), sharp.end(), std::pair{a, b}), {a, b});
+      sharp.insert(std::upper_bound(sharp.begin(), sharp.end(), std::pair{b, a}), {b, a});
+      const int other = across[3 * size_t(f) + c] - 1;
+      for (int k = 0; k < 3; ++k) {
+        if (across[3 * size_t(other) + k] == f + 1) across[3 * size_t(other) + k] = 0;
+      }
+      across[3 * size_t(f) + c] = 0;
+    }
+  }
+  return count;
 }
 
 // The sheets: components of faces joined across smooth edges (the union order does not change
@@ -129,7 +195,8 @@ void NumberSheets(const std::vector<char>& usable, const ParallelTouchVector<int
   std::vector<int> parent(nf);
   std::iota(parent.begin(), parent.end(), 0);
   for (size_t i = 0; i < across.size(); ++i) {
-    if (across[i] > 0) parent[FindRoot(parent, static_cast<int>(i / 3))] = FindRoot(parent, across[i] - 1);
+    const int f = static_cast<int>(i / 3), other = across[i] - 1;
+    if (other > f) parent[FindRoot(parent, f)] = FindRoot(parent, other);  // each edge once
   }
   out.face_sheet.assign(nf, -1);
   std::vector<int> root_id(nf, -1);
@@ -143,10 +210,40 @@ void NumberSheets(const std::vector<char>& usable, const ParallelTouchVector<int
 
 // The sectors of vertex v's fan: its faces (slots of vertex_faces) joined across the smooth edges at
 // v (`across`). sector[i] is the root slot of slot offsets[v] + i.
-void FanSectors(const SurfaceSamples& mesh, const ParallelTouchVector<int>& across, const MeshSheets& out,
+// Returns whether an edge at v has two or more faces and joins none (a crease through v or ending at
+// it).
+bool FanSectors(const SurfaceSamples& mesh, const ParallelTouchVector<int>& across, const MeshSheets& out,
                 int v, std::vector<int>& sector) {
   const int first = out.vertex_face_offsets[v], count = out.vertex_face_offsets[v + 1] - first;
-  sector.resize(count);
+  sector.assign(count, 0);
+  // All on one sheet, and at most one edge at v not joined (seen from both its faces, or a boundary
+  // edge from its one): the fan, a cycle or a chain of faces, is one sector (the common case).
+  int unjoined = 0;
+  bool one_sheet = true;
+  for (int i = 0; i < count; ++i) {
+    const int f = out.vertex_faces[first + i];
+    const auto& t = mesh.faces[f];
+    const int corner = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
+    unjoined += (across[3 * size_t(f) + corner] == 0) + (across[3 * size_t(f) + (corner + 2) % 3] == 0);
+    one_sheet = one_sheet && out.face_sheet[f] == out.face_sheet[out.vertex_faces[first]];
+  }
+  if (unjoined == 0 && one_sheet) return false;
+  // The unjoined edges: a crease (or non-manifold) where another face of the fan has the edge too.
+  bool on_crease = false;
+  for (int i = 0; i < count && !on_crease; ++i) {
+    const int f = out.vertex_faces[first + i];
+    const auto& t = mesh.faces[f];
+    const int corner = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
+    for (const auto& [c, u] :
+         {std::pair{corner, t[(corner + 1) % 3]}, std::pair{(corner + 2) % 3, t[(corner + 2) % 3]}}) {
+      if (across[3 * size_t(f) + c] != 0) continue;
+      for (int j = 0; j < count; ++j) {
+        const auto& w = mesh.faces[out.vertex_faces[first + j]];
+        on_crease = on_crease || (j != i && (w[0] == u || w[1] == u || w[2] == u));
+      }
+    }
+  }
+  if (one_sheet && unjoined <= 2) return on_crease;
   std::iota(sector.begin(), sector.end(), 0);
   for (int i = 0; i < count; ++i) {
     const int f = out.vertex_faces[first + i];
@@ -161,6 +258,7 @@ void FanSectors(const SurfaceSamples& mesh, const ParallelTouchVector<int>& acro
     }
   }
   for (int i = 0; i < count; ++i) sector[i] = FindRoot(sector, i);
+  return on_crease;
 }
 
 // Each vertex: the angle-weighted normal of each sector of its fan (faces joined across smooth edges
@@ -175,11 +273,12 @@ void VertexSheets(const SurfaceSamples& mesh, const ParallelTouchVector<Eigen::V
   out.vertex_sheet.assign(nv, -1);
   out.vertex_normals.assign(nv, Eigen::Vector3d::Zero());
   out.vertex_face_in_sector.assign(out.vertex_faces.size(), 0);
+  out.vertex_on_crease.assign(nv, 0);
   tbb::parallel_for(tbb::blocked_range<int>(0, nv, 1 << 12), [&](const tbb::blocked_range<int>& r) {
     std::vector<int> sector;
     std::vector<std::pair<int, Eigen::Vector3d>> per_sector;  // sector's root slot, its normal sum
     for (int v = r.begin(); v != r.end(); ++v) {
-      FanSectors(mesh, across, out, v, sector);
+      out.vertex_on_crease[v] = FanSectors(mesh, across, out, v, sector);
       per_sector.clear();
       const int first = out.vertex_face_offsets[v];
       for (int i = 0; i < static_cast<int>(sector.size()); ++i) {
@@ -243,11 +342,14 @@ MeshSheets ComputeMeshSheets(const SurfaceSamples& mesh, const MeshSheetsOptions
   const double cos_sharp = std::cos(options.sharp_edge_angle_deg * M_PI / 180.0);
   const double cos_near_sharp = std::cos(kNearSharpShare * options.sharp_edge_angle_deg * M_PI / 180.0);
   ParallelTouchVector<int> across(3 * static_cast<size_t>(nf));
+  ParallelTouchVector<char> edge_kind(3 * static_cast<size_t>(nf));
   const EdgeCounts counts = tbb::parallel_reduce(
       tbb::blocked_range<int>(0, nf, 1 << 12), EdgeCounts{},
       [&](const tbb::blocked_range<int>& r, EdgeCounts n) {
         for (int f = r.begin(); f != r.end(); ++f) {
-          if (usable[f]) ClassifyFaceEdges(mesh, out, face_normals, cos_sharp, cos_near_sharp, f, across, n);
+          if (usable[f]) {
+            ClassifyFaceEdges(mesh, out, face_normals, cos_sharp, cos_near_sharp, f, across, edge_kind, n);
+          }
         }
         return n;
       },
@@ -259,6 +361,7 @@ MeshSheets ComputeMeshSheets(const SurfaceSamples& mesh, const MeshSheetsOptions
         a.near_sharp += b.near_sharp;
         return a;
       });
+  out.crease_continuation_count = counts.near_sharp > 0 ? ContinueCreases(mesh, edge_kind, across) : 0;
   out.sharp_edge_count = counts.sharp;
   out.smooth_edge_count = counts.smooth;
   out.near_sharp_edge_count = counts.near_sharp;

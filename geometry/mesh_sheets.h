@@ -30,11 +30,18 @@ struct MeshSheets {
   /// across smooth edges at the vertex that its normal and sheet come from. The others lie across a
   /// sharp edge at the vertex, on another sheet or (where a crease fades out) on the same one.
   std::vector<char> vertex_face_in_sector;
+  /// #V 1 where an edge at the vertex has two or more faces and joins none: a sharp edge through the
+  /// vertex, or ending at it (its fan may still be one sector), or a non-manifold edge.
+  std::vector<char> vertex_on_crease;
   int sheet_count = 0;
   int sharp_edge_count = 0;
   int smooth_edge_count = 0;        ///< Edges of two faces within the sharp-edge angle ...
   int near_sharp_edge_count = 0;    ///< ... of which turn by more than kNearSharpShare of it (a coarse mesh).
   int non_manifold_edge_count = 0;  ///< Edges shared by more than two faces (treated as sharp).
+  /// Near-sharp edges that separate sheets all the same because they continue a sharp edge (a
+  /// crease's facets turning by a little less than the sharp-edge angle here and there); counted in
+  /// smooth_edge_count and near_sharp_edge_count, which go by the angle alone.
+  int crease_continuation_count = 0;
   int inconsistent_edge_count = 0;  ///< Edges whose two faces run them the same way (opposite orientation).
 };
 

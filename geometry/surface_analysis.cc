@@ -350,10 +350,12 @@ bool FitIsPlausible(const Setup& setup, int v, const Eigen::Vector3d& prior_norm
   return CheckFitPlausibility(fit, c, FitPlausibilityOptions{}) == FitDoubt::kNone;
 }
 
-// Whether a face around mesh vertex v lies outside its sector (across a sharp edge at v).
+// Whether a sharp edge passes through or ends at mesh vertex v, or a face around it lies outside its
+// sector (across a sharp edge at v).
 bool IsOnSharpEdge(const Setup& setup, int v) {
   if (!setup.sheets) return false;
   const MeshSheets& sheets = *setup.sheets;
+  if (sheets.vertex_on_crease[v]) return true;
   for (int k = sheets.vertex_face_offsets[v]; k < sheets.vertex_face_offsets[v + 1]; ++k) {
     if (sheets.face_sheet[sheets.vertex_faces[k]] >= 0 && !sheets.vertex_face_in_sector[k]) return true;
   }
@@ -381,23 +383,23 @@ bool PcaRatioTooHigh(const Setup& setup, int v, double pca_ratio) {
 // the native fit's noise gain, gives a 2-sigma band wider than the accuracy claimed on CAD meshes
 // (kOneSidedShareOfK of max |k| + kOneSidedFloorPerM), the patch does not determine H. WP2's STEP
 // solid at 0.05 mm deflection (6 mm triangles on its top) had 21 ok vertices along the top's rim
-// off by up to 4.7 1/m. Determined fits (strips, lower degree) are not judged: the native fit has
-// no noise gain for them, and a strip's straight edges are what the CAD tessellator meant.
+// off by up to 4.7 1/m. A fit that dropped directions (a strip's) is not judged: the native fit has
+// no noise gain for it, and a strip's straight edges are what the CAD tessellator meant; one that
+// fell back to a lower degree is judged at that degree.
 constexpr double kOneSidedShareOfK = 0.05;
 constexpr double kOneSidedFloorPerM = 0.5;
 
 bool OneSidedFitIsDetermined(const Setup& setup, int v, const std::vector<Eigen::Vector3d>& points,
                              const Eigen::Vector3d& orient, const JetFitResult& fit,
                              const SurfacePoint& point) {
-  if (point.dropped_directions > 0 || point.fit_degree < setup.options.jet_degree ||
-      !IsOnSharpEdge(setup, v)) {
-    return true;
-  }
+  if (point.dropped_directions > 0 || !IsOnSharpEdge(setup, v)) return true;
   JetFitOptions options = setup.fit_options;
   options.fitter = JetFitter::kNative;
+  options.jet_degree = point.fit_degree;  // a determined fit may have fallen back to a lower one
   const JetFitResult native = FitJetNative(points, orient, options);
   if (native.status != JetFitStatus::kOk || !(native.mean_curvature_noise_gain > 0)) return true;
   const double n = static_cast<double>(points.size()), coefficients = JetCoefficientCount(options.jet_degree);
+  if (n < 2 * coefficients) return false;  // too few residuals to vouch for an extrapolation
   const double height_error_m = native.residual_rms_m * std::sqrt(n / std::max(1.0, n - coefficients));
   const double k_max = std::max(std::abs(fit.k1_per_m), std::abs(fit.k2_per_m));
   return 2 * height_error_m * native.mean_curvature_noise_gain <=
@@ -893,6 +895,7 @@ void BuildSearchStructures(Setup& setup, SurfaceAnalysis& out, tbb::task_group& 
     out.sharp_edge_count = setup.sheets->sharp_edge_count;
     out.smooth_edge_count = setup.sheets->smooth_edge_count;
     out.near_sharp_edge_count = setup.sheets->near_sharp_edge_count;
+    out.crease_continuation_count = setup.sheets->crease_continuation_count;
     out.non_manifold_edge_count = setup.sheets->non_manifold_edge_count;
     out.inconsistent_edge_count = setup.sheets->inconsistent_edge_count;
   }

@@ -143,6 +143,7 @@ struct SurfaceAnalysis {
   int sheet_count = 0, sharp_edge_count = 0, non_manifold_edge_count = 0;  ///< Meshes only.
   int inconsistent_edge_count = 0;  ///< Meshes: edges between faces of opposite orientation.
   int smooth_edge_count = 0, near_sharp_edge_count = 0;  ///< Meshes: MeshSheets' (a coarse mesh's sign).
+  int crease_continuation_count = 0;  ///< Meshes: near-sharp edges taken as sharp (MeshSheets').
   /// Scale selection: pilots that ran the ladder, shared jets fitted (one per site cube), ok points
   /// fitted on a selected (larger) patch, and the median and 95th percentile of those patches'
   /// radii, m (0 when none).

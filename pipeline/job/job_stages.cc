@@ -94,11 +94,12 @@ std::vector<std::string> StatusWarnings(const SurfaceAnalysis& analysis, int n, 
     std::snprintf(
         text, sizeof text,
         "%d of the mesh's %d smooth edges (%s) turn by %.0f-%.0f deg: a coarse tessellation, whose "
-        "facets stand in for the surface; curvature next to them is the facets', and faces meeting "
-        "at about %.0f deg are joined or split by chance (--sharp-edge); export it finer (an angular "
-        "tolerance below %.0f deg)",
+        "facets stand in for the surface; curvature next to them is the facets', and where faces "
+        "meet at about %.0f deg a crease and a coarse curve look alike (%d of those edges continue a "
+        "crease and were taken as sharp; --sharp-edge); export it finer (an angular tolerance below "
+        "%.0f deg)",
         near_sharp, smooth, Percent(near_sharp, smooth).c_str(), kNearSharpShare * sharp_deg, sharp_deg,
-        sharp_deg, 0.5 * sharp_deg);
+        sharp_deg, analysis.crease_continuation_count, 0.5 * sharp_deg);
     warnings.push_back(text);
   }
   const int off = analysis.status_counts[static_cast<int>(SurfaceStatus::kFitOffMesh)];

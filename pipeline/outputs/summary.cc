@@ -37,6 +37,7 @@ Json InputJson(const SummaryInputs& in) {
           {"sharp_edges", a.sharp_edge_count},
           {"smooth_edges", a.smooth_edge_count},
           {"near_sharp_edges", a.near_sharp_edge_count},
+          {"crease_continuations", a.crease_continuation_count},
           {"non_manifold_edges", a.non_manifold_edge_count},
           {"inconsistently_oriented_edges", a.inconsistent_edge_count}};
 }

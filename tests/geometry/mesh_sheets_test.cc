@@ -95,11 +95,72 @@ TEST(MeshSheets, VertexOnAFadingCreaseTakesOneSide) {
     }
     EXPECT_GT(outside, 0) << "y " << j - 8 << " mm: the tilted faces lie outside the sector";
   }
+  // The crease runs on along the near-sharp edges (y -3 to -6 mm) and ends at y = -6 mm: that vertex
+  // is on it, though its fan is one sector; the one below is not.
+  EXPECT_EQ(s.crease_continuation_count, 3);
+  EXPECT_TRUE(s.vertex_on_crease[8 + 17 * 2]);
+  EXPECT_FALSE(s.vertex_on_crease[8 + 17 * 1]);
   // Away from the crease a vertex's whole fan is its sector.
   const int flat = 2 + 17 * 12;
   for (int k = s.vertex_face_offsets[flat]; k < s.vertex_face_offsets[flat + 1]; ++k) {
     EXPECT_TRUE(s.vertex_face_in_sector[k]);
   }
+}
+
+// A crease along the x axis: a flat strip on one side, on the other a quad per 1-unit segment folded
+// down by that segment's angle (the quads apart from each other).
+SurfaceSamples CreaseOfSegments(const std::vector<double>& fold_deg) {
+  SurfaceSamples m;
+  const int n = static_cast<int>(fold_deg.size());
+  for (int i = 0; i <= n; ++i) m.positions_m.emplace_back(i, 0, 0);  // the crease: 0..n
+  for (int i = 0; i <= n; ++i) m.positions_m.emplace_back(i, 1, 0);  // the flat side: n+1..2n+1
+  for (int i = 0; i < n; ++i) {
+    const int a = i, b = i + 1, top_a = n + 1 + i, top_b = n + 2 + i;
+    m.faces.push_back({a, b, top_b});
+    m.faces.push_back({a, top_b, top_a});
+    const double t = fold_deg[i] * M_PI / 180;
+    const int low_a = static_cast<int>(m.positions_m.size());
+    m.positions_m.emplace_back(i, -std::cos(t), -std::sin(t));
+    m.positions_m.emplace_back(i + 1, -std::cos(t), -std::sin(t));
+    m.faces.push_back({b, a, low_a});
+    m.faces.push_back({b, low_a, low_a + 1});
+  }
+  return m;
+}
+
+// A near-sharp edge that continues a crease is part of it (hysteresis); one that meets a crease
+// across (a coarse prism's ruling at its cap) is not.
+TEST(MeshSheets, NearSharpEdgesContinuingACreaseAreSharp) {
+  // 25 deg continues the 40, 28 continues that 25 (a chain), and so on; 10 deg is smooth.
+  const MeshSheets s = ComputeMeshSheets(CreaseOfSegments({40, 25, 28, 25, 10}), {});
+  EXPECT_EQ(s.crease_continuation_count, 3);
+  EXPECT_EQ(s.sharp_edge_count, 1);  // by the angle alone
+  EXPECT_EQ(s.near_sharp_edge_count, 3);
+  EXPECT_EQ(s.sheet_count, 5);  // the flat strip with the last quad, and the four folded apart
+  const MeshSheets alone = ComputeMeshSheets(CreaseOfSegments({10, 10, 25, 10, 10}), {});
+  EXPECT_EQ(alone.crease_continuation_count, 0);  // no crease to continue
+  EXPECT_EQ(alone.sheet_count, 1);
+  // A 14-sided prism (sides turning by 25.7 deg) with caps: the rulings stay smooth.
+  SurfaceSamples prism;
+  const int sides = 14;
+  for (int k = 0; k < sides; ++k) {
+    const double a = 2 * M_PI * k / sides;
+    prism.positions_m.emplace_back(std::cos(a), std::sin(a), 0);
+    prism.positions_m.emplace_back(std::cos(a), std::sin(a), 3);
+  }
+  prism.positions_m.emplace_back(0, 0, 0);
+  prism.positions_m.emplace_back(0, 0, 3);
+  for (int k = 0; k < sides; ++k) {
+    const int a = 2 * k, b = 2 * ((k + 1) % sides);
+    prism.faces.push_back({a, b, b + 1});
+    prism.faces.push_back({a, b + 1, a + 1});
+    prism.faces.push_back({b, a, 2 * sides});
+    prism.faces.push_back({a + 1, b + 1, 2 * sides + 1});
+  }
+  const MeshSheets p = ComputeMeshSheets(prism, {});
+  EXPECT_EQ(p.near_sharp_edge_count, sides);
+  EXPECT_EQ(p.crease_continuation_count, 0);
+  EXPECT_EQ(p.sheet_count, 3);
 }
 
 TEST(MeshSheets, DegenerateAndNonManifoldFaces) {

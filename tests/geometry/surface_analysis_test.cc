@@ -138,7 +138,7 @@ TEST(SurfaceAnalysis, FadingCreaseIsNeverBlended) {
   const SurfaceSamples m = test::FadingCrease();
   const SurfaceAnalysis a = AnalyzeSurface(m, options);
   int ok = 0;
-  for (int j = 6; j < 17; ++j) {  // x = 0, y from -2 to 8 mm: the edges there are sharp
+  for (int j = 2; j < 17; ++j) {  // x = 0, y from -6 to 8 mm: on the crease (sharp or continuing it)
     const SurfacePoint& p = a.points[8 + 17 * j];
     if (p.status == SurfaceStatus::kCrease) continue;
     ASSERT_EQ(p.status, SurfaceStatus::kOk) << "y " << j - 8 << " mm";

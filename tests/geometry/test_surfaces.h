@@ -71,8 +71,9 @@ inline SurfaceSamples SampleHeightField(const HeightFn& f, double half, int n, b
 
 /// A crease that fades out: a grid of 1 mm over [-8, 8]^2 mm, flat for x <= 0, and for x > 0 a plane
 /// through the y axis tilted by 40 deg where y >= 0, the tilt falling linearly to 10 deg at y = -8 mm.
-/// The edges along x = 0 are sharp (> 30 deg) for y above about -2.7 mm and smooth below, so the two
-/// sides are one sheet, joined round the crease's end.
+/// The edges along x = 0 turn by more than 30 deg for y above about -2.7 mm, by 20-30 deg (near
+/// sharp, continuing the crease) down to about -5.3 mm, and by less below, so the two sides are one
+/// sheet, joined round the crease's end (at y = -6 mm).
 inline SurfaceSamples FadingCrease() {
   auto tilt_rad = [](double y_mm) { return (y_mm >= 0 ? 40 : 40 + 30 * y_mm / 8) * M_PI / 180; };
   SurfaceSamples s;
