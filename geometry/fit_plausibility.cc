@@ -37,7 +37,7 @@ bool ShapeOffMesh(const JetFitResult& fit, const FitContext& c, const FitPlausib
     const double fitted = 0.5 * (fit.k1_per_m * x1 * x1 + fit.k2_per_m * x2 * x2);
     const double allowed = options.height_mismatch * std::max(std::abs(height), std::abs(fitted)) +
                            options.height_floor * 0.5 * k_max * (x1 * x1 + x2 * x2) +
-                           options.height_floor_slope * d.norm();
+                           options.height_floor_slope * d.norm() + options.noise_sigmas * c.noise_m;
     if (std::abs(height - fitted) > allowed) return true;
   }
   return false;

@@ -219,6 +219,7 @@ struct Setup {
   std::vector<float> patch_radius_m;   // per vertex: the selected patch radius (0: the base neighbourhood)
   std::vector<SharedJet> shared_jets;  // one per site (below)
   std::vector<int> vertex_jet;         // per vertex: its site's shared jet, -1: none (fitted on its own)
+  double mesh_noise_m = 0;             // MeshNoise: the heights' noise over the part
 };
 
 // The outward normal known before the fit: the mesh sheet's, the file's, or zero (none).
@@ -332,6 +333,7 @@ bool FitIsPlausible(const Setup& setup, int v, const Eigen::Vector3d& prior_norm
   c.face_normals.clear();
   c.mesh_neighbours_m.clear();
   c.neighbourhood_m = &s.points;
+  c.noise_m = setup.mesh_noise_m;
   if (setup.sheets) {
     const MeshSheets& sheets = *setup.sheets;
     for (int k = sheets.vertex_face_offsets[v]; k < sheets.vertex_face_offsets[v + 1]; ++k) {
@@ -927,6 +929,44 @@ double MedianResidual(const ParallelTouchVector<SurfacePoint>& points) {
   return residuals[residuals.size() / 2];
 }
 
+// The heights' noise on a mesh, m: the median RMS residual (per degree of freedom) of the fits on
+// the base neighbourhoods of up to kNoiseSamples vertices spread evenly over the fitted ones; float
+// rounding on an exact CAD tessellation, the scanner's noise on a scan's. The mesh check lets the
+// mesh neighbours scatter about the fit by that much (FitContext::noise_m): a 1 mm grid of WP2 with
+// 0.01 mm of noise had 76 % of its points fit_off_mesh without it. Estimated over the part, not per
+// fit: a fit across a crease or a coarse fillet has a large residual of its own, which must not
+// excuse it (allowing each fit its own residual left 95 of the filleted box's vertices wrong but ok).
+constexpr int kNoiseSamples = 1000;
+
+double MeshNoise(const Setup& setup, tbb::enumerable_thread_specific<Scratch>& scratch) {
+  std::vector<int> fitted;
+  for (int v : setup.finite_ids) {
+    if (IsFitted(setup, v)) fitted.push_back(v);
+  }
+  if (fitted.empty()) return 0;
+  const size_t step = std::max<size_t>(1, fitted.size() / kNoiseSamples);
+  std::vector<double> noise((fitted.size() + step - 1) / step, -1);
+  tbb::parallel_for(
+      tbb::blocked_range<size_t>(0, noise.size(), 16), [&](const tbb::blocked_range<size_t>& r) {
+        Scratch& s = scratch.local();
+        for (size_t i = r.begin(); i != r.end(); ++i) {
+          const int v = fitted[i * step];
+          s.points.clear();
+          for (int id : Neighbourhood(setup, v, s)) s.points.push_back(setup.samples.positions_m[id]);
+          const JetFitResult fit =
+              FitJet(s.points, OrientTowards(setup, v, PriorNormal(setup, v)), setup.fit_options);
+          const double n = static_cast<double>(s.points.size());
+          const double dof = n - JetCoefficientCount(setup.options.jet_degree);
+          if (fit.status == JetFitStatus::kOk && fit.residual_rms_m >= 0 && dof > 0)
+            noise[i] = fit.residual_rms_m * std::sqrt(n / dof);
+        }
+      });
+  noise.erase(std::remove(noise.begin(), noise.end(), -1.0), noise.end());
+  if (noise.empty()) return 0;
+  std::nth_element(noise.begin(), noise.begin() + noise.size() / 2, noise.end());
+  return noise[noise.size() / 2];
+}
+
 // How many ok points were fitted on a selected patch, and those patches' radii.
 void SummariseSelectedRadii(SurfaceAnalysis& out) {
   std::vector<float> radii;
@@ -986,6 +1026,7 @@ SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnaly
   tbb::task_group spacing_task;
   BuildSearchStructures(setup, out, spacing_task);
   tbb::enumerable_thread_specific<Scratch> scratch;
+  if (setup.sheets) setup.mesh_noise_m = out.mesh_noise_m = MeshNoise(setup, scratch);
   const double setup_s = Since(t_setup);  // scale selection's work is the points' (timed in scratch)
   if (setup.select_scale && out.median_spacing_m > 0) {
     out.scale_pilot_count = SelectPatchRadii(setup, out.median_spacing_m, scratch);

@@ -140,6 +140,9 @@ struct SurfaceAnalysis {
   /// Median of the ok fits' RMS residuals, m (-1 if none reported). Against median_spacing_m it tells
   /// a noisy scan (residuals of a tenth of the spacing) from a CAD mesh (~1e-5 of it).
   double median_residual_rms_m = -1;
+  /// Meshes: the heights' noise the mesh check allows for, m (the median residual of fits at up to
+  /// 1000 vertices; 0 when not measured).
+  double mesh_noise_m = 0;
   int sheet_count = 0, sharp_edge_count = 0, non_manifold_edge_count = 0;  ///< Meshes only.
   int inconsistent_edge_count = 0;  ///< Meshes: edges between faces of opposite orientation.
   int smooth_edge_count = 0, near_sharp_edge_count = 0;  ///< Meshes: MeshSheets' (a coarse mesh's sign).

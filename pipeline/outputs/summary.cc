@@ -190,7 +190,8 @@ std::string SummaryJson(const SummaryInputs& in) {
   j["surface_options"] = SurfaceOptionsJson(in.surface_options, in.analysis, in.faces > 0);
   if (in.analysis.median_residual_rms_m >= 0) {
     j["surface_fit"] = {{"median_residual_rms_m", in.analysis.median_residual_rms_m},
-                        {"median_spacing_m", in.analysis.median_spacing_m}};
+                        {"median_spacing_m", in.analysis.median_spacing_m},
+                        {"mesh_noise_m", in.analysis.mesh_noise_m}};
   }
   if (in.approach_auto)
     j["surface_options"]["approach_from"] = "auto: the largest smooth sheet's mean normal";

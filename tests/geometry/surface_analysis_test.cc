@@ -129,6 +129,27 @@ TEST(SurfaceAnalysis, ClosedBlockMatchesOpenTop) {
   EXPECT_EQ(ac.status_counts[static_cast<int>(SurfaceStatus::kOk)], n * n);
 }
 
+// A scan's mesh: WP2's top over 100 x 100 mm at 1 mm with 0.01 mm of Gaussian noise on the heights.
+// The mesh check allows for the noise measured over the part (mesh_noise_m): before, 76 % of such a
+// mesh's points were fit_off_mesh (the quadric cannot predict its neighbours' noise). An exact
+// tessellation's noise is float rounding, and its check as strict as ever.
+TEST(SurfaceAnalysis, NoisyMeshIsFittedNotFlagged) {
+  const test::HeightFn f = test::WorkpieceTop(Workpiece::kWp2);
+  SurfaceSamples mesh = test::SampleHeightField(f, 0.05, 101, true);
+  const SurfaceAnalysis exact = AnalyzeSurface(mesh, {});
+  EXPECT_LT(exact.mesh_noise_m, 1e-8);
+  std::mt19937 rng(11);
+  std::normal_distribution<double> noise(0, 1e-5);
+  for (Eigen::Vector3d& p : mesh.positions_m) p.z() += noise(rng);
+  const SurfaceAnalysis a = AnalyzeSurface(mesh, {});
+  EXPECT_NEAR(a.mesh_noise_m, 1e-5, 2e-6);  // the fits' residual per degree of freedom
+  EXPECT_LT(a.status_counts[static_cast<int>(SurfaceStatus::kFitOffMesh)], mesh.VertexCount() / 100);
+  const Errors e = Compare(mesh, a, f, 0.05, 0.005);
+  Report("wp2 1 mm, 0.01 mm noise", e);
+  EXPECT_GT(e.compared, 8000);
+  EXPECT_LT(e.median_H, 5e-3);  // measured 3.3e-3 (the noise's error, not the check's)
+}
+
 // A crease that fades out (test::FadingCrease: both sides planar, one sheet): every vertex on it is
 // `crease` or has one side's values (that side's normal, H of a plane), never a fold fitted across
 // it. Before vertices took their fan's sector, the rings crossed the crease inside the sheet.
