@@ -140,49 +140,41 @@ constexpr double kCreaseContinuationDeg = 30;
 int ContinueCreases(const SurfaceSamples& mesh, const ParallelTouchVector<char>& edge_kind,
                     ParallelTouchVector<int>& across) {
   const auto& p = mesh.positions_m;
-  std::vector<std::pair<int, int>> sharp;  // both directions of each sharp edge, by first vertex
-  std::vector<std::pair<int, int>> near;   // (face, corner) of each near-sharp edge
-  for (size_t i = 0; i < edge_kind.size(); ++i) {
-    if (!edge_kind[i]) continue;
-    const auto& t = mesh.faces[i / 3];
-    const int a = t[i % 3], b = t[(i % 3 + 1) % 3];
-    if (edge_kind[i] == kSharpEdge) {
-      sharp.emplace_back(a, b);
-      sharp.emplace_back(b, a);
+  std::vector<std::pair<int, int>> crease_ends;  // (from, to): a crease arriving at vertex `to`
+  std::vector<std::pair<int, size_t>> near_at;   // (vertex, slot 3 f + c) of each near-sharp edge's ends
+  for (size_t slot = 0; slot < edge_kind.size(); ++slot) {
+    if (!edge_kind[slot]) continue;
+    const auto& t = mesh.faces[slot / 3];
+    const int a = t[slot % 3], b = t[(slot % 3 + 1) % 3];
+    if (edge_kind[slot] == kSharpEdge) {
+      crease_ends.emplace_back(a, b);
+      crease_ends.emplace_back(b, a);
     } else {
-      near.emplace_back(static_cast<int>(i / 3), static_cast<int>(i % 3));
+      near_at.emplace_back(a, slot);
+      near_at.emplace_back(b, slot);
     }
   }
-  std::sort(sharp.begin(), sharp.end());
+  std::sort(near_at.begin(), near_at.end());
   const double cos_continuation = std::cos(kCreaseContinuationDeg * M_PI / 180);
-  // Whether a -> b continues a sharp edge c -> a.
-  auto continues = [&](int a, int b) {
-    const Eigen::Vector3d ab = (p[b] - p[a]).normalized();
-    for (auto it = std::lower_bound(sharp.begin(), sharp.end(), std::pair{a, -1});
-         it != sharp.end() && it->first == a; ++it) {
-      if ((p[a] - p[it->second]).normalized().dot(ab) >= cos_continuation) return true;
-    }
-    return false;
-  };
-  std::vector<char> promoted(near.size(), 0);
   int count = 0;
-  for (bool changed = true; changed;) {
-    changed = false;
-    for (size_t e = 0; e < near.size(); ++e) {
-      if (promoted[e]) continue;
-      const auto [f, c] = near[e];
-      const int a = mesh.faces[f][c], b = mesh.faces[f][(c + 1) % 3];
-      if (!continues(a, b) && !continues(b, a)) continue;
-      promoted[e] = 1;
-      ++count;
-      changed = true;
-      sharp.insert(std::upper_bound(sharp.begin(), sharp.end(), std::pair{a, b}), {a, b});
-      sharp.insert(std::upper_bound(sharp.begin(), sharp.end(), std::pair{b, a}), {b, a});
-      const int other = across[3 * size_t(f) + c] - 1;
+  while (!crease_ends.empty()) {  // each near-sharp edge made sharp carries the crease on
+    const auto [from, to] = crease_ends.back();
+    crease_ends.pop_back();
+    const Eigen::Vector3d direction = (p[to] - p[from]).normalized();
+    for (auto it = std::lower_bound(near_at.begin(), near_at.end(), std::pair{to, size_t(0)});
+         it != near_at.end() && it->first == to; ++it) {
+      const size_t slot = it->second;
+      const int f = static_cast<int>(slot / 3), other = across[slot] - 1;
+      if (other < 0) continue;  // made sharp already
+      const auto& t = mesh.faces[f];
+      const int a = t[slot % 3], b = t[(slot % 3 + 1) % 3], next = a == to ? b : a;
+      if (!((p[next] - p[to]).normalized().dot(direction) >= cos_continuation)) continue;
       for (int k = 0; k < 3; ++k) {
         if (across[3 * size_t(other) + k] == f + 1) across[3 * size_t(other) + k] = 0;
       }
-      across[3 * size_t(f) + c] = 0;
+      across[slot] = 0;
+      ++count;
+      crease_ends.emplace_back(to, next);
     }
   }
   return count;
@@ -208,10 +200,32 @@ void NumberSheets(const std::vector<char>& usable, const ParallelTouchVector<int
   }
 }
 
+// The corner of face t at vertex v.
+int CornerOf(const std::array<int, 3>& t, int v) { return t[0] == v ? 0 : (t[1] == v ? 1 : 2); }
+
+// Whether an edge at v that joins no faces (`across` 0 from a face of v's fan) has another face of the
+// fan too: a sharp edge (or a non-manifold one) through v or ending at it, not a boundary edge.
+bool CreaseAt(const SurfaceSamples& mesh, const ParallelTouchVector<int>& across, const MeshSheets& out,
+              int v) {
+  const int first = out.vertex_face_offsets[v], count = out.vertex_face_offsets[v + 1] - first;
+  for (int i = 0; i < count; ++i) {
+    const int f = out.vertex_faces[first + i];
+    const auto& t = mesh.faces[f];
+    const int corner = CornerOf(t, v);
+    for (const auto& [c, u] :
+         {std::pair{corner, t[(corner + 1) % 3]}, std::pair{(corner + 2) % 3, t[(corner + 2) % 3]}}) {
+      if (across[3 * size_t(f) + c] != 0) continue;
+      for (int j = 0; j < count; ++j) {
+        const auto& w = mesh.faces[out.vertex_faces[first + j]];
+        if (j != i && (w[0] == u || w[1] == u || w[2] == u)) return true;
+      }
+    }
+  }
+  return false;
+}
+
 // The sectors of vertex v's fan: its faces (slots of vertex_faces) joined across the smooth edges at
-// v (`across`). sector[i] is the root slot of slot offsets[v] + i.
-// Returns whether an edge at v has two or more faces and joins none (a crease through v or ending at
-// it).
+// v (`across`); sector[i] is the root slot of slot offsets[v] + i. Returns CreaseAt(v).
 bool FanSectors(const SurfaceSamples& mesh, const ParallelTouchVector<int>& across, const MeshSheets& out,
                 int v, std::vector<int>& sector) {
   const int first = out.vertex_face_offsets[v], count = out.vertex_face_offsets[v + 1] - first;
@@ -222,33 +236,17 @@ bool FanSectors(const SurfaceSamples& mesh, const ParallelTouchVector<int>& acro
   bool one_sheet = true;
   for (int i = 0; i < count; ++i) {
     const int f = out.vertex_faces[first + i];
-    const auto& t = mesh.faces[f];
-    const int corner = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
+    const int corner = CornerOf(mesh.faces[f], v);
     unjoined += (across[3 * size_t(f) + corner] == 0) + (across[3 * size_t(f) + (corner + 2) % 3] == 0);
     one_sheet = one_sheet && out.face_sheet[f] == out.face_sheet[out.vertex_faces[first]];
   }
   if (unjoined == 0 && one_sheet) return false;
-  // The unjoined edges: a crease (or non-manifold) where another face of the fan has the edge too.
-  bool on_crease = false;
-  for (int i = 0; i < count && !on_crease; ++i) {
-    const int f = out.vertex_faces[first + i];
-    const auto& t = mesh.faces[f];
-    const int corner = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
-    for (const auto& [c, u] :
-         {std::pair{corner, t[(corner + 1) % 3]}, std::pair{(corner + 2) % 3, t[(corner + 2) % 3]}}) {
-      if (across[3 * size_t(f) + c] != 0) continue;
-      for (int j = 0; j < count; ++j) {
-        const auto& w = mesh.faces[out.vertex_faces[first + j]];
-        on_crease = on_crease || (j != i && (w[0] == u || w[1] == u || w[2] == u));
-      }
-    }
-  }
-  if (one_sheet && unjoined <= 2) return on_crease;
+  const bool crease = CreaseAt(mesh, across, out, v);
+  if (one_sheet && unjoined <= 2) return crease;
   std::iota(sector.begin(), sector.end(), 0);
   for (int i = 0; i < count; ++i) {
     const int f = out.vertex_faces[first + i];
-    const auto& t = mesh.faces[f];
-    const int corner = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
+    const int corner = CornerOf(mesh.faces[f], v);
     for (int c : {corner, (corner + 2) % 3}) {  // the edges v -> next and previous -> v
       const int g = across[3 * size_t(f) + c] - 1;
       if (g < f) continue;  // none, or joined from g's side
@@ -258,7 +256,7 @@ bool FanSectors(const SurfaceSamples& mesh, const ParallelTouchVector<int>& acro
     }
   }
   for (int i = 0; i < count; ++i) sector[i] = FindRoot(sector, i);
-  return on_crease;
+  return crease;
 }
 
 // Each vertex: the angle-weighted normal of each sector of its fan (faces joined across smooth edges
@@ -283,7 +281,7 @@ void VertexSheets(const SurfaceSamples& mesh, const ParallelTouchVector<Eigen::V
       const int first = out.vertex_face_offsets[v];
       for (int i = 0; i < static_cast<int>(sector.size()); ++i) {
         const auto& t = mesh.faces[out.vertex_faces[first + i]];
-        const int corner = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
+        const int corner = CornerOf(t, v);
         const Eigen::Vector3d weighted =
             CornerAngle(mesh, t, corner) * face_normals[out.vertex_faces[first + i]];
         auto it = std::find_if(per_sector.begin(), per_sector.end(),
