@@ -26,7 +26,7 @@ struct FitPlausibilityOptions {
   double height_floor = 0.01;
   /// ... plus this slope times the distance (the cubic terms a quadric leaves out, on fine meshes) ...
   double height_floor_slope = 5e-3;
-  /// ... plus this many times the fit's RMS residual (FitContext::noise_m): a scan's mesh neighbours
+  /// ... plus this many times the heights' noise (FitContext::noise_m): a scan's mesh neighbours
   /// scatter about the surface by its noise, which no quadric predicts.
   double noise_sigmas = 3;
 };
@@ -46,7 +46,9 @@ struct FitContext {
   std::vector<Eigen::Vector3d> face_normals;  ///< The incident faces on the vertex's sheet (empty: cloud).
   std::vector<Eigen::Vector3d> mesh_neighbours_m;                 ///< Their other corners (empty: cloud).
   const std::vector<Eigen::Vector3d>* neighbourhood_m = nullptr;  ///< The fit's points.
-  double noise_m = 0;  ///< The fit's RMS residual, m (0 where not reported): the heights' noise.
+  /// The heights' noise over the part, m (0: none). Not the fit's own residual, which a fit across a
+  /// crease inflates: AnalyzeSurface gives the median residual of fits spread over the part.
+  double noise_m = 0;
 };
 
 /// Why `fit` (ok) is not to be believed, or kNone.

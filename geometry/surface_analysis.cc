@@ -936,6 +936,7 @@ double MedianResidual(const ParallelTouchVector<SurfacePoint>& points) {
 // 0.01 mm of noise had 76 % of its points fit_off_mesh without it. Estimated over the part, not per
 // fit: a fit across a crease or a coarse fillet has a large residual of its own, which must not
 // excuse it (allowing each fit its own residual left 95 of the filleted box's vertices wrong but ok).
+// 0 where the fitter reports no residual (--fitter cgal-default: the check stays as strict as on CAD).
 constexpr int kNoiseSamples = 1000;
 
 double MeshNoise(const Setup& setup, tbb::enumerable_thread_specific<Scratch>& scratch) {
