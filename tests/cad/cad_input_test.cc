@@ -306,8 +306,9 @@ TEST(CadInput, DamagedFilesAreReadOrRefusedCleanly) {
         ++read;
         for (int v = 0; v < loaded.samples.VertexCount(); ++v) {
           ASSERT_TRUE(loaded.samples.positions_m[v].allFinite()) << path;
-          if (loaded.samples.exact[v].defined)
+          if (loaded.samples.exact[v].defined) {
             EXPECT_NEAR(loaded.samples.exact[v].normal.norm(), 1, 1e-9) << path;
+          }
         }
       } catch (const SurfcapError& e) {
         ++refused;

@@ -97,7 +97,9 @@ TEST(RasterPath, ZigZagOverThePlate) {
     EXPECT_NEAR(b.y(), a.y(), 1e-12);
     EXPECT_NEAR(std::abs(b.x() - a.x()), 1e-3, 1e-9);
     const int d = b.x() > a.x() ? 1 : -1;
-    if (direction != 0) EXPECT_EQ(d, direction);
+    if (direction != 0) {
+      EXPECT_EQ(d, direction);
+    }
     direction = d;
   }
   // At 90 deg the lines run along y, 11 of them across x.
