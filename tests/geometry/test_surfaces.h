@@ -39,6 +39,17 @@ inline SurfaceFrame ExactFrame(const HeightFn& f, double x, double y) {
   return SurfaceFrameFromHeightField(x, y, h.z_m, h.fx, h.fy, h.fxx, h.fxy, h.fyy);
 }
 
+/// Two triangles per cell of an n x n grid of points numbered row by row.
+inline void TriangulateGrid(int n, SurfaceSamples& s) {
+  for (int j = 0; j + 1 < n; ++j) {
+    for (int i = 0; i + 1 < n; ++i) {
+      const int a = i + j * n;
+      s.faces.push_back({a, a + 1, a + 1 + n});
+      s.faces.push_back({a, a + 1 + n, a + n});
+    }
+  }
+}
+
 /// A grid of n x n points over [-half, half]^2 at spacing 2 half / (n - 1), optionally jittered in
 /// x, y by up to `jitter` spacings; triangulated when `mesh`.
 inline SurfaceSamples SampleHeightField(const HeightFn& f, double half, int n, bool mesh, double jitter = 0,
@@ -57,15 +68,7 @@ inline SurfaceSamples SampleHeightField(const HeightFn& f, double half, int n, b
       s.positions_m.emplace_back(x, y, f(x, y).z_m);
     }
   }
-  if (mesh) {
-    for (int j = 0; j + 1 < n; ++j) {
-      for (int i = 0; i + 1 < n; ++i) {
-        const int a = i + j * n;
-        s.faces.push_back({a, a + 1, a + 1 + n});
-        s.faces.push_back({a, a + 1 + n, a + n});
-      }
-    }
-  }
+  if (mesh) TriangulateGrid(n, s);
   return s;
 }
 
@@ -85,13 +88,7 @@ inline SurfaceSamples FadingCrease() {
       s.positions_m.emplace_back(1e-3 * x_mm, 1e-3 * y_mm, 1e-3 * z_mm);
     }
   }
-  for (int j = 0; j + 1 < n; ++j) {
-    for (int i = 0; i + 1 < n; ++i) {
-      const int a = i + j * n;
-      s.faces.push_back({a, a + 1, a + 1 + n});
-      s.faces.push_back({a, a + 1 + n, a + n});
-    }
-  }
+  TriangulateGrid(n, s);
   return s;
 }
 
