@@ -39,13 +39,30 @@ find_package(PCL 1.13 REQUIRED COMPONENTS common io)
 find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)  # the pictures (pipeline/outputs/figure.cc)
-find_package(NLopt REQUIRED)  # the placement search (kinematics/placement_search.cc)
+find_package(NLopt REQUIRED)  # the placement search (kinematics/placement/placement_search.cc)
 # OpenCASCADE (CAD input): only the reader module links it (pipeline/io/load_cad_occt.cc), and the
-# CAD tests. No components: DataExchange alone fails without Visualization (DESIGN.md).
+# CAD tests. No components: Debian's OpenCASCADEConfig.cmake then fails on its DataExchange targets, which
+# name Visualization's.
 find_package(OpenCASCADE REQUIRED)
+
+# geometry/ and kinematics/ are one library per folder, a layer. A layer links PUBLIC the layers it
+# USES (and so everything below them) and nothing else of surfcap's; heavy dependencies stay PRIVATE
+# to the one folder that needs them. The layers and what each may use are written to layers.txt in
+# the build folder, against which tests/layers_test.cc holds every #include of the two folders.
+function(surfcap_layer target folder)
+  cmake_parse_arguments(L "" "" "SOURCES;USES;PUBLIC_LIBS;PRIVATE_LIBS" ${ARGN})
+  add_library(${target} ${L_SOURCES})
+  target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${target} PUBLIC ${L_USES} ${L_PUBLIC_LIBS} PRIVATE ${L_PRIVATE_LIBS})
+  list(JOIN L_USES " " uses)
+  set_property(GLOBAL APPEND PROPERTY SURFCAP_LAYERS "${target} ${folder} ${uses}")
+endfunction()
 
 add_subdirectory(kinematics)
 add_subdirectory(geometry)
+get_property(surfcap_layers GLOBAL PROPERTY SURFCAP_LAYERS)
+list(JOIN surfcap_layers "\n" surfcap_layers_text)
+file(WRITE ${PROJECT_BINARY_DIR}/layers.txt "# target folder uses...\n${surfcap_layers_text}\n")
 add_subdirectory(pipeline)
 add_subdirectory(tools)
 

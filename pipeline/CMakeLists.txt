@@ -42,6 +42,7 @@ add_library(surfcap_pipeline
   outputs/top_view.cc
   job/analysis_job.cc
   job/config.cc
+  job/config_json.cc
   job/curvature_error_job.cc
   job/job_options.cc
   job/job_stages.cc

@@ -1,50 +1,68 @@
 include(GoogleTest)
 
-# One test executable per library keeps link time low; each file tests one algorithm.
+# One test executable per library keeps link time low; each file tests one algorithm. The tests of
+# geometry/ and kinematics/ mirror their folders: one executable per layer, linking only that layer
+# (and the reference workpieces of geometry/surface, where a kinematics test places a point of WP1 or
+# WP2), so that a test cannot lean on a layer above the one it tests.
 # Labels: `ctest -L unit` (seconds, no program runs), `-L end_to_end` (the surfcap program and whole
 # jobs), `-L meshlab` (MeshLab reads the outputs).
-add_executable(kinematics_tests
-  kinematics/forward_kinematics_test.cc
-  kinematics/inverse_kinematics_test.cc
-  kinematics/surface_point_kinematics_test.cc
-  kinematics/opw_kinematics_test.cc
-  kinematics/opw_detection_test.cc
-  kinematics/numerical_inverse_kinematics_test.cc
-  kinematics/constrained_jacobian_test.cc
-  kinematics/capability_test.cc
-  kinematics/smallest_singular_value_test.cc
-  kinematics/first_principles_test.cc
-  kinematics/ellipse_verification_test.cc
-  kinematics/branch_choice_test.cc
-  kinematics/part_placement_test.cc
-  kinematics/workspace_reach_test.cc
-  kinematics/placement_search_test.cc
-  kinematics/placement_grid_test.cc
-  kinematics/path_feed_test.cc
-  kinematics/best_tool_roll_test.cc
-)
-target_link_libraries(kinematics_tests PRIVATE surfcap_kinematics surfcap_geometry GTest::gtest_main)
-gtest_discover_tests(kinematics_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+function(surfcap_layer_tests name)
+  cmake_parse_arguments(T "" "" "SOURCES;LINKS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LINKS} GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+endfunction()
 
-add_executable(geometry_tests
-  geometry/surface_frame_test.cc
-  geometry/workpiece_test.cc
-  geometry/jet_fit_test.cc
-  geometry/native_jet_fit_test.cc
-  geometry/scale_selection_test.cc
-  geometry/determined_jet_fit_test.cc
-  geometry/small_least_squares_test.cc
-  geometry/mesh_sheets_test.cc
-  geometry/weld_vertices_test.cc
-  geometry/surface_analysis_test.cc
-  geometry/curvature_agreement_test.cc
-  geometry/cad_faces_test.cc
-  geometry/approach_direction_test.cc
-  geometry/cad_seams_test.cc
-  geometry/surface_path_test.cc
-)
-target_link_libraries(geometry_tests PRIVATE surfcap_geometry GTest::gtest_main)
-gtest_discover_tests(geometry_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+surfcap_layer_tests(kinematics_chain_tests
+  SOURCES kinematics/chain/opw_kinematics_test.cc kinematics/chain/opw_detection_test.cc
+    kinematics/chain/numerical_inverse_kinematics_test.cc
+  LINKS surfcap_kinematics_chain surfcap_kinematics_arms)  # test_chains.h compares with the built-in arms
+surfcap_layer_tests(kinematics_arms_tests
+  SOURCES kinematics/arms/forward_kinematics_test.cc kinematics/arms/inverse_kinematics_test.cc
+    kinematics/arms/workspace_reach_test.cc
+  LINKS surfcap_kinematics_arms)
+surfcap_layer_tests(kinematics_method_tests
+  SOURCES kinematics/method/surface_point_kinematics_test.cc kinematics/method/constrained_jacobian_test.cc
+    kinematics/method/capability_test.cc kinematics/method/smallest_singular_value_test.cc
+    kinematics/method/first_principles_test.cc kinematics/method/ellipse_verification_test.cc
+  LINKS surfcap_kinematics_method surfcap_geometry_surface)
+surfcap_layer_tests(kinematics_placement_tests
+  SOURCES kinematics/placement/part_placement_test.cc kinematics/placement/placement_search_test.cc
+    kinematics/placement/placement_grid_test.cc
+  LINKS surfcap_kinematics_placement surfcap_geometry_surface)
+surfcap_layer_tests(kinematics_planning_tests
+  SOURCES kinematics/planning/branch_choice_test.cc kinematics/planning/path_feed_test.cc
+    kinematics/planning/best_tool_roll_test.cc
+  LINKS surfcap_kinematics_planning surfcap_geometry_surface)
+
+surfcap_layer_tests(geometry_surface_tests
+  SOURCES geometry/surface/surface_frame_test.cc geometry/surface/workpiece_test.cc
+  LINKS surfcap_geometry_surface)
+surfcap_layer_tests(geometry_mesh_tests
+  SOURCES geometry/mesh/mesh_sheets_test.cc geometry/mesh/weld_vertices_test.cc
+  LINKS surfcap_geometry_mesh)
+surfcap_layer_tests(geometry_fit_tests
+  SOURCES geometry/fit/jet_fit_test.cc geometry/fit/native_jet_fit_test.cc geometry/fit/determined_jet_fit_test.cc
+    geometry/fit/small_least_squares_test.cc
+  LINKS surfcap_geometry_fit)
+surfcap_layer_tests(geometry_cad_tests
+  SOURCES geometry/cad/cad_faces_test.cc geometry/cad/cad_seams_test.cc
+  LINKS surfcap_geometry_cad)
+surfcap_layer_tests(geometry_analysis_tests
+  SOURCES geometry/analysis/surface_analysis_test.cc geometry/analysis/scale_selection_test.cc
+    geometry/analysis/curvature_agreement_test.cc
+  LINKS surfcap_geometry_analysis)
+surfcap_layer_tests(geometry_paths_tests
+  SOURCES geometry/paths/surface_path_test.cc geometry/paths/approach_direction_test.cc
+  LINKS surfcap_geometry_paths)
+
+# The layers: every #include of geometry/ and kinematics/ against what its folder's library links
+# (layers.txt, written by the top-level CMakeLists.txt), and the house rules on file and function size.
+add_executable(layers_tests layers_test.cc)
+target_link_libraries(layers_tests PRIVATE GTest::gtest_main)
+target_compile_definitions(layers_tests PRIVATE SURFCAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SURFCAP_LAYERS_FILE="${PROJECT_BINARY_DIR}/layers.txt")
+gtest_discover_tests(layers_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 add_executable(pipeline_tests
   pipeline/load_surface_test.cc
@@ -101,7 +119,7 @@ if(SURFCAP_BENCHMARKS)
   find_package(benchmark QUIET)
   if(benchmark_FOUND)
     add_executable(kinematics_benchmark benchmarks/kinematics_benchmark.cc)
-    target_link_libraries(kinematics_benchmark PRIVATE surfcap_kinematics surfcap_geometry benchmark::benchmark)
+    target_link_libraries(kinematics_benchmark PRIVATE surfcap_kinematics surfcap_geometry_surface benchmark::benchmark)
     add_executable(jet_fit_benchmark benchmarks/jet_fit_benchmark.cc)
     target_link_libraries(jet_fit_benchmark PRIVATE surfcap_geometry benchmark::benchmark)
     add_executable(mesh_setup_benchmark benchmarks/mesh_setup_benchmark.cc)

@@ -17,8 +17,8 @@
 #include <thread>
 #include <vector>
 
-#include "geometry/surface_analysis.h"
-#include "geometry/workpiece.h"
+#include "geometry/analysis/surface_analysis.h"
+#include "geometry/surface/workpiece.h"
 #include "pipeline/io/errors.h"
 #include "pipeline/io/file_io.h"
 #include "pipeline/io/fork_with_pipe.h"

@@ -1,6 +1,6 @@
 // Checks an input file's header and sizes before any library parses it: assimp 5.2.5 and PCL 1.13
 // crash (SIGSEGV) on a PLY without end_header, a truncated body or a non-PCD file, and allocate
-// gigabytes for huge counts in a tiny header (DESIGN.md).
+// gigabytes for huge counts in a tiny header (each measured with those versions).
 #pragma once
 
 #include <cstdint>

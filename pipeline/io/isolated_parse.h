@@ -5,12 +5,12 @@
 #include <functional>
 #include <string>
 
-#include "geometry/surface_samples.h"
+#include "geometry/surface/surface_samples.h"
 
 namespace surfcap {
 
 struct IsolationLimits {
-  double seconds = 0;  ///< 0: 5 s + 2 s per MB of input (the README says so too).
+  double seconds = 0;  ///< 0: 5 s + 2 s per MB of input (tests/README.md, Reliability, says so too).
   long megabytes = 0;  ///< Extra address space for the parser; 0: 1024 MB + 64 x the input's size.
 };
 

@@ -13,7 +13,8 @@ namespace {
 SurfaceSamples ReadWithAssimp(const std::string& path, const std::string& data, const InputInfo& info,
                               double metres_per_unit) {
   Assimp::Importer importer;
-  // STL is a triangle soup: JoinIdenticalVertices welds it only together with DropNormals (DESIGN.md).
+  // STL is a triangle soup: JoinIdenticalVertices welds it only together with DropNormals
+  // (assimp 5.2.5: with the facet normals kept, every corner stays its own vertex).
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   const unsigned flags =
       aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_DropNormals | aiProcess_SortByPType;

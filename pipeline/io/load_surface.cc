@@ -4,8 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "geometry/cad_seams.h"
-#include "geometry/weld_vertices.h"
+#include "geometry/cad/cad_seams.h"
+#include "geometry/mesh/weld_vertices.h"
 #include "pipeline/io/errors.h"
 #include "pipeline/io/file_io.h"
 #include "pipeline/io/isolated_parse.h"

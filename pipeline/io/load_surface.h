@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "geometry/surface_samples.h"
+#include "geometry/surface/surface_samples.h"
 #include "pipeline/io/input_validation.h"
 
 namespace surfcap {

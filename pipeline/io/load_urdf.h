@@ -10,7 +10,7 @@
 #include <array>
 #include <string>
 
-#include "kinematics/robot_model.h"
+#include "kinematics/arms/robot_model.h"
 
 namespace surfcap {
 

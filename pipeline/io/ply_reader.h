@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "geometry/surface_samples.h"
+#include "geometry/surface/surface_samples.h"
 #include "pipeline/io/ply_header.h"
 
 namespace surfcap {

@@ -1,4 +1,6 @@
-// Binary little-endian PLY in the layout MeshLab reads (DESIGN.md): float x y z, float nx ny nz,
+// Binary little-endian PLY in the layout MeshLab 2020.09 reads (it shows per-vertex colour
+// and one scalar, quality, and drops every other custom property on load; clouds without normals render
+// dark): float x y z, float nx ny nz,
 // uchar red green blue alpha, float quality, then extra float properties; faces as
 // list uchar int vertex_indices.
 #pragma once

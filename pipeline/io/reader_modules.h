@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "geometry/surface_samples.h"
+#include "geometry/surface/surface_samples.h"
 #include "pipeline/io/errors.h"
 #include "pipeline/io/input_validation.h"
 

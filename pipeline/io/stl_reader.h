@@ -6,14 +6,14 @@
 
 #include <string>
 
-#include "geometry/surface_samples.h"
-#include "geometry/weld_vertices.h"
+#include "geometry/surface/surface_samples.h"
+#include "geometry/mesh/weld_vertices.h"
 
 namespace surfcap {
 
 /// The mesh of a validated binary STL `data`, in metres (the file's coordinates times
 /// `metres_per_unit`), welded as it is read: the result
-/// is WeldIdenticalVertices (geometry/weld_vertices.h) of the file's triangle soup (same vertices in
+/// is WeldIdenticalVertices (geometry/mesh/weld_vertices.h) of the file's triangle soup (same vertices in
 /// the same order, same faces, degenerate ones dropped), without the soup ever being held (at 10^6
 /// vertices it would be 144 MB). The facet normals are ignored (the mesh's orientation comes from
 /// the corner order). `weld`, if given, receives the weld's counts. Throws InputError naming `path`

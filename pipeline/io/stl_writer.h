@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "geometry/surface_samples.h"
+#include "geometry/surface/surface_samples.h"
 
 namespace surfcap {
 

@@ -10,11 +10,12 @@
 #include <future>
 #include <thread>
 
-#include "geometry/approach_direction.h"
+#include "geometry/paths/approach_direction.h"
 #include "pipeline/io/errors.h"
 #include "pipeline/io/file_io.h"
 #include "pipeline/io/parallel_writer.h"
 #include "pipeline/job/config.h"
+#include "pipeline/job/config_json.h"
 #include "pipeline/job/job_stages.h"
 #include "pipeline/outputs/html_report.h"
 #include "pipeline/outputs/point_table.h"

@@ -16,7 +16,5 @@ void ApplyConfig(const std::string& path, const std::string& text, JobOptions& j
 /// Reads and applies a configuration file.
 void ApplyConfigFile(const std::string& path, JobOptions& job);
 
-/// The effective configuration of `job`, as a JSON document ApplyConfig accepts.
-std::string ConfigJson(const JobOptions& job);
 
 }  // namespace surfcap

@@ -1,12 +1,12 @@
 // surfcap curvature-error: how far a PLY's per-vertex H (its `quality`: surfcap's NAME_curvature.ply,
 // MeshLab's Discrete Curvatures output) is from the exact H of the reference workpiece it samples
-// (geometry/curvature_agreement.h CompareWithWorkpiece); tools/compare_meshlab.sh uses it.
+// (geometry/analysis/curvature_agreement.h CompareWithWorkpiece); tools/compare_meshlab.sh uses it.
 #pragma once
 
 #include <string>
 #include <vector>
 
-#include "geometry/curvature_agreement.h"
+#include "geometry/analysis/curvature_agreement.h"
 #include "pipeline/io/load_surface.h"
 
 namespace surfcap {

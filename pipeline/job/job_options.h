@@ -4,12 +4,12 @@
 
 #include <string>
 
-#include "geometry/surface_analysis.h"
-#include "kinematics/best_tool_roll.h"
-#include "kinematics/branch_choice.h"
-#include "kinematics/part_placement.h"
-#include "kinematics/robot_model.h"
-#include "kinematics/surface_point_kinematics.h"
+#include "geometry/analysis/surface_analysis.h"
+#include "kinematics/planning/best_tool_roll.h"
+#include "kinematics/planning/branch_choice.h"
+#include "kinematics/placement/part_placement.h"
+#include "kinematics/arms/robot_model.h"
+#include "kinematics/method/surface_point_kinematics.h"
 #include "pipeline/io/load_surface.h"
 #include "pipeline/outputs/figure.h"
 #include "pipeline/outputs/glyphs.h"
@@ -32,7 +32,7 @@ struct RobotJobOptions {
   /// the 4.4 % that left-up-noflip cannot reach.)
   int branch_sample_points = 0;
   PointKinematicsOptions point;  ///< Roll reference (base axes), tool roll and singularity threshold.
-  /// --roll best: at each point the tool roll that maximises feed_min (kinematics/best_tool_roll.h)
+  /// --roll best: at each point the tool roll that maximises feed_min (kinematics/planning/best_tool_roll.h)
   /// instead of point.tool_roll_rad.
   bool best_roll = false;
   BestRollOptions roll;
@@ -51,7 +51,7 @@ struct JobOptions {
   CadMeshOptions cad;                         ///< How a CAD model becomes points.
   SurfaceAnalysisOptions surface;
   /// --approach auto: after loading, surface.approach becomes the part's dominant outward direction
-  /// (geometry/approach_direction.h).
+  /// (geometry/paths/approach_direction.h).
   bool approach_auto = false;
   GlyphOptions glyphs;
   RobotJobOptions robot;

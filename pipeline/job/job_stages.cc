@@ -9,8 +9,8 @@
 #include <mutex>
 #include <stdexcept>
 
-#include "geometry/mesh_sheets.h"
-#include "kinematics/workspace_reach.h"
+#include "geometry/mesh/mesh_sheets.h"
+#include "kinematics/arms/workspace_reach.h"
 #include "pipeline/io/errors.h"
 #include "pipeline/job/progress.h"
 

@@ -1,5 +1,5 @@
 // The stages of a job before its outputs, each with its own result (pipeline/job/analysis_job.cc
-// runs them in the order of the README's data flow).
+// runs them in the order of the data flow in tests/README.md).
 #pragma once
 
 #include <Eigen/Geometry>
@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "geometry/curvature_agreement.h"
-#include "geometry/parallel_touch_allocator.h"
+#include "geometry/analysis/curvature_agreement.h"
+#include "geometry/surface/parallel_touch_allocator.h"
 #include "pipeline/job/job_options.h"
 #include "pipeline/outputs/summary.h"
 

@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "geometry/surface_path.h"
-#include "kinematics/path_feed.h"
+#include "geometry/paths/surface_path.h"
+#include "kinematics/planning/path_feed.h"
 #include "pipeline/job/analysis_job.h"
 
 namespace surfcap {

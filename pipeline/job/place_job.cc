@@ -6,12 +6,13 @@
 #include <cstdio>
 #include <optional>
 
-#include "kinematics/branch_choice.h"
-#include "kinematics/part_placement.h"
-#include "kinematics/workspace_reach.h"
+#include "kinematics/planning/branch_choice.h"
+#include "kinematics/placement/part_placement.h"
+#include "kinematics/arms/workspace_reach.h"
 #include "pipeline/io/errors.h"
 #include "pipeline/io/file_io.h"
 #include "pipeline/job/config.h"
+#include "pipeline/job/config_json.h"
 #include "pipeline/job/job_stages.h"
 #include "pipeline/outputs/placement_picture.h"
 
@@ -137,6 +138,46 @@ MapFigure ObjectiveOverXy(const RobotModel& robot, const std::vector<SurfacePoin
                           static_cast<int>(sample.size())});
 }
 
+// Each arm's search on the sample (the job's own placement among the candidates): every candidate's
+// CSV row, each arm's best in `result`, and the best over the arms.
+struct ArmsSearched {
+  std::string csv;
+  int best_robot = -1;
+  EvaluatedCandidate best;
+};
+
+ArmsSearched SearchEveryArm(const std::vector<RobotModel>& robots, const std::vector<PlacementBounds>& bounds_per_robot,
+                            const std::vector<SurfacePointInPart>& sample, size_t all_points, const PartBounds& part,
+                            const PlacementEvaluationOptions& evaluation, const PlacementSearchOptions& search,
+                            const PlaceOptions& place, bool quiet, PlaceResult& result) {
+  ArmsSearched out;
+  out.csv =
+      "robot,stage,x_mm,y_mm,z_mm,yaw_deg,roll_deg,pitch_deg,tool_roll_deg,branch,objective,min_feed_m_s,"
+      "mean_capability_m_s,coverage,feasible\n";
+  for (size_t r = 0; r < robots.size(); ++r) {
+    const PlacementBounds& bounds = bounds_per_robot[r];
+    if (!quiet)
+      std::fprintf(stderr, "surfcap place: %s, %d candidates on %zu of %zu points...\n",
+                   robots[r].name.c_str(), place.search.global_samples, sample.size(), all_points);
+    const PlacementSearchResult found =
+        SearchPlacement(robots[r], sample, part.lo, part.hi, bounds, evaluation, search);
+    for (const EvaluatedCandidate& c : found.candidates)
+      out.csv += CsvRow(robots[r].name, c, robots[r].structure);
+    result.evaluations += static_cast<int>(found.candidates.size());
+    const EvaluatedCandidate& b = found.candidates[found.best];
+    if (!search.initial.empty() && found.candidates[0].stage == 0 &&
+        found.candidates[0].parameters.bottom_centre_in_base_m == search.initial[0].bottom_centre_in_base_m &&
+        found.candidates[0].parameters.yaw_rad == search.initial[0].yaw_rad)
+      result.start_in_bounds = true;
+    result.per_robot.emplace_back(robots[r].name, b);
+    if (out.best_robot < 0 || PlacementRank(b.score, evaluation) > PlacementRank(out.best.score, evaluation)) {
+      out.best_robot = static_cast<int>(r);
+      out.best = b;
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 PlaceResult RunPlaceJob(const JobOptions& requested, const PlaceOptions& place) {
@@ -166,9 +207,6 @@ PlaceResult RunPlaceJob(const JobOptions& requested, const PlaceOptions& place) 
   std::vector<SurfacePointInPart> sample;
   for (int i : BranchCountSample(indices, place.sample_points)) sample.push_back(all[i]);
 
-  std::string csv =
-      "robot,stage,x_mm,y_mm,z_mm,yaw_deg,roll_deg,pitch_deg,tool_roll_deg,branch,objective,min_feed_m_s,"
-      "mean_capability_m_s,coverage,feasible\n";
   PlacementEvaluationOptions evaluation = place.evaluation;
   evaluation.point = options.robot.point;
   // The job's own placement joins the candidates (where inside the bounds): the search never reports
@@ -177,29 +215,11 @@ PlaceResult RunPlaceJob(const JobOptions& requested, const PlaceOptions& place) 
   search.tasks = place.tasks;
   if (const std::optional<PlacementParameters> start = StartingPlacement(options.robot)) search.initial.push_back(*start);
   PlaceResult result;
-  int best_robot = -1;
-  EvaluatedCandidate best;
-  for (size_t r = 0; r < robots.size(); ++r) {
-    const PlacementBounds& bounds = bounds_per_robot[r];
-    if (!options.quiet)
-      std::fprintf(stderr, "surfcap place: %s, %d candidates on %zu of %zu points...\n",
-                   robots[r].name.c_str(), place.search.global_samples, sample.size(), all.size());
-    const PlacementSearchResult found =
-        SearchPlacement(robots[r], sample, part.lo, part.hi, bounds, evaluation, search);
-    for (const EvaluatedCandidate& c : found.candidates)
-      csv += CsvRow(robots[r].name, c, robots[r].structure);
-    result.evaluations += static_cast<int>(found.candidates.size());
-    const EvaluatedCandidate& b = found.candidates[found.best];
-    if (!search.initial.empty() && found.candidates[0].stage == 0 &&
-        found.candidates[0].parameters.bottom_centre_in_base_m == search.initial[0].bottom_centre_in_base_m &&
-        found.candidates[0].parameters.yaw_rad == search.initial[0].yaw_rad)
-      result.start_in_bounds = true;
-    result.per_robot.emplace_back(robots[r].name, b);
-    if (best_robot < 0 || PlacementRank(b.score, evaluation) > PlacementRank(best.score, evaluation)) {
-      best_robot = static_cast<int>(r);
-      best = b;
-    }
-  }
+  const ArmsSearched searched = SearchEveryArm(robots, bounds_per_robot, sample, all.size(), part, evaluation,
+                                               search, place, options.quiet, result);
+  const int best_robot = searched.best_robot;
+  const EvaluatedCandidate& best = searched.best;
+  const std::string& csv = searched.csv;
   const RobotModel& robot = robots[best_robot];
   result.robot = robot.name;
   result.best = best.parameters;

@@ -1,5 +1,5 @@
 // surfcap place: where to put the part, how to turn it and the tool, and which arm, so that the robot
-// moves its tool fastest (kinematics/placement_search.h), then the full analysis at the optimum.
+// moves its tool fastest (kinematics/placement/placement_search.h), then the full analysis at the optimum.
 //
 // Outputs (besides the analyze outputs at the optimum, NAME_*):
 //   NAME_placement.json  the optimum as a configuration file that `surfcap analyze --config` takes as is
@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "kinematics/placement_search.h"
+#include "kinematics/placement/placement_search.h"
 #include "pipeline/job/analysis_job.h"
 
 namespace surfcap {

@@ -6,8 +6,8 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "geometry/surface_analysis.h"
-#include "kinematics/surface_point_kinematics.h"
+#include "geometry/analysis/surface_analysis.h"
+#include "kinematics/method/surface_point_kinematics.h"
 
 #ifndef SURFCAP_VERSION
 #define SURFCAP_VERSION "dev"

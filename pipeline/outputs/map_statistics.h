@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <vector>
 
-#include "geometry/parallel_touch_allocator.h"
+#include "geometry/surface/parallel_touch_allocator.h"
 
 namespace surfcap {
 

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "geometry/surface_path.h"
-#include "kinematics/path_feed.h"
-#include "kinematics/robot_model.h"
+#include "geometry/paths/surface_path.h"
+#include "kinematics/planning/path_feed.h"
+#include "kinematics/arms/robot_model.h"
 #include "pipeline/io/ply_writer.h"
 #include "pipeline/outputs/figure.h"
 

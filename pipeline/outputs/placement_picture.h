@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-#include "kinematics/placement_grid.h"
+#include "kinematics/placement/placement_grid.h"
 #include "pipeline/outputs/figure.h"
 
 namespace surfcap {

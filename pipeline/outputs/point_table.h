@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "geometry/parallel_touch_allocator.h"
-#include "geometry/surface_analysis.h"
-#include "kinematics/surface_point_kinematics.h"
+#include "geometry/surface/parallel_touch_allocator.h"
+#include "geometry/analysis/surface_analysis.h"
+#include "kinematics/method/surface_point_kinematics.h"
 #include "pipeline/io/file_io.h"
 
 namespace surfcap {

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <functional>
 
-#include "kinematics/ellipse_verification.h"
+#include "kinematics/method/ellipse_verification.h"
 #include "pipeline/io/text_format.h"
 #include "pipeline/outputs/map_picture.h"
 

@@ -5,8 +5,8 @@
 
 #include <string>
 
-#include "geometry/parallel_touch_allocator.h"
-#include "kinematics/surface_point_kinematics.h"
+#include "geometry/surface/parallel_touch_allocator.h"
+#include "kinematics/method/surface_point_kinematics.h"
 #include "pipeline/io/parallel_writer.h"
 #include "pipeline/outputs/html_report.h"
 #include "pipeline/outputs/top_view.h"

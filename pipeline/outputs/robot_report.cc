@@ -5,8 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "geometry/surface_frame.h"
-#include "kinematics/tool_pose.h"
+#include "geometry/surface/surface_frame.h"
+#include "kinematics/method/tool_pose.h"
 #include "pipeline/io/json_format.h"
 
 namespace surfcap {

@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-#include "kinematics/surface_point_kinematics.h"
+#include "kinematics/method/surface_point_kinematics.h"
 
 namespace surfcap {
 

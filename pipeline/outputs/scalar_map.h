@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "geometry/surface_analysis.h"
-#include "geometry/surface_samples.h"
+#include "geometry/analysis/surface_analysis.h"
+#include "geometry/surface/surface_samples.h"
 #include "pipeline/io/ply_writer.h"
 #include "pipeline/outputs/colormap.h"
 #include "pipeline/outputs/figure.h"

@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "geometry/curvature_agreement.h"
-#include "geometry/surface_analysis.h"
-#include "kinematics/branch_choice.h"
-#include "kinematics/robot_model.h"
+#include "geometry/analysis/curvature_agreement.h"
+#include "geometry/analysis/surface_analysis.h"
+#include "kinematics/planning/branch_choice.h"
+#include "kinematics/arms/robot_model.h"
 #include "pipeline/io/load_surface.h"
 #include "pipeline/outputs/robot_maps.h"
 #include "pipeline/outputs/surface_maps.h"

@@ -1,4 +1,4 @@
-// `mpirun -np N surfcap place ...`: the placement search's tasks (kinematics/placement_search.h) split
+// `mpirun -np N surfcap place ...`: the placement search's tasks (kinematics/placement/placement_search.h) split
 // over N processes, on one machine or many (Open MPI; plain MPI calls from the main thread only).
 //
 // Every rank loads the part, runs Phase A and the same search; each task (a global candidate, a local
@@ -12,7 +12,7 @@
 // (SURFCAP_HAVE_MPI); a build without it refuses to run under an mpirun of more than one process.
 #pragma once
 
-#include "kinematics/placement_search.h"
+#include "kinematics/placement/placement_search.h"
 
 namespace surfcap {
 

@@ -7,9 +7,9 @@
 #include <Eigen/QR>
 #include <random>
 
-#include "geometry/jet_fit.h"
-#include "geometry/small_least_squares.h"
-#include "geometry/workpiece.h"
+#include "geometry/fit/jet_fit.h"
+#include "geometry/fit/small_least_squares.h"
+#include "geometry/surface/workpiece.h"
 
 namespace surfcap {
 namespace {

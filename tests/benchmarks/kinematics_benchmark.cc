@@ -5,13 +5,13 @@
 
 #include <random>
 
-#include "geometry/workpiece.h"
-#include "kinematics/numerical_inverse_kinematics.h"
-#include "kinematics/path_feed.h"
-#include "kinematics/placement_objective.h"
-#include "kinematics/placement_search.h"
-#include "kinematics/surface_point_kinematics.h"
-#include "kinematics/tool_pose.h"
+#include "geometry/surface/workpiece.h"
+#include "kinematics/chain/numerical_inverse_kinematics.h"
+#include "kinematics/planning/path_feed.h"
+#include "kinematics/placement/placement_objective.h"
+#include "kinematics/placement/placement_search.h"
+#include "kinematics/method/surface_point_kinematics.h"
+#include "kinematics/method/tool_pose.h"
 
 namespace surfcap {
 namespace {
@@ -157,7 +157,7 @@ void BM_PlacementGlobalStage(benchmark::State& state) {
 }
 BENCHMARK(BM_PlacementGlobalStage)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// The path feed (kinematics/path_feed.h) on 10^4 points of a wavy line across WP1, on all cores:
+// The path feed (kinematics/planning/path_feed.h) on 10^4 points of a wavy line across WP1, on all cores:
 // points per second in the counter (the target: >= 10^5 on 2 cores). Arg 1: the branch
 // count (MostReachedPathBranch) included.
 void BM_PathFeed(benchmark::State& state) {

@@ -4,10 +4,10 @@
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
 
-#include "geometry/mesh_sheets.h"
-#include "geometry/point_neighbours.h"
-#include "geometry/weld_vertices.h"
-#include "geometry/workpiece.h"
+#include "geometry/mesh/mesh_sheets.h"
+#include "geometry/mesh/point_neighbours.h"
+#include "geometry/mesh/weld_vertices.h"
+#include "geometry/surface/workpiece.h"
 
 namespace surfcap {
 namespace {

@@ -4,7 +4,7 @@
 // build/tests/picture_benchmark (Google Benchmark prints ms per call).
 #include <benchmark/benchmark.h>
 
-#include "geometry/workpiece.h"
+#include "geometry/surface/workpiece.h"
 #include "pipeline/outputs/map_picture.h"
 #include "pipeline/outputs/top_view.h"
 

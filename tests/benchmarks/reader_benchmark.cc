@@ -3,8 +3,8 @@
 // before), in the same run. A benchmark, not a test: run build/tests/reader_benchmark.
 #include <benchmark/benchmark.h>
 
-#include "geometry/weld_vertices.h"
-#include "geometry/workpiece.h"
+#include "geometry/mesh/weld_vertices.h"
+#include "geometry/surface/workpiece.h"
 #include "pipeline/io/input_validation.h"
 #include "pipeline/io/load_surface.h"
 #include "pipeline/io/ply_reader.h"

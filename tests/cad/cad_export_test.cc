@@ -14,9 +14,9 @@
 #include <vector>
 
 #include "../pipeline/test_files.h"
-#include "geometry/surface_analysis.h"
-#include "geometry/weld_vertices.h"
-#include "geometry/workpiece.h"
+#include "geometry/analysis/surface_analysis.h"
+#include "geometry/mesh/weld_vertices.h"
+#include "geometry/surface/workpiece.h"
 #include "pipeline/io/cad_writer.h"
 #include "pipeline/io/input_validation.h"
 #include "pipeline/io/load_surface.h"

@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "../pipeline/test_files.h"
-#include "geometry/surface_analysis.h"
-#include "geometry/workpiece.h"
+#include "geometry/analysis/surface_analysis.h"
+#include "geometry/surface/workpiece.h"
 #include "pipeline/io/cad_writer.h"
 #include "pipeline/io/errors.h"
 #include "pipeline/io/load_surface.h"

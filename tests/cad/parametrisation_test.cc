@@ -11,7 +11,7 @@
 #include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
 
-#include "geometry/surface_frame.h"
+#include "geometry/surface/surface_frame.h"
 
 namespace surfcap {
 namespace {

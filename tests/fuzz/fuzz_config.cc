@@ -4,6 +4,7 @@
 
 #include "pipeline/io/errors.h"
 #include "pipeline/job/config.h"
+#include "pipeline/job/config_json.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
   surfcap::JobOptions job = surfcap::DefaultAnalyzeJob();

@@ -5,9 +5,9 @@
 #include <functional>
 #include <random>
 
-#include "geometry/surface_frame.h"
-#include "geometry/surface_samples.h"
-#include "geometry/workpiece.h"
+#include "geometry/surface/surface_frame.h"
+#include "geometry/surface/surface_samples.h"
+#include "geometry/surface/workpiece.h"
 
 namespace surfcap::test {
 

@@ -5,9 +5,9 @@
 #include <Eigen/SVD>
 #include <random>
 
-#include "geometry/surface_frame.h"
-#include "kinematics/constrained_jacobian.h"
-#include "kinematics/forward_kinematics.h"
+#include "geometry/surface/surface_frame.h"
+#include "kinematics/method/constrained_jacobian.h"
+#include "kinematics/arms/forward_kinematics.h"
 
 namespace surfcap::test {
 

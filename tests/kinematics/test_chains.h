@@ -7,8 +7,8 @@
 #include <array>
 #include <vector>
 
-#include "kinematics/joint_chain.h"
-#include "kinematics/robot_model.h"
+#include "kinematics/chain/joint_chain.h"
+#include "kinematics/arms/robot_model.h"
 
 namespace surfcap::test {
 

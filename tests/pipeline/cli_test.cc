@@ -8,9 +8,9 @@
 #include <sstream>
 #include <thread>
 
-#include "geometry/workpiece.h"
-#include "kinematics/constrained_jacobian.h"
-#include "kinematics/forward_kinematics.h"
+#include "geometry/surface/workpiece.h"
+#include "kinematics/method/constrained_jacobian.h"
+#include "kinematics/arms/forward_kinematics.h"
 #include "pipeline/io/json.h"
 #include "test_files.h"
 #include "test_png.h"
@@ -196,11 +196,12 @@ TEST(Cli, RobotJsonInterface) {
        {"\"tcp\"", "\"jacobian\"", "\"singular_values\"", "\"solutions\"", "\"branch\"", "\"status\""}) {
     EXPECT_NE(r.out.find(key), std::string::npos) << key;
   }
-  // The TCP of the reference pose (shared/reference-values.md), row-major: x at index 3.
+  // The TCP of the reference pose (computed independently, 9 digits), row-major: x at index 3.
   EXPECT_NE(r.out.find("-0.8503264"), std::string::npos) << r.out;
-  // A surface point: WP2 at (30, -40) mm, the paper's placement, on the branch whose q is the one in
-  // shared/reference-values.md. Its J_C# there is given to 9 digits; the surface goes in as the exact
-  // frame's k1, k2, d1 (geometry/workpiece.h), printed to 17 digits: agreement to 1e-7 relative.
+  // A surface point: WP2 at (30, -40) mm, the paper's placement, on the branch whose q is the one of
+  // a reference computed independently of this code, which gives its J_C# there to 9 digits; the
+  // surface goes in as the exact frame's k1, k2, d1 (geometry/surface/workpiece.h), printed to 17
+  // digits: agreement to 1e-7 relative.
   const SurfaceFrame f = WorkpieceSurfaceFrame(Workpiece::kWp2, 0.03, -0.04);
   char surface[512];
   std::snprintf(surface, sizeof surface, " --k1 %.17g --k2 %.17g --d1 %.17g,%.17g,%.17g", f.k1_per_m,

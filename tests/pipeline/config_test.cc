@@ -1,8 +1,9 @@
 #include "pipeline/job/config.h"
+#include "pipeline/job/config_json.h"
 
 #include <gtest/gtest.h>
 
-#include "kinematics/forward_kinematics.h"
+#include "kinematics/arms/forward_kinematics.h"
 #include "pipeline/io/errors.h"
 
 namespace surfcap {

@@ -16,7 +16,7 @@
 #include <map>
 #include <sstream>
 
-#include "geometry/workpiece.h"
+#include "geometry/surface/workpiece.h"
 #include "pipeline/io/json.h"
 #include "test_files.h"
 

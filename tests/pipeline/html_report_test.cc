@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include "geometry/surface_analysis.h"
-#include "kinematics/surface_point_kinematics.h"
+#include "geometry/analysis/surface_analysis.h"
+#include "kinematics/method/surface_point_kinematics.h"
 #include "pipeline/outputs/figure.h"
 #include "test_png.h"
 

@@ -10,8 +10,8 @@
 #include <sstream>
 
 #include "../geometry/test_surfaces.h"
-#include "geometry/surface_analysis.h"
-#include "geometry/weld_vertices.h"
+#include "geometry/analysis/surface_analysis.h"
+#include "geometry/mesh/weld_vertices.h"
 #include "pipeline/io/errors.h"
 #include "pipeline/io/file_io.h"
 #include "pipeline/io/ply_writer.h"

@@ -9,8 +9,8 @@
 #include <random>
 #include <sstream>
 
-#include "kinematics/forward_kinematics.h"
-#include "kinematics/inverse_kinematics.h"
+#include "kinematics/arms/forward_kinematics.h"
+#include "kinematics/arms/inverse_kinematics.h"
 #include "pipeline/io/errors.h"
 #include "test_files.h"
 #include "test_urdf.h"

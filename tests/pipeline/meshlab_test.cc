@@ -55,8 +55,8 @@ TEST(MeshLab, ReadsEveryOutput) {
 }
 
 // tools/compare_meshlab.sh on WP2 at 2 mm: both times, and both errors against the exact H, MeshLab's
-// (1/mm, opposite sign, read through --quality-scale -1000) the larger by far (DESIGN.md: MeshLab's
-// median 4.4e-5 at 1 mm; surfcap's 1.1e-5 on meshes/wp2.stl).
+// (1/mm, opposite sign, read through --quality-scale -1000) the larger by far (measured with MeshLab 2020.09:
+// its median 4.4e-5 at 1 mm; surfcap's 1.1e-5 on meshes/wp2.stl).
 TEST(MeshLab, CompareScriptTimesBothAndMeasuresBothErrors) {
   if (!HaveMeshLab()) GTEST_SKIP() << "meshlabserver or xvfb-run not installed (tools/setup.sh installs them)";
   const auto r = test::Run("SURFCAP=" + kSurfcap + " ROUNDS=1 " + kSource + "/tools/compare_meshlab.sh " + kSource +

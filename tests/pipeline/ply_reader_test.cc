@@ -11,7 +11,7 @@
 #include <sstream>
 
 #include "../geometry/test_surfaces.h"
-#include "geometry/weld_vertices.h"
+#include "geometry/mesh/weld_vertices.h"
 #include "pipeline/io/errors.h"
 #include "pipeline/io/input_validation.h"
 #include "pipeline/io/load_surface.h"

@@ -1,7 +1,7 @@
 // A surface as the PLY surfcap writes (pipeline/io/ply_writer.h), for the reader tests and benchmarks.
 #pragma once
 
-#include "geometry/surface_samples.h"
+#include "geometry/surface/surface_samples.h"
 #include "pipeline/io/ply_writer.h"
 
 namespace surfcap::test {

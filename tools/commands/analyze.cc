@@ -5,6 +5,7 @@
 
 #include "pipeline/job/analysis_job.h"
 #include "pipeline/job/config.h"
+#include "pipeline/job/config_json.h"
 #include "tools/commands/commands.h"
 #include "tools/commands/flags.h"
 

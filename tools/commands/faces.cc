@@ -1,7 +1,7 @@
 // surfcap faces: the faces of a CAD model, to choose what to analyse (--faces).
 #include <cstdio>
 
-#include "geometry/cad_faces.h"
+#include "geometry/cad/cad_faces.h"
 #include "pipeline/io/errors.h"
 #include "pipeline/io/json_format.h"
 #include "pipeline/io/load_surface.h"

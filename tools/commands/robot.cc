@@ -2,7 +2,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "kinematics/inverse_kinematics.h"
+#include "kinematics/arms/inverse_kinematics.h"
 #include "pipeline/io/errors.h"
 #include "pipeline/io/load_urdf.h"
 #include "pipeline/outputs/robot_report.h"

@@ -1,0 +1,272 @@
+// Phase A, scale selection and shared jets: pilots spread over the part climb a ladder of growing
+// patches (geometry/analysis/scale_selection.h chooses the largest consistent one), every fitted
+// vertex takes the median radius of the pilots around it, and one jet per site (a cube and a radius)
+// is fitted for all its vertices to read off. Reads the input through the Setup; writes the Setup's
+// levels, patch radii and shared jets.
+
+#include "geometry/analysis/surface_analysis_impl.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "geometry/analysis/scale_selection.h"
+
+namespace surfcap::analysis_internal {
+
+namespace {
+
+// One fit of the ladder: the native fit (it reports its noise gain), kept only where the final fit
+// would also be ok on it without the determined fit's help.
+std::optional<JetFitResult> LadderFit(const Setup& setup, int v, const Eigen::Vector3d& prior_normal,
+                                      const std::vector<int>& ids, Scratch& s) {
+  const auto t_fit = Clock::now();
+  s.points.clear();
+  for (int id : ids) s.points.push_back(setup.samples.positions_m[id]);
+  JetFitOptions options = setup.fit_options;
+  options.fitter = JetFitter::kNative;
+  const JetFitResult fit = FitJetNative(s.points, OrientTowards(setup, v, prior_normal), options);
+  const bool ok = fit.status == JetFitStatus::kOk && fit.condition <= setup.determined_above_condition &&
+                  fit.pca_ratio <= setup.options.max_pca_ratio && fit.mean_curvature_noise_gain > 0 &&
+                  FitIsPlausible(setup, v, prior_normal, fit, s);
+  s.fit_s += Since(t_fit);
+  if (!ok) return std::nullopt;
+  return fit;
+}
+
+ScaleEstimate EstimateOf(const JetFitResult& fit, double noise_m) {
+  return {0.5 * (fit.k1_per_m + fit.k2_per_m), noise_m * fit.mean_curvature_noise_gain};
+}
+
+// The patch radius the ladder selects at pilot v, m (0: the base neighbourhood). The noise of the
+// heights is estimated from the base fit's residual (the smallest patch, the least truncation).
+double PilotRadius(const Setup& setup, int v, Scratch& s) {
+  const Eigen::Vector3d prior_normal = PriorNormal(setup, v);
+  const std::vector<int> base = Neighbourhood(setup, v, s);
+  const std::optional<JetFitResult> first = LadderFit(setup, v, prior_normal, base, s);
+  if (!first) return 0;
+  const auto& positions = setup.samples.positions_m;
+  const int coefficients = JetCoefficientCount(setup.options.jet_degree);
+  // The residual per degree of freedom: an unbiased estimate of the heights' noise.
+  auto noise_of = [coefficients](const JetFitResult& fit, size_t n) {
+    return fit.residual_rms_m * std::sqrt(double(n) / std::max<double>(1, double(n) - coefficients));
+  };
+  // The intervals' noise has a floor (an exact fit's residual may be 0); the residual's growth is
+  // judged against the first fit's own, so that exact (double) samples keep their rings.
+  const double first_noise_m = noise_of(*first, base.size());
+  const double noise_m = std::max(first_noise_m, 1e-3 * setup.determined_options.coordinate_precision_m);
+  double base_radius = 0;
+  for (int id : base) base_radius = std::max(base_radius, (positions[id] - positions[v]).norm());
+  std::vector<ScaleEstimate> ladder{EstimateOf(*first, noise_m)};
+  const ScaleSelectionOptions& scale = setup.options.scale;
+  double chosen = 0;
+  for (int step = 1; step <= scale.steps; ++step) {
+    const double radius = base_radius * std::pow(2.0, 0.5 * step);
+    const std::vector<int> ids = PatchAtRadius(setup, v, radius, setup.options.scale.points_per_fit, s);
+    if (static_cast<int>(ids.size()) < 2 * coefficients) break;
+    const std::optional<JetFitResult> fit = LadderFit(setup, v, prior_normal, ids, s);
+    if (!fit || noise_of(*fit, ids.size()) > scale.max_residual_growth * first_noise_m) break;
+    ladder.push_back(EstimateOf(*fit, noise_m));
+    if (LargestConsistentScale(ladder, scale.interval_half_width) < step) break;
+    chosen = radius;
+  }
+  return chosen;
+}
+
+// The first of `vertices` (in their order) in each (cube of cell_m, sheet).
+std::vector<int> FirstPerCell(const Setup& setup, const std::vector<int>& vertices, double cell_m) {
+  CellMap first;
+  std::vector<int> out;
+  for (int v : vertices) {
+    const CellKey key = CellOf(setup.samples.positions_m[v], cell_m, SheetOf(setup, v));
+    if (first.try_emplace(key, static_cast<int>(out.size())).second) out.push_back(v);
+  }
+  return out;
+}
+
+// levels[0] every finite point, then subsamples at cells doubling from 2 spacings, up to what the
+// ladder's largest patches need. Each level is taken from the one before: the cubes nest (halving a
+// double is exact), so the first vertex of a cube is the first of its sub-cubes' first vertices.
+void BuildLevels(Setup& setup, double spacing_m) {
+  PointLevel all;
+  all.vertices = setup.finite_ids;
+  all.index = setup.index.get();
+  all.area_per_point_m2 = spacing_m * spacing_m;
+  setup.levels.push_back(std::move(all));
+  const ScaleSelectionOptions& scale = setup.options.scale;
+  const double base_radius = 1.3 * spacing_m * std::sqrt(std::max(setup.options.neighbours, 32) / M_PI);
+  const double largest_radius = base_radius * std::pow(2.0, 0.5 * scale.steps);
+  std::vector<int> previous;
+  for (int v : setup.finite_ids) {
+    if (SheetOf(setup, v) >= 0) previous.push_back(v);
+  }
+  const double total_area_m2 = spacing_m * spacing_m * static_cast<double>(setup.finite_ids.size());
+  for (double cell = 2 * spacing_m; cell <= 0.5 * largest_radius; cell *= 2) {
+    PointLevel level;
+    level.cell_m = cell;
+    level.vertices = FirstPerCell(setup, previous, cell);
+    if (level.vertices.empty()) break;
+    previous = level.vertices;
+    level.area_per_point_m2 = total_area_m2 / static_cast<double>(level.vertices.size());
+    for (int v : level.vertices) level.points.push_back(setup.samples.positions_m[v]);
+    level.owned = std::make_unique<PointIndex>(level.points);
+    level.index = level.owned.get();
+    setup.levels.push_back(std::move(level));
+  }
+}
+
+// Every fitted vertex's patch radius: the (lower) median of those chosen by the pilots of its cube and
+// of the 26 around it, on its sheet (0 where none is). Every vertex of a cube has the same, so it is
+// worked out once per cube.
+void SpreadPilotRadii(Setup& setup, const std::vector<int>& pilots, const std::vector<double>& radii,
+                      double cell_m, const std::vector<int>& fitted) {
+  std::unordered_map<CellKey, double, CellKeyHash> by_cell;
+  std::vector<CellKey> cells;
+  for (size_t i = 0; i < pilots.size(); ++i) {
+    cells.push_back(CellOf(setup.samples.positions_m[pilots[i]], cell_m, SheetOf(setup, pilots[i])));
+    by_cell.emplace(cells.back(), radii[i]);
+  }
+  std::vector<double> median(cells.size());
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, cells.size(), 256),
+                    [&](const tbb::blocked_range<size_t>& r) {
+                      for (size_t i = r.begin(); i != r.end(); ++i) {
+                        const CellKey& c = cells[i];
+                        double around[27];
+                        int count = 0;
+                        for (int dz = -1; dz <= 1; ++dz) {
+                          for (int dy = -1; dy <= 1; ++dy) {
+                            for (int dx = -1; dx <= 1; ++dx) {
+                              const auto it = by_cell.find({c.x + dx, c.y + dy, c.z + dz, c.sheet});
+                              if (it != by_cell.end()) around[count++] = it->second;
+                            }
+                          }
+                        }
+                        // The lower median: robust to a pilot whose ladder stopped early by chance or ran
+                        // long.
+                        std::nth_element(around, around + (count - 1) / 2, around + count);
+                        median[i] = around[(count - 1) / 2];  // count >= 1: the cube's own pilot
+                      }
+                    });
+  for (size_t i = 0; i < cells.size(); ++i) by_cell[cells[i]] = median[i];
+  setup.patch_radius_m.assign(setup.samples.VertexCount(), 0.f);
+  tbb::parallel_for(
+      tbb::blocked_range<size_t>(0, fitted.size(), 4096), [&](const tbb::blocked_range<size_t>& r) {
+        for (size_t i = r.begin(); i != r.end(); ++i) {
+          const int v = fitted[i];
+          const auto it = by_cell.find(CellOf(setup.samples.positions_m[v], cell_m, SheetOf(setup, v)));
+          // Every fitted vertex's cube has a pilot: the pilots are the cubes' first fitted vertices.
+          setup.patch_radius_m[v] = it != by_cell.end() ? static_cast<float>(it->second) : 0.f;
+        }
+      });
+}
+
+// Sites: the vertices of a selected patch of radius r share one jet per (site cube, sheet), fitted on
+// the patch around the cube's vertex nearest its centre. The site cubes split each pilot cube evenly
+// into cubes of at most kSiteCellPerRadius r (so a site lies within one pilot cube and holds one patch
+// radius), and their vertices lie within half a diagonal, 0.61 r, of the centre (on a plane through
+// it, within 0.49 r), where the jet's derivatives are nearly as good as at its origin
+// (tests/geometry/native_jet_fit_test.cc).
+constexpr double kSiteCellPerRadius = 0.7;
+
+struct SiteKey {
+  CellKey cell;
+  float radius_m;
+  bool operator==(const SiteKey& o) const { return cell == o.cell && radius_m == o.radius_m; }
+};
+struct SiteKeyHash {
+  size_t operator()(const SiteKey& k) const {
+    return CellKeyHash()(k.cell) ^ std::hash<float>()(k.radius_m) * 0x9e3779b97f4a7c15ULL;
+  }
+};
+
+// Vertex v's site cube (patch radius r > 0, pilot cubes of pilot_cell_m) and its squared distance
+// from the cube's centre.
+std::pair<SiteKey, double> SiteOf(const Setup& setup, int v, float radius_m, double pilot_cell_m) {
+  const double per_pilot_cell = std::ceil(pilot_cell_m / (kSiteCellPerRadius * radius_m));
+  const double cell_m = pilot_cell_m / per_pilot_cell;
+  const Eigen::Vector3d& p = setup.samples.positions_m[v];
+  const CellKey cell = CellOf(p, cell_m, SheetOf(setup, v));
+  const Eigen::Vector3d centre = cell_m * (Eigen::Vector3d(double(cell.x), double(cell.y), double(cell.z)) +
+                                           Eigen::Vector3d::Constant(0.5));
+  return {{cell, radius_m}, (p - centre).squaredNorm()};
+}
+
+// The jet on the selected patch around site vertex v.
+SharedJet SharedJetAt(const Setup& setup, int v, Scratch& s) {
+  SharedJet shared;
+  shared.radius_m = setup.patch_radius_m[v];
+  const std::vector<int> ids =
+      PatchAtRadius(setup, v, shared.radius_m, setup.options.scale.points_per_fit, s);
+  shared.point_count = static_cast<int>(ids.size());
+  s.points.clear();
+  for (int id : ids) s.points.push_back(setup.samples.positions_m[id]);
+  JetFitOptions options = setup.fit_options;
+  options.fitter = JetFitter::kNative;
+  const auto t_fit = Clock::now();
+  shared.jet = FitJetPolynomial(s.points, OrientTowards(setup, v, PriorNormal(setup, v)), options);
+  s.fit_s += Since(t_fit);
+  const JetFitResult& fit = shared.jet.at_origin;
+  shared.usable = fit.status == JetFitStatus::kOk && fit.condition <= setup.determined_above_condition &&
+                  fit.pca_ratio <= setup.options.max_pca_ratio;
+  return shared;
+}
+
+void FitSharedJets(Setup& setup, const std::vector<int>& fitted, double pilot_cell_m,
+                   tbb::enumerable_thread_specific<Scratch>& scratch) {
+  std::vector<std::pair<SiteKey, double>> site_of(fitted.size());
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, fitted.size(), 4096),
+                    [&](const tbb::blocked_range<size_t>& r) {
+                      for (size_t i = r.begin(); i != r.end(); ++i) {
+                        const float radius_m = setup.patch_radius_m[fitted[i]];
+                        if (radius_m > 0) site_of[i] = SiteOf(setup, fitted[i], radius_m, pilot_cell_m);
+                      }
+                    });
+  // Sites numbered in the order of their first vertex; each centred on its vertex nearest the cube's
+  // centre (the first of them on a tie): deterministic.
+  std::unordered_map<SiteKey, int, SiteKeyHash> site_index;
+  std::vector<std::pair<int, double>> site_centre;  // vertex, squared distance from the cube's centre
+  setup.vertex_jet.assign(setup.samples.VertexCount(), -1);
+  for (size_t i = 0; i < fitted.size(); ++i) {
+    if (!(setup.patch_radius_m[fitted[i]] > 0)) continue;
+    const auto [it, added] = site_index.try_emplace(site_of[i].first, static_cast<int>(site_centre.size()));
+    if (added) {
+      site_centre.emplace_back(fitted[i], site_of[i].second);
+    } else if (site_of[i].second < site_centre[it->second].second) {
+      site_centre[it->second] = {fitted[i], site_of[i].second};
+    }
+    setup.vertex_jet[fitted[i]] = it->second;
+  }
+  setup.shared_jets.resize(site_centre.size());
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, site_centre.size(), 16), [&](const auto& r) {
+    Scratch& s = scratch.local();
+    for (size_t i = r.begin(); i != r.end(); ++i)
+      setup.shared_jets[i] = SharedJetAt(setup, site_centre[i].first, s);
+  });
+}
+
+}  // namespace
+
+// The pilots' ladders, then every fitted vertex's patch radius; returns the pilot count.
+int SelectPatchRadii(Setup& setup, double spacing_m, tbb::enumerable_thread_specific<Scratch>& scratch) {
+  BuildLevels(setup, spacing_m);
+  std::vector<int> fitted;
+  for (int v : setup.finite_ids) {
+    if (IsFitted(setup, v)) fitted.push_back(v);
+  }
+  const double cell_m = setup.options.pilot_cell_in_spacings * spacing_m;
+  const std::vector<int> pilots = FirstPerCell(setup, fitted, cell_m);
+  std::vector<double> radii(pilots.size());
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, pilots.size(), 16),
+                    [&](const tbb::blocked_range<size_t>& r) {
+                      Scratch& s = scratch.local();
+                      for (size_t i = r.begin(); i != r.end(); ++i)
+                        radii[i] = PilotRadius(setup, pilots[i], s);
+                    });
+  SpreadPilotRadii(setup, pilots, radii, cell_m, fitted);
+  FitSharedJets(setup, fitted, cell_m, scratch);
+  return static_cast<int>(pilots.size());
+}
+
+}  // namespace surfcap::analysis_internal

@@ -1,0 +1,107 @@
+#include "geometry/mesh/point_neighbours.h"
+
+#include <CGAL/Fuzzy_sphere.h>
+#include <CGAL/Orthogonal_k_neighbor_search.h>
+#include <CGAL/Search_traits_3.h>
+#include <CGAL/Search_traits_adapter.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/property_map.h>
+
+#include <algorithm>
+#include <iterator>
+
+namespace surfcap {
+namespace {
+
+using Kernel = CGAL::Simple_cartesian<double>;
+using Point = Kernel::Point_3;
+using PointMap = CGAL::Pointer_property_map<Point>::type;
+using Traits = CGAL::Search_traits_adapter<std::size_t, PointMap, CGAL::Search_traits_3<Kernel>>;
+using KnnSearch = CGAL::Orthogonal_k_neighbor_search<Traits>;
+using Tree = KnnSearch::Tree;
+using Splitter = KnnSearch::Splitter;
+using Distance = KnnSearch::Distance;
+using Sphere = CGAL::Fuzzy_sphere<Traits>;
+
+}  // namespace
+
+struct PointIndex::Impl {
+  std::vector<Point> points;
+  std::unique_ptr<Tree> tree;
+};
+
+PointIndex::PointIndex(const std::vector<Eigen::Vector3d>& points_m) : impl_(std::make_unique<Impl>()) {
+  impl_->points.reserve(points_m.size());
+  for (const Eigen::Vector3d& p : points_m) impl_->points.emplace_back(p.x(), p.y(), p.z());
+  std::vector<std::size_t> ids(points_m.size());
+  for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = i;
+  PointMap map = CGAL::make_property_map(impl_->points);
+  impl_->tree = std::make_unique<Tree>(ids.begin(), ids.end(), Splitter(), Traits(map));
+  // Built before any parallel query, in parallel (CGAL's documented Parallel_tag build, which splits
+  // exactly as the serial one does: the same tree, so the same query orders).
+  impl_->tree->build<CGAL::Parallel_tag>();
+}
+
+PointIndex::~PointIndex() = default;
+
+std::vector<int> PointIndex::Nearest(int query, int k) const {
+  PointMap map = CGAL::make_property_map(impl_->points);
+  Distance distance(map);
+  KnnSearch search(*impl_->tree, impl_->points[query], static_cast<unsigned>(k), 0, true, distance);
+  std::vector<int> result;
+  result.reserve(k);
+  result.push_back(query);
+  for (auto it = search.begin(); it != search.end(); ++it) {
+    const int id = static_cast<int>(it->first);
+    if (id != query) result.push_back(id);
+  }
+  if (static_cast<int>(result.size()) > k) result.resize(k);
+  return result;
+}
+
+std::vector<int> PointIndex::WithinRadius(int query, double radius_m, int max_count) const {
+  const Point& q = impl_->points[query];
+  Sphere sphere(q, radius_m, 0.0, Traits(CGAL::make_property_map(impl_->points)));
+  std::vector<std::size_t> found;
+  impl_->tree->search(std::back_inserter(found), sphere);
+  std::vector<std::pair<double, int>> by_distance;
+  by_distance.reserve(found.size());
+  for (std::size_t id : found) {
+    if (static_cast<int>(id) == query) continue;
+    by_distance.emplace_back(CGAL::squared_distance(q, impl_->points[id]), static_cast<int>(id));
+  }
+  std::sort(by_distance.begin(), by_distance.end());  // ties broken by index: deterministic
+  std::vector<int> result{query};
+  const std::size_t others = by_distance.size();
+  const std::size_t keep = std::min<std::size_t>(others, std::max(0, max_count - 1));
+  for (std::size_t j = 0; j < keep; ++j) {
+    // Even subsample over the distance ranks: j-th of `keep` picks rank floor(j * others / keep).
+    result.push_back(by_distance[j * others / keep].second);
+  }
+  return result;
+}
+
+std::vector<int> PointIndex::AllWithinRadius(const Eigen::Vector3d& centre_m, double radius_m) const {
+  const Point q(centre_m.x(), centre_m.y(), centre_m.z());
+  Sphere sphere(q, radius_m, 0.0, Traits(CGAL::make_property_map(impl_->points)));
+  std::vector<std::size_t> found;
+  impl_->tree->search(std::back_inserter(found), sphere);
+  return std::vector<int>(found.begin(), found.end());
+}
+
+double PointIndex::MedianSpacing(int sample) const {
+  const int point_count = static_cast<int>(impl_->points.size());
+  if (point_count < 2) return 0;
+  const int step = std::max(1, point_count / sample);
+  std::vector<double> d;
+  for (int i = 0; i < point_count; i += step) {
+    const std::vector<int> nn = Nearest(i, 2);
+    if (nn.size() < 2) continue;
+    d.push_back((impl_->points[nn[1]] - impl_->points[i]).squared_length());
+  }
+  if (d.empty()) return 0;
+  std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
+  return std::sqrt(d[d.size() / 2]);
+}
+
+}  // namespace surfcap
