@@ -6,55 +6,34 @@ include(GoogleTest)
 # WP2), so that a test cannot lean on a layer above the one it tests.
 # Labels: `ctest -L unit` (seconds, no program runs), `-L end_to_end` (the surfcap program and whole
 # jobs), `-L meshlab` (MeshLab reads the outputs).
-function(surfcap_layer_tests name)
-  cmake_parse_arguments(T "" "" "SOURCES;LINKS" ${ARGN})
-  add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE ${T_LINKS} GTest::gtest_main)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+# surfcap_layer_tests(TOP LAYER TEST... [LINKS extra...]): the executable TOP_LAYER_tests of
+# TOP/LAYER/TEST_test.cc, linking surfcap_TOP_LAYER and the extra targets.
+function(surfcap_layer_tests top layer)
+  cmake_parse_arguments(T "" "" "LINKS" ${ARGN})
+  set(sources)
+  foreach(test ${T_UNPARSED_ARGUMENTS})
+    list(APPEND sources ${top}/${layer}/${test}_test.cc)
+  endforeach()
+  add_executable(${top}_${layer}_tests ${sources})
+  target_link_libraries(${top}_${layer}_tests PRIVATE surfcap_${top}_${layer} ${T_LINKS} GTest::gtest_main)
+  gtest_discover_tests(${top}_${layer}_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 endfunction()
 
-surfcap_layer_tests(kinematics_chain_tests
-  SOURCES kinematics/chain/opw_kinematics_test.cc kinematics/chain/opw_detection_test.cc
-    kinematics/chain/numerical_inverse_kinematics_test.cc
-  LINKS surfcap_kinematics_chain surfcap_kinematics_arms)  # test_chains.h compares with the built-in arms
-surfcap_layer_tests(kinematics_arms_tests
-  SOURCES kinematics/arms/forward_kinematics_test.cc kinematics/arms/inverse_kinematics_test.cc
-    kinematics/arms/workspace_reach_test.cc
+# test_chains.h compares the chains with the built-in arms; the reference workpieces place the points.
+surfcap_layer_tests(kinematics chain opw_kinematics opw_detection numerical_inverse_kinematics
   LINKS surfcap_kinematics_arms)
-surfcap_layer_tests(kinematics_method_tests
-  SOURCES kinematics/method/surface_point_kinematics_test.cc kinematics/method/constrained_jacobian_test.cc
-    kinematics/method/capability_test.cc kinematics/method/smallest_singular_value_test.cc
-    kinematics/method/first_principles_test.cc kinematics/method/ellipse_verification_test.cc
-  LINKS surfcap_kinematics_method surfcap_geometry_surface)
-surfcap_layer_tests(kinematics_placement_tests
-  SOURCES kinematics/placement/part_placement_test.cc kinematics/placement/placement_search_test.cc
-    kinematics/placement/placement_grid_test.cc
-  LINKS surfcap_kinematics_placement surfcap_geometry_surface)
-surfcap_layer_tests(kinematics_planning_tests
-  SOURCES kinematics/planning/branch_choice_test.cc kinematics/planning/path_feed_test.cc
-    kinematics/planning/best_tool_roll_test.cc
-  LINKS surfcap_kinematics_planning surfcap_geometry_surface)
-
-surfcap_layer_tests(geometry_surface_tests
-  SOURCES geometry/surface/surface_frame_test.cc geometry/surface/workpiece_test.cc
+surfcap_layer_tests(kinematics arms forward_kinematics inverse_kinematics workspace_reach)
+surfcap_layer_tests(kinematics method surface_point_kinematics constrained_jacobian capability
+  smallest_singular_value first_principles ellipse_verification LINKS surfcap_geometry_surface)
+surfcap_layer_tests(kinematics placement part_placement placement_search placement_grid
   LINKS surfcap_geometry_surface)
-surfcap_layer_tests(geometry_mesh_tests
-  SOURCES geometry/mesh/mesh_sheets_test.cc geometry/mesh/weld_vertices_test.cc
-  LINKS surfcap_geometry_mesh)
-surfcap_layer_tests(geometry_fit_tests
-  SOURCES geometry/fit/jet_fit_test.cc geometry/fit/native_jet_fit_test.cc geometry/fit/determined_jet_fit_test.cc
-    geometry/fit/small_least_squares_test.cc
-  LINKS surfcap_geometry_fit)
-surfcap_layer_tests(geometry_cad_tests
-  SOURCES geometry/cad/cad_faces_test.cc geometry/cad/cad_seams_test.cc
-  LINKS surfcap_geometry_cad)
-surfcap_layer_tests(geometry_analysis_tests
-  SOURCES geometry/analysis/surface_analysis_test.cc geometry/analysis/scale_selection_test.cc
-    geometry/analysis/curvature_agreement_test.cc
-  LINKS surfcap_geometry_analysis)
-surfcap_layer_tests(geometry_paths_tests
-  SOURCES geometry/paths/surface_path_test.cc geometry/paths/approach_direction_test.cc
-  LINKS surfcap_geometry_paths)
+surfcap_layer_tests(kinematics planning branch_choice path_feed best_tool_roll LINKS surfcap_geometry_surface)
+surfcap_layer_tests(geometry surface surface_frame workpiece)
+surfcap_layer_tests(geometry mesh mesh_sheets weld_vertices)
+surfcap_layer_tests(geometry fit jet_fit native_jet_fit determined_jet_fit small_least_squares)
+surfcap_layer_tests(geometry cad cad_faces cad_seams)
+surfcap_layer_tests(geometry analysis surface_analysis scale_selection curvature_agreement)
+surfcap_layer_tests(geometry paths surface_path approach_direction)
 
 # The layers: every #include of geometry/ and kinematics/ against what its folder's library links
 # (layers.txt, written by the top-level CMakeLists.txt), and the house rules on file and function size.

@@ -37,9 +37,7 @@ TEST(FuzzRegression, EveryFoundCrashIsACleanError) {
         EXPECT_NE(what.find("crashed on it (signal 11"), std::string::npos) << what;
       }
       // The assimp-* files are PLY, which surfcap's own reader now reads: it refuses them itself.
-      if (name.rfind("assimp", 0) == 0) {
-        EXPECT_NE(what.find("PLY"), std::string::npos) << what;
-      }
+      EXPECT_TRUE(name.rfind("assimp", 0) != 0 || what.find("PLY") != std::string::npos) << what;
     }
   }
   ::closedir(dir);

@@ -13,18 +13,20 @@
 namespace surfcap::commands {
 namespace {
 
+constexpr char kWorkpieceHelp[] = R"(Write the reference workpiece WP1 or WP2 as a binary STL in mm, or as a STEP
+solid when the output ends in .step or .stp (its top a B-spline through the grid heights).
+Both are 250 x 250 mm blocks, the part frame's origin at the centre of the bottom face, with a
+closed-form top z = f(x, y) in mm (geometry/surface/workpiece.h), so that every point has an exact
+curvature to compare with:
+  WP1  f = 20 + 55 exp(-(x^2 + (y - 50)^2) / (2 * 80^2))
+  WP2  f = 5 + 70 (P(3x/125, 3y/125) - Pmin) / (Pmax - Pmin), P MATLAB's peaks)";
+
 class WorkpieceCommand : public Command {
  public:
   void Register(CLI::App& app) override {
     app_ = app.add_subcommand(
         "workpiece",
-        "Write the reference workpiece WP1 or WP2 as a binary STL in mm, or as a STEP\n"
-        "solid when the output ends in .step or .stp (its top a B-spline through the grid heights).\n"
-        "Both are 250 x 250 mm blocks, the part frame's origin at the centre of the bottom face,\n"
-        "with a closed-form top z = f(x, y) (mm):\n"
-        "  WP1  f = 20 + 55 exp(-(x^2 + (y - 50)^2) / (2 * 80^2))\n"
-        "  WP2  f = 5 + 70 (P(3x/125, 3y/125) - Pmin) / (Pmax - Pmin), P MATLAB's peaks\n"
-        "(geometry/surface/workpiece.h), so every point has an exact curvature to compare with");
+        kWorkpieceHelp);
     app_->add_option("WORKPIECE", name_, "wp1 (monotone curvature) or wp2 (vivid curvature)")->required();
     app_->add_option("--spacing", spacing_mm_,
                      "Grid spacing of the top surface (of the STEP's interpolated heights), mm")
