@@ -6,7 +6,7 @@
 #   arms/       the robot model (built-in arms, UR DH, OPW, chains), FK, IK, workspace reach   uses chain
 #   method/     the paper: tool pose, strong Jacobians, J_C#, capability, eq. 68 check         uses arms
 #   placement/  where to put the part: objective, search (NLopt), grid                         uses method
-#   planning/   branch choice, tool roll, path feed                                            uses method
+#   planning/   branch choice, tool roll, path feed, time-optimal timing                       uses method
 surfcap_layer(surfcap_kinematics_chain kinematics/chain
   SOURCES chain/joint_chain.cc chain/opw_kinematics.cc chain/opw_detection.cc chain/numerical_inverse_kinematics.cc
   PUBLIC_LIBS Eigen3::Eigen)
@@ -23,7 +23,7 @@ surfcap_layer(surfcap_kinematics_placement kinematics/placement
   USES surfcap_kinematics_method
   PRIVATE_LIBS NLopt::nlopt TBB::tbb)
 surfcap_layer(surfcap_kinematics_planning kinematics/planning
-  SOURCES planning/branch_choice.cc planning/best_tool_roll.cc planning/path_feed.cc
+  SOURCES planning/branch_choice.cc planning/best_tool_roll.cc planning/path_feed.cc planning/time_optimal_path.cc
   USES surfcap_kinematics_method
   PRIVATE_LIBS TBB::tbb)
 

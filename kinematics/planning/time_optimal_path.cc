@@ -1,0 +1,246 @@
+#include "kinematics/planning/time_optimal_path.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace surfcap {
+
+void MotionLimits::Check() const {
+  for (int j = 0; j < 6; ++j) {
+    if (!(max_speed_rad_s[j] > 0) || !std::isfinite(max_speed_rad_s[j]))
+      throw std::invalid_argument("joint " + std::to_string(j + 1) + "'s speed limit must be > 0");
+    if (!(max_accel_rad_s2[j] > 0) || !std::isfinite(max_accel_rad_s2[j]))
+      throw std::invalid_argument("joint " + std::to_string(j + 1) + "'s acceleration limit must be > 0");
+  }
+  if (!(max_tcp_accel_m_s2 >= 0) || !std::isfinite(max_tcp_accel_m_s2))
+    throw std::invalid_argument("the TCP acceleration cap must be >= 0 (0: none)");
+}
+
+const char* ActiveLimitName(ActiveLimit limit) {
+  switch (limit) {
+    case ActiveLimit::kJointSpeed:
+      return "joint_speed";
+    case ActiveLimit::kJointAccel:
+      return "joint_accel";
+    case ActiveLimit::kJointDecel:
+      return "joint_decel";
+    case ActiveLimit::kFeed:
+      return "feed";
+    case ActiveLimit::kTcpAccel:
+      return "tcp_accel";
+    case ActiveLimit::kRest:
+      return "rest";
+  }
+  return "?";
+}
+
+namespace {
+
+// Speeds above this are not physical (m/s): the bound where nothing else bounds x (a point where no
+// joint moves and no feed is commanded).
+constexpr double kMaxSpeed_m_s = 1e3;
+// |q'| below this (rad/m) counts as a joint at rest along the path there.
+constexpr double kStillJoint = 1e-9;
+
+// u >= slope x + offset (a lower bound) or u <= slope x + offset (an upper bound), and what it is.
+struct Bound {
+  double slope, offset;
+  ActiveLimit limit;
+  int joint;
+};
+
+// The bounds on u at a grid point, from the joint and TCP acceleration limits; joints at rest along
+// the path bound x alone (into x_max).
+struct PointBounds {
+  std::vector<Bound> lower, upper;
+  double x_max = kMaxSpeed_m_s * kMaxSpeed_m_s;
+  ActiveLimit x_limit = ActiveLimit::kJointSpeed;
+  int x_joint = -1;
+};
+
+// -a <= cu u + cx x <= a for every joint, as bounds on u (or on x alone where cu vanishes).
+void AddAccelBounds(const Joints& cu, const Joints& cx, const MotionLimits& limits, PointBounds& b) {
+  for (int j = 0; j < 6; ++j) {
+    const double a = limits.max_accel_rad_s2[j];
+    if (std::abs(cu[j]) > kStillJoint) {
+      // Divided by cu (its sign decides which side is the upper bound).
+      const double slope = -cx[j] / cu[j], reach = a / std::abs(cu[j]);
+      b.upper.push_back({slope, reach, ActiveLimit::kJointAccel, j});
+      b.lower.push_back({slope, -reach, ActiveLimit::kJointDecel, j});
+    } else if (std::abs(cx[j]) > 0) {
+      const double x_accel = a / std::abs(cx[j]);
+      if (x_accel < b.x_max) b.x_max = x_accel, b.x_limit = ActiveLimit::kJointAccel, b.x_joint = j;
+    }
+  }
+}
+
+// The bounds on (x, u) of segment i: at its first point the speed limits, the feed cap and the
+// acceleration limits; at its last point the acceleration limits again, with the same u and the x
+// the segment reaches, x + 2 d u (so that the accelerations are bounded at both ends of every
+// segment, not only where it starts: on the test's curved path, sampled every 2 ms, the joint
+// accelerations reached 1.020 of their limits without the end's bounds and 1.000 with them).
+PointBounds SegmentBounds(const TimedRun& run, size_t i, double d, double speed_cap, const MotionLimits& limits) {
+  PointBounds b;
+  if (speed_cap > 0) {
+    b.x_max = speed_cap * speed_cap;
+    b.x_limit = ActiveLimit::kFeed;
+  }
+  const Joints& dq = run.dq_ds[i];
+  for (int j = 0; j < 6; ++j) {
+    if (std::abs(dq[j]) <= kStillJoint) continue;
+    const double x_speed = (limits.max_speed_rad_s[j] / dq[j]) * (limits.max_speed_rad_s[j] / dq[j]);
+    if (x_speed < b.x_max) b.x_max = x_speed, b.x_limit = ActiveLimit::kJointSpeed, b.x_joint = j;
+  }
+  AddAccelBounds(dq, run.d2q_ds2[i], limits, b);
+  if (d > 0) {
+    const Joints& dq_end = run.dq_ds[i + 1];
+    const Joints& d2q_end = run.d2q_ds2[i + 1];
+    AddAccelBounds(dq_end + 2 * d * d2q_end, d2q_end, limits, b);
+  }
+  if (limits.max_tcp_accel_m_s2 > 0) {
+    b.upper.push_back({0, limits.max_tcp_accel_m_s2, ActiveLimit::kTcpAccel, -1});
+    b.lower.push_back({0, -limits.max_tcp_accel_m_s2, ActiveLimit::kTcpAccel, -1});
+  }
+  return b;
+}
+
+// The largest x in [0, b.x_max] from which some admissible u reaches [0, x_next_max] over d:
+// every lower bound below every upper bound, the step's own bounds among them.
+double ControllableMax(PointBounds b, double d, double x_next_max) {
+  b.upper.push_back({-1 / (2 * d), x_next_max / (2 * d), ActiveLimit::kRest, -1});
+  b.lower.push_back({-1 / (2 * d), 0, ActiveLimit::kRest, -1});
+  double x = b.x_max;
+  for (const Bound& lo : b.lower) {
+    for (const Bound& hi : b.upper) {
+      // lo.slope x + lo.offset <= hi.slope x + hi.offset; at x = 0 it holds (offsets: lo <= 0 <= hi).
+      const double gain = lo.slope - hi.slope;
+      if (gain > 0) x = std::min(x, (hi.offset - lo.offset) / gain);
+    }
+  }
+  return std::max(0.0, x);
+}
+
+// 3-point finite differences of q on the uneven grid: first and second derivatives per point.
+void Derivatives(const std::vector<double>& s, const std::vector<Joints>& q, std::vector<Joints>& dq,
+                 std::vector<Joints>& d2q) {
+  const size_t n = s.size();
+  dq.assign(n, Joints::Zero());
+  d2q.assign(n, Joints::Zero());
+  if (n == 2) {
+    dq[0] = dq[1] = (q[1] - q[0]) / (s[1] - s[0]);
+    return;
+  }
+  for (size_t i = 0; i < n; ++i) {
+    const size_t c = std::clamp<size_t>(i, 1, n - 2);  // the stencil's centre
+    const double h0 = s[c] - s[c - 1], h1 = s[c + 1] - s[c];
+    const Joints back = (q[c] - q[c - 1]) / h0, ahead = (q[c + 1] - q[c]) / h1;
+    const Joints second = 2 * (ahead - back) / (h0 + h1);
+    d2q[i] = second;
+    if (i == c) {
+      dq[i] = (h1 * back + h0 * ahead) / (h0 + h1);
+    } else if (i == 0) {
+      dq[i] = back - second * (0.5 * h0);
+    } else {
+      dq[i] = ahead + second * (0.5 * h1);
+    }
+  }
+}
+
+// What binds at point i of the forward pass: the speed bound where x is at it, else the acceleration
+// bound u sits on.
+void Classify(const PointBounds& b, double x, double u, double cap_x, TimedRun& run, size_t i) {
+  constexpr double kTight = 1e-6;
+  if (x >= b.x_max * (1 - kTight) && x > 0) {
+    run.active[i] = b.x_max >= cap_x * (1 - kTight) && cap_x > 0 ? ActiveLimit::kFeed : b.x_limit;
+    run.active_joint[i] = run.active[i] == ActiveLimit::kFeed ? -1 : b.x_joint;
+    return;
+  }
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto* side : {&b.upper, &b.lower}) {
+    for (const Bound& c : *side) {
+      const double slack = std::abs(c.slope * x + c.offset - u);
+      if (slack < best) best = slack, run.active[i] = c.limit, run.active_joint[i] = c.joint;
+    }
+  }
+}
+
+}  // namespace
+
+TimedRun TimeOptimalRun(const std::vector<double>& s_m, const std::vector<Joints>& q,
+                        const std::vector<double>& speed_cap_m_s, const MotionLimits& limits) {
+  limits.Check();
+  const size_t n = s_m.size();
+  if (n < 2 || q.size() != n || speed_cap_m_s.size() != n)
+    throw std::invalid_argument("a timed run needs >= 2 points, each with joints and a speed cap");
+  for (size_t i = 1; i < n; ++i) {
+    if (!(s_m[i] > s_m[i - 1])) throw std::invalid_argument("a timed run's arc length must increase");
+  }
+  TimedRun run;
+  Derivatives(s_m, q, run.dq_ds, run.d2q_ds2);
+  std::vector<PointBounds> bounds(n - 1);
+  for (size_t i = 0; i + 1 < n; ++i)
+    bounds[i] = SegmentBounds(run, i, s_m[i + 1] - s_m[i], speed_cap_m_s[i], limits);
+  // Backward: the controllable intervals [0, k[i]], from rest at the end.
+  std::vector<double> k(n, 0.0);
+  for (size_t i = n - 1; i-- > 0;) k[i] = ControllableMax(bounds[i], s_m[i + 1] - s_m[i], k[i + 1]);
+  k[0] = 0;  // from rest
+  // Forward: the largest admissible u that stays controllable.
+  run.speed_m_s.assign(n, 0.0);
+  run.accel_m_s2.assign(n - 1, 0.0);
+  run.t_s.assign(n, 0.0);
+  run.active.assign(n, ActiveLimit::kRest);
+  run.active_joint.assign(n, -1);
+  double x = 0;
+  for (size_t i = 0; i + 1 < n; ++i) {
+    const double d = s_m[i + 1] - s_m[i];
+    double u = (k[i + 1] - x) / (2 * d), u_lo = -x / (2 * d);
+    for (const Bound& b : bounds[i].upper) u = std::min(u, b.slope * x + b.offset);
+    for (const Bound& b : bounds[i].lower) u_lo = std::max(u_lo, b.slope * x + b.offset);
+    u = std::max(u, u_lo);  // rounding only: x is controllable
+    const double x_next = std::clamp(x + 2 * u * d, 0.0, k[i + 1]);
+    run.accel_m_s2[i] = (x_next - x) / (2 * d);
+    if (i > 0) Classify(bounds[i], x, run.accel_m_s2[i], speed_cap_m_s[i] * speed_cap_m_s[i], run, i);
+    const double v = std::sqrt(x), v_next = std::sqrt(x_next);
+    if (v + v_next > 0) {
+      run.t_s[i + 1] = run.t_s[i] + 2 * d / (v + v_next);
+    } else {
+      run.feasible = false;  // a point inside with no controllable speed: the run cannot pass it
+      run.t_s[i + 1] = run.t_s[i];
+    }
+    run.speed_m_s[i] = v;
+    x = x_next;
+  }
+  run.time_s = run.t_s[n - 1];
+  return run;
+}
+
+RunSample SampleRun(const TimedRun& run, const std::vector<double>& s_m, const std::vector<Joints>& q, double t_s) {
+  const size_t n = s_m.size();
+  const double t = std::clamp(t_s, 0.0, run.time_s);
+  size_t i = std::upper_bound(run.t_s.begin(), run.t_s.end(), t) - run.t_s.begin();
+  i = std::clamp<size_t>(i, 1, n - 1) - 1;  // the segment [i, i + 1] holding t
+  const double tau = t - run.t_s[i], u = run.accel_m_s2[i];
+  RunSample r;
+  r.segment = static_cast<int>(i);
+  r.accel_m_s2 = u;
+  r.speed_m_s = std::max(0.0, run.speed_m_s[i] + u * tau);
+  const double h = s_m[i + 1] - s_m[i];
+  r.s_m = std::clamp(s_m[i] + run.speed_m_s[i] * tau + 0.5 * u * tau * tau, s_m[i], s_m[i + 1]);
+  // Cubic Hermite in the segment's own coordinate w in [0, 1].
+  const double w = (r.s_m - s_m[i]) / h;
+  const Joints m0 = run.dq_ds[i] * h, m1 = run.dq_ds[i + 1] * h;
+  const double h00 = 2 * w * w * w - 3 * w * w + 1, h10 = w * w * w - 2 * w * w + w;
+  const double h01 = -2 * w * w * w + 3 * w * w, h11 = w * w * w - w * w;
+  r.q = h00 * q[i] + h10 * m0 + h01 * q[i + 1] + h11 * m1;
+  const Joints dq_dw = (6 * w * w - 6 * w) * q[i] + (3 * w * w - 4 * w + 1) * m0 + (-6 * w * w + 6 * w) * q[i + 1] +
+                       (3 * w * w - 2 * w) * m1;
+  const Joints d2q_dw2 = (12 * w - 6) * q[i] + (6 * w - 4) * m0 + (-12 * w + 6) * q[i + 1] + (6 * w - 2) * m1;
+  const Joints dq = dq_dw / h, d2q = d2q_dw2 / (h * h);
+  r.qd = dq * r.speed_m_s;
+  r.qdd = d2q * r.speed_m_s * r.speed_m_s + dq * u;
+  return r;
+}
+
+}  // namespace surfcap
