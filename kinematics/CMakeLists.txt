@@ -24,6 +24,7 @@ surfcap_layer(surfcap_kinematics_placement kinematics/placement
   PRIVATE_LIBS NLopt::nlopt TBB::tbb)
 surfcap_layer(surfcap_kinematics_planning kinematics/planning
   SOURCES planning/branch_choice.cc planning/best_tool_roll.cc planning/path_feed.cc planning/time_optimal_path.cc
+    planning/joint_move.cc planning/timed_path.cc
   USES surfcap_kinematics_method
   PRIVATE_LIBS TBB::tbb)
 

@@ -27,7 +27,8 @@ surfcap_layer_tests(kinematics method surface_point_kinematics constrained_jacob
   smallest_singular_value first_principles ellipse_verification LINKS surfcap_geometry_surface)
 surfcap_layer_tests(kinematics placement part_placement placement_search placement_grid
   LINKS surfcap_geometry_surface)
-surfcap_layer_tests(kinematics planning branch_choice path_feed best_tool_roll time_optimal_path
+surfcap_layer_tests(kinematics planning branch_choice path_feed best_tool_roll time_optimal_path joint_move
+  timed_path
   LINKS surfcap_geometry_surface)
 surfcap_layer_tests(geometry surface surface_frame workpiece)
 surfcap_layer_tests(geometry mesh mesh_sheets weld_vertices)
