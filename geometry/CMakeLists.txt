@@ -27,7 +27,7 @@ surfcap_layer(surfcap_geometry_analysis geometry/analysis
     analysis/scale_selection.cc analysis/curvature_agreement.cc
   USES surfcap_geometry_surface surfcap_geometry_mesh surfcap_geometry_fit)
 surfcap_layer(surfcap_geometry_paths geometry/paths
-  SOURCES paths/surface_path.cc paths/approach_direction.cc
+  SOURCES paths/surface_path.cc paths/approach_direction.cc paths/blended_frame.cc
   USES surfcap_geometry_surface surfcap_geometry_mesh)
 
 # The whole of geometry/ for its users (pipeline/).

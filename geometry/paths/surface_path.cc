@@ -30,15 +30,13 @@ long long NearestSurfacePoint::Key(long long ix, long long iy, long long iz) con
   return ((ix & m) << 42) | ((iy & m) << 21) | (iz & m);
 }
 
-std::optional<int> NearestSurfacePoint::Find(const Eigen::Vector3d& q, double max_distance_m) const {
-  if (!q.allFinite()) return std::nullopt;
-  const int reach = static_cast<int>(std::ceil(max_distance_m / cell_));
+template <typename Visit>
+void NearestSurfacePoint::ForEachNear(const Eigen::Vector3d& q, double reach_m, Visit visit) const {
+  const int reach = static_cast<int>(std::ceil(reach_m / cell_));
   const Eigen::Vector3d c = (q / cell_).array().floor();
   const long long cx = static_cast<long long>(c.x()), cy = static_cast<long long>(c.y()),
                   cz = planar_ ? 0 : static_cast<long long>(c.z());
   const int zreach = planar_ ? 0 : reach;
-  double best = max_distance_m * max_distance_m;
-  std::optional<int> found;
   for (long long ix = cx - reach; ix <= cx + reach; ++ix) {
     for (long long iy = cy - reach; iy <= cy + reach; ++iy) {
       for (long long iz = cz - zreach; iz <= cz + zreach; ++iz) {
@@ -47,13 +45,31 @@ std::optional<int> NearestSurfacePoint::Find(const Eigen::Vector3d& q, double ma
           const int i = order_[it - keys_.begin()];
           Eigen::Vector3d d = positions_[i] - q;
           if (planar_) d.z() = 0;
-          const double d2 = d.squaredNorm();
-          if (d2 < best || (d2 == best && found && i < *found)) best = d2, found = i;
+          visit(i, d.squaredNorm());
         }
       }
     }
   }
+}
+
+std::optional<int> NearestSurfacePoint::Find(const Eigen::Vector3d& q, double max_distance_m) const {
+  if (!q.allFinite()) return std::nullopt;
+  double best = max_distance_m * max_distance_m;
+  std::optional<int> found;
+  ForEachNear(q, max_distance_m, [&](int i, double d2) {
+    if (d2 < best || (d2 == best && found && i < *found)) best = d2, found = i;
+  });
   return found;
+}
+
+std::vector<int> NearestSurfacePoint::AllWithin(const Eigen::Vector3d& q, double radius_m) const {
+  std::vector<int> within;
+  if (!q.allFinite()) return within;
+  ForEachNear(q, radius_m, [&](int i, double d2) {
+    if (d2 <= radius_m * radius_m) within.push_back(i);
+  });
+  std::sort(within.begin(), within.end());
+  return within;
 }
 
 namespace {

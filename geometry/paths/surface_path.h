@@ -30,8 +30,13 @@ class NearestSurfacePoint {
   NearestSurfacePoint(const std::vector<Eigen::Vector3d>& positions_m, double cell_m, bool planar);
   /// The index of the nearest point within `max_distance_m` of `query`, if any.
   std::optional<int> Find(const Eigen::Vector3d& query, double max_distance_m) const;
+  /// Every point within `radius_m` of `query`, in index order.
+  std::vector<int> AllWithin(const Eigen::Vector3d& query, double radius_m) const;
 
  private:
+  // Calls visit(index, squared distance) for each point in the cells within `reach_m` of q.
+  template <typename Visit>
+  void ForEachNear(const Eigen::Vector3d& q, double reach_m, Visit visit) const;
   long long Key(long long ix, long long iy, long long iz) const;
   const std::vector<Eigen::Vector3d>& positions_;
   double cell_;

@@ -1,5 +1,6 @@
 #include "kinematics/arms/robot_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -148,6 +149,10 @@ RobotModel ChainRobot(const std::string& name, const JointChain& chain,
   return m;
 }
 
+bool RobotModel::HasAccelLimits() const {
+  return std::all_of(max_accel_rad_s2.begin(), max_accel_rad_s2.end(), [](double a) { return a > 0; });
+}
+
 void RobotModel::Check() const {
   auto fail = [this](const std::string& what) {
     throw std::invalid_argument("robot '" + name + "': " + what);
@@ -159,7 +164,11 @@ void RobotModel::Check() const {
       fail("joint speed limits must be > 0");
     if (!(lower_limit_rad[i] < upper_limit_rad[i]))
       fail("each lower joint limit must be below the upper one");
+    if (!(max_accel_rad_s2[i] >= 0) || !std::isfinite(max_accel_rad_s2[i]))
+      fail("joint acceleration limits must be > 0 (or all 0: not known)");
   }
+  if (!HasAccelLimits() && *std::max_element(max_accel_rad_s2.begin(), max_accel_rad_s2.end()) > 0)
+    fail("give an acceleration limit for every joint, or none");
   if (!flange_from_tcp.matrix().allFinite()) fail("non-finite tool transform");
   if (structure == RobotStructure::kOpw) {
     const OpwGeometry& g = opw;

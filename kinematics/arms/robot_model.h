@@ -40,11 +40,18 @@ struct RobotModel {
   OpwGeometry opw;                          ///< kOpw: the closed form's parameters.
   JointChain chain;                         ///< kOpw, kGeneral: what forward kinematics evaluates.
   std::array<double, 6> max_speed_rad_s{};  ///< Joint speed limits, rad/s.
+  /// Joint acceleration limits, rad/s^2; all 0: not known. No built-in arm's manufacturer publishes
+  /// them (UR's arms are limited by torque, the industrial arms by their controllers' dynamic models),
+  /// so a timed path needs them from the user (--joint-accel, the config, a joint_limits file).
+  std::array<double, 6> max_accel_rad_s2{};
   std::array<double, 6> lower_limit_rad{};  ///< Joint position limits, rad.
   std::array<double, 6> upper_limit_rad{};
   Eigen::Isometry3d flange_from_tcp = Eigen::Isometry3d::Identity();  ///< Tool centre point, m.
 
-  /// Throws std::invalid_argument if a limit is not positive, a value is not finite, or the structure's
+  /// True when every joint has an acceleration limit.
+  bool HasAccelLimits() const;
+
+  /// Throws std::invalid_argument if a limit is not positive (acceleration limits: all 0 or all > 0), a value is not finite, or the structure's
   /// own description is inconsistent: kUr needs the UR table (a1 = d2 = d3 = a4 = a5 = a6 = 0,
   /// alpha = [pi/2, 0, 0, pi/2, -pi/2, 0]); kOpw needs c2 > 0, a2^2 + c3^2 > 0, signs of +-1 and the
   /// chain to agree with OpwChain(opw) (to 1e-9 m at 16 joint vectors); kGeneral needs unit axes.

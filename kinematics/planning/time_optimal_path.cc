@@ -201,7 +201,7 @@ TimedRun TimeOptimalRun(const std::vector<double>& s_m, const std::vector<Joints
     u = std::max(u, u_lo);  // rounding only: x is controllable
     const double x_next = std::clamp(x + 2 * u * d, 0.0, k[i + 1]);
     run.accel_m_s2[i] = (x_next - x) / (2 * d);
-    if (i > 0) Classify(bounds[i], x, run.accel_m_s2[i], speed_cap_m_s[i] * speed_cap_m_s[i], run, i);
+    Classify(bounds[i], x, run.accel_m_s2[i], speed_cap_m_s[i] * speed_cap_m_s[i], run, i);
     const double v = std::sqrt(x), v_next = std::sqrt(x_next);
     if (v + v_next > 0) {
       run.t_s[i + 1] = run.t_s[i] + 2 * d / (v + v_next);

@@ -36,7 +36,7 @@ struct TimedRun {
   std::vector<double> speed_m_s;   ///< sdot per grid point: 0 at both ends.
   std::vector<double> accel_m_s2;  ///< sddot per segment (one fewer).
   std::vector<double> t_s;         ///< Time at each grid point from the run's start.
-  std::vector<ActiveLimit> active;  ///< Per grid point: what binds.
+  std::vector<ActiveLimit> active;  ///< Per grid point: what binds on the segment it starts (kRest: the end).
   std::vector<int> active_joint;    ///< Per grid point: 0..5 for a joint limit, else -1.
   std::vector<Joints> dq_ds, d2q_ds2;  ///< q'(s) (rad/m) and q''(s) (rad/m^2) per grid point.
   double time_s = 0;

@@ -289,6 +289,9 @@ void ApplyRobotSection(Section& sec, RobotJobOptions& robot) {
   if (sec.Numbers("max_speed_deg_s", v, 6)) {
     for (int i = 0; i < 6; ++i) r.max_speed_rad_s[i] = v[i] * kDeg;
   }
+  if (sec.Numbers("max_accel_deg_s2", v, 6)) {
+    for (int i = 0; i < 6; ++i) r.max_accel_rad_s2[i] = v[i] * kDeg;
+  }
   if (sec.Numbers("lower_limit_deg", v, 6)) {
     for (int i = 0; i < 6; ++i) r.lower_limit_rad[i] = v[i] * kDeg;
   }

@@ -1,12 +1,15 @@
 #include "pipeline/job/path_job.h"
 
 #include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <nlohmann/json.hpp>
 
+#include "geometry/paths/blended_frame.h"
 #include "kinematics/placement/part_placement.h"
 #include "pipeline/io/errors.h"
 #include "pipeline/io/file_io.h"
@@ -23,6 +26,10 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 constexpr double kDeg = M_PI / 180;
+// A path point's frame blends the analysed points within this many spacings (blended_frame.h): on a
+// 2 mm grid of WP2, 1.5 gave normals within 0.13 deg of the exact surface at the 95th percentile (2
+// spacings: 0.24 deg), against 2.5 deg for the nearest point's frame (tests/geometry/paths).
+constexpr double kBlendRadiusInSpacings = 1.5;
 
 PathSurface OkSurface(const SurfaceAnalysis& analysis) {
   PathSurface s;
@@ -36,17 +43,36 @@ PathSurface OkSurface(const SurfaceAnalysis& analysis) {
   return s;
 }
 
-// Each path point with its nearest sample's frame, in the base frame.
-std::vector<PathPointInBase> PathInBase(const std::vector<PathPoint>& points, const PathSurface& surface,
-                                    const SurfaceAnalysis& analysis, const Eigen::Isometry3d& base_from_part,
-                                    const std::vector<double>& feed_m_s) {
-  std::vector<PathPointInBase> out;
-  for (size_t i = 0; i < points.size(); ++i) {
-    SurfaceFrame f = FullFrame(analysis.points[surface.sample[points[i].nearest]]);
-    f.position_m = points[i].position_m;  // on the nearest point's tangent plane, with its frame
-    out.push_back({InBase(f, base_from_part), points[i].gap_before,
-                   i < feed_m_s.size() ? feed_m_s[i] : 0.0});
+// The analysed points' frames and a search over them, for the path points' blended frames.
+struct PathFrames {
+  std::vector<SurfaceFrame> frames;  ///< One per PathSurface point.
+  NearestSurfacePoint index;
+  BlendOptions blend;
+  PathFrames(const PathSurface& surface, const SurfaceAnalysis& analysis, double radius_m)
+      : frames(Frames(surface, analysis)), index(surface.positions_m, radius_m, false) {
+    blend.radius_m = radius_m;
   }
+  static std::vector<SurfaceFrame> Frames(const PathSurface& surface, const SurfaceAnalysis& analysis) {
+    std::vector<SurfaceFrame> f;
+    for (int v : surface.sample) f.push_back(FullFrame(analysis.points[v]));
+    return f;
+  }
+};
+
+// Each path point moved onto the blended surface of the analysed points around it, with its frame
+// there (geometry/paths/blended_frame.h), in the base frame; `points` take the blended positions.
+std::vector<PathPointInBase> PathInBase(std::vector<PathPoint>& points, const PathFrames& frames,
+                                        const Eigen::Isometry3d& base_from_part, const std::vector<double>& feed_m_s) {
+  std::vector<PathPointInBase> out(points.size());
+  tbb::parallel_for(size_t(0), points.size(), [&](size_t i) {
+    PathPoint& p = points[i];
+    const std::optional<SurfaceFrame> blended = BlendedFrame(
+        p.position_m, frames.frames, frames.index.AllWithin(p.position_m, frames.blend.radius_m), p.nearest, frames.blend);
+    SurfaceFrame f = blended ? *blended : frames.frames[p.nearest];
+    if (!blended) f.position_m = p.position_m;  // (the nearest point's tangent plane, with its frame)
+    p.position_m = f.position_m;
+    out[i] = {InBase(f, base_from_part), p.gap_before, i < feed_m_s.size() ? feed_m_s[i] : 0.0};
+  });
   return out;
 }
 
@@ -54,14 +80,17 @@ struct PathRun {
   std::vector<PathPoint> points;
   std::vector<PathPointInBase> in_base;
   PathFeed feed;
+  std::optional<TimedPath> timed;
 };
 
-// Lower is better: every point ok first, then the higher share of ok points, then the shorter time.
-bool Faster(const PathFeed& a, const PathFeed& b) {
-  const double share_a = a.points.empty() ? 0 : static_cast<double>(a.ok_points) / a.points.size();
-  const double share_b = b.points.empty() ? 0 : static_cast<double>(b.ok_points) / b.points.size();
+// Lower is better: every point ok first, then the higher share of ok points, then the shorter cycle
+// (timed) or velocity-only time.
+bool Faster(const PathRun& a, const PathRun& b) {
+  const double share_a = a.feed.points.empty() ? 0 : static_cast<double>(a.feed.ok_points) / a.feed.points.size();
+  const double share_b = b.feed.points.empty() ? 0 : static_cast<double>(b.feed.ok_points) / b.feed.points.size();
   if (share_a != share_b) return share_a > share_b;
-  return a.time_profile_s < b.time_profile_s;
+  if (a.timed && b.timed) return a.timed->cycle_time_s < b.timed->cycle_time_s;
+  return a.feed.time_profile_s < b.feed.time_profile_s;
 }
 
 Json EventsJson(const PathFeed& feed, const std::vector<PathPointInBase>& path) {
@@ -115,6 +144,48 @@ PlyMesh Directions(const AnalysedPart& part, const JobOptions& options, const Ei
   return m;
 }
 
+Json DegreesPerJoint(const Joints& v) {
+  Json a = Json::array();
+  for (int j = 0; j < 6; ++j) a.push_back(v[j] / kDeg);
+  return a;
+}
+
+// The timing block of the summary: the times, the limits used, the links, and how long each limit binds.
+Json TimingJson(const PathJobResult& r, const PathJobOptions& po) {
+  Json j;
+  j["velocity_only_time_s"] = r.feed.time_profile_s;
+  if (!r.timed) {
+    j["timed"] = false;
+    j["why"] = r.untimed_reason;
+    j["cycle_time_s"] = nullptr;
+    return j;
+  }
+  const TimedPath& t = *r.timed;
+  j["timed"] = true;
+  j["cycle_time_s"] = t.cycle_time_s;
+  j["machining_time_s"] = t.machining_time_s;
+  j["link_time_s"] = t.link_time_s;
+  j["limits"] = {{"joint_speed_deg_s", DegreesPerJoint(t.limits.max_speed_rad_s)},
+                 {"joint_accel_deg_s2", DegreesPerJoint(t.limits.max_accel_rad_s2)},
+                 {"commanded_feed_m_s", po.commanded_feed_m_s > 0 ? Json(po.commanded_feed_m_s) : Json(nullptr)},
+                 {"tcp_accel_m_s2", t.limits.max_tcp_accel_m_s2 > 0 ? Json(t.limits.max_tcp_accel_m_s2) : Json(nullptr)},
+                 {"clearance_mm", po.timing.clearance_m * 1e3}};
+  int direct = 0, across = 0;
+  for (const PathLink& l : t.links) direct += !l.retracted, across += l.across_unmachinable;
+  j["runs"] = t.runs.size();
+  j["links"] = {{"count", t.links.size()}, {"without_retract", direct}, {"across_unmachinable", across}};
+  std::map<std::string, double> by_limit;
+  for (const MachinedRun& run : t.runs) {
+    for (size_t k = 0; k + 1 < run.timing.t_s.size(); ++k)
+      by_limit[ActiveLimitLabel(run.timing.active[k], run.timing.active_joint[k])] += run.timing.t_s[k + 1] - run.timing.t_s[k];
+  }
+  Json shares = Json::object();
+  for (const auto& [label, seconds] : by_limit) shares[label] = seconds;
+  j["machining_time_by_limit_s"] = shares;
+  j["feasible"] = t.feasible;
+  return j;
+}
+
 Json PathSummaryJson(const PathJobResult& r, const PathJobOptions& po, const std::vector<PathPointInBase>& path,
                  const RobotModel& robot) {
   const PathFeed& f = r.feed;
@@ -135,14 +206,17 @@ Json PathSummaryJson(const PathJobResult& r, const PathJobOptions& po, const std
   j["time_profile_s"] = f.time_profile_s;
   j["time_constant_min_feed_s"] = f.time_constant_s;
   j["feasible"] = f.feasible;
-  j["note"] = "times: machined segments with both ends ok, at the joint-speed limit feed (capped by the commanded "
-              "feed); links between raster lines and acceleration limits are not included";
+  j["note"] = "time_profile_s: the velocity-only time (machined segments with both ends ok, at the joint-speed limit "
+              "feed, capped by the commanded feed; no accelerations, no links); timing: the cycle under the joint "
+              "acceleration limits too, each run from rest to rest, with its links";
+  j["timing"] = TimingJson(r, po);
   j["events"] = EventsJson(f, path);
   if (!r.angles.empty()) {
     Json angles = Json::array();
     for (const RasterAngle& a : r.angles)
       angles.push_back({{"angle_deg", a.angle_deg}, {"points", a.points}, {"ok_points", a.ok_points},
-                        {"length_mm", a.length_m * 1e3}, {"time_profile_s", a.time_profile_s}});
+                        {"length_mm", a.length_m * 1e3}, {"time_profile_s", a.time_profile_s},
+                        {"cycle_time_s", a.cycle_time_s >= 0 ? Json(a.cycle_time_s) : Json(nullptr)}});
     j["raster_angles"] = angles;
   }
   return j;
@@ -156,16 +230,24 @@ struct PathContext {
   Eigen::Isometry3d base_from_part;
   PathFeedOptions feed;
   double metres_per_unit;
+  const PathJobOptions& po;
+  std::optional<MotionLimits> limits;  ///< Where the robot has acceleration limits: every path is timed.
+  const PathFrames& frames;
 };
 
 PathRun Analyse(const PathContext& c, std::vector<PathPoint> points, const std::vector<double>& feed_m_s) {
   const RobotJobOptions& ro = c.options.robot;
   PathRun r;
   r.points = std::move(points);
-  r.in_base = PathInBase(r.points, c.surface, c.part.surface.analysis, c.base_from_part, feed_m_s);
+  r.in_base = PathInBase(r.points, c.frames, c.base_from_part, feed_m_s);
   const Branch branch = ro.branch.policy == BranchPolicy::kNamed ? ro.branch.named
                                                                 : MostReachedPathBranch(ro.robot, r.in_base, ro.point);
   r.feed = AnalyzePathFeed(ro.robot, r.in_base, branch, c.feed);
+  if (c.limits) {
+    TimedPathOptions timing = c.po.timing;
+    timing.commanded_feed_m_s = c.po.commanded_feed_m_s;
+    r.timed = TimePath(ro.robot, r.in_base, r.feed, *c.limits, timing);
+  }
   return r;
 }
 
@@ -199,8 +281,8 @@ PathRun BestRaster(const PathContext& c, const PathJobOptions& po, PathJobResult
     PathRun r = Analyse(c, RasterPath(c.surface, ro), {});
     if (!po.raster_angle_deg)
       result.angles.push_back({angle, static_cast<int>(r.points.size()), r.feed.ok_points, r.feed.time_profile_s,
-                               r.feed.length_m});
-    if (best.points.empty() || Faster(r.feed, best.feed)) {
+                               r.feed.length_m, r.timed ? r.timed->cycle_time_s : -1});
+    if (best.points.empty() || Faster(r, best)) {
       best = std::move(r);
       result.angle_deg = angle;
     }
@@ -215,7 +297,17 @@ std::vector<std::string> WritePathFiles(const PathContext& c, const PathJobOptio
   const JobOptions& options = c.options;
   OutputSet files(options.output_dir, options.input);
   const std::string prefix = OutputPrefix(options);
-  files.Add(prefix + "_path.csv", PathTable(best.in_base, best.feed, options.robot.robot, po.commanded_feed_m_s));
+  const TimedPath* timed = best.timed ? &*best.timed : nullptr;
+  files.Add(prefix + "_path.csv", PathTable(best.in_base, best.feed, options.robot.robot, po.commanded_feed_m_s, timed));
+  if (timed) {
+    const std::vector<TrajectorySample> samples = SampleTimedPath(options.robot.robot, *timed, best.feed, po.period_s);
+    files.Add(prefix + "_trajectory.csv", TrajectoryTable(samples));
+    if (options.write_png) {
+      const LinePlotFigure time_plot =
+          PathTimePlot(samples, OutputName(options) + ": timed feed, robot " + options.robot.robot.name);
+      files.Add(prefix + "_path_time." + PlotFormatName(options.plot_format), DrawLinePlot(time_plot, options.plot_format));
+    }
+  }
   double lo = 1e300, hi = 0;
   for (const PathPointFeed& p : best.feed.points) {
     if (p.status != PointStatus::kOk) continue;
@@ -238,6 +330,22 @@ std::vector<std::string> WritePathFiles(const PathContext& c, const PathJobOptio
   return files.paths();
 }
 
+// The limits a timed path needs, or none (and why) where the robot has no acceleration limits.
+std::optional<MotionLimits> TimingLimits(const RobotModel& robot, std::string& why) {
+  if (!robot.HasAccelLimits()) {
+    why = robot.name + " has no joint acceleration limits (none is published for it): the path's time is "
+          "velocity-only, too short by 2-5x; give --joint-accel RAD_S2 (one value or six) or "
+          "robot.max_accel_deg_s2 in the config for the cycle time";
+    return std::nullopt;
+  }
+  MotionLimits l;
+  for (int j = 0; j < 6; ++j) {
+    l.max_speed_rad_s[j] = robot.max_speed_rad_s[j];
+    l.max_accel_rad_s2[j] = robot.max_accel_rad_s2[j];
+  }
+  return l;
+}
+
 }  // namespace
 
 PathJobResult RunPathJob(const JobOptions& requested, const PathJobOptions& po) {
@@ -248,6 +356,8 @@ PathJobResult RunPathJob(const JobOptions& requested, const PathJobOptions& po) 
   feed.commanded_feed_m_s = po.commanded_feed_m_s;
   try {
     feed.Check();
+    po.timing.Check();
+    if (!(po.period_s > 0) || !std::isfinite(po.period_s)) throw std::invalid_argument("--period must be > 0 s");
   } catch (const std::invalid_argument& e) {
     throw SurfcapError(kExitUsage, e.what());
   }
@@ -264,19 +374,27 @@ PathJobResult RunPathJob(const JobOptions& requested, const PathJobOptions& po) 
   feed.point = options.robot.point;
   const PathSurface surface = OkSurface(part.surface.analysis);
   const PartBounds bounds = BoundsOf(part.loaded.samples.positions_m);
-  const PathContext c{options, part, surface, BaseFromPart(options.robot.placement, bounds.lo, bounds.hi), feed,
-                      MetresPerUnit(IsCadFormat(part.loaded.info.format) ? LengthUnit::kMillimetre : options.unit)};
   PathJobResult result;
+  if (po.joint_accel_rad_s2) {
+    for (int j = 0; j < 6; ++j) options.robot.robot.max_accel_rad_s2[j] = (*po.joint_accel_rad_s2)[j];
+  }
+  const std::optional<MotionLimits> limits = TimingLimits(options.robot.robot, result.untimed_reason);
+  const PathFrames frames(surface, part.surface.analysis, kBlendRadiusInSpacings * surface.spacing_m);
+  const PathContext c{options, part, surface, BaseFromPart(options.robot.placement, bounds.lo, bounds.hi), feed,
+                      MetresPerUnit(IsCadFormat(part.loaded.info.format) ? LengthUnit::kMillimetre : options.unit), po,
+                      limits, frames};
+  if (!limits && !options.quiet) std::fprintf(stderr, "surfcap path: warning: %s\n", result.untimed_reason.c_str());
   const PathRun best = po.path_file.empty() ? BestRaster(c, po, result) : FilePath(c, csv, po);
   if (best.points.empty()) throw InputError(options.input, "the raster has no point on the analysed surface");
   result.feed = best.feed;
+  result.timed = best.timed;
 
   const std::string what = result.angle_deg
                                ? "raster at " + std::to_string(static_cast<int>(*result.angle_deg)) + " deg"
                                : std::string("path");
   const LinePlotFigure plot = PathFeedPlot(
       best.feed, best.in_base, OutputName(options) + ": feed along the " + what + ", robot " + options.robot.robot.name,
-      po.commanded_feed_m_s);
+      po.commanded_feed_m_s, best.timed ? &*best.timed : nullptr);
   std::vector<ReportPicture> report;
   if (options.write_report || options.write_png) {
     const std::string file = OutputPrefix(options) + "_path_feed." + PlotFormatName(options.plot_format);

@@ -7,7 +7,9 @@
 //   NAME_path.ply           the path as a ribbon coloured by the feed it can hold
 //   NAME_path_feed.png      feed against arc length, the limiting joint by colour (or .svg, .pdf)
 //   NAME_directions.ply     the direction of the largest feasible feed at evenly spaced points
-//   NAME_path_summary.json  totals, events, and for --raster best the time per angle
+//   NAME_path_summary.json  totals, events, the cycle time, and for --raster best the time per angle
+//   NAME_trajectory.csv     the timed trajectory every --period s (where acceleration limits are known)
+//   NAME_path_time.png      the timed feed against time (idem)
 #pragma once
 
 #include <optional>
@@ -16,6 +18,7 @@
 
 #include "geometry/paths/surface_path.h"
 #include "kinematics/planning/path_feed.h"
+#include "kinematics/planning/timed_path.h"
 #include "pipeline/job/analysis_job.h"
 
 namespace surfcap {
@@ -27,16 +30,23 @@ struct PathJobOptions {
   double commanded_feed_m_s = 0;        ///< --feed (the file's feed_mm_s column overrides it per point).
   SnapOptions snap;                     ///< How far a file's point may be from the analysed surface.
   PathFeedOptions feed;                 ///< Jump threshold (its point options come from the job).
+  /// --joint-accel: rad/s^2 per joint, over the robot's own (none for the built-in arms).
+  std::optional<Joints> joint_accel_rad_s2;
+  TimedPathOptions timing;              ///< --clearance, --tcp-accel (the commanded feed is set from above).
+  double period_s = 0.008;              ///< --period: the trajectory's sampling period, s.
 };
 
 struct RasterAngle {
   double angle_deg = 0;
   int points = 0, ok_points = 0;
   double time_profile_s = 0, length_m = 0;
+  double cycle_time_s = -1;  ///< Timed under acceleration limits; -1: not timed.
 };
 
 struct PathJobResult {
   PathFeed feed;                    ///< Of the path written (for --raster best: the fastest angle's).
+  std::optional<TimedPath> timed;   ///< Its timing, where the robot has acceleration limits.
+  std::string untimed_reason;       ///< Why it is not timed.
   std::optional<double> angle_deg;  ///< The raster's angle.
   std::vector<RasterAngle> angles;  ///< --raster best: every angle tried.
   JobResult analysis;

@@ -21,8 +21,12 @@ class PathCommand : public Command {
         "feed_mm_s) or a zig-zag --raster ANGLE|best --step MM over the analysed surface. Per point: the\n"
         "feed limit along the path tangent, the paper's 2-norm figure, the limiting joint and the joint\n"
         "speeds; along the path: joint jumps, points out of reach, outside limits or near singularities,\n"
-        "and the path's time. Writes NAME_path.csv, NAME_path.ply, NAME_path_feed.png,\n"
-        "NAME_directions.ply, NAME_path_summary.json and the analyze outputs");
+        "and the path's time. With joint acceleration limits (--joint-accel; no built-in arm has\n"
+        "published ones) the path is timed as a robot runs it: each machined run time-optimally from\n"
+        "rest to rest, the links between runs as retract, joint move, approach; the summary gives the\n"
+        "cycle, machining and link times beside the velocity-only one. Writes NAME_path.csv,\n"
+        "NAME_path.ply, NAME_path_feed.png, NAME_directions.ply, NAME_path_summary.json (and, timed,\n"
+        "NAME_trajectory.csv and NAME_path_time.png) and the analyze outputs");
     AddSurfaceFlags(app_, job_, surface_flags_);
     AddRobotFlags(app_, job_, robot_flags_);
     app_->add_option("--path", path_.path_file, "Tool path CSV: header naming x, y, z (and feed_mm_s), one row per point");
@@ -34,6 +38,14 @@ class PathCommand : public Command {
     app_->add_option("--feed", feed_mm_s_, "Commanded feed, mm/s (default: none; the file's feed_mm_s overrides it)");
     app_->add_option("--tolerance", tolerance_mm_,
                      "A path file's point may be this far from the analysed surface, mm (default 0.5)");
+    app_->add_option("--joint-accel", joint_accel_,
+                     "Joint acceleration limits, rad/s^2: one value for every joint or six (a1,...,a6); over\n"
+                     "the config's robot.max_accel_deg_s2. Needed for the cycle time");
+    app_->add_option("--tcp-accel", tcp_accel_mm_s2_, "Cap on the TCP's acceleration along the path, mm/s^2 (default: none)");
+    app_->add_option("--clearance", clearance_mm_,
+                     "Links between runs retract and approach along the surface normal by this, mm (default 10)");
+    app_->add_option("--period", path_.period_s,
+                     "NAME_trajectory.csv's sampling period, s (default 0.008, a UR CB3's servo period)");
     app_->add_option("--jump", jump_deg_,
                      "A joint moving more than this between consecutive points is reported as a jump, deg "
                      "(default 20)");
@@ -59,6 +71,18 @@ class PathCommand : public Command {
     path_.commanded_feed_m_s = feed_mm_s_ * 1e-3;
     path_.snap.max_normal_distance_m = tolerance_mm_ * 1e-3;
     path_.feed.max_joint_step_rad = jump_deg_ * M_PI / 180;
+    if (!joint_accel_.empty()) {
+      const size_t count = joint_accel_.find(',') == std::string::npos ? 1 : 6;
+      const std::vector<double> a = ParseList(joint_accel_, count, "--joint-accel");
+      Joints accel;
+      for (int j = 0; j < 6; ++j) accel[j] = a[count == 1 ? 0 : j];
+      if (!(accel.minCoeff() > 0)) throw SurfcapError(kExitUsage, "--joint-accel: every limit must be > 0 rad/s^2");
+      path_.joint_accel_rad_s2 = accel;
+    }
+    if (!(tcp_accel_mm_s2_ >= 0)) throw SurfcapError(kExitUsage, "--tcp-accel must be >= 0 mm/s^2");
+    if (!(clearance_mm_ > 0)) throw SurfcapError(kExitUsage, "--clearance must be > 0 mm");
+    path_.timing.max_tcp_accel_m_s2 = tcp_accel_mm_s2_ * 1e-3;
+    path_.timing.clearance_m = clearance_mm_ * 1e-3;
     const PathJobResult r = RunPathJob(job_, path_);
     Print(r);
     return kExitOk;
@@ -70,15 +94,24 @@ class PathCommand : public Command {
     const PathFeed& f = r.feed;
     if (!r.angles.empty()) {
       std::printf("raster every 15 deg (step %.1f mm):\n", step_mm_);
-      for (const RasterAngle& a : r.angles)
-        std::printf("  %5.0f deg: %6d points, %6d ok, %8.1f mm, %8.2f s\n", a.angle_deg, a.points, a.ok_points,
-                    a.length_m * 1e3, a.time_profile_s);
+      for (const RasterAngle& a : r.angles) {
+        std::printf("  %5.0f deg: %6d points, %6d ok, %8.1f mm, %8.2f s velocity-only", a.angle_deg, a.points,
+                    a.ok_points, a.length_m * 1e3, a.time_profile_s);
+        if (a.cycle_time_s >= 0) std::printf(", cycle %8.2f s", a.cycle_time_s);
+        std::printf("\n");
+      }
     }
     if (r.angle_deg) std::printf("raster at %.0f deg:\n", *r.angle_deg);
-    std::printf("%zu points (%d ok, %d links), %.1f mm machined; min feed %.4f m/s; time %.2f s at the fastest "
-                "feasible feed profile, %.2f s at the constant min feed%s\n",
+    std::printf("%zu points (%d ok, %d links), %.1f mm machined; min feed %.4f m/s; velocity-only time %.2f s at "
+                "the fastest feasible feed profile, %.2f s at the constant min feed%s\n",
                 f.points.size(), f.ok_points, f.links, f.length_m * 1e3, f.min_feed_m_s, f.time_profile_s,
                 f.time_constant_s, f.feasible ? "" : " (NOT feasible everywhere: see the events)");
+    if (r.timed) {
+      std::printf("cycle time %.2f s under the joint acceleration limits: machining %.2f s in %zu runs, links %.2f s\n",
+                  r.timed->cycle_time_s, r.timed->machining_time_s, r.timed->runs.size(), r.timed->link_time_s);
+    } else {
+      std::printf("not timed: %s\n", r.untimed_reason.c_str());
+    }
     int shown = 0;
     for (const PathEvent& e : f.events) {
       if (shown++ == 10) {
@@ -95,8 +128,8 @@ class PathCommand : public Command {
   SurfaceFlags surface_flags_;
   RobotFlags robot_flags_;
   PathJobOptions path_;
-  std::string raster_;
-  double step_mm_ = 10, feed_mm_s_ = 0, tolerance_mm_ = 0.5, jump_deg_ = 20;
+  std::string raster_, joint_accel_;
+  double step_mm_ = 10, feed_mm_s_ = 0, tolerance_mm_ = 0.5, jump_deg_ = 20, tcp_accel_mm_s2_ = 0, clearance_mm_ = 10;
 };
 
 }  // namespace
