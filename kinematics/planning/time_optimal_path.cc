@@ -76,11 +76,16 @@ void AddAccelBounds(const Joints& cu, const Joints& cx, const MotionLimits& limi
   }
 }
 
-// The bounds on (x, u) of segment i: at its first point the speed limits, the feed cap and the
-// acceleration limits; at its last point the acceleration limits again, with the same u and the x
-// the segment reaches, x + 2 d u (so that the accelerations are bounded at both ends of every
-// segment, not only where it starts: on the test's curved path, sampled every 2 ms, the joint
-// accelerations reached 1.020 of their limits without the end's bounds and 1.000 with them).
+// Where along a segment its bounds are imposed besides its start (fractions of its length): the
+// spline's q' is quadratic and q'' linear on a segment, so the accelerations and speeds between the
+// grid points can exceed their values there. On WP2's 15 deg raster at 5 rad/s^2, sampled every 8 ms,
+// the accelerations reached 1.11x the limits with the middle and the end alone, and joint 5's speed
+// 1.027x its limit with the start alone.
+constexpr double kCheckFractions[] = {0.25, 0.5, 0.75, 1.0};
+
+// The bounds on (x, u) of segment i: at its start the speed limits, the feed cap and the acceleration
+// limits; at the check fractions f the speed and acceleration limits again, with the same u and the x
+// the segment reaches there, x + 2 u f d (still linear in (x, u)).
 PointBounds SegmentBounds(const TimedRun& run, size_t i, double d, double speed_cap, const MotionLimits& limits) {
   PointBounds b;
   if (speed_cap > 0) {
@@ -94,10 +99,18 @@ PointBounds SegmentBounds(const TimedRun& run, size_t i, double d, double speed_
     if (x_speed < b.x_max) b.x_max = x_speed, b.x_limit = ActiveLimit::kJointSpeed, b.x_joint = j;
   }
   AddAccelBounds(dq, run.d2q_ds2[i], limits, b);
-  if (d > 0) {
-    const Joints& dq_end = run.dq_ds[i + 1];
-    const Joints& d2q_end = run.d2q_ds2[i + 1];
-    AddAccelBounds(dq_end + 2 * d * d2q_end, d2q_end, limits, b);
+  const Joints& m0 = run.d2q_ds2[i];
+  const Joints dm = run.d2q_ds2[i + 1] - m0;
+  for (const double f : kCheckFractions) {
+    const double t = f * d;  // q'(s_i + t) = q'_i + m0 t + dm t^2 / (2 d): q'' is linear on the segment
+    const Joints dq_f = dq + m0 * t + dm * (t * t / (2 * d));
+    const Joints d2q_f = m0 + dm * f;
+    AddAccelBounds(dq_f + 2 * t * d2q_f, d2q_f, limits, b);
+    for (int j = 0; j < 6; ++j) {  // x + 2 u t <= (w / q'_f)^2
+      if (std::abs(dq_f[j]) <= kStillJoint) continue;
+      const double x_speed = (limits.max_speed_rad_s[j] / dq_f[j]) * (limits.max_speed_rad_s[j] / dq_f[j]);
+      b.upper.push_back({-1 / (2 * t), x_speed / (2 * t), ActiveLimit::kJointSpeed, j});
+    }
   }
   if (limits.max_tcp_accel_m_s2 > 0) {
     b.upper.push_back({0, limits.max_tcp_accel_m_s2, ActiveLimit::kTcpAccel, -1});
@@ -122,30 +135,43 @@ double ControllableMax(PointBounds b, double d, double x_next_max) {
   return std::max(0.0, x);
 }
 
-// 3-point finite differences of q on the uneven grid: first and second derivatives per point.
-void Derivatives(const std::vector<double>& s, const std::vector<Joints>& q, std::vector<Joints>& dq,
-                 std::vector<Joints>& d2q) {
+// The natural cubic spline through the grid's joints (C2: q'' continuous, linear on each segment,
+// 0 at both ends): its first and second derivatives at the grid points. The timing's constraints and
+// the trajectory's samples use the same curve, so the accelerations the constraints bound are the
+// ones a controller following the samples sees (3-point finite differences with Hermite samples
+// between them let the samples' accelerations reach 1.26x the limits on a 5 mm raster of WP1).
+void SplineDerivatives(const std::vector<double>& s, const std::vector<Joints>& q, std::vector<Joints>& dq,
+                       std::vector<Joints>& d2q) {
   const size_t n = s.size();
-  dq.assign(n, Joints::Zero());
   d2q.assign(n, Joints::Zero());
-  if (n == 2) {
-    dq[0] = dq[1] = (q[1] - q[0]) / (s[1] - s[0]);
-    return;
-  }
-  for (size_t i = 0; i < n; ++i) {
-    const size_t c = std::clamp<size_t>(i, 1, n - 2);  // the stencil's centre
-    const double h0 = s[c] - s[c - 1], h1 = s[c + 1] - s[c];
-    const Joints back = (q[c] - q[c - 1]) / h0, ahead = (q[c + 1] - q[c]) / h1;
-    const Joints second = 2 * (ahead - back) / (h0 + h1);
-    d2q[i] = second;
-    if (i == c) {
-      dq[i] = (h1 * back + h0 * ahead) / (h0 + h1);
-    } else if (i == 0) {
-      dq[i] = back - second * (0.5 * h0);
-    } else {
-      dq[i] = ahead + second * (0.5 * h1);
+  if (n > 2) {  // the tridiagonal system for the inner second derivatives (Thomas algorithm)
+    std::vector<double> diag(n, 1), upper(n, 0);
+    std::vector<Joints> rhs(n, Joints::Zero());
+    for (size_t i = 1; i + 1 < n; ++i) {
+      const double h0 = s[i] - s[i - 1], h1 = s[i + 1] - s[i];
+      const double lower = h0 / 6;
+      diag[i] = (h0 + h1) / 3 - lower * upper[i - 1];
+      upper[i] = h1 / 6 / diag[i];
+      rhs[i] = ((q[i + 1] - q[i]) / h1 - (q[i] - q[i - 1]) / h0 - lower * rhs[i - 1]) / diag[i];
     }
+    for (size_t i = n - 1; i-- > 1;) d2q[i] = rhs[i] - upper[i] * d2q[i + 1];
   }
+  dq.assign(n, Joints::Zero());
+  for (size_t i = 0; i + 1 < n; ++i) {
+    const double h = s[i + 1] - s[i];
+    dq[i] = (q[i + 1] - q[i]) / h - h * (2 * d2q[i] + d2q[i + 1]) / 6;
+  }
+  const double h = s[n - 1] - s[n - 2];
+  dq[n - 1] = (q[n - 1] - q[n - 2]) / h + h * (d2q[n - 2] + 2 * d2q[n - 1]) / 6;
+}
+
+// The spline on segment i at s: joints and their first and second derivatives in s.
+void SplineAt(const std::vector<double>& s_m, const std::vector<Joints>& q, const std::vector<Joints>& d2q, size_t i,
+              double s, Joints& value, Joints& first, Joints& second) {
+  const double h = s_m[i + 1] - s_m[i], a = (s_m[i + 1] - s) / h, b = (s - s_m[i]) / h;
+  value = a * q[i] + b * q[i + 1] + ((a * a * a - a) * d2q[i] + (b * b * b - b) * d2q[i + 1]) * (h * h / 6);
+  first = (q[i + 1] - q[i]) / h + ((1 - 3 * a * a) * d2q[i] + (3 * b * b - 1) * d2q[i + 1]) * (h / 6);
+  second = a * d2q[i] + b * d2q[i + 1];
 }
 
 // What binds at point i of the forward pass: the speed bound where x is at it, else the acceleration
@@ -178,7 +204,7 @@ TimedRun TimeOptimalRun(const std::vector<double>& s_m, const std::vector<Joints
     if (!(s_m[i] > s_m[i - 1])) throw std::invalid_argument("a timed run's arc length must increase");
   }
   TimedRun run;
-  Derivatives(s_m, q, run.dq_ds, run.d2q_ds2);
+  SplineDerivatives(s_m, q, run.dq_ds, run.d2q_ds2);
   std::vector<PointBounds> bounds(n - 1);
   for (size_t i = 0; i + 1 < n; ++i)
     bounds[i] = SegmentBounds(run, i, s_m[i + 1] - s_m[i], speed_cap_m_s[i], limits);
@@ -228,16 +254,8 @@ RunSample SampleRun(const TimedRun& run, const std::vector<double>& s_m, const s
   r.speed_m_s = std::max(0.0, run.speed_m_s[i] + u * tau);
   const double h = s_m[i + 1] - s_m[i];
   r.s_m = std::clamp(s_m[i] + run.speed_m_s[i] * tau + 0.5 * u * tau * tau, s_m[i], s_m[i + 1]);
-  // Cubic Hermite in the segment's own coordinate w in [0, 1].
-  const double w = (r.s_m - s_m[i]) / h;
-  const Joints m0 = run.dq_ds[i] * h, m1 = run.dq_ds[i + 1] * h;
-  const double h00 = 2 * w * w * w - 3 * w * w + 1, h10 = w * w * w - 2 * w * w + w;
-  const double h01 = -2 * w * w * w + 3 * w * w, h11 = w * w * w - w * w;
-  r.q = h00 * q[i] + h10 * m0 + h01 * q[i + 1] + h11 * m1;
-  const Joints dq_dw = (6 * w * w - 6 * w) * q[i] + (3 * w * w - 4 * w + 1) * m0 + (-6 * w * w + 6 * w) * q[i + 1] +
-                       (3 * w * w - 2 * w) * m1;
-  const Joints d2q_dw2 = (12 * w - 6) * q[i] + (6 * w - 4) * m0 + (-12 * w + 6) * q[i + 1] + (6 * w - 2) * m1;
-  const Joints dq = dq_dw / h, d2q = d2q_dw2 / (h * h);
+  Joints dq, d2q;
+  SplineAt(s_m, q, run.d2q_ds2, i, r.s_m, r.q, dq, d2q);
   r.qd = dq * r.speed_m_s;
   r.qdd = d2q * r.speed_m_s * r.speed_m_s + dq * u;
   return r;

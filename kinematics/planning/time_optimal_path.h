@@ -9,8 +9,9 @@
 // u constant, x(s + d) = x(s) + 2 u d. A backward pass gives each grid point's controllable interval
 // [0, x_max] (the speeds from which the rest of the run can still stop at its end within the
 // limits), each a two-variable linear programme solved in closed form; a forward pass from rest takes
-// the largest u that stays controllable. q' and q'' come from finite differences of the grid's
-// joint positions (3-point formulas on the uneven grid).
+// the largest u that stays controllable. q' and q'' are those of the natural cubic spline through the
+// grid's joints, which is also the curve the samples follow; the acceleration limits are imposed at
+// each segment's start, middle and end.
 #pragma once
 
 #include <string>
@@ -49,7 +50,7 @@ TimedRun TimeOptimalRun(const std::vector<double>& s_m, const std::vector<Joints
                         const std::vector<double>& speed_cap_m_s, const MotionLimits& limits);
 
 /// One sample of a timed run at time t: position along the path, joints and their derivatives
-/// (cubic Hermite in s through the grid's q and q').
+/// (the cubic spline in s through the grid's joints).
 struct RunSample {
   double s_m = 0, speed_m_s = 0, accel_m_s2 = 0;
   Joints q = Joints::Zero(), qd = Joints::Zero(), qdd = Joints::Zero();

@@ -628,6 +628,69 @@ TEST(Cli, PathRasterFileAndBadPaths) {
   EXPECT_NE(r.err.find("--raster"), std::string::npos) << r.err;
 }
 
+// surfcap path with joint acceleration limits: the timing block, the trajectory against the limits by
+// finite differences (the CSV as written, 8 ms), no NaN or inf in any file; without limits a warning
+// and an untimed summary; bad limits exit 2.
+TEST(Cli, TimedPathKeepsTheLimitsAndSaysWhenItIsNotTimed) {
+  test::TempDir dir;
+  ASSERT_EQ(test::Run(kSurfcap + " workpiece wp1 --spacing 5 -o " + dir.File("wp1.stl")).exit_code, 0);
+  const std::string common = " --raster 0 --step 40 --no-table -q --no-report";
+  auto r = test::Run(kSurfcap + " path " + dir.File("wp1.stl") + common + " --joint-accel 10 -o " + dir.File("t"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(test::InspectPng(test::ReadFile(dir.File("t/wp1_path_time.png"))).valid);
+  const JsonValue summary = ParseJson(test::ReadFile(dir.File("t/wp1_path_summary.json")));
+  const JsonValue& timing = Member(summary, "timing");
+  EXPECT_TRUE(Member(timing, "timed").boolean);
+  const double cycle = Member(timing, "cycle_time_s").number;
+  EXPECT_NEAR(cycle, Member(timing, "machining_time_s").number + Member(timing, "link_time_s").number, 1e-9);
+  EXPECT_GT(Member(timing, "machining_time_s").number, Member(timing, "velocity_only_time_s").number);
+  EXPECT_GT(Member(Member(timing, "links"), "count").number, 0);
+  const Table traj = ReadCsv(dir.File("t/wp1_trajectory.csv"));
+  for (const char* c : {"t_s", "s_mm", "segment", "q1", "qd6", "qdd3", "px", "feed_m_s", "active"})
+    ASSERT_TRUE(traj.column.count(c)) << c;
+  ASSERT_GT(traj.rows.size(), 100u);
+  EXPECT_NEAR(traj.Num(traj.rows.size() - 1, "t_s"), cycle, 1e-5);
+  double worst_speed = 0, worst_accel = 0;
+  for (size_t i = 1; i + 2 < traj.rows.size(); ++i) {
+    const double dt = traj.Num(i + 1, "t_s") - traj.Num(i, "t_s");
+    ASSERT_NEAR(dt, 0.008, 1e-6) << i;
+    for (int j = 1; j <= 6; ++j) {
+      const std::string q = "q" + std::to_string(j);
+      const double v = (traj.Num(i + 1, q) - traj.Num(i - 1, q)) / (2 * dt);
+      const double a = (traj.Num(i + 1, q) - 2 * traj.Num(i, q) + traj.Num(i - 1, q)) / (dt * dt);
+      worst_speed = std::max(worst_speed, std::abs(v) / M_PI);
+      worst_accel = std::max(worst_accel, std::abs(a) / 10);
+    }
+  }
+  EXPECT_LE(worst_speed, 1.005);
+  EXPECT_LE(worst_accel, 1.005);
+  const Table path = ReadCsv(dir.File("t/wp1_path.csv"));
+  ASSERT_TRUE(path.column.count("t_s") && path.column.count("feed_timed_m_s"));
+  for (size_t i = 1; i < path.rows.size(); ++i) EXPECT_GE(path.Num(i, "t_s"), path.Num(i - 1, "t_s")) << i;
+  for (const char* f : {"wp1_trajectory.csv", "wp1_path.csv", "wp1_path_summary.json"}) {
+    const std::string text = test::ReadFile(dir.File(std::string("t/") + f));
+    EXPECT_EQ(text.find("nan"), std::string::npos) << f;
+    EXPECT_EQ(text.find("inf"), std::string::npos) << f;
+  }
+
+  // No acceleration limits: a warning, the velocity-only time, no trajectory.
+  r = test::Run(kSurfcap + " path " + dir.File("wp1.stl") + " --raster 0 --step 40 --no-table --no-report --no-png -o " +
+                dir.File("u"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("no joint acceleration limits"), std::string::npos) << r.err;
+  const JsonValue untimed = Member(ParseJson(test::ReadFile(dir.File("u/wp1_path_summary.json"))), "timing");
+  EXPECT_FALSE(Member(untimed, "timed").boolean);
+  EXPECT_NE(Member(untimed, "why").string.find("--joint-accel"), std::string::npos);
+  EXPECT_FALSE(test::Exists(dir.File("u/wp1_trajectory.csv")));
+
+  for (const char* bad : {" --joint-accel 1,2", " --joint-accel 0", " --joint-accel 10 --clearance 0",
+                          " --joint-accel 10 --period -1"}) {
+    r = test::Run(kSurfcap + " path " + dir.File("wp1.stl") + common + bad + " -o " + dir.File("x"));
+    EXPECT_EQ(r.exit_code, 2) << bad << ": " << r.err;
+    EXPECT_FALSE(test::Exists(dir.File("x"))) << bad;
+  }
+}
+
 }  // namespace
 }  // namespace surfcap
 
