@@ -8,6 +8,7 @@
 #include "geometry/surface/workpiece.h"
 #include "kinematics/chain/numerical_inverse_kinematics.h"
 #include "kinematics/planning/path_feed.h"
+#include "kinematics/planning/timed_path.h"
 #include "kinematics/placement/placement_objective.h"
 #include "kinematics/placement/placement_search.h"
 #include "kinematics/method/surface_point_kinematics.h"
@@ -178,6 +179,33 @@ void BM_PathFeed(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(n) * state.iterations(), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_PathFeed)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The timing of a path (kinematics/planning/timed_path.h) after its feed: 10^5 points of a wavy line
+// across WP1 in 10 raster-like runs (9 links), joint accelerations 15 rad/s^2 (the target:
+// 10^5 points timed in <= 1 s on 2 cores). Arg 1: the trajectory sampled every 8 ms too.
+void BM_TimePath(benchmark::State& state) {
+  const RobotModel ur5 = BuiltInRobot("ur5");
+  std::vector<PathPointInBase> path;
+  const int n = 100000;
+  for (int i = 0; i < n; ++i) {
+    const double t = static_cast<double>(i) / (n - 1);
+    const SurfaceFrame s = WorkpieceSurfaceFrame(Workpiece::kWp1, -0.09 + 0.18 * t, 0.03 * std::sin(6 * t));
+    path.push_back({{s.position_m + Eigen::Vector3d(0, -0.525, -0.097), s.normal, s.S_v, s.S_w}, i % 10000 == 0 && i > 0});
+  }
+  const PathFeedOptions options;
+  const PathFeed feed = AnalyzePathFeed(ur5, path, MostReachedPathBranch(ur5, path, options.point), options);
+  MotionLimits limits;
+  for (int j = 0; j < 6; ++j) limits.max_speed_rad_s[j] = ur5.max_speed_rad_s[j];
+  limits.max_accel_rad_s2 = Joints::Constant(15);
+  for (auto _ : state) {
+    const TimedPath timed = TimePath(ur5, path, feed, limits, TimedPathOptions{});
+    if (state.range(0)) benchmark::DoNotOptimize(SampleTimedPath(ur5, timed, feed, 0.008));
+    benchmark::DoNotOptimize(timed.cycle_time_s);
+  }
+  state.counters["points_per_second"] =
+      benchmark::Counter(static_cast<double>(n) * state.iterations(), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_TimePath)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace surfcap
