@@ -169,7 +169,7 @@ std::string Summary(const JobOptions& options, const LoadedSurface& loaded, cons
 
 // NAME_report.html: the summary and the pictures, maps first, then the histograms.
 std::string Report(const JobOptions& options, const Outputs& out, const std::string& summary,
-                   const std::vector<ReportPicture>& first_pictures) {
+                   const std::vector<ReportPicture>& first_pictures, const ReportLead& lead) {
   std::vector<ReportPicture> maps = first_pictures, histograms;
   const auto sort = [&](const std::vector<ReportPicture>& pictures) {
     for (const ReportPicture& p : pictures) (p.histogram ? histograms : maps).push_back(p);
@@ -177,7 +177,7 @@ std::string Report(const JobOptions& options, const Outputs& out, const std::str
   sort(out.surface.pictures);
   if (out.robot) sort(out.robot->pictures);
   maps.insert(maps.end(), histograms.begin(), histograms.end());
-  return HtmlReport({summary, ConfigJson(options), std::move(maps)});
+  return HtmlReport({summary, ConfigJson(options), std::move(maps), lead});
 }
 
 // A pause point for the interrupt test (tests/pipeline/cli_test.cc, InterruptLeavesNothingBehind):
@@ -244,7 +244,7 @@ JobResult RunJob(const JobOptions& options) {
 }
 
 JobResult RunJobOnPart(const JobOptions& requested, const AnalysedPart& part,
-                       const std::vector<ReportPicture>& first_pictures) {
+                       const std::vector<ReportPicture>& first_pictures, const ReportLead& lead) {
   JobOptions options = requested;
   options.surface.approach = part.options.surface.approach;  // as resolved when the part was loaded
   options.approach_auto = part.options.approach_auto;
@@ -296,7 +296,7 @@ JobResult RunJobOnPart(const JobOptions& requested, const AnalysedPart& part,
   const std::string report_path = OutputPrefix(options) + "_report.html";
   if (options.write_report) listed.push_back(report_path);
   const std::string summary = Summary(options, loaded, surface, robot_stage, outputs, result, listed, Seconds(t_start));
-  if (options.write_report) files.Add(report_path, Report(options, outputs, summary, first_pictures));
+  if (options.write_report) files.Add(report_path, Report(options, outputs, summary, first_pictures, lead));
   files.Add(OutputPrefix(options) + "_summary.json", summary);
 
   // 7. Commit: every output renamed into place, or none.

@@ -66,7 +66,7 @@ AnalysedPart LoadAndAnalyse(const JobOptions& options);
 /// unit, CAD and surface options (surfcap place runs Phase A once for its search and this).
 /// `first_pictures`: what NAME_report.html shows before the maps (the place and path jobs' own pictures).
 JobResult RunJobOnPart(const JobOptions& options, const AnalysedPart& part,
-                       const std::vector<ReportPicture>& first_pictures = {});
+                       const std::vector<ReportPicture>& first_pictures = {}, const ReportLead& lead = {});
 
 /// Runs the job; throws SurfcapError (bad input, bad configuration, I/O) and leaves no output behind
 /// when it does.

@@ -150,6 +150,16 @@ Json DegreesPerJoint(const Joints& v) {
   return a;
 }
 
+// Machining time by what binds (ActiveLimitLabel), s.
+std::map<std::string, double> TimeByLimit(const TimedPath& t) {
+  std::map<std::string, double> by_limit;
+  for (const MachinedRun& run : t.runs) {
+    for (size_t k = 0; k + 1 < run.timing.t_s.size(); ++k)
+      by_limit[ActiveLimitLabel(run.timing.active[k], run.timing.active_joint[k])] += run.timing.t_s[k + 1] - run.timing.t_s[k];
+  }
+  return by_limit;
+}
+
 // The timing block of the summary: the times, the limits used, the links, and how long each limit binds.
 Json TimingJson(const PathJobResult& r, const PathJobOptions& po) {
   Json j;
@@ -174,13 +184,8 @@ Json TimingJson(const PathJobResult& r, const PathJobOptions& po) {
   for (const PathLink& l : t.links) direct += !l.retracted, across += l.across_unmachinable;
   j["runs"] = t.runs.size();
   j["links"] = {{"count", t.links.size()}, {"without_retract", direct}, {"across_unmachinable", across}};
-  std::map<std::string, double> by_limit;
-  for (const MachinedRun& run : t.runs) {
-    for (size_t k = 0; k + 1 < run.timing.t_s.size(); ++k)
-      by_limit[ActiveLimitLabel(run.timing.active[k], run.timing.active_joint[k])] += run.timing.t_s[k + 1] - run.timing.t_s[k];
-  }
   Json shares = Json::object();
-  for (const auto& [label, seconds] : by_limit) shares[label] = seconds;
+  for (const auto& [label, seconds] : TimeByLimit(t)) shares[label] = seconds;
   j["machining_time_by_limit_s"] = shares;
   j["feasible"] = t.feasible;
   return j;
@@ -330,6 +335,44 @@ std::vector<std::string> WritePathFiles(const PathContext& c, const PathJobOptio
   return files.paths();
 }
 
+std::string SecondsText(double s) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2f s", s);
+  return text;
+}
+
+// The report's opening: the times, where the robot slows and why, and the events.
+Json PathLead(const PathJobResult& r) {
+  Json j;
+  const PathFeed& f = r.feed;
+  if (r.timed) {
+    const TimedPath& t = *r.timed;
+    j["cycle time"] = SecondsText(t.cycle_time_s) + " (joint speed and acceleration limits, every run from rest to rest)";
+    j["machining"] = SecondsText(t.machining_time_s) + " in " + std::to_string(t.runs.size()) + " runs";
+    j["links"] = SecondsText(t.link_time_s) + " for " + std::to_string(t.links.size()) + " links (retract, joint move, approach)";
+    std::vector<std::pair<double, std::string>> ranked;
+    for (const auto& [label, seconds] : TimeByLimit(t)) ranked.emplace_back(-seconds, label);
+    std::sort(ranked.begin(), ranked.end());
+    std::string slow;
+    for (size_t i = 0; i < ranked.size() && i < 4; ++i) slow += (i ? ", " : "") + ranked[i].second + " " + SecondsText(-ranked[i].first);
+    j["machining time by what binds"] = slow;
+  } else {
+    j["cycle time"] = "not timed: " + r.untimed_reason;
+  }
+  j["velocity-only time"] = SecondsText(f.time_profile_s) + " (joint speed limits alone, no links)";
+  j["length machined"] = std::to_string(static_cast<long>(std::lround(f.length_m * 1e3))) + " mm";
+  j["points"] = std::to_string(f.ok_points) + " of " + std::to_string(f.points.size()) + " reachable";
+  std::string events = f.events.empty() ? "none" : std::to_string(f.events.size()) + ":";
+  for (size_t i = 0; i < f.events.size() && i < 5; ++i) {
+    char text[96];
+    std::snprintf(text, sizeof text, " %s at s = %.1f mm%s", PathEventName(f.events[i].kind),
+                  f.points[f.events[i].index].s_m * 1e3, i + 1 < std::min<size_t>(f.events.size(), 5) ? ";" : "");
+    events += text;
+  }
+  j["events"] = events + (f.events.size() > 5 ? " ... (NAME_path_summary.json)" : "");
+  return j;
+}
+
 // The limits a timed path needs, or none (and why) where the robot has no acceleration limits.
 std::optional<MotionLimits> TimingLimits(const RobotModel& robot, std::string& why) {
   if (!robot.HasAccelLimits()) {
@@ -400,7 +443,8 @@ PathJobResult RunPathJob(const JobOptions& requested, const PathJobOptions& po) 
     const std::string file = OutputPrefix(options) + "_path_feed." + PlotFormatName(options.plot_format);
     report.push_back({"feed along the path", options.write_png ? file : "", DrawLinePlot(plot, PlotFormat::kPng)});
   }
-  result.analysis = RunJobOnPart(options, part, options.write_report ? report : std::vector<ReportPicture>{});
+  result.analysis = RunJobOnPart(options, part, options.write_report ? report : std::vector<ReportPicture>{},
+                                 {"The path: " + what + ", robot " + options.robot.robot.name, PathLead(result).dump()});
   result.files = WritePathFiles(c, po, best, result, plot, report.empty() ? "" : report[0].png);
   return result;
 }

@@ -185,6 +185,7 @@ std::string HtmlReport(const ReportInputs& in) {
                      HtmlEscape(file) + "</title>\n" + kStyle + "</head>\n<body>\n";
   html += "<h1>surfcap report: " + HtmlEscape(file) + "</h1>\n<p>Written by surfcap " SURFCAP_VERSION
           ". Positions are in the input's unit, everything else in SI units (m, m/s, rad).</p>\n";
+  if (!in.lead.json.empty()) html += "<h2>" + HtmlEscape(in.lead.heading) + "</h2>\n" + KeyValueTable(Json::parse(in.lead.json));
   html += "<h2>Input and its checks</h2>\n" + KeyValueTable(input);
   html += "<h3>Warnings</h3>\n" + Warnings(s);
   html += "<h2>Points per status</h2>\n<h3>Surface (Phase A)</h3>\n";

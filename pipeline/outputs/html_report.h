@@ -17,10 +17,17 @@ struct ReportPicture {
   bool histogram = false;  ///< A histogram (the report shows them after the maps).
 };
 
+/// What a run's reader came for, shown first (e.g. a path's cycle time): a JSON object of figures.
+struct ReportLead {
+  std::string heading;
+  std::string json;  ///< "" for none.
+};
+
 struct ReportInputs {
   std::string summary_json;  ///< NAME_summary.json as written.
   std::string config_json;   ///< The run's configuration, as --print-config writes it.
   std::vector<ReportPicture> pictures;
+  ReportLead lead;
 };
 
 /// The page. Throws std::runtime_error when the summary is not JSON.

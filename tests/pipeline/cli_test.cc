@@ -673,6 +673,15 @@ TEST(Cli, TimedPathKeepsTheLimitsAndSaysWhenItIsNotTimed) {
     EXPECT_EQ(text.find("inf"), std::string::npos) << f;
   }
 
+  // The report opens with the path's times.
+  r = test::Run(kSurfcap + " path " + dir.File("wp1.stl") + " --raster 0 --step 40 --no-table -q --no-png --joint-accel 10 -o " +
+                dir.File("rep"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string report = test::ReadFile(dir.File("rep/wp1_report.html"));
+  const size_t first_heading = report.find("<h2>");
+  EXPECT_EQ(report.compare(first_heading, 14, "<h2>The path: "), 0) << report.substr(first_heading, 80);
+  EXPECT_LT(report.find("cycle time"), report.find("Input and its checks"));
+
   // No acceleration limits: a warning, the velocity-only time, no trajectory.
   r = test::Run(kSurfcap + " path " + dir.File("wp1.stl") + " --raster 0 --step 40 --no-table --no-report --no-png -o " +
                 dir.File("u"));
