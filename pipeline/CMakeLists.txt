@@ -6,6 +6,7 @@
 #   bench/    the benchmark harness behind `surfcap bench` (its own library, not in the job's)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(urdfdom REQUIRED)
+find_package(yaml-cpp REQUIRED)  # ROS joint_limits.yaml (io/joint_limits_yaml.cc)
 
 add_library(surfcap_pipeline
   io/file_io.cc
@@ -14,6 +15,7 @@ add_library(surfcap_pipeline
   io/isolated_parse.cc
   io/json.cc
   io/json_format.cc
+  io/joint_limits_yaml.cc
   io/load_surface.cc
   io/load_urdf.cc
   io/parallel_writer.cc
@@ -53,7 +55,7 @@ add_library(surfcap_pipeline
 target_include_directories(surfcap_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(surfcap_pipeline PRIVATE SURFCAP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(surfcap_pipeline PUBLIC surfcap_geometry surfcap_kinematics TBB::tbb nlohmann_json::nlohmann_json
-  PRIVATE urdfdom::urdfdom_model PkgConfig::CAIRO ${CMAKE_DL_LIBS})
+  PRIVATE urdfdom::urdfdom_model yaml-cpp PkgConfig::CAIRO ${CMAKE_DL_LIBS})
 
 if(MPI_C_FOUND)
   target_compile_definitions(surfcap_pipeline PRIVATE SURFCAP_HAVE_MPI=1)

@@ -228,6 +228,8 @@ RobotModel BuiltInRobot(const std::string& name) {
       m.upper_limit_rad[i] = 2 * M_PI;
     }
     m.flange_from_tcp = Eigen::Translation3d(0, 0, kDefaultToolLength_m) * Eigen::Isometry3d::Identity();
+    m.joint_names = {"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint",
+                     "wrist_1_joint",      "wrist_2_joint",       "wrist_3_joint"};
     return m;
   }
   for (const OpwTable& t : kOpwTables) {
@@ -242,7 +244,10 @@ RobotModel BuiltInRobot(const std::string& name) {
     g.c4_m = t.c4;
     g.offset_rad = t.offset_rad;
     g.sign = t.sign;
-    return OpwRobot(t.name, g, t.lower_deg, t.upper_deg, t.speed_deg_s);
+    RobotModel m = OpwRobot(t.name, g, t.lower_deg, t.upper_deg, t.speed_deg_s);
+    if (std::string(t.name).rfind("kr", 0) == 0)  // kuka_*_support names its joints joint_a1 ... joint_a6
+      m.joint_names = {"joint_a1", "joint_a2", "joint_a3", "joint_a4", "joint_a5", "joint_a6"};
+    return m;
   }
   std::string known;
   for (const std::string& n : BuiltInRobotNames()) known += (known.empty() ? "" : ", ") + n;

@@ -44,6 +44,10 @@ struct RobotModel {
   /// them (UR's arms are limited by torque, the industrial arms by their controllers' dynamic models),
   /// so a timed path needs them from the user (--joint-accel, the config, a joint_limits file).
   std::array<double, 6> max_accel_rad_s2{};
+  /// The joints' names as the arm's ROS description has them (UR: shoulder_pan_joint ... wrist_3_joint;
+  /// ROS-Industrial ABB: joint_1 ... joint_6; KUKA: joint_a1 ... joint_a6; a URDF arm: its own), for
+  /// joint_limits files and trajectories.
+  std::array<std::string, 6> joint_names{"joint_1", "joint_2", "joint_3", "joint_4", "joint_5", "joint_6"};
   std::array<double, 6> lower_limit_rad{};  ///< Joint position limits, rad.
   std::array<double, 6> upper_limit_rad{};
   Eigen::Isometry3d flange_from_tcp = Eigen::Isometry3d::Identity();  ///< Tool centre point, m.

@@ -136,6 +136,7 @@ UrdfArm LoadUrdfArm(const std::string& path, const std::string& base_link, const
   }
   chain.link6_from_flange = pending;
   arm.robot = ChainRobot(arm.urdf_name.empty() ? "urdf" : arm.urdf_name, chain, lower, upper, speed);
+  arm.robot.joint_names = arm.joint_names;
   try {
     arm.robot.Check();
   } catch (const std::invalid_argument& e) {

@@ -14,6 +14,7 @@
 #include "pipeline/io/errors.h"
 #include "pipeline/io/file_io.h"
 #include "pipeline/io/input_validation.h"
+#include "pipeline/io/joint_limits_yaml.h"
 #include "pipeline/io/path_csv.h"
 #include "pipeline/job/job_stages.h"
 #include "pipeline/outputs/colormap.h"
@@ -411,6 +412,15 @@ PathJobResult RunPathJob(const JobOptions& requested, const PathJobOptions& po) 
   // A bad path file fails before any work.
   PathCsv csv;
   if (!po.path_file.empty()) csv = ParsePathCsv(po.path_file, ReadWholeFile(po.path_file));
+  // So does a bad joint_limits file.
+  if (!po.joint_limits_file.empty()) {
+    const JointLimitsYaml file = ReadJointLimitsYaml(po.joint_limits_file, ReadWholeFile(po.joint_limits_file),
+                                                     options.robot.robot.joint_names);
+    options.robot.robot.max_accel_rad_s2 = file.max_accel_rad_s2;
+    for (int j = 0; j < 6; ++j) {
+      if (file.max_speed_rad_s[j]) options.robot.robot.max_speed_rad_s[j] = *file.max_speed_rad_s[j];
+    }
+  }
 
   const AnalysedPart part = LoadAndAnalyse(options);
   options = part.options;

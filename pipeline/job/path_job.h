@@ -32,6 +32,7 @@ struct PathJobOptions {
   PathFeedOptions feed;                 ///< Jump threshold (its point options come from the job).
   /// --joint-accel: rad/s^2 per joint, over the robot's own (none for the built-in arms).
   std::optional<Joints> joint_accel_rad_s2;
+  std::string joint_limits_file;        ///< --joint-limits: a ROS joint_limits.yaml (under --joint-accel).
   TimedPathOptions timing;              ///< --clearance, --tcp-accel (the commanded feed is set from above).
   double period_s = 0.008;              ///< --period: the trajectory's sampling period, s.
 };

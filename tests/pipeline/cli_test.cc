@@ -673,6 +673,24 @@ TEST(Cli, TimedPathKeepsTheLimitsAndSaysWhenItIsNotTimed) {
     EXPECT_EQ(text.find("inf"), std::string::npos) << f;
   }
 
+  // The same limits from a ROS joint_limits.yaml: the same cycle; a bad file exits 4, nothing written.
+  std::string yaml = "joint_limits:\n";
+  for (const char* j : {"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint", "wrist_1_joint", "wrist_2_joint",
+                        "wrist_3_joint"})
+    yaml += std::string("  ") + j + ":\n    has_acceleration_limits: true\n    max_acceleration: 10\n";
+  test::WriteFile(dir.File("limits.yaml"), yaml);
+  r = test::Run(kSurfcap + " path " + dir.File("wp1.stl") + common + " --no-png --joint-limits " + dir.File("limits.yaml") +
+                " -o " + dir.File("y"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const JsonValue from_yaml = Member(ParseJson(test::ReadFile(dir.File("y/wp1_path_summary.json"))), "timing");
+  EXPECT_EQ(Member(from_yaml, "cycle_time_s").number, cycle);
+  test::WriteFile(dir.File("bad.yaml"), "joint_limits:\n  elbow_joint: {max_acceleration: 3}\n");
+  r = test::Run(kSurfcap + " path " + dir.File("wp1.stl") + common + " --joint-limits " + dir.File("bad.yaml") + " -o " +
+                dir.File("x"));
+  EXPECT_EQ(r.exit_code, 4) << r.err;
+  EXPECT_NE(r.err.find("bad.yaml: no entry for joint 'shoulder_pan_joint'"), std::string::npos) << r.err;
+  EXPECT_FALSE(test::Exists(dir.File("x")));
+
   // The report opens with the path's times.
   r = test::Run(kSurfcap + " path " + dir.File("wp1.stl") + " --raster 0 --step 40 --no-table -q --no-png --joint-accel 10 -o " +
                 dir.File("rep"));

@@ -41,6 +41,10 @@ class PathCommand : public Command {
     app_->add_option("--joint-accel", joint_accel_,
                      "Joint acceleration limits, rad/s^2: one value for every joint or six (a1,...,a6); over\n"
                      "the config's robot.max_accel_deg_s2. Needed for the cycle time");
+    app_->add_option("--joint-limits", path_.joint_limits_file,
+                     "A ROS joint_limits.yaml (MoveIt's): each joint's max_acceleration (rad/s^2) and, where\n"
+                     "has_velocity_limits, max_velocity (rad/s); joints matched by name (robot --list names them,\n"
+                     "a URDF arm's are its own). --joint-accel overrides its accelerations");
     app_->add_option("--tcp-accel", tcp_accel_mm_s2_, "Cap on the TCP's acceleration along the path, mm/s^2 (default: none)");
     app_->add_option("--clearance", clearance_mm_,
                      "Links between runs retract and approach along the surface normal by this, mm (default 10)");

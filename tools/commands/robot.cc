@@ -75,6 +75,8 @@ class RobotCommand : public Command {
         std::printf(" [%g, %g]", m.lower_limit_rad[i] * 180 / M_PI, m.upper_limit_rad[i] * 180 / M_PI);
       std::printf("\n  max speed (deg/s):");
       for (double s : m.max_speed_rad_s) std::printf(" %.0f", s * 180 / M_PI);
+      std::printf("\n  joints:");
+      for (const std::string& joint : m.joint_names) std::printf(" %s", joint.c_str());
       std::printf("\n  max acceleration: not published (a timed path needs --joint-accel, robot.max_accel_deg_s2 or "
                   "--joint-limits)");
       std::printf("\n  source: %s\n", BuiltInRobotSource(name).c_str());
