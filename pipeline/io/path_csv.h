@@ -13,6 +13,8 @@ struct PathCsv {
   std::vector<Eigen::Vector3d> points;  ///< As in the file (its unit).
   std::vector<double> feed_mm_s;        ///< Per point, when the file has the column; else empty.
   std::vector<int> lines;               ///< The file's line number of each point (1-based).
+  std::vector<char> gap_before;         ///< Per point: a link (rapid move) before it; empty: none.
+  bool in_millimetres = false;          ///< The file's own unit is known (CAM files): points in mm.
 };
 
 /// Throws SurfcapError(kExitBadInput) "FILE: line N: ..." for a missing column, a field that is not a

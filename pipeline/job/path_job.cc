@@ -11,6 +11,7 @@
 
 #include "geometry/paths/blended_frame.h"
 #include "kinematics/placement/part_placement.h"
+#include "pipeline/io/cam_path.h"
 #include "pipeline/io/errors.h"
 #include "pipeline/io/file_io.h"
 #include "pipeline/io/input_validation.h"
@@ -260,11 +261,14 @@ PathRun Analyse(const PathContext& c, std::vector<PathPoint> points, const std::
 // The file's path, snapped onto the surface (InputError naming the line where it is not on it).
 PathRun FilePath(const PathContext& c, const PathCsv& csv, const PathJobOptions& po) {
   std::vector<Eigen::Vector3d> points_m;
-  for (const Eigen::Vector3d& p : csv.points) points_m.push_back(p * c.metres_per_unit);
+  const double metres_per_unit = csv.in_millimetres ? 1e-3 : c.metres_per_unit;
+  for (const Eigen::Vector3d& p : csv.points) points_m.push_back(p * metres_per_unit);
   std::vector<double> feed_m_s;
   for (double f : csv.feed_mm_s) feed_m_s.push_back(f * 1e-3);
   try {
-    return Analyse(c, SnapPathToSurface(c.surface, points_m, po.snap, csv.lines), feed_m_s);
+    std::vector<PathPoint> points = SnapPathToSurface(c.surface, points_m, po.snap, csv.lines);
+    for (size_t i = 0; i < csv.gap_before.size() && i < points.size(); ++i) points[i].gap_before = csv.gap_before[i];
+    return Analyse(c, std::move(points), feed_m_s);
   } catch (const std::invalid_argument& e) {
     throw InputError(po.path_file, e.what());
   }
@@ -374,6 +378,14 @@ Json PathLead(const PathJobResult& r) {
   return j;
 }
 
+// A path file by its extension: G-code, APT CL data or CSV (arcs sampled every arc_step_mm).
+PathCsv ReadPathFile(const std::string& file, double arc_step_mm) {
+  const std::string text = ReadWholeFile(file);
+  if (IsGcodeFile(file)) return ParseGcode(file, text, arc_step_mm);
+  if (IsAptFile(file)) return ParseAptCl(file, text);
+  return ParsePathCsv(file, text);
+}
+
 // The limits a timed path needs, or none (and why) where the robot has no acceleration limits.
 std::optional<MotionLimits> TimingLimits(const RobotModel& robot, std::string& why) {
   if (!robot.HasAccelLimits()) {
@@ -411,7 +423,7 @@ PathJobResult RunPathJob(const JobOptions& requested, const PathJobOptions& po) 
 
   // A bad path file fails before any work.
   PathCsv csv;
-  if (!po.path_file.empty()) csv = ParsePathCsv(po.path_file, ReadWholeFile(po.path_file));
+  if (!po.path_file.empty()) csv = ReadPathFile(po.path_file, 1.0);
   // So does a bad joint_limits file.
   if (!po.joint_limits_file.empty()) {
     const JointLimitsYaml file = ReadJointLimitsYaml(po.joint_limits_file, ReadWholeFile(po.joint_limits_file),
@@ -437,6 +449,8 @@ PathJobResult RunPathJob(const JobOptions& requested, const PathJobOptions& po) 
                       MetresPerUnit(IsCadFormat(part.loaded.info.format) ? LengthUnit::kMillimetre : options.unit), po,
                       limits, frames};
   if (!limits && !options.quiet) std::fprintf(stderr, "surfcap path: warning: %s\n", result.untimed_reason.c_str());
+  if (!po.path_file.empty() && (IsGcodeFile(po.path_file) || IsAptFile(po.path_file)))
+    csv = ReadPathFile(po.path_file, surface.spacing_m * 1e3);  // arcs at the mesh spacing
   const PathRun best = po.path_file.empty() ? BestRaster(c, po, result) : FilePath(c, csv, po);
   if (best.points.empty()) throw InputError(options.input, "the raster has no point on the analysed surface");
   result.feed = best.feed;

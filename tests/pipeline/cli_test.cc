@@ -628,6 +628,62 @@ TEST(Cli, PathRasterFileAndBadPaths) {
   EXPECT_NE(r.err.find("--raster"), std::string::npos) << r.err;
 }
 
+// surfcap path --path FILE.nc / FILE.cls: a CAM raster across WP1 (its exact heights), G0 and RAPID
+// moves between the lines: three timed runs and two links, F as the commanded feed; a point off the
+// surface exits 3 naming its line, and nothing is written.
+TEST(Cli, PathFromGcodeAndAptCl) {
+  test::TempDir dir;
+  ASSERT_EQ(test::Run(kSurfcap + " workpiece wp1 --spacing 5 -o " + dir.File("wp1.stl")).exit_code, 0);
+  std::string gcode = "(raster)\nG21 G90 G17\n", apt = "UNITS/MM\nFEDRAT/MMPM,3000\n";
+  char line[128];
+  for (int row = 0; row < 3; ++row) {
+    for (int i = 0; i <= 30; ++i) {
+      const double x = row % 2 ? 60 - 4 * i : -60 + 4 * i, y = -20 + 20 * row;
+      const double z = WorkpieceSurfaceFrame(Workpiece::kWp1, x * 1e-3, y * 1e-3).position_m.z() * 1e3;
+      std::snprintf(line, sizeof line, "%s X%.6f Y%.6f Z%.6f%s\n", i == 0 ? "G0" : "G1", x, y, z,
+                    i == 1 ? " F3000" : "");
+      gcode += line;
+      std::snprintf(line, sizeof line, "%sGOTO/%.6f,%.6f,%.6f\n", i == 0 ? "RAPID\n" : "", x, y, z);
+      apt += line;
+    }
+  }
+  test::WriteFile(dir.File("raster.nc"), gcode);
+  test::WriteFile(dir.File("raster.cls"), apt);
+  double cycle[2] = {0, 0};
+  int k = 0;
+  for (const char* file : {"raster.nc", "raster.cls"}) {
+    const std::string out = dir.File(std::string("out_") + file);
+    const auto r = test::Run(kSurfcap + " path " + dir.File("wp1.stl") + " --path " + dir.File(file) +
+                             " --joint-accel 10 --no-table -q --no-report --no-png -o " + out);
+    ASSERT_EQ(r.exit_code, 0) << file << ": " << r.err;
+    const JsonValue s = ParseJson(test::ReadFile(out + "/wp1_path_summary.json"));
+    EXPECT_EQ(Member(s, "points").number, 93) << file;
+    EXPECT_EQ(Member(s, "links").number, 2) << file;
+    EXPECT_NEAR(Member(s, "min_feed_m_s").number, 0.05, 1e-12) << file;  // F3000 mm/min, held everywhere
+    const JsonValue& timing = Member(s, "timing");
+    EXPECT_EQ(Member(timing, "runs").number, 3) << file;
+    cycle[k++] = Member(timing, "cycle_time_s").number;
+  }
+  EXPECT_NEAR(cycle[0], cycle[1], 1e-9);  // the same path either way
+  // A point 3 mm above the surface, on line 5 of the file (row 0, i = 2).
+  std::string off = gcode;
+  const size_t fifth = off.find("G1 X-52.000000");
+  const size_t z_at = off.find(" Z", fifth) + 2, z_end = off.find_first_of(" \n", z_at);
+  off.replace(z_at, z_end - z_at, std::to_string(std::stod(off.substr(z_at, z_end - z_at)) + 3));
+  test::WriteFile(dir.File("off.nc"), off);
+  const auto r = test::Run(kSurfcap + " path " + dir.File("wp1.stl") + " --path " + dir.File("off.nc") +
+                           " --no-table -q --no-report -o " + dir.File("x"));
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("off.nc: line 5: the point is"), std::string::npos) << r.err;
+  EXPECT_FALSE(test::Exists(dir.File("x")));
+  test::WriteFile(dir.File("comp.nc"), "G0 X0 Y0 Z60\nG41 D1\nG1 X5 F100\n");
+  const auto comp = test::Run(kSurfcap + " path " + dir.File("wp1.stl") + " --path " + dir.File("comp.nc") +
+                              " --no-table -q --no-report -o " + dir.File("x"));
+  EXPECT_EQ(comp.exit_code, 3);
+  EXPECT_NE(comp.err.find("comp.nc: line 2: cutter radius compensation"), std::string::npos) << comp.err;
+  EXPECT_FALSE(test::Exists(dir.File("x")));
+}
+
 // surfcap path with joint acceleration limits: the timing block, the trajectory against the limits by
 // finite differences (the CSV as written, 8 ms), no NaN or inf in any file; without limits a warning
 // and an untimed summary; bad limits exit 2.

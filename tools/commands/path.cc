@@ -29,7 +29,10 @@ class PathCommand : public Command {
         "NAME_trajectory.csv and NAME_path_time.png) and the analyze outputs");
     AddSurfaceFlags(app_, job_, surface_flags_);
     AddRobotFlags(app_, job_, robot_flags_);
-    app_->add_option("--path", path_.path_file, "Tool path CSV: header naming x, y, z (and feed_mm_s), one row per point");
+    app_->add_option("--path", path_.path_file,
+                     "Tool path: a CSV (header naming x, y, z and optionally feed_mm_s, the input's unit), G-code\n"
+                     "(.nc .ngc .gcode .tap: G0 links, G1, G2/G3 arcs, F, G17-G19, G20/G21, G90/G91) or APT CL\n"
+                     "data (.cls .apt: GOTO, RAPID, FEDRAT, UNITS), in the part frame; the CAM files' own unit");
     app_->add_option("--raster", raster_,
                      "Instead of --path: lines at ANGLE deg on the plane normal to --approach (the part's x-y\n"
                      "plane by default, from x towards y), or best: every 15 deg, the fastest kept. The tool\n"
