@@ -35,6 +35,7 @@ add_library(surfcap_pipeline
   outputs/map_picture.cc
   outputs/map_statistics.cc
   outputs/path_outputs.cc
+  outputs/robot_programs.cc
   outputs/placement_picture.cc
   outputs/point_table.cc
   outputs/robot_maps.cc
@@ -51,6 +52,7 @@ add_library(surfcap_pipeline
   job/job_stages.cc
   job/place_job.cc
   job/path_job.cc
+  job/path_summary.cc
   parallel/mpi_tasks.cc
 )
 target_include_directories(surfcap_pipeline PUBLIC ${PROJECT_SOURCE_DIR})

@@ -79,6 +79,8 @@ add_executable(end_to_end_tests
 add_executable(meshlab_tests pipeline/meshlab_test.cc)
 target_compile_definitions(end_to_end_tests PRIVATE SURFCAP_MPIRUN="${SURFCAP_MPIRUN}"
   $<$<BOOL:${MPI_C_FOUND}>:SURFCAP_HAVE_MPI=1>)
+find_package(yaml-cpp REQUIRED)
+target_link_libraries(end_to_end_tests PRIVATE yaml-cpp)  # reads the ROS trajectory back
 foreach(target end_to_end_tests meshlab_tests)
   target_link_libraries(${target} PRIVATE surfcap_pipeline GTest::gtest_main PkgConfig::CAIRO)
   target_compile_definitions(${target} PRIVATE SURFCAP_BINARY="$<TARGET_FILE:surfcap>"

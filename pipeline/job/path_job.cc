@@ -18,15 +18,16 @@
 #include "pipeline/io/joint_limits_yaml.h"
 #include "pipeline/io/path_csv.h"
 #include "pipeline/job/job_stages.h"
+#include "pipeline/job/path_summary.h"
 #include "pipeline/outputs/colormap.h"
 #include "pipeline/outputs/glyphs.h"
 #include "pipeline/outputs/path_outputs.h"
+#include "pipeline/outputs/robot_programs.h"
 #include "pipeline/outputs/scalar_map.h"
 
 namespace surfcap {
 namespace {
 
-using Json = nlohmann::ordered_json;
 constexpr double kDeg = M_PI / 180;
 // A path point's frame blends the analysed points within this many spacings (blended_frame.h): on a
 // 2 mm grid of WP2, 1.5 gave normals within 0.13 deg of the exact surface at the 95th percentile (2
@@ -95,23 +96,6 @@ bool Faster(const PathRun& a, const PathRun& b) {
   return a.feed.time_profile_s < b.feed.time_profile_s;
 }
 
-Json EventsJson(const PathFeed& feed, const std::vector<PathPointInBase>& path) {
-  Json events = Json::array();
-  for (const PathEvent& e : feed.events) {
-    if (events.size() == 200) break;
-    Json j = {{"kind", PathEventName(e.kind)}, {"index", e.index}, {"s_mm", feed.points[e.index].s_m * 1e3}};
-    const Eigen::Vector3d& p = path[e.index].surface.position_m;
-    j["position_in_base_m"] = {p.x(), p.y(), p.z()};
-    if (e.kind == PathEventKind::kJointJump) {
-      j["joint"] = e.joint + 1;
-      j["jump_deg"] = e.value / kDeg;
-    }
-    if (e.kind == PathEventKind::kNearSingular || e.kind == PathEventKind::kSingular) j["sigma_min_J"] = e.value;
-    events.push_back(j);
-  }
-  return events;
-}
-
 // NAME_directions.ply: at evenly spaced ok points, a ribbon along the direction of the largest feed
 // the joint speed limits allow (both ways: a direction, not a sense), coloured by that feed.
 PlyMesh Directions(const AnalysedPart& part, const JobOptions& options, const Eigen::Isometry3d& base_from_part,
@@ -146,89 +130,6 @@ PlyMesh Directions(const AnalysedPart& part, const JobOptions& options, const Ei
   return m;
 }
 
-Json DegreesPerJoint(const Joints& v) {
-  Json a = Json::array();
-  for (int j = 0; j < 6; ++j) a.push_back(v[j] / kDeg);
-  return a;
-}
-
-// Machining time by what binds (ActiveLimitLabel), s.
-std::map<std::string, double> TimeByLimit(const TimedPath& t) {
-  std::map<std::string, double> by_limit;
-  for (const MachinedRun& run : t.runs) {
-    for (size_t k = 0; k + 1 < run.timing.t_s.size(); ++k)
-      by_limit[ActiveLimitLabel(run.timing.active[k], run.timing.active_joint[k])] += run.timing.t_s[k + 1] - run.timing.t_s[k];
-  }
-  return by_limit;
-}
-
-// The timing block of the summary: the times, the limits used, the links, and how long each limit binds.
-Json TimingJson(const PathJobResult& r, const PathJobOptions& po) {
-  Json j;
-  j["velocity_only_time_s"] = r.feed.time_profile_s;
-  if (!r.timed) {
-    j["timed"] = false;
-    j["why"] = r.untimed_reason;
-    j["cycle_time_s"] = nullptr;
-    return j;
-  }
-  const TimedPath& t = *r.timed;
-  j["timed"] = true;
-  j["cycle_time_s"] = t.cycle_time_s;
-  j["machining_time_s"] = t.machining_time_s;
-  j["link_time_s"] = t.link_time_s;
-  j["limits"] = {{"joint_speed_deg_s", DegreesPerJoint(t.limits.max_speed_rad_s)},
-                 {"joint_accel_deg_s2", DegreesPerJoint(t.limits.max_accel_rad_s2)},
-                 {"commanded_feed_m_s", po.commanded_feed_m_s > 0 ? Json(po.commanded_feed_m_s) : Json(nullptr)},
-                 {"tcp_accel_m_s2", t.limits.max_tcp_accel_m_s2 > 0 ? Json(t.limits.max_tcp_accel_m_s2) : Json(nullptr)},
-                 {"clearance_mm", po.timing.clearance_m * 1e3}};
-  int direct = 0, across = 0;
-  for (const PathLink& l : t.links) direct += !l.retracted, across += l.across_unmachinable;
-  j["runs"] = t.runs.size();
-  j["links"] = {{"count", t.links.size()}, {"without_retract", direct}, {"across_unmachinable", across}};
-  Json shares = Json::object();
-  for (const auto& [label, seconds] : TimeByLimit(t)) shares[label] = seconds;
-  j["machining_time_by_limit_s"] = shares;
-  j["feasible"] = t.feasible;
-  return j;
-}
-
-Json PathSummaryJson(const PathJobResult& r, const PathJobOptions& po, const std::vector<PathPointInBase>& path,
-                 const RobotModel& robot) {
-  const PathFeed& f = r.feed;
-  Json j;
-  j["source"] = po.path_file.empty() ? Json("raster") : Json(po.path_file);
-  if (r.angle_deg) {
-    j["raster_angle_deg"] = *r.angle_deg;
-    j["raster_step_mm"] = po.step_m * 1e3;
-  }
-  j["robot"] = robot.name;
-  j["branch"] = f.branch >= 0 ? BranchName(f.branch, robot.structure) : std::string("none reaches the path");
-  j["points"] = f.points.size();
-  j["ok_points"] = f.ok_points;
-  j["links"] = f.links;
-  j["length_mm"] = f.length_m * 1e3;
-  j["commanded_feed_m_s"] = po.commanded_feed_m_s > 0 ? Json(po.commanded_feed_m_s) : Json(nullptr);
-  j["min_feed_m_s"] = f.min_feed_m_s;
-  j["time_profile_s"] = f.time_profile_s;
-  j["time_constant_min_feed_s"] = f.time_constant_s;
-  j["feasible"] = f.feasible;
-  j["note"] = "time_profile_s: the velocity-only time (machined segments with both ends ok, at the joint-speed limit "
-              "feed, capped by the commanded feed; no accelerations, no links); timing: the cycle under the joint "
-              "acceleration limits too, each run from rest to rest, with its links";
-  j["timing"] = TimingJson(r, po);
-  j["events"] = EventsJson(f, path);
-  if (!r.angles.empty()) {
-    Json angles = Json::array();
-    for (const RasterAngle& a : r.angles)
-      angles.push_back({{"angle_deg", a.angle_deg}, {"points", a.points}, {"ok_points", a.ok_points},
-                        {"length_mm", a.length_m * 1e3}, {"time_profile_s", a.time_profile_s},
-                        {"cycle_time_s", a.cycle_time_s >= 0 ? Json(a.cycle_time_s) : Json(nullptr)}});
-    j["raster_angles"] = angles;
-  }
-  return j;
-}
-
 // What every path of one job is analysed on.
 struct PathContext {
   const JobOptions& options;
@@ -240,6 +141,7 @@ struct PathContext {
   const PathJobOptions& po;
   std::optional<MotionLimits> limits;  ///< Where the robot has acceleration limits: every path is timed.
   const PathFrames& frames;
+  std::vector<ProgramFormat> programs;  ///< --program: written from the timed trajectory.
 };
 
 PathRun Analyse(const PathContext& c, std::vector<PathPoint> points, const std::vector<double>& feed_m_s) {
@@ -300,6 +202,52 @@ PathRun BestRaster(const PathContext& c, const PathJobOptions& po, PathJobResult
   return best;
 }
 
+// The --program formats, checked against the arm before any work (exit 2).
+std::vector<ProgramFormat> CheckedPrograms(const PathJobOptions& po, const RobotModel& robot) {
+  if (po.programs.empty()) return {};
+  try {
+    const std::vector<ProgramFormat> formats = ParseProgramFormats(po.programs, robot);
+    if (!robot.HasAccelLimits())
+      throw std::invalid_argument("--program needs the timed path: give --joint-accel or --joint-limits (" +
+                                  robot.name + " has no published joint acceleration limits)");
+    return formats;
+  } catch (const std::invalid_argument& e) {
+    throw SurfcapError(kExitUsage, e.what());
+  }
+}
+
+std::string Numbers(const double* v, int n, double scale, const char* format) {
+  std::string out;
+  char cell[32];
+  for (int i = 0; i < n; ++i) {
+    std::snprintf(cell, sizeof cell, format, v[i] * scale);
+    out += (i ? ", " : "") + std::string(cell);
+  }
+  return out;
+}
+
+// What a program's header says it was made from.
+ProgramHeader HeaderOf(const PathContext& c, const TimedPath& timed, Branch branch) {
+  const RobotModel& r = c.options.robot.robot;
+  ProgramHeader h;
+  h.input = c.options.input;
+  h.robot = r.name + " (" + RobotStructureName(r.structure) + "), branch " + BranchName(branch, r.structure);
+  const Eigen::Vector3d t = c.base_from_part.translation() * 1e3;
+  const Eigen::AngleAxisd turn(c.base_from_part.linear());
+  const Eigen::Vector3d rv = turn.angle() * turn.axis();
+  h.placement = "base_from_part: translation (" + Numbers(t.data(), 3, 1, "%.3f") + ") mm, rotation vector (" +
+                Numbers(rv.data(), 3, 1, "%.6f") + ") rad";
+  const Eigen::Vector3d tool = r.flange_from_tcp.translation() * 1e3;
+  h.tool = "flange_from_tcp: translation (" + Numbers(tool.data(), 3, 1, "%.3f") + ") mm";
+  h.limits = "joint speeds (" + Numbers(timed.limits.max_speed_rad_s.data(), 6, 1, "%.4g") + ") rad/s, accelerations (" +
+             Numbers(timed.limits.max_accel_rad_s2.data(), 6, 1, "%.4g") + ") rad/s^2";
+  if (c.po.commanded_feed_m_s > 0) h.limits += ", feed " + std::to_string(c.po.commanded_feed_m_s) + " m/s";
+  h.command_line = c.options.command_line;
+  h.cycle_time_s = timed.cycle_time_s;
+  h.period_s = c.po.period_s;
+  return h;
+}
+
 // NAME_path.csv, NAME_path.ply, NAME_directions.ply, the feed plot (`plot_png` if PNG) and the summary;
 // returns their paths.
 std::vector<std::string> WritePathFiles(const PathContext& c, const PathJobOptions& po, const PathRun& best, const PathJobResult& result,
@@ -312,6 +260,12 @@ std::vector<std::string> WritePathFiles(const PathContext& c, const PathJobOptio
   if (timed) {
     const std::vector<TrajectorySample> samples = SampleTimedPath(options.robot.robot, *timed, best.feed, po.period_s);
     files.Add(prefix + "_trajectory.csv", TrajectoryTable(samples));
+    for (ProgramFormat f : c.programs) {
+      const ProgramHeader header = HeaderOf(c, *timed, best.feed.branch);
+      files.Add(prefix + (f == ProgramFormat::kUrScript ? ".script" : "_trajectory.yaml"),
+                f == ProgramFormat::kUrScript ? UrScript(samples, options.robot.robot, header)
+                                              : RosTrajectoryYaml(samples, options.robot.robot, header));
+    }
     if (options.write_png) {
       const LinePlotFigure time_plot =
           PathTimePlot(samples, OutputName(options) + ": timed feed, robot " + options.robot.robot.name);
@@ -338,44 +292,6 @@ std::vector<std::string> WritePathFiles(const PathContext& c, const PathJobOptio
   files.Add(prefix + "_path_summary.json", PathSummaryJson(result, po, best.in_base, options.robot.robot).dump(2) + "\n");
   files.Commit();
   return files.paths();
-}
-
-std::string SecondsText(double s) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.2f s", s);
-  return text;
-}
-
-// The report's opening: the times, where the robot slows and why, and the events.
-Json PathLead(const PathJobResult& r) {
-  Json j;
-  const PathFeed& f = r.feed;
-  if (r.timed) {
-    const TimedPath& t = *r.timed;
-    j["cycle time"] = SecondsText(t.cycle_time_s) + " (joint speed and acceleration limits, every run from rest to rest)";
-    j["machining"] = SecondsText(t.machining_time_s) + " in " + std::to_string(t.runs.size()) + " runs";
-    j["links"] = SecondsText(t.link_time_s) + " for " + std::to_string(t.links.size()) + " links (retract, joint move, approach)";
-    std::vector<std::pair<double, std::string>> ranked;
-    for (const auto& [label, seconds] : TimeByLimit(t)) ranked.emplace_back(-seconds, label);
-    std::sort(ranked.begin(), ranked.end());
-    std::string slow;
-    for (size_t i = 0; i < ranked.size() && i < 4; ++i) slow += (i ? ", " : "") + ranked[i].second + " " + SecondsText(-ranked[i].first);
-    j["machining time by what binds"] = slow;
-  } else {
-    j["cycle time"] = "not timed: " + r.untimed_reason;
-  }
-  j["velocity-only time"] = SecondsText(f.time_profile_s) + " (joint speed limits alone, no links)";
-  j["length machined"] = std::to_string(static_cast<long>(std::lround(f.length_m * 1e3))) + " mm";
-  j["points"] = std::to_string(f.ok_points) + " of " + std::to_string(f.points.size()) + " reachable";
-  std::string events = f.events.empty() ? "none" : std::to_string(f.events.size()) + ":";
-  for (size_t i = 0; i < f.events.size() && i < 5; ++i) {
-    char text[96];
-    std::snprintf(text, sizeof text, " %s at s = %.1f mm%s", PathEventName(f.events[i].kind),
-                  f.points[f.events[i].index].s_m * 1e3, i + 1 < std::min<size_t>(f.events.size(), 5) ? ";" : "");
-    events += text;
-  }
-  j["events"] = events + (f.events.size() > 5 ? " ... (NAME_path_summary.json)" : "");
-  return j;
 }
 
 // A path file by its extension: G-code, APT CL data or CSV (arcs sampled every arc_step_mm).
@@ -434,20 +350,22 @@ PathJobResult RunPathJob(const JobOptions& requested, const PathJobOptions& po) 
     }
   }
 
+  if (po.joint_accel_rad_s2) {
+    for (int j = 0; j < 6; ++j) options.robot.robot.max_accel_rad_s2[j] = (*po.joint_accel_rad_s2)[j];
+  }
+  const std::vector<ProgramFormat> programs = CheckedPrograms(po, options.robot.robot);
+
   const AnalysedPart part = LoadAndAnalyse(options);
   options = part.options;
   feed.point = options.robot.point;
   const PathSurface surface = OkSurface(part.surface.analysis);
   const PartBounds bounds = BoundsOf(part.loaded.samples.positions_m);
   PathJobResult result;
-  if (po.joint_accel_rad_s2) {
-    for (int j = 0; j < 6; ++j) options.robot.robot.max_accel_rad_s2[j] = (*po.joint_accel_rad_s2)[j];
-  }
   const std::optional<MotionLimits> limits = TimingLimits(options.robot.robot, result.untimed_reason);
   const PathFrames frames(surface, part.surface.analysis, kBlendRadiusInSpacings * surface.spacing_m);
   const PathContext c{options, part, surface, BaseFromPart(options.robot.placement, bounds.lo, bounds.hi), feed,
                       MetresPerUnit(IsCadFormat(part.loaded.info.format) ? LengthUnit::kMillimetre : options.unit), po,
-                      limits, frames};
+                      limits, frames, programs};
   if (!limits && !options.quiet) std::fprintf(stderr, "surfcap path: warning: %s\n", result.untimed_reason.c_str());
   if (!po.path_file.empty() && (IsGcodeFile(po.path_file) || IsAptFile(po.path_file)))
     csv = ReadPathFile(po.path_file, surface.spacing_m * 1e3);  // arcs at the mesh spacing

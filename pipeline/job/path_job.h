@@ -35,6 +35,7 @@ struct PathJobOptions {
   std::string joint_limits_file;        ///< --joint-limits: a ROS joint_limits.yaml (under --joint-accel).
   TimedPathOptions timing;              ///< --clearance, --tcp-accel (the commanded feed is set from above).
   double period_s = 0.008;              ///< --period: the trajectory's sampling period, s.
+  std::string programs;                 ///< --program: "ur", "ros" or both (robot_programs.h); "" none.
 };
 
 struct RasterAngle {

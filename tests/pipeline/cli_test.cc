@@ -8,6 +8,8 @@
 #include <sstream>
 #include <thread>
 
+#include <yaml-cpp/yaml.h>
+
 #include "geometry/surface/workpiece.h"
 #include "kinematics/method/constrained_jacobian.h"
 #include "kinematics/arms/forward_kinematics.h"
@@ -681,6 +683,73 @@ TEST(Cli, PathFromGcodeAndAptCl) {
                               " --no-table -q --no-report -o " + dir.File("x"));
   EXPECT_EQ(comp.exit_code, 3);
   EXPECT_NE(comp.err.find("comp.nc: line 2: cutter radius compensation"), std::string::npos) << comp.err;
+  EXPECT_FALSE(test::Exists(dir.File("x")));
+}
+
+// surfcap path --program ur,ros: both programs read back, against NAME_trajectory.csv (the same joints
+// to the printed digits, the TCP by forward kinematics to 1e-3 mm, the duration to one period), the
+// URScript's joint steps within 1.005x the limits by finite differences, the YAML's joint names the
+// arm's; formats the arm does not take, or a program without acceleration limits, exit 2.
+TEST(Cli, RobotProgramsReadBack) {
+  test::TempDir dir;
+  ASSERT_EQ(test::Run(kSurfcap + " workpiece wp1 --spacing 5 -o " + dir.File("wp1.stl")).exit_code, 0);
+  const std::string common = " --raster 0 --step 40 --no-table -q --no-report --no-png";
+  auto r = test::Run(kSurfcap + " path " + dir.File("wp1.stl") + common + " --joint-accel 10 --program ur,ros -o " +
+                     dir.File("p"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Table traj = ReadCsv(dir.File("p/wp1_trajectory.csv"));
+  const std::string script = test::ReadFile(dir.File("p/wp1.script"));
+  EXPECT_NE(script.find("# collisions: NOT checked"), std::string::npos);
+  EXPECT_NE(script.find("set_tcp(p[0, 0, 0.2845, 0, 0, 0])"), std::string::npos);
+  std::vector<Joints> servo;
+  for (size_t at = script.find("servoj(["); at != std::string::npos; at = script.find("servoj([", at + 1)) {
+    Joints q;
+    std::istringstream in(script.substr(at + 8, script.find(']', at) - at - 8));
+    char comma;
+    for (int j = 0; j < 6; ++j) in >> q[j] >> comma;
+    servo.push_back(q);
+  }
+  ASSERT_EQ(servo.size(), traj.rows.size());
+  const RobotModel ur5 = BuiltInRobot("ur5");
+  double worst_q = 0, worst_p = 0, worst_speed = 0, worst_accel = 0;
+  for (size_t i = 0; i < servo.size(); ++i) {
+    for (int j = 0; j < 6; ++j) worst_q = std::max(worst_q, std::abs(servo[i][j] - traj.Num(i, "q" + std::to_string(j + 1))));
+    const Eigen::Vector3d p = TcpPose(ur5, servo[i]).translation();
+    worst_p = std::max(worst_p, (p - Eigen::Vector3d(traj.Num(i, "px"), traj.Num(i, "py"), traj.Num(i, "pz"))).norm());
+    if (i > 0 && i + 2 < servo.size()) {
+      worst_speed = std::max(worst_speed, ((servo[i + 1] - servo[i - 1]) / 0.016).cwiseAbs().maxCoeff() / M_PI);
+      worst_accel = std::max(worst_accel, ((servo[i + 1] - 2 * servo[i] + servo[i - 1]) / (0.008 * 0.008)).cwiseAbs().maxCoeff() / 10);
+    }
+  }
+  EXPECT_LT(worst_q, 1e-8);
+  EXPECT_LT(worst_p, 1e-6);
+  EXPECT_LE(worst_speed, 1.005);
+  EXPECT_LE(worst_accel, 1.005);
+  const JsonValue summary = ParseJson(test::ReadFile(dir.File("p/wp1_path_summary.json")));
+  const double cycle = Member(Member(summary, "timing"), "cycle_time_s").number;
+  EXPECT_NEAR((servo.size() - 1) * 0.008, cycle, 0.008);
+  const YAML::Node yaml = YAML::LoadFile(dir.File("p/wp1_trajectory.yaml"));
+  ASSERT_EQ(yaml["joint_names"].size(), 6u);
+  EXPECT_EQ(yaml["joint_names"][0].as<std::string>(), "shoulder_pan_joint");
+  EXPECT_EQ(yaml["joint_names"][5].as<std::string>(), "wrist_3_joint");
+  ASSERT_EQ(yaml["points"].size(), traj.rows.size());
+  for (size_t i = 0; i < traj.rows.size(); i += 97) {
+    const YAML::Node point = yaml["points"][i];
+    const double t = point["time_from_start"]["sec"].as<double>() + 1e-9 * point["time_from_start"]["nanosec"].as<double>();
+    EXPECT_NEAR(t, traj.Num(i, "t_s"), 1e-6) << i;
+    for (int j = 0; j < 6; ++j) {
+      EXPECT_NEAR(point["positions"][j].as<double>(), servo[i][j], 1e-12) << i;
+      EXPECT_NEAR(point["velocities"][j].as<double>(), traj.Num(i, "qd" + std::to_string(j + 1)), 1e-6) << i;
+    }
+  }
+  // Formats the arm does not take, and programs without acceleration limits: exit 2, nothing written.
+  r = test::Run(kSurfcap + " path " + dir.File("wp1.stl") + common +
+                " --robot kr6_r700_sixx --bottom-centre 450,0,0 --joint-accel 10 --program krl -o " + dir.File("x"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("'krl' is not a format kr6_r700_sixx takes: ros"), std::string::npos) << r.err;
+  r = test::Run(kSurfcap + " path " + dir.File("wp1.stl") + common + " --program ur -o " + dir.File("x"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--program needs the timed path"), std::string::npos) << r.err;
   EXPECT_FALSE(test::Exists(dir.File("x")));
 }
 
