@@ -49,13 +49,24 @@ find_package(OpenCASCADE REQUIRED)
 # USES (and so everything below them) and nothing else of surfcap's; heavy dependencies stay PRIVATE
 # to the one folder that needs them. The layers and what each may use are written to layers.txt in
 # the build folder, against which tests/layers_test.cc holds every #include of the two folders.
-function(surfcap_layer target folder)
+# surfcap_layer(TOP LAYER SOURCES stem... [USES layer...] [PUBLIC_LIBS ...] [PRIVATE_LIBS ...]) makes the
+# library surfcap_TOP_LAYER of TOP/LAYER/stem.cc, linking PUBLIC the layers of TOP it USES.
+function(surfcap_layer top layer)
   cmake_parse_arguments(L "" "" "SOURCES;USES;PUBLIC_LIBS;PRIVATE_LIBS" ${ARGN})
-  add_library(${target} ${L_SOURCES})
+  set(target surfcap_${top}_${layer})
+  set(sources)
+  foreach(stem ${L_SOURCES})
+    list(APPEND sources ${layer}/${stem}.cc)
+  endforeach()
+  set(uses)
+  foreach(used ${L_USES})
+    list(APPEND uses surfcap_${top}_${used})
+  endforeach()
+  add_library(${target} ${sources})
   target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR})
-  target_link_libraries(${target} PUBLIC ${L_USES} ${L_PUBLIC_LIBS} PRIVATE ${L_PRIVATE_LIBS})
-  list(JOIN L_USES " " uses)
-  set_property(GLOBAL APPEND PROPERTY SURFCAP_LAYERS "${target} ${folder} ${uses}")
+  target_link_libraries(${target} PUBLIC ${uses} ${L_PUBLIC_LIBS} PRIVATE ${L_PRIVATE_LIBS})
+  list(JOIN uses " " uses_text)
+  set_property(GLOBAL APPEND PROPERTY SURFCAP_LAYERS "${target} ${top}/${layer} ${uses_text}")
 endfunction()
 
 add_subdirectory(kinematics)

@@ -7,26 +7,15 @@
 #   method/     the paper: tool pose, strong Jacobians, J_C#, capability, eq. 68 check         uses arms
 #   placement/  where to put the part: objective, search (NLopt), grid                         uses method
 #   planning/   branch choice, tool roll, path feed, time-optimal timing                       uses method
-surfcap_layer(surfcap_kinematics_chain kinematics/chain
-  SOURCES chain/joint_chain.cc chain/opw_kinematics.cc chain/opw_detection.cc chain/numerical_inverse_kinematics.cc
+surfcap_layer(kinematics chain SOURCES joint_chain opw_kinematics opw_detection numerical_inverse_kinematics
   PUBLIC_LIBS Eigen3::Eigen)
-surfcap_layer(surfcap_kinematics_arms kinematics/arms
-  SOURCES arms/robot_model.cc arms/forward_kinematics.cc arms/inverse_kinematics.cc arms/workspace_reach.cc
-  USES surfcap_kinematics_chain)
-surfcap_layer(surfcap_kinematics_method kinematics/method
-  SOURCES method/tool_pose.cc method/constrained_jacobian.cc method/smallest_singular_value.cc method/capability.cc
-    method/surface_point_kinematics.cc method/ellipse_verification.cc
-  USES surfcap_kinematics_arms)
-surfcap_layer(surfcap_kinematics_placement kinematics/placement
-  SOURCES placement/part_placement.cc placement/placement_objective.cc placement/placement_search.cc
-    placement/placement_grid.cc
-  USES surfcap_kinematics_method
-  PRIVATE_LIBS NLopt::nlopt TBB::tbb)
-surfcap_layer(surfcap_kinematics_planning kinematics/planning
-  SOURCES planning/branch_choice.cc planning/best_tool_roll.cc planning/path_feed.cc planning/time_optimal_path.cc
-    planning/joint_move.cc planning/timed_path.cc
-  USES surfcap_kinematics_method
-  PRIVATE_LIBS TBB::tbb)
+surfcap_layer(kinematics arms SOURCES robot_model forward_kinematics inverse_kinematics workspace_reach USES chain)
+surfcap_layer(kinematics method SOURCES tool_pose constrained_jacobian smallest_singular_value capability
+  surface_point_kinematics ellipse_verification USES arms)
+surfcap_layer(kinematics placement SOURCES part_placement placement_objective placement_search placement_grid
+  USES method PRIVATE_LIBS NLopt::nlopt TBB::tbb)
+surfcap_layer(kinematics planning SOURCES branch_choice best_tool_roll path_feed time_optimal_path joint_move timed_path
+  USES method PRIVATE_LIBS TBB::tbb)
 
 # The whole of kinematics/ for its users (pipeline/).
 add_library(surfcap_kinematics INTERFACE)

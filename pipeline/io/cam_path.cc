@@ -26,11 +26,6 @@ std::string Extension(const std::string& file) {
   return dot == std::string::npos ? "" : Upper(file.substr(dot + 1));
 }
 
-std::string Trim(const std::string& s) {
-  const size_t a = s.find_first_not_of(" \t\r"), b = s.find_last_not_of(" \t\r");
-  return a == std::string::npos ? "" : s.substr(a, b - a + 1);
-}
-
 // The file's lines (1-based numbers kept by position).
 std::vector<std::string> Lines(const std::string& text) {
   std::vector<std::string> lines;
@@ -102,7 +97,7 @@ Block ReadBlock(const std::string& file, const std::string& raw, int line) {
       text += c;
     }
   }
-  text = Upper(Trim(text));
+  text = Upper(TrimSpaces(text));
   if (!text.empty() && text[0] == '/') text.erase(0, 1);  // block delete: the block runs
   const std::string where = "line " + std::to_string(line) + ": ";
   Block b;
@@ -114,15 +109,15 @@ Block ReadBlock(const std::string& file, const std::string& raw, int line) {
       continue;
     }
     if (letter == '#' || letter == '[' || letter == '<')
-      throw InputError(file, where + "variables and expressions (macros) are not supported: '" + Trim(raw) + "'");
+      throw InputError(file, where + "variables and expressions (macros) are not supported: '" + TrimSpaces(raw) + "'");
     if (!std::isalpha(static_cast<unsigned char>(letter)))
-      throw InputError(file, where + "cannot read '" + Trim(raw) + "'");
+      throw InputError(file, where + "cannot read '" + TrimSpaces(raw) + "'");
     size_t j = i + 1;
     while (j < text.size() && text[j] == ' ') ++j;
     char* end = nullptr;
     const double value = std::strtod(text.c_str() + j, &end);
     if (end == text.c_str() + j || !std::isfinite(value))
-      throw InputError(file, where + "the word " + std::string(1, letter) + " has no number: '" + Trim(raw) + "'");
+      throw InputError(file, where + "the word " + std::string(1, letter) + " has no number: '" + TrimSpaces(raw) + "'");
     i = static_cast<size_t>(end - text.c_str());
     if (letter == 'G') {
       b.g.push_back(value);
@@ -253,30 +248,19 @@ std::vector<std::pair<std::string, int>> AptRecords(const std::string& text) {
     std::string line = raw;
     const size_t comment = line.find("$$");
     if (comment != std::string::npos) line.erase(comment);
-    line = Trim(line);
+    line = TrimSpaces(line);
     if (line.empty() && pending.empty()) continue;
     if (pending.empty()) first = number;
     const bool continues = !line.empty() && line.back() == '$';
     if (continues) line.pop_back();
     pending += line;
     if (!continues) {
-      records.emplace_back(Upper(Trim(pending)), first);
+      records.emplace_back(Upper(TrimSpaces(pending)), first);
       pending.clear();
     }
   }
-  if (!pending.empty()) records.emplace_back(Upper(Trim(pending)), first);
+  if (!pending.empty()) records.emplace_back(Upper(TrimSpaces(pending)), first);
   return records;
-}
-
-std::vector<std::string> AptArguments(const std::string& rest) {
-  std::vector<std::string> args;
-  size_t start = 0;
-  for (size_t comma = rest.find(','); ; comma = rest.find(',', start)) {
-    args.push_back(Trim(rest.substr(start, comma == std::string::npos ? std::string::npos : comma - start)));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return args;
 }
 
 std::optional<double> Number(const std::string& s) {
@@ -306,7 +290,7 @@ PathCsv ParseGcode(const std::string& file, const std::string& text, double arc_
   int number = 0;
   for (const std::string& raw : Lines(text)) {
     ++number;
-    const std::string trimmed = Trim(raw);
+    const std::string trimmed = TrimSpaces(raw);
     if (trimmed.empty() || trimmed[0] == '%') continue;
     const Block b = ReadBlock(file, raw, number);
     ApplyModes(file, b, number, s);
@@ -348,9 +332,9 @@ PathCsv ParseAptCl(const std::string& file, const std::string& text) {
   for (const auto& [record, line] : AptRecords(text)) {
     const std::string where = "line " + std::to_string(line) + ": ";
     const size_t slash = record.find('/');
-    const std::string word = Trim(record.substr(0, slash));
+    const std::string word = TrimSpaces(record.substr(0, slash));
     const std::vector<std::string> args =
-        slash == std::string::npos ? std::vector<std::string>{} : AptArguments(record.substr(slash + 1));
+        slash == std::string::npos ? std::vector<std::string>{} : SplitOnCommas(record.substr(slash + 1));
     if (word == "GOTO" || word == "FROM") {
       if (args.size() != 3 && args.size() != 6)
         throw InputError(file, where + word + " needs x, y, z (and optionally i, j, k): '" + record + "'");

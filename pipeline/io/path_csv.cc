@@ -6,25 +6,21 @@
 #include "pipeline/io/errors.h"
 
 namespace surfcap {
-namespace {
-
-std::string Trim(const std::string& s) {
+std::string TrimSpaces(const std::string& s) {
   const size_t a = s.find_first_not_of(" \t\r"), b = s.find_last_not_of(" \t\r");
   return a == std::string::npos ? "" : s.substr(a, b - a + 1);
 }
 
-std::vector<std::string> Fields(const std::string& line) {
+std::vector<std::string> SplitOnCommas(const std::string& line) {
   std::vector<std::string> fields;
   size_t start = 0;
   for (size_t comma = line.find(','); ; comma = line.find(',', start)) {
-    fields.push_back(Trim(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start)));
+    fields.push_back(TrimSpaces(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start)));
     if (comma == std::string::npos) break;
     start = comma + 1;
   }
   return fields;
 }
-
-}  // namespace
 
 PathCsv ParsePathCsv(const std::string& file, const std::string& text) {
   PathCsv csv;
@@ -35,12 +31,12 @@ PathCsv ParsePathCsv(const std::string& file, const std::string& text) {
   size_t at = 0;
   while (at <= text.size()) {
     const size_t end = std::min(text.find('\n', at), text.size());
-    const std::string line = Trim(text.substr(at, end - at));
+    const std::string line = TrimSpaces(text.substr(at, end - at));
     at = end + 1;
     ++line_number;
     if (line.empty() || line[0] == '#') continue;
     const std::string where = "line " + std::to_string(line_number) + ": ";
-    const std::vector<std::string> fields = Fields(line);
+    const std::vector<std::string> fields = SplitOnCommas(line);
     if (!header) {
       for (size_t i = 0; i < fields.size(); ++i) {
         for (int k = 0; k < 4; ++k) {

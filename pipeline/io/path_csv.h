@@ -17,6 +17,11 @@ struct PathCsv {
   bool in_millimetres = false;          ///< The file's own unit is known (CAM files): points in mm.
 };
 
+/// `s` without leading and trailing spaces, tabs and carriage returns.
+std::string TrimSpaces(const std::string& s);
+/// The comma-separated fields of `line`, each trimmed.
+std::vector<std::string> SplitOnCommas(const std::string& line);
+
 /// Throws SurfcapError(kExitBadInput) "FILE: line N: ..." for a missing column, a field that is not a
 /// finite number, a row with too few fields, a negative feed or a file without points.
 PathCsv ParsePathCsv(const std::string& file, const std::string& text);

@@ -161,15 +161,21 @@ BENCHMARK(BM_PlacementGlobalStage)->Unit(benchmark::kMillisecond)->UseRealTime()
 // The path feed (kinematics/planning/path_feed.h) on 10^4 points of a wavy line across WP1, on all cores:
 // points per second in the counter (the target: >= 10^5 on 2 cores). Arg 1: the branch
 // count (MostReachedPathBranch) included.
-void BM_PathFeed(benchmark::State& state) {
-  const RobotModel ur5 = BuiltInRobot("ur5");
+// `n` points of a wavy line across WP1 at the paper's placement, a link before every `run`-th.
+std::vector<PathPointInBase> WavyWp1Path(int n, int run) {
   std::vector<PathPointInBase> path;
-  const int n = 10000;
   for (int i = 0; i < n; ++i) {
     const double t = static_cast<double>(i) / (n - 1);
     const SurfaceFrame s = WorkpieceSurfaceFrame(Workpiece::kWp1, -0.09 + 0.18 * t, 0.03 * std::sin(6 * t));
-    path.push_back({{s.position_m + Eigen::Vector3d(0, -0.525, -0.097), s.normal, s.S_v, s.S_w}, false});
+    path.push_back({{s.position_m + Eigen::Vector3d(0, -0.525, -0.097), s.normal, s.S_v, s.S_w}, i > 0 && i % run == 0});
   }
+  return path;
+}
+
+void BM_PathFeed(benchmark::State& state) {
+  const RobotModel ur5 = BuiltInRobot("ur5");
+  const int n = 10000;
+  const std::vector<PathPointInBase> path = WavyWp1Path(n, n);
   const PathFeedOptions options;
   for (auto _ : state) {
     const Branch branch = state.range(0) ? MostReachedPathBranch(ur5, path, options.point) : 0;
@@ -185,13 +191,8 @@ BENCHMARK(BM_PathFeed)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTi
 // 10^5 points timed in <= 1 s on 2 cores). Arg 1: the trajectory sampled every 8 ms too.
 void BM_TimePath(benchmark::State& state) {
   const RobotModel ur5 = BuiltInRobot("ur5");
-  std::vector<PathPointInBase> path;
   const int n = 100000;
-  for (int i = 0; i < n; ++i) {
-    const double t = static_cast<double>(i) / (n - 1);
-    const SurfaceFrame s = WorkpieceSurfaceFrame(Workpiece::kWp1, -0.09 + 0.18 * t, 0.03 * std::sin(6 * t));
-    path.push_back({{s.position_m + Eigen::Vector3d(0, -0.525, -0.097), s.normal, s.S_v, s.S_w}, i % 10000 == 0 && i > 0});
-  }
+  const std::vector<PathPointInBase> path = WavyWp1Path(n, 10000);
   const PathFeedOptions options;
   const PathFeed feed = AnalyzePathFeed(ur5, path, MostReachedPathBranch(ur5, path, options.point), options);
   MotionLimits limits;

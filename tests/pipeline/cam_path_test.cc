@@ -9,24 +9,22 @@
 namespace surfcap {
 namespace {
 
-std::string GcodeError(const std::string& text) {
+// The message of the refusal `parse` throws on `text` (kExitBadInput), or "".
+template <typename Parse>
+std::string ErrorOf(Parse parse, const std::string& text) {
   try {
-    ParseGcode("p.nc", text, 1.0);
+    parse(text);
   } catch (const SurfcapError& e) {
     EXPECT_EQ(e.code(), kExitBadInput);
     return e.what();
   }
   return "";
 }
-
+std::string GcodeError(const std::string& text) {
+  return ErrorOf([](const std::string& t) { ParseGcode("p.nc", t, 1.0); }, text);
+}
 std::string AptError(const std::string& text) {
-  try {
-    ParseAptCl("p.cls", text);
-  } catch (const SurfcapError& e) {
-    EXPECT_EQ(e.code(), kExitBadInput);
-    return e.what();
-  }
-  return "";
+  return ErrorOf([](const std::string& t) { ParseAptCl("p.cls", t); }, text);
 }
 
 TEST(CamPath, GcodeLinesArcsFeedsAndLinks) {

@@ -630,12 +630,26 @@ TEST(Cli, PathRasterFileAndBadPaths) {
   EXPECT_NE(r.err.find("--raster"), std::string::npos) << r.err;
 }
 
+// WP1 at 5 mm as a binary STL in `dir`, for the path tests.
+std::string Wp1At5mm(const test::TempDir& dir) {
+  const std::string stl = dir.File("wp1.stl");
+  EXPECT_EQ(test::Run(kSurfcap + " workpiece wp1 --spacing 5 -o " + stl).exit_code, 0);
+  return stl;
+}
+
+// A refusal: its exit code and message, and no output folder.
+void ExpectRefused(const test::CommandResult& r, int code, const std::string& message, const std::string& output) {
+  EXPECT_EQ(r.exit_code, code) << r.err;
+  EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+  EXPECT_FALSE(test::Exists(output)) << output;
+}
+
 // surfcap path --path FILE.nc / FILE.cls: a CAM raster across WP1 (its exact heights), G0 and RAPID
 // moves between the lines: three timed runs and two links, F as the commanded feed; a point off the
 // surface exits 3 naming its line, and nothing is written.
 TEST(Cli, PathFromGcodeAndAptCl) {
   test::TempDir dir;
-  ASSERT_EQ(test::Run(kSurfcap + " workpiece wp1 --spacing 5 -o " + dir.File("wp1.stl")).exit_code, 0);
+  const std::string stl = Wp1At5mm(dir);
   std::string gcode = "(raster)\nG21 G90 G17\n", apt = "UNITS/MM\nFEDRAT/MMPM,3000\n";
   char line[128];
   for (int row = 0; row < 3; ++row) {
@@ -655,7 +669,7 @@ TEST(Cli, PathFromGcodeAndAptCl) {
   int k = 0;
   for (const char* file : {"raster.nc", "raster.cls"}) {
     const std::string out = dir.File(std::string("out_") + file);
-    const auto r = test::Run(kSurfcap + " path " + dir.File("wp1.stl") + " --path " + dir.File(file) +
+    const auto r = test::Run(kSurfcap + " path " + stl + " --path " + dir.File(file) +
                              " --joint-accel 10 --no-table -q --no-report --no-png -o " + out);
     ASSERT_EQ(r.exit_code, 0) << file << ": " << r.err;
     const JsonValue s = ParseJson(test::ReadFile(out + "/wp1_path_summary.json"));
@@ -673,17 +687,12 @@ TEST(Cli, PathFromGcodeAndAptCl) {
   const size_t z_at = off.find(" Z", fifth) + 2, z_end = off.find_first_of(" \n", z_at);
   off.replace(z_at, z_end - z_at, std::to_string(std::stod(off.substr(z_at, z_end - z_at)) + 3));
   test::WriteFile(dir.File("off.nc"), off);
-  const auto r = test::Run(kSurfcap + " path " + dir.File("wp1.stl") + " --path " + dir.File("off.nc") +
-                           " --no-table -q --no-report -o " + dir.File("x"));
-  EXPECT_EQ(r.exit_code, 3) << r.err;
-  EXPECT_NE(r.err.find("off.nc: line 5: the point is"), std::string::npos) << r.err;
-  EXPECT_FALSE(test::Exists(dir.File("x")));
+  const std::string refuse = " --no-table -q --no-report -o " + dir.File("x");
+  ExpectRefused(test::Run(kSurfcap + " path " + stl + " --path " + dir.File("off.nc") + refuse), 3,
+                "off.nc: line 5: the point is", dir.File("x"));
   test::WriteFile(dir.File("comp.nc"), "G0 X0 Y0 Z60\nG41 D1\nG1 X5 F100\n");
-  const auto comp = test::Run(kSurfcap + " path " + dir.File("wp1.stl") + " --path " + dir.File("comp.nc") +
-                              " --no-table -q --no-report -o " + dir.File("x"));
-  EXPECT_EQ(comp.exit_code, 3);
-  EXPECT_NE(comp.err.find("comp.nc: line 2: cutter radius compensation"), std::string::npos) << comp.err;
-  EXPECT_FALSE(test::Exists(dir.File("x")));
+  ExpectRefused(test::Run(kSurfcap + " path " + stl + " --path " + dir.File("comp.nc") + refuse), 3,
+                "comp.nc: line 2: cutter radius compensation", dir.File("x"));
 }
 
 // surfcap path --program ur,ros: both programs read back, against NAME_trajectory.csv (the same joints
@@ -692,10 +701,9 @@ TEST(Cli, PathFromGcodeAndAptCl) {
 // arm's; formats the arm does not take, or a program without acceleration limits, exit 2.
 TEST(Cli, RobotProgramsReadBack) {
   test::TempDir dir;
-  ASSERT_EQ(test::Run(kSurfcap + " workpiece wp1 --spacing 5 -o " + dir.File("wp1.stl")).exit_code, 0);
+  const std::string stl = Wp1At5mm(dir);
   const std::string common = " --raster 0 --step 40 --no-table -q --no-report --no-png";
-  auto r = test::Run(kSurfcap + " path " + dir.File("wp1.stl") + common + " --joint-accel 10 --program ur,ros -o " +
-                     dir.File("p"));
+  const auto r = test::Run(kSurfcap + " path " + stl + common + " --joint-accel 10 --program ur,ros -o " + dir.File("p"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Table traj = ReadCsv(dir.File("p/wp1_trajectory.csv"));
   const std::string script = test::ReadFile(dir.File("p/wp1.script"));
@@ -743,14 +751,11 @@ TEST(Cli, RobotProgramsReadBack) {
     }
   }
   // Formats the arm does not take, and programs without acceleration limits: exit 2, nothing written.
-  r = test::Run(kSurfcap + " path " + dir.File("wp1.stl") + common +
-                " --robot kr6_r700_sixx --bottom-centre 450,0,0 --joint-accel 10 --program krl -o " + dir.File("x"));
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("'krl' is not a format kr6_r700_sixx takes: ros"), std::string::npos) << r.err;
-  r = test::Run(kSurfcap + " path " + dir.File("wp1.stl") + common + " --program ur -o " + dir.File("x"));
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("--program needs the timed path"), std::string::npos) << r.err;
-  EXPECT_FALSE(test::Exists(dir.File("x")));
+  ExpectRefused(test::Run(kSurfcap + " path " + stl + common +
+                          " --robot kr6_r700_sixx --bottom-centre 450,0,0 --joint-accel 10 --program krl -o " + dir.File("x")),
+                2, "'krl' is not a format kr6_r700_sixx takes: ros", dir.File("x"));
+  ExpectRefused(test::Run(kSurfcap + " path " + stl + common + " --program ur -o " + dir.File("x")), 2,
+                "--program needs the timed path", dir.File("x"));
 }
 
 // surfcap path with joint acceleration limits: the timing block, the trajectory against the limits by
@@ -758,7 +763,7 @@ TEST(Cli, RobotProgramsReadBack) {
 // and an untimed summary; bad limits exit 2.
 TEST(Cli, TimedPathKeepsTheLimitsAndSaysWhenItIsNotTimed) {
   test::TempDir dir;
-  ASSERT_EQ(test::Run(kSurfcap + " workpiece wp1 --spacing 5 -o " + dir.File("wp1.stl")).exit_code, 0);
+  Wp1At5mm(dir);
   const std::string common = " --raster 0 --step 40 --no-table -q --no-report";
   auto r = test::Run(kSurfcap + " path " + dir.File("wp1.stl") + common + " --joint-accel 10 -o " + dir.File("t"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -810,11 +815,9 @@ TEST(Cli, TimedPathKeepsTheLimitsAndSaysWhenItIsNotTimed) {
   const JsonValue from_yaml = Member(ParseJson(test::ReadFile(dir.File("y/wp1_path_summary.json"))), "timing");
   EXPECT_EQ(Member(from_yaml, "cycle_time_s").number, cycle);
   test::WriteFile(dir.File("bad.yaml"), "joint_limits:\n  elbow_joint: {max_acceleration: 3}\n");
-  r = test::Run(kSurfcap + " path " + dir.File("wp1.stl") + common + " --joint-limits " + dir.File("bad.yaml") + " -o " +
-                dir.File("x"));
-  EXPECT_EQ(r.exit_code, 4) << r.err;
-  EXPECT_NE(r.err.find("bad.yaml: no entry for joint 'shoulder_pan_joint'"), std::string::npos) << r.err;
-  EXPECT_FALSE(test::Exists(dir.File("x")));
+  ExpectRefused(test::Run(kSurfcap + " path " + dir.File("wp1.stl") + common + " --joint-limits " + dir.File("bad.yaml") +
+                          " -o " + dir.File("x")),
+                4, "bad.yaml: no entry for joint 'shoulder_pan_joint'", dir.File("x"));
 
   // The report opens with the path's times.
   r = test::Run(kSurfcap + " path " + dir.File("wp1.stl") + " --raster 0 --step 40 --no-table -q --no-png --joint-accel 10 -o " +
