@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <mutex>
 #include <vector>
 
@@ -74,6 +75,27 @@ std::vector<urdf::JointConstSharedPtr> ChainJoints(const std::string& path, cons
 
 }  // namespace
 
+namespace {
+
+// The tip's z against joint 6's axis (in the last link's frame); empty where they agree within 1 deg.
+std::string ToolAxisWarning(const std::string& path, const std::string& tip, const JointChain& chain) {
+  const Eigen::Vector3d axis = chain.joints[5].axis.normalized();
+  const Eigen::Matrix3d tip_axes = chain.link6_from_flange.linear();
+  const double angle_deg = std::acos(std::min(1.0, std::abs(axis.dot(tip_axes.col(2))))) * 180 / M_PI;
+  if (angle_deg <= 1) return "";
+  char text[64];
+  std::snprintf(text, sizeof text, "%.1f", angle_deg);
+  std::string fix = "choose a tip link whose z leaves the flange, or turn the tool (tool_rpy_deg, with tool_mm along the "
+                    "turned axis)";
+  if (std::abs(axis.dot(tip_axes.col(0))) > std::cos(M_PI / 180))
+    fix = "its x axis leaves the flange: use \"tool_rpy_deg\": [0, 90, 0] and give tool_mm along x, or a tip link whose "
+          "z leaves the flange";
+  return path + ": the tip link '" + tip + "' has its z axis " + text +
+         " deg from joint 6's axis; surfcap mounts the tool along the tip's z, so the tool points off the flange: " + fix;
+}
+
+}  // namespace
+
 UrdfArm LoadUrdfArm(const std::string& path, const std::string& base_link, const std::string& tip_link) {
   std::string xml;
   try {
@@ -135,6 +157,7 @@ UrdfArm LoadUrdfArm(const std::string& path, const std::string& base_link, const
                       " revolute joints, not 6");
   }
   chain.link6_from_flange = pending;
+  arm.tool_axis_warning = ToolAxisWarning(path, tip_link, chain);
   arm.robot = ChainRobot(arm.urdf_name.empty() ? "urdf" : arm.urdf_name, chain, lower, upper, speed);
   arm.robot.joint_names = arm.joint_names;
   try {
@@ -142,6 +165,11 @@ UrdfArm LoadUrdfArm(const std::string& path, const std::string& base_link, const
   } catch (const std::invalid_argument& e) {
     throw ConfigError(path + ": " + e.what());
   }
+  return arm;
+}
+
+const UrdfArm& WarnAboutToolAxis(const UrdfArm& arm) {
+  if (!arm.tool_axis_warning.empty()) std::fprintf(stderr, "surfcap: warning: %s\n", arm.tool_axis_warning.c_str());
   return arm;
 }
 

@@ -18,7 +18,15 @@ struct UrdfArm {
   RobotModel robot;                        ///< With the default tool (kDefaultToolLength_m along flange z).
   std::string urdf_name;                   ///< The <robot name="...">.
   std::array<std::string, 6> joint_names;  ///< In chain order, base to tip.
+  /// Not empty where the tip's z axis is more than 1 deg from joint 6's axis: surfcap mounts the
+  /// tool along the tip's z, so the tool would point off the flange (the older ROS-Industrial
+  /// descriptions, e.g. abb_irb2400_support's, put tool0's x out of the flange). Says the angle and
+  /// the fix; the programs print it as a warning.
+  std::string tool_axis_warning;
 };
+
+/// Prints arm.tool_axis_warning (if any) as "surfcap: warning: ..." on stderr, and returns the arm.
+const UrdfArm& WarnAboutToolAxis(const UrdfArm& arm);
 
 /// Reads `path` and the chain base_link -> tip_link. Throws SurfcapError(kExitBadConfig) with one line
 /// "PATH: problem" when the file is missing or does not parse (with urdfdom's reason), is a xacro macro,

@@ -256,7 +256,7 @@ void ApplyUrdfSection(Section& sec, RobotJobOptions& robot) {
   sec.Finish();
   source.path = std::filesystem::absolute(BesideConfig(sec.file(), source.path)).lexically_normal().string();
   const Eigen::Isometry3d tool = robot.robot.flange_from_tcp;
-  robot.robot = LoadUrdfArm(source.path, source.base_link, source.tip_link).robot;
+  robot.robot = WarnAboutToolAxis(LoadUrdfArm(source.path, source.base_link, source.tip_link)).robot;
   robot.robot.flange_from_tcp = tool;
   robot.urdf = source;
 }

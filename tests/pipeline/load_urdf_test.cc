@@ -92,6 +92,19 @@ TEST(LoadUrdf, KukaUrdfIsTheBuiltInOpwArm) {
   }
 }
 
+// The older ROS-Industrial descriptions put tool0's x out of the flange: surfcap mounts the tool along
+// the tip's z, so it warns, with the angle and the fix; the KR 6's tool0 (z out of the flange) does not.
+TEST(LoadUrdf, ATipWhoseZIsNotTheFlangeAxisIsWarned) {
+  EXPECT_EQ(Load(Urdf(Kr6Joints())).tool_axis_warning, "");
+  std::vector<test::JointSpec> joints = Kr6Joints();
+  joints.back().rpy = Eigen::Vector3d::Zero();  // tool0 = the flange: x along joint 6's axis
+  const UrdfArm arm = Load(Urdf(joints));
+  EXPECT_NE(arm.tool_axis_warning.find("the tip link 'tool0' has its z axis 90.0 deg from joint 6's axis"),
+            std::string::npos)
+      << arm.tool_axis_warning;
+  EXPECT_NE(arm.tool_axis_warning.find("\"tool_rpy_deg\": [0, 90, 0]"), std::string::npos) << arm.tool_axis_warning;
+}
+
 TEST(LoadUrdf, UrDhAsUrdfIsAGeneralChain) {
   const UrdfArm arm = Load(Urdf(Ur5Joints()));
   EXPECT_EQ(arm.robot.structure, RobotStructure::kGeneral);

@@ -342,7 +342,7 @@ void ApplyRobotFlags(JobOptions& job, const RobotFlags& f, CLI::App* app) {
     job.robot.urdf = {};
   }
   if (app->count("--robot-urdf")) {
-    job.robot.robot = LoadUrdfArm(f.urdf, f.base_link, f.tip_link).robot;
+    job.robot.robot = WarnAboutToolAxis(LoadUrdfArm(f.urdf, f.base_link, f.tip_link)).robot;
     job.robot.urdf = {std::filesystem::absolute(f.urdf).lexically_normal().string(), f.base_link, f.tip_link};
   }
   job.robot.robot.flange_from_tcp = tool;

@@ -88,7 +88,7 @@ class RobotCommand : public Command {
     if (!urdf_.empty() && app_->count("--model"))
       throw SurfcapError(kExitUsage, "give --model or --robot-urdf, not both");
     query.robot = urdf_.empty() ? ParseFlag("--model", model_, BuiltInRobot)
-                                : LoadUrdfArm(urdf_, base_link_, tip_link_).robot;
+                                : WarnAboutToolAxis(LoadUrdfArm(urdf_, base_link_, tip_link_)).robot;
     if (!std::isfinite(tool_mm_)) throw SurfcapError(kExitUsage, "--tool-mm must be finite");
     query.robot.flange_from_tcp = Eigen::Isometry3d(Eigen::Translation3d(0, 0, tool_mm_ / 1000.0));
     const int given = !joints_.empty() + !pose_.empty() + !point_.empty();
