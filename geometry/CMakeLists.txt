@@ -5,7 +5,7 @@
 #   fit/       the jet fits (CGAL, native, determined), least squares, fit checks (CGAL)   uses surface
 #   cad/       a CAD model's faces and smooth seams                                        uses surface
 #   analysis/  Phase A as a stage: neighbourhoods, per-point fits, scale selection, noise  uses surface mesh fit
-#   paths/     tool paths on the analysed surface, the approach direction                  uses surface mesh
+#   paths/     tool paths on the analysed surface, their frames, the approach direction    uses surface mesh fit
 surfcap_layer(geometry surface SOURCES surface_frame workpiece PUBLIC_LIBS Eigen3::Eigen TBB::tbb)
 surfcap_layer(geometry mesh SOURCES weld_vertices mesh_sheets point_neighbours USES surface
   PRIVATE_LIBS CGAL::CGAL CGAL::TBB_support)
@@ -15,7 +15,7 @@ surfcap_layer(geometry cad SOURCES cad_faces cad_seams USES surface)
 surfcap_layer(geometry analysis SOURCES surface_analysis surface_analysis_patches surface_analysis_point_fit
   surface_analysis_exact surface_analysis_scale surface_analysis_noise scale_selection curvature_agreement
   USES surface mesh fit)
-surfcap_layer(geometry paths SOURCES surface_path approach_direction blended_frame USES surface mesh)
+surfcap_layer(geometry paths SOURCES surface_path approach_direction blended_frame USES surface mesh fit)
 
 # The whole of geometry/ for its users (pipeline/).
 add_library(surfcap_geometry INTERFACE)

@@ -12,6 +12,8 @@
 #include <optional>
 #include <vector>
 
+#include "geometry/fit/native_jet_fit.h"
+#include "geometry/paths/surface_path.h"
 #include "geometry/surface/surface_frame.h"
 
 namespace surfcap {
@@ -25,5 +27,19 @@ struct BlendOptions {
 /// none where no sample lies within the radius.
 std::optional<SurfaceFrame> BlendedFrame(const Eigen::Vector3d& p, const std::vector<SurfaceFrame>& frames,
                                          const std::vector<int>& near, int nearest, const BlendOptions& options);
+
+/// The same with each sample's surface above p read off its own jet (`jets[i]`, SampleJet) where it
+/// has one that is ok, else its quadric: the jets follow the surface to fourth order, so the normal
+/// between samples is as good as the fits' at them (on WP2's 2 mm grid, blending within 1.5 spacings:
+/// normals p95 0.13 deg off the exact surface from quadrics, 0.0067 deg from jets; heights max 1.25 um
+/// and 0.11 um; tests/geometry/paths/blended_frame_test.cc).
+std::optional<SurfaceFrame> BlendedJetFrame(const Eigen::Vector3d& p, const std::vector<SurfaceFrame>& frames,
+                                            const std::vector<const JetPolynomial*>& jets, const std::vector<int>& near,
+                                            int nearest, const BlendOptions& options);
+
+/// A jet of degree 4 for sample i fitted on the samples within radius_m of it whose normals are within
+/// 35 deg of its own (the sample first, then by distance, at most 48), oriented by its normal.
+JetPolynomial SampleJet(const std::vector<Eigen::Vector3d>& positions_m, const std::vector<Eigen::Vector3d>& normals,
+                        const NearestSurfacePoint& index, int i, double radius_m);
 
 }  // namespace surfcap

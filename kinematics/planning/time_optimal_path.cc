@@ -244,6 +244,11 @@ TimedRun TimeOptimalRun(const std::vector<double>& s_m, const std::vector<Joints
 
 RunSample SampleRun(const TimedRun& run, const std::vector<double>& s_m, const std::vector<Joints>& q, double t_s) {
   const size_t n = s_m.size();
+  if (n < 2) {  // a run of one point: the robot stands there
+    RunSample r;
+    if (n == 1) r.s_m = s_m[0], r.q = q[0];
+    return r;
+  }
   const double t = std::clamp(t_s, 0.0, run.time_s);
   size_t i = std::upper_bound(run.t_s.begin(), run.t_s.end(), t) - run.t_s.begin();
   i = std::clamp<size_t>(i, 1, n - 1) - 1;  // the segment [i, i + 1] holding t

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 
 #include "geometry/paths/blended_frame.h"
@@ -29,10 +30,13 @@ namespace surfcap {
 namespace {
 
 constexpr double kDeg = M_PI / 180;
-// A path point's frame blends the analysed points within this many spacings (blended_frame.h): on a
-// 2 mm grid of WP2, 1.5 gave normals within 0.13 deg of the exact surface at the 95th percentile (2
-// spacings: 0.24 deg), against 2.5 deg for the nearest point's frame (tests/geometry/paths).
+// A path point's frame blends the jets of the analysed points within this many spacings
+// (blended_frame.h; with their quadrics instead, on a 2 mm grid of WP2, 1.5 gave normals within 0.13
+// deg of the exact surface at the 95th percentile, 2 spacings 0.24 deg, the nearest point's frame 2.5).
 constexpr double kBlendRadiusInSpacings = 1.5;
+// Each analysed point's jet is fitted on the points within this many spacings (about 45 on a grid;
+// SampleJet wants at least 30).
+constexpr double kJetRadiusInSpacings = 3.75;
 
 PathSurface OkSurface(const SurfaceAnalysis& analysis) {
   PathSurface s;
@@ -46,14 +50,40 @@ PathSurface OkSurface(const SurfaceAnalysis& analysis) {
   return s;
 }
 
-// The analysed points' frames and a search over them, for the path points' blended frames.
+// The analysed points' frames, a search over them and their jets, for the path points' blended frames.
 struct PathFrames {
+  const PathSurface& surface;
   std::vector<SurfaceFrame> frames;  ///< One per PathSurface point.
   NearestSurfacePoint index;
   BlendOptions blend;
-  PathFrames(const PathSurface& surface, const SurfaceAnalysis& analysis, double radius_m)
-      : frames(Frames(surface, analysis)), index(surface.positions_m, radius_m, false) {
+  double jet_radius_m;
+  // Each point's jet, fitted when a path first comes near it (FitJetsNear, before the parallel
+  // loops that read them: the raster angles share them). Mutable: a cache of the const surface.
+  mutable std::vector<std::unique_ptr<JetPolynomial>> jets;
+  PathFrames(const PathSurface& s, const SurfaceAnalysis& analysis, double radius_m)
+      : surface(s), frames(Frames(s, analysis)), index(s.positions_m, radius_m, false),
+        jet_radius_m(kJetRadiusInSpacings * s.spacing_m), jets(s.positions_m.size()) {
     blend.radius_m = radius_m;
+  }
+  void FitJetsNear(const std::vector<PathPoint>& points) const {
+    std::vector<char> wanted(jets.size(), 0);
+    for (const PathPoint& p : points) {
+      for (int i : index.AllWithin(p.position_m, blend.radius_m)) wanted[i] = !jets[i];
+    }
+    std::vector<int> todo;
+    for (size_t i = 0; i < wanted.size(); ++i) {
+      if (wanted[i]) todo.push_back(static_cast<int>(i));
+    }
+    const NearestSurfacePoint wide(surface.positions_m, jet_radius_m, false);
+    tbb::parallel_for(size_t(0), todo.size(), [&](size_t k) {
+      jets[todo[k]] = std::make_unique<JetPolynomial>(
+          SampleJet(surface.positions_m, surface.normals, wide, todo[k], jet_radius_m));
+    });
+  }
+  std::vector<const JetPolynomial*> JetPointers() const {
+    std::vector<const JetPolynomial*> out;
+    for (const auto& j : jets) out.push_back(j.get());
+    return out;
   }
   static std::vector<SurfaceFrame> Frames(const PathSurface& surface, const SurfaceAnalysis& analysis) {
     std::vector<SurfaceFrame> f;
@@ -67,10 +97,13 @@ struct PathFrames {
 std::vector<PathPointInBase> PathInBase(std::vector<PathPoint>& points, const PathFrames& frames,
                                         const Eigen::Isometry3d& base_from_part, const std::vector<double>& feed_m_s) {
   std::vector<PathPointInBase> out(points.size());
+  frames.FitJetsNear(points);
+  const std::vector<const JetPolynomial*> jets = frames.JetPointers();
   tbb::parallel_for(size_t(0), points.size(), [&](size_t i) {
     PathPoint& p = points[i];
-    const std::optional<SurfaceFrame> blended = BlendedFrame(
-        p.position_m, frames.frames, frames.index.AllWithin(p.position_m, frames.blend.radius_m), p.nearest, frames.blend);
+    const std::optional<SurfaceFrame> blended =
+        BlendedJetFrame(p.position_m, frames.frames, jets, frames.index.AllWithin(p.position_m, frames.blend.radius_m),
+                        p.nearest, frames.blend);
     SurfaceFrame f = blended ? *blended : frames.frames[p.nearest];
     if (!blended) f.position_m = p.position_m;  // (the nearest point's tangent plane, with its frame)
     p.position_m = f.position_m;

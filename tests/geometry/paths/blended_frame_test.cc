@@ -41,9 +41,15 @@ TEST(BlendedFrame, OnTheSurfaceAndSmoothBetweenSamples) {
   const NearestSurfacePoint index(g.positions, 0.003, false);
   const NearestSurfacePoint above(g.positions, 0.004, true);
   BlendOptions options;
-  options.radius_m = 0.0025;
-  std::vector<double> height_um, normal_deg, nearest_normal_deg;
-  std::vector<Eigen::Vector3d> blended_normals, nearest_normals;
+  options.radius_m = 0.003;
+  std::vector<Eigen::Vector3d> normals;
+  for (const SurfaceFrame& f : g.frames) normals.push_back(f.normal);
+  std::vector<JetPolynomial> jets;
+  for (size_t i = 0; i < g.frames.size(); ++i) jets.push_back(SampleJet(g.positions, normals, index, static_cast<int>(i), 0.0075));
+  std::vector<const JetPolynomial*> jet_of;
+  for (const JetPolynomial& j : jets) jet_of.push_back(&j);
+  std::vector<double> height_um, normal_deg, nearest_normal_deg, jet_height_um, jet_normal_deg;
+  std::vector<Eigen::Vector3d> blended_normals, nearest_normals, jet_normals;
   for (int k = 0; k <= 1200; ++k) {
     // A line across the grid, seen from above; the query on the nearest sample's tangent plane (as a
     // raster point is).
@@ -52,7 +58,7 @@ TEST(BlendedFrame, OnTheSurfaceAndSmoothBetweenSamples) {
     const SurfaceFrame& n = g.frames[nearest];
     Eigen::Vector3d p(x, y, n.position_m.z());
     p.z() -= (p - n.position_m).dot(n.normal) / n.normal.z();
-    const std::optional<SurfaceFrame> b = BlendedFrame(p, g.frames, index.AllWithin(p, 0.0025), nearest, options);
+    const std::optional<SurfaceFrame> b = BlendedFrame(p, g.frames, index.AllWithin(p, 0.003), nearest, options);
     ASSERT_TRUE(b);
     const SurfaceFrame exact = WorkpieceSurfaceFrame(Workpiece::kWp2, b->position_m.x(), b->position_m.y());
     height_um.push_back(std::abs(b->position_m.z() - exact.position_m.z()) * 1e6);
@@ -60,6 +66,13 @@ TEST(BlendedFrame, OnTheSurfaceAndSmoothBetweenSamples) {
     const SurfaceFrame at_query = WorkpieceSurfaceFrame(Workpiece::kWp2, x, y);
     nearest_normal_deg.push_back(std::acos(std::min(1.0, n.normal.dot(at_query.normal))) * 180 / M_PI);
     blended_normals.push_back(b->normal);
+    const std::optional<SurfaceFrame> j =
+        BlendedJetFrame(p, g.frames, jet_of, index.AllWithin(p, 0.003), nearest, options);
+    ASSERT_TRUE(j);
+    const SurfaceFrame exact_j = WorkpieceSurfaceFrame(Workpiece::kWp2, j->position_m.x(), j->position_m.y());
+    jet_height_um.push_back(std::abs(j->position_m.z() - exact_j.position_m.z()) * 1e6);
+    jet_normal_deg.push_back(std::acos(std::min(1.0, j->normal.dot(exact_j.normal))) * 180 / M_PI);
+    jet_normals.push_back(j->normal);
     nearest_normals.push_back(n.normal);
   }
   // Smoothness: the largest second difference of the normal along the line (0.05 mm steps).
@@ -74,6 +87,12 @@ TEST(BlendedFrame, OnTheSurfaceAndSmoothBetweenSamples) {
   std::printf("nearest sample's normal: p95 %.4f deg, max %.4f deg; second differences %.2e (blended %.2e)\n",
               Percentile(nearest_normal_deg, 0.95), Percentile(nearest_normal_deg, 1.0), roughness(nearest_normals),
               roughness(blended_normals));
+  std::printf("jets: height p95 %.4f um, max %.4f um; normal p95 %.5f deg, max %.5f deg; second differences %.2e\n",
+              Percentile(jet_height_um, 0.95), Percentile(jet_height_um, 1.0), Percentile(jet_normal_deg, 0.95),
+              Percentile(jet_normal_deg, 1.0), roughness(jet_normals));
+  EXPECT_LT(Percentile(jet_height_um, 1.0), 0.2);
+  EXPECT_LT(Percentile(jet_normal_deg, 0.95), 0.01);
+  EXPECT_LT(roughness(jet_normals), 2 * roughness(blended_normals));
   EXPECT_LT(Percentile(height_um, 0.95), 2.0);
   EXPECT_LT(Percentile(normal_deg, 0.95), 0.1 * Percentile(nearest_normal_deg, 0.95));
   EXPECT_LT(roughness(blended_normals), 0.01 * roughness(nearest_normals));

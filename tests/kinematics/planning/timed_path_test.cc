@@ -118,6 +118,19 @@ TEST(TimedPath, AnUnmachinableStretchIsLinkedOver) {
   EXPECT_FALSE(t.links[1].across_unmachinable);
 }
 
+// A run of a single point (a raster line that touches the surface once) stands still and samples.
+TEST(TimedPath, ARunOfOnePointIsSampled) {
+  Fixture f;
+  for (int i = 1; i < 401; ++i) f.feed.points[i].status = PointStatus::kUnreachable;  // run 0: point 0 alone
+  const TimedPath t = TimePath(f.ur5, f.path, f.feed, Ur5Limits(f.ur5, 5), TimedPathOptions{});
+  ASSERT_EQ(t.runs.size(), 2u);
+  EXPECT_EQ(t.runs[0].timing.time_s, 0);
+  const std::vector<TrajectorySample> s = SampleTimedPath(f.ur5, t, f.feed, 0.008);
+  ASSERT_FALSE(s.empty());
+  EXPECT_LT((s.front().q - f.feed.points[0].q).norm(), 1e-12);
+  EXPECT_NEAR(s.back().t_s, t.cycle_time_s, 1e-12);
+}
+
 TEST(TimedPath, BadOptionsAreRefused) {
   const Fixture f;
   TimedPathOptions o;
