@@ -125,6 +125,15 @@ void PerPoint(const PathFeed& feed, TimedPath& t) {
 
 }  // namespace
 
+MotionLimits MotionLimitsOf(const RobotModel& robot) {
+  MotionLimits l;
+  for (int j = 0; j < 6; ++j) {
+    l.max_speed_rad_s[j] = robot.max_speed_rad_s[j];
+    l.max_accel_rad_s2[j] = robot.max_accel_rad_s2[j];
+  }
+  return l;
+}
+
 TimedPath TimePath(const RobotModel& robot, const std::vector<PathPointInBase>& path, const PathFeed& feed,
                    const MotionLimits& limits, const TimedPathOptions& options) {
   limits.Check();

@@ -50,6 +50,9 @@ struct TimedPath {
   bool feasible = true;  ///< Every run timed with a positive speed throughout.
 };
 
+/// The robot's joint speed and acceleration limits (its accelerations all 0 where it has none).
+MotionLimits MotionLimitsOf(const RobotModel& robot);
+
 /// `feed` is AnalyzePathFeed's result on `path`; its ok points are timed.
 TimedPath TimePath(const RobotModel& robot, const std::vector<PathPointInBase>& path, const PathFeed& feed,
                    const MotionLimits& limits, const TimedPathOptions& options);

@@ -57,12 +57,14 @@ struct PathFrames {
   NearestSurfacePoint index;
   BlendOptions blend;
   double jet_radius_m;
+  NearestSurfacePoint wide;  ///< The search the jets' neighbourhoods come from (cells of jet_radius_m).
   // Each point's jet, fitted when a path first comes near it (FitJetsNear, before the parallel
   // loops that read them: the raster angles share them). Mutable: a cache of the const surface.
   mutable std::vector<std::unique_ptr<JetPolynomial>> jets;
   PathFrames(const PathSurface& s, const SurfaceAnalysis& analysis, double radius_m)
       : surface(s), frames(Frames(s, analysis)), index(s.positions_m, radius_m, false),
-        jet_radius_m(kJetRadiusInSpacings * s.spacing_m), jets(s.positions_m.size()) {
+        jet_radius_m(kJetRadiusInSpacings * s.spacing_m), wide(s.positions_m, jet_radius_m, false),
+        jets(s.positions_m.size()) {
     blend.radius_m = radius_m;
   }
   void FitJetsNear(const std::vector<PathPoint>& points) const {
@@ -74,7 +76,6 @@ struct PathFrames {
     for (size_t i = 0; i < wanted.size(); ++i) {
       if (wanted[i]) todo.push_back(static_cast<int>(i));
     }
-    const NearestSurfacePoint wide(surface.positions_m, jet_radius_m, false);
     tbb::parallel_for(size_t(0), todo.size(), [&](size_t k) {
       jets[todo[k]] = std::make_unique<JetPolynomial>(
           SampleJet(surface.positions_m, surface.normals, wide, todo[k], jet_radius_m));
@@ -343,12 +344,7 @@ std::optional<MotionLimits> TimingLimits(const RobotModel& robot, std::string& w
           "robot.max_accel_deg_s2 in the config for the cycle time";
     return std::nullopt;
   }
-  MotionLimits l;
-  for (int j = 0; j < 6; ++j) {
-    l.max_speed_rad_s[j] = robot.max_speed_rad_s[j];
-    l.max_accel_rad_s2[j] = robot.max_accel_rad_s2[j];
-  }
-  return l;
+  return MotionLimitsOf(robot);
 }
 
 }  // namespace

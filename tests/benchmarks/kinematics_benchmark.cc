@@ -195,8 +195,7 @@ void BM_TimePath(benchmark::State& state) {
   const std::vector<PathPointInBase> path = WavyWp1Path(n, 10000);
   const PathFeedOptions options;
   const PathFeed feed = AnalyzePathFeed(ur5, path, MostReachedPathBranch(ur5, path, options.point), options);
-  MotionLimits limits;
-  for (int j = 0; j < 6; ++j) limits.max_speed_rad_s[j] = ur5.max_speed_rad_s[j];
+  MotionLimits limits = MotionLimitsOf(ur5);
   limits.max_accel_rad_s2 = Joints::Constant(15);
   for (auto _ : state) {
     const TimedPath timed = TimePath(ur5, path, feed, limits, TimedPathOptions{});
