@@ -76,7 +76,10 @@ Json TimingJson(const PathJobResult& r, const PathJobOptions& po) {
   Json shares = Json::object();
   for (const auto& [label, seconds] : TimeByLimit(t)) shares[label] = seconds;
   j["machining_time_by_limit_s"] = shares;
-  j["feasible"] = t.feasible;
+  // The cycle covers the machinable points only: feasible only where every point is one of them.
+  j["timed_points"] = r.feed.ok_points;
+  j["untimed_points"] = static_cast<long>(r.feed.points.size()) - r.feed.ok_points;
+  j["feasible"] = t.feasible && r.feed.ok_points == static_cast<int>(r.feed.points.size());
   return j;
 }
 

@@ -118,8 +118,11 @@ class PathCommand : public Command {
                 f.points.size(), f.ok_points, f.links, f.length_m * 1e3, f.min_feed_m_s, f.time_profile_s,
                 f.time_constant_s, f.feasible ? "" : " (NOT feasible everywhere: see the events)");
     if (r.timed) {
-      std::printf("cycle time %.2f s under the joint acceleration limits: machining %.2f s in %zu runs, links %.2f s\n",
-                  r.timed->cycle_time_s, r.timed->machining_time_s, r.timed->runs.size(), r.timed->link_time_s);
+      std::printf("cycle time %.2f s under the joint acceleration limits: machining %.2f s in %zu runs, links %.2f s%s\n",
+                  r.timed->cycle_time_s, r.timed->machining_time_s, r.timed->runs.size(), r.timed->link_time_s,
+                  f.ok_points < static_cast<int>(f.points.size())
+                      ? " (only the reachable points: the path is NOT feasible, see the events)"
+                      : "");
     } else {
       std::printf("not timed: %s\n", r.untimed_reason.c_str());
     }
