@@ -32,7 +32,7 @@ surfcap_layer_tests(kinematics planning branch_choice path_feed best_tool_roll t
   LINKS surfcap_geometry_surface)
 surfcap_layer_tests(geometry surface surface_frame workpiece)
 surfcap_layer_tests(geometry mesh mesh_sheets weld_vertices)
-surfcap_layer_tests(geometry fit jet_fit native_jet_fit determined_jet_fit small_least_squares)
+surfcap_layer_tests(geometry fit jet_fit native_jet_fit determined_jet_fit small_least_squares chord_curvature)
 surfcap_layer_tests(geometry cad cad_faces cad_seams)
 surfcap_layer_tests(geometry analysis surface_analysis scale_selection curvature_agreement)
 surfcap_layer_tests(geometry paths surface_path approach_direction blended_frame)
@@ -91,7 +91,7 @@ gtest_discover_tests(end_to_end_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS end
 gtest_discover_tests(meshlab_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS meshlab)
 
 # CAD input through OpenCASCADE: primitives built and written by the test, read back by surfcap.
-add_executable(cad_tests cad/cad_input_test.cc cad/cad_export_test.cc cad/parametrisation_test.cc cad/test_shapes.cc)
+add_executable(cad_tests cad/cad_input_test.cc cad/cad_export_test.cc cad/export_judge.cc cad/real_parts_test.cc cad/parametrisation_test.cc cad/test_shapes.cc)
 target_link_libraries(cad_tests PRIVATE surfcap_pipeline GTest::gtest_main TKSTEP TKIGES TKXSBase TKPrim TKFillet TKBO TKTopAlgo TKBRep
   TKG3d TKMath TKernel)
 target_include_directories(cad_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
