@@ -20,7 +20,7 @@ packages=(build-essential cmake pkg-config libcgal-dev libassimp-dev libeigen3-d
   libopenmpi-dev openmpi-bin)
 
 case "$mode" in
-  test) packages+=(chromium) ;;
+  test) packages+=(chromium occt-misc) ;;  # occt-misc: the real CAD parts tests/cad judges
   chromium) packages=(chromium) ;;
 esac
 

@@ -37,6 +37,8 @@ const char* SurfaceStatusName(SurfaceStatus s) {
       return "fit_off_mesh";
     case SurfaceStatus::kCrease:
       return "crease";
+    case SurfaceStatus::kCoarseMesh:
+      return "coarse_mesh";
   }
   return "unknown";
 }
@@ -56,6 +58,9 @@ const char* SurfaceStatusMeaning(SurfaceStatus s) {
     case SurfaceStatus::kFitOffMesh:
       return "the fit disagrees with the mesh: normal outside the incident faces', or the patch beyond the "
              "fitted curvature radius";
+    case SurfaceStatus::kCoarseMesh:
+      return "the mesh is too coarse here for its curvature (the jet and the one-ring disagree): export "
+             "finer, with an angular tolerance below 15 deg";
     case SurfaceStatus::kCrease:
       return "on a sharp edge (faces meeting at more than --sharp-edge degrees) where the fit on one side's "
              "faces failed: a crease has no single normal or curvature (the faces on either side do)";

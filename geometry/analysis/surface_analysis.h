@@ -27,8 +27,10 @@ enum class SurfaceStatus {
                       ///< normals, or the patch reaches beyond the fitted curvature radius.
   kCrease,            ///< On a sharp edge of a mesh, and the fit on its sheet failed (off the mesh or
                       ///< ill-conditioned): a crease has the values of the faces on either side.
+  kCoarseMesh,        ///< The mesh's facets span too much of the curvature here: the jet and the
+                      ///< one-ring's chords disagree, and the chords fit no single curvature.
 };
-constexpr int kSurfaceStatusCount = 7;
+constexpr int kSurfaceStatusCount = 8;
 /// Stable snake_case name used in every output ("ok", "not_selected", ...).
 const char* SurfaceStatusName(SurfaceStatus s);
 /// One sentence for people: what the status means and what to do about it.

@@ -25,6 +25,7 @@ namespace surfcap::analysis_internal {
 struct Scratch {
   RingScratch ring;
   std::vector<Eigen::Vector3d> points;
+  std::vector<Eigen::Vector3d> ring_points;  // CheckOnCoarseRing's one-ring
   FitContext context;
   double fitted_k_max = 0;    // of the last fit, 1/m
   double refit_radius_m = 0;  // > 0 while RefitCloser refits on the points this close (see there)
@@ -139,6 +140,12 @@ void ExactPoint(const Setup& setup, int v, SurfacePoint& point);
 
 // The pilots' ladders, then every fitted vertex's patch radius and the shared jets; returns the pilot count.
 int SelectPatchRadii(Setup& setup, double spacing_m, tbb::enumerable_thread_specific<Scratch>& scratch);
+
+// Coarse tessellations (surface_analysis_coarse.cc) ------------------------------------------------------
+
+// An ok fit of mesh vertex v whose one-ring chords span >= 0.2 rad of its curvature, checked against
+// the chords' curvatures: kept, replaced by theirs, or kCoarseMesh where neither can be vouched for.
+void CheckOnCoarseRing(const Setup& setup, int v, Scratch& s, SurfacePoint& point);
 
 // Noise (surface_analysis_noise.cc) --------------------------------------------------------------------
 

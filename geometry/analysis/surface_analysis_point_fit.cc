@@ -290,6 +290,7 @@ void AnalysePoint(const Setup& setup, int v, Scratch& s, SurfacePoint& point) {
   const double selected_radius = setup.select_scale ? setup.patch_radius_m[v] : 0.0;
   if (selected_radius > 0 && setup.vertex_jet[v] >= 0 &&
       PointFromSharedJet(setup, v, prior_normal, setup.shared_jets[setup.vertex_jet[v]], s, point)) {
+    CheckOnCoarseRing(setup, v, s, point);
     return;
   }
   if (selected_radius > 0) {
@@ -297,6 +298,7 @@ void AnalysePoint(const Setup& setup, int v, Scratch& s, SurfacePoint& point) {
                PatchAtRadius(setup, v, selected_radius, setup.options.scale.points_per_fit, s), s, point);
     if (point.status == SurfaceStatus::kOk) {
       point.patch_radius_m = static_cast<float>(selected_radius);
+      CheckOnCoarseRing(setup, v, s, point);
       return;
     }
     const Eigen::Vector3d position = point.frame.position_m;
@@ -308,6 +310,7 @@ void AnalysePoint(const Setup& setup, int v, Scratch& s, SurfacePoint& point) {
       IsOnSharpEdge(setup, v)) {
     point.status = SurfaceStatus::kCrease;
   }
+  CheckOnCoarseRing(setup, v, s, point);
 }
 
 }  // namespace surfcap::analysis_internal

@@ -31,12 +31,16 @@ ChordCurvature FitChordCurvature(const Eigen::Vector3d& centre_m, const Eigen::V
   Eigen::VectorXd b(ring_m.size());
   int rows = 0;
   out.min_chord_m = 1e300;
+  out.min_chord_k_per_m = 1e300;
+  out.max_chord_k_per_m = -1e300;
   for (const Eigen::Vector3d& p : ring_m) {
     const Eigen::Vector3d d = p - centre_m;
     const double x = d.dot(t1), y = d.dot(t2), z = d.dot(normal), w = x * x + y * y, rho2 = w + z * z;
     if (!(w > 1e-6 * rho2) || !std::isfinite(rho2)) continue;
     a.row(rows) << x * x / w, 2 * x * y / w, y * y / w;
     b(rows) = 2 * z / rho2;
+    out.min_chord_k_per_m = std::min(out.min_chord_k_per_m, b(rows));
+    out.max_chord_k_per_m = std::max(out.max_chord_k_per_m, b(rows));
     out.max_chord_m = std::max(out.max_chord_m, std::sqrt(rho2));
     out.min_chord_m = std::min(out.min_chord_m, std::sqrt(rho2));
     ++rows;

@@ -331,8 +331,9 @@ InputInfo ValidatePcd(const std::string& path, const std::string& data) {
 }
 
 // A BREP's shapes are its last section: "TShapes N", N records each closed by a line ending in '*',
-// then the root shape, "+I L". OpenCASCADE's BRepTools::Read does not stop on a truncated file (it
-// spun until the 60 s limit on every cut tried in tests/cad): refuse one here.
+// then the root shape, "+I L" (some writers add lines after it: occt-misc's CrankArm.brep ends
+// "+1 0", "0"). OpenCASCADE's BRepTools::Read does not stop on a truncated file (it spun until the
+// 60 s limit on every cut tried in tests/cad): refuse one here.
 void CheckBrepIsComplete(const std::string& path, const std::string& data) {
   const size_t section = data.rfind("\nTShapes ");
   if (section == std::string::npos) throw InputError(path, "truncated BREP file (no TShapes section)");
@@ -341,16 +342,20 @@ void CheckBrepIsComplete(const std::string& path, const std::string& data) {
   if (end == data.c_str() + section + 9 || declared < 1)
     throw InputError(path, "malformed BREP file (TShapes has no count)");
   long records = 0;
-  std::string last;
+  std::string after_records;  // the first line after the last record
   for (size_t at = data.find('\n', section + 1); at != std::string::npos && at + 1 < data.size();) {
     const size_t next = data.find('\n', at + 1);
     std::string line = data.substr(at + 1, (next == std::string::npos ? data.size() : next) - at - 1);
     while (!line.empty() && (line.back() == ' ' || line.back() == '\r')) line.pop_back();
-    if (!line.empty() && line.back() == '*') ++records;
-    if (!line.empty()) last = line;
+    if (!line.empty() && line.back() == '*') {
+      ++records;
+      after_records.clear();
+    } else if (!line.empty() && after_records.empty()) {
+      after_records = line;
+    }
     at = next;
   }
-  const bool root = !last.empty() && (last[0] == '+' || last[0] == '-') && last.back() != '*';
+  const bool root = !after_records.empty() && (after_records[0] == '+' || after_records[0] == '-');
   if (records < declared || !root) {
     throw InputError(path, "truncated or damaged BREP file (" + std::to_string(records) + " of " + std::to_string(declared) +
                                " shapes" + (root ? "" : ", no root shape") + ")");

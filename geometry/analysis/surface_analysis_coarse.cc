@@ -1,0 +1,78 @@
+// Phase A, coarse tessellations: where a vertex's one-ring chords span a large angle of its
+// curvature (a CAD system's default export: 14-30 deg per facet), its jet (degree 4 on rings of >= 32
+// points, reaching +-40 deg and often onto the next face) is checked against the one-ring's
+// osculating chords (geometry/fit/chord_curvature.h), which are exact on the circles of the surface
+// however long. They agree: the jet stands. They disagree and the chords fit one Euler form: the
+// chords' curvatures replace the jet's (occt-misc's linkrods at 0.05 mm, 28.6 deg: a fillet of
+// r 0.125 mm, H -3,700 1/m by the jet where the face has -4,373). They disagree and the chords do not
+// fit one form (the ring straddles a fillet's tangent line, or the mesh is noisy): the jet stands if
+// its principal curvatures lie within the chords' range, else coarse_mesh.
+// Fine meshes never get here (their chords span < 0.2 rad): the reference workpieces' outputs are
+// bit-identical.
+
+#include "geometry/analysis/surface_analysis_impl.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "geometry/fit/chord_curvature.h"
+
+namespace surfcap::analysis_internal {
+namespace {
+
+// A vertex's ring is coarse when its longest chord spans this angle of its largest curvature.
+constexpr double kCoarseChordRad = 0.2;
+// The jet and the chords agree within this share of the larger |k| + the floor (1/m).
+constexpr double kAgreeShareOfK = 0.02, kAgreeFloorPerM = 0.2;
+// The chords fit one Euler form when their RMS scatter about it is within this share + floor (1/m).
+constexpr double kFormShareOfK = 0.03, kFormFloorPerM = 0.3;
+
+// v's one-ring on its side of any crease: the other vertices of the faces of its sector.
+void RingOf(const Setup& setup, int v, std::vector<Eigen::Vector3d>& ring) {
+  ring.clear();
+  const MeshSheets& sheets = *setup.sheets;
+  const auto& positions = setup.samples.positions_m;
+  std::vector<int> seen;
+  for (int k = sheets.vertex_face_offsets[v]; k < sheets.vertex_face_offsets[v + 1]; ++k) {
+    if (!sheets.vertex_face_in_sector[k]) continue;
+    for (int u : setup.samples.faces[sheets.vertex_faces[k]]) {
+      if (u == v || std::find(seen.begin(), seen.end(), u) != seen.end()) continue;
+      seen.push_back(u);
+      ring.push_back(positions[u]);
+    }
+  }
+}
+
+double LargerMagnitude(double a, double b) { return std::max(std::abs(a), std::abs(b)); }
+
+}  // namespace
+
+void CheckOnCoarseRing(const Setup& setup, int v, Scratch& s, SurfacePoint& point) {
+  if (!setup.sheets || point.status != SurfaceStatus::kOk) return;
+  MongeFrame& m = point.frame;
+  RingOf(setup, v, s.ring_points);
+  double longest = 0;
+  for (const Eigen::Vector3d& p : s.ring_points) longest = std::max(longest, (p - m.position_m).norm());
+  if (longest * LargerMagnitude(m.k1_per_m, m.k2_per_m) < kCoarseChordRad) return;
+  const ChordCurvature ring = FitChordCurvature(m.position_m, m.normal, s.ring_points);
+  if (!ring.determined) {
+    // Nothing to check against: a strip's full-degree fit stands (its rulings are what the
+    // tessellator means), a fit that fell back to a lower degree on a coarse ring does not (Pump_Nut's
+    // r 1 mm fillets at 0.1 mm: degree 2-3 on 7-10 points, H 13 % off).
+    if (point.fit_degree < setup.options.jet_degree) point.status = SurfaceStatus::kCoarseMesh;
+    return;
+  }
+  const double k_scale = std::max(LargerMagnitude(m.k1_per_m, m.k2_per_m), LargerMagnitude(ring.k1_per_m, ring.k2_per_m));
+  const double agree = kAgreeShareOfK * k_scale + kAgreeFloorPerM;
+  if (std::abs(ring.k1_per_m - m.k1_per_m) <= agree && std::abs(ring.k2_per_m - m.k2_per_m) <= agree) return;
+  if (ring.residual_per_m > kFormShareOfK * k_scale + kFormFloorPerM) {
+    // No single form (a ring across a fillet's tangent line): the jet stands where its curvatures lie
+    // within the chords' (a junction's value lies between its faces').
+    const double lo = ring.min_chord_k_per_m - agree, hi = ring.max_chord_k_per_m + agree;
+    if (m.k2_per_m < lo || m.k1_per_m > hi) point.status = SurfaceStatus::kCoarseMesh;
+    return;
+  }
+  SetOkFrame(m.normal, ring.d1, ring.d2, ring.k1_per_m, ring.k2_per_m, point);
+}
+
+}  // namespace surfcap::analysis_internal
