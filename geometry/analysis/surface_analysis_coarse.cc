@@ -27,20 +27,25 @@ constexpr double kAgreeShareOfK = 0.02, kAgreeFloorPerM = 0.2;
 // The chords fit one Euler form when their RMS scatter about it is within this share + floor (1/m).
 constexpr double kFormShareOfK = 0.03, kFormFloorPerM = 0.3;
 
-// v's one-ring on its side of any crease: the other vertices of the faces of its sector.
-void RingOf(const Setup& setup, int v, std::vector<Eigen::Vector3d>& ring) {
-  ring.clear();
+// v's one-ring on its side of any crease, into s.ring_points: the other vertices of the faces of
+// its sector (s.ring_ids: the same, by index; both reused, no allocation per vertex); returns the
+// longest chord, m.
+double RingOf(const Setup& setup, int v, Scratch& s) {
+  s.ring_ids.clear();
+  s.ring_points.clear();
   const MeshSheets& sheets = *setup.sheets;
   const auto& positions = setup.samples.positions_m;
-  std::vector<int> seen;
+  double longest = 0;
   for (int k = sheets.vertex_face_offsets[v]; k < sheets.vertex_face_offsets[v + 1]; ++k) {
     if (!sheets.vertex_face_in_sector[k]) continue;
     for (int u : setup.samples.faces[sheets.vertex_faces[k]]) {
-      if (u == v || std::find(seen.begin(), seen.end(), u) != seen.end()) continue;
-      seen.push_back(u);
-      ring.push_back(positions[u]);
+      if (u == v || std::find(s.ring_ids.begin(), s.ring_ids.end(), u) != s.ring_ids.end()) continue;
+      s.ring_ids.push_back(u);
+      s.ring_points.push_back(positions[u]);
+      longest = std::max(longest, (positions[u] - positions[v]).norm());
     }
   }
+  return longest;
 }
 
 double LargerMagnitude(double a, double b) { return std::max(std::abs(a), std::abs(b)); }
@@ -50,9 +55,7 @@ double LargerMagnitude(double a, double b) { return std::max(std::abs(a), std::a
 void CheckOnCoarseRing(const Setup& setup, int v, Scratch& s, SurfacePoint& point) {
   if (!setup.sheets || point.status != SurfaceStatus::kOk) return;
   MongeFrame& m = point.frame;
-  RingOf(setup, v, s.ring_points);
-  double longest = 0;
-  for (const Eigen::Vector3d& p : s.ring_points) longest = std::max(longest, (p - m.position_m).norm());
+  const double longest = RingOf(setup, v, s);
   if (longest * LargerMagnitude(m.k1_per_m, m.k2_per_m) < kCoarseChordRad) return;
   const ChordCurvature ring = FitChordCurvature(m.position_m, m.normal, s.ring_points);
   if (!ring.determined) {

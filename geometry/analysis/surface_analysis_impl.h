@@ -26,6 +26,7 @@ struct Scratch {
   RingScratch ring;
   std::vector<Eigen::Vector3d> points;
   std::vector<Eigen::Vector3d> ring_points;  // CheckOnCoarseRing's one-ring
+  std::vector<int> ring_ids;                 // the same vertices, by index
   FitContext context;
   double fitted_k_max = 0;    // of the last fit, 1/m
   double refit_radius_m = 0;  // > 0 while RefitCloser refits on the points this close (see there)

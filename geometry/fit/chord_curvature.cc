@@ -30,7 +30,6 @@ ChordCurvature FitChordCurvature(const Eigen::Vector3d& centre_m, const Eigen::V
   Eigen::Matrix<double, Eigen::Dynamic, 3> a(ring_m.size(), 3);
   Eigen::VectorXd b(ring_m.size());
   int rows = 0;
-  out.min_chord_m = 1e300;
   out.min_chord_k_per_m = 1e300;
   out.max_chord_k_per_m = -1e300;
   for (const Eigen::Vector3d& p : ring_m) {
@@ -41,8 +40,6 @@ ChordCurvature FitChordCurvature(const Eigen::Vector3d& centre_m, const Eigen::V
     b(rows) = 2 * z / rho2;
     out.min_chord_k_per_m = std::min(out.min_chord_k_per_m, b(rows));
     out.max_chord_k_per_m = std::max(out.max_chord_k_per_m, b(rows));
-    out.max_chord_m = std::max(out.max_chord_m, std::sqrt(rho2));
-    out.min_chord_m = std::min(out.min_chord_m, std::sqrt(rho2));
     ++rows;
   }
   if (rows < kMinChords) return out;

@@ -26,7 +26,6 @@ struct ChordCurvature {
   Eigen::Vector3d d1 = Eigen::Vector3d::UnitX(), d2 = Eigen::Vector3d::UnitY();  ///< d1 x d2 = normal.
   double k1_per_m = 0, k2_per_m = 0;  ///< k1 >= k2; negative where the surface bends away from the normal.
   double residual_per_m = 0;          ///< RMS of the chords' curvatures (2 z / w) about the fit, 1/m.
-  double max_chord_m = 0, min_chord_m = 0;  ///< The longest and shortest chord used.
   double min_chord_k_per_m = 0, max_chord_k_per_m = 0;  ///< The range of the chords' 2 (n . d) / |d|^2.
   double condition = 0;               ///< Of the column-scaled least-squares system.
 };
