@@ -17,15 +17,16 @@ struct PoseContact {
 };
 
 // The contacts at sample i and between it and sample i - 1, the deepest per capsule and object;
-// `poses` the poses checked.
+// `placed` every sample's capsules, `poses` the poses checked.
 std::vector<PoseContact> ContactsUpTo(const RobotModel& robot, const ArmCapsules& arm,
                                       const ToolCapsuleOptions& tool, const CollisionScene& scene,
-                                      const std::vector<Joints>& q, size_t i,
+                                      const std::vector<Joints>& q,
+                                      const std::vector<std::vector<PlacedCapsule>>& placed, size_t i,
                                       const PathCollisionOptions& options, int& poses) {
-  const std::vector<PlacedCapsule> at = PlaceCapsules(arm, ForwardKinematics(robot, q[i]), tool);
+  const std::vector<PlacedCapsule>& at = placed[i];
   int steps = 1;
   if (i > 0) {
-    const std::vector<PlacedCapsule> before = PlaceCapsules(arm, ForwardKinematics(robot, q[i - 1]), tool);
+    const std::vector<PlacedCapsule>& before = placed[i - 1];
     double moved = 0;
     for (size_t c = 0; c < at.size() && c < before.size(); ++c)
       moved = std::max({moved, (at[c].a_m - before[c].a_m).norm(), (at[c].b_m - before[c].b_m).norm()});
@@ -58,8 +59,11 @@ PathCollisions CheckPathCollisions(const RobotModel& robot, const ArmCapsules& a
                                    const std::vector<Joints>& q, const PathCollisionOptions& options) {
   std::vector<std::vector<PoseContact>> contacts(q.size());
   std::vector<int> poses(q.size(), 1);
+  std::vector<std::vector<PlacedCapsule>> placed(q.size());
+  tbb::parallel_for(size_t(0), q.size(),
+                    [&](size_t i) { placed[i] = PlaceCapsules(arm, ForwardKinematics(robot, q[i]), tool); });
   tbb::parallel_for(size_t(0), q.size(), [&](size_t i) {
-    contacts[i] = ContactsUpTo(robot, arm, tool, scene, q, i, options, poses[i]);
+    contacts[i] = ContactsUpTo(robot, arm, tool, scene, q, placed, i, options, poses[i]);
   });
   PathCollisions out;
   out.samples = static_cast<int>(q.size());

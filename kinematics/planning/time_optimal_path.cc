@@ -192,19 +192,25 @@ void Classify(const PointBounds& b, double x, double u, double cap_x, TimedRun& 
   }
 }
 
-}  // namespace
+// A timing grid: the points given and any inserted between them on their spline, each with the
+// spline's derivatives there and the speed cap of the segment it starts.
+struct Grid {
+  std::vector<double> s_m, cap_m_s;
+  std::vector<Joints> q, dq, d2q;
+  std::vector<int> point_at;  ///< Each given point's index in the grid.
+};
 
-TimedRun TimeOptimalRun(const std::vector<double>& s_m, const std::vector<Joints>& q,
-                        const std::vector<double>& speed_cap_m_s, const MotionLimits& limits) {
-  limits.Check();
-  const size_t n = s_m.size();
-  if (n < 2 || q.size() != n || speed_cap_m_s.size() != n)
-    throw std::invalid_argument("a timed run needs >= 2 points, each with joints and a speed cap");
-  for (size_t i = 1; i < n; ++i) {
-    if (!(s_m[i] > s_m[i - 1])) throw std::invalid_argument("a timed run's arc length must increase");
-  }
+// The run timed on grid g.
+TimedRun TimeOnGrid(const Grid& g, const MotionLimits& limits) {
+  const size_t n = g.s_m.size();
+  const std::vector<double>& s_m = g.s_m;
+  const std::vector<double>& speed_cap_m_s = g.cap_m_s;
   TimedRun run;
-  SplineDerivatives(s_m, q, run.dq_ds, run.d2q_ds2);
+  run.s_m = g.s_m;
+  run.q = g.q;
+  run.point_at = g.point_at;
+  run.dq_ds = g.dq;
+  run.d2q_ds2 = g.d2q;
   std::vector<PointBounds> bounds(n - 1);
   for (size_t i = 0; i + 1 < n; ++i)
     bounds[i] = SegmentBounds(run, i, s_m[i + 1] - s_m[i], speed_cap_m_s[i], limits);
@@ -242,7 +248,82 @@ TimedRun TimeOptimalRun(const std::vector<double>& s_m, const std::vector<Joints
   return run;
 }
 
-RunSample SampleRun(const TimedRun& run, const std::vector<double>& s_m, const std::vector<Joints>& q, double t_s) {
+// Grid g with each segment i where halve[i] (every one where halve is empty) halved on the spline
+// through the given points (s_m, q, d2q: a natural cubic spline through points of a natural cubic
+// spline is that spline; the inserted knots change nothing but where sddot may change).
+Grid Halved(const Grid& g, const std::vector<char>& halve, const std::vector<double>& s_m,
+            const std::vector<Joints>& q, const std::vector<Joints>& d2q) {
+  Grid out;
+  const size_t m = g.s_m.size();
+  std::vector<int> old_to_new(m);
+  for (size_t i = 0; i < m; ++i) {
+    old_to_new[i] = static_cast<int>(out.s_m.size());
+    out.s_m.push_back(g.s_m[i]), out.cap_m_s.push_back(g.cap_m_s[i]);
+    out.q.push_back(g.q[i]), out.dq.push_back(g.dq[i]), out.d2q.push_back(g.d2q[i]);
+    if (i + 1 == m || (!halve.empty() && !halve[i])) continue;
+    const double mid = 0.5 * (g.s_m[i] + g.s_m[i + 1]);
+    const size_t k = std::clamp<size_t>(std::upper_bound(s_m.begin(), s_m.end(), mid) - s_m.begin(), 1, s_m.size() - 1) - 1;
+    Joints value, first, second;
+    SplineAt(s_m, q, d2q, k, mid, value, first, second);
+    out.s_m.push_back(mid), out.cap_m_s.push_back(g.cap_m_s[i]);
+    out.q.push_back(value), out.dq.push_back(first), out.d2q.push_back(second);
+  }
+  for (int p : g.point_at) out.point_at.push_back(old_to_new[p]);
+  return out;
+}
+
+// A segment is halved where that changes its time by more than this share: one constant sddot per
+// segment cannot follow a speed that must fall and rise again within it (a sharp turn of the joints
+// in s between two points: the UR5 over WP2, 22 points 5 mm apart, took 1.1e7 s; two points alone
+// could not start at all).
+constexpr double kRefineTolerance = 0.002;
+// Segments halved at most this many times (5 mm to 5 um), the grid grown to at most this many times
+// the points given (plus kMaxInsertedPoints).
+constexpr int kMaxHalvings = 10;
+constexpr size_t kMaxGridGrowth = 4, kMaxInsertedPoints = 4096;
+
+}  // namespace
+
+TimedRun TimeOptimalRun(const std::vector<double>& s_m, const std::vector<Joints>& q,
+                        const std::vector<double>& speed_cap_m_s, const MotionLimits& limits) {
+  limits.Check();
+  const size_t n = s_m.size();
+  if (n < 2 || q.size() != n || speed_cap_m_s.size() != n)
+    throw std::invalid_argument("a timed run needs >= 2 points, each with joints and a speed cap");
+  for (size_t i = 1; i < n; ++i) {
+    if (!(s_m[i] > s_m[i - 1])) throw std::invalid_argument("a timed run's arc length must increase");
+  }
+  Grid g;
+  g.s_m = s_m, g.q = q, g.cap_m_s = speed_cap_m_s;
+  SplineDerivatives(s_m, q, g.dq, g.d2q);
+  for (size_t i = 0; i < n; ++i) g.point_at.push_back(static_cast<int>(i));
+  const std::vector<Joints> d2q = g.d2q;
+  TimedRun run = TimeOnGrid(g, limits);
+  for (int pass = 0; pass < kMaxHalvings && g.s_m.size() < kMaxGridGrowth * n + kMaxInsertedPoints; ++pass) {
+    const Grid all = Halved(g, {}, s_m, q, d2q);
+    TimedRun fine = TimeOnGrid(all, limits);
+    const size_t m = g.s_m.size();
+    std::vector<char> halve(m - 1, 0);
+    size_t halved = 0;
+    for (size_t i = 0; i + 1 < m; ++i) {
+      const double coarse = run.t_s[i + 1] - run.t_s[i], halves = fine.t_s[2 * i + 2] - fine.t_s[2 * i];
+      halve[i] = std::abs(halves - coarse) > kRefineTolerance * coarse || (coarse == 0 && halves > 0);
+      halved += halve[i];
+    }
+    if (halved == 0) break;
+    if (halved == m - 1) {
+      g = all, run = std::move(fine);
+    } else {
+      g = Halved(g, halve, s_m, q, d2q);
+      run = TimeOnGrid(g, limits);
+    }
+  }
+  return run;
+}
+
+RunSample SampleRun(const TimedRun& run, double t_s) {
+  const std::vector<double>& s_m = run.s_m;
+  const std::vector<Joints>& q = run.q;
   const size_t n = s_m.size();
   if (n < 2) {  // a run of one point: the robot stands there
     RunSample r;
@@ -255,9 +336,10 @@ RunSample SampleRun(const TimedRun& run, const std::vector<double>& s_m, const s
   const double tau = t - run.t_s[i], u = run.accel_m_s2[i];
   RunSample r;
   r.segment = static_cast<int>(i);
+  r.active = run.active[i];
+  r.active_joint = run.active_joint[i];
   r.accel_m_s2 = u;
   r.speed_m_s = std::max(0.0, run.speed_m_s[i] + u * tau);
-  const double h = s_m[i + 1] - s_m[i];
   r.s_m = std::clamp(s_m[i] + run.speed_m_s[i] * tau + 0.5 * u * tau * tau, s_m[i], s_m[i + 1]);
   Joints dq, d2q;
   SplineAt(s_m, q, run.d2q_ds2, i, r.s_m, r.q, dq, d2q);

@@ -11,7 +11,9 @@
 // limits), each a two-variable linear programme solved in closed form; a forward pass from rest takes
 // the largest u that stays controllable. q' and q'' are those of the natural cubic spline through the
 // grid's joints, which is also the curve the samples follow; the acceleration limits are imposed at
-// each segment's start, middle and end.
+// each segment's start, quarters and end. A segment whose ends are both held near rest (a sharp turn
+// of the joints in s between two points), where a constant sddot would crawl, is halved on the same
+// spline until the speed can rise inside it: the timing grid is the points given plus those.
 #pragma once
 
 #include <string>
@@ -33,7 +35,11 @@ enum class ActiveLimit { kJointSpeed, kJointAccel, kJointDecel, kFeed, kTcpAccel
 /// "joint_speed", "joint_accel", "joint_decel", "feed", "tcp_accel", "rest".
 const char* ActiveLimitName(ActiveLimit limit);
 
+/// Per grid point below: the timing grid, the points given and any inserted between them.
 struct TimedRun {
+  std::vector<double> s_m;         ///< The timing grid's arc length.
+  std::vector<Joints> q;           ///< The spline's joints there.
+  std::vector<int> point_at;       ///< Each given point's index in the grid.
   std::vector<double> speed_m_s;   ///< sdot per grid point: 0 at both ends.
   std::vector<double> accel_m_s2;  ///< sddot per segment (one fewer).
   std::vector<double> t_s;         ///< Time at each grid point from the run's start.
@@ -54,10 +60,12 @@ TimedRun TimeOptimalRun(const std::vector<double>& s_m, const std::vector<Joints
 struct RunSample {
   double s_m = 0, speed_m_s = 0, accel_m_s2 = 0;
   Joints q = Joints::Zero(), qd = Joints::Zero(), qdd = Joints::Zero();
-  int segment = 0;  ///< The grid segment the sample lies on.
+  int segment = 0;  ///< The timing grid's segment the sample lies on.
+  ActiveLimit active = ActiveLimit::kRest;  ///< What binds on that segment.
+  int active_joint = -1;
 };
 
 /// The run at time t_s (clamped to [0, time_s]).
-RunSample SampleRun(const TimedRun& run, const std::vector<double>& s_m, const std::vector<Joints>& q, double t_s);
+RunSample SampleRun(const TimedRun& run, double t_s);
 
 }  // namespace surfcap

@@ -1,5 +1,7 @@
 #include "kinematics/planning/timed_path.h"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -60,6 +62,9 @@ void TimeRun(const std::vector<PathPointInBase>& path, const MotionLimits& limit
     run.timing.active = {ActiveLimit::kRest};
     run.timing.active_joint = {-1};
     run.timing.dq_ds = run.timing.d2q_ds2 = {Joints::Zero()};
+    run.timing.s_m = run.s_m;
+    run.timing.q = run.q;
+    run.timing.point_at = {0};
     return;
   }
   std::vector<double> cap;
@@ -124,10 +129,11 @@ void PerPoint(const PathFeed& feed, TimedPath& t) {
       const int last = k + 1 < run.points.size() ? run.points[k + 1] : run.points[k] + 1;
       for (int i = run.points[k]; i < last && i < static_cast<int>(n); ++i) {
         if (feed.points[i].status != PointStatus::kOk) break;
-        t.t_s[i] = run.start_s + run.timing.t_s[k];
-        t.feed_m_s[i] = run.timing.speed_m_s[k];
-        t.active[i] = run.timing.active[k];
-        t.active_joint[i] = run.timing.active_joint[k];
+        const int g = run.timing.point_at[k];
+        t.t_s[i] = run.start_s + run.timing.t_s[g];
+        t.feed_m_s[i] = run.timing.speed_m_s[g];
+        t.active[i] = run.timing.active[g];
+        t.active_joint[i] = run.timing.active_joint[g];
       }
     }
   }
@@ -153,6 +159,7 @@ TimedPath TimePath(const RobotModel& robot, const std::vector<PathPointInBase>& 
   t.limits = limits;
   t.limits.max_tcp_accel_m_s2 = options.max_tcp_accel_m_s2;
   t.runs = FindRuns(path, feed);
+  tbb::parallel_for(size_t(0), t.runs.size(), [&](size_t r) { TimeRun(path, limits, options, t.runs[r]); });
   double clock = 0;
   for (size_t r = 0; r < t.runs.size(); ++r) {
     if (r > 0) {
@@ -161,7 +168,6 @@ TimedPath TimePath(const RobotModel& robot, const std::vector<PathPointInBase>& 
       clock += t.links.back().time_s;
       t.link_time_s += t.links.back().time_s;
     }
-    TimeRun(path, limits, options, t.runs[r]);
     t.runs[r].start_s = clock;
     clock += t.runs[r].timing.time_s;
     t.machining_time_s += t.runs[r].timing.time_s;
@@ -177,12 +183,12 @@ namespace {
 
 TrajectorySample OnRun(const RobotModel& robot, const MachinedRun& run, double t_s) {
   TrajectorySample out;
-  const RunSample r = SampleRun(run.timing, run.s_m, run.q, t_s - run.start_s);
+  const RunSample r = SampleRun(run.timing, t_s - run.start_s);
   out.s_m = r.s_m;
   out.q = r.q, out.qd = r.qd, out.qdd = r.qdd;
   out.feed_m_s = r.speed_m_s;
-  out.active = run.timing.active[r.segment];
-  out.active_joint = run.timing.active_joint[r.segment];
+  out.active = r.active;
+  out.active_joint = r.active_joint;
   out.tcp_in_base_m = TcpPose(robot, r.q).translation();
   return out;
 }

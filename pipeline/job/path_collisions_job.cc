@@ -78,10 +78,15 @@ PlacementCollisionHooks PlacementHooks(const SurfaceSamples& part, const std::ve
                                        const CollisionCheckOptions& options, bool collision_free) {
   PlacementCollisionHooks hooks;
   auto capsules = std::make_shared<std::map<std::string, ArmCapsules>>();
+  // Each arm's base capsule in its base frame (on joint 1's axis: wherever the arm turns).
+  auto bases = std::make_shared<std::map<std::string, std::vector<PlacedCapsule>>>();
   for (const RobotJobOptions& arm : arms) {
     const ArmCapsules a = ArmCapsulesFor(arm);
     if (a.Usable()) {
       (*capsules)[arm.robot.name] = a;
+      ArmCapsules base = a;
+      base.links.resize(1);
+      (*bases)[arm.robot.name] = PlaceCapsules(base, ForwardKinematics(arm.robot, Joints::Zero()), {0, 0});
     } else {
       hooks.unchecked.push_back(a.why);
     }
@@ -89,14 +94,10 @@ PlacementCollisionHooks PlacementHooks(const SurfaceSamples& part, const std::ve
   if (capsules->empty()) return hooks;
   const auto scene = std::make_shared<const CollisionScene>(part.positions_m, part.faces,
                                                             Eigen::Isometry3d::Identity(), options.scene);
-  hooks.blocks_base = [scene, capsules](const RobotModel& robot, const Eigen::Isometry3d& base_from_part) {
-    const auto it = capsules->find(robot.name);
-    if (it == capsules->end()) return false;
-    ArmCapsules base = it->second;
-    base.links.resize(1);  // on joint 1's axis: wherever the arm turns
-    const std::vector<PlacedCapsule> c =
-        PlaceCapsules(base, ForwardKinematics(robot, Joints::Zero()), {0, 0});
-    return !scene->Collisions(InPartFrame(c, base_from_part)).empty();
+  hooks.blocks_base = [scene, bases](const RobotModel& robot, const Eigen::Isometry3d& base_from_part) {
+    const auto it = bases->find(robot.name);
+    if (it == bases->end()) return false;
+    return !scene->Collisions(InPartFrame(it->second, base_from_part)).empty();
   };
   if (!collision_free) return hooks;
   const ToolCapsuleOptions tool = options.tool;

@@ -48,7 +48,7 @@ std::vector<ProgramMove> ProgramMoves(const RobotModel& robot, const TimedPath& 
     for (size_t k = 1; k < run.q.size(); ++k) {
       ProgramMove m = JointTarget(robot, run.q[k], part_from_base, 0, 0);
       m.linear = true;
-      m.time_s = run.timing.t_s[k] - run.timing.t_s[k - 1];
+      m.time_s = run.timing.t_s[run.timing.point_at[k]] - run.timing.t_s[run.timing.point_at[k - 1]];
       m.speed_m_s = (run.s_m[k] - run.s_m[k - 1]) / std::max(m.time_s, 1e-9);
       m.stop = k + 1 == run.q.size();
       moves.push_back(m);

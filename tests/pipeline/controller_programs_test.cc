@@ -119,9 +119,7 @@ bool WriteWp1Program(const test::TempDir& dir, const std::string& robot, const s
   std::string placement = " --bottom-centre " + bottom_centre;
   if (bottom_centre == "place") {  // where surfcap place puts the part for this arm
     const auto p = test::Run(
-        kSurfcap + " place " + stl + " --robot " + robot +
-        (robot == "ur5" ? "" : " --samples 128 --local-evaluations 40") +  // (the UR5's quick optimum crawls:
-                                                                           // see path_job.cc)
+        kSurfcap + " place " + stl + " --robot " + robot + " --samples 128 --local-evaluations 40" +
         " --picture-cells 0 --no-table -q --no-report --no-png -o " + dir.File("placed"));
     EXPECT_EQ(p.exit_code, 0) << p.err;
     placement = " --config " + dir.File("placed/" + wp + "_placement.json");
@@ -292,11 +290,6 @@ TEST(ControllerPrograms, RapidReadBack) {
   }
 }
 
-}  // namespace
-}  // namespace surfcap
-
-namespace surfcap {
-namespace {
 
 // --ur-motion movel: a UR5 machining WP1's and WP2's rasters, at the placement surfcap place finds, as movel
 // targets p[x, y, z, rx, ry, rz] (base, m, rotation vector) within 0.01 mm and 0.05 deg of the path's TCP,

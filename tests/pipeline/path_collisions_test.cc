@@ -186,11 +186,6 @@ TEST(PathCollisions, UrdfArmNeedsRadii) {
       4);
 }
 
-}  // namespace
-}  // namespace surfcap
-
-namespace surfcap {
-namespace {
 
 // Coverage (percent) from surfcap place's "every point:" line.
 double PlacedCoverage(const std::string& out) {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -50,8 +51,10 @@ Joints WavyDD(double s) {
 }
 
 // An independent reference: forward-backward integration of the phase plane on a dense grid, with the
-// exact derivatives, the largest admissible x at each point found by bisection (not the closed form).
-double ReferenceTime(double length_m, const MotionLimits& l, double cap_m_s, int points) {
+// exact derivatives dq(s) and d2q(s), the largest admissible x at each point found by bisection (not
+// the closed form).
+double ReferenceTimeOf(const std::function<Joints(double)>& WavyD, const std::function<Joints(double)>& WavyDD,
+                       double length_m, const MotionLimits& l, double cap_m_s, int points) {
   const double d = length_m / (points - 1);
   auto u_range = [&](double s, double x, double& lo, double& hi) {
     const Joints dq = WavyD(s), d2q = WavyDD(s);
@@ -97,6 +100,42 @@ double ReferenceTime(double length_m, const MotionLimits& l, double cap_m_s, int
   for (int i = 0; i + 1 < points; ++i) t += 2 * d / (std::sqrt(x[i]) + std::sqrt(x[i + 1]));
   return t;
 }
+
+double ReferenceTime(double length_m, const MotionLimits& l, double cap_m_s, int points) {
+  return ReferenceTimeOf(WavyD, WavyDD, length_m, l, cap_m_s, points);
+}
+
+// The natural cubic spline through (s, q), by a dense solve for its second derivatives M (independent
+// of the timing's tridiagonal sweep): q'(s) and q''(s) anywhere on it.
+struct NaturalSpline {
+  std::vector<double> s;
+  std::vector<Joints> q, m;
+  NaturalSpline(const Path& p) : s(p.s), q(p.q), m(p.s.size(), Joints::Zero()) {
+    const int n = static_cast<int>(s.size());
+    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n), rhs = Eigen::MatrixXd::Zero(n, 6);
+    a(0, 0) = a(n - 1, n - 1) = 1;
+    for (int i = 1; i + 1 < n; ++i) {
+      const double h0 = s[i] - s[i - 1], h1 = s[i + 1] - s[i];
+      a(i, i - 1) = h0 / 6, a(i, i) = (h0 + h1) / 3, a(i, i + 1) = h1 / 6;
+      rhs.row(i) = ((q[i + 1] - q[i]) / h1 - (q[i] - q[i - 1]) / h0).transpose();
+    }
+    const Eigen::MatrixXd solved = a.fullPivLu().solve(rhs);
+    for (int i = 0; i < n; ++i) m[i] = solved.row(i).transpose();
+  }
+  size_t Segment(double at) const {
+    return std::clamp<size_t>(std::upper_bound(s.begin(), s.end(), at) - s.begin(), 1, s.size() - 1) - 1;
+  }
+  Joints First(double at) const {
+    const size_t i = Segment(at);
+    const double h = s[i + 1] - s[i], a = (s[i + 1] - at) / h, b = 1 - a;
+    return (q[i + 1] - q[i]) / h - (3 * a * a - 1) / 6 * h * m[i] + (3 * b * b - 1) / 6 * h * m[i + 1];
+  }
+  Joints Second(double at) const {
+    const size_t i = Segment(at);
+    const double a = (s[i + 1] - at) / (s[i + 1] - s[i]);
+    return a * m[i] + (1 - a) * m[i + 1];
+  }
+};
 
 TEST(TimeOptimalPath, StraightJointLineIsTheTrapezoid) {
   // One joint at 1 rad per m of path, w = 1 rad/s, a = 2 rad/s^2: the feed rises at 2 m/s^2 to
@@ -152,7 +191,7 @@ TEST(TimeOptimalPath, SampledTrajectoryKeepsTheLimitsAndSomeLimitBindsBelowTheCa
   // Finite differences of the joints sampled every 2 ms.
   const double dt = 0.002;
   std::vector<Joints> q;
-  for (double t = 0; t <= run.time_s; t += dt) q.push_back(SampleRun(run, p.s, p.q, t).q);
+  for (double t = 0; t <= run.time_s; t += dt) q.push_back(SampleRun(run, t).q);
   double worst_speed = 0, worst_accel = 0;
   for (size_t i = 1; i < q.size(); ++i) {
     for (int j = 0; j < 6; ++j) {
@@ -185,6 +224,58 @@ TEST(TimeOptimalPath, SampledTrajectoryKeepsTheLimitsAndSomeLimitBindsBelowTheCa
     EXPECT_GE(most, 0.99) << "point " << i << " at " << v << " m/s";
   }
   EXPECT_GT(below, 100);
+}
+
+// Rest to rest over one segment: the grid is refined (with two points the speed could not rise
+// from rest at both ends: the run was infeasible, timed 0 s), the triangle T = 2 sqrt(L / a).
+TEST(TimeOptimalPath, TwoPointsAreTimedRestToRest) {
+  const TimedRun run = TimeOptimalRun({0.0, 0.2}, {Joints::Zero(), Joints(Joints::Unit(0) * 0.2)}, {0.0, 0.0},
+                                      Limits(1, 2));
+  EXPECT_TRUE(run.feasible);
+  EXPECT_GT(run.s_m.size(), 2u);
+  EXPECT_EQ(run.point_at, (std::vector<int>{0, static_cast<int>(run.s_m.size()) - 1}));
+  EXPECT_NEAR(run.time_s, 2 * std::sqrt(0.2 / 2), 0.01 * 2 * std::sqrt(0.2 / 2));
+  std::printf("two points 0.2 m apart: %zu grid points, %.5f s against %.5f s\n", run.s_m.size(), run.time_s,
+              2 * std::sqrt(0.2 / 2));
+}
+
+// A run whose joints turn sharply between its last two points (5 mm apart; joint 4 reverses at 10
+// rad/m there, as on the UR5 over WP2, where the run took 1.1e7 s): the speed at the next-to-last point
+// is held near rest, and a segment with one constant sddot cannot rise from it and stop again. The
+// grid is halved there until it can: the time is that of an independent dense integration of the
+// same spline within 1 %, and the sampled trajectory keeps the limits.
+TEST(TimeOptimalPath, SharpJointTurnDoesNotCrawl) {
+  const auto turning = [](double s) {
+    Joints q = 0.3 * Wavy(s);
+    q[3] += 10 * std::abs(s - 0.0985);
+    q[1] -= 6 * std::abs(s - 0.0985);
+    return q;
+  };
+  const Path p = Sampled(turning, 0.1, 21);
+  const MotionLimits l = Limits(M_PI, 10);
+  const TimedRun run = TimeOptimalRun(p.s, p.q, std::vector<double>(p.s.size(), 0), l);
+  const NaturalSpline spline(p);
+  const double reference = ReferenceTimeOf([&](double s) { return spline.First(s); },
+                                           [&](double s) { return spline.Second(s); }, 0.1, l, 0, 200001);
+  std::printf("sharp turn: %zu grid points for 21, %.5f s against the reference's %.5f s\n", run.s_m.size(),
+              run.time_s, reference);
+  EXPECT_TRUE(run.feasible);
+  EXPECT_GT(run.s_m.size(), 21u);
+  EXPECT_NEAR(run.time_s / reference, 1.0, 0.01);
+  for (size_t k = 0; k < p.s.size(); ++k) EXPECT_EQ(run.s_m[run.point_at[k]], p.s[k]);
+  const double dt = 0.0005;
+  std::vector<Joints> q;
+  for (double t = 0; t <= run.time_s; t += dt) q.push_back(SampleRun(run, t).q);
+  double worst_speed = 0, worst_accel = 0;
+  for (size_t i = 1; i + 1 < q.size(); ++i) {
+    for (int j = 0; j < 6; ++j) {
+      worst_speed = std::max(worst_speed, std::abs(q[i][j] - q[i - 1][j]) / dt / l.max_speed_rad_s[j]);
+      worst_accel = std::max(worst_accel, std::abs(q[i + 1][j] - 2 * q[i][j] + q[i - 1][j]) / (dt * dt) /
+                                              l.max_accel_rad_s2[j]);
+    }
+  }
+  EXPECT_LE(worst_speed, 1.005);
+  EXPECT_LE(worst_accel, 1.005);
 }
 
 TEST(TimeOptimalPath, BadInputIsRefused) {
