@@ -54,6 +54,7 @@ add_library(surfcap_pipeline
   job/job_stages.cc
   job/place_job.cc
   job/path_job.cc
+  job/path_surface.cc
   job/path_collisions_job.cc
   job/path_summary.cc
   parallel/mpi_tasks.cc

@@ -262,7 +262,9 @@ Grid Halved(const Grid& g, const std::vector<char>& halve, const std::vector<dou
     out.q.push_back(g.q[i]), out.dq.push_back(g.dq[i]), out.d2q.push_back(g.d2q[i]);
     if (i + 1 == m || (!halve.empty() && !halve[i])) continue;
     const double mid = 0.5 * (g.s_m[i] + g.s_m[i + 1]);
-    const size_t k = std::clamp<size_t>(std::upper_bound(s_m.begin(), s_m.end(), mid) - s_m.begin(), 1, s_m.size() - 1) - 1;
+    const size_t k =
+        std::clamp<size_t>(std::upper_bound(s_m.begin(), s_m.end(), mid) - s_m.begin(), 1, s_m.size() - 1) -
+        1;
     Joints value, first, second;
     SplineAt(s_m, q, d2q, k, mid, value, first, second);
     out.s_m.push_back(mid), out.cap_m_s.push_back(g.cap_m_s[i]);

@@ -60,7 +60,7 @@ TimedRun TimeOptimalRun(const std::vector<double>& s_m, const std::vector<Joints
 struct RunSample {
   double s_m = 0, speed_m_s = 0, accel_m_s2 = 0;
   Joints q = Joints::Zero(), qd = Joints::Zero(), qdd = Joints::Zero();
-  int segment = 0;  ///< The timing grid's segment the sample lies on.
+  int segment = 0;                          ///< The timing grid's segment the sample lies on.
   ActiveLimit active = ActiveLimit::kRest;  ///< What binds on that segment.
   int active_joint = -1;
 };

@@ -202,7 +202,7 @@ Eigen::Vector2d ArcCentre(const std::string& where, const std::string& file, con
 }
 
 void Arc(const std::string& file, const Block& blk, int line, const GcodeState& s, const Eigen::Vector3d& to,
-         double step_mm, Collector& c) {
+         double step_mm, double chord_tolerance_mm, Collector& c) {
   const std::string where = "line " + std::to_string(line) + ": ";
   if (!c.known) throw InputError(file, where + "an arc needs a known start: move there first");
   int a, b, n;
@@ -222,8 +222,12 @@ void Arc(const std::string& file, const Block& blk, int line, const GcodeState& 
     while (sweep >= -1e-12) sweep -= 2 * M_PI;
   }
   const double length = std::hypot(std::abs(sweep) * r, to[n] - from[n]);
-  const int pieces = std::max({1, static_cast<int>(std::ceil(length / step_mm)),
-                               static_cast<int>(std::ceil(std::abs(sweep) / (M_PI / 2)))});
+  // Each piece's chord within the tolerance of the arc: it sags r (1 - cos(sweep / 2)).
+  const double chord_sweep =
+      chord_tolerance_mm > 0 && chord_tolerance_mm < r ? 2 * std::acos(1 - chord_tolerance_mm / r) : M_PI / 2;
+  const int pieces =
+      std::max({1, static_cast<int>(std::ceil(length / step_mm)),
+                static_cast<int>(std::ceil(std::abs(sweep) / std::min(M_PI / 2, chord_sweep)))});
   for (int k = 1; k <= pieces; ++k) {
     const double w = static_cast<double>(k) / pieces, angle = start + sweep * w;
     Eigen::Vector3d p = to;
@@ -282,7 +286,8 @@ bool IsAptFile(const std::string& file) {
   return e == "CLS" || e == "APT";
 }
 
-PathCsv ParseGcode(const std::string& file, const std::string& text, double arc_step_mm) {
+PathCsv ParseGcode(const std::string& file, const std::string& text, double arc_step_mm,
+                   double chord_tolerance_mm) {
   if (!(arc_step_mm > 0)) arc_step_mm = 1;
   Collector c;
   c.out.in_millimetres = true;
@@ -313,7 +318,7 @@ PathCsv ParseGcode(const std::string& file, const std::string& text, double arc_
     } else if (s.motion == 1) {
       c.Cut(to, s.feed_mm_s, number);
     } else {
-      Arc(file, b, number, s, to, arc_step_mm, c);
+      Arc(file, b, number, s, to, arc_step_mm, chord_tolerance_mm, c);
     }
   }
   if (c.out.points.empty()) throw InputError(file, "no cutting move (G1, G2 or G3): nothing to follow");

@@ -25,9 +25,12 @@ bool IsGcodeFile(const std::string& file);
 bool IsAptFile(const std::string& file);
 
 /// The path of a G-code file: each cutting move's end, arcs sampled every `arc_step_mm` along them
-/// (at least 4 points a turn), the start of a cut after a rapid move with gap_before; points in mm.
-/// Throws SurfcapError(kExitBadInput) "FILE: line N: ..." on what it does not support or cannot read.
-PathCsv ParseGcode(const std::string& file, const std::string& text, double arc_step_mm);
+/// (at least 4 points a turn) and finer where a piece's chord would stray more than
+/// `chord_tolerance_mm` from the arc (0: no such bound), the start of a cut after a rapid move with
+/// gap_before; points in mm. Throws SurfcapError(kExitBadInput) "FILE: line N: ..." on what it does
+/// not support or cannot read.
+PathCsv ParseGcode(const std::string& file, const std::string& text, double arc_step_mm,
+                   double chord_tolerance_mm = 0);
 
 /// The path of an APT CL file (GOTO points; those after RAPID are links), in mm.
 PathCsv ParseAptCl(const std::string& file, const std::string& text);

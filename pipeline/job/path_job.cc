@@ -21,6 +21,7 @@
 #include "pipeline/io/path_csv.h"
 #include "pipeline/job/job_stages.h"
 #include "pipeline/job/path_summary.h"
+#include "pipeline/job/path_surface.h"
 #include "pipeline/outputs/colormap.h"
 #include "pipeline/outputs/glyphs.h"
 #include "pipeline/outputs/krl_program.h"
@@ -35,89 +36,6 @@ namespace surfcap {
 namespace {
 
 constexpr double kDeg = M_PI / 180;
-// A path point's frame blends the jets of the analysed points within this many spacings
-// (blended_frame.h; with their quadrics instead, on a 2 mm grid of WP2, 1.5 gave normals within 0.13
-// deg of the exact surface at the 95th percentile, 2 spacings 0.24 deg, the nearest point's frame 2.5).
-constexpr double kBlendRadiusInSpacings = 1.5;
-// Each analysed point's jet is fitted on the points within this many spacings (about 45 on a grid;
-// SampleJet wants at least 30).
-constexpr double kJetRadiusInSpacings = 3.75;
-
-PathSurface OkSurface(const SurfaceAnalysis& analysis) {
-  PathSurface s;
-  for (int v = 0; v < static_cast<int>(analysis.points.size()); ++v) {
-    if (analysis.points[v].status != SurfaceStatus::kOk) continue;
-    s.positions_m.push_back(analysis.points[v].frame.position_m);
-    s.normals.push_back(analysis.points[v].frame.normal);
-    s.sample.push_back(v);
-  }
-  s.spacing_m = analysis.median_spacing_m;
-  return s;
-}
-
-// The analysed points' frames, a search over them and their jets, for the path points' blended frames.
-struct PathFrames {
-  const PathSurface& surface;
-  std::vector<SurfaceFrame> frames;  ///< One per PathSurface point.
-  NearestSurfacePoint index;
-  BlendOptions blend;
-  double jet_radius_m;
-  NearestSurfacePoint wide;  ///< The search the jets' neighbourhoods come from (cells of jet_radius_m).
-  // Each point's jet, fitted when a path first comes near it (FitJetsNear, before the parallel
-  // loops that read them: the raster angles share them). Mutable: a cache of the const surface.
-  mutable std::vector<std::unique_ptr<JetPolynomial>> jets;
-  PathFrames(const PathSurface& s, const SurfaceAnalysis& analysis, double radius_m)
-      : surface(s), frames(Frames(s, analysis)), index(s.positions_m, radius_m, false),
-        jet_radius_m(kJetRadiusInSpacings * s.spacing_m), wide(s.positions_m, jet_radius_m, false),
-        jets(s.positions_m.size()) {
-    blend.radius_m = radius_m;
-  }
-  void FitJetsNear(const std::vector<PathPoint>& points) const {
-    std::vector<char> wanted(jets.size(), 0);
-    for (const PathPoint& p : points) {
-      for (int i : index.AllWithin(p.position_m, blend.radius_m)) wanted[i] = !jets[i];
-    }
-    std::vector<int> todo;
-    for (size_t i = 0; i < wanted.size(); ++i) {
-      if (wanted[i]) todo.push_back(static_cast<int>(i));
-    }
-    tbb::parallel_for(size_t(0), todo.size(), [&](size_t k) {
-      jets[todo[k]] = std::make_unique<JetPolynomial>(
-          SampleJet(surface.positions_m, surface.normals, wide, todo[k], jet_radius_m));
-    });
-  }
-  std::vector<const JetPolynomial*> JetPointers() const {
-    std::vector<const JetPolynomial*> out;
-    for (const auto& j : jets) out.push_back(j.get());
-    return out;
-  }
-  static std::vector<SurfaceFrame> Frames(const PathSurface& surface, const SurfaceAnalysis& analysis) {
-    std::vector<SurfaceFrame> f;
-    for (int v : surface.sample) f.push_back(FullFrame(analysis.points[v]));
-    return f;
-  }
-};
-
-// Each path point moved onto the blended surface of the analysed points around it, with its frame
-// there (geometry/paths/blended_frame.h), in the base frame; `points` take the blended positions.
-std::vector<PathPointInBase> PathInBase(std::vector<PathPoint>& points, const PathFrames& frames,
-                                        const Eigen::Isometry3d& base_from_part, const std::vector<double>& feed_m_s) {
-  std::vector<PathPointInBase> out(points.size());
-  frames.FitJetsNear(points);
-  const std::vector<const JetPolynomial*> jets = frames.JetPointers();
-  tbb::parallel_for(size_t(0), points.size(), [&](size_t i) {
-    PathPoint& p = points[i];
-    const std::optional<SurfaceFrame> blended =
-        BlendedJetFrame(p.position_m, frames.frames, jets, frames.index.AllWithin(p.position_m, frames.blend.radius_m),
-                        p.nearest, frames.blend);
-    SurfaceFrame f = blended ? *blended : frames.frames[p.nearest];
-    if (!blended) f.position_m = p.position_m;  // (the nearest point's tangent plane, with its frame)
-    p.position_m = f.position_m;
-    out[i] = {InBase(f, base_from_part), p.gap_before, i < feed_m_s.size() ? feed_m_s[i] : 0.0};
-  });
-  return out;
-}
-
 struct PathRun {
   std::vector<PathPoint> points;
   std::vector<PathPointInBase> in_base;
@@ -183,10 +101,13 @@ struct PathContext {
   std::vector<ProgramFormat> programs;  ///< --program: written from the timed trajectory.
 };
 
-PathRun Analyse(const PathContext& c, std::vector<PathPoint> points, const std::vector<double>& feed_m_s) {
+PathRun Analyse(const PathContext& c, std::vector<PathPoint> points, const std::vector<double>& feed_m_s,
+                bool by_chord_tolerance = false) {
   const RobotJobOptions& ro = c.options.robot;
   PathRun r;
-  r.points = std::move(points);
+  r.points = by_chord_tolerance && c.po.chord_tolerance_m > 0
+                 ? ByChordTolerance(c.frames, std::move(points), c.po.chord_tolerance_m)
+                 : std::move(points);
   r.in_base = PathInBase(r.points, c.frames, c.base_from_part, feed_m_s);
   const Branch branch = ro.branch.policy == BranchPolicy::kNamed ? ro.branch.named
                                                                 : MostReachedPathBranch(ro.robot, r.in_base, ro.point);
@@ -229,7 +150,7 @@ PathRun BestRaster(const PathContext& c, const PathJobOptions& po, PathJobResult
     ro.angle_rad = angle * kDeg;
     ro.approach = c.options.surface.approach;
     ro.step_m = po.step_m;
-    PathRun r = Analyse(c, RasterPath(c.surface, ro), {});
+    PathRun r = Analyse(c, RasterPath(c.surface, ro), {}, true);
     if (!po.raster_angle_deg)
       result.angles.push_back({angle, static_cast<int>(r.points.size()), r.feed.ok_points, r.feed.time_profile_s,
                                r.feed.length_m, r.timed ? r.timed->cycle_time_s : -1});
@@ -383,10 +304,11 @@ std::vector<std::string> WritePathFiles(const PathContext& c, const PathJobOptio
   return files.paths();
 }
 
-// A path file by its extension: G-code, APT CL data or CSV (arcs sampled every arc_step_mm).
-PathCsv ReadPathFile(const std::string& file, double arc_step_mm) {
+// A path file by its extension: G-code, APT CL data or CSV (arcs sampled every arc_step_mm and within
+// chord_tolerance_mm).
+PathCsv ReadPathFile(const std::string& file, double arc_step_mm, double chord_tolerance_mm = 0) {
   const std::string text = ReadWholeFile(file);
-  if (IsGcodeFile(file)) return ParseGcode(file, text, arc_step_mm);
+  if (IsGcodeFile(file)) return ParseGcode(file, text, arc_step_mm, chord_tolerance_mm);
   if (IsAptFile(file)) return ParseAptCl(file, text);
   return ParsePathCsv(file, text);
 }
@@ -446,13 +368,14 @@ PathJobResult RunPathJob(const JobOptions& requested, const PathJobOptions& po) 
   const PartBounds bounds = BoundsOf(part.loaded.samples.positions_m);
   PathJobResult result;
   const std::optional<MotionLimits> limits = TimingLimits(options.robot.robot, result.untimed_reason);
-  const PathFrames frames(surface, part.surface.analysis, kBlendRadiusInSpacings * surface.spacing_m);
+  const PathFrames frames(surface, part.surface.analysis, kPathBlendRadiusInSpacings * surface.spacing_m);
   const PathContext c{options, part, surface, BaseFromPart(options.robot.placement, bounds.lo, bounds.hi), feed,
                       MetresPerUnit(IsCadFormat(part.loaded.info.format) ? LengthUnit::kMillimetre : options.unit), po,
                       limits, frames, programs};
   if (!limits && !options.quiet) std::fprintf(stderr, "surfcap path: warning: %s\n", result.untimed_reason.c_str());
   if (!po.path_file.empty() && (IsGcodeFile(po.path_file) || IsAptFile(po.path_file)))
-    csv = ReadPathFile(po.path_file, surface.spacing_m * 1e3);  // arcs at the mesh spacing
+    csv = ReadPathFile(po.path_file, surface.spacing_m * 1e3,
+                       po.chord_tolerance_m * 1e3);  // arcs at the mesh spacing
   const PathRun best = po.path_file.empty() ? BestRaster(c, po, result) : FilePath(c, csv, po);
   if (best.points.empty()) throw InputError(options.input, "the raster has no point on the analysed surface");
   result.feed = best.feed;

@@ -29,6 +29,10 @@ struct PathJobOptions {
   std::string path_file;                ///< --path: a CSV (pipeline/io/path_csv.h); else a raster.
   std::optional<double> raster_angle_deg;  ///< --raster ANGLE; absent with a file or --raster best.
   double step_m = 0.01;                 ///< --step: between raster lines.
+  /// --chord-tolerance: raster points are inserted on the surface where a chord between two would
+  /// stray more than this from it (their spacing along a line is at most the surface's); G-code arcs
+  /// are sampled so that their chords stay this close to the arc. 0: neither (the spacing alone).
+  double chord_tolerance_m = 1e-5;
   double commanded_feed_m_s = 0;        ///< --feed (the file's feed_mm_s column overrides it per point).
   SnapOptions snap;                     ///< How far a file's point may be from the analysed surface.
   PathFeedOptions feed;                 ///< Jump threshold (its point options come from the job).

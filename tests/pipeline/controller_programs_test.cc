@@ -118,9 +118,9 @@ bool WriteWp1Program(const test::TempDir& dir, const std::string& robot, const s
   if (test::Run(kSurfcap + " workpiece " + wp + " --spacing 5 -o " + stl).exit_code != 0) return false;
   std::string placement = " --bottom-centre " + bottom_centre;
   if (bottom_centre == "place") {  // where surfcap place puts the part for this arm
-    const auto p = test::Run(
-        kSurfcap + " place " + stl + " --robot " + robot + " --samples 128 --local-evaluations 40" +
-        " --picture-cells 0 --no-table -q --no-report --no-png -o " + dir.File("placed"));
+    const auto p =
+        test::Run(kSurfcap + " place " + stl + " --robot " + robot + " --samples 128 --local-evaluations 40" +
+                  " --picture-cells 0 --no-table -q --no-report --no-png -o " + dir.File("placed"));
     EXPECT_EQ(p.exit_code, 0) << p.err;
     placement = " --config " + dir.File("placed/" + wp + "_placement.json");
   }
@@ -219,7 +219,10 @@ TEST(ControllerPrograms, KrlReadBack) {
     std::string dat = test::ReadFile(dir.File("k/" + t.wp + ".dat"));
     for (int k = 1; k <= parts; ++k)
       dat += test::ReadFile(dir.File("k/" + t.wp + "_" + std::to_string(k) + ".dat"));
-    EXPECT_EQ(parts, t.extra.empty() ? 0 : 4);
+    if (t.extra.empty())
+      EXPECT_EQ(parts, 0);
+    else
+      EXPECT_GE(parts, 2);  // (100 moves a file: as many as the chord tolerance gives points)
     CheckKrl(dir, src, dat, t.wp);
   }
 }
@@ -285,11 +288,13 @@ TEST(ControllerPrograms, RapidReadBack) {
     int parts = 0;
     const std::string mod = Expanded(test::ReadFile(dir.File("a/wp1.mod")),
                                      std::regex(R"(    (wp1_[0-9]+)_run;)"), dir.File("a"), ".mod", &parts);
-    EXPECT_EQ(parts, extra.empty() ? 0 : 4);
+    if (extra.empty())
+      EXPECT_EQ(parts, 0);
+    else
+      EXPECT_GE(parts, 2);
     CheckRapid(dir, mod);
   }
 }
-
 
 // --ur-motion movel: a UR5 machining WP1's and WP2's rasters, at the placement surfcap place finds, as movel
 // targets p[x, y, z, rx, ry, rz] (base, m, rotation vector) within 0.01 mm and 0.05 deg of the path's TCP,

@@ -186,7 +186,6 @@ TEST(PathCollisions, UrdfArmNeedsRadii) {
       4);
 }
 
-
 // Coverage (percent) from surfcap place's "every point:" line.
 double PlacedCoverage(const std::string& out) {
   const size_t at = out.find("coverage ", out.find("every point:"));

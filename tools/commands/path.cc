@@ -38,6 +38,12 @@ class PathCommand : public Command {
                      "plane by default, from x towards y), or best: every 15 deg, the fastest kept. The tool\n"
                      "keeps the roll it starts with (--roll-reference, --roll DEG); --roll best is for the maps");
     app_->add_option("--step", step_mm_, "Distance between raster lines, mm (default 10)");
+    app_->add_option(
+        "--chord-tolerance", chord_tolerance_mm_,
+        "Raster points: at most the mesh spacing apart along a line, and closer where the straight\n"
+        "segment between two would stray more than this from the surface; G-code arcs: pieces\n"
+        "whose chords stay this close to the arc. mm (default 0.01; 0: the spacing alone). A\n"
+        "path file's own points are kept as they are");
     app_->add_option("--feed", feed_mm_s_, "Commanded feed, mm/s (default: none; the file's feed_mm_s overrides it)");
     app_->add_option("--tolerance", tolerance_mm_,
                      "A path file's point may be this far from the analysed surface, mm (default 0.5)");
@@ -106,6 +112,9 @@ class PathCommand : public Command {
     if (!(step_mm_ > 0)) throw SurfcapError(kExitUsage, "--step must be > 0 mm");
     if (!(feed_mm_s_ >= 0)) throw SurfcapError(kExitUsage, "--feed must be >= 0 mm/s");
     if (!(tolerance_mm_ > 0)) throw SurfcapError(kExitUsage, "--tolerance must be > 0 mm");
+    if (!(chord_tolerance_mm_ >= 0) || !std::isfinite(chord_tolerance_mm_))
+      throw SurfcapError(kExitUsage, "--chord-tolerance must be >= 0 mm");
+    path_.chord_tolerance_m = chord_tolerance_mm_ * 1e-3;
     path_.step_m = step_mm_ * 1e-3;
     path_.commanded_feed_m_s = feed_mm_s_ * 1e-3;
     path_.snap.max_normal_distance_m = tolerance_mm_ * 1e-3;
@@ -207,7 +216,8 @@ class PathCommand : public Command {
   bool no_collision_check_ = false;
   std::string ur_motion_ = "servoj";
   double tool_radius_mm_ = 10, tool_free_tip_mm_ = 10;
-  double step_mm_ = 10, feed_mm_s_ = 0, tolerance_mm_ = 0.5, jump_deg_ = 20, tcp_accel_mm_s2_ = 0, clearance_mm_ = 10;
+  double step_mm_ = 10, chord_tolerance_mm_ = 0.01, feed_mm_s_ = 0, tolerance_mm_ = 0.5, jump_deg_ = 20,
+         tcp_accel_mm_s2_ = 0, clearance_mm_ = 10;
 };
 
 }  // namespace

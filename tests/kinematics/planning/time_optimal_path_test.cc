@@ -53,8 +53,9 @@ Joints WavyDD(double s) {
 // An independent reference: forward-backward integration of the phase plane on a dense grid, with the
 // exact derivatives dq(s) and d2q(s), the largest admissible x at each point found by bisection (not
 // the closed form).
-double ReferenceTimeOf(const std::function<Joints(double)>& WavyD, const std::function<Joints(double)>& WavyDD,
-                       double length_m, const MotionLimits& l, double cap_m_s, int points) {
+double ReferenceTimeOf(const std::function<Joints(double)>& WavyD,
+                       const std::function<Joints(double)>& WavyDD, double length_m, const MotionLimits& l,
+                       double cap_m_s, int points) {
   const double d = length_m / (points - 1);
   auto u_range = [&](double s, double x, double& lo, double& hi) {
     const Joints dq = WavyD(s), d2q = WavyDD(s);
@@ -229,8 +230,8 @@ TEST(TimeOptimalPath, SampledTrajectoryKeepsTheLimitsAndSomeLimitBindsBelowTheCa
 // Rest to rest over one segment: the grid is refined (with two points the speed could not rise
 // from rest at both ends: the run was infeasible, timed 0 s), the triangle T = 2 sqrt(L / a).
 TEST(TimeOptimalPath, TwoPointsAreTimedRestToRest) {
-  const TimedRun run = TimeOptimalRun({0.0, 0.2}, {Joints::Zero(), Joints(Joints::Unit(0) * 0.2)}, {0.0, 0.0},
-                                      Limits(1, 2));
+  const TimedRun run =
+      TimeOptimalRun({0.0, 0.2}, {Joints::Zero(), Joints(Joints::Unit(0) * 0.2)}, {0.0, 0.0}, Limits(1, 2));
   EXPECT_TRUE(run.feasible);
   EXPECT_GT(run.s_m.size(), 2u);
   EXPECT_EQ(run.point_at, (std::vector<int>{0, static_cast<int>(run.s_m.size()) - 1}));
@@ -270,8 +271,8 @@ TEST(TimeOptimalPath, SharpJointTurnDoesNotCrawl) {
   for (size_t i = 1; i + 1 < q.size(); ++i) {
     for (int j = 0; j < 6; ++j) {
       worst_speed = std::max(worst_speed, std::abs(q[i][j] - q[i - 1][j]) / dt / l.max_speed_rad_s[j]);
-      worst_accel = std::max(worst_accel, std::abs(q[i + 1][j] - 2 * q[i][j] + q[i - 1][j]) / (dt * dt) /
-                                              l.max_accel_rad_s2[j]);
+      worst_accel = std::max(
+          worst_accel, std::abs(q[i + 1][j] - 2 * q[i][j] + q[i - 1][j]) / (dt * dt) / l.max_accel_rad_s2[j]);
     }
   }
   EXPECT_LE(worst_speed, 1.005);
