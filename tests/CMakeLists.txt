@@ -96,12 +96,12 @@ gtest_discover_tests(end_to_end_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS end
 gtest_discover_tests(meshlab_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS meshlab)
 
 # CAD input through OpenCASCADE: primitives built and written by the test, read back by surfcap.
-add_executable(cad_tests cad/cad_input_test.cc cad/cad_export_test.cc cad/export_judge.cc cad/real_parts_test.cc cad/coarse_primitives_test.cc cad/parametrisation_test.cc cad/test_shapes.cc)
+add_executable(cad_tests cad/cad_input_test.cc cad/cad_export_test.cc cad/export_judge.cc cad/real_parts_test.cc cad/coarse_primitives_test.cc cad/parametrisation_test.cc cad/cad_path_test.cc cad/test_shapes.cc)
 target_link_libraries(cad_tests PRIVATE surfcap_pipeline GTest::gtest_main TKSTEP TKIGES TKXSBase TKPrim TKFillet TKBO TKTopAlgo TKBRep
   TKG3d TKMath TKernel)
 target_include_directories(cad_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
-target_compile_definitions(cad_tests PRIVATE SURFCAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(cad_tests surfcap_occt_reader)
+target_compile_definitions(cad_tests PRIVATE SURFCAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SURFCAP_BINARY="$<TARGET_FILE:surfcap>")
+add_dependencies(cad_tests surfcap_occt_reader surfcap)
 gtest_discover_tests(cad_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS end_to_end)
 
 # Benchmarks (Google Benchmark): built, never run by ctest.

@@ -2,6 +2,8 @@
 // OpenCASCADE, tessellated with BRepMesh_IncrementalMesh, every node with the exact differential
 // geometry of its face's surface at the node's (u, v) (BRepLProp_SLProps). Runs in the parser's child
 // process, once and on one thread (OpenCASCADE's readers are not safe on several threads at once).
+#include <unistd.h>
+
 #include <BRepAdaptor_Surface.hxx>
 #include <BRepBndLib.hxx>
 #include <BRepLProp_SLProps.hxx>
@@ -10,6 +12,8 @@
 #include <BRepTopAdaptor_FClass2d.hxx>
 #include <BRep_Builder.hxx>
 #include <BRep_Tool.hxx>
+#include <GeomAPI_ProjectPointOnSurf.hxx>
+#include <Geom_Surface.hxx>
 #include <IGESControl_Reader.hxx>
 #include <Message.hxx>
 #include <Message_Messenger.hxx>
@@ -23,11 +27,11 @@
 #include <TopoDS.hxx>
 #include <TopoDS_Face.hxx>
 #include <TopoDS_Shape.hxx>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <memory>
 #include <vector>
 
 #include "pipeline/io/errors.h"
@@ -278,8 +282,117 @@ SurfaceSamples ReadCad(const std::string& path, const InputInfo& info, const Cad
   }
 }
 
+// A point's projection onto a face: the face, its (u, v) and the distance (mm).
+struct Projection {
+  int face = -1;
+  double u = 0, v = 0, distance_mm = std::numeric_limits<double>::infinity();
+};
+
+// The faces of a shape, in TopExp order (ReadCad's face indices), and what projecting onto them needs,
+// built when first used.
+class ShapeFaces {
+ public:
+  explicit ShapeFaces(const TopoDS_Shape& shape) {
+    for (TopExp_Explorer it(shape, TopAbs_FACE); it.More(); it.Next())
+      faces_.push_back(TopoDS::Face(it.Current()));
+    projectors_.resize(faces_.size());
+  }
+  int Count() const { return static_cast<int>(faces_.size()); }
+  const TopoDS_Face& Face(int f) const { return faces_[f]; }
+  // `best` replaced by p's (mm) projection onto face f where that lies inside the face and nearer.
+  void Project(const gp_Pnt& p, int f, Projection& best) {
+    Projector& on = On(f);
+    if (!on.valid) return;
+    on.projection.Perform(p.Transformed(on.to_local));
+    if (!on.projection.IsDone() || on.projection.NbPoints() == 0 ||
+        !(on.projection.LowerDistance() < best.distance_mm))
+      return;
+    double u, v;
+    on.projection.LowerDistanceParameters(u, v);
+    if (on.inside->Perform(gp_Pnt2d(u, v)) == TopAbs_OUT) return;
+    best = {f, u, v, on.projection.LowerDistance()};
+  }
+
+ private:
+  // A face's projector, set up once (its extrema grid over the face's (u, v) box is the costly part:
+  // ~50 ms for WP2's 126 x 126 B-spline) and its boundary classifier.
+  struct Projector {
+    bool valid = false;
+    gp_Trsf to_local;
+    GeomAPI_ProjectPointOnSurf projection;
+    std::unique_ptr<BRepTopAdaptor_FClass2d> inside;
+  };
+  Projector& On(int f) {
+    if (projectors_[f]) return *projectors_[f];
+    projectors_[f] = std::make_unique<Projector>();
+    Projector& on = *projectors_[f];
+    TopLoc_Location location;
+    const Handle(Geom_Surface) surface = BRep_Tool::Surface(faces_[f], location);
+    if (surface.IsNull()) return on;
+    double u0, u1, v0, v1;
+    BRepTools::UVBounds(faces_[f], u0, u1, v0, v1);
+    on.to_local = location.Transformation().Inverted();
+    on.projection.Init(surface, u0, u1, v0, v1);
+    on.inside = std::make_unique<BRepTopAdaptor_FClass2d>(faces_[f], 1e-9);
+    on.valid = true;
+    return on;
+  }
+  std::vector<TopoDS_Face> faces_;
+  std::vector<std::unique_ptr<Projector>> projectors_;
+};
+
+// A hint's projection farther than this (mm) from the point is checked against every face.
+constexpr double kHintReach_mm = 0.05;
+
+// Each query point (m) onto the nearest face of `path`'s shape (trying its hinted face first, then,
+// where that misses or is farther than kHintReach_mm, every face): positions_m the point on the face,
+// exact its values there, cad_face the face (-1 and exact undefined where no face takes it).
+SurfaceSamples ProjectOntoCad(const std::string& path, const InputInfo& info,
+                              const std::vector<Eigen::Vector3d>& queries_m,
+                              const std::vector<int>& face_hints) {
+  Message::DefaultMessenger()->RemovePrinters(STANDARD_TYPE(Message_PrinterOStream));
+  try {
+    TopoDS_Shape shape = ReadShape(path, info.format, -1);
+    ShapeFaces faces(shape);
+    SurfaceSamples out;
+    out.positions_m = queries_m;
+    out.exact.resize(queries_m.size());
+    out.cad_face.assign(queries_m.size(), -1);
+    for (size_t i = 0; i < queries_m.size(); ++i) {
+      const Eigen::Vector3d q = queries_m[i] * 1e3;
+      const gp_Pnt p(q.x(), q.y(), q.z());
+      Projection best;
+      const int hint = i < face_hints.size() ? face_hints[i] : -1;
+      if (hint >= 0 && hint < faces.Count()) faces.Project(p, hint, best);
+      if (!(best.distance_mm <= kHintReach_mm)) {
+        for (int f = 0; f < faces.Count(); ++f) {
+          if (f != hint) faces.Project(p, f, best);
+        }
+      }
+      if (best.face < 0) continue;
+      const TopoDS_Face& face = faces.Face(best.face);
+      const BRepAdaptor_Surface surface(face);
+      out.positions_m[i] = ToEigen(surface.Value(best.u, best.v).XYZ()) * 1e-3;
+      out.exact[i] = ExactAt(surface, face.Orientation() == TopAbs_REVERSED, best.u, best.v);
+      out.cad_face[i] = best.face;
+    }
+    return out;
+  } catch (const Standard_Failure& e) {
+    throw InputError(path, std::string("OpenCASCADE failed on it: ") + e.GetMessageString());
+  }
+}
+
 }  // namespace
 }  // namespace surfcap
+
+// The module's projection entry point (reader_modules.h).
+extern "C" int surfcap_project_cad(const std::string& path, const surfcap::InputInfo& info,
+                                   const std::vector<Eigen::Vector3d>& queries_m,
+                                   const std::vector<int>& face_hints, surfcap::SurfaceSamples& out,
+                                   std::string& error) {
+  return surfcap::CallReader([&] { return surfcap::ProjectOntoCad(path, info, queries_m, face_hints); }, out,
+                             error);
+}
 
 // The module's entry point (reader_modules.h).
 extern "C" int surfcap_read_cad(const std::string& path, const surfcap::InputInfo& info,

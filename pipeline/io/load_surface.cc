@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <stdexcept>
 
 #include "geometry/cad/cad_seams.h"
@@ -133,6 +134,20 @@ void CadMeshOptions::Check() const {
     throw std::invalid_argument("the angular deflection must be in (0, 90] degrees");
   if (!(spacing_mm >= 0) || !std::isfinite(spacing_mm))
     throw std::invalid_argument("the spacing must be >= 0 mm");
+}
+
+SurfaceSamples ProjectOntoCadFile(const std::string& path, const InputInfo& info,
+                                  const std::vector<Eigen::Vector3d>& queries_m,
+                                  const std::vector<int>& face_hints) {
+  // Reading the shape again, then a few projections per point (each ~10-100 us).
+  std::error_code error;
+  const std::uintmax_t size = std::filesystem::file_size(path, error);
+  const size_t bytes = error ? 0 : static_cast<size_t>(size);
+  IsolationLimits limits;
+  limits.seconds = 60 + 2.0 * bytes / (1 << 20) + 1e-3 * queries_m.size();
+  limits.megabytes = 4096 + 64 * static_cast<long>(bytes >> 20);
+  return ParseIsolated(
+      path, bytes, "OpenCASCADE", [&] { return ProjectWithOcct(path, info, queries_m, face_hints); }, limits);
 }
 
 LoadedSurface LoadSurface(const std::string& path, LengthUnit unit, const CadMeshOptions& cad) {

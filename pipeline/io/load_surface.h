@@ -78,6 +78,17 @@ SurfaceSamples LoadMeshWithAssimp(const std::string& path, const std::string& da
 SurfaceSamples LoadCloudWithPcl(const std::string& path, const InputInfo& info, double metres_per_unit);
 /// The CAD module (load_cad_occt.cc), in the parser's child: metres, exact values per vertex.
 SurfaceSamples LoadCadWithOcct(const std::string& path, const InputInfo& info, const CadMeshOptions& options);
+/// The CAD module's projection (reader_modules.h, kCadProjectorEntryPoint), in the calling process.
+SurfaceSamples ProjectWithOcct(const std::string& path, const InputInfo& info,
+                               const std::vector<Eigen::Vector3d>& queries_m,
+                               const std::vector<int>& face_hints);
+/// Each of `queries_m` (part frame, m, as LoadSurface gives a CAD file) onto the nearest face of the CAD
+/// file at `path` (its `face_hints`, LoadSurface's cad_face of a nearby vertex, tried first): per query
+/// the point on the face, its exact values (undefined where no face takes the point) and the face, in
+/// the parser's child process (isolated_parse.h). Throws SurfcapError like LoadSurface.
+SurfaceSamples ProjectOntoCadFile(const std::string& path, const InputInfo& info,
+                                  const std::vector<Eigen::Vector3d>& queries_m,
+                                  const std::vector<int>& face_hints);
 /// Plain text: one point per line, "x y z" or "x y z nx ny nz", separated by spaces, tabs or commas;
 /// '#' starts a comment.
 SurfaceSamples ParseXyz(const std::string& path, const std::string& data, double metres_per_unit);

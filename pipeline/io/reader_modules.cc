@@ -74,6 +74,17 @@ SurfaceSamples LoadCadWithOcct(const std::string& path, const InputInfo& info,
   return Reported(code, std::move(out), error);
 }
 
+SurfaceSamples ProjectWithOcct(const std::string& path, const InputInfo& info,
+                               const std::vector<Eigen::Vector3d>& queries_m,
+                               const std::vector<int>& face_hints) {
+  const auto project = reinterpret_cast<CadProjectorEntryPoint>(
+      ModuleEntry("libsurfcap_occt_reader.so", kCadProjectorEntryPoint, path));
+  SurfaceSamples out;
+  std::string error;
+  const int code = project(path, info, queries_m, face_hints, out, error);
+  return Reported(code, std::move(out), error);
+}
+
 SurfaceSamples LoadMeshWithAssimp(const std::string& path, const std::string& data, const InputInfo& info,
                                   double metres_per_unit) {
   return ReadWithModule("libsurfcap_assimp_reader.so", path, data, info, metres_per_unit);

@@ -9,6 +9,7 @@
 #include <new>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "geometry/surface/surface_samples.h"
 #include "pipeline/io/errors.h"
@@ -30,6 +31,15 @@ struct CadMeshOptions;  // load_surface.h
 using CadReaderEntryPoint = int (*)(const std::string& path, const InputInfo& info,
                                     const CadMeshOptions& options, SurfaceSamples& out, std::string& error);
 inline constexpr char kCadReaderEntryPoint[] = "surfcap_read_cad";
+/// The CAD module's projection, kCadProjectorEntryPoint: each query point (m, the part frame the
+/// reader gives) onto the nearest face of `path`'s shape, the hinted face first (ReadCad's face
+/// indices; -1: none): `out` holds per query the point on the face, its exact values and the face
+/// (-1, exact undefined: none takes it), with the same returns.
+using CadProjectorEntryPoint = int (*)(const std::string& path, const InputInfo& info,
+                                       const std::vector<Eigen::Vector3d>& queries_m,
+                                       const std::vector<int>& face_hints, SurfaceSamples& out,
+                                       std::string& error);
+inline constexpr char kCadProjectorEntryPoint[] = "surfcap_project_cad";
 
 /// The body of a module's entry point: runs `read` (which returns the SurfaceSamples) and reports its
 /// errors as ReaderEntryPoint says. std::bad_alloc goes through: the parser's child reports running

@@ -18,6 +18,7 @@
 #include "pipeline/io/file_io.h"
 #include "pipeline/io/input_validation.h"
 #include "pipeline/io/joint_limits_yaml.h"
+#include "pipeline/io/load_surface.h"
 #include "pipeline/io/path_csv.h"
 #include "pipeline/job/job_stages.h"
 #include "pipeline/job/path_summary.h"
@@ -99,7 +100,27 @@ struct PathContext {
   std::optional<MotionLimits> limits;  ///< Where the robot has acceleration limits: every path is timed.
   const PathFrames& frames;
   std::vector<ProgramFormat> programs;  ///< --program: written from the timed trajectory.
+  ExactSurfaceAt exact;                 ///< CAD input: its faces (path points go onto them); else empty.
 };
+
+// A CAD file's faces as the path's exact surface: each point onto the face nearest it (the face of
+// its nearest analysed point tried first), in the parser's child process.
+ExactSurfaceAt CadFacesOf(const AnalysedPart& part, const PathSurface& surface, const std::string& input) {
+  if (!IsCadFormat(part.loaded.info.format) || part.loaded.samples.cad_face.empty()) return {};
+  return [&part, &surface, input](const std::vector<Eigen::Vector3d>& points_m,
+                                  const std::vector<int>& nearest) {
+    std::vector<int> hints;
+    for (int k : nearest) hints.push_back(k >= 0 ? part.loaded.samples.cad_face[surface.sample[k]] : -1);
+    const SurfaceSamples on = ProjectOntoCadFile(input, part.loaded.info, points_m, hints);
+    std::vector<std::optional<SurfaceFrame>> out(points_m.size());
+    for (size_t i = 0; i < points_m.size() && i < on.exact.size(); ++i) {
+      const ExactCurvature& e = on.exact[i];
+      if (e.defined)
+        out[i] = SurfaceFrameFromMonge(on.positions_m[i], e.d1, e.d2, e.normal, e.k1_per_m, e.k2_per_m);
+    }
+    return out;
+  };
+}
 
 PathRun Analyse(const PathContext& c, std::vector<PathPoint> points, const std::vector<double>& feed_m_s,
                 bool by_chord_tolerance = false) {
@@ -108,7 +129,7 @@ PathRun Analyse(const PathContext& c, std::vector<PathPoint> points, const std::
   r.points = by_chord_tolerance && c.po.chord_tolerance_m > 0
                  ? ByChordTolerance(c.frames, std::move(points), c.po.chord_tolerance_m)
                  : std::move(points);
-  r.in_base = PathInBase(r.points, c.frames, c.base_from_part, feed_m_s);
+  r.in_base = PathInBase(r.points, c.frames, c.base_from_part, feed_m_s, c.exact);
   const Branch branch = ro.branch.policy == BranchPolicy::kNamed ? ro.branch.named
                                                                 : MostReachedPathBranch(ro.robot, r.in_base, ro.point);
   r.feed = AnalyzePathFeed(ro.robot, r.in_base, branch, c.feed);
@@ -324,6 +345,22 @@ std::optional<MotionLimits> TimingLimits(const RobotModel& robot, std::string& w
   return MotionLimitsOf(robot);
 }
 
+
+// --joint-limits (a ROS joint_limits.yaml), then --joint-accel, over the robot's own limits.
+void ApplyJointLimits(const PathJobOptions& po, RobotModel& robot) {
+  if (!po.joint_limits_file.empty()) {
+    const JointLimitsYaml file =
+        ReadJointLimitsYaml(po.joint_limits_file, ReadWholeFile(po.joint_limits_file), robot.joint_names);
+    robot.max_accel_rad_s2 = file.max_accel_rad_s2;
+    for (int j = 0; j < 6; ++j) {
+      if (file.max_speed_rad_s[j]) robot.max_speed_rad_s[j] = *file.max_speed_rad_s[j];
+    }
+  }
+  if (po.joint_accel_rad_s2) {
+    for (int j = 0; j < 6; ++j) robot.max_accel_rad_s2[j] = (*po.joint_accel_rad_s2)[j];
+  }
+}
+
 }  // namespace
 
 PathJobResult RunPathJob(const JobOptions& requested, const PathJobOptions& po) {
@@ -346,19 +383,7 @@ PathJobResult RunPathJob(const JobOptions& requested, const PathJobOptions& po) 
   // A bad path file fails before any work.
   PathCsv csv;
   if (!po.path_file.empty()) csv = ReadPathFile(po.path_file, 1.0);
-  // So does a bad joint_limits file.
-  if (!po.joint_limits_file.empty()) {
-    const JointLimitsYaml file = ReadJointLimitsYaml(po.joint_limits_file, ReadWholeFile(po.joint_limits_file),
-                                                     options.robot.robot.joint_names);
-    options.robot.robot.max_accel_rad_s2 = file.max_accel_rad_s2;
-    for (int j = 0; j < 6; ++j) {
-      if (file.max_speed_rad_s[j]) options.robot.robot.max_speed_rad_s[j] = *file.max_speed_rad_s[j];
-    }
-  }
-
-  if (po.joint_accel_rad_s2) {
-    for (int j = 0; j < 6; ++j) options.robot.robot.max_accel_rad_s2[j] = (*po.joint_accel_rad_s2)[j];
-  }
+  ApplyJointLimits(po, options.robot.robot);  // (so does a bad joint_limits file)
   const std::vector<ProgramFormat> programs = CheckedPrograms(po, options.robot);
 
   const AnalysedPart part = LoadAndAnalyse(options);
@@ -369,9 +394,18 @@ PathJobResult RunPathJob(const JobOptions& requested, const PathJobOptions& po) 
   PathJobResult result;
   const std::optional<MotionLimits> limits = TimingLimits(options.robot.robot, result.untimed_reason);
   const PathFrames frames(surface, part.surface.analysis, kPathBlendRadiusInSpacings * surface.spacing_m);
-  const PathContext c{options, part, surface, BaseFromPart(options.robot.placement, bounds.lo, bounds.hi), feed,
-                      MetresPerUnit(IsCadFormat(part.loaded.info.format) ? LengthUnit::kMillimetre : options.unit), po,
-                      limits, frames, programs};
+  const PathContext c{
+      options,
+      part,
+      surface,
+      BaseFromPart(options.robot.placement, bounds.lo, bounds.hi),
+      feed,
+      MetresPerUnit(IsCadFormat(part.loaded.info.format) ? LengthUnit::kMillimetre : options.unit),
+      po,
+      limits,
+      frames,
+      programs,
+      CadFacesOf(part, surface, options.input)};
   if (!limits && !options.quiet) std::fprintf(stderr, "surfcap path: warning: %s\n", result.untimed_reason.c_str());
   if (!po.path_file.empty() && (IsGcodeFile(po.path_file) || IsAptFile(po.path_file)))
     csv = ReadPathFile(po.path_file, surface.spacing_m * 1e3,

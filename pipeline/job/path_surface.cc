@@ -63,24 +63,39 @@ std::vector<const JetPolynomial*> PathFrames::JetPointers() const {
   return out;
 }
 
-// Each path point moved onto the blended surface of the analysed points around it, with its frame
-// there (geometry/paths/blended_frame.h), in the base frame; `points` take the blended positions.
 std::vector<PathPointInBase> PathInBase(std::vector<PathPoint>& points, const PathFrames& frames,
                                         const Eigen::Isometry3d& base_from_part,
-                                        const std::vector<double>& feed_m_s) {
-  std::vector<PathPointInBase> out(points.size());
+                                        const std::vector<double>& feed_m_s, const ExactSurfaceAt& exact) {
   frames.FitJetsNear(points);
   const std::vector<const JetPolynomial*> jets = frames.JetPointers();
+  std::vector<SurfaceFrame> f(points.size());
   tbb::parallel_for(size_t(0), points.size(), [&](size_t i) {
     PathPoint& p = points[i];
     const std::optional<SurfaceFrame> blended =
         BlendedJetFrame(p.position_m, frames.frames, jets,
                         frames.index.AllWithin(p.position_m, frames.blend.radius_m), p.nearest, frames.blend);
-    SurfaceFrame f = blended ? *blended : frames.frames[p.nearest];
-    if (!blended) f.position_m = p.position_m;  // (the nearest point's tangent plane, with its frame)
-    p.position_m = f.position_m;
-    out[i] = {InBase(f, base_from_part), p.gap_before, i < feed_m_s.size() ? feed_m_s[i] : 0.0};
+    f[i] = blended ? *blended : frames.frames[p.nearest];
+    if (!blended) f[i].position_m = p.position_m;  // (the nearest point's tangent plane, with its frame)
   });
+  if (exact) {
+    std::vector<Eigen::Vector3d> at;
+    std::vector<int> nearest;
+    for (size_t i = 0; i < points.size(); ++i)
+      at.push_back(f[i].position_m), nearest.push_back(points[i].nearest);
+    const std::vector<std::optional<SurfaceFrame>> on = exact(at, nearest);
+    // Taken where it is the surface the blend approximates: near it, facing the same way.
+    const double reach_m = frames.blend.radius_m, min_cos = std::cos(20 * M_PI / 180);
+    for (size_t i = 0; i < points.size() && i < on.size(); ++i) {
+      if (on[i] && (on[i]->position_m - f[i].position_m).norm() <= reach_m &&
+          on[i]->normal.dot(f[i].normal) >= min_cos)
+        f[i] = *on[i];
+    }
+  }
+  std::vector<PathPointInBase> out(points.size());
+  for (size_t i = 0; i < points.size(); ++i) {
+    points[i].position_m = f[i].position_m;
+    out[i] = {InBase(f[i], base_from_part), points[i].gap_before, i < feed_m_s.size() ? feed_m_s[i] : 0.0};
+  }
   return out;
 }
 

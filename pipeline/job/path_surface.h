@@ -3,6 +3,7 @@
 // chord tolerance (geometry/paths/chord_refinement.h).
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -39,11 +40,19 @@ struct PathFrames {
   std::vector<const JetPolynomial*> JetPointers() const;
 };
 
+/// The exact surface at points (part frame, m) near the analysed points `nearest` (PathSurface
+/// indices): per point the frame of the nearest point on it, or none. Empty: no exact surface.
+using ExactSurfaceAt = std::function<std::vector<std::optional<SurfaceFrame>>(
+    const std::vector<Eigen::Vector3d>& points_m, const std::vector<int>& nearest)>;
+
 /// Each path point moved onto the blended surface of the analysed points around it, with its frame
-/// there, in the base frame; `points` take the blended positions.
+/// there, in the base frame; `points` take the blended positions. With `exact` (a CAD model's faces),
+/// then onto the exact surface, with its exact frame, where that lies within the blend radius and
+/// within 20 deg of the blended normal (else the blended frame stands).
 std::vector<PathPointInBase> PathInBase(std::vector<PathPoint>& points, const PathFrames& frames,
                                         const Eigen::Isometry3d& base_from_part,
-                                        const std::vector<double>& feed_m_s);
+                                        const std::vector<double>& feed_m_s,
+                                        const ExactSurfaceAt& exact = {});
 
 /// Each point onto the blended surface (as PathInBase puts a path's points there), with its nearest
 /// analysed point; none where no analysed point is near.
