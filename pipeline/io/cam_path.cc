@@ -45,8 +45,16 @@ struct Collector {
   bool known = false;        // the position is known (a move has set it)
   bool last_added = false;   // the position is the last point added
   bool gap = false;          // a rapid move since the last point
-  void Add(const Eigen::Vector3d& p, double feed_mm_s, int line, bool gap_before) {
+  bool axes = false;         // the file gives tool axes (APT GOTO's i, j, k)
+  Eigen::Vector3d axis = Eigen::Vector3d::Constant(NAN);           // the current one (the move's end)
+  Eigen::Vector3d position_axis = Eigen::Vector3d::Constant(NAN);  // the one at `position`
+  void Add(const Eigen::Vector3d& p, const Eigen::Vector3d& p_axis, double feed_mm_s, int line,
+           bool gap_before) {
     if (!gap_before && !out.points.empty() && out.points.back() == p) return;  // no motion
+    if (axes) {
+      out.tool_axis.resize(out.points.size(), Eigen::Vector3d::Constant(NAN));
+      out.tool_axis.push_back(p_axis);
+    }
     out.points.push_back(p);
     out.feed_mm_s.push_back(feed_mm_s);
     out.lines.push_back(line);
@@ -57,17 +65,19 @@ struct Collector {
   void Cut(const Eigen::Vector3d& to, double feed_mm_s, int line) {
     const bool after_gap = gap && !out.points.empty();
     if (known && !last_added) {
-      Add(position, feed_mm_s, line, after_gap);
-      Add(to, feed_mm_s, line, false);
+      Add(position, position_axis, feed_mm_s, line, after_gap);
+      Add(to, axis, feed_mm_s, line, false);
     } else {
-      Add(to, feed_mm_s, line, after_gap);
+      Add(to, axis, feed_mm_s, line, after_gap);
     }
     gap = false;
     position = to;
+    position_axis = axis;
     known = last_added = true;
   }
   void Rapid(const Eigen::Vector3d& to) {
     position = to;
+    position_axis = axis;
     known = true;
     last_added = false;
     gap = true;
@@ -348,6 +358,18 @@ PathCsv ParseAptCl(const std::string& file, const std::string& text) {
         const std::optional<double> v = Number(args[k]);
         if (!v) throw InputError(file, where + "'" + args[k] + "' is not a number");
         p[k] = *v * unit;
+      }
+      if (args.size() == 6) {  // the tool axis (it holds until the next GOTO that gives one)
+        Eigen::Vector3d axis;
+        for (int k = 0; k < 3; ++k) {
+          const std::optional<double> v = Number(args[3 + k]);
+          if (!v) throw InputError(file, where + "'" + args[3 + k] + "' is not a number");
+          axis[k] = *v;
+        }
+        if (!(axis.norm() > 1e-9))
+          throw InputError(file, where + "the tool axis i, j, k is zero: '" + record + "'");
+        c.axes = true;
+        c.axis = axis.normalized();
       }
       if (word == "FROM" || rapid) {
         c.Rapid(p);

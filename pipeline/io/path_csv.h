@@ -15,6 +15,9 @@ struct PathCsv {
   std::vector<int> lines;               ///< The file's line number of each point (1-based).
   std::vector<char> gap_before;         ///< Per point: a link (rapid move) before it; empty: none.
   bool in_millimetres = false;          ///< The file's own unit is known (CAM files): points in mm.
+  /// APT CL data's tool axis (GOTO's i, j, k, unit, part frame) per point; empty where the file gives
+  /// none, NaN before the first.
+  std::vector<Eigen::Vector3d> tool_axis;
 };
 
 /// `s` without leading and trailing spaces, tabs and carriage returns.

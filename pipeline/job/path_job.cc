@@ -104,15 +104,26 @@ struct PathContext {
 };
 
 // A CAD file's faces as the path's exact surface: each point onto the face nearest it (the face of
-// its nearest analysed point tried first), in the parser's child process.
+// its nearest analysed point tried first), in the parser's child process. Where that fails (it read
+// the file once already) the points keep the blended surface, with a warning.
 ExactSurfaceAt CadFacesOf(const AnalysedPart& part, const PathSurface& surface, const std::string& input) {
   if (!IsCadFormat(part.loaded.info.format) || part.loaded.samples.cad_face.empty()) return {};
   return [&part, &surface, input](const std::vector<Eigen::Vector3d>& points_m,
                                   const std::vector<int>& nearest) {
     std::vector<int> hints;
     for (int k : nearest) hints.push_back(k >= 0 ? part.loaded.samples.cad_face[surface.sample[k]] : -1);
-    const SurfaceSamples on = ProjectOntoCadFile(input, part.loaded.info, points_m, hints);
     std::vector<std::optional<SurfaceFrame>> out(points_m.size());
+    SurfaceSamples on;
+    try {
+      on = ProjectOntoCadFile(input, part.loaded.info, points_m, hints);
+    } catch (const SurfcapError& e) {  // (read once already: a time-out on a huge part, say)
+      std::fprintf(
+          stderr,
+          "surfcap path: warning: the path stays on the tessellation's blended surface, not on the CAD "
+          "faces: %s\n",
+          e.what());
+      return out;
+    }
     for (size_t i = 0; i < points_m.size() && i < on.exact.size(); ++i) {
       const ExactCurvature& e = on.exact[i];
       if (e.defined)
@@ -155,6 +166,24 @@ PathRun FilePath(const PathContext& c, const PathCsv& csv, const PathJobOptions&
   } catch (const std::invalid_argument& e) {
     throw InputError(po.path_file, e.what());
   }
+}
+
+// The angles between the file's tool axes (part frame) and the path's outward normals (base frame).
+std::optional<ToolAxisDeviation> ToolAxesAgainstNormals(const PathCsv& csv, const PathRun& run,
+                                                        const Eigen::Isometry3d& base_from_part) {
+  std::vector<double> deg;
+  for (size_t i = 0; i < csv.tool_axis.size() && i < run.in_base.size(); ++i) {
+    if (!csv.tool_axis[i].allFinite()) continue;
+    const Eigen::Vector3d axis = base_from_part.linear() * csv.tool_axis[i],
+                          &n = run.in_base[i].surface.normal;
+    deg.push_back(std::atan2(axis.cross(n).norm(), axis.dot(n)) / kDeg);
+  }
+  if (deg.empty()) return std::nullopt;
+  std::sort(deg.begin(), deg.end());
+  const auto at = [&](double share) {
+    return deg[std::min(deg.size() - 1, static_cast<size_t>(share * deg.size()))];
+  };
+  return ToolAxisDeviation{static_cast<int>(deg.size()), at(0.5), at(0.95), deg.back()};
 }
 
 // The raster at the given angle, or the fastest of every 15 deg (each recorded in result.angles).
@@ -411,6 +440,14 @@ PathJobResult RunPathJob(const JobOptions& requested, const PathJobOptions& po) 
     csv = ReadPathFile(po.path_file, surface.spacing_m * 1e3,
                        po.chord_tolerance_m * 1e3);  // arcs at the mesh spacing
   const PathRun best = po.path_file.empty() ? BestRaster(c, po, result) : FilePath(c, csv, po);
+  result.file_tool_axes = ToolAxesAgainstNormals(csv, best, c.base_from_part);
+  if (result.file_tool_axes && result.file_tool_axes->max_deg > 1 && !options.quiet)
+    std::fprintf(
+        stderr,
+        "surfcap path: warning: %s: its tool axes (i, j, k) are up to %.2f deg from the surface normal "
+        "(median %.2f): surfcap holds the tool normal to the surface, so its feeds and times are for that "
+        "tool axis, not the file's\n",
+        po.path_file.c_str(), result.file_tool_axes->max_deg, result.file_tool_axes->median_deg);
   if (best.points.empty()) throw InputError(options.input, "the raster has no point on the analysed surface");
   result.feed = best.feed;
   result.timed = best.timed;

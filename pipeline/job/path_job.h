@@ -60,6 +60,13 @@ struct RasterAngle {
   double cycle_time_s = -1;  ///< Timed under acceleration limits; -1: not timed.
 };
 
+/// APT CL data's tool axes against the surface normals surfcap holds the tool along (its method's
+/// premise): the angle between them over the points where the file gives one, deg.
+struct ToolAxisDeviation {
+  int points = 0;
+  double median_deg = 0, p95_deg = 0, max_deg = 0;
+};
+
 struct PathJobResult {
   PathFeed feed;                    ///< Of the path written (for --raster best: the fastest angle's).
   std::optional<TimedPath> timed;   ///< Its timing, where the robot has acceleration limits.
@@ -67,6 +74,7 @@ struct PathJobResult {
   std::optional<double> angle_deg;  ///< The raster's angle.
   std::vector<RasterAngle> angles;  ///< --raster best: every angle tried.
   PathCollisionReport collisions;   ///< The timed trajectory's collision check.
+  std::optional<ToolAxisDeviation> file_tool_axes;  ///< Where the path file gives tool axes.
   /// A collision remains and --allow-collisions was not given: the --program files were not written.
   bool programs_withheld = false;
   JobResult analysis;

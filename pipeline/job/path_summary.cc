@@ -94,6 +94,15 @@ Json PathSummaryJson(const PathJobResult& r, const PathJobOptions& po, const std
     j["raster_angle_deg"] = *r.angle_deg;
     j["raster_step_mm"] = po.step_m * 1e3;
   }
+  if (r.file_tool_axes) {
+    j["file_tool_axes"] = {{"points", r.file_tool_axes->points},
+                           {"deviation_from_normal_median_deg", r.file_tool_axes->median_deg},
+                           {"deviation_from_normal_p95_deg", r.file_tool_axes->p95_deg},
+                           {"deviation_from_normal_max_deg", r.file_tool_axes->max_deg},
+                           {"note",
+                            "the file's i, j, k against the surface normal; surfcap holds the tool "
+                            "normal to the surface (its feeds and times are for that axis)"}};
+  }
   j["robot"] = robot.name;
   j["branch"] = f.branch >= 0 ? BranchName(f.branch, robot.structure) : std::string("none reaches the path");
   j["points"] = f.points.size();

@@ -651,6 +651,7 @@ TEST(Cli, PathFromGcodeAndAptCl) {
   test::TempDir dir;
   const std::string stl = Wp1At5mm(dir);
   std::string gcode = "(raster)\nG21 G90 G17\n", apt = "UNITS/MM\nFEDRAT/MMPM,3000\n";
+  double tilt_deg = 0;  // the largest angle between a tilted axis and its normal
   char line[128];
   for (int row = 0; row < 3; ++row) {
     for (int i = 0; i <= 30; ++i) {
@@ -659,7 +660,13 @@ TEST(Cli, PathFromGcodeAndAptCl) {
       std::snprintf(line, sizeof line, "%s X%.6f Y%.6f Z%.6f%s\n", i == 0 ? "G0" : "G1", x, y, z,
                     i == 1 ? " F3000" : "");
       gcode += line;
-      std::snprintf(line, sizeof line, "%sGOTO/%.6f,%.6f,%.6f\n", i == 0 ? "RAPID\n" : "", x, y, z);
+      // The tool axis i, j, k: the exact normal, turned 3 deg about y on the last line (a lead angle).
+      const Eigen::Vector3d exact = WorkpieceSurfaceFrame(Workpiece::kWp1, x * 1e-3, y * 1e-3).normal;
+      const Eigen::Vector3d n =
+          Eigen::AngleAxisd(row == 2 ? 3 * M_PI / 180 : 0, Eigen::Vector3d::UnitY()) * exact;
+      tilt_deg = std::max(tilt_deg, std::atan2(n.cross(exact).norm(), n.dot(exact)) * 180 / M_PI);
+      std::snprintf(line, sizeof line, "%sGOTO/%.6f,%.6f,%.6f,%.9f,%.9f,%.9f\n", i == 0 ? "RAPID\n" : "", x,
+                    y, z, n.x(), n.y(), n.z());
       apt += line;
     }
   }
@@ -679,6 +686,17 @@ TEST(Cli, PathFromGcodeAndAptCl) {
     const JsonValue& timing = Member(s, "timing");
     EXPECT_EQ(Member(timing, "runs").number, 3) << file;
     cycle[k++] = Member(timing, "cycle_time_s").number;
+    // The CL file's tool axes against the path's normals: up to 3 deg on the tilted line, the rest within
+    // the path frame's own error (0.02 deg); G-code gives none.
+    const bool has_axes = std::any_of(s.object.begin(), s.object.end(),
+                                      [](const auto& member) { return member.first == "file_tool_axes"; });
+    EXPECT_EQ(has_axes, k == 2) << file;
+    if (k == 2) {
+      const JsonValue& axes = Member(s, "file_tool_axes");
+      EXPECT_EQ(Member(axes, "points").number, 93);
+      EXPECT_LT(Member(axes, "deviation_from_normal_median_deg").number, 0.02);
+      EXPECT_NEAR(Member(axes, "deviation_from_normal_max_deg").number, tilt_deg, 0.02);
+    }
   }
   EXPECT_NEAR(cycle[0], cycle[1], 1e-9);  // the same path either way
   // A point 3 mm above the surface, on line 5 of the file (row 0, i = 2).

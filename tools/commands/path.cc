@@ -29,10 +29,13 @@ class PathCommand : public Command {
         "NAME_trajectory.csv and NAME_path_time.png) and the analyze outputs");
     AddSurfaceFlags(app_, job_, surface_flags_);
     AddRobotFlags(app_, job_, robot_flags_);
-    app_->add_option("--path", path_.path_file,
-                     "Tool path: a CSV (header naming x, y, z and optionally feed_mm_s, the input's unit), G-code\n"
-                     "(.nc .ngc .gcode .tap: G0 links, G1, G2/G3 arcs, F, G17-G19, G20/G21, G90/G91) or APT CL\n"
-                     "data (.cls .apt: GOTO, RAPID, FEDRAT, UNITS), in the part frame; the CAM files' own unit");
+    app_->add_option(
+        "--path", path_.path_file,
+        "Tool path: a CSV (header naming x, y, z and optionally feed_mm_s, the input's unit), G-code\n"
+        "(.nc .ngc .gcode .tap: G0 links, G1, G2/G3 arcs, F, G17-G19, G20/G21, G90/G91) or APT CL\n"
+        "data (.cls .apt: GOTO, RAPID, FEDRAT, UNITS), in the part frame; the CAM files' own unit. The\n"
+        "tool is held normal to the surface; GOTO's tool axes (i, j, k) are compared with the normal\n"
+        "and the angles reported (summary: file_tool_axes)");
     app_->add_option("--raster", raster_,
                      "Instead of --path: lines at ANGLE deg on the plane normal to --approach (the part's x-y\n"
                      "plane by default, from x towards y), or best: every 15 deg, the fastest kept. The tool\n"
@@ -189,6 +192,12 @@ class PathCommand : public Command {
       if (e.kind == PathEventKind::kJointJump) std::printf(": joint %d by %.1f deg", e.joint + 1, e.value * 180 / M_PI);
       std::printf("\n");
     }
+    if (r.file_tool_axes)
+      std::printf(
+          "the file's tool axes: %d, from the surface normal median %.3f, p95 %.3f, max %.3f deg (the feeds "
+          "and times are for the tool normal to the surface)\n",
+          r.file_tool_axes->points, r.file_tool_axes->median_deg, r.file_tool_axes->p95_deg,
+          r.file_tool_axes->max_deg);
     PrintCollisions(r);
     for (const std::string& file : r.files) std::printf("  %s\n", file.c_str());
   }
