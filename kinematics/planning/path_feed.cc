@@ -69,9 +69,8 @@ std::vector<Eigen::Vector3d> TransportedToolX(const std::vector<PathPointInBase>
   return x;
 }
 
-// Joint rates per unit feed along the tangent, and the feeds they allow.
-void FeedAlongTangent(const RobotModel& robot, const PointKinematics& k, double commanded, PathPointFeed& p) {
-  const Joints rate = k.JC * p.tangent_in_base;  // rad/s per m/s
+// The feeds that joint rates per unit feed (rad/s per m/s) allow.
+void FeedFromRates(const RobotModel& robot, const Joints& rate, double commanded, PathPointFeed& p) {
   double worst = 0;
   for (int j = 0; j < 6; ++j) {
     const double r = std::abs(rate[j]) / robot.max_speed_rad_s[j];
@@ -86,6 +85,36 @@ void FeedAlongTangent(const RobotModel& robot, const PointKinematics& k, double 
   p.feed_2norm_m_s = 1 / rate.norm();
   const double feed = commanded > 0 ? std::min(commanded, p.feed_limit_m_s) : p.feed_limit_m_s;
   p.qdot_rad_s = rate * feed;
+}
+
+bool HasGivenAxis(const PathPointInBase& p) { return p.tool_axis_in_base.squaredNorm() > 0; }
+
+// The path with each given tool axis in place of the normal: the tool's poses.
+std::vector<PathPointInBase> Posed(std::vector<PathPointInBase> path) {
+  for (PathPointInBase& p : path) {
+    if (HasGivenAxis(p)) p.surface.normal = p.tool_axis_in_base.normalized();
+  }
+  return path;
+}
+
+// Points with a given tool axis: joint rates per unit feed from the joints of their ok neighbours in
+// the run (central differences in s; one-sided at a run's ends), after unwrapping.
+void FeedFromJointSteps(const RobotModel& robot, const std::vector<PathPointInBase>& path,
+                        const PathFeedOptions& options, PathFeed& r) {
+  const int n = static_cast<int>(path.size());
+  const auto ok = [&](int i) { return i >= 0 && i < n && r.points[i].status == PointStatus::kOk; };
+  for (int i = 0; i < n; ++i) {
+    PathPointFeed& p = r.points[i];
+    if (!HasGivenAxis(path[i]) || p.status != PointStatus::kOk) continue;
+    const int prev = i > 0 && !path[i].gap_before && ok(i - 1) ? i - 1 : i;
+    const int next = i + 1 < n && !path[i + 1].gap_before && ok(i + 1) ? i + 1 : i;
+    const double ds = r.points[next].s_m - r.points[prev].s_m;
+    if (!(ds > 0)) {
+      p.status = PointStatus::kSingular;  // no neighbour to move to: no rate along the path
+      continue;
+    }
+    FeedFromRates(robot, (r.points[next].q - r.points[prev].q) / ds, Commanded(path[i], options), p);
+  }
 }
 
 // Each ok point's joints moved by whole turns to the values nearest the previous ok point's that the
@@ -173,19 +202,22 @@ PathFeed AnalyzePathFeed(const RobotModel& robot, const std::vector<PathPointInB
   r.branch = branch;
   r.points.resize(path.size());
   ArcLengthAndTangents(path, r.points);
-  const std::vector<Eigen::Vector3d> tool_x = TransportedToolX(path, options.point);
+  const std::vector<PathPointInBase> posed = Posed(path);
+  const std::vector<Eigen::Vector3d> tool_x = TransportedToolX(posed, options.point);
   tbb::parallel_for(size_t(0), path.size(), [&](size_t i) {
     PointKinematicsOptions at = options.point;
     at.roll_reference_in_base = tool_x[i];
     at.tool_roll_rad = 0;
-    const PointKinematics k = AnalyzeSurfacePoint(robot, path[i].surface, branch, at);
+    const PointKinematics k = AnalyzeSurfacePoint(robot, posed[i].surface, branch, at);
     PathPointFeed& p = r.points[i];
     p.status = branch >= 0 ? k.status : PointStatus::kUnreachable;
     p.q = k.q;
     p.sigma_min_J = k.sigma_min_J;
-    if (p.status == PointStatus::kOk) FeedAlongTangent(robot, k, Commanded(path[i], options), p);
+    if (p.status == PointStatus::kOk && !HasGivenAxis(path[i]))
+      FeedFromRates(robot, k.JC * p.tangent_in_base, Commanded(path[i], options), p);
   });
   UnwrapJoints(robot, path, r);
+  FeedFromJointSteps(robot, path, options, r);
   FindEvents(path, options, r);
   Totals(path, options, r);
   return r;
@@ -194,7 +226,7 @@ PathFeed AnalyzePathFeed(const RobotModel& robot, const std::vector<PathPointInB
 Branch MostReachedPathBranch(const RobotModel& robot, const std::vector<PathPointInBase>& path,
                              const PointKinematicsOptions& options) {
   std::array<int, kBranchCount> reached{};
-  for (const PathPointInBase& p : path) {
+  for (const PathPointInBase& p : Posed(path)) {
     const auto statuses = BranchStatuses(robot, p.surface, options);
     for (int b = 0; b < kBranchCount; ++b) reached[b] += statuses[b] == PointStatus::kOk;
   }

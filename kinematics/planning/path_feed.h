@@ -1,5 +1,6 @@
 // The feed a robot can hold along a tool path on the surface (the paper's future work: from maps to
-// paths). The tool stays normal to the surface and does not spin about its axis: its x axis is carried
+// paths). The tool stays normal to the surface (or takes the axis a point gives: a CAM file's) and
+// does not spin about its axis: its x axis is carried
 // from point to point by the smallest rotation that follows the normal (as J_C# assumes), starting from
 // the roll reference at the first point. At each point, on one IK branch throughout:
 //   feed_limit = 1 / max_i (|(J_C# t)_i| / w_i)  the largest feed along the path tangent t under the
@@ -31,6 +32,12 @@ struct PathPointInBase {
   SurfacePointInBase surface;
   bool gap_before = false;
   double commanded_feed_m_s = 0;  ///< This point's commanded feed; 0: PathFeedOptions::commanded_feed_m_s.
+  /// A tool axis given for this point (unit, pointing away from the part like the normal: tool z is
+  /// its opposite), e.g. a CAM file's; zero: the surface normal. Where given, the tool takes it instead
+  /// of the normal, and the point's joint rates per unit feed are the joints' central differences
+  /// along the path (q(s) between its neighbours in the run) instead of J_C# t, which assumes the tool
+  /// normal to the surface.
+  Eigen::Vector3d tool_axis_in_base = Eigen::Vector3d::Zero();
 };
 
 struct PathPointFeed {

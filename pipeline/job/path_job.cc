@@ -103,44 +103,17 @@ struct PathContext {
   ExactSurfaceAt exact;                 ///< CAD input: its faces (path points go onto them); else empty.
 };
 
-// A CAD file's faces as the path's exact surface: each point onto the face nearest it (the face of
-// its nearest analysed point tried first), in the parser's child process. Where that fails (it read
-// the file once already) the points keep the blended surface, with a warning.
-ExactSurfaceAt CadFacesOf(const AnalysedPart& part, const PathSurface& surface, const std::string& input) {
-  if (!IsCadFormat(part.loaded.info.format) || part.loaded.samples.cad_face.empty()) return {};
-  return [&part, &surface, input](const std::vector<Eigen::Vector3d>& points_m,
-                                  const std::vector<int>& nearest) {
-    std::vector<int> hints;
-    for (int k : nearest) hints.push_back(k >= 0 ? part.loaded.samples.cad_face[surface.sample[k]] : -1);
-    std::vector<std::optional<SurfaceFrame>> out(points_m.size());
-    SurfaceSamples on;
-    try {
-      on = ProjectOntoCadFile(input, part.loaded.info, points_m, hints);
-    } catch (const SurfcapError& e) {  // (read once already: a time-out on a huge part, say)
-      std::fprintf(
-          stderr,
-          "surfcap path: warning: the path stays on the tessellation's blended surface, not on the CAD "
-          "faces: %s\n",
-          e.what());
-      return out;
-    }
-    for (size_t i = 0; i < points_m.size() && i < on.exact.size(); ++i) {
-      const ExactCurvature& e = on.exact[i];
-      if (e.defined)
-        out[i] = SurfaceFrameFromMonge(on.positions_m[i], e.d1, e.d2, e.normal, e.k1_per_m, e.k2_per_m);
-    }
-    return out;
-  };
-}
-
 PathRun Analyse(const PathContext& c, std::vector<PathPoint> points, const std::vector<double>& feed_m_s,
-                bool by_chord_tolerance = false) {
+                bool by_chord_tolerance = false, const std::vector<Eigen::Vector3d>& tool_axes = {}) {
   const RobotJobOptions& ro = c.options.robot;
   PathRun r;
   r.points = by_chord_tolerance && c.po.chord_tolerance_m > 0
                  ? ByChordTolerance(c.frames, std::move(points), c.po.chord_tolerance_m)
                  : std::move(points);
   r.in_base = PathInBase(r.points, c.frames, c.base_from_part, feed_m_s, c.exact);
+  for (size_t i = 0; i < tool_axes.size() && i < r.in_base.size(); ++i) {
+    if (tool_axes[i].allFinite()) r.in_base[i].tool_axis_in_base = c.base_from_part.linear() * tool_axes[i];
+  }
   const Branch branch = ro.branch.policy == BranchPolicy::kNamed ? ro.branch.named
                                                                 : MostReachedPathBranch(ro.robot, r.in_base, ro.point);
   r.feed = AnalyzePathFeed(ro.robot, r.in_base, branch, c.feed);
@@ -162,15 +135,18 @@ PathRun FilePath(const PathContext& c, const PathCsv& csv, const PathJobOptions&
   try {
     std::vector<PathPoint> points = SnapPathToSurface(c.surface, points_m, po.snap, csv.lines);
     for (size_t i = 0; i < csv.gap_before.size() && i < points.size(); ++i) points[i].gap_before = csv.gap_before[i];
-    return Analyse(c, std::move(points), feed_m_s);
+    return Analyse(c, std::move(points), feed_m_s, false,
+                   po.tool_axis_from_file ? csv.tool_axis : std::vector<Eigen::Vector3d>{});
   } catch (const std::invalid_argument& e) {
     throw InputError(po.path_file, e.what());
   }
 }
 
-// The angles between the file's tool axes (part frame) and the path's outward normals (base frame).
+// The angles between the file's tool axes (part frame) and the path's outward normals (base frame),
+// with a warning beyond 1 deg where the tool is held normal to the surface.
 std::optional<ToolAxisDeviation> ToolAxesAgainstNormals(const PathCsv& csv, const PathRun& run,
-                                                        const Eigen::Isometry3d& base_from_part) {
+                                                        const Eigen::Isometry3d& base_from_part,
+                                                        const PathJobOptions& po, bool quiet) {
   std::vector<double> deg;
   for (size_t i = 0; i < csv.tool_axis.size() && i < run.in_base.size(); ++i) {
     if (!csv.tool_axis[i].allFinite()) continue;
@@ -183,7 +159,15 @@ std::optional<ToolAxisDeviation> ToolAxesAgainstNormals(const PathCsv& csv, cons
   const auto at = [&](double share) {
     return deg[std::min(deg.size() - 1, static_cast<size_t>(share * deg.size()))];
   };
-  return ToolAxisDeviation{static_cast<int>(deg.size()), at(0.5), at(0.95), deg.back()};
+  const ToolAxisDeviation d{static_cast<int>(deg.size()), at(0.5), at(0.95), deg.back()};
+  if (d.max_deg > 1 && !po.tool_axis_from_file && !quiet)
+    std::fprintf(
+        stderr,
+        "surfcap path: warning: %s: its tool axes (i, j, k) are up to %.2f deg from the surface normal "
+        "(median %.2f): surfcap holds the tool normal to the surface, so its feeds and times are for "
+        "that tool axis, not the file's (--tool-axis file takes the file's)\n",
+        po.path_file.c_str(), d.max_deg, d.median_deg);
+  return d;
 }
 
 // The raster at the given angle, or the fastest of every 15 deg (each recorded in result.angles).
@@ -412,6 +396,11 @@ PathJobResult RunPathJob(const JobOptions& requested, const PathJobOptions& po) 
   // A bad path file fails before any work.
   PathCsv csv;
   if (!po.path_file.empty()) csv = ReadPathFile(po.path_file, 1.0);
+  if (po.tool_axis_from_file && csv.tool_axis.empty())
+    throw SurfcapError(
+        kExitUsage,
+        "--tool-axis file needs a path file with tool axes (APT CL data: GOTO/x,y,z,i,j,k)" +
+            (po.path_file.empty() ? std::string(": give --path") : ": " + po.path_file + " gives none"));
   ApplyJointLimits(po, options.robot.robot);  // (so does a bad joint_limits file)
   const std::vector<ProgramFormat> programs = CheckedPrograms(po, options.robot);
 
@@ -440,14 +429,7 @@ PathJobResult RunPathJob(const JobOptions& requested, const PathJobOptions& po) 
     csv = ReadPathFile(po.path_file, surface.spacing_m * 1e3,
                        po.chord_tolerance_m * 1e3);  // arcs at the mesh spacing
   const PathRun best = po.path_file.empty() ? BestRaster(c, po, result) : FilePath(c, csv, po);
-  result.file_tool_axes = ToolAxesAgainstNormals(csv, best, c.base_from_part);
-  if (result.file_tool_axes && result.file_tool_axes->max_deg > 1 && !options.quiet)
-    std::fprintf(
-        stderr,
-        "surfcap path: warning: %s: its tool axes (i, j, k) are up to %.2f deg from the surface normal "
-        "(median %.2f): surfcap holds the tool normal to the surface, so its feeds and times are for that "
-        "tool axis, not the file's\n",
-        po.path_file.c_str(), result.file_tool_axes->max_deg, result.file_tool_axes->median_deg);
+  result.file_tool_axes = ToolAxesAgainstNormals(csv, best, c.base_from_part, po, options.quiet);
   if (best.points.empty()) throw InputError(options.input, "the raster has no point on the analysed surface");
   result.feed = best.feed;
   result.timed = best.timed;

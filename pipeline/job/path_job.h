@@ -48,6 +48,9 @@ struct PathJobOptions {
   /// --ur-motion movel: the URScript as movel per machined point (ur_move_program.h) instead of
   /// servoj every --period.
   bool ur_movel = false;
+  /// --tool-axis file: the tool takes the path file's axes (APT CL GOTO's i, j, k) instead of the
+  /// surface normal; its feeds come from the joints' steps along the path (path_feed.h).
+  bool tool_axis_from_file = false;
   /// The timed trajectory checked for collisions (path_collisions_job.h): --no-collision-check,
   /// --allow-collisions, --tool-radius, --tool-free-tip.
   CollisionCheckOptions collisions;

@@ -94,14 +94,21 @@ Json PathSummaryJson(const PathJobResult& r, const PathJobOptions& po, const std
     j["raster_angle_deg"] = *r.angle_deg;
     j["raster_step_mm"] = po.step_m * 1e3;
   }
+  j["tool_axis"] = po.tool_axis_from_file
+                       ? "file (the path file's i, j, k; feeds from the joints' steps along the path)"
+                       : "surface normal";
   if (r.file_tool_axes) {
-    j["file_tool_axes"] = {{"points", r.file_tool_axes->points},
-                           {"deviation_from_normal_median_deg", r.file_tool_axes->median_deg},
-                           {"deviation_from_normal_p95_deg", r.file_tool_axes->p95_deg},
-                           {"deviation_from_normal_max_deg", r.file_tool_axes->max_deg},
-                           {"note",
-                            "the file's i, j, k against the surface normal; surfcap holds the tool "
-                            "normal to the surface (its feeds and times are for that axis)"}};
+    j["file_tool_axes"] = {
+        {"points", r.file_tool_axes->points},
+        {"deviation_from_normal_median_deg", r.file_tool_axes->median_deg},
+        {"deviation_from_normal_p95_deg", r.file_tool_axes->p95_deg},
+        {"deviation_from_normal_max_deg", r.file_tool_axes->max_deg},
+        {"note", po.tool_axis_from_file
+                     ? "the file's i, j, k against the surface normal; the tool takes the "
+                       "file's axes (--tool-axis file)"
+                     : "the file's i, j, k against the surface normal; surfcap holds the tool "
+                       "normal to the surface (its feeds and times are for that axis; "
+                       "--tool-axis file takes the file's)"}};
   }
   j["robot"] = robot.name;
   j["branch"] = f.branch >= 0 ? BranchName(f.branch, robot.structure) : std::string("none reaches the path");

@@ -2,7 +2,12 @@
 
 #include <tbb/parallel_for.h>
 
+#include <cstdio>
+
 #include "geometry/paths/chord_refinement.h"
+#include "pipeline/io/errors.h"
+#include "pipeline/io/input_validation.h"
+#include "pipeline/io/load_surface.h"
 #include "pipeline/job/job_stages.h"
 
 namespace surfcap {
@@ -139,6 +144,33 @@ std::vector<PathPoint> ByChordTolerance(const PathFrames& frames, std::vector<Pa
   ChordOptions options;
   options.tolerance_m = tolerance_m;
   return RefineChords(std::move(points), onto, options);
+}
+
+ExactSurfaceAt CadFacesOf(const AnalysedPart& part, const PathSurface& surface, const std::string& input) {
+  if (!IsCadFormat(part.loaded.info.format) || part.loaded.samples.cad_face.empty()) return {};
+  return [&part, &surface, input](const std::vector<Eigen::Vector3d>& points_m,
+                                  const std::vector<int>& nearest) {
+    std::vector<int> hints;
+    for (int k : nearest) hints.push_back(k >= 0 ? part.loaded.samples.cad_face[surface.sample[k]] : -1);
+    std::vector<std::optional<SurfaceFrame>> out(points_m.size());
+    SurfaceSamples on;
+    try {
+      on = ProjectOntoCadFile(input, part.loaded.info, points_m, hints);
+    } catch (const SurfcapError& e) {  // (read once already: a time-out on a huge part, say)
+      std::fprintf(
+          stderr,
+          "surfcap path: warning: the path stays on the tessellation's blended surface, not on the CAD "
+          "faces: %s\n",
+          e.what());
+      return out;
+    }
+    for (size_t i = 0; i < points_m.size() && i < on.exact.size(); ++i) {
+      const ExactCurvature& e = on.exact[i];
+      if (e.defined)
+        out[i] = SurfaceFrameFromMonge(on.positions_m[i], e.d1, e.d2, e.normal, e.k1_per_m, e.k2_per_m);
+    }
+    return out;
+  };
 }
 
 }  // namespace surfcap

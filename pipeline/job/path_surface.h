@@ -6,12 +6,14 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "geometry/analysis/surface_analysis.h"
 #include "geometry/paths/blended_frame.h"
 #include "geometry/paths/surface_path.h"
 #include "kinematics/planning/path_feed.h"
+#include "pipeline/job/analysis_job.h"
 
 namespace surfcap {
 
@@ -44,6 +46,12 @@ struct PathFrames {
 /// indices): per point the frame of the nearest point on it, or none. Empty: no exact surface.
 using ExactSurfaceAt = std::function<std::vector<std::optional<SurfaceFrame>>(
     const std::vector<Eigen::Vector3d>& points_m, const std::vector<int>& nearest)>;
+
+/// A CAD file's faces as the path's exact surface (each point onto the face nearest it, the face of its
+/// nearest analysed point tried first, in the parser's child process); empty for other input. Where
+/// the child fails (it read the file once already) the points keep the blended surface, with a
+/// warning. Keeps references to `part` and `surface`.
+ExactSurfaceAt CadFacesOf(const AnalysedPart& part, const PathSurface& surface, const std::string& input);
 
 /// Each path point moved onto the blended surface of the analysed points around it, with its frame
 /// there, in the base frame; `points` take the blended positions. With `exact` (a CAD model's faces),

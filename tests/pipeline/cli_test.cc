@@ -699,6 +699,41 @@ TEST(Cli, PathFromGcodeAndAptCl) {
     }
   }
   EXPECT_NEAR(cycle[0], cycle[1], 1e-9);  // the same path either way
+  // --tool-axis file: the tool (forward kinematics of the path's joints) on the file's axes, the tilted
+  // line's included, to the file's 9 decimals.
+  {
+    const std::string out = dir.File("out_axes");
+    const auto r =
+        test::Run(kSurfcap + " path " + stl + " --path " + dir.File("raster.cls") +
+                  " --tool-axis file --joint-accel 10 --no-table -q --no-report --no-png -o " + out);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const JsonValue s = ParseJson(test::ReadFile(out + "/wp1_path_summary.json"));
+    EXPECT_EQ(Member(s, "tool_axis").string.rfind("file", 0), 0u);
+    const Table path = ReadCsv(out + "/wp1_path.csv");
+    const RobotModel ur5 = BuiltInRobot("ur5");
+    std::vector<Eigen::Vector3d> axes;  // the file's, in its order
+    std::istringstream lines(test::ReadFile(dir.File("raster.cls")));
+    for (std::string l; std::getline(lines, l);) {
+      if (l.rfind("GOTO/", 0) != 0) continue;
+      double v[6];
+      ASSERT_EQ(std::sscanf(l.c_str(), "GOTO/%lf,%lf,%lf,%lf,%lf,%lf", v, v + 1, v + 2, v + 3, v + 4, v + 5),
+                6);
+      axes.emplace_back(v[3], v[4], v[5]);
+    }
+    ASSERT_EQ(axes.size(), path.rows.size());
+    double worst = 0;
+    for (size_t i = 0; i < path.rows.size(); ++i) {
+      Joints q;
+      for (int j = 0; j < 6; ++j) q[j] = path.Num(i, "q" + std::to_string(j + 1));
+      const Eigen::Vector3d z = TcpPose(ur5, q).linear().col(2),
+                            a = axes[i].normalized();  // base = part axes
+      worst = std::max(worst, std::atan2(z.cross(-a).norm(), -z.dot(a)));
+    }
+    EXPECT_LT(worst, 1e-8);
+    ExpectRefused(test::Run(kSurfcap + " path " + stl + " --path " + dir.File("raster.nc") +
+                            " --tool-axis file --no-table -q --no-report -o " + dir.File("x")),
+                  2, "--tool-axis file needs a path file with tool axes", dir.File("x"));
+  }
   // A point 3 mm above the surface, on line 5 of the file (row 0, i = 2).
   std::string off = gcode;
   const size_t fifth = off.find("G1 X-52.000000");

@@ -35,7 +35,13 @@ class PathCommand : public Command {
         "(.nc .ngc .gcode .tap: G0 links, G1, G2/G3 arcs, F, G17-G19, G20/G21, G90/G91) or APT CL\n"
         "data (.cls .apt: GOTO, RAPID, FEDRAT, UNITS), in the part frame; the CAM files' own unit. The\n"
         "tool is held normal to the surface; GOTO's tool axes (i, j, k) are compared with the normal\n"
-        "and the angles reported (summary: file_tool_axes)");
+        "and the angles reported (summary: file_tool_axes), or taken with --tool-axis file");
+    app_->add_option(
+            "--tool-axis", tool_axis_,
+            "normal (default): the tool normal to the surface; file: the path file's tool axes (APT CL\n"
+            "GOTO/x,y,z,i,j,k: i, j, k from the part towards the spindle), e.g. a CAM's lead and tilt; the\n"
+            "feeds then come from the joints' steps between the points instead of J_C#")
+        ->check(CLI::IsMember({"normal", "file"}));
     app_->add_option("--raster", raster_,
                      "Instead of --path: lines at ANGLE deg on the plane normal to --approach (the part's x-y\n"
                      "plane by default, from x towards y), or best: every 15 deg, the fastest kept. The tool\n"
@@ -118,6 +124,7 @@ class PathCommand : public Command {
     if (!(chord_tolerance_mm_ >= 0) || !std::isfinite(chord_tolerance_mm_))
       throw SurfcapError(kExitUsage, "--chord-tolerance must be >= 0 mm");
     path_.chord_tolerance_m = chord_tolerance_mm_ * 1e-3;
+    path_.tool_axis_from_file = tool_axis_ == "file";
     path_.step_m = step_mm_ * 1e-3;
     path_.commanded_feed_m_s = feed_mm_s_ * 1e-3;
     path_.snap.max_normal_distance_m = tolerance_mm_ * 1e-3;
@@ -225,6 +232,7 @@ class PathCommand : public Command {
   bool no_collision_check_ = false;
   std::string ur_motion_ = "servoj";
   double tool_radius_mm_ = 10, tool_free_tip_mm_ = 10;
+  std::string tool_axis_ = "normal";
   double step_mm_ = 10, chord_tolerance_mm_ = 0.01, feed_mm_s_ = 0, tolerance_mm_ = 0.5, jump_deg_ = 20,
          tcp_accel_mm_s2_ = 0, clearance_mm_ = 10;
 };

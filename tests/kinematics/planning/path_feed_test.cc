@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "geometry/surface/workpiece.h"
+#include "kinematics/arms/forward_kinematics.h"
 
 namespace surfcap {
 namespace {
@@ -60,6 +61,54 @@ TEST(PathFeed, FiniteDifferencesPutTheLimitingJointAtItsLimit) {
   EXPECT_LE(r.time_profile_s, r.time_constant_s * (1 + 1e-12));
   EXPECT_TRUE(r.feasible);
   EXPECT_TRUE(r.events.empty());
+}
+
+// Given tool axes: the normals themselves give the same joints as the surface normal and feeds from
+// the joints' steps within 1e-3 of J_C#'s (0.1 mm between points, as above); axes tilted 5 deg about
+// the path tangent put the tool (forward kinematics) on them to 1e-9 rad, with other joints and feeds.
+TEST(PathFeed, GivenToolAxesAreTakenAndTheirFeedsComeFromTheJoints) {
+  const RobotModel ur5 = BuiltInRobot("ur5");
+  const std::vector<PathPointInBase> path = WavyPath(1801);
+  PathFeedOptions options;
+  const Branch branch = MostReachedPathBranch(ur5, path, options.point);
+  ASSERT_GE(branch, 0);
+  const PathFeed normal = AnalyzePathFeed(ur5, path, branch, options);
+  std::vector<PathPointInBase> given = path;
+  for (PathPointInBase& p : given) p.tool_axis_in_base = p.surface.normal;
+  const PathFeed same = AnalyzePathFeed(ur5, given, branch, options);
+  ASSERT_EQ(same.ok_points, 1801);
+  double worst_q = 0, worst_feed = 0;
+  for (size_t i = 0; i < path.size(); ++i) {
+    worst_q = std::max(worst_q, (same.points[i].q - normal.points[i].q).cwiseAbs().maxCoeff());
+    if (i > 0 && i + 1 < path.size())  // (one-sided differences at the ends)
+      worst_feed =
+          std::max(worst_feed, std::abs(same.points[i].feed_limit_m_s / normal.points[i].feed_limit_m_s - 1));
+  }
+  EXPECT_LT(worst_q, 1e-12);
+  EXPECT_LT(worst_feed, 1e-3);
+  // Tilted 5 deg about each point's tangent (a side tilt).
+  for (size_t i = 0; i < given.size(); ++i) {
+    given[i].tool_axis_in_base =
+        Eigen::AngleAxisd(5 * M_PI / 180, normal.points[i].tangent_in_base) * path[i].surface.normal;
+  }
+  const PathFeed tilted = AnalyzePathFeed(ur5, given, branch, options);
+  ASSERT_EQ(tilted.ok_points, 1801);
+  double worst_axis = 0, moved = 0;
+  for (size_t i = 0; i < given.size(); ++i) {
+    const Eigen::Vector3d z = TcpPose(ur5, tilted.points[i].q).linear().col(2);
+    worst_axis = std::max(worst_axis, std::atan2(z.cross(-given[i].tool_axis_in_base).norm(),
+                                                 -z.dot(given[i].tool_axis_in_base)));
+    moved = std::max(moved, (tilted.points[i].q - normal.points[i].q).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(worst_axis, 1e-9);
+  EXPECT_GT(moved, 0.01);  // a 5 deg tilt moves the wrist
+  // Its feeds: the limiting joint at its limit by the joints' own central differences.
+  for (size_t i = 1; i + 1 < given.size(); i += 100) {
+    const PathPointFeed& p = tilted.points[i];
+    const Joints rate = (tilted.points[i + 1].q - tilted.points[i - 1].q) /
+                        (tilted.points[i + 1].s_m - tilted.points[i - 1].s_m) * p.feed_limit_m_s;
+    EXPECT_NEAR(std::abs(rate[p.limiting_joint]) / ur5.max_speed_rad_s[p.limiting_joint], 1, 1e-12) << i;
+  }
 }
 
 TEST(PathFeed, CommandedFeedCapsTheProfileAndIsCheckedEverywhere) {
