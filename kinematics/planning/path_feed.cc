@@ -89,12 +89,16 @@ void FeedFromRates(const RobotModel& robot, const Joints& rate, double commanded
 
 bool HasGivenAxis(const PathPointInBase& p) { return p.tool_axis_in_base.squaredNorm() > 0; }
 
-// The path with each given tool axis in place of the normal: the tool's poses.
-std::vector<PathPointInBase> Posed(std::vector<PathPointInBase> path) {
-  for (PathPointInBase& p : path) {
+// The path with each given tool axis in place of the normal (the tool's poses), in `storage`; the
+// path itself where it gives none.
+const std::vector<PathPointInBase>& Posed(const std::vector<PathPointInBase>& path,
+                                          std::vector<PathPointInBase>& storage) {
+  if (std::none_of(path.begin(), path.end(), HasGivenAxis)) return path;
+  storage = path;
+  for (PathPointInBase& p : storage) {
     if (HasGivenAxis(p)) p.surface.normal = p.tool_axis_in_base.normalized();
   }
-  return path;
+  return storage;
 }
 
 // Points with a given tool axis: joint rates per unit feed from the joints of their ok neighbours in
@@ -202,7 +206,8 @@ PathFeed AnalyzePathFeed(const RobotModel& robot, const std::vector<PathPointInB
   r.branch = branch;
   r.points.resize(path.size());
   ArcLengthAndTangents(path, r.points);
-  const std::vector<PathPointInBase> posed = Posed(path);
+  std::vector<PathPointInBase> storage;
+  const std::vector<PathPointInBase>& posed = Posed(path, storage);
   const std::vector<Eigen::Vector3d> tool_x = TransportedToolX(posed, options.point);
   tbb::parallel_for(size_t(0), path.size(), [&](size_t i) {
     PointKinematicsOptions at = options.point;
@@ -226,7 +231,8 @@ PathFeed AnalyzePathFeed(const RobotModel& robot, const std::vector<PathPointInB
 Branch MostReachedPathBranch(const RobotModel& robot, const std::vector<PathPointInBase>& path,
                              const PointKinematicsOptions& options) {
   std::array<int, kBranchCount> reached{};
-  for (const PathPointInBase& p : Posed(path)) {
+  std::vector<PathPointInBase> storage;
+  for (const PathPointInBase& p : Posed(path, storage)) {
     const auto statuses = BranchStatuses(robot, p.surface, options);
     for (int b = 0; b < kBranchCount; ++b) reached[b] += statuses[b] == PointStatus::kOk;
   }

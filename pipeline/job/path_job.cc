@@ -170,21 +170,28 @@ std::optional<ToolAxisDeviation> ToolAxesAgainstNormals(const PathCsv& csv, cons
   return d;
 }
 
-// The raster at the given angle, or the fastest of every 15 deg (each recorded in result.angles).
-PathRun BestRaster(const PathContext& c, const PathJobOptions& po, PathJobResult& result) {
+// The raster at the given angle, or the fastest of every 15 deg (each recorded in result.angles). On
+// CAD input the angles are ranked on the blended surface (within a micrometre of the faces) and only
+// the chosen one is put onto the faces: one projection in the parser's child, not one per angle.
+PathRun BestRaster(const PathContext& given, const PathJobOptions& po, PathJobResult& result) {
+  PathContext c = given;
+  if (!po.raster_angle_deg) c.exact = {};
   std::vector<double> angles;
   if (po.raster_angle_deg) {
     angles.push_back(*po.raster_angle_deg);
   } else {
     for (int a = 0; a < 180; a += 15) angles.push_back(a);
   }
-  PathRun best;
-  for (double angle : angles) {
+  const auto raster_at = [&](double angle_deg) {
     RasterOptions ro;
-    ro.angle_rad = angle * kDeg;
+    ro.angle_rad = angle_deg * kDeg;
     ro.approach = c.options.surface.approach;
     ro.step_m = po.step_m;
-    PathRun r = Analyse(c, RasterPath(c.surface, ro), {}, true);
+    return RasterPath(c.surface, ro);
+  };
+  PathRun best;
+  for (double angle : angles) {
+    PathRun r = Analyse(c, raster_at(angle), {}, true);
     if (!po.raster_angle_deg)
       result.angles.push_back({angle, static_cast<int>(r.points.size()), r.feed.ok_points, r.feed.time_profile_s,
                                r.feed.length_m, r.timed ? r.timed->cycle_time_s : -1});
@@ -193,6 +200,8 @@ PathRun BestRaster(const PathContext& c, const PathJobOptions& po, PathJobResult
       result.angle_deg = angle;
     }
   }
+  if (!po.raster_angle_deg && given.exact && result.angle_deg)
+    best = Analyse(given, raster_at(*result.angle_deg), {}, true);
   return best;
 }
 
@@ -440,13 +449,6 @@ PathJobResult RunPathJob(const JobOptions& requested, const PathJobOptions& po) 
     try {
       samples = SampleTimedPath(options.robot.robot, *best.timed, best.feed, po.period_s);
     } catch (const std::length_error& e) {
-      if (best.timed->cycle_time_s > 1e5)  // (the time itself is the trouble, not the period)
-        throw SurfcapError(
-            kExitBadInput,
-            options.input + ": the timed path would take " + std::to_string(best.timed->cycle_time_s) +
-                " s: the time-optimal timing crawls through a sharp corner in joint space (a run's "
-                "joints reversing between two points); try another --raster angle or placement, a "
-                "finer --step or mesh, or time it without --joint-accel");
       throw SurfcapError(kExitUsage, std::string("--period: ") + e.what() + ": give a longer --period");
     }
     result.collisions =
