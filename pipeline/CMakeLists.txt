@@ -22,6 +22,7 @@ add_library(surfcap_pipeline
   io/parallel_writer.cc
   io/path_csv.cc
   io/streamed_cloud_ply.cc
+  io/text_precision.cc
   io/cam_path.cc
   io/ply_header.cc
   io/ply_reader.cc

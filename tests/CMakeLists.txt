@@ -34,7 +34,8 @@ surfcap_layer_tests(kinematics planning branch_choice path_feed best_tool_roll t
 surfcap_layer_tests(kinematics collision arm_capsules collision_check path_collisions)
 surfcap_layer_tests(geometry surface surface_frame workpiece)
 surfcap_layer_tests(geometry mesh mesh_sheets weld_vertices)
-surfcap_layer_tests(geometry fit jet_fit native_jet_fit determined_jet_fit small_least_squares chord_curvature)
+surfcap_layer_tests(geometry fit jet_fit native_jet_fit determined_jet_fit small_least_squares chord_curvature
+  primitive_surface primitive_detection)
 surfcap_layer_tests(geometry cad cad_faces cad_seams)
 surfcap_layer_tests(geometry analysis surface_analysis scale_selection curvature_agreement)
 surfcap_layer_tests(geometry paths surface_path approach_direction blended_frame chord_refinement)
@@ -61,6 +62,7 @@ add_executable(pipeline_tests
   pipeline/figure_test.cc
   pipeline/html_report_test.cc
   pipeline/path_csv_test.cc
+  pipeline/text_precision_test.cc
   pipeline/ply_reader_test.cc
   pipeline/joint_limits_yaml_test.cc
   pipeline/cam_path_test.cc
@@ -102,7 +104,9 @@ target_link_libraries(cad_tests PRIVATE surfcap_pipeline GTest::gtest_main TKSTE
 target_include_directories(cad_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 target_compile_definitions(cad_tests PRIVATE SURFCAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SURFCAP_BINARY="$<TARGET_FILE:surfcap>")
 add_dependencies(cad_tests surfcap_occt_reader surfcap)
-gtest_discover_tests(cad_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS end_to_end)
+# COST: ctest -j starts the CAD tests first (a fresh build has no timings): the real parts take 1-2 min
+# each under the sanitizers, and started last they would run alone at the end.
+gtest_discover_tests(cad_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS end_to_end COST 100)
 
 # Benchmarks (Google Benchmark): built, never run by ctest.
 if(SURFCAP_BENCHMARKS)

@@ -230,6 +230,12 @@ double CoordinatePrecision(const SurfaceSamples& samples) {
   return largest * 0x1p-24;
 }
 
+// A vertex is on a recognised primitive within 4 roundings of its coordinates: float32's, or the
+// file's where it says it carries fewer digits (an ASCII export).
+double PrimitiveTolerance(const SurfaceSamples& samples) {
+  return 4 * std::max(CoordinatePrecision(samples), samples.coordinate_precision_m);
+}
+
 }  // namespace
 
 SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnalysisOptions& options,
@@ -267,6 +273,8 @@ SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnaly
   BuildSearchStructures(setup, out, spacing_task);
   tbb::enumerable_thread_specific<Scratch> scratch;
   if (setup.sheets) setup.mesh_noise_m = out.mesh_noise_m = MeshNoise(setup, scratch);
+  setup.primitive_tolerance_m = out.primitive_tolerance_m = PrimitiveTolerance(samples);
+  if (options.recognise_primitives) out.primitive_count = DetectMeshPrimitives(setup);
   const double setup_s = Since(t_setup);  // scale selection's work is the points' (timed in scratch)
   if (setup.select_scale && out.median_spacing_m > 0) {
     out.scale_pilot_count = SelectPatchRadii(setup, out.median_spacing_m, scratch);
@@ -288,7 +296,10 @@ SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnaly
     }
   });
   spacing_task.wait();
-  for (const SurfacePoint& p : out.points) ++out.status_counts[static_cast<int>(p.status)];
+  for (const SurfacePoint& p : out.points) {
+    ++out.status_counts[static_cast<int>(p.status)];
+    out.primitive_point_count += p.status == SurfaceStatus::kOk && p.on_primitive;
+  }
   out.median_residual_rms_m = MedianResidual(out.points);
   SummariseSelectedRadii(out);
   if (timings) {

@@ -85,6 +85,11 @@ struct SurfaceAnalysisOptions {
   bool select_scale = true;
   ScaleSelectionOptions scale;
   double pilot_cell_in_spacings = 16;  ///< Size of the pilots' cubes, in median spacings.
+  /// Meshes: recognise the planes, spheres, cylinders, cones and tori the coarse vertices lie on
+  /// (geometry/fit/primitive_detection.h) and give their vertices the primitives' exact values where
+  /// the fit is the worse (surface_analysis_primitives.cc). On by default: a CAD export's facets may
+  /// span 30 deg of a fillet, where a jet is 10 % off.
+  bool recognise_primitives = true;
   void Check() const;                  ///< Throws std::invalid_argument naming the bad field.
 };
 
@@ -129,6 +134,9 @@ struct SurfacePoint {
   float residual_rms_m = -1;           ///< The fit's RMS residual, m (-1: not reported by the fitter).
   float patch_radius_m = 0;            ///< The patch radius scale selection chose for the fit, m (0: the base
                                        ///< neighbourhood, rings or k nearest).
+  /// 1 + PrimitiveKind (geometry/fit/primitive_surface.h) where the values are a recognised primitive's
+  /// (a coarse CAD export's vertex on a plane, sphere, cylinder, cone or torus), 0 where fitted.
+  std::int8_t on_primitive = 0;
 };
 
 /// The full surface record (eqs. 8-46) of a point, from its Monge frame: meaningful when status == kOk.
@@ -154,6 +162,10 @@ struct SurfaceAnalysis {
   /// radii, m (0 when none).
   int scale_pilot_count = 0, scale_shared_jet_count = 0, scale_selected_count = 0;
   double selected_radius_median_m = 0, selected_radius_p95_m = 0;
+  /// Meshes: primitives recognised where the facets are coarse, and the ok points that took one's
+  /// exact values instead of a fit.
+  int primitive_count = 0, primitive_point_count = 0;
+  double primitive_tolerance_m = 0;  ///< A vertex lies on a primitive within this (4 coordinate roundings).
 };
 
 /// Where AnalyzeSurface spent its time (for the bench and the summary).

@@ -33,9 +33,10 @@ constexpr double kExactFormShareOfK = 0.002, kExactFormFloorPerM = 0.02;
 // diagonal spans 0.2 rad keeps its jet (H 0.1 1/m off; the chords' 0.55).
 constexpr double kExactFormChordRad = 0.25;
 
-// v's one-ring on its side of any crease, into s.ring_points: the other vertices of the faces of
-// its sector (s.ring_ids: the same, by index; both reused, no allocation per vertex); returns the
-// longest chord, m.
+double LargerMagnitude(double a, double b) { return std::max(std::abs(a), std::abs(b)); }
+
+}  // namespace
+
 double RingOf(const Setup& setup, int v, Scratch& s) {
   s.ring_ids.clear();
   s.ring_points.clear();
@@ -53,10 +54,6 @@ double RingOf(const Setup& setup, int v, Scratch& s) {
   }
   return longest;
 }
-
-double LargerMagnitude(double a, double b) { return std::max(std::abs(a), std::abs(b)); }
-
-}  // namespace
 
 void CheckOnCoarseRing(const Setup& setup, int v, Scratch& s, SurfacePoint& point) {
   if (!setup.sheets || point.status != SurfaceStatus::kOk) return;

@@ -3,9 +3,9 @@
 // use outside geometry/analysis/.
 #pragma once
 
-#include <Eigen/Core>
 #include <tbb/enumerable_thread_specific.h>
 
+#include <Eigen/Core>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -17,6 +17,7 @@
 #include "geometry/fit/determined_jet_fit.h"
 #include "geometry/fit/fit_plausibility.h"
 #include "geometry/fit/native_jet_fit.h"
+#include "geometry/fit/primitive_surface.h"
 #include "geometry/mesh/mesh_sheets.h"
 #include "geometry/mesh/point_neighbours.h"
 
@@ -101,6 +102,9 @@ struct Setup {
   std::vector<SharedJet> shared_jets;  // one per site (below)
   std::vector<int> vertex_jet;         // per vertex: its site's shared jet, -1: none (fitted on its own)
   double mesh_noise_m = 0;             // MeshNoise: the heights' noise over the part
+  double primitive_tolerance_m = 0;    // a vertex is on a recognised primitive within this
+  std::vector<Primitive> primitives;   // recognised on a coarse mesh (surface_analysis_primitives.cc)
+  std::vector<int> vertex_primitive;   // per vertex: the primitive holding it, -1: none
 };
 
 // Neighbourhoods and patches (surface_analysis_patches.cc) ------------------------------------------
@@ -144,9 +148,22 @@ int SelectPatchRadii(Setup& setup, double spacing_m, tbb::enumerable_thread_spec
 
 // Coarse tessellations (surface_analysis_coarse.cc) ------------------------------------------------------
 
+// v's one-ring on its side of any crease, into s.ring_points: the other vertices of the faces of
+// its sector (s.ring_ids: the same, by index; both reused, no allocation per vertex); returns the
+// longest chord, m.
+double RingOf(const Setup& setup, int v, Scratch& s);
 // An ok fit of mesh vertex v whose one-ring chords span >= 0.2 rad of its curvature, checked against
 // the chords' curvatures: kept, replaced by theirs, or kCoarseMesh where neither can be vouched for.
 void CheckOnCoarseRing(const Setup& setup, int v, Scratch& s, SurfacePoint& point);
+
+// Recognised primitives (surface_analysis_primitives.cc) ------------------------------------------------
+
+// The primitives the coarse vertices of a mesh lie on (CGAL's RANSAC, refined), into setup.primitives
+// and setup.vertex_primitive; returns how many.
+int DetectMeshPrimitives(Setup& setup);
+// Vertex v's record from the primitive its sector's faces lie on, where there is one and the fit is
+// not ok, or its ring is coarse, or it agrees with the fit (else `point`, the fit, untouched).
+void TakePrimitive(const Setup& setup, int v, Scratch& s, SurfacePoint& point);
 
 // Noise (surface_analysis_noise.cc) --------------------------------------------------------------------
 

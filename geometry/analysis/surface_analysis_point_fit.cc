@@ -278,14 +278,10 @@ bool IsFitted(const Setup& setup, int v) {
            prior_normal.dot(setup.approach) < setup.cos_cone);
 }
 
-// Selection, neighbourhood and fit at vertex v (times added to s).
-void AnalysePoint(const Setup& setup, int v, Scratch& s, SurfacePoint& point) {
-  if (point.status == SurfaceStatus::kNonFiniteInput) return;
-  if (setup.use_exact) {
-    if (setup.face_wanted.empty() || IsWantedFace(setup, v)) ExactPoint(setup, v, point);
-    return;
-  }
-  if (!IsFitted(setup, v)) return;
+namespace {
+
+// The neighbourhood and fit of a fitted vertex v, checked on its one-ring where that is coarse.
+void FitVertex(const Setup& setup, int v, Scratch& s, SurfacePoint& point) {
   const Eigen::Vector3d prior_normal = PriorNormal(setup, v);
   const double selected_radius = setup.select_scale ? setup.patch_radius_m[v] : 0.0;
   if (selected_radius > 0 && setup.vertex_jet[v] >= 0 &&
@@ -311,6 +307,21 @@ void AnalysePoint(const Setup& setup, int v, Scratch& s, SurfacePoint& point) {
     point.status = SurfaceStatus::kCrease;
   }
   CheckOnCoarseRing(setup, v, s, point);
+}
+
+}  // namespace
+
+// Selection, neighbourhood and fit at vertex v (times added to s), then a recognised primitive's
+// exact values where they are the better of the two.
+void AnalysePoint(const Setup& setup, int v, Scratch& s, SurfacePoint& point) {
+  if (point.status == SurfaceStatus::kNonFiniteInput) return;
+  if (setup.use_exact) {
+    if (setup.face_wanted.empty() || IsWantedFace(setup, v)) ExactPoint(setup, v, point);
+    return;
+  }
+  if (!IsFitted(setup, v)) return;
+  FitVertex(setup, v, s, point);
+  TakePrimitive(setup, v, s, point);
 }
 
 }  // namespace surfcap::analysis_internal

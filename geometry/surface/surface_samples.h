@@ -43,6 +43,9 @@ struct SurfaceSamples {
   std::vector<int> cad_face;                 ///< CAD input: #V indices of the CAD face (0-based); else empty.
   std::vector<int> cad_face_types;           ///< CAD input: per CAD face, its CadSurfaceType.
   double cad_deflection_mm = 0;              ///< CAD input: the tessellation's chord tolerance (0: a grid).
+  /// The coordinates' rounding, m, where the file says (an ASCII export's digits: half a unit of the
+  /// last digit of the largest coordinate); 0: float32's is assumed.
+  double coordinate_precision_m = 0;
 
   bool IsMesh() const { return !faces.empty(); }
   int VertexCount() const { return static_cast<int>(positions_m.size()); }

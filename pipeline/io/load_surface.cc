@@ -15,6 +15,7 @@
 #include "pipeline/io/isolated_parse.h"
 #include "pipeline/io/ply_reader.h"
 #include "pipeline/io/stl_reader.h"
+#include "pipeline/io/text_precision.h"
 
 namespace surfcap {
 
@@ -150,6 +151,24 @@ SurfaceSamples ProjectOntoCadFile(const std::string& path, const InputInfo& info
       path, bytes, "OpenCASCADE", [&] { return ProjectWithOcct(path, info, queries_m, face_hints); }, limits);
 }
 
+namespace {
+
+// A text file's coordinates' rounding, m (0 for binary and CAD input: float32's, or exact).
+double TextCoordinatePrecision(const InputInfo& info, const std::string& data, const SurfaceSamples& samples,
+                               double metres_per_unit) {
+  const InputFormat f = info.format;
+  const bool text = f == InputFormat::kStlAscii || f == InputFormat::kObj || f == InputFormat::kOff ||
+                    f == InputFormat::kXyz ||
+                    (f == InputFormat::kPly && ParsePlyHeader("", data).format == PlyFormat::kAscii);
+  if (!text) return 0;
+  double largest = 0;
+  for (const Eigen::Vector3d& p : samples.positions_m) largest = std::max(largest, p.cwiseAbs().maxCoeff());
+  const std::string word = f == InputFormat::kStlAscii ? "vertex" : f == InputFormat::kObj ? "v" : "";
+  return DecimalRounding(largest / metres_per_unit, TextSignificantDigits(data, word)) * metres_per_unit;
+}
+
+}  // namespace
+
 LoadedSurface LoadSurface(const std::string& path, LengthUnit unit, const CadMeshOptions& cad) {
   return LoadSurface(path, ReadWholeFile(path), unit, cad);
 }
@@ -217,6 +236,7 @@ LoadedSurface LoadSurface(const std::string& path, const std::string& data, Leng
                                std::to_string(first_bad) + ")");
   }
   CheckCoordinateRange(path, out.samples.positions_m, scale);
+  out.samples.coordinate_precision_m = TextCoordinatePrecision(out.info, data, out.samples, scale);
   if (out.info.has_faces) {       // a mesh, even if the weld left none of its faces
     out.samples.normals.clear();  // mesh normals come from the faces
     if (out.samples.faces.empty()) throw InputError(path, "no usable triangles (all degenerate)");

@@ -233,6 +233,8 @@ AnalysedPart LoadAndAnalyse(const JobOptions& requested) {
   seconds["surface"] = Seconds(t);
   result.warnings.insert(result.warnings.end(), surface.warnings.begin(), surface.warnings.end());
   result.surface_counts = surface.analysis.status_counts;
+  result.primitives = surface.analysis.primitive_count;
+  result.primitive_points = surface.analysis.primitive_point_count;
   result.surface_timings = surface.timings;
   return part;
 }

@@ -32,6 +32,7 @@ struct JobResult {
   std::vector<std::string> files;  ///< Written, in order.
   std::vector<std::string> warnings;
   std::array<int, kSurfaceStatusCount> surface_counts{};
+  int primitives = 0, primitive_points = 0;  ///< Recognised primitives, and the ok points on them.
   std::array<int, kPointStatusCount> point_counts{};
   int points = 0;
   double seconds_total = 0;

@@ -162,6 +162,12 @@ void ApplySurfaceSection(Section& sec, SurfaceAnalysisOptions& so, bool& approac
       return text == "auto";
     });
   }
+  if (sec.String("primitives", s)) {
+    so.recognise_primitives = sec.Parse("primitives", s, [](const std::string& text) {
+      if (text != "on" && text != "off") throw std::invalid_argument("expected \"on\" or \"off\"");
+      return text == "on";
+    });
+  }
   if (sec.String("selection", s)) so.selection = sec.Parse("selection", s, ParseSelection);
   sec.Number("cone_half_angle_deg", so.cone_half_angle_deg, 1e-6, 180);
   if (sec.IsString("approach")) {  // "auto", or [x, y, z]

@@ -51,6 +51,7 @@ std::string ConfigJson(const JobOptions& job) {
                   {"radius_in_spacings", so.radius_in_spacings},
                   {"max_radius_points", so.max_radius_points},
                   {"scale", so.select_scale ? "auto" : "fixed"},
+                  {"primitives", so.recognise_primitives ? "on" : "off"},
                   {"selection", SelectionName(so.selection)},
                   {"cone_half_angle_deg", so.cone_half_angle_deg},
                   {"approach", job.approach_auto ? Json("auto") : Array(so.approach)}};

@@ -75,14 +75,22 @@ Json NeighbourhoodJson(const SurfaceAnalysisOptions& so, const SurfaceAnalysis& 
 }
 
 Json SurfaceOptionsJson(const SurfaceAnalysisOptions& so, const SurfaceAnalysis& analysis, bool mesh) {
-  return {{"jet_degree", so.jet_degree},
-          {"neighbourhood", NeighbourhoodJson(so, analysis, mesh)},
-          {"selection", SelectionName(so.selection)},
-          {"cone_half_angle_deg", so.cone_half_angle_deg},
-          {"approach", Vector(so.approach)},
-          {"sharp_edge_angle_deg", so.sharp_edge_angle_deg},
-          {"max_condition", so.max_condition},
-          {"max_pca_ratio", so.max_pca_ratio}};
+  Json j = {{"jet_degree", so.jet_degree},
+            {"neighbourhood", NeighbourhoodJson(so, analysis, mesh)},
+            {"selection", SelectionName(so.selection)},
+            {"cone_half_angle_deg", so.cone_half_angle_deg},
+            {"approach", Vector(so.approach)},
+            {"sharp_edge_angle_deg", so.sharp_edge_angle_deg},
+            {"max_condition", so.max_condition},
+            {"max_pca_ratio", so.max_pca_ratio}};
+  // Meshes: the primitives recognised where the facets are coarse, and the ok points on them.
+  if (mesh) {
+    j["primitives"] = {{"recognise", so.recognise_primitives},
+                       {"found", analysis.primitive_count},
+                       {"points", analysis.primitive_point_count},
+                       {"tolerance_m", analysis.primitive_tolerance_m}};
+  }
+  return j;
 }
 
 Json RobotJson(const RobotSummary& r) {

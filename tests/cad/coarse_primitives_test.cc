@@ -6,12 +6,12 @@
 // One line per kind and segment count: right / flagged / wrong-but-ok, and the median |H error| of
 // the ok interior vertices in units of 1/r.
 //
-// Measured 2026-12-22 (tests/cad/README.md has the table): at 24 segments and more (chords <= 15 deg)
-// none is wrong but ok and at least 66.7 % of each kind's vertices are right (>= 91.7 % from 32 on); over
-// everything 90.6 % right and 1.9 % wrong but ok, the wrong ones at 8-16 segments (22.5-45 deg
-// chords), where facets meet at the sharp-edge angle (30 deg) or beyond: an 8-sided cylinder is
-// analysed as the prism its facets make (H 0). The guards hold those figures; the target (no kind
-// wrong beyond 0.5 % at any segment count) is not met yet.
+// Measured 2026-12-24 (tests/cad/README.md has the table): from 12 segments on (chords <= 30 deg) every
+// vertex is right (each grid is recognised as its primitive, geometry/fit/primitive_detection.h, and
+// its vertices take the primitive's exact values); over everything 98.2 % right and 0.35 % wrong but
+// ok, all of it the 8-segment cylinder, which its mesh cannot tell from the prism its facets make
+// (45 deg creases: H 0). At 8 segments the torus, cone and sphere are flagged. The guards hold those
+// figures; the target (no kind wrong beyond 0.5 % at any segment count) is missed by that prism.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -153,19 +153,48 @@ TEST(CoarsePrimitives, DefaultResolutionExports) {
       vertices += v;
       right += ok - w;
       wrong += w;
-      if (segments >= 24) {
+      if (segments >= 12) {
         EXPECT_LE(w, 0.005 * v) << KindName(kind) << " " << segments << " segments: wrong but ok";
-        EXPECT_GE(ok - w, 0.66 * v) << KindName(kind) << " " << segments << " segments: right";
-      }
-      if (segments >= 32) {
-        EXPECT_GE(ok - w, 0.9 * v) << KindName(kind) << " " << segments << " segments: right";
+        EXPECT_GE(ok - w, 0.99 * v) << KindName(kind) << " " << segments << " segments: right";
       }
     }
   }
   std::printf("all: %d vertices, right %.1f %%, wrong-but-ok %.2f %%\n", vertices, 100.0 * right / vertices,
               100.0 * wrong / vertices);
-  EXPECT_GE(right, 0.90 * vertices);
-  EXPECT_LE(wrong, 0.025 * vertices);
+  EXPECT_GE(right, 0.98 * vertices);
+  EXPECT_LE(wrong, 0.005 * vertices);
+}
+
+// Many primitives in one file: 36 tori of 32 segments (r 20 mm), each 70 mm from the next, written as
+// one binary STL. Given all their vertices at once CGAL's RANSAC found none of 100 such tori; one
+// detection per sheet finds every one, and every vertex is right.
+TEST(CoarsePrimitives, ManyToriInOneExport) {
+  test::TempDir dir;
+  const SurfaceSamples one = UvGrid(Kind::kTorus, 0.02, 32);
+  SurfaceSamples many = one;
+  many.positions_m.clear();
+  many.faces.clear();
+  many.exact.clear();
+  many.cad_face.clear();
+  for (int k = 0; k < 36; ++k) {
+    const Eigen::Vector3d offset(0.07 * (k % 6), 0.07 * (k / 6), 0);
+    const int base = static_cast<int>(many.positions_m.size());
+    for (size_t v = 0; v < one.positions_m.size(); ++v) {
+      many.positions_m.push_back(one.positions_m[v] + offset);
+      many.exact.push_back(one.exact[v]);
+      many.cad_face.push_back(0);
+    }
+    for (const auto& f : one.faces) many.faces.push_back({f[0] + base, f[1] + base, f[2] + base});
+  }
+  const test::ExportedMesh exported = test::ExportAsStl(many, StlExport::kBinary, dir.File("tori.stl"));
+  SurfaceAnalysisOptions options;
+  options.selection = Selection::kAll;
+  const SurfaceAnalysis analysis = AnalyzeSurface(exported.loaded.samples, options);
+  const Judgement j = test::Judge(exported, analysis);
+  EXPECT_EQ(analysis.primitive_count, 36);
+  EXPECT_EQ(analysis.primitive_point_count, j.vertices);
+  EXPECT_EQ(j.ok, j.vertices);
+  EXPECT_EQ(j.wrong_ok, 0);
 }
 
 // MeshLab side by side (Discrete Curvatures, as tools/compare_meshlab.sh runs it) on the grids of
@@ -178,10 +207,12 @@ TEST(CoarsePrimitives, SideBySideWithMeshLab) {
     GTEST_SKIP() << "meshlabserver or xvfb-run not installed (tools/setup.sh installs them)";
   test::TempDir dir;
   const int kSegments[] = {8, 16, 24, 48};
-  const double kTodayOfInverseR[4][4] = {{0, 0.0330, 0.0010, 0.0022},     // torus
-                                         {0.5000, 0, 0, 0.0027},          // cylinder
-                                         {0, 0.1806, 0.0113, 0.0037},     // cone
-                                         {0, 0.0023, 0.0004, 0.0021}};    // sphere
+  // Wherever a grid vertex takes its recognised primitive's values the error is rounding (~1e-7 of
+  // 1/r); the 8-segment cylinder is a prism to the mesh (H 0).
+  const double kTodayOfInverseR[4][4] = {{0, 0, 0, 0},       // torus
+                                         {0.5000, 0, 0, 0},  // cylinder
+                                         {0, 0, 0, 0},       // cone
+                                         {0, 0, 0, 0}};      // sphere
   for (Kind kind : {Kind::kTorus, Kind::kCylinder, Kind::kCone, Kind::kSphere}) {
     for (int s = 0; s < 4; ++s) {
       const int segments = kSegments[s];

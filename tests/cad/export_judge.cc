@@ -166,9 +166,9 @@ void PrintWrong(const ExportedMesh& exported, const SurfacePoint& p, size_t v) {
   const Eigen::Vector3d mm = 1e3 * exported.loaded.samples.positions_m[v];
   std::printf(
       "  wrong v%zu at (%.3f %.3f %.3f) mm: H %.3f 1/m, n (%.3f %.3f %.3f), %d points, degree %d, "
-      "patch %.3f mm; faces:",
+      "patch %.3f mm, primitive %d; faces:",
       v, mm.x(), mm.y(), mm.z(), p.frame.mean_curvature_per_m, p.frame.normal.x(), p.frame.normal.y(),
-      p.frame.normal.z(), p.neighbour_count, p.fit_degree, 1e3 * p.patch_radius_m);
+      p.frame.normal.z(), p.neighbour_count, p.fit_degree, 1e3 * p.patch_radius_m, p.on_primitive);
   for (const ExactCurvature& e : exported.truth[v]) {
     std::printf(" [H %.3f, k %.2f %.2f, n (%.3f %.3f %.3f)]", Mean(e), e.k1_per_m, e.k2_per_m, e.normal.x(),
                 e.normal.y(), e.normal.z());

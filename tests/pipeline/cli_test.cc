@@ -956,3 +956,70 @@ TEST(Cli, CurvatureErrorMeasuresAMapAgainstTheWorkpiece) {
 
 }  // namespace
 }  // namespace surfcap
+
+namespace surfcap {
+namespace {
+
+// A CAD system's default-resolution export of a torus (R 20, r 10 mm, 16 segments per turn both
+// ways: chords of 22.5 deg), written as OpenCASCADE's ASCII STL writes it ("%e"): surfcap recognises
+// the torus and every vertex takes its exact curvature (within 1e-5 of 1/r: the 7 digits); with
+// --primitives off the jet and the one-ring check are several % off or flag the vertices.
+TEST(Cli, CoarseTorusExportIsRecognised) {
+  test::TempDir dir;
+  const int n = 16;
+  const double big_r = 20, r = 10;  // mm
+  auto at = [&](int i, int j) {     // the seams' vertices written once (as a CAD system welds them)
+    const double u = 2 * M_PI * (i % n) / n, v = 2 * M_PI * (j % n) / n;
+    return Eigen::Vector3d((big_r + r * std::cos(v)) * std::cos(u), (big_r + r * std::cos(v)) * std::sin(u),
+                           r * std::sin(v));
+  };
+  std::string stl = "solid torus\n";
+  char line[200];
+  auto facet = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+    const Eigen::Vector3d nf = (b - a).cross(c - a).normalized();
+    std::snprintf(line, sizeof line, " facet normal %e %e %e\n  outer loop\n", nf.x(), nf.y(), nf.z());
+    stl += line;
+    for (const Eigen::Vector3d* p : {&a, &b, &c}) {
+      std::snprintf(line, sizeof line, "   vertex %e %e %e\n", p->x(), p->y(), p->z());
+      stl += line;
+    }
+    stl += "  endloop\n endfacet\n";
+  };
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      facet(at(i, j), at(i + 1, j), at(i + 1, j + 1));
+      facet(at(i, j), at(i + 1, j + 1), at(i, j + 1));
+    }
+  }
+  test::WriteFile(dir.File("torus.stl"), stl + "endsolid torus\n");
+  for (const std::string mode : {"on", "off"}) {
+    const auto run = test::Run(kSurfcap + " curvature " + dir.File("torus.stl") +
+                               " --select all --unit mm -o " + dir.File(mode) + " --primitives " + mode);
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const JsonValue summary = ParseJson(test::ReadFile(dir.File(mode + "/torus_summary.json")));
+    const JsonValue& primitives = Member(Member(summary, "surface_options"), "primitives");
+    const Table t = ReadCsv(dir.File(mode + "/torus_points.csv"));
+    int exact = 0;
+    for (size_t row = 0; row < t.rows.size(); ++row) {
+      if (t.Str(row, "surface_status") != "ok") continue;
+      const Eigen::Vector3d p(t.Num(row, "part_x_m"), t.Num(row, "part_y_m"), t.Num(row, "part_z_m"));
+      const double rho = std::hypot(p.x(), p.y()), cos_v = (rho - 0.02) / 0.01;  // the tube's angle
+      const double h_exact = 0.5 * (-1 / 0.01 - cos_v / rho);
+      exact += std::abs(t.Num(row, "H") - h_exact) <= 1e-5 * 100;
+    }
+    if (mode == "on") {
+      EXPECT_EQ(Member(primitives, "found").number, 1);
+      EXPECT_EQ(Member(primitives, "points").number, n * n);
+      EXPECT_EQ(exact, n * n);
+      EXPECT_NE(run.out.find("256 ok points take the exact values of 1 recognised primitives"),
+                std::string::npos)
+          << run.out;
+    } else {
+      EXPECT_FALSE(Member(primitives, "recognise").boolean);
+      EXPECT_LT(exact, n * n / 2);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace surfcap

@@ -113,6 +113,16 @@ void AddSurfaceFlags(CLI::App* app, JobOptions& job, SurfaceFlags& f) {
       "less on a larger patch), and nearby points share one fit of it; the summary's\n"
       "surface_options.neighbourhood.scale_selection says what was chosen. fixed: the rings or k\n"
       "nearest alone, one fit per point. --radius always fixes the patch");
+  app->add_option_function<std::string>(
+      "--primitives",
+      [&job](const std::string& name) {
+        if (name != "on" && name != "off") throw CLI::ValidationError("--primitives", "expected on or off");
+        job.surface.recognise_primitives = name == "on";
+      },
+      "on (default): on a mesh whose facets are coarse for its curvature (a CAD export), the planes,\n"
+      "spheres, cylinders, cones and tori its vertices lie on (to 4 roundings of the coordinates) are\n"
+      "recognised and their vertices take the primitive's exact values where the jet is the worse; the\n"
+      "summary's surface_options.primitives counts them. off: the jet and the one-ring check alone");
   app->add_option("--neighbors", job.surface.neighbours,
                   "k: at least k points per fit: mesh rings or k nearest (default 32)");
   app->add_option("--radius", f.radius,
@@ -268,6 +278,12 @@ void PrintResult(const JobResult& r) {
       show(SurfaceStatusName(static_cast<SurfaceStatus>(s)), r.surface_counts[s]);
   }
   std::printf(" (%.2f s)\n", r.seconds_total);
+  if (r.primitive_points > 0) {
+    std::printf(
+        "%d ok points take the exact values of %d recognised primitives (planes, spheres, cylinders, "
+        "cones, tori; --primitives)\n",
+        r.primitive_points, r.primitives);
+  }
   if (r.approach_auto)
     std::printf("approach (auto): %.3f,%.3f,%.3f\n", r.approach.x(), r.approach.y(), r.approach.z());
   std::printf("wrote:\n");
