@@ -36,12 +36,65 @@ std::optional<JetFitResult> LadderFit(const Setup& setup, int v, const Eigen::Ve
   return fit;
 }
 
+// A fit's residual per degree of freedom: an unbiased estimate of the heights' noise.
+double ResidualPerFreedom(const JetFitResult& fit, size_t n, int coefficients) {
+  return fit.residual_rms_m * std::sqrt(double(n) / std::max<double>(1, double(n) - coefficients));
+}
+
 ScaleEstimate EstimateOf(const JetFitResult& fit, double noise_m) {
   return {0.5 * (fit.k1_per_m + fit.k2_per_m), noise_m * fit.mean_curvature_noise_gain};
 }
 
+// One rung of the ladder: its patch radius, fit and residual per degree of freedom.
+struct Rung {
+  double radius_m;
+  JetFitResult fit;
+  double noise_m;
+};
+
+// The ladder's fits above the base at pilot v, up to the first that fails (too few points, not ok) or
+// whose residual exceeds `stop_noise_m` (the ladder stops there whatever the noise, PilotRadius).
+std::vector<Rung> LadderAbove(const Setup& setup, int v, const Eigen::Vector3d& prior_normal,
+                              double base_radius, double stop_noise_m, Scratch& s) {
+  const int coefficients = JetCoefficientCount(setup.options.jet_degree);
+  std::vector<Rung> rungs;
+  for (int step = 1; step <= setup.options.scale.steps; ++step) {
+    const double radius = base_radius * std::pow(2.0, 0.5 * step);
+    const std::vector<int> ids = PatchAtRadius(setup, v, radius, setup.options.scale.points_per_fit, s);
+    if (static_cast<int>(ids.size()) < 2 * coefficients) break;
+    const std::optional<JetFitResult> fit = LadderFit(setup, v, prior_normal, ids, s);
+    if (!fit) break;
+    rungs.push_back({radius, *fit, ResidualPerFreedom(*fit, ids.size(), coefficients)});
+    if (rungs.back().noise_m > stop_noise_m) break;
+  }
+  return rungs;
+}
+
+// The heights' noise at a pilot, m: the base fit's residual, unless the residual grows over the ladder
+// and then levels off (a rung within kSaturatedGrowth of the one below) at no more than kNoiseGrowthCap
+// times the base's. That plateau is the noise of a scan correlated over about the base patch, which
+// the base jet partly follows and so understates (a real scan of a cylinder of R 252 mm read H from
+// -32 to +27 1/m on its base patches); its top is taken, the last rung before the residual grows
+// again (noisier points further out, or truncation). Truncation alone keeps growing, as r^5 for
+// degree 4 (5.7x per rung), and passes the cap on a coarse or curved CAD mesh. 1.6: the residuals of
+// fits on 48 points scatter by about 12 %, so neighbouring rungs of a plateau differ by up to 1.4x.
+constexpr double kSaturatedGrowth = 1.6, kNoiseGrowthCap = 8;
+
+double PilotNoise(double first_noise_m, const std::vector<Rung>& rungs) {
+  auto saturated = [&](size_t i) {
+    return rungs[i].noise_m <= kNoiseGrowthCap * first_noise_m &&
+           rungs[i].noise_m <= kSaturatedGrowth * rungs[i - 1].noise_m;
+  };
+  size_t i = 1;
+  while (i < rungs.size() && rungs[i].noise_m <= kNoiseGrowthCap * first_noise_m && !saturated(i)) ++i;
+  if (i >= rungs.size() || !saturated(i)) return first_noise_m;
+  while (i + 1 < rungs.size() && saturated(i + 1)) ++i;  // the top of the plateau
+  return std::max(rungs[i].noise_m, first_noise_m);
+}
+
 // The patch radius the ladder selects at pilot v, m (0: the base neighbourhood). The noise of the
-// heights is estimated from the base fit's residual (the smallest patch, the least truncation).
+// heights is the base fit's residual (the smallest patch, the least truncation), or the residual
+// where it saturates (PilotNoise).
 double PilotRadius(const Setup& setup, int v, Scratch& s) {
   const Eigen::Vector3d prior_normal = PriorNormal(setup, v);
   const std::vector<int> base = Neighbourhood(setup, v, s);
@@ -49,28 +102,24 @@ double PilotRadius(const Setup& setup, int v, Scratch& s) {
   if (!first) return 0;
   const auto& positions = setup.samples.positions_m;
   const int coefficients = JetCoefficientCount(setup.options.jet_degree);
-  // The residual per degree of freedom: an unbiased estimate of the heights' noise.
-  auto noise_of = [coefficients](const JetFitResult& fit, size_t n) {
-    return fit.residual_rms_m * std::sqrt(double(n) / std::max<double>(1, double(n) - coefficients));
-  };
-  // The intervals' noise has a floor (an exact fit's residual may be 0); the residual's growth is
-  // judged against the first fit's own, so that exact (double) samples keep their rings.
-  const double first_noise_m = noise_of(*first, base.size());
-  const double noise_m = std::max(first_noise_m, 1e-3 * setup.determined_options.coordinate_precision_m);
   double base_radius = 0;
   for (int id : base) base_radius = std::max(base_radius, (positions[id] - positions[v]).norm());
-  std::vector<ScaleEstimate> ladder{EstimateOf(*first, noise_m)};
   const ScaleSelectionOptions& scale = setup.options.scale;
+  const double base_noise_m = ResidualPerFreedom(*first, base.size(), coefficients);
+  const std::vector<Rung> rungs = LadderAbove(setup, v, prior_normal, base_radius,
+                                              scale.max_residual_growth * kNoiseGrowthCap * base_noise_m, s);
+  // The intervals' noise has a floor (an exact fit's residual may be 0); the residual's growth is
+  // judged against the noise, so that exact (double) samples keep their rings.
+  const double first_noise_m = PilotNoise(base_noise_m, rungs);
+  const double noise_m = std::max(first_noise_m, 1e-3 * setup.determined_options.coordinate_precision_m);
+  std::vector<ScaleEstimate> ladder{EstimateOf(*first, noise_m)};
   double chosen = 0;
-  for (int step = 1; step <= scale.steps; ++step) {
-    const double radius = base_radius * std::pow(2.0, 0.5 * step);
-    const std::vector<int> ids = PatchAtRadius(setup, v, radius, setup.options.scale.points_per_fit, s);
-    if (static_cast<int>(ids.size()) < 2 * coefficients) break;
-    const std::optional<JetFitResult> fit = LadderFit(setup, v, prior_normal, ids, s);
-    if (!fit || noise_of(*fit, ids.size()) > scale.max_residual_growth * first_noise_m) break;
-    ladder.push_back(EstimateOf(*fit, noise_m));
-    if (LargestConsistentScale(ladder, scale.interval_half_width) < step) break;
-    chosen = radius;
+  for (const Rung& rung : rungs) {
+    if (rung.noise_m > scale.max_residual_growth * first_noise_m) break;
+    ladder.push_back(EstimateOf(rung.fit, noise_m));
+    if (LargestConsistentScale(ladder, scale.interval_half_width) < static_cast<int>(ladder.size()) - 1)
+      break;
+    chosen = rung.radius_m;
   }
   return chosen;
 }

@@ -280,6 +280,58 @@ TEST(SurfaceAnalysis, NoisyScanPreset) {
   }
 }
 
+// A scan whose noise is correlated over a few spacings (a scanner's, unlike the white noise above): a
+// cylinder of R 252 mm (H -1.98 1/m) at 0.5 mm over 75 x 75 mm, its heights moved by white noise
+// smoothed by three passes of the five-point average, scaled to 0.0074 spacings RMS (a real scan's
+// figure), the border row left white (4x noisier, as a scan's edges are). The rings' jets partly
+// follow such noise, so their residual understates it; over the ladder the residual grows, levels off
+// at the noise, and grows again where the noisier border comes in: the ladder takes the plateau as the
+// noise (PilotNoise). Share of the ok points 10 mm or more inside whose H is off by more than 5 % of
+// 1/R + 0.5 1/m (the CAD tests' rule), measured: 2.5 % (seeds 1-3: 3.7, 3.3, 1.3 %); before, when the
+// residual's growth stopped the ladder at the rings, 87 %, as many as with the fixed rings.
+TEST(SurfaceAnalysis, CorrelatedScanNoiseGrowsThePatches) {
+  const double R = 0.252, half = 0.0375, h = 0.0005;
+  const int n = 151;
+  SurfaceSamples mesh = test::SampleHeightField(test::Cylinder(R), half, n, true);
+  std::mt19937 rng(5);
+  std::normal_distribution<double> normal(0, 1);
+  std::vector<double> w(n * n);
+  for (double& x : w) x = normal(rng);
+  for (int pass = 0; pass < 3; ++pass) {
+    std::vector<double> next = w;
+    for (int j = 1; j + 1 < n; ++j) {  // the border stays white: 4x noisier, as a scan's edges are
+      for (int i = 1; i + 1 < n; ++i) {
+        const int k = i + j * n;
+        next[k] = (w[k] + w[k - 1] + w[k + 1] + w[k - n] + w[k + n]) / 5;
+      }
+    }
+    w = next;
+  }
+  double sum2 = 0;
+  for (double x : w) sum2 += x * x;
+  const double scale = 0.0074 * h / std::sqrt(sum2 / w.size());
+  for (int k = 0; k < n * n; ++k) mesh.positions_m[k].z() += scale * w[k];
+  auto wrong_share = [&](const SurfaceAnalysis& a) {
+    int ok = 0, wrong = 0;
+    for (int v = 0; v < mesh.VertexCount(); ++v) {
+      const Eigen::Vector3d& p = mesh.positions_m[v];
+      if (std::abs(p.x()) > half - 0.01 || std::abs(p.y()) > half - 0.01) continue;
+      if (a.points[v].status != SurfaceStatus::kOk) continue;
+      ++ok;
+      wrong += std::abs(a.points[v].frame.mean_curvature_per_m + 0.5 / R) > 0.05 / R + 0.5;
+    }
+    return ok > 0 ? double(wrong) / ok : 1.0;
+  };
+  SurfaceAnalysisOptions fixed;
+  fixed.select_scale = false;
+  const double selected = wrong_share(AnalyzeSurface(mesh, SurfaceAnalysisOptions{}));
+  const double rings = wrong_share(AnalyzeSurface(mesh, fixed));
+  std::printf("correlated scan noise: H wrong on %.1f %% of the ok points (fixed rings %.1f %%)\n",
+              100 * selected, 100 * rings);
+  EXPECT_LT(selected, 0.08);
+  EXPECT_GT(rings, 0.5);  // the case is hard: the rings alone are mostly wrong
+}
+
 // A sphere cap of radius R sampled as a mesh at spacing h over a square of half-width `half`, then
 // moved `offset_m` along x and y and rounded to float32 (as an STL or PLY stores it); the median of
 // ||H| - 1/R| R over the central square of half-width half / 2, with and without scale selection.
