@@ -52,76 +52,101 @@ struct Rung {
   double noise_m;
 };
 
-// The ladder's fits above the base at pilot v, up to the first that fails (too few points, not ok) or
-// whose residual exceeds `stop_noise_m` (the ladder stops there whatever the noise, PilotRadius).
-std::vector<Rung> LadderAbove(const Setup& setup, int v, const Eigen::Vector3d& prior_normal,
-                              double base_radius, double stop_noise_m, Scratch& s) {
+// The ladder's next fit above the base at pilot v onto `rungs`; false where there is none (too few
+// points, or the fit is not ok).
+bool AddRung(const Setup& setup, int v, const Eigen::Vector3d& prior_normal, double base_radius,
+             std::vector<Rung>& rungs, Scratch& s) {
+  const int step = static_cast<int>(rungs.size()) + 1;
+  if (step > setup.options.scale.steps) return false;
   const int coefficients = JetCoefficientCount(setup.options.jet_degree);
-  std::vector<Rung> rungs;
-  for (int step = 1; step <= setup.options.scale.steps; ++step) {
-    const double radius = base_radius * std::pow(2.0, 0.5 * step);
-    const std::vector<int> ids = PatchAtRadius(setup, v, radius, setup.options.scale.points_per_fit, s);
-    if (static_cast<int>(ids.size()) < 2 * coefficients) break;
-    const std::optional<JetFitResult> fit = LadderFit(setup, v, prior_normal, ids, s);
-    if (!fit) break;
-    rungs.push_back({radius, *fit, ResidualPerFreedom(*fit, ids.size(), coefficients)});
-    if (rungs.back().noise_m > stop_noise_m) break;
-  }
-  return rungs;
+  const double radius = base_radius * std::pow(2.0, 0.5 * step);
+  const std::vector<int> ids = PatchAtRadius(setup, v, radius, setup.options.scale.points_per_fit, s);
+  if (static_cast<int>(ids.size()) < 2 * coefficients) return false;
+  const std::optional<JetFitResult> fit = LadderFit(setup, v, prior_normal, ids, s);
+  if (!fit) return false;
+  rungs.push_back({radius, *fit, ResidualPerFreedom(*fit, ids.size(), coefficients)});
+  return true;
 }
 
-// The heights' noise at a pilot, m: the base fit's residual, unless the residual grows over the ladder
-// and then levels off (a rung within kSaturatedGrowth of the one below) at no more than kNoiseGrowthCap
-// times the base's. That plateau is the noise of a scan correlated over about the base patch, which
-// the base jet partly follows and so understates (a real scan of a cylinder of R 252 mm read H from
-// -32 to +27 1/m on its base patches); its top is taken, the last rung before the residual grows
-// again (noisier points further out, or truncation). Truncation alone keeps growing, as r^5 for
-// degree 4 (5.7x per rung), and passes the cap on a coarse or curved CAD mesh. 1.6: the residuals of
-// fits on 48 points scatter by about 12 %, so neighbouring rungs of a plateau differ by up to 1.4x.
+// The heights' noise at a pilot, m, where the climb with the base fit's residual stopped because rung
+// `grown`'s residual grew past it: the residual where it levels off above that rung (a rung within
+// kSaturatedGrowth of the one below) at no more than kNoiseGrowthCap times the base's, else the base's.
+// That plateau is the noise of a scan correlated over about the base patch, which the base jet partly
+// follows and so understates (a real scan of a cylinder of R 252 mm read H from -32 to +27 1/m on its
+// base patches); its top is taken, the last rung before the residual grows again (noisier points
+// further out, or truncation). Truncation alone keeps growing, as r^5 for degree 4 (5.7x per rung),
+// and passes the cap on a coarse or curved CAD mesh. 1.6: the residuals of fits on 48 points scatter
+// by about 12 %, so neighbouring rungs of a plateau differ by up to 1.4x.
 constexpr double kSaturatedGrowth = 1.6, kNoiseGrowthCap = 8;
 
-double PilotNoise(double first_noise_m, const std::vector<Rung>& rungs) {
+double PilotNoise(double first_noise_m, const std::vector<Rung>& rungs, size_t grown) {
   auto saturated = [&](size_t i) {
     return rungs[i].noise_m <= kNoiseGrowthCap * first_noise_m &&
            rungs[i].noise_m <= kSaturatedGrowth * rungs[i - 1].noise_m;
   };
-  size_t i = 1;
+  size_t i = grown + 1;
   while (i < rungs.size() && rungs[i].noise_m <= kNoiseGrowthCap * first_noise_m && !saturated(i)) ++i;
   if (i >= rungs.size() || !saturated(i)) return first_noise_m;
   while (i + 1 < rungs.size() && saturated(i + 1)) ++i;  // the top of the plateau
   return std::max(rungs[i].noise_m, first_noise_m);
 }
 
-// The patch radius the ladder selects at pilot v, m (0: the base neighbourhood). The noise of the
-// heights is the base fit's residual (the smallest patch, the least truncation), or the residual
-// where it saturates (PilotNoise).
+// A climb of the ladder with the heights' noise noise_m: the rungs kept (0: the base alone), and
+// whether it stopped on the residual's growth.
+struct Climb {
+  int kept = 0;
+  bool stopped_on_growth = false;
+};
+
+// Climbs from the base fit while each rung's residual is within max_residual_growth of noise_m and its
+// H agrees with every lower one's (LargestConsistentScale), fitting rungs as it needs them (`more`).
+template <typename More>
+Climb ClimbLadder(const Setup& setup, const JetFitResult& first, const std::vector<Rung>& rungs,
+                  double noise_m, More more) {
+  const ScaleSelectionOptions& scale = setup.options.scale;
+  // The intervals' noise has a floor (an exact fit's residual may be 0); the residual's growth is
+  // judged against the noise itself, so that exact (double) samples keep their rings.
+  const double interval_noise_m = std::max(noise_m, 1e-3 * setup.determined_options.coordinate_precision_m);
+  std::vector<ScaleEstimate> ladder{EstimateOf(first, interval_noise_m)};
+  Climb climb;
+  for (size_t i = 0; i < rungs.size() || more(); ++i) {
+    const Rung& rung = rungs[i];
+    if (rung.noise_m > scale.max_residual_growth * noise_m) {
+      climb.stopped_on_growth = true;
+      break;
+    }
+    ladder.push_back(EstimateOf(rung.fit, interval_noise_m));
+    if (LargestConsistentScale(ladder, scale.interval_half_width) < static_cast<int>(ladder.size()) - 1)
+      break;
+    climb.kept = static_cast<int>(i) + 1;
+  }
+  return climb;
+}
+
+// The patch radius the ladder selects at pilot v, m (0: the base neighbourhood). The heights' noise is
+// the base fit's residual (the smallest patch, the least truncation); where the climb stops on the
+// residual's growth, the rungs above are fitted up to 8x the base's residual and, where the residual
+// levels off (PilotNoise), the ladder is climbed again with that noise.
 double PilotRadius(const Setup& setup, int v, Scratch& s) {
   const Eigen::Vector3d prior_normal = PriorNormal(setup, v);
   const std::vector<int> base = Neighbourhood(setup, v, s);
   const std::optional<JetFitResult> first = LadderFit(setup, v, prior_normal, base, s);
   if (!first) return 0;
   const auto& positions = setup.samples.positions_m;
-  const int coefficients = JetCoefficientCount(setup.options.jet_degree);
   double base_radius = 0;
   for (int id : base) base_radius = std::max(base_radius, (positions[id] - positions[v]).norm());
-  const ScaleSelectionOptions& scale = setup.options.scale;
-  const double base_noise_m = ResidualPerFreedom(*first, base.size(), coefficients);
-  const std::vector<Rung> rungs = LadderAbove(setup, v, prior_normal, base_radius,
-                                              scale.max_residual_growth * kNoiseGrowthCap * base_noise_m, s);
-  // The intervals' noise has a floor (an exact fit's residual may be 0); the residual's growth is
-  // judged against the noise, so that exact (double) samples keep their rings.
-  const double first_noise_m = PilotNoise(base_noise_m, rungs);
-  const double noise_m = std::max(first_noise_m, 1e-3 * setup.determined_options.coordinate_precision_m);
-  std::vector<ScaleEstimate> ladder{EstimateOf(*first, noise_m)};
-  double chosen = 0;
-  for (const Rung& rung : rungs) {
-    if (rung.noise_m > scale.max_residual_growth * first_noise_m) break;
-    ladder.push_back(EstimateOf(rung.fit, noise_m));
-    if (LargestConsistentScale(ladder, scale.interval_half_width) < static_cast<int>(ladder.size()) - 1)
-      break;
-    chosen = rung.radius_m;
+  const double base_noise_m =
+      ResidualPerFreedom(*first, base.size(), JetCoefficientCount(setup.options.jet_degree));
+  std::vector<Rung> rungs;
+  auto more = [&] { return AddRung(setup, v, prior_normal, base_radius, rungs, s); };
+  Climb climb = ClimbLadder(setup, *first, rungs, base_noise_m, more);
+  if (climb.stopped_on_growth) {
+    while (rungs.back().noise_m <= kNoiseGrowthCap * base_noise_m && more()) {
+    }
+    const double noise_m = PilotNoise(base_noise_m, rungs, climb.kept);
+    if (noise_m > base_noise_m) climb = ClimbLadder(setup, *first, rungs, noise_m, [] { return false; });
   }
-  return chosen;
+  return climb.kept > 0 ? rungs[climb.kept - 1].radius_m : 0.0;
 }
 
 // The first of `vertices` (in their order) in each (cube of cell_m, sheet).

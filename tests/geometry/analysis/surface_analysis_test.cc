@@ -287,8 +287,8 @@ TEST(SurfaceAnalysis, NoisyScanPreset) {
 // follow such noise, so their residual understates it; over the ladder the residual grows, levels off
 // at the noise, and grows again where the noisier border comes in: the ladder takes the plateau as the
 // noise (PilotNoise). Share of the ok points 10 mm or more inside whose H is off by more than 5 % of
-// 1/R + 0.5 1/m (the CAD tests' rule), measured: 2.5 % (seeds 1-3: 3.7, 3.3, 1.3 %); before, when the
-// residual's growth stopped the ladder at the rings, 87 %, as many as with the fixed rings.
+// 1/R + 0.5 1/m (the CAD tests' rule), measured: 1.1 %; before, when the residual's growth stopped the
+// ladder at the rings, 87 %, as many as with the fixed rings.
 TEST(SurfaceAnalysis, CorrelatedScanNoiseGrowsThePatches) {
   const double R = 0.252, half = 0.0375, h = 0.0005;
   const int n = 151;
