@@ -82,19 +82,6 @@ bool NormalAgrees(const Setup& setup, int v, const Primitive& q) {
   return f.defined && f.normal.dot(n) >= std::cos(kNormalAgreementRad + kNormalAgreementShare * turn);
 }
 
-// The longest edge from v to a vertex of its sector's faces, m.
-double LongestChord(const Setup& setup, int v) {
-  const MeshSheets& sheets = *setup.sheets;
-  const auto& p = setup.samples.positions_m;
-  double longest = 0;
-  for (int k = sheets.vertex_face_offsets[v]; k < sheets.vertex_face_offsets[v + 1]; ++k) {
-    if (!sheets.vertex_face_in_sector[k]) continue;
-    for (int u : setup.samples.faces[sheets.vertex_faces[k]])
-      longest = std::max(longest, (p[u] - p[v]).norm());
-  }
-  return longest;
-}
-
 // Whether every corner of face f lies on the primitive.
 bool FaceOnPrimitive(const Setup& setup, int f, const Primitive& q) {
   for (int u : setup.samples.faces[f]) {
@@ -227,12 +214,13 @@ std::vector<int> DetectionVertices(const Setup& setup) {
 // 0.5 1/m: the jet's error on fine rings of real parts reaches a few %; the primitive is exact). On a fine
 // ring a primitive the jet disagrees with lies on the vertices only where they leave a direction undetermined
 // (a B-spline's narrow strips taken for a cylinder: H 78 where the face has 90-114 1/m).
-bool BetterThanFit(const Setup& setup, int v, const PrimitiveFrame& f, const SurfacePoint& point) {
+bool BetterThanFit(const Setup& setup, int v, const PrimitiveFrame& f, const SurfacePoint& point,
+                   Scratch& s) {
   if (point.status != SurfaceStatus::kOk) return true;
   const MongeFrame& m = point.frame;
   const double k_scale =
       std::max({std::abs(m.k1_per_m), std::abs(m.k2_per_m), std::abs(f.k1_per_m), std::abs(f.k2_per_m)});
-  if (LongestChord(setup, v) * k_scale >= kCoarseChordRad) return true;
+  if (RingOf(setup, v, s) * k_scale >= kCoarseChordRad) return true;  // the longest chord
   const double agree = kAgreeShareOfK * k_scale + kAgreeFloorPerM;
   return std::abs(f.k1_per_m - m.k1_per_m) <= agree && std::abs(f.k2_per_m - m.k2_per_m) <= agree;
 }
@@ -314,7 +302,7 @@ void TakePrimitive(const Setup& setup, int v, Scratch& s, SurfacePoint& point) {
     best_on = on;
     best_frame = f;
   }
-  if (best < 0 || !BetterThanFit(setup, v, best_frame, point)) return;
+  if (best < 0 || !BetterThanFit(setup, v, best_frame, point, s)) return;  // (s.ring_ids reused)
   point = SurfacePoint{};
   point.frame.position_m = p;
   point.neighbour_count = best_on;
