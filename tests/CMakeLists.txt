@@ -107,6 +107,11 @@ add_dependencies(cad_tests surfcap_occt_reader surfcap)
 # COST: ctest -j starts the CAD tests first (a fresh build has no timings): the real parts take 1-2 min
 # each under the sanitizers, and started last they would run alone at the end.
 gtest_discover_tests(cad_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS end_to_end COST 100)
+# Under the sanitizers the real parts are judged at one tessellation (the figures are the Release run's;
+# the sanitizers look at the same code on fewer vertices: CrankArm's nine exports took 223 s there).
+if(SURFCAP_SANITIZE)
+  target_compile_definitions(cad_tests PRIVATE SURFCAP_SANITIZED=1)
+endif()
 
 # Benchmarks (Google Benchmark): built, never run by ctest.
 if(SURFCAP_BENCHMARKS)

@@ -65,12 +65,22 @@ std::vector<RealPart> PartsToJudge() {
   return parts;
 }
 
-// One part, at every export and deflection below: its worst wrong-but-ok share within the guard.
+// The tessellations judged: those users pick; under the sanitizers (a build whose figures the Release
+// run checks) only the first, so that they look at the same code on a fifth of the vertices.
+std::vector<Tessellation> Tessellations() {
+#ifdef SURFCAP_SANITIZED
+  return {Tessellation{0.05, 28.6}};
+#else
+  return {Tessellation{0.05, 28.6}, Tessellation{0.01, 11.5}, Tessellation{0.1, 28.6}};
+#endif
+}
+
+// One part, at every export and tessellation: its worst wrong-but-ok share within the guard.
 void JudgeExports(const RealPart& part) {
   test::TempDir dir;
   const std::string& path = part.path;
   const std::string name = path.substr(path.rfind('/') + 1);
-  for (const Tessellation t : {Tessellation{0.05, 28.6}, Tessellation{0.01, 11.5}, Tessellation{0.1, 28.6}}) {
+  for (const Tessellation t : Tessellations()) {
     for (const StlExport how : {StlExport::kBinary, StlExport::kAsciiOcct, StlExport::kAscii6Digits}) {
       char label[96];
       std::snprintf(label, sizeof label, "%s %g mm %.2g rad", name.c_str(), t.deflection_mm,
