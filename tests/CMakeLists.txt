@@ -32,7 +32,7 @@ surfcap_layer_tests(kinematics planning branch_choice path_feed best_tool_roll t
   timed_path
   LINKS surfcap_geometry_surface)
 surfcap_layer_tests(kinematics collision arm_capsules collision_check path_collisions)
-surfcap_layer_tests(geometry surface surface_frame workpiece)
+surfcap_layer_tests(geometry surface surface_frame workpiece item_share)
 surfcap_layer_tests(geometry mesh mesh_sheets weld_vertices)
 surfcap_layer_tests(geometry fit jet_fit native_jet_fit determined_jet_fit small_least_squares chord_curvature
   primitive_surface primitive_detection)
@@ -80,7 +80,7 @@ add_executable(end_to_end_tests
   pipeline/workpiece_cloud_test.cc
   pipeline/golden_outputs_test.cc
   pipeline/report_test.cc
-  pipeline/mpi_place_test.cc
+  pipeline/mpi_jobs_test.cc
 )
 # MeshLab reading every output (needs meshlabserver and xvfb-run).
 add_executable(meshlab_tests pipeline/meshlab_test.cc)

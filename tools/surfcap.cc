@@ -54,12 +54,15 @@ int main(int argc, char** argv) {
     }
     for (const auto& command : all) {
       if (!command->app()->parsed()) continue;
-      // Only place splits its work over mpirun's processes; N copies of another job would write the
-      // same files at once.
-      if (LaunchedWorldSize() > 1 && command->app()->get_name() != "place") {
+      // place, analyze and curvature split their work over mpirun's processes; N copies of another
+      // command would write the same files at once.
+      const std::string name = command->app()->get_name();
+      if (LaunchedWorldSize() > 1 && name != "place" && name != "analyze" && name != "curvature") {
         if (LaunchedRank() == 0)
-          std::fprintf(stderr, "surfcap: %s does not use MPI: run it without mpirun (surfcap place does)\n",
-                       command->app()->get_name().c_str());
+          std::fprintf(stderr,
+                       "surfcap: %s does not use MPI: run it without mpirun (place, analyze and curvature "
+                       "do)\n",
+                       name.c_str());
         return kExitUsage;
       }
       return command->Run(CommandLine(argc, argv));

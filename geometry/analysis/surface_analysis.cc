@@ -286,14 +286,18 @@ SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnaly
   std::atomic<long> done{0};
   std::mutex progress_mutex;
   constexpr int kGrain = 256;
-  tbb::parallel_for(tbb::blocked_range<int>(0, nv, kGrain), [&](const tbb::blocked_range<int>& r) {
-    Scratch& s = scratch.local();
-    for (int v = r.begin(); v != r.end(); ++v) AnalysePoint(setup, v, s, out.points[v]);
-    const long now = done.fetch_add(r.size()) + r.size();
-    if (progress) {
-      std::lock_guard<std::mutex> lock(progress_mutex);
-      progress(now, nv);
-    }
+  // Every point on its own (or, shared between processes, this process's block of them).
+  ShareItems(options.share, out.points.data(), nv, [&](long begin, long end) {
+    tbb::parallel_for(tbb::blocked_range<int>(int(begin), int(end), kGrain),
+                      [&](const tbb::blocked_range<int>& r) {
+                        Scratch& s = scratch.local();
+                        for (int v = r.begin(); v != r.end(); ++v) AnalysePoint(setup, v, s, out.points[v]);
+                        const long now = done.fetch_add(r.size()) + r.size();
+                        if (progress) {
+                          std::lock_guard<std::mutex> lock(progress_mutex);
+                          progress(now, end - begin);
+                        }
+                      });
   });
   spacing_task.wait();
   for (const SurfacePoint& p : out.points) {

@@ -9,9 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "geometry/fit/jet_fit.h"
-#include "geometry/surface/parallel_touch_allocator.h"
 #include "geometry/analysis/scale_selection.h"
+#include "geometry/fit/jet_fit.h"
+#include "geometry/surface/item_share.h"
+#include "geometry/surface/parallel_touch_allocator.h"
 #include "geometry/surface/surface_frame.h"
 #include "geometry/surface/surface_samples.h"
 
@@ -90,6 +91,10 @@ struct SurfaceAnalysisOptions {
   /// the fit is the worse (surface_analysis_primitives.cc). On by default: a CAD export's facets may
   /// span 30 deg of a fillet, where a jet is 10 % off.
   bool recognise_primitives = true;
+  /// The points' fits split between processes (mpirun; geometry/surface/item_share.h): each computes its
+  /// block and all end with every point. Empty: this process fits every point. The result does not
+  /// depend on it.
+  ItemShare share;
   void Check() const;                  ///< Throws std::invalid_argument naming the bad field.
 };
 

@@ -313,11 +313,14 @@ void FitSharedJets(Setup& setup, const std::vector<int>& fitted, double pilot_ce
     setup.vertex_jet[fitted[i]] = it->second;
   }
   setup.shared_jets.resize(site_centre.size());
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, site_centre.size(), 16), [&](const auto& r) {
-    Scratch& s = scratch.local();
-    for (size_t i = r.begin(); i != r.end(); ++i)
-      setup.shared_jets[i] = SharedJetAt(setup, site_centre[i].first, s);
-  });
+  ShareItems(setup.options.share, setup.shared_jets.data(), long(site_centre.size()),
+             [&](long begin, long end) {
+               tbb::parallel_for(tbb::blocked_range<size_t>(begin, end, 16), [&](const auto& r) {
+                 Scratch& s = scratch.local();
+                 for (size_t i = r.begin(); i != r.end(); ++i)
+                   setup.shared_jets[i] = SharedJetAt(setup, site_centre[i].first, s);
+               });
+             });
 }
 
 }  // namespace
@@ -332,12 +335,12 @@ int SelectPatchRadii(Setup& setup, double spacing_m, tbb::enumerable_thread_spec
   const double cell_m = setup.options.pilot_cell_in_spacings * spacing_m;
   const std::vector<int> pilots = FirstPerCell(setup, fitted, cell_m);
   std::vector<double> radii(pilots.size());
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, pilots.size(), 16),
-                    [&](const tbb::blocked_range<size_t>& r) {
-                      Scratch& s = scratch.local();
-                      for (size_t i = r.begin(); i != r.end(); ++i)
-                        radii[i] = PilotRadius(setup, pilots[i], s);
-                    });
+  ShareItems(setup.options.share, radii.data(), long(pilots.size()), [&](long begin, long end) {
+    tbb::parallel_for(tbb::blocked_range<size_t>(begin, end, 16), [&](const tbb::blocked_range<size_t>& r) {
+      Scratch& s = scratch.local();
+      for (size_t i = r.begin(); i != r.end(); ++i) radii[i] = PilotRadius(setup, pilots[i], s);
+    });
+  });
   SpreadPilotRadii(setup, pilots, radii, cell_m, fitted);
   FitSharedJets(setup, fitted, cell_m, scratch);
   return static_cast<int>(pilots.size());

@@ -51,23 +51,32 @@ std::vector<int> BranchCountSample(std::vector<int> candidates, int sample_point
   return sample;
 }
 
-BranchReach CountBranchReach(const RobotModel& robot, const PointKinematicsOptions& options, int count,
-                             const std::function<SurfacePointInBase(int)>& pose) {
-  std::vector<std::uint8_t> reached(static_cast<size_t>(std::max(count, 0)), 0);  // bit b: branch b
-  tbb::parallel_for(tbb::blocked_range<int>(0, count, 256), [&](const tbb::blocked_range<int>& r) {
-    for (int i = r.begin(); i != r.end(); ++i) {
-      const auto statuses = BranchStatuses(robot, pose(i), options);
-      for (int b = 0; b < kBranchCount; ++b) reached[i] |= (statuses[b] == PointStatus::kOk) << b;
-    }
-  });
+std::uint8_t ReachedBranches(const RobotModel& robot, const SurfacePointInBase& point,
+                             const PointKinematicsOptions& options) {
+  const auto statuses = BranchStatuses(robot, point, options);
+  std::uint8_t bits = 0;
+  for (int b = 0; b < kBranchCount; ++b) bits |= (statuses[b] == PointStatus::kOk) << b;
+  return bits;
+}
+
+BranchReach TallyBranchReach(const std::vector<std::uint8_t>& reached) {
   BranchReach out;
-  out.points_counted = count;
+  out.points_counted = static_cast<int>(reached.size());
   for (std::uint8_t bits : reached) {
     for (int b = 0; b < kBranchCount; ++b) out.points_reached[b] += (bits >> b) & 1;
   }
   out.most_reached = static_cast<Branch>(
       std::max_element(out.points_reached.begin(), out.points_reached.end()) - out.points_reached.begin());
   return out;
+}
+
+BranchReach CountBranchReach(const RobotModel& robot, const PointKinematicsOptions& options, int count,
+                             const std::function<SurfacePointInBase(int)>& pose) {
+  std::vector<std::uint8_t> reached(static_cast<size_t>(std::max(count, 0)), 0);  // bit b: branch b
+  tbb::parallel_for(tbb::blocked_range<int>(0, count, 256), [&](const tbb::blocked_range<int>& r) {
+    for (int i = r.begin(); i != r.end(); ++i) reached[i] = ReachedBranches(robot, pose(i), options);
+  });
+  return TallyBranchReach(reached);
 }
 
 }  // namespace surfcap

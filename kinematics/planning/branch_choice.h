@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -44,8 +45,16 @@ struct BranchReach {
 
 /// Counts, over `count` points whose tool poses `pose(i)` gives (base frame; only position and
 /// normal are used), the points each branch reaches. In parallel; the result does not depend on the
-/// thread count.
+/// thread count. ReachedBranches and TallyBranchReach are its two steps, for a caller that splits the
+/// points between processes.
 BranchReach CountBranchReach(const RobotModel& robot, const PointKinematicsOptions& options, int count,
                              const std::function<SurfacePointInBase(int)>& pose);
+
+/// The branches that reach the tool pose of `point`: bit b set where BranchStatuses gives kOk on branch b.
+std::uint8_t ReachedBranches(const RobotModel& robot, const SurfacePointInBase& point,
+                             const PointKinematicsOptions& options);
+
+/// The counts of points each branch reaches, from every point's ReachedBranches.
+BranchReach TallyBranchReach(const std::vector<std::uint8_t>& reached);
 
 }  // namespace surfcap

@@ -290,6 +290,12 @@ JobResult RunJobOnPart(const JobOptions& requested, const AnalysedPart& part,
     }
   }
 
+  // Under mpirun the ranks but 0 stop here: their results are rank 0's, which writes them.
+  if (!options.write_outputs) {
+    result.seconds_total = Seconds(t_start);
+    return result;
+  }
+
   // 6. Outputs, written as temporaries.
   t = Clock::now();
   OutputSet files(options.output_dir, options.input);

@@ -5,11 +5,12 @@
 #include <string>
 
 #include "geometry/analysis/surface_analysis.h"
-#include "kinematics/planning/best_tool_roll.h"
-#include "kinematics/planning/branch_choice.h"
-#include "kinematics/placement/part_placement.h"
+#include "geometry/surface/item_share.h"
 #include "kinematics/arms/robot_model.h"
 #include "kinematics/method/surface_point_kinematics.h"
+#include "kinematics/placement/part_placement.h"
+#include "kinematics/planning/best_tool_roll.h"
+#include "kinematics/planning/branch_choice.h"
 #include "pipeline/io/load_surface.h"
 #include "pipeline/outputs/figure.h"
 #include "pipeline/outputs/glyphs.h"
@@ -68,6 +69,13 @@ struct JobOptions {
   bool write_report = true;  ///< NAME_report.html (its pictures are PNGs, whatever plot_format)
   bool quiet = false;        ///< No progress on stderr.
   std::string command_line;  ///< Recorded in the summary.
+  /// Under mpirun (pipeline/parallel/mpi_tasks.h): Phase A's and Phase B's per-point loops split between
+  /// the processes, each computing its block of the points (empty: this process computes them all).
+  /// The results do not depend on it.
+  ItemShare share;
+  /// Writes the outputs. Under mpirun only rank 0 does; the others stop after Phase B (their results
+  /// are rank 0's too).
+  bool write_outputs = true;
 };
 
 /// The default job of `surfcap analyze`: the paper's UR5, 284.5 mm tool and placement.

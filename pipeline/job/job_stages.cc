@@ -202,49 +202,63 @@ SurfacePointInBase PoseInBase(const MongeFrame& m, const Eigen::Isometry3d& base
 
 // most_reached: the branch that reaches most of the analysable points (or of a sample of them).
 BranchReach CountReach(const SurfaceAnalysis& analysis, const Eigen::Isometry3d& base_from_part,
-                       const RobotJobOptions& ro) {
+                       const RobotJobOptions& ro, const ItemShare& share) {
   std::vector<int> candidates;
   for (int v = 0; v < static_cast<int>(analysis.points.size()); ++v) {
     if (analysis.points[v].status == SurfaceStatus::kOk) candidates.push_back(v);
   }
   candidates = BranchCountSample(std::move(candidates), ro.branch_sample_points);
-  return CountBranchReach(ro.robot, ro.point, static_cast<int>(candidates.size()), [&](int i) {
-    return PoseInBase(analysis.points[candidates[i]].frame, base_from_part);
+  // CountBranchReach's steps, the points split between processes (when shared).
+  std::vector<std::uint8_t> reached(candidates.size(), 0);
+  ShareItems(share, reached.data(), long(reached.size()), [&](long begin, long end) {
+    tbb::parallel_for(tbb::blocked_range<long>(begin, end, 256), [&](const tbb::blocked_range<long>& r) {
+      for (long i = r.begin(); i != r.end(); ++i) {
+        reached[i] = ReachedBranches(
+            ro.robot, PoseInBase(analysis.points[candidates[i]].frame, base_from_part), ro.point);
+      }
+    });
   });
+  return TallyBranchReach(reached);
 }
 
 // Phase B at every analysable point on `branch` (-1: the best at each point), with progress.
 void AnalyzeEveryPoint(const SurfaceAnalysis& analysis, const RobotJobOptions& ro, Branch branch, bool quiet,
-                       RobotStage& stage) {
+                       const ItemShare& share, RobotStage& stage) {
   const int n = static_cast<int>(analysis.points.size());
   stage.points.resize(n);
   if (ro.best_roll) stage.fixed_roll_feed_min_m_s.assign(n, std::nan(""));
   Progress progress("kinematics", quiet);
   std::atomic<long> done{0};
   std::mutex m;
-  tbb::parallel_for(tbb::blocked_range<int>(0, n, 512), [&](const tbb::blocked_range<int>& r) {
-    for (int v = r.begin(); v != r.end(); ++v) {
-      const SurfacePoint& sp = analysis.points[v];
-      if (sp.status != SurfaceStatus::kOk) {
-        stage.points[v].status =
-            sp.status == SurfaceStatus::kNotSelected ? PointStatus::kNotSelected : PointStatus::kFitFailed;
-        continue;
-      }
-      const SurfacePointInBase point = InBase(FullFrame(sp), stage.base_from_part);
-      if (!ro.best_roll) {
-        stage.points[v] = AnalyzeSurfacePoint(ro.robot, point, branch, ro.point);
-        continue;
-      }
-      const BestRoll best = AnalyzeSurfacePointAtBestRoll(ro.robot, point, branch, ro.point, ro.roll);
-      stage.points[v] = best.kinematics;
-      stage.points[v].tool_roll_rad = best.tool_roll_rad;
-      if (best.fixed.status == PointStatus::kOk)
-        stage.fixed_roll_feed_min_m_s[v] = best.fixed.capability.feed_min_m_s;
-    }
-    const long now = done.fetch_add(r.size()) + r.size();
-    std::lock_guard<std::mutex> lock(m);
-    progress.Update(now, n);
+  ShareItems(share, stage.points.data(), n, [&](long begin, long end) {
+    tbb::parallel_for(
+        tbb::blocked_range<int>(int(begin), int(end), 512), [&](const tbb::blocked_range<int>& r) {
+          for (int v = r.begin(); v != r.end(); ++v) {
+            const SurfacePoint& sp = analysis.points[v];
+            if (sp.status != SurfaceStatus::kOk) {
+              stage.points[v].status = sp.status == SurfaceStatus::kNotSelected ? PointStatus::kNotSelected
+                                                                                : PointStatus::kFitFailed;
+              continue;
+            }
+            const SurfacePointInBase point = InBase(FullFrame(sp), stage.base_from_part);
+            if (!ro.best_roll) {
+              stage.points[v] = AnalyzeSurfacePoint(ro.robot, point, branch, ro.point);
+              continue;
+            }
+            const BestRoll best = AnalyzeSurfacePointAtBestRoll(ro.robot, point, branch, ro.point, ro.roll);
+            stage.points[v] = best.kinematics;
+            stage.points[v].tool_roll_rad = best.tool_roll_rad;
+            if (best.fixed.status == PointStatus::kOk)
+              stage.fixed_roll_feed_min_m_s[v] = best.fixed.capability.feed_min_m_s;
+          }
+          const long now = done.fetch_add(r.size()) + r.size();
+          std::lock_guard<std::mutex> lock(m);
+          progress.Update(now, end - begin);
+        });
   });
+  // The fixed roll's feeds were computed with the kinematics, block by block: only exchanged here (the
+  // blocks are the same for the same n, so there is nothing left to fill).
+  if (ro.best_roll) ShareItems(share, stage.fixed_roll_feed_min_m_s.data(), n, [](long, long) {});
   for (const PointKinematics& p : stage.points) ++stage.status_counts[static_cast<int>(p.status)];
 }
 
@@ -306,9 +320,10 @@ SurfaceStage RunSurfaceStage(const SurfaceSamples& samples, const JobOptions& op
   SurfaceStage stage;
   {
     Progress progress("fitting", options.quiet);
+    SurfaceAnalysisOptions surface = options.surface;
+    surface.share = options.share;
     stage.analysis = AnalyzeSurface(
-        samples, options.surface, [&](long done, long total) { progress.Update(done, total); },
-        &stage.timings);
+        samples, surface, [&](long done, long total) { progress.Update(done, total); }, &stage.timings);
   }
   stage.warnings = MeshWarnings(stage.analysis);
   for (std::string& w : StatusWarnings(stage.analysis, samples.VertexCount(), options))
@@ -317,6 +332,7 @@ SurfaceStage RunSurfaceStage(const SurfaceSamples& samples, const JobOptions& op
   if (!samples.exact.empty() && options.surface.curvature == CurvatureSource::kExact) {
     SurfaceAnalysisOptions jet = options.surface;
     jet.curvature = CurvatureSource::kJet;
+    jet.share = options.share;
     stage.jet_vs_exact = CompareCurvature(AnalyzeSurface(samples, jet), stage.analysis);
   }
   return stage;
@@ -332,11 +348,11 @@ RobotStage RunRobotStage(const SurfaceAnalysis& analysis, const PartBounds& boun
     stage.branch = ro.branch.named;
   } else if (ro.branch.policy == BranchPolicy::kMostReached) {
     const auto t_branches = Clock::now();
-    stage.reach = CountReach(analysis, stage.base_from_part, ro);
+    stage.reach = CountReach(analysis, stage.base_from_part, ro, options.share);
     stage.branch = stage.reach->most_reached;
     stage.branch_seconds = Seconds(t_branches);
   }
-  AnalyzeEveryPoint(analysis, ro, stage.branch, options.quiet, stage);
+  AnalyzeEveryPoint(analysis, ro, stage.branch, options.quiet, options.share, stage);
   stage.kinematics_seconds = Seconds(t);
   stage.warnings = ReachWarnings(analysis, stage, ro);
   for (std::string& w : LimitWarnings(analysis, stage, ro)) stage.warnings.push_back(std::move(w));

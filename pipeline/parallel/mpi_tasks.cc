@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <initializer_list>
+#include <limits>
+#include <stdexcept>
 #include <string>
 
 #include "pipeline/io/errors.h"
@@ -97,6 +99,31 @@ std::vector<std::vector<EvaluatedCandidate>> RunOverRanks(const MpiWorld& world,
   return out;
 }
 
+// This rank's block of the items, filled by `fill`, then every rank's blocks all-gathered. The items
+// travel as one MPI type of item_bytes, so that counts stay ints up to 2^31 items.
+void ShareOverRanks(const MpiWorld& world, long n, std::size_t item_bytes, void* items,
+                    const std::function<void(long, long)>& fill) {
+  const long begin = ItemShare::BlockBegin(n, world.rank, world.size);
+  const long end = ItemShare::BlockBegin(n, world.rank + 1, world.size);
+  try {
+    fill(begin, end);
+  } catch (const std::exception& e) {
+    // The other ranks wait for this one's block: end the whole run rather than leave them waiting.
+    std::fprintf(stderr, "surfcap (MPI rank %d): internal error: %s\n", world.rank, e.what());
+    MPI_Abort(MPI_COMM_WORLD, kExitInternal);
+  }
+  MPI_Datatype item;
+  MPI_Type_contiguous(static_cast<int>(item_bytes), MPI_BYTE, &item);
+  MPI_Type_commit(&item);
+  std::vector<int> counts(world.size), offsets(world.size);
+  for (int r = 0; r < world.size; ++r) {
+    offsets[r] = static_cast<int>(ItemShare::BlockBegin(n, r, world.size));
+    counts[r] = static_cast<int>(ItemShare::BlockBegin(n, r + 1, world.size)) - offsets[r];
+  }
+  MPI_Allgatherv(MPI_IN_PLACE, 0, item, items, counts.data(), offsets.data(), item, MPI_COMM_WORLD);
+  MPI_Type_free(&item);
+}
+
 #endif  // SURFCAP_HAVE_MPI
 
 // The first of `names` set in the environment, as an integer; -1 when none is.
@@ -162,6 +189,25 @@ CandidateTasks MpiSession::Tasks() const {
   }
 #endif
   return RunTasksOnThreads;
+}
+
+ItemShare MpiSession::Share() const {
+  ItemShare share;
+#ifdef SURFCAP_HAVE_MPI
+  if (world_.size > 1) {
+    const MpiWorld world = world_;
+    share.part = world.rank;
+    share.parts = world.size;
+    share.run = [world](long n, std::size_t item_bytes, void* items,
+                        const std::function<void(long, long)>& fill) {
+      if (n > std::numeric_limits<int>::max()) {
+        throw std::length_error("more than 2^31 points to share over MPI ranks");
+      }
+      ShareOverRanks(world, n, item_bytes, items, fill);
+    };
+  }
+#endif
+  return share;
 }
 
 }  // namespace surfcap

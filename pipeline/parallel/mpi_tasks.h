@@ -12,6 +12,7 @@
 // (SURFCAP_HAVE_MPI); a build without it refuses to run under an mpirun of more than one process.
 #pragma once
 
+#include "geometry/surface/item_share.h"
 #include "kinematics/placement/placement_search.h"
 
 namespace surfcap {
@@ -46,6 +47,10 @@ class MpiSession {
   const MpiWorld& world() const { return world_; }
   /// The tasks split over the ranks (RunTasksOnThreads when there is one process).
   CandidateTasks Tasks() const;
+  /// Per-point loops split over the ranks in contiguous blocks (rank r computes block r of
+  /// ItemShare::BlockBegin), the blocks then all-gathered: every rank ends with every item. Empty when
+  /// there is one process.
+  ItemShare Share() const;
 
  private:
   MpiWorld world_;

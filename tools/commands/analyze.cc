@@ -6,6 +6,7 @@
 #include "pipeline/job/analysis_job.h"
 #include "pipeline/job/config.h"
 #include "pipeline/job/config_json.h"
+#include "pipeline/parallel/mpi_tasks.h"
 #include "tools/commands/commands.h"
 #include "tools/commands/flags.h"
 
@@ -19,7 +20,11 @@ class AnalyzeCommand : public Command {
         "analyze",
         "The main job: Phase A, then at every point the robot's surface-constrained kinematics (IK, J_C#,\n"
         "velocity ellipse, capability, feed under the joint speed limits); with no options the paper's\n"
-        "setup: UR5, 284.5 mm tool, the part's bottom-face centre at (0, -525, -97) mm");
+        "setup: UR5, 284.5 mm tool, the part's bottom-face centre at (0, -525, -97) mm\n"
+        "Under `mpirun -np N` (Open MPI; add --bind-to none to let each process use all its machine's\n"
+        "cores) the points' fits and kinematics are split over the N processes, on one machine or many; rank 0\n"
+        "writes the files, byte-identical to one process's. Every process still loads the whole part and\n"
+        "builds its search structures, so on one machine threads are faster (the README's figures)");
     AddSurfaceFlags(app_, job_, surface_flags_);
     AddRobotFlags(app_, job_, robot_flags_);
   }
@@ -28,12 +33,11 @@ class AnalyzeCommand : public Command {
     ApplySurfaceFlags(job_, surface_flags_, app_);
     ApplyRobotFlags(job_, robot_flags_, app_);
     if (robot_flags_.print_config) {
-      std::fputs(ConfigJson(job_).c_str(), stdout);
+      if (LaunchedRank() == 0) std::fputs(ConfigJson(job_).c_str(), stdout);  // once under mpirun
       return kExitOk;
     }
     job_.command_line = command_line;
-    PrintResult(RunJob(job_));
-    return kExitOk;
+    return RunJobOnRanks("analyze", job_);
   }
 
  private:

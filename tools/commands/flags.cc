@@ -1,15 +1,20 @@
 #include "tools/commands/flags.h"
 
+#include <tbb/global_control.h>
+#include <tbb/info.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 
 #include "pipeline/io/errors.h"
 #include "pipeline/io/load_urdf.h"
 #include "pipeline/job/config.h"
 #include "pipeline/job/job_stages.h"
+#include "pipeline/parallel/mpi_tasks.h"
 
 namespace surfcap::commands {
 
@@ -288,6 +293,35 @@ void PrintResult(const JobResult& r) {
     std::printf("approach (auto): %.3f,%.3f,%.3f\n", r.approach.x(), r.approach.y(), r.approach.z());
   std::printf("wrote:\n");
   for (const std::string& f : r.files) std::printf("  %s\n", f.c_str());
+}
+
+int RunJobOnRanks(const char* command, JobOptions job) {
+  const MpiSession mpi;
+  const MpiWorld& world = mpi.world();
+  job.share = mpi.Share();
+  job.write_outputs = world.rank == 0;
+  if (world.rank > 0) job.quiet = true;
+  // Ranks on one machine share its cores (unless --threads says otherwise). The limit is TBB's, not the
+  // job's option, which the summary records as given: the files do not depend on it.
+  int threads = job.surface.threads > 0 ? job.surface.threads : tbb::info::default_concurrency();
+  std::optional<tbb::global_control> share_cores;
+  if (world.active && job.surface.threads == 0) {
+    threads = std::max(1, threads / world.local_size);
+    share_cores.emplace(tbb::global_control::max_allowed_parallelism, threads);
+  }
+  if (world.size > 1 && !job.quiet)
+    std::fprintf(stderr, "surfcap %s: %d MPI processes (%d on this machine), %d thread(s) each\n", command,
+                 world.size, world.local_size, threads);
+  try {
+    const JobResult result = RunJob(job);
+    if (world.rank == 0) PrintResult(result);
+  } catch (const SurfcapError& e) {
+    if (!world.active) throw;
+    // Every rank meets the same error (same input and options); rank 0 says it.
+    if (world.rank == 0) std::fprintf(stderr, "surfcap: %s\n", e.what());
+    return e.code();
+  }
+  return kExitOk;
 }
 
 // Robot options (all in the base frame; lengths in mm as robot people give them).

@@ -45,6 +45,12 @@ void ApplySurfaceFlags(JobOptions& job, const SurfaceFlags& f, CLI::App* app);
 /// One line of counts per status and the files written (stdout), warnings (stderr).
 void PrintResult(const JobResult& r);
 
+/// Runs `job` and prints its result; under `mpirun -np N` (pipeline/parallel/mpi_tasks.h) the points'
+/// fits and kinematics are split over the N processes, ranks sharing a machine share its cores, and
+/// rank 0 alone prints and writes the files (byte-identical to one process's). `command` names the
+/// subcommand in the message that says so. Returns the exit code.
+int RunJobOnRanks(const char* command, JobOptions job);
+
 // Robot options of analyze and place (all in the base frame; lengths in mm as robot people give them).
 struct RobotFlags {
   std::string model, bottom_centre, translation, rpy, branch, roll_reference;

@@ -5,7 +5,9 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <random>
+#include <vector>
 
 #include "geometry/surface/workpiece.h"
 #include "tests/geometry/test_surfaces.h"
@@ -390,6 +392,60 @@ TEST(SurfaceAnalysis, ScaleSelectionIsDeterministic) {
     ASSERT_EQ(a.points[v].status, b.points[v].status);
     EXPECT_EQ(a.points[v].patch_radius_m, b.points[v].patch_radius_m);
     EXPECT_EQ(a.points[v].frame.mean_curvature_per_m, b.points[v].frame.mean_curvature_per_m);
+  }
+}
+
+// `parts` processes simulated in one: each part's block is filled on a copy of the items as they were
+// before the loop (so a block cannot see what another part computed), then the blocks are put
+// together, as MPI's exchange does (pipeline/parallel/mpi_tasks.cc).
+ItemShare SimulatedProcesses(int parts) {
+  ItemShare share;
+  share.parts = parts;
+  share.run = [parts](long n, std::size_t item_bytes, void* items,
+                      const std::function<void(long, long)>& fill) {
+    char* bytes = static_cast<char*>(items);
+    const std::vector<char> before(bytes, bytes + n * item_bytes);
+    std::vector<char> after(before.size());
+    for (int part = 0; part < parts; ++part) {
+      std::copy(before.begin(), before.end(), bytes);
+      const long begin = ItemShare::BlockBegin(n, part, parts),
+                 end = ItemShare::BlockBegin(n, part + 1, parts);
+      fill(begin, end);
+      std::copy(bytes + begin * item_bytes, bytes + end * item_bytes, after.begin() + begin * item_bytes);
+    }
+    std::copy(after.begin(), after.end(), bytes);
+  };
+  return share;
+}
+
+// The per-point loops split into blocks (scale selection's pilots and shared jets, the points' fits)
+// give every point the same bytes as one loop, on a noisy cloud (scale selection's ladders, k nearest)
+// and on a coarse mesh (rings, the one-ring check, recognised primitives).
+TEST(SurfaceAnalysis, BlocksOfPointsGiveTheSameResultAsOneLoop) {
+  SurfaceSamples cloud = test::SampleHeightField(test::WorkpieceTop(Workpiece::kWp2), 0.02, 101, false, 0.2);
+  std::mt19937 rng(3);
+  std::normal_distribution<double> noise(0, 2e-5);
+  for (Eigen::Vector3d& p : cloud.positions_m) p.z() += noise(rng);
+  const SurfaceSamples mesh = test::SampleHeightField(test::SphereCap(0.01), 0.006, 13, true);
+  for (const SurfaceSamples* samples : {static_cast<const SurfaceSamples*>(&cloud), &mesh}) {
+    SurfaceAnalysisOptions options;
+    const SurfaceAnalysis one = AnalyzeSurface(*samples, options);
+    for (int parts : {2, 3, 7}) {
+      options.share = SimulatedProcesses(parts);
+      const SurfaceAnalysis blocks = AnalyzeSurface(*samples, options);
+      EXPECT_EQ(blocks.status_counts, one.status_counts);
+      EXPECT_EQ(blocks.scale_shared_jet_count, one.scale_shared_jet_count);
+      EXPECT_EQ(blocks.median_residual_rms_m, one.median_residual_rms_m);
+      for (int v = 0; v < samples->VertexCount(); ++v) {
+        const SurfacePoint &a = one.points[v], &b = blocks.points[v];
+        ASSERT_EQ(a.status, b.status) << parts << " parts, point " << v;
+        EXPECT_EQ(a.frame.mean_curvature_per_m, b.frame.mean_curvature_per_m);
+        EXPECT_EQ(a.frame.normal, b.frame.normal);
+        EXPECT_EQ(a.patch_radius_m, b.patch_radius_m);
+        EXPECT_EQ(a.on_primitive, b.on_primitive);
+      }
+    }
+    EXPECT_GT(one.status_counts[static_cast<int>(SurfaceStatus::kOk)], samples->VertexCount() / 2);
   }
 }
 
