@@ -32,8 +32,32 @@ constexpr double kExactFormShareOfK = 0.002, kExactFormFloorPerM = 0.02;
 // ... on rings coarser than this (rad): on WP2's 2 mm grid the one vertex at its peak curvature whose
 // diagonal spans 0.2 rad keeps its jet (H 0.1 1/m off; the chords' 0.55).
 constexpr double kExactFormChordRad = 0.25;
+// A chord's curvature beyond the jet's principal ones by this share of the larger |k| + the agreement
+// floor contradicts the jet (Euler's theorem). The chords' own error is a few % on a coarse CAD ring
+// (tests/geometry/fit/chord_curvature_test.cc); CrankArm's r 6.5 mm B-spline fillets at 0.05 mm have
+// chords of 134-150 1/m where the jet reads k1 85-120 and the face has 154.
+constexpr double kEulerShareOfK = 0.05;
+// The error of a coarse ring's jet normal allowed for in the chords' curvatures (rad): 0.57 deg.
+constexpr double kNormalErrorRad = 0.01;
 
 double LargerMagnitude(double a, double b) { return std::max(std::abs(a), std::abs(b)); }
+
+// Euler: every normal curvature lies between k2 and k1. Whether a chord's curvature 2 (n . d) / |d|^2
+// lies beyond the jet's by more than its own error: `tolerance_per_m` (its truncation on a coarse CAD
+// ring) plus what the normal's error does to it, 2 eps / |d| (a sliver's 0.02 mm chord reads
+// -1,100 1/m on a face of -86).
+bool ChordsBeyondJet(const MongeFrame& m, const std::vector<Eigen::Vector3d>& ring_m,
+                     double tolerance_per_m) {
+  for (const Eigen::Vector3d& p : ring_m) {
+    const Eigen::Vector3d d = p - m.position_m;
+    const double length = d.norm();
+    if (!(length > 0)) continue;
+    const double k = 2 * m.normal.dot(d) / (length * length);
+    const double slack = tolerance_per_m + 2 * kNormalErrorRad / length;
+    if (k > m.k1_per_m + slack || k < m.k2_per_m - slack) return true;
+  }
+  return false;
+}
 
 }  // namespace
 
@@ -59,17 +83,34 @@ void CheckOnCoarseRing(const Setup& setup, int v, Scratch& s, SurfacePoint& poin
   if (!setup.sheets || point.status != SurfaceStatus::kOk) return;
   MongeFrame& m = point.frame;
   const double longest = RingOf(setup, v, s);
-  if (longest * LargerMagnitude(m.k1_per_m, m.k2_per_m) < kCoarseChordRad) return;
+  // Coarse by the jet's curvature or by the chords' own (less what the normal's error can make of
+  // them): a jet that reaches past a fillet's tangent lines reads it flatter than it is (CrankArm's
+  // r 6.5 mm B-spline fillets at 0.05 mm: H 33-67 1/m by the jet where the face has 77, chords of
+  // 0.25 rad that the jet's k put at 0.16).
+  double chord_k = 0;
+  for (const Eigen::Vector3d& p : s.ring_points) {
+    const Eigen::Vector3d d = p - m.position_m;
+    const double length = d.norm();
+    if (length > 0)
+      chord_k =
+          std::max(chord_k, 2 * (std::abs(m.normal.dot(d)) - kNormalErrorRad * length) / (length * length));
+  }
+  if (longest * std::max(LargerMagnitude(m.k1_per_m, m.k2_per_m), chord_k) < kCoarseChordRad) return;
   const ChordCurvature ring = FitChordCurvature(m.position_m, m.normal, s.ring_points);
+  const double k_scale =
+      std::max(LargerMagnitude(m.k1_per_m, m.k2_per_m), LargerMagnitude(ring.k1_per_m, ring.k2_per_m));
+  const double agree = kAgreeShareOfK * k_scale + kAgreeFloorPerM;
+  const bool chords_beyond_jet =
+      ChordsBeyondJet(m, s.ring_points, kEulerShareOfK * k_scale + kAgreeFloorPerM);
   if (!ring.determined) {
-    // Nothing to check against: a strip's full-degree fit stands (its rulings are what the
-    // tessellator means), a fit that fell back to a lower degree on a coarse ring does not (Pump_Nut's
-    // r 1 mm fillets at 0.1 mm: degree 2-3 on 7-10 points, H 13 % off).
-    if (point.fit_degree < setup.options.jet_degree) point.status = SurfaceStatus::kCoarseMesh;
+    // Nothing to check against but the chords' range: a strip's full-degree fit stands (its rulings
+    // are what the tessellator means) unless a chord bends more than it, a fit that fell back to a
+    // lower degree on a coarse ring does not (Pump_Nut's r 1 mm fillets at 0.1 mm: degree 2-3 on 7-10
+    // points, H 13 % off).
+    if (point.fit_degree < setup.options.jet_degree || chords_beyond_jet)
+      point.status = SurfaceStatus::kCoarseMesh;
     return;
   }
-  const double k_scale = std::max(LargerMagnitude(m.k1_per_m, m.k2_per_m), LargerMagnitude(ring.k1_per_m, ring.k2_per_m));
-  const double agree = kAgreeShareOfK * k_scale + kAgreeFloorPerM;
   if (std::abs(ring.k1_per_m - m.k1_per_m) <= agree && std::abs(ring.k2_per_m - m.k2_per_m) <= agree) {
     // Both stand; where the chords fit one form to a tenth of the agreement band they are the better
     // of the two (exact on a sphere's or a cylinder's grid; the jet spans +-40 deg): on the 24-segment
@@ -84,7 +125,7 @@ void CheckOnCoarseRing(const Setup& setup, int v, Scratch& s, SurfacePoint& poin
     // No single form (a ring across a fillet's tangent line): the jet stands where its curvatures lie
     // within the chords' (a junction's value lies between its faces').
     const double lo = ring.min_chord_k_per_m - agree, hi = ring.max_chord_k_per_m + agree;
-    if (m.k2_per_m < lo || m.k1_per_m > hi) point.status = SurfaceStatus::kCoarseMesh;
+    if (m.k2_per_m < lo || m.k1_per_m > hi || chords_beyond_jet) point.status = SurfaceStatus::kCoarseMesh;
     return;
   }
   SetOkFrame(m.normal, ring.d1, ring.d2, ring.k1_per_m, ring.k2_per_m, point);
