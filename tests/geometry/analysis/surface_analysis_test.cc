@@ -221,10 +221,11 @@ namespace surfcap {
 namespace {
 
 // A noisy scan: a sphere of radius 50 mm (H = -20 1/m) sampled at 0.25 mm with 0.05 mm Gaussian
-// noise along z, fitted with d = 2 on every point within a radius, subsampled to 128. Measured here with CGAL 5.5.1
-// (every run within 20 %): the median H error is about 14 sigma / (h^2 k^1.5) for spacing h and k points, so widening the radius
-// at a fixed k (h grows with it) cuts the error as 1/r^2, until the bias of the quadric, ~(r/R)^2,
-// takes over. Measured median relative errors are printed; the scan preset must be within 10 %.
+// noise along z, fitted with d = 2 on every point within a radius, subsampled to 128. Measured here with
+// CGAL 5.5.1 (every run within 20 %): the median H error is about 14 sigma / (h^2 k^1.5) for spacing h and k
+// points, so widening the radius at a fixed k (h grows with it) cuts the error as 1/r^2, until the bias of
+// the quadric, ~(r/R)^2, takes over. Measured median relative errors are printed; the scan preset must be
+// within 10 %.
 TEST(SurfaceAnalysis, NoisyScanPreset) {
   const double R = 0.05, h = 0.00025, sigma = 0.00005;
   std::mt19937 rng(11);
@@ -393,6 +394,65 @@ TEST(SurfaceAnalysis, ScaleSelectionIsDeterministic) {
     EXPECT_EQ(a.points[v].patch_radius_m, b.points[v].patch_radius_m);
     EXPECT_EQ(a.points[v].frame.mean_curvature_per_m, b.points[v].frame.mean_curvature_per_m);
   }
+}
+
+// A convex edge rounded with r 6.5 mm between two planes, tessellated as CAD systems do a fillet: long
+// strips (rows about 20 mm apart, not straight) with 15 deg between the profile's vertices. The jet on
+// rings of >= 32 points reaches over the tangent lines onto the planes; on this exact circle the
+// one-ring's chords across the strip fit one form and replace it, so every inside vertex is right
+// (the B-spline fillets of tests/cad's CrankArm.brep, whose chords fit no single form, are where
+// Euler's check flags the jet instead). Right: normal within 5 deg, H within 5 % of 1/r + 0.5 1/m.
+TEST(SurfaceAnalysis, CoarseFilletStripsAreRightOrFlagged) {
+  const double r = 0.0065;
+  struct ProfilePoint {
+    double x, z, theta_deg;  // theta: the angle on the fillet, -1 on the planes
+  };
+  std::vector<ProfilePoint> profile = {{-0.02, 0, -1}, {-0.01, 0, -1}};
+  for (int deg = 0; deg <= 90; deg += 15)
+    profile.push_back({r * std::sin(deg * M_PI / 180), -r + r * std::cos(deg * M_PI / 180), double(deg)});
+  profile.push_back({r, -r - 0.01, -1});
+  profile.push_back({r, -r - 0.02, -1});
+  constexpr int kRows = 6;  // y = 0, 20, ..., 100 mm
+  SurfaceSamples mesh;
+  const int n = static_cast<int>(profile.size());
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> along(-0.008, 0.008);  // the tessellator's rows are not straight
+  for (int j = 0; j < kRows; ++j) {
+    for (const ProfilePoint& q : profile)
+      mesh.positions_m.emplace_back(q.x, 0.02 * j + (j > 0 && j + 1 < kRows ? along(rng) : 0.0), q.z);
+  }
+  for (int j = 0; j + 1 < kRows; ++j) {
+    for (int i = 0; i + 1 < n; ++i) {
+      const int a = j * n + i, b = a + 1, c = b + n, d = a + n;
+      mesh.faces.push_back({a, b, c});
+      mesh.faces.push_back({a, c, d});
+    }
+  }
+  SurfaceAnalysisOptions options;
+  options.selection = Selection::kAll;
+  const SurfaceAnalysis a = AnalyzeSurface(mesh, options);
+  int judged = 0, right = 0, wrong = 0;
+  for (int j = 1; j + 1 < kRows; ++j) {
+    for (int i = 0; i < n; ++i) {
+      const double theta = profile[i].theta_deg * M_PI / 180;
+      if (!(profile[i].theta_deg > 0 && profile[i].theta_deg < 90))
+        continue;  // the planes, the tangent lines
+      ++judged;
+      const SurfacePoint& p = a.points[j * n + i];
+      if (p.status != SurfaceStatus::kOk) continue;
+      const Eigen::Vector3d normal(std::sin(theta), 0, std::cos(theta));
+      const bool is_right = p.frame.normal.dot(normal) >= std::cos(5 * M_PI / 180) &&
+                            std::abs(p.frame.mean_curvature_per_m + 0.5 / r) <= 0.05 / r + 0.5;
+      (is_right ? right : wrong) += 1;
+      if (!is_right)
+        std::printf("  wrong: theta %.0f deg, H %.1f 1/m (exact %.1f)\n", profile[i].theta_deg,
+                    p.frame.mean_curvature_per_m, -0.5 / r);
+    }
+  }
+  std::printf("coarse fillet strips: %d judged, %d right, %d wrong but ok\n", judged, right, wrong);
+  EXPECT_EQ(judged, 20);
+  EXPECT_EQ(wrong, 0);
+  EXPECT_EQ(right, judged);
 }
 
 // `parts` processes simulated in one: each part's block is filled on a copy of the items as they were
