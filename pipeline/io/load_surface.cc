@@ -251,9 +251,10 @@ LoadedSurface LoadSurface(const std::string& path, const std::string& data, Leng
   }
   const double size_m = (hi - lo).norm();
   if (size_m < 5e-3) {
-    out.warnings.push_back("the part is only " + std::to_string(size_m / scale) + " " +
-                           (is_cad ? "mm" : LengthUnitName(unit)) +
-                           " across: is the file in metres? (--unit m)");
+    // A CAD file carries its own unit (--unit does not apply to it): only say what it declares.
+    out.warnings.push_back(
+        "the part is only " + std::to_string(size_m / scale) + " " + (is_cad ? "mm" : LengthUnitName(unit)) +
+        " across" + (is_cad ? " in the unit its file declares" : ": is the file in metres? (--unit m)"));
   } else if (size_m > 20) {
     out.warnings.push_back("the part is " + std::to_string(size_m) + " m across" +
                            (is_cad ? "" : ": is the file in mm? (--unit mm)"));

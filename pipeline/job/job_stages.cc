@@ -51,7 +51,8 @@ constexpr double kNoisyResidual = 0.01;
 // What a new user should hear about the statuses: three quarters of a part facing away (it stands
 // upright; a closed block sampled evenly has about half facing away, its bottom and walls),
 // many fits disagreeing with a coarse mesh.
-std::vector<std::string> StatusWarnings(const SurfaceAnalysis& analysis, int n, const JobOptions& options) {
+std::vector<std::string> StatusWarnings(const SurfaceAnalysis& analysis, int n, const JobOptions& options,
+                                        bool exact_values) {
   std::vector<std::string> warnings;
   const int away = analysis.status_counts[static_cast<int>(SurfaceStatus::kNotSelected)];
   const Eigen::Vector3d a = options.surface.approach.normalized();
@@ -87,8 +88,10 @@ std::vector<std::string> StatusWarnings(const SurfaceAnalysis& analysis, int n, 
     }
     warnings.push_back(text);
   }
+  // A CAD model's points take the surface's exact values: its tessellation's facets stand in for
+  // nothing there, however coarse.
   const int near_sharp = analysis.near_sharp_edge_count, smooth = analysis.smooth_edge_count;
-  if (smooth > 0 && near_sharp > smooth / 20) {
+  if (!exact_values && smooth > 0 && near_sharp > smooth / 20) {
     const double sharp_deg = options.surface.sharp_edge_angle_deg;
     char text[480];
     std::snprintf(
@@ -326,7 +329,8 @@ SurfaceStage RunSurfaceStage(const SurfaceSamples& samples, const JobOptions& op
         samples, surface, [&](long done, long total) { progress.Update(done, total); }, &stage.timings);
   }
   stage.warnings = MeshWarnings(stage.analysis);
-  for (std::string& w : StatusWarnings(stage.analysis, samples.VertexCount(), options))
+  const bool exact_values = !samples.exact.empty() && options.surface.curvature == CurvatureSource::kExact;
+  for (std::string& w : StatusWarnings(stage.analysis, samples.VertexCount(), options, exact_values))
     stage.warnings.push_back(std::move(w));
   RequireSomeOkPoint(stage.analysis, samples.VertexCount(), options);
   if (!samples.exact.empty() && options.surface.curvature == CurvatureSource::kExact) {

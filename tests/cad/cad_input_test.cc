@@ -293,7 +293,8 @@ TEST(CadInput, BadFilesAreRefused) {
   // A BREP whose first line is empty (as some writers make it) is what OpenCASCADE reads: accepted.
   ASSERT_TRUE(test::WritePrimitive(Primitive::kCylinder, dir.File("good.brep")));
   test::WriteFile(dir.File("blank_first_line.brep"), "\n" + test::ReadFile(dir.File("good.brep")));
-  EXPECT_GT(LoadSurface(dir.File("blank_first_line.brep"), LengthUnit::kMillimetre).samples.VertexCount(), 100);
+  EXPECT_GT(LoadSurface(dir.File("blank_first_line.brep"), LengthUnit::kMillimetre).samples.VertexCount(),
+            100);
   test::WriteFile(dir.File("junk.brep"),
                   "CASCADE Topology V1, (c) Matra-Datavision\nLocations 3\n1 2 3 garbage");
   EXPECT_NE(ErrorOf(dir.File("junk.brep")).find("junk.brep: "), std::string::npos);
@@ -375,6 +376,41 @@ TEST(CadInput, AnalyzeJobOnAStepPart) {
   EXPECT_NE(summary.find("\"format\": \"STEP\""), std::string::npos);
   const std::string table = test::ReadFile(dir.File("out/ball_points.csv"));
   EXPECT_NE(table.substr(0, table.find('\n')).find(",face"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace surfcap
+
+namespace surfcap {
+namespace {
+
+// A CAD part of 1.6 mm (an open tube r 0.5 mm, 1 mm long): the size warning names the unit its file
+// declares and does not send the user to --unit, which CAD files ignore. Its tessellation at the
+// default 28.6 deg is coarse, but the points take the surface's exact values: no coarse-tessellation
+// warning then, which the jet on the same facets does get.
+TEST(CadInput, TinyCoarsePartIsWarnedOnlyOfWhatApplies) {
+  test::TempDir dir;
+  ASSERT_TRUE(test::WriteOpenTube(0.5, 0.5, 1, dir.File("tiny.step")));
+  CadMeshOptions cad;
+  cad.deflection_mm = 0.2;  // the angle sets the facets: 13 per turn, turning by 27.7 deg
+  cad.angular_deflection_deg = 57;
+  const LoadedSurface loaded = LoadSurface(dir.File("tiny.step"), LengthUnit::kMillimetre, cad);
+  auto warned = [](const std::vector<std::string>& warnings, const std::string& text) {
+    return std::any_of(warnings.begin(), warnings.end(),
+                       [&](const std::string& w) { return w.find(text) != std::string::npos; });
+  };
+  EXPECT_TRUE(warned(loaded.warnings, "mm across in the unit its file declares"));
+  EXPECT_FALSE(warned(loaded.warnings, "--unit"));
+  JobOptions options;
+  options.input = dir.File("tiny.step");
+  options.cad = cad;
+  options.quiet = true;
+  options.surface.selection = Selection::kAll;
+  const SurfaceStage exact = RunSurfaceStage(loaded.samples, options);
+  EXPECT_FALSE(warned(exact.warnings, "a coarse tessellation"));
+  options.surface.curvature = CurvatureSource::kJet;
+  const SurfaceStage jet = RunSurfaceStage(loaded.samples, options);
+  EXPECT_TRUE(warned(jet.warnings, "a coarse tessellation"));
 }
 
 }  // namespace
