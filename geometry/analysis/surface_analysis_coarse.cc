@@ -46,15 +46,25 @@ double LargerMagnitude(double a, double b) { return std::max(std::abs(a), std::a
 // lies beyond the jet's by more than its own error: `tolerance_per_m` (its truncation on a coarse CAD
 // ring) plus what the normal's error does to it, 2 eps / |d| (a sliver's 0.02 mm chord reads
 // -1,100 1/m on a face of -86).
+// The chord from the vertex to `p`: its curvature 2 (n . d) / |d|^2 about the jet's normal, and its
+// length (0 for a neighbour at the vertex itself).
+struct Chord {
+  double k_per_m = 0, length_m = 0;
+};
+Chord ChordTo(const MongeFrame& m, const Eigen::Vector3d& p) {
+  const Eigen::Vector3d d = p - m.position_m;
+  const double length = d.norm();
+  if (!(length > 0)) return {};
+  return {2 * m.normal.dot(d) / (length * length), length};
+}
+
 bool ChordsBeyondJet(const MongeFrame& m, const std::vector<Eigen::Vector3d>& ring_m,
                      double tolerance_per_m) {
   for (const Eigen::Vector3d& p : ring_m) {
-    const Eigen::Vector3d d = p - m.position_m;
-    const double length = d.norm();
-    if (!(length > 0)) continue;
-    const double k = 2 * m.normal.dot(d) / (length * length);
-    const double slack = tolerance_per_m + 2 * kNormalErrorRad / length;
-    if (k > m.k1_per_m + slack || k < m.k2_per_m - slack) return true;
+    const Chord c = ChordTo(m, p);
+    if (c.length_m == 0) continue;
+    const double slack = tolerance_per_m + 2 * kNormalErrorRad / c.length_m;
+    if (c.k_per_m > m.k1_per_m + slack || c.k_per_m < m.k2_per_m - slack) return true;
   }
   return false;
 }
@@ -89,11 +99,8 @@ void CheckOnCoarseRing(const Setup& setup, int v, Scratch& s, SurfacePoint& poin
   // 0.25 rad that the jet's k put at 0.16).
   double chord_k = 0;
   for (const Eigen::Vector3d& p : s.ring_points) {
-    const Eigen::Vector3d d = p - m.position_m;
-    const double length = d.norm();
-    if (length > 0)
-      chord_k =
-          std::max(chord_k, 2 * (std::abs(m.normal.dot(d)) - kNormalErrorRad * length) / (length * length));
+    const Chord c = ChordTo(m, p);
+    if (c.length_m > 0) chord_k = std::max(chord_k, std::abs(c.k_per_m) - 2 * kNormalErrorRad / c.length_m);
   }
   if (longest * std::max(LargerMagnitude(m.k1_per_m, m.k2_per_m), chord_k) < kCoarseChordRad) return;
   const ChordCurvature ring = FitChordCurvature(m.position_m, m.normal, s.ring_points);

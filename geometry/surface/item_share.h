@@ -19,7 +19,6 @@ struct ItemShare {
   using Run = std::function<void(long n, std::size_t item_bytes, void* items,
                                  const std::function<void(long begin, long end)>& fill)>;
   Run run;
-  int part = 0, parts = 1;  ///< This process's block and the number of blocks (for messages).
 
   /// Block `part` of [0, n) out of `parts` (as the MPI run splits it): [BlockBegin(n, p), BlockBegin(n, p +
   /// 1)).

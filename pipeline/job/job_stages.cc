@@ -333,7 +333,7 @@ SurfaceStage RunSurfaceStage(const SurfaceSamples& samples, const JobOptions& op
   for (std::string& w : StatusWarnings(stage.analysis, samples.VertexCount(), options, exact_values))
     stage.warnings.push_back(std::move(w));
   RequireSomeOkPoint(stage.analysis, samples.VertexCount(), options);
-  if (!samples.exact.empty() && options.surface.curvature == CurvatureSource::kExact) {
+  if (exact_values) {
     SurfaceAnalysisOptions jet = options.surface;
     jet.curvature = CurvatureSource::kJet;
     jet.share = options.share;

@@ -460,7 +460,6 @@ TEST(SurfaceAnalysis, CoarseFilletStripsAreRightOrFlagged) {
 // together, as MPI's exchange does (pipeline/parallel/mpi_tasks.cc).
 ItemShare SimulatedProcesses(int parts) {
   ItemShare share;
-  share.parts = parts;
   share.run = [parts](long n, std::size_t item_bytes, void* items,
                       const std::function<void(long, long)>& fill) {
     char* bytes = static_cast<char*>(items);
