@@ -9,7 +9,7 @@
 surfcap_layer(geometry surface SOURCES surface_frame workpiece PUBLIC_LIBS Eigen3::Eigen TBB::tbb)
 surfcap_layer(geometry mesh SOURCES weld_vertices mesh_sheets point_neighbours USES surface
   PRIVATE_LIBS CGAL::CGAL CGAL::TBB_support)
-surfcap_layer(geometry fit SOURCES jet_fit small_least_squares native_jet_fit determined_jet_fit chord_curvature primitive_surface primitive_detection neighbourhood_check
+surfcap_layer(geometry fit SOURCES jet_fit small_least_squares native_jet_fit determined_jet_fit chord_curvature two_lines primitive_surface primitive_detection neighbourhood_check
   fit_plausibility USES surface PRIVATE_LIBS CGAL::CGAL)
 surfcap_layer(geometry cad SOURCES cad_faces cad_seams USES surface)
 surfcap_layer(geometry analysis SOURCES surface_analysis surface_analysis_patches surface_analysis_point_fit

@@ -3,20 +3,21 @@
 // points, reaching +-40 deg and often onto the next face) is checked against the one-ring's
 // osculating chords (geometry/fit/chord_curvature.h), which are exact on the circles of the surface
 // however long. They agree: the jet stands, unless the chords fit one Euler form almost exactly (a
-// primitive's UV grid), where the chords' values are taken. They disagree and the chords fit one Euler form: the
-// chords' curvatures replace the jet's (occt-misc's linkrods at 0.05 mm, 28.6 deg: a fillet of
-// r 0.125 mm, H -3,700 1/m by the jet where the face has -4,373). They disagree and the chords do not
-// fit one form (the ring straddles a fillet's tangent line, or the mesh is noisy): the jet stands if
-// its principal curvatures lie within the chords' range, else coarse_mesh.
-// Fine meshes never get here (their chords span < 0.2 rad): the reference workpieces' outputs are
-// bit-identical.
-
-#include "geometry/analysis/surface_analysis_impl.h"
+// primitive's UV grid), where the chords' values are taken. They disagree and the chords fit one Euler form:
+// the chords' curvatures replace the jet's (occt-misc's linkrods at 0.05 mm, 28.6 deg: a fillet of r 0.125
+// mm, H -3,700 1/m by the jet where the face has -4,373). They disagree and the chords do not fit one form
+// (the ring straddles a fillet's tangent line, or the mesh is noisy): the jet stands if its principal
+// curvatures lie within the chords' range, else coarse_mesh. Fine meshes never get here (their chords span <
+// 0.2 rad): the reference workpieces' outputs are bit-identical. Before all this, a vertex whose faces around
+// it are one plane takes the plane's values where the jet bends beyond what the plane allows (TakeFlatRing:
+// planes tessellated by their boundary, whose big facets carry the rings across a kink onto the next plane).
 
 #include <algorithm>
 #include <cmath>
 
+#include "geometry/analysis/surface_analysis_impl.h"
 #include "geometry/fit/chord_curvature.h"
+#include "geometry/fit/two_lines.h"
 
 namespace surfcap::analysis_internal {
 namespace {
@@ -69,6 +70,83 @@ bool ChordsBeyondJet(const MongeFrame& m, const std::vector<Eigen::Vector3d>& ri
   return false;
 }
 
+// How far the flat region around a vertex is gathered: face rings on its sheet, and vertices.
+constexpr int kFlatRings = 3, kFlatMaxVertices = 64;
+
+// The vertices of the faces reached from v's sector through faces on its sheet whose corners all lie
+// within tolerance_m of the plane through p with normal n (up to kFlatRings rings), v excluded.
+std::vector<int> FlatRegion(const Setup& setup, int v, const Eigen::Vector3d& p, const Eigen::Vector3d& n,
+                            double tolerance_m) {
+  const MeshSheets& sheets = *setup.sheets;
+  const auto& positions = setup.samples.positions_m;
+  const int sheet = sheets.vertex_sheet[v];
+  std::vector<int> region, front{v};
+  auto seen = [&region, v](int w) {
+    return w == v || std::find(region.begin(), region.end(), w) != region.end();
+  };
+  for (int ring = 0; ring < kFlatRings && !front.empty(); ++ring) {
+    std::vector<int> next;
+    for (int u : front) {
+      for (int k = sheets.vertex_face_offsets[u]; k < sheets.vertex_face_offsets[u + 1]; ++k) {
+        const int f = sheets.vertex_faces[k];
+        if (sheets.face_sheet[f] != sheet || (u == v && !sheets.vertex_face_in_sector[k])) continue;
+        const auto& corners = setup.samples.faces[f];
+        if (!std::all_of(corners.begin(), corners.end(),
+                         [&](int w) { return std::abs(n.dot(positions[w] - p)) <= tolerance_m; }))
+          continue;
+        for (int w : corners) {
+          if (seen(w)) continue;
+          region.push_back(w);
+          next.push_back(w);
+          if (static_cast<int>(region.size()) >= kFlatMaxVertices) return region;
+        }
+      }
+    }
+    front.swap(next);
+  }
+  return region;
+}
+
+// A vertex of a plane: the faces around it lie in one plane through it to the coordinates' rounding
+// (the vertices of a CAD export lie on its surface, which a curved face would put k |d|^2 / 2 off
+// the plane), and their corners do not lie on two lines (a strip of a faceted cylinder or cone is
+// flat too). A CAD system tessellates a plane by its boundary alone, so the region is gathered over
+// a few rings of its faces. The normal curvature along each chord d from v is then 2 h / |d|^2 = 0
+// within 2 tol / |d|^2. Where the jet bends along a chord beyond that (and the agreement band), it
+// reached past the plane: across a kink to the next plane (CrankArm's flats at 0.1 mm, 1.7 deg apart,
+// whose big facets carry the rings 80 mm along: H 1-7 1/m where the face has 0) or over a crease's
+// far side. The plane's values replace the jet's (where the chords' directions determine the Euler
+// form); true if they did.
+bool TakeFlatRing(const Setup& setup, int v, SurfacePoint& point,
+                  const std::vector<Eigen::Vector3d>& ring_m) {
+  const MongeFrame& m = point.frame;
+  const double agree = kAgreeShareOfK * LargerMagnitude(m.k1_per_m, m.k2_per_m) + kAgreeFloorPerM;
+  if (LargerMagnitude(m.k1_per_m, m.k2_per_m) <= agree) return false;  // (a fine plane's jets: no search)
+  const Eigen::Vector3d& n = setup.sheets->vertex_normals[v];
+  const Eigen::Vector3d& p = setup.samples.positions_m[v];
+  const double tolerance_m = setup.primitive_tolerance_m;
+  for (const Eigen::Vector3d& q : ring_m) {
+    if (!(std::abs(n.dot(q - p)) <= tolerance_m)) return false;  // (a curved surface's: the first chord)
+  }
+  std::vector<Eigen::Vector3d> flat;
+  for (int w : FlatRegion(setup, v, p, n, tolerance_m)) flat.push_back(setup.samples.positions_m[w]);
+  bool bends_beyond = false;
+  for (const Eigen::Vector3d& q : flat) {
+    const Eigen::Vector3d d = q - p;
+    const Eigen::Vector3d t = d - d.dot(m.normal) * m.normal;
+    const double length2 = d.squaredNorm(), t2 = t.squaredNorm();
+    if (!(length2 > 0) || !(t2 > 0)) continue;
+    const double c = t.dot(m.d1), s = t.dot(m.d2);
+    const double jet_k = (m.k1_per_m * c * c + m.k2_per_m * s * s) / t2;
+    bends_beyond |= std::abs(jet_k - 2 * n.dot(d) / length2) > 2 * tolerance_m / length2 + agree;
+  }
+  if (!bends_beyond || OnTwoLines(p, flat, tolerance_m)) return false;
+  const ChordCurvature plane = FitChordCurvature(p, n, flat);
+  if (!plane.determined) return false;
+  SetOkFrame(n, plane.d1, plane.d2, 0, 0, point);  // (the chords' own fit has the rounding's scatter)
+  return true;
+}
+
 }  // namespace
 
 double RingOf(const Setup& setup, int v, Scratch& s) {
@@ -93,6 +171,7 @@ void CheckOnCoarseRing(const Setup& setup, int v, Scratch& s, SurfacePoint& poin
   if (!setup.sheets || point.status != SurfaceStatus::kOk) return;
   MongeFrame& m = point.frame;
   const double longest = RingOf(setup, v, s);
+  if (TakeFlatRing(setup, v, point, s.ring_points)) return;
   // Coarse by the jet's curvature or by the chords' own (less what the normal's error can make of
   // them): a jet that reaches past a fillet's tangent lines reads it flatter than it is (CrankArm's
   // r 6.5 mm B-spline fillets at 0.05 mm: H 33-67 1/m by the jet where the face has 77, chords of
