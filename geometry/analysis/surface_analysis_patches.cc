@@ -2,10 +2,11 @@
 // nearest, all within a radius, or a selected patch gathered on a subsampled level) and the normal
 // known before the fit. Reads the Setup; touches nothing else.
 
-#include "geometry/analysis/surface_analysis_impl.h"
-
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+
+#include "geometry/analysis/surface_analysis_impl.h"
 
 namespace surfcap::analysis_internal {
 
@@ -28,6 +29,26 @@ const PointLevel& LevelFor(const Setup& setup, double radius_m, int points) {
     if (M_PI * radius_m * radius_m >= wanted * l.area_per_point_m2) level = &l;
   }
   return *level;
+}
+
+// Bits 0..9 of x spread to every third bit (bit i to bit 3 i).
+std::uint32_t SpreadBits(std::uint32_t x) {
+  x &= 0x3ff;
+  x = (x | (x << 16)) & 0x030000ff;
+  x = (x | (x << 8)) & 0x0300f00f;
+  x = (x | (x << 4)) & 0x030c30c3;
+  x = (x | (x << 2)) & 0x09249249;
+  return x;
+}
+
+// The Morton (z-order) key of an offset within radius_m of a patch's centre, on 1,024 cells per axis
+// across the patch: points near each other get keys near each other, whatever the search structure.
+std::uint32_t MortonKey(const Eigen::Vector3d& offset_m, double radius_m) {
+  auto cell = [radius_m](double x) {
+    return static_cast<std::uint32_t>(std::clamp((x / radius_m + 1) * 512, 0.0, 1023.0));
+  };
+  return SpreadBits(cell(offset_m.x())) | SpreadBits(cell(offset_m.y())) << 1 |
+         SpreadBits(cell(offset_m.z())) << 2;
 }
 
 }  // namespace
@@ -81,20 +102,24 @@ std::vector<int> Neighbourhood(const Setup& setup, int v, Scratch& s) {
 
 int SheetOf(const Setup& setup, int v) { return setup.sheets ? setup.sheets->vertex_sheet[v] : 0; }
 
-// The vertices within radius_m of v that may join its patch, v first, evenly subsampled (every k-th
-// in the search tree's order, which keeps neighbours together) to the scale selection's points per fit.
+// The vertices within radius_m of v that may join its patch, v first, evenly subsampled to the scale
+// selection's points per fit: every k-th in the Morton order of their offsets from v (which keeps
+// neighbours together, as the search tree's order did; ties by index), so that the patch depends on
+// the points alone, not on the tree (a tile's tree is another).
 std::vector<int> PatchAtRadius(const Setup& setup, int v, double radius_m, int points, Scratch& s) {
   const auto t_start = Clock::now();
   const PointLevel* level = &LevelFor(setup, radius_m, points);
-  std::vector<int>& found = s.ring.ring;  // (scratch: the ring's buffers are free here)
-  found.clear();
-  for (int slot : level->index->AllWithinRadius(setup.samples.positions_m[v], radius_m)) {
+  const auto& positions = setup.samples.positions_m;
+  std::vector<std::pair<std::uint32_t, int>> found;
+  for (int slot : level->index->AllWithinRadius(positions[v], radius_m)) {
     const int w = level->vertices[slot];
-    if (w != v && JoinsPatch(setup, v, w)) found.push_back(w);
+    if (w != v && JoinsPatch(setup, v, w))
+      found.emplace_back(MortonKey(positions[w] - positions[v], radius_m), w);
   }
+  std::sort(found.begin(), found.end());
   const size_t keep = std::min<size_t>(found.size(), points - 1);
   std::vector<int> ids{v};
-  for (size_t j = 0; j < keep; ++j) ids.push_back(found[j * found.size() / keep]);
+  for (size_t j = 0; j < keep; ++j) ids.push_back(found[j * found.size() / keep].second);
   s.neighbourhood_s += Since(t_start);
   return ids;
 }

@@ -8,6 +8,7 @@
 #include <CGAL/property_map.h>
 
 #include <algorithm>
+#include <cmath>
 #include <iterator>
 
 namespace surfcap {
@@ -45,17 +46,36 @@ PointIndex::PointIndex(const std::vector<Eigen::Vector3d>& points_m) : impl_(std
 PointIndex::~PointIndex() = default;
 
 std::vector<int> PointIndex::Nearest(int query, int k) const {
+  // One more than asked: whether a point beyond the k-th ties with it. Ties (everywhere on a regular
+  // grid) are broken by index, not by the tree's traversal, so that any tree over the same points,
+  // a tile's among them, gives the same neighbours in the same order.
   PointMap map = CGAL::make_property_map(impl_->points);
   Distance distance(map);
-  KnnSearch search(*impl_->tree, impl_->points[query], static_cast<unsigned>(k), 0, true, distance);
-  std::vector<int> result;
-  result.reserve(k);
-  result.push_back(query);
+  const Point& q = impl_->points[query];
+  KnnSearch search(*impl_->tree, q, static_cast<unsigned>(k + 1), 0, true, distance);
+  std::vector<std::pair<double, int>> others;
+  others.reserve(k + 1);
   for (auto it = search.begin(); it != search.end(); ++it) {
     const int id = static_cast<int>(it->first);
-    if (id != query) result.push_back(id);
+    if (id != query) others.emplace_back(CGAL::squared_distance(q, impl_->points[id]), id);
   }
-  if (static_cast<int>(result.size()) > k) result.resize(k);
+  std::sort(others.begin(), others.end());
+  const size_t wanted = std::max(0, k - 1);
+  if (others.size() > wanted && wanted > 0 && others[wanted].first == others[wanted - 1].first) {
+    // The last one kept ties with one left out: every point at that distance, by index.
+    const double d2 = others[wanted - 1].first;
+    Sphere sphere(q, std::sqrt(d2) * (1 + 1e-12), 0.0, Traits(map));
+    std::vector<std::size_t> found;
+    impl_->tree->search(std::back_inserter(found), sphere);
+    others.clear();
+    for (std::size_t id : found) {
+      const double e2 = CGAL::squared_distance(q, impl_->points[id]);
+      if (static_cast<int>(id) != query && e2 <= d2) others.emplace_back(e2, static_cast<int>(id));
+    }
+    std::sort(others.begin(), others.end());
+  }
+  std::vector<int> result{query};
+  for (size_t i = 0; i < std::min(wanted, others.size()); ++i) result.push_back(others[i].second);
   return result;
 }
 

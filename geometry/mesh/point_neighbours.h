@@ -17,7 +17,8 @@ class PointIndex {
   PointIndex(const PointIndex&) = delete;
   PointIndex& operator=(const PointIndex&) = delete;
 
-  /// The k nearest points to points_m[query] (itself first, then by increasing distance).
+  /// The k nearest points to points_m[query] (itself first, then by increasing distance, ties broken
+  /// by index: the same for any index over the same points).
   std::vector<int> Nearest(int query, int k) const;
 
   /// Every point within radius_m of points_m[query], itself first; if more than max_count, an
