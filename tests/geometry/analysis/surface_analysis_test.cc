@@ -377,6 +377,53 @@ TEST(SurfaceAnalysis, ScaleSelectionBeatsRoundingOnAFineFloatMesh) {
   EXPECT_GT(e.on_selected_patches, 3000);
   EXPECT_LT(e.selected, e.fixed / 4);
 }
+// What tiles need: a cloud's results depend on its points near each point, not on the others nor on
+// the search tree over them. A noisy sphere cap on a regular grid (its selected patches' subsamples)
+// and a flat grid (distance ties everywhere, for the k nearest) are analysed alone and with 8 copies
+// of themselves appended 0.5 m around them (another kd-tree, whose first cuts go through the
+// original); their points' records are bit-identical. The grid and the shifts are dyadic (2^-12 m,
+// 0.5 m, in x and y only) so that the copies' distances, and so the median spacing, are exactly the
+// original's; under 2,000 points it is measured on every point. The original lies 0.7 m up, so that
+// the largest coordinate (whose float32 rounding the fits allow for) is the same: a global value a
+// tile must be given, as the median spacing.
+class FarPoints : public testing::TestWithParam<double> {};  // the noise, in spacings
+
+TEST_P(FarPoints, DoNotChangeACloudsResults) {
+  const double R = 0.05, h = std::ldexp(1.0, -12), sigma = GetParam() * h;
+  std::mt19937 rng(3);
+  std::normal_distribution<double> noise(0, sigma);
+  SurfaceSamples alone;
+  constexpr int n = 14;
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      const double x = (i - n / 2) * h, y = (j - n / 2) * h;
+      alone.positions_m.emplace_back(x, y,
+                                     0.7 + (sigma > 0 ? std::sqrt(R * R - x * x - y * y) + noise(rng) : 0.0));
+    }
+  }
+  SurfaceSamples with_copy = alone;
+  for (int dx = -1; dx <= 1; ++dx) {
+    for (int dy = -1; dy <= 1; ++dy) {
+      if (dx == 0 && dy == 0) continue;
+      for (const Eigen::Vector3d& p : alone.positions_m)
+        with_copy.positions_m.push_back(p + Eigen::Vector3d(0.5 * dx, 0.5 * dy, 0));
+    }
+  }
+  const SurfaceAnalysis a = AnalyzeSurface(alone, SurfaceAnalysisOptions{});
+  const SurfaceAnalysis b = AnalyzeSurface(with_copy, SurfaceAnalysisOptions{});
+  ASSERT_EQ(a.median_spacing_m, b.median_spacing_m);
+  if (sigma > 0) EXPECT_GT(a.scale_selected_count, n * n / 2);  // the selected patches are exercised
+  int differing = 0;
+  for (int v = 0; v < alone.VertexCount(); ++v) {
+    const SurfacePoint &p = a.points[v], &q = b.points[v];
+    differing += p.status != q.status || p.frame.mean_curvature_per_m != q.frame.mean_curvature_per_m ||
+                 p.frame.normal != q.frame.normal || p.patch_radius_m != q.patch_radius_m ||
+                 p.neighbour_count != q.neighbour_count;
+  }
+  EXPECT_EQ(differing, 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(SurfaceAnalysis, FarPoints, testing::Values(0.05, 0.0));
 
 // The pilots, the spread radii and the shared jets do not depend on the thread count.
 TEST(SurfaceAnalysis, ScaleSelectionIsDeterministic) {
