@@ -262,11 +262,12 @@ void CheckOnCoarseRing(const Setup& setup, int v, Scratch& s, SurfacePoint& poin
   }
   if (longest * std::max(LargerMagnitude(m.k1_per_m, m.k2_per_m), chord_k) < kCoarseChordRad) return;
   const RingVerdict jet = JudgeOnRing(setup, point, s.ring_points, longest);
-  if (jet.outcome == RingOutcome::kChordsReplace) {
-    // The chords disagree with the jet and fit one form about its normal. That normal comes from a
-    // patch that may reach over a strip's tangent lines (CrankArm's r 6.5 mm B-spline fillets: 1 deg
-    // off, which a 0.5 mm chord reads as 40 1/m: H 111 where the face has 77). A quadric through the
-    // one-ring has the ring's own normal; where the chords about it agree with it, it is taken.
+  if (jet.outcome == RingOutcome::kChordsReplace || jet.outcome == RingOutcome::kWithinRange) {
+    // The chords disagree with the jet: they fit one form about its normal, or none (the jet then
+    // stands where it lies within their range). That normal comes from a patch that may reach over a
+    // strip's tangent lines (CrankArm's r 6.5 mm B-spline fillets: 1 deg off, which a 0.5 mm chord
+    // reads as 40 1/m: H 111 where the face has 77). A quadric through the one-ring has the ring's own
+    // normal; where the chords about it agree with it, it is taken.
     SurfacePoint quadric = point;
     if (FitQuadricOnRing(setup, s.ring_points, quadric)) {
       const RingVerdict q = JudgeOnRing(setup, quadric, s.ring_points, longest);
