@@ -147,85 +147,6 @@ bool TakeFlatRing(const Setup& setup, int v, SurfacePoint& point,
   return true;
 }
 
-// What the one-ring's chords say of a fit on a coarse ring.
-enum class RingOutcome { kStands, kAgrees, kWithinRange, kChordsExact, kChordsReplace, kCoarse };
-struct RingVerdict {
-  RingOutcome outcome = RingOutcome::kStands;
-  ChordCurvature ring;
-};
-
-RingVerdict JudgeOnRing(const Setup& setup, const SurfacePoint& point,
-                        const std::vector<Eigen::Vector3d>& ring_m, double longest) {
-  const MongeFrame& m = point.frame;
-  RingVerdict verdict;
-  const ChordCurvature& ring = verdict.ring = FitChordCurvature(m.position_m, m.normal, ring_m);
-  const double k_scale =
-      std::max(LargerMagnitude(m.k1_per_m, m.k2_per_m), LargerMagnitude(ring.k1_per_m, ring.k2_per_m));
-  const double agree = kAgreeShareOfK * k_scale + kAgreeFloorPerM;
-  const bool chords_beyond_jet = ChordsBeyondJet(m, ring_m, kEulerShareOfK * k_scale + kAgreeFloorPerM);
-  if (!ring.determined) {
-    // Nothing to check against but the chords' range: a strip's full-degree fit stands (its rulings
-    // are what the tessellator means) unless a chord bends more than it, a fit that fell back to a
-    // lower degree on a coarse ring does not (Pump_Nut's r 1 mm fillets at 0.1 mm: degree 2-3 on 7-10
-    // points, H 13 % off).
-    if (point.fit_degree < setup.options.jet_degree || chords_beyond_jet)
-      verdict.outcome = RingOutcome::kCoarse;
-    return verdict;
-  }
-  if (std::abs(ring.k1_per_m - m.k1_per_m) <= agree && std::abs(ring.k2_per_m - m.k2_per_m) <= agree) {
-    // Both stand; where the chords fit one form to a tenth of the agreement band they are the better
-    // of the two (exact on a sphere's or a cylinder's grid; the jet spans +-40 deg): on the 24-segment
-    // UV grids of tests/cad the median |H error| goes from 0.0056 to 0.0010 of 1/r on the torus, from
-    // 0.0013 to 1e-8 on the cylinder, from 0.0015 to 0.0004 on the sphere, no vertex judged otherwise.
-    verdict.outcome = longest * k_scale >= kExactFormChordRad &&
-                              ring.residual_per_m <= kExactFormShareOfK * k_scale + kExactFormFloorPerM
-                          ? RingOutcome::kChordsExact
-                          : RingOutcome::kAgrees;
-    return verdict;
-  }
-  if (ring.residual_per_m > kFormShareOfK * k_scale + kFormFloorPerM) {
-    // No single form (a ring across a fillet's tangent line): the jet stands where its curvatures lie
-    // within the chords' (a junction's value lies between its faces').
-    const double lo = ring.min_chord_k_per_m - agree, hi = ring.max_chord_k_per_m + agree;
-    verdict.outcome = m.k2_per_m < lo || m.k1_per_m > hi || chords_beyond_jet ? RingOutcome::kCoarse
-                                                                              : RingOutcome::kWithinRange;
-    return verdict;
-  }
-  verdict.outcome = RingOutcome::kChordsReplace;
-  return verdict;
-}
-
-void Apply(const RingVerdict& verdict, SurfacePoint& point) {
-  const ChordCurvature& ring = verdict.ring;
-  switch (verdict.outcome) {
-    case RingOutcome::kStands:
-    case RingOutcome::kAgrees:
-    case RingOutcome::kWithinRange:
-      return;
-    case RingOutcome::kChordsExact:
-    case RingOutcome::kChordsReplace:
-      SetOkFrame(point.frame.normal, ring.d1, ring.d2, ring.k1_per_m, ring.k2_per_m, point);
-      return;
-    case RingOutcome::kCoarse:
-      point.status = SurfaceStatus::kCoarseMesh;
-      return;
-  }
-}
-
-// A quadric through the vertex and its one-ring (degree 2, nearly interpolating), into point's frame.
-bool FitQuadricOnRing(const Setup& setup, const std::vector<Eigen::Vector3d>& ring_m, SurfacePoint& point) {
-  std::vector<Eigen::Vector3d> points{point.frame.position_m};
-  points.insert(points.end(), ring_m.begin(), ring_m.end());
-  JetFitOptions options = setup.fit_options;
-  options.jet_degree = 2;
-  options.fitter = JetFitter::kNative;
-  const JetFitResult q = FitJetNative(points, point.frame.normal, options);
-  if (q.status != JetFitStatus::kOk || !(q.normal.dot(point.frame.normal) > std::cos(0.2))) return false;
-  SetOkFrame(q.normal, q.d1, q.d2, q.k1_per_m, q.k2_per_m, point);
-  point.fit_degree = 2;
-  return true;
-}
-
 }  // namespace
 
 double RingOf(const Setup& setup, int v, Scratch& s) {
@@ -261,24 +182,39 @@ void CheckOnCoarseRing(const Setup& setup, int v, Scratch& s, SurfacePoint& poin
     if (c.length_m > 0) chord_k = std::max(chord_k, std::abs(c.k_per_m) - 2 * kNormalErrorRad / c.length_m);
   }
   if (longest * std::max(LargerMagnitude(m.k1_per_m, m.k2_per_m), chord_k) < kCoarseChordRad) return;
-  const RingVerdict jet = JudgeOnRing(setup, point, s.ring_points, longest);
-  if (jet.outcome == RingOutcome::kChordsReplace || jet.outcome == RingOutcome::kWithinRange) {
-    // The chords disagree with the jet: they fit one form about its normal, or none (the jet then
-    // stands where it lies within their range). That normal comes from a patch that may reach over a
-    // strip's tangent lines (CrankArm's r 6.5 mm B-spline fillets: 1 deg off, which a 0.5 mm chord
-    // reads as 40 1/m: H 111 where the face has 77). A quadric through the one-ring has the ring's own
-    // normal; where the chords about it agree with it, it is taken.
-    SurfacePoint quadric = point;
-    if (FitQuadricOnRing(setup, s.ring_points, quadric)) {
-      const RingVerdict q = JudgeOnRing(setup, quadric, s.ring_points, longest);
-      if (q.outcome == RingOutcome::kAgrees || q.outcome == RingOutcome::kChordsExact) {
-        point = quadric;
-        Apply(q, point);
-        return;
-      }
-    }
+  const ChordCurvature ring = FitChordCurvature(m.position_m, m.normal, s.ring_points);
+  const double k_scale =
+      std::max(LargerMagnitude(m.k1_per_m, m.k2_per_m), LargerMagnitude(ring.k1_per_m, ring.k2_per_m));
+  const double agree = kAgreeShareOfK * k_scale + kAgreeFloorPerM;
+  const bool chords_beyond_jet =
+      ChordsBeyondJet(m, s.ring_points, kEulerShareOfK * k_scale + kAgreeFloorPerM);
+  if (!ring.determined) {
+    // Nothing to check against but the chords' range: a strip's full-degree fit stands (its rulings
+    // are what the tessellator means) unless a chord bends more than it, a fit that fell back to a
+    // lower degree on a coarse ring does not (Pump_Nut's r 1 mm fillets at 0.1 mm: degree 2-3 on 7-10
+    // points, H 13 % off).
+    if (point.fit_degree < setup.options.jet_degree || chords_beyond_jet)
+      point.status = SurfaceStatus::kCoarseMesh;
+    return;
   }
-  Apply(jet, point);
+  if (std::abs(ring.k1_per_m - m.k1_per_m) <= agree && std::abs(ring.k2_per_m - m.k2_per_m) <= agree) {
+    // Both stand; where the chords fit one form to a tenth of the agreement band they are the better
+    // of the two (exact on a sphere's or a cylinder's grid; the jet spans +-40 deg): on the 24-segment
+    // UV grids of tests/cad the median |H error| goes from 0.0056 to 0.0010 of 1/r on the torus, from
+    // 0.0013 to 1e-8 on the cylinder, from 0.0015 to 0.0004 on the sphere, no vertex judged otherwise.
+    if (longest * k_scale >= kExactFormChordRad &&
+        ring.residual_per_m <= kExactFormShareOfK * k_scale + kExactFormFloorPerM)
+      SetOkFrame(m.normal, ring.d1, ring.d2, ring.k1_per_m, ring.k2_per_m, point);
+    return;
+  }
+  if (ring.residual_per_m > kFormShareOfK * k_scale + kFormFloorPerM) {
+    // No single form (a ring across a fillet's tangent line): the jet stands where its curvatures lie
+    // within the chords' (a junction's value lies between its faces').
+    const double lo = ring.min_chord_k_per_m - agree, hi = ring.max_chord_k_per_m + agree;
+    if (m.k2_per_m < lo || m.k1_per_m > hi || chords_beyond_jet) point.status = SurfaceStatus::kCoarseMesh;
+    return;
+  }
+  SetOkFrame(m.normal, ring.d1, ring.d2, ring.k1_per_m, ring.k2_per_m, point);
 }
 
 }  // namespace surfcap::analysis_internal

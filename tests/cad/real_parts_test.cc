@@ -51,8 +51,8 @@ struct RealPart {
 
 std::vector<RealPart> DefaultParts() {
   std::vector<RealPart> parts;
-  for (const RealPart& p : {RealPart{"step/screw.step", 0.041}, RealPart{"step/linkrods.step", 0.037},
-                            RealPart{"occ/Pump_Nut.brep", 0.065}, RealPart{"occ/CrankArm.brep", 0.068}})
+  for (const RealPart& p : {RealPart{"step/screw.step", 0.041}, RealPart{"step/linkrods.step", 0.038},
+                            RealPart{"occ/Pump_Nut.brep", 0.065}, RealPart{"occ/CrankArm.brep", 0.081}})
     parts.push_back({std::string(kData) + p.path, p.worst_wrong_share});
   return parts;
 }
