@@ -3,14 +3,15 @@
 // points, reaching +-40 deg and often onto the next face) is checked against the one-ring's
 // osculating chords (geometry/fit/chord_curvature.h), which are exact on the circles of the surface
 // however long. They agree: the jet stands, unless the chords fit one Euler form almost exactly (a
-// primitive's UV grid), where the chords' values are taken. They disagree and the chords fit one Euler form:
-// the chords' curvatures replace the jet's (occt-misc's linkrods at 0.05 mm, 28.6 deg: a fillet of r 0.125
-// mm, H -3,700 1/m by the jet where the face has -4,373). They disagree and the chords do not fit one form
-// (the ring straddles a fillet's tangent line, or the mesh is noisy): the jet stands if its principal
-// curvatures lie within the chords' range, else coarse_mesh. Fine meshes never get here (their chords span <
-// 0.2 rad): the reference workpieces' outputs are bit-identical. Before all this, a vertex whose faces around
-// it are one plane takes the plane's values where the jet bends beyond what the plane allows (TakeFlatRing:
-// planes tessellated by their boundary, whose big facets carry the rings across a kink onto the next plane).
+// primitive's UV grid), where the chords' values are taken. They disagree and the chords fit one Euler
+// form: the chords' curvatures replace the jet's (occt-misc's linkrods at 0.05 mm, 28.6 deg: a fillet
+// of r 0.125 mm, H -3,700 1/m by the jet where the face has -4,373). They disagree and the chords do
+// not fit one form (the ring straddles a fillet's tangent line, or the mesh is noisy): the jet stands
+// if its principal curvatures lie within the chords' range, else coarse_mesh. Fine meshes never get
+// here (their chords span < 0.2 rad): the reference workpieces' outputs are bit-identical. Before all
+// this, a vertex whose faces around it are one plane takes the plane's values where the jet bends
+// beyond what the plane allows (TakeFlatRing: planes tessellated by their boundary, whose big facets
+// carry the rings across a kink onto the next plane).
 
 #include <algorithm>
 #include <cmath>
@@ -43,10 +44,6 @@ constexpr double kNormalErrorRad = 0.01;
 
 double LargerMagnitude(double a, double b) { return std::max(std::abs(a), std::abs(b)); }
 
-// Euler: every normal curvature lies between k2 and k1. Whether a chord's curvature 2 (n . d) / |d|^2
-// lies beyond the jet's by more than its own error: `tolerance_per_m` (its truncation on a coarse CAD
-// ring) plus what the normal's error does to it, 2 eps / |d| (a sliver's 0.02 mm chord reads
-// -1,100 1/m on a face of -86).
 // The chord from the vertex to `p`: its curvature 2 (n . d) / |d|^2 about the jet's normal, and its
 // length (0 for a neighbour at the vertex itself).
 struct Chord {
@@ -59,6 +56,10 @@ Chord ChordTo(const MongeFrame& m, const Eigen::Vector3d& p) {
   return {2 * m.normal.dot(d) / (length * length), length};
 }
 
+// Euler: every normal curvature lies between k2 and k1. Whether a chord's curvature 2 (n . d) / |d|^2
+// lies beyond the jet's by more than its own error: `tolerance_per_m` (its truncation on a coarse CAD
+// ring) plus what the normal's error does to it, 2 eps / |d| (a sliver's 0.02 mm chord reads
+// -1,100 1/m on a face of -86).
 bool ChordsBeyondJet(const MongeFrame& m, const std::vector<Eigen::Vector3d>& ring_m,
                      double tolerance_per_m) {
   for (const Eigen::Vector3d& p : ring_m) {
