@@ -11,6 +11,13 @@ surfcap_layer(geometry mesh SOURCES weld_vertices mesh_sheets point_neighbours U
   PRIVATE_LIBS CGAL::CGAL CGAL::TBB_support)
 surfcap_layer(geometry fit SOURCES jet_fit small_least_squares native_jet_fit determined_jet_fit chord_curvature two_lines primitive_surface primitive_detection neighbourhood_check
   fit_plausibility USES surface PRIVATE_LIBS CGAL::CGAL)
+# CGAL's RANSAC is all of primitive_detection.cc but 40 lines of conversions. Under the sanitizers that
+# unit keeps UBSan but not ASan, whose allocator bookkeeping made it 5x slower ('surfcap bench --sizes
+# 3000 --repeat 2' 114 s against 76 s, the sanitized suite's CAD tests alike); the code around it
+# (primitive_surface.cc, the analysis) stays under both.
+if(SURFCAP_SANITIZE)
+  set_source_files_properties(fit/primitive_detection.cc PROPERTIES COMPILE_OPTIONS -fno-sanitize=address)
+endif()
 surfcap_layer(geometry cad SOURCES cad_faces cad_seams USES surface)
 surfcap_layer(geometry analysis SOURCES surface_analysis surface_analysis_patches surface_analysis_point_fit
   surface_analysis_exact surface_analysis_scale surface_analysis_noise surface_analysis_coarse surface_analysis_primitives scale_selection curvature_agreement
