@@ -20,7 +20,7 @@ if(SURFCAP_SANITIZE)
 endif()
 surfcap_layer(geometry cad SOURCES cad_faces cad_seams USES surface)
 surfcap_layer(geometry analysis SOURCES surface_analysis surface_analysis_patches surface_analysis_point_fit
-  surface_analysis_exact surface_analysis_scale surface_analysis_noise surface_analysis_coarse surface_analysis_primitives scale_selection curvature_agreement
+  surface_analysis_exact surface_analysis_scale surface_analysis_noise surface_analysis_coarse surface_analysis_primitives scale_selection curvature_agreement tiled_analysis
   USES surface mesh fit)
 surfcap_layer(geometry paths SOURCES surface_path approach_direction blended_frame chord_refinement USES surface mesh fit)
 

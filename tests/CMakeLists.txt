@@ -37,7 +37,7 @@ surfcap_layer_tests(geometry mesh mesh_sheets weld_vertices)
 surfcap_layer_tests(geometry fit jet_fit native_jet_fit determined_jet_fit small_least_squares chord_curvature two_lines
   primitive_surface primitive_detection)
 surfcap_layer_tests(geometry cad cad_faces cad_seams)
-surfcap_layer_tests(geometry analysis surface_analysis scale_selection curvature_agreement)
+surfcap_layer_tests(geometry analysis surface_analysis scale_selection curvature_agreement tiled_analysis)
 surfcap_layer_tests(geometry paths surface_path approach_direction blended_frame chord_refinement)
 
 # The layers: every #include of geometry/ and kinematics/ against what its folder's library links

@@ -184,7 +184,12 @@ void BuildSearchStructures(Setup& setup, SurfaceAnalysis& out, tbb::task_group& 
   auto build_index = [&setup, &out] {
     if (setup.finite_points.empty()) return;
     setup.index = std::make_unique<PointIndex>(setup.finite_points);
-    out.median_spacing_m = setup.index->MedianSpacing();
+    if (const TileContext* tile = setup.options.tile) {
+      setup.index->SetCompleteBox(tile->complete_box_m);
+      out.median_spacing_m = tile->median_spacing_m;
+    } else {
+      out.median_spacing_m = setup.index->MedianSpacing();
+    }
   };
   if (rings_only) {
     spacing_task.run(build_index);
@@ -196,6 +201,11 @@ void BuildSearchStructures(Setup& setup, SurfaceAnalysis& out, tbb::task_group& 
                                       : options.radius_in_spacings * out.median_spacing_m;
   setup.radius_m = out.radius_m;
 }
+
+}  // namespace
+
+namespace analysis_internal {
+namespace {
 
 double MedianResidual(const ParallelTouchVector<SurfacePoint>& points) {
   std::vector<float> residuals;
@@ -220,6 +230,8 @@ void SummariseSelectedRadii(SurfaceAnalysis& out) {
   out.selected_radius_p95_m = radii[std::min(radii.size() - 1, radii.size() * 95 / 100)];
 }
 
+}  // namespace
+
 // Coordinates are taken to carry float32's precision (STL, PLY, PCD and most exports store float32;
 // double inputs are at least as good): half an ulp of the largest coordinate.
 double CoordinatePrecision(const SurfaceSamples& samples) {
@@ -230,18 +242,31 @@ double CoordinatePrecision(const SurfaceSamples& samples) {
   return largest * 0x1p-24;
 }
 
-// A vertex is on a recognised primitive within 4 roundings of its coordinates: float32's, or the
+// A vertex is on a recognised primitive within 4 roundings of its coordinates: float32's (given), or the
 // file's where it says it carries fewer digits (an ASCII export).
-double PrimitiveTolerance(const SurfaceSamples& samples) {
-  return 4 * std::max(CoordinatePrecision(samples), samples.coordinate_precision_m);
+double PrimitiveTolerance(const SurfaceSamples& samples, double coordinate_precision_m) {
+  return 4 * std::max(coordinate_precision_m, samples.coordinate_precision_m);
 }
 
-}  // namespace
+void SummarisePoints(SurfaceAnalysis& out) {
+  out.status_counts = {};
+  out.primitive_point_count = 0;
+  for (const SurfacePoint& p : out.points) {
+    ++out.status_counts[static_cast<int>(p.status)];
+    out.primitive_point_count += p.status == SurfaceStatus::kOk && p.on_primitive;
+  }
+  out.median_residual_rms_m = MedianResidual(out.points);
+  SummariseSelectedRadii(out);
+}
+
+}  // namespace analysis_internal
 
 SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnalysisOptions& options,
                                const ProgressFn& progress, SurfaceTimings* timings) {
   options.Check();
   const int nv = samples.VertexCount();
+  if (options.tile && (samples.IsMesh() || options.tile->core.size() != static_cast<size_t>(nv)))
+    throw std::invalid_argument("a tile is a point cloud with one core flag per point");
   const auto t_setup = Clock::now();
   const int threads = options.threads > 0 ? options.threads : tbb::info::default_concurrency();
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
@@ -256,7 +281,8 @@ SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnaly
   setup.fit_options.fitter = options.fitter;
   setup.min_patch_normal_cos = std::cos(options.max_patch_normal_angle_deg * M_PI / 180.0);
   setup.determined_options.max_degree = options.jet_degree;
-  setup.determined_options.coordinate_precision_m = CoordinatePrecision(samples);
+  setup.determined_options.coordinate_precision_m =
+      options.tile ? options.tile->coordinate_precision_m : CoordinatePrecision(samples);
   setup.determined_above_condition = kDeterminedAboveCondition;
   if (!options.cad_faces.empty() && samples.cad_face.size() == samples.positions_m.size()) {
     setup.face_wanted.assign(samples.cad_face_types.size(), 0);
@@ -273,12 +299,13 @@ SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnaly
   BuildSearchStructures(setup, out, spacing_task);
   tbb::enumerable_thread_specific<Scratch> scratch;
   if (setup.sheets) setup.mesh_noise_m = out.mesh_noise_m = MeshNoise(setup, scratch);
-  setup.primitive_tolerance_m = out.primitive_tolerance_m = PrimitiveTolerance(samples);
+  setup.primitive_tolerance_m = out.primitive_tolerance_m =
+      PrimitiveTolerance(samples, setup.determined_options.coordinate_precision_m);
   if (options.recognise_primitives) out.primitive_count = DetectMeshPrimitives(setup);
   const double setup_s = Since(t_setup);  // scale selection's work is the points' (timed in scratch)
   if (setup.select_scale && out.median_spacing_m > 0) {
     out.scale_pilot_count = SelectPatchRadii(setup, out.median_spacing_m, scratch);
-    out.scale_shared_jet_count = static_cast<int>(setup.shared_jets.size());
+    out.scale_shared_jet_count = setup.core_site_count;
   } else {
     setup.select_scale = false;
   }
@@ -291,7 +318,10 @@ SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnaly
     tbb::parallel_for(tbb::blocked_range<int>(int(begin), int(end), kGrain),
                       [&](const tbb::blocked_range<int>& r) {
                         Scratch& s = scratch.local();
-                        for (int v = r.begin(); v != r.end(); ++v) AnalysePoint(setup, v, s, out.points[v]);
+                        for (int v = r.begin(); v != r.end(); ++v) {
+                          if (!options.tile || options.tile->core[v])
+                            AnalysePoint(setup, v, s, out.points[v]);
+                        }
                         const long now = done.fetch_add(r.size()) + r.size();
                         if (progress) {
                           std::lock_guard<std::mutex> lock(progress_mutex);
@@ -300,12 +330,11 @@ SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnaly
                       });
   });
   spacing_task.wait();
-  for (const SurfacePoint& p : out.points) {
-    ++out.status_counts[static_cast<int>(p.status)];
-    out.primitive_point_count += p.status == SurfaceStatus::kOk && p.on_primitive;
+  if (setup.index) out.incomplete_queries = setup.index->IncompleteQueries();
+  for (const PointLevel& level : setup.levels) {
+    if (level.owned) out.incomplete_queries += level.owned->IncompleteQueries();
   }
-  out.median_residual_rms_m = MedianResidual(out.points);
-  SummariseSelectedRadii(out);
+  SummarisePoints(out);
   if (timings) {
     *timings = SurfaceTimings{};
     timings->setup_s = setup_s;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
 #include <functional>
@@ -55,6 +56,20 @@ Selection ParseSelection(const std::string& name);
 /// determined_jet_fit.h), which decides what the points determine; below it the two agree to rounding.
 constexpr double kDeterminedAboveCondition = 1e5;
 
+/// A tile of a larger cloud (geometry/analysis/tiled_analysis.h): what its run must take from the whole
+/// input, which of its points are its own, and the box in which it holds every input point.
+struct TileContext {
+  double median_spacing_m = 0;        ///< The whole input's (PointIndex::MedianSpacing).
+  double coordinate_precision_m = 0;  ///< Half a float32 ulp of the whole input's largest coordinate.
+  long long finite_point_count = 0;   ///< The whole input's finite points.
+  /// Scale selection's subsampled levels: how many points the whole input's level 1, 2, ... holds
+  /// (its non-empty cubes of 2, 4, ... spacings).
+  std::vector<long long> level_point_counts;
+  Eigen::AlignedBox3d complete_box_m;  ///< Every finite input point inside is one of the tile's.
+  /// Per tile point: 1 where its result is kept (the tile's core: whole pilot cubes), 0 in the halo.
+  std::vector<char> core;
+};
+
 struct SurfaceAnalysisOptions {
   int jet_degree = 4;             ///< Jet degree d (2..4): 4 on CAD meshes, 2 on noisy scans.
   int neighbours = 32;            ///< k: mesh rings grown until at least k points, or k nearest in a cloud.
@@ -95,6 +110,9 @@ struct SurfaceAnalysisOptions {
   /// block and all end with every point. Empty: this process fits every point. The result does not
   /// depend on it.
   ItemShare share;
+  /// Set by the tiled analysis: this run is one tile's (only its core points are analysed). Null: the
+  /// samples are the whole input.
+  const TileContext* tile = nullptr;
   void Check() const;                  ///< Throws std::invalid_argument naming the bad field.
 };
 
@@ -171,6 +189,9 @@ struct SurfaceAnalysis {
   /// exact values instead of a fit.
   int primitive_count = 0, primitive_point_count = 0;
   double primitive_tolerance_m = 0;  ///< A vertex lies on a primitive within this (4 coordinate roundings).
+  /// A tile's run (options.tile): the searches whose ball left the tile's complete box, for the core's
+  /// points, their pilots or their sites. > 0: the core's results may differ from the whole input's.
+  long incomplete_queries = 0;
 };
 
 /// Where AnalyzeSurface spent its time (for the bench and the summary).

@@ -101,6 +101,7 @@ struct Setup {
   std::vector<float> patch_radius_m;   // per vertex: the selected patch radius (0: the base neighbourhood)
   std::vector<SharedJet> shared_jets;  // one per site (below)
   std::vector<int> vertex_jet;         // per vertex: its site's shared jet, -1: none (fitted on its own)
+  int core_site_count = 0;             // the sites holding a core point (a tile's; else every site)
   double mesh_noise_m = 0;             // MeshNoise: the heights' noise over the part
   double primitive_tolerance_m = 0;    // a vertex is on a recognised primitive within this
   std::vector<Primitive> primitives;   // recognised on a coarse mesh (surface_analysis_primitives.cc)
@@ -143,7 +144,24 @@ void ExactPoint(const Setup& setup, int v, SurfacePoint& point);
 
 // Scale selection and shared jets (surface_analysis_scale.cc) ---------------------------------------------
 
-// The pilots' ladders, then every fitted vertex's patch radius and the shared jets; returns the pilot count.
+// Coordinates are taken to carry float32's precision: half an ulp of the largest finite coordinate, m.
+double CoordinatePrecision(const SurfaceSamples& samples);
+// The distance within which a vertex lies on a recognised primitive: 4 roundings of its coordinates.
+double PrimitiveTolerance(const SurfaceSamples& samples, double coordinate_precision_m);
+// The status counts, the ok points on primitives, the median residual and the selected radii of
+// out.points, into out.
+void SummarisePoints(SurfaceAnalysis& out);
+
+// Whether v's result is kept: every point, or a tile's core.
+inline bool IsCore(const Setup& setup, int v) { return !setup.options.tile || setup.options.tile->core[v]; }
+
+// The cube sizes of scale selection's subsampled levels 1, 2, ...: 2, 4, ... spacings, up to half the
+// ladder's largest patch radius.
+std::vector<double> LevelCellSizes(const SurfaceAnalysisOptions& options, double spacing_m);
+
+// The pilots' ladders, then every fitted vertex's patch radius and the shared jets; returns the count
+// of pilots in core cubes (every pilot but in a tile). In a tile only the pilots a core point reads (of
+// its cube and the 26 around) climb their ladders, and only the sites holding a core point get a jet.
 int SelectPatchRadii(Setup& setup, double spacing_m, tbb::enumerable_thread_specific<Scratch>& scratch);
 
 // Coarse tessellations (surface_analysis_coarse.cc) ------------------------------------------------------

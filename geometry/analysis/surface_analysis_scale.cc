@@ -163,29 +163,39 @@ std::vector<int> FirstPerCell(const Setup& setup, const std::vector<int>& vertic
 // levels[0] every finite point, then subsamples at cells doubling from 2 spacings, up to what the
 // ladder's largest patches need. Each level is taken from the one before: the cubes nest (halving a
 // double is exact), so the first vertex of a cube is the first of its sub-cubes' first vertices.
+// The part of a tile's complete box made of whole cubes of cell_m: where its level holds the same
+// points as the whole input's.
+Eigen::AlignedBox3d WholeCells(const Eigen::AlignedBox3d& box_m, double cell_m) {
+  const Eigen::Vector3d low = (box_m.min() / cell_m).array().ceil() * cell_m;
+  const Eigen::Vector3d high = (box_m.max() / cell_m).array().floor() * cell_m;
+  return Eigen::AlignedBox3d(low, high);
+}
+
 void BuildLevels(Setup& setup, double spacing_m) {
   PointLevel all;
   all.vertices = setup.finite_ids;
   all.index = setup.index.get();
   all.area_per_point_m2 = spacing_m * spacing_m;
   setup.levels.push_back(std::move(all));
-  const ScaleSelectionOptions& scale = setup.options.scale;
-  const double base_radius = 1.3 * spacing_m * std::sqrt(std::max(setup.options.neighbours, 32) / M_PI);
-  const double largest_radius = base_radius * std::pow(2.0, 0.5 * scale.steps);
   std::vector<int> previous;
   for (int v : setup.finite_ids) {
     if (SheetOf(setup, v) >= 0) previous.push_back(v);
   }
-  const double total_area_m2 = spacing_m * spacing_m * static_cast<double>(setup.finite_ids.size());
-  for (double cell = 2 * spacing_m; cell <= 0.5 * largest_radius; cell *= 2) {
+  const TileContext* tile = setup.options.tile;
+  const double point_count = tile ? double(tile->finite_point_count) : double(setup.finite_ids.size());
+  const double total_area_m2 = spacing_m * spacing_m * point_count;
+  const std::vector<double> cells = LevelCellSizes(setup.options, spacing_m);
+  for (size_t i = 0; i < cells.size(); ++i) {
     PointLevel level;
-    level.cell_m = cell;
-    level.vertices = FirstPerCell(setup, previous, cell);
+    level.cell_m = cells[i];
+    level.vertices = FirstPerCell(setup, previous, level.cell_m);
     if (level.vertices.empty()) break;
     previous = level.vertices;
-    level.area_per_point_m2 = total_area_m2 / static_cast<double>(level.vertices.size());
+    const double level_count = tile ? double(tile->level_point_counts.at(i)) : double(level.vertices.size());
+    level.area_per_point_m2 = total_area_m2 / level_count;
     for (int v : level.vertices) level.points.push_back(setup.samples.positions_m[v]);
     level.owned = std::make_unique<PointIndex>(level.points);
+    if (tile) level.owned->SetCompleteBox(WholeCells(tile->complete_box_m, level.cell_m));
     level.index = level.owned.get();
     setup.levels.push_back(std::move(level));
   }
@@ -312,15 +322,45 @@ void FitSharedJets(Setup& setup, const std::vector<int>& fitted, double pilot_ce
     }
     setup.vertex_jet[fitted[i]] = it->second;
   }
+  // A site lies in one pilot cube, so a tile's core holds all of a site's vertices or none of them.
+  std::vector<char> wanted(site_centre.size(), 0);
+  for (size_t i = 0; i < fitted.size(); ++i) {
+    if (setup.vertex_jet[fitted[i]] >= 0 && IsCore(setup, fitted[i])) wanted[setup.vertex_jet[fitted[i]]] = 1;
+  }
+  setup.core_site_count = static_cast<int>(std::count(wanted.begin(), wanted.end(), 1));
   setup.shared_jets.resize(site_centre.size());
   ShareItems(setup.options.share, setup.shared_jets.data(), long(site_centre.size()),
              [&](long begin, long end) {
                tbb::parallel_for(tbb::blocked_range<size_t>(begin, end, 16), [&](const auto& r) {
                  Scratch& s = scratch.local();
-                 for (size_t i = r.begin(); i != r.end(); ++i)
-                   setup.shared_jets[i] = SharedJetAt(setup, site_centre[i].first, s);
+                 for (size_t i = r.begin(); i != r.end(); ++i) {
+                   if (wanted[i]) setup.shared_jets[i] = SharedJetAt(setup, site_centre[i].first, s);
+                 }
                });
              });
+}
+
+// Per pilot, whether its ladder is climbed: every pilot, or in a tile those of the cubes of its core
+// points and of the 26 around each (SpreadPilotRadii reads those).
+std::vector<char> PilotsWanted(const Setup& setup, const std::vector<int>& pilots,
+                               const std::vector<int>& fitted, double cell_m) {
+  if (!setup.options.tile) return std::vector<char>(pilots.size(), 1);
+  std::unordered_map<CellKey, char, CellKeyHash> core_cells;
+  for (int v : fitted) {
+    if (IsCore(setup, v))
+      core_cells.emplace(CellOf(setup.samples.positions_m[v], cell_m, SheetOf(setup, v)), 1);
+  }
+  std::vector<char> wanted(pilots.size(), 0);
+  for (size_t i = 0; i < pilots.size(); ++i) {
+    const CellKey c = CellOf(setup.samples.positions_m[pilots[i]], cell_m, SheetOf(setup, pilots[i]));
+    for (int dz = -1; dz <= 1 && !wanted[i]; ++dz) {
+      for (int dy = -1; dy <= 1 && !wanted[i]; ++dy) {
+        for (int dx = -1; dx <= 1 && !wanted[i]; ++dx)
+          wanted[i] = core_cells.count({c.x + dx, c.y + dy, c.z + dz, c.sheet}) > 0;
+      }
+    }
+  }
+  return wanted;
 }
 
 }  // namespace
@@ -334,16 +374,29 @@ int SelectPatchRadii(Setup& setup, double spacing_m, tbb::enumerable_thread_spec
   }
   const double cell_m = setup.options.pilot_cell_in_spacings * spacing_m;
   const std::vector<int> pilots = FirstPerCell(setup, fitted, cell_m);
+  const std::vector<char> wanted = PilotsWanted(setup, pilots, fitted, cell_m);
   std::vector<double> radii(pilots.size());
   ShareItems(setup.options.share, radii.data(), long(pilots.size()), [&](long begin, long end) {
     tbb::parallel_for(tbb::blocked_range<size_t>(begin, end, 16), [&](const tbb::blocked_range<size_t>& r) {
       Scratch& s = scratch.local();
-      for (size_t i = r.begin(); i != r.end(); ++i) radii[i] = PilotRadius(setup, pilots[i], s);
+      for (size_t i = r.begin(); i != r.end(); ++i) {
+        if (wanted[i]) radii[i] = PilotRadius(setup, pilots[i], s);
+      }
     });
   });
   SpreadPilotRadii(setup, pilots, radii, cell_m, fitted);
   FitSharedJets(setup, fitted, cell_m, scratch);
-  return static_cast<int>(pilots.size());
+  int core_pilots = 0;
+  for (int v : pilots) core_pilots += IsCore(setup, v);
+  return core_pilots;
+}
+
+std::vector<double> LevelCellSizes(const SurfaceAnalysisOptions& options, double spacing_m) {
+  const double base_radius = 1.3 * spacing_m * std::sqrt(std::max(options.neighbours, 32) / M_PI);
+  const double largest_radius = base_radius * std::pow(2.0, 0.5 * options.scale.steps);
+  std::vector<double> cells;
+  for (double cell = 2 * spacing_m; cell <= 0.5 * largest_radius; cell *= 2) cells.push_back(cell);
+  return cells;
 }
 
 }  // namespace surfcap::analysis_internal

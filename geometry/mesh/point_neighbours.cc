@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <limits>
 
 namespace surfcap {
 namespace {
@@ -23,6 +24,8 @@ using Tree = KnnSearch::Tree;
 using Splitter = KnnSearch::Splitter;
 using Distance = KnnSearch::Distance;
 using Sphere = CGAL::Fuzzy_sphere<Traits>;
+
+Eigen::Vector3d ToEigen(const Point& p) { return {p.x(), p.y(), p.z()}; }
 
 }  // namespace
 
@@ -74,6 +77,12 @@ std::vector<int> PointIndex::Nearest(int query, int k) const {
     }
     std::sort(others.begin(), others.end());
   }
+  if (has_box_) {
+    // The ball out to the one beyond the last kept (or the tie sphere); unbounded if the index ran out.
+    const bool bounded = others.size() > wanted;
+    CheckBall(ToEigen(q), bounded ? std::sqrt(others.back().first) * (1 + 1e-12)
+                                  : std::numeric_limits<double>::infinity());
+  }
   std::vector<int> result{query};
   for (size_t i = 0; i < std::min(wanted, others.size()); ++i) result.push_back(others[i].second);
   return result;
@@ -81,6 +90,7 @@ std::vector<int> PointIndex::Nearest(int query, int k) const {
 
 std::vector<int> PointIndex::WithinRadius(int query, double radius_m, int max_count) const {
   const Point& q = impl_->points[query];
+  if (has_box_) CheckBall(ToEigen(q), radius_m);
   Sphere sphere(q, radius_m, 0.0, Traits(CGAL::make_property_map(impl_->points)));
   std::vector<std::size_t> found;
   impl_->tree->search(std::back_inserter(found), sphere);
@@ -102,6 +112,7 @@ std::vector<int> PointIndex::WithinRadius(int query, double radius_m, int max_co
 }
 
 std::vector<int> PointIndex::AllWithinRadius(const Eigen::Vector3d& centre_m, double radius_m) const {
+  if (has_box_) CheckBall(centre_m, radius_m);
   const Point q(centre_m.x(), centre_m.y(), centre_m.z());
   Sphere sphere(q, radius_m, 0.0, Traits(CGAL::make_property_map(impl_->points)));
   std::vector<std::size_t> found;
@@ -122,6 +133,21 @@ double PointIndex::MedianSpacing(int sample) const {
   if (d.empty()) return 0;
   std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
   return std::sqrt(d[d.size() / 2]);
+}
+
+void PointIndex::SetCompleteBox(const Eigen::AlignedBox3d& box_m) {
+  has_box_ = true;
+  box_m_ = box_m;
+  incomplete_.store(0);
+}
+
+void PointIndex::CheckBall(const Eigen::Vector3d& centre_m, double radius_m) const {
+  // The margin covers the rounding of centre +- radius and of the cells a tile's box is made of.
+  const double margin = 1e-9 * (centre_m.cwiseAbs().maxCoeff() + radius_m);
+  const Eigen::Vector3d reach = Eigen::Vector3d::Constant(radius_m + margin);
+  const bool inside = ((centre_m - reach).array() > box_m_.min().array()).all() &&
+                      ((centre_m + reach).array() < box_m_.max().array()).all();
+  if (!inside) incomplete_.fetch_add(1, std::memory_order_relaxed);
 }
 
 }  // namespace surfcap

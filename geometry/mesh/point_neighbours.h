@@ -3,6 +3,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <atomic>
 #include <memory>
 #include <vector>
 
@@ -33,9 +35,23 @@ class PointIndex {
   /// `sample` points: the spacing of a cloud or mesh, used for defaults and plausibility checks.
   double MedianSpacing(int sample = 2000) const;
 
+  /// For an index over part of a larger set (a tile): every point of that set inside `box_m` is in
+  /// this index. From then on a query whose ball (the k nearest's: out to the last one returned and
+  /// the one beyond it) does not lie inside the box, with a margin of 1e-9 of its coordinates, is
+  /// counted: its answer may lack points of the larger set. Call before any query.
+  void SetCompleteBox(const Eigen::AlignedBox3d& box_m);
+  /// The queries counted since SetCompleteBox (0 when it was never called).
+  long IncompleteQueries() const { return incomplete_.load(std::memory_order_relaxed); }
+
  private:
+  // Counts the query if its ball (centre, radius) leaves the complete box.
+  void CheckBall(const Eigen::Vector3d& centre_m, double radius_m) const;
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
+  bool has_box_ = false;
+  Eigen::AlignedBox3d box_m_;
+  mutable std::atomic<long> incomplete_{0};
 };
 
 }  // namespace surfcap

@@ -1,0 +1,219 @@
+#include "geometry/analysis/tiled_analysis.h"
+
+#include <algorithm>
+#include <array>
+#include <limits>
+#include <stdexcept>
+#include <unordered_set>
+
+#include "geometry/analysis/surface_analysis_impl.h"
+
+namespace surfcap {
+namespace {
+
+using namespace analysis_internal;
+using Cube = std::array<long long, 3>;
+
+// A tile's core: the pilot cubes lo..hi (inclusive) on each axis.
+struct Tile {
+  Cube lo, hi;
+};
+
+// The tight range of the cubes of `ids`.
+Tile RangeOf(const std::vector<Cube>& cube, const std::vector<int>& ids) {
+  Tile t{cube[ids[0]], cube[ids[0]]};
+  for (int i : ids) {
+    for (int a = 0; a < 3; ++a) {
+      t.lo[a] = std::min(t.lo[a], cube[i][a]);
+      t.hi[a] = std::max(t.hi[a], cube[i][a]);
+    }
+  }
+  return t;
+}
+
+// Splits the points `ids` (of cubes `cube`) into tiles of at most max_points, halving each at the
+// median cube along its widest axis until it fits or is one cube.
+std::vector<Tile> SplitIntoTiles(const std::vector<Cube>& cube, std::vector<int> ids, long long max_points) {
+  std::vector<Tile> tiles;
+  std::vector<std::vector<int>> todo;
+  todo.push_back(std::move(ids));
+  while (!todo.empty()) {
+    std::vector<int> part = std::move(todo.back());
+    todo.pop_back();
+    const Tile range = RangeOf(cube, part);
+    int axis = 0;
+    for (int a = 1; a < 3; ++a) {
+      if (range.hi[a] - range.lo[a] > range.hi[axis] - range.lo[axis]) axis = a;
+    }
+    if (static_cast<long long>(part.size()) <= max_points || range.hi[axis] == range.lo[axis]) {
+      tiles.push_back(range);
+      continue;
+    }
+    auto at = [&](int i) { return cube[i][axis]; };
+    std::nth_element(part.begin(), part.begin() + part.size() / 2, part.end(),
+                     [&](int a, int b) { return at(a) < at(b); });
+    long long split = at(part[part.size() / 2]);
+    if (split == range.lo[axis]) {  // at least half in the lowest cube: split just above it
+      split = range.hi[axis];
+      for (int i : part) {
+        if (at(i) > range.lo[axis]) split = std::min(split, at(i));
+      }
+    }
+    std::vector<int> low, high;
+    for (int i : part) (at(i) < split ? low : high).push_back(i);
+    todo.push_back(std::move(high));
+    todo.push_back(std::move(low));
+  }
+  return tiles;
+}
+
+// How many points each subsampled level of scale selection holds over the whole cloud: its non-empty
+// cubes (a level keeps the first point of each).
+std::vector<long long> LevelPointCounts(const std::vector<Eigen::Vector3d>& points_m,
+                                        const SurfaceAnalysisOptions& options, double spacing_m) {
+  std::vector<long long> counts;
+  for (double cell_m : LevelCellSizes(options, spacing_m)) {
+    std::unordered_set<CellKey, CellKeyHash> cells;
+    for (const Eigen::Vector3d& p : points_m) cells.insert(CellOf(p, cell_m, 0));
+    counts.push_back(static_cast<long long>(cells.size()));
+  }
+  return counts;
+}
+
+// The whole cloud's values every tile is given, and its finite points.
+struct Whole {
+  std::vector<int> finite_ids;
+  std::vector<Eigen::Vector3d> finite_points;
+  Eigen::AlignedBox3d bounds_m;
+  TileContext context;  // core and box left empty
+};
+
+Whole MeasureWhole(const SurfaceSamples& samples, const SurfaceAnalysisOptions& options) {
+  Whole whole;
+  for (int v = 0; v < samples.VertexCount(); ++v) {
+    if (!samples.positions_m[v].allFinite()) continue;
+    whole.finite_ids.push_back(v);
+    whole.finite_points.push_back(samples.positions_m[v]);
+    whole.bounds_m.extend(samples.positions_m[v]);
+  }
+  TileContext& c = whole.context;
+  c.finite_point_count = static_cast<long long>(whole.finite_ids.size());
+  c.coordinate_precision_m = CoordinatePrecision(samples);
+  if (!whole.finite_points.empty()) c.median_spacing_m = PointIndex(whole.finite_points).MedianSpacing();
+  if (c.median_spacing_m > 0)
+    c.level_point_counts = LevelPointCounts(whole.finite_points, options, c.median_spacing_m);
+  return whole;
+}
+
+// The samples of the finite points inside `box_m` (in input order), and their input indices.
+SurfaceSamples TileSamples(const SurfaceSamples& samples, const Whole& whole,
+                           const Eigen::AlignedBox3d& box_m, std::vector<int>& ids) {
+  SurfaceSamples tile;
+  tile.coordinate_precision_m = samples.coordinate_precision_m;
+  const bool normals = samples.normals.size() == samples.positions_m.size() && !samples.normals.empty();
+  ids.clear();
+  for (size_t i = 0; i < whole.finite_ids.size(); ++i) {
+    if (!box_m.contains(whole.finite_points[i])) continue;
+    const int v = whole.finite_ids[i];
+    ids.push_back(v);
+    tile.positions_m.push_back(samples.positions_m[v]);
+    if (normals) tile.normals.push_back(samples.normals[v]);
+  }
+  return tile;
+}
+
+}  // namespace
+
+SurfaceAnalysis AnalyzeSurfaceInTiles(const SurfaceSamples& samples, const SurfaceAnalysisOptions& options,
+                                      const TiledAnalysisOptions& tiling, const ProgressFn& progress,
+                                      TiledAnalysisStats* stats) {
+  options.Check();
+  if (samples.IsMesh()) throw std::invalid_argument("tiles are for point clouds; a mesh is analysed whole");
+  if (!(tiling.tile_points > 0)) throw std::invalid_argument("tile points must be > 0");
+  if (!(tiling.halo_in_spacings > 0) || !std::isfinite(tiling.halo_in_spacings))
+    throw std::invalid_argument("the halo must be > 0 spacings");
+  TiledAnalysisStats counted;
+  const Whole whole = MeasureWhole(samples, options);
+  const double spacing_m = whole.context.median_spacing_m;
+  if (!(spacing_m > 0)) return AnalyzeSurface(samples, options, progress);  // nothing to tile
+
+  const double cube_m = options.pilot_cell_in_spacings * spacing_m;  // as scale selection's pilots
+  std::vector<Cube> cube(whole.finite_points.size());
+  std::vector<int> all(cube.size());
+  for (size_t i = 0; i < cube.size(); ++i) {
+    const CellKey k = CellOf(whole.finite_points[i], cube_m, 0);
+    cube[i] = {k.x, k.y, k.z};
+    all[i] = static_cast<int>(i);
+  }
+  const std::vector<Tile> tiles = SplitIntoTiles(cube, std::move(all), tiling.tile_points);
+
+  SurfaceAnalysis out;
+  const int nv = samples.VertexCount();
+  out.points.resize(nv);
+  for (int v = 0; v < nv; ++v) {
+    out.points[v].frame.position_m = samples.positions_m[v];
+    if (!samples.positions_m[v].allFinite()) out.points[v].status = SurfaceStatus::kNonFiniteInput;
+  }
+  const double infinity = std::numeric_limits<double>::infinity();
+  long done = 0;
+  std::vector<int> ids;
+  for (const Tile& t : tiles) {
+    const Eigen::Vector3d core_low =
+        cube_m * Eigen::Vector3d(double(t.lo[0]), double(t.lo[1]), double(t.lo[2]));
+    const Eigen::Vector3d core_high =
+        cube_m * Eigen::Vector3d(double(t.hi[0] + 1), double(t.hi[1] + 1), double(t.hi[2] + 1));
+    for (double halo_m = tiling.halo_in_spacings * spacing_m;; halo_m *= 2) {
+      const Eigen::AlignedBox3d box(core_low - Eigen::Vector3d::Constant(halo_m),
+                                    core_high + Eigen::Vector3d::Constant(halo_m));
+      const bool everything = box.contains(whole.bounds_m);
+      TileContext context = whole.context;
+      context.complete_box_m = everything ? Eigen::AlignedBox3d(Eigen::Vector3d::Constant(-infinity),
+                                                                Eigen::Vector3d::Constant(infinity))
+                                          : box;
+      const SurfaceSamples tile_samples = TileSamples(samples, whole, box, ids);
+      context.core.resize(ids.size());
+      long core_count = 0;
+      for (size_t i = 0; i < ids.size(); ++i) {
+        const CellKey k = CellOf(tile_samples.positions_m[i], cube_m, 0);
+        const Cube c{k.x, k.y, k.z};
+        bool in = true;
+        for (int a = 0; a < 3; ++a) in = in && c[a] >= t.lo[a] && c[a] <= t.hi[a];
+        context.core[i] = in;
+        core_count += in;
+      }
+      SurfaceAnalysisOptions tile_options = options;
+      tile_options.tile = &context;
+      ProgressFn tile_progress;
+      if (progress) {
+        tile_progress = [&](long now, long) {
+          progress(done + now * core_count / std::max<long>(1, long(ids.size())),
+                   long(whole.finite_ids.size()));
+        };
+      }
+      const SurfaceAnalysis part = AnalyzeSurface(tile_samples, tile_options, tile_progress);
+      if (part.incomplete_queries > 0 && !everything) {
+        ++counted.tiles_redone;
+        continue;
+      }
+      for (size_t i = 0; i < ids.size(); ++i) {
+        if (context.core[i]) out.points[ids[i]] = part.points[i];
+      }
+      out.radius_m = part.radius_m;
+      out.scale_pilot_count += part.scale_pilot_count;
+      out.scale_shared_jet_count += part.scale_shared_jet_count;
+      ++counted.tiles;
+      counted.core_points += core_count;
+      counted.loaded_points += static_cast<long long>(ids.size());
+      counted.largest_tile_points = std::max<long long>(counted.largest_tile_points, ids.size());
+      done += core_count;
+      break;
+    }
+  }
+  out.median_spacing_m = spacing_m;
+  out.primitive_tolerance_m = PrimitiveTolerance(samples, whole.context.coordinate_precision_m);
+  SummarisePoints(out);
+  if (stats) *stats = counted;
+  return out;
+}
+
+}  // namespace surfcap
