@@ -81,6 +81,7 @@ add_executable(end_to_end_tests
   pipeline/golden_outputs_test.cc
   pipeline/report_test.cc
   pipeline/mpi_jobs_test.cc
+  pipeline/tiled_jobs_test.cc
 )
 # MeshLab reading every output (needs meshlabserver and xvfb-run).
 add_executable(meshlab_tests pipeline/meshlab_test.cc)

@@ -158,6 +158,7 @@ std::string Summary(const JobOptions& options, const LoadedSurface& loaded, cons
                    surface.jet_vs_exact,
                    std::nullopt};
   in.approach_auto = options.approach_auto;
+  if (surface.tiles) in.tiles = &*surface.tiles;
   if (IsCadFormat(loaded.info.format)) {
     in.cad = options.cad;
     in.cad_face = &loaded.samples.cad_face;

@@ -73,6 +73,10 @@ struct JobOptions {
   /// the processes, each computing its block of the points (empty: this process computes them all).
   /// The results do not depend on it.
   ItemShare share;
+  /// > 0: a point cloud's Phase A runs in tiles of about this many points, each with a halo of the points
+  /// around it (geometry/analysis/tiled_analysis.h): the same results, bit for bit, with the search
+  /// structures of one tile at a time. 0: the whole cloud at once. Meshes are analysed whole.
+  long long tile_points = 0;
   /// Writes the outputs. Under mpirun only rank 0 does; the others stop after Phase B (their results
   /// are rank 0's too).
   bool write_outputs = true;

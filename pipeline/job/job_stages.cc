@@ -325,10 +325,20 @@ SurfaceStage RunSurfaceStage(const SurfaceSamples& samples, const JobOptions& op
     Progress progress("fitting", options.quiet);
     SurfaceAnalysisOptions surface = options.surface;
     surface.share = options.share;
-    stage.analysis = AnalyzeSurface(
-        samples, surface, [&](long done, long total) { progress.Update(done, total); }, &stage.timings);
+    const ProgressFn update = [&](long done, long total) { progress.Update(done, total); };
+    if (options.tile_points > 0 && !samples.IsMesh()) {
+      TiledAnalysisOptions tiling;
+      tiling.tile_points = options.tile_points;
+      stage.tiles.emplace();
+      stage.analysis = AnalyzeSurfaceInTiles(samples, surface, tiling, update, &*stage.tiles);
+    } else {
+      stage.analysis = AnalyzeSurface(samples, surface, update, &stage.timings);
+    }
   }
   stage.warnings = MeshWarnings(stage.analysis);
+  if (options.tile_points > 0 && samples.IsMesh())
+    stage.warnings.push_back("--tile-points: " + options.input +
+                             " is a mesh, analysed whole (tiles are for point clouds)");
   const bool exact_values = !samples.exact.empty() && options.surface.curvature == CurvatureSource::kExact;
   for (std::string& w : StatusWarnings(stage.analysis, samples.VertexCount(), options, exact_values))
     stage.warnings.push_back(std::move(w));

@@ -28,6 +28,7 @@ PartBounds BoundsOf(const std::vector<Eigen::Vector3d>& positions_m);
 struct SurfaceStage {
   SurfaceAnalysis analysis;
   SurfaceTimings timings;
+  std::optional<TiledAnalysisStats> tiles;  ///< A cloud analysed in tiles (JobOptions::tile_points).
   std::vector<std::string> warnings;
   /// CAD input analysed on its exact surface: how far the jet fit on the same points is from it.
   std::optional<CurvatureAgreement> jet_vs_exact;

@@ -229,6 +229,16 @@ std::string SummaryJson(const SummaryInputs& in) {
   }
   j["warnings"] = in.warnings;
   j["files"] = in.files;
+  if (in.tiles) {
+    const TiledAnalysisStats& t = *in.tiles;
+    j["tiles"] = {
+        {"tiles", t.tiles},
+        {"tiles_redone", t.tiles_redone},
+        {"core_points", t.core_points},
+        {"loaded_points", t.loaded_points},
+        {"halo_share", t.core_points > 0 ? double(t.loaded_points - t.core_points) / t.core_points : 0.0},
+        {"largest_tile_points", t.largest_tile_points}};
+  }
   Json seconds = Json::object();
   for (const auto& [stage, s] : in.stage_seconds) seconds[stage] = s;
   j["seconds"] = seconds;

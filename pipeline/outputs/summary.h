@@ -11,8 +11,9 @@
 
 #include "geometry/analysis/curvature_agreement.h"
 #include "geometry/analysis/surface_analysis.h"
-#include "kinematics/planning/branch_choice.h"
+#include "geometry/analysis/tiled_analysis.h"
 #include "kinematics/arms/robot_model.h"
+#include "kinematics/planning/branch_choice.h"
 #include "pipeline/io/load_surface.h"
 #include "pipeline/outputs/robot_maps.h"
 #include "pipeline/outputs/surface_maps.h"
@@ -59,6 +60,7 @@ struct SummaryInputs {
   const std::vector<int>* cad_face_types = nullptr;
   const ParallelTouchVector<PointKinematics>* robot_points = nullptr;  ///< With a robot.
   bool approach_auto = false;  ///< surface_options.approach was found from the part (--approach auto).
+  const TiledAnalysisStats* tiles = nullptr;  ///< A cloud analysed in tiles (--tile-points).
 };
 
 /// The summary document (JSON, keys in a fixed order).

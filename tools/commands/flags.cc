@@ -67,6 +67,19 @@ void AddCadFlags(CLI::App* app, JobOptions& job, SurfaceFlags& f) {
       "(the jet fit on the tessellation, as for a mesh)");
 }
 
+// How the job runs: threads, tiles, progress.
+void AddRunFlags(CLI::App* app, JobOptions& job) {
+  app->add_option("--threads", job.surface.threads,
+                  "Worker threads (default 0: all cores); results do not depend on it");
+  app->add_option("--tile-points", job.tile_points,
+                  "Point clouds: analyse in tiles of about this many points, each with a halo of the\n"
+                  "points around it (default 0: the whole cloud at once). Every output is the same, bit\n"
+                  "for bit; the search structures are one tile's at a time. The summary's \"tiles\" says\n"
+                  "how many points the halos added. Meshes are analysed whole")
+      ->check(CLI::NonNegativeNumber);
+  app->add_flag("-q,--quiet", job.quiet, "No progress on stderr");
+}
+
 }  // namespace
 
 void AddSurfaceFlags(CLI::App* app, JobOptions& job, SurfaceFlags& f) {
@@ -162,9 +175,7 @@ void AddSurfaceFlags(CLI::App* app, JobOptions& job, SurfaceFlags& f) {
                   "rendered part inside stays a raster)");
   app->add_flag("--no-report", f.no_report,
                 "Do not write NAME_report.html (the self-contained page with the figures and pictures)");
-  app->add_option("--threads", job.surface.threads,
-                  "Worker threads (default 0: all cores); results do not depend on it");
-  app->add_flag("-q,--quiet", job.quiet, "No progress on stderr");
+  AddRunFlags(app, job);
 }
 
 namespace {
