@@ -4,7 +4,6 @@
 #include <array>
 #include <limits>
 #include <stdexcept>
-#include <unordered_set>
 
 #include "geometry/analysis/surface_analysis_impl.h"
 
@@ -68,14 +67,28 @@ std::vector<Tile> SplitIntoTiles(const std::vector<Cube>& cube, std::vector<int>
 }
 
 // How many points each subsampled level of scale selection holds over the whole cloud: its non-empty
-// cubes (a level keeps the first point of each).
+// cubes (a level keeps the first point of each). The cubes nest (a level's cell is twice the one
+// below's, and halving a quotient is exact), so each level's cubes are the halved indices of the
+// level below's: only the first level looks at the points.
 std::vector<long long> LevelPointCounts(const std::vector<Eigen::Vector3d>& points_m,
                                         const SurfaceAnalysisOptions& options, double spacing_m) {
+  const std::vector<double> cells = LevelCellSizes(options, spacing_m);
   std::vector<long long> counts;
-  for (double cell_m : LevelCellSizes(options, spacing_m)) {
-    std::unordered_set<CellKey, CellKeyHash> cells;
-    for (const Eigen::Vector3d& p : points_m) cells.insert(CellOf(p, cell_m, 0));
-    counts.push_back(static_cast<long long>(cells.size()));
+  if (cells.empty()) return counts;
+  std::vector<Cube> keys(points_m.size());
+  for (size_t i = 0; i < points_m.size(); ++i) {
+    const CellKey k = CellOf(points_m[i], cells[0], 0);
+    keys[i] = {k.x, k.y, k.z};
+  }
+  for (size_t level = 0; level < cells.size(); ++level) {
+    if (level > 0) {
+      for (Cube& k : keys) {
+        for (long long& c : k) c = c >= 0 ? c / 2 : -((-c + 1) / 2);  // floor(c / 2)
+      }
+    }
+    std::sort(keys.begin(), keys.end());
+    keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+    counts.push_back(static_cast<long long>(keys.size()));
   }
   return counts;
 }
