@@ -13,14 +13,16 @@ namespace {
 using namespace analysis_internal;
 using Cube = std::array<long long, 3>;
 
-// A tile's core: the pilot cubes lo..hi (inclusive) on each axis.
+// A tile's core: the pilot cubes lo..hi (inclusive) on each axis, and the points in them (slots of
+// the finite points, in input order).
 struct Tile {
   Cube lo, hi;
+  std::vector<int> points;
 };
 
 // The tight range of the cubes of `ids`.
 Tile RangeOf(const std::vector<Cube>& cube, const std::vector<int>& ids) {
-  Tile t{cube[ids[0]], cube[ids[0]]};
+  Tile t{cube[ids[0]], cube[ids[0]], {}};
   for (int i : ids) {
     for (int a = 0; a < 3; ++a) {
       t.lo[a] = std::min(t.lo[a], cube[i][a]);
@@ -46,6 +48,8 @@ std::vector<Tile> SplitIntoTiles(const std::vector<Cube>& cube, std::vector<int>
     }
     if (static_cast<long long>(part.size()) <= max_points || range.hi[axis] == range.lo[axis]) {
       tiles.push_back(range);
+      std::sort(part.begin(), part.end());
+      tiles.back().points = std::move(part);
       continue;
     }
     auto at = [&](int i) { return cube[i][axis]; };
@@ -135,6 +139,73 @@ SurfaceSamples TileSamples(const SurfaceSamples& samples, const Whole& whole,
   return tile;
 }
 
+// What one process's tiles add to the summary (plain data: exchanged between processes as bytes).
+struct TileCounts {
+  int tiles = 0, tiles_redone = 0, pilots = 0, sites = 0;
+  long long core_points = 0, loaded_points = 0, largest_tile_points = 0;
+};
+
+// Tile t analysed with a halo that its searches stay in (doubled until they do, or it holds every
+// point); its core points' records into `records` (in the order of t.points).
+void AnalyseTile(const SurfaceSamples& samples, const Whole& whole, const Tile& t, double cube_m,
+                 const SurfaceAnalysisOptions& options, const TiledAnalysisOptions& tiling,
+                 SurfacePoint* records, TileCounts& counts) {
+  const double spacing_m = whole.context.median_spacing_m, infinity = std::numeric_limits<double>::infinity();
+  const Eigen::Vector3d core_low =
+      cube_m * Eigen::Vector3d(double(t.lo[0]), double(t.lo[1]), double(t.lo[2]));
+  const Eigen::Vector3d core_high =
+      cube_m * Eigen::Vector3d(double(t.hi[0] + 1), double(t.hi[1] + 1), double(t.hi[2] + 1));
+  std::vector<int> ids;
+  for (double halo_m = tiling.halo_in_spacings * spacing_m;; halo_m *= 2) {
+    const Eigen::AlignedBox3d box(core_low - Eigen::Vector3d::Constant(halo_m),
+                                  core_high + Eigen::Vector3d::Constant(halo_m));
+    const bool everything = box.contains(whole.bounds_m);
+    TileContext context = whole.context;
+    context.complete_box_m = everything ? Eigen::AlignedBox3d(Eigen::Vector3d::Constant(-infinity),
+                                                              Eigen::Vector3d::Constant(infinity))
+                                        : box;
+    const SurfaceSamples tile_samples = TileSamples(samples, whole, box, ids);
+    context.core.assign(ids.size(), 0);
+    for (size_t i = 0, k = 0; i < ids.size() && k < t.points.size(); ++i) {
+      if (ids[i] == whole.finite_ids[t.points[k]]) context.core[i] = 1, ++k;  // both in input order
+    }
+    SurfaceAnalysisOptions tile_options = options;
+    tile_options.tile = &context;
+    tile_options.share = {};  // the processes share tiles, not a tile's points
+    const SurfaceAnalysis part = AnalyzeSurface(tile_samples, tile_options);
+    if (part.incomplete_queries > 0 && !everything) {
+      ++counts.tiles_redone;
+      continue;
+    }
+    for (size_t i = 0, k = 0; i < ids.size(); ++i) {
+      if (context.core[i]) records[k++] = part.points[i];
+    }
+    ++counts.tiles;
+    counts.pilots += part.scale_pilot_count;
+    counts.sites += part.scale_shared_jet_count;
+    counts.core_points += static_cast<long long>(t.points.size());
+    counts.loaded_points += static_cast<long long>(ids.size());
+    counts.largest_tile_points = std::max<long long>(counts.largest_tile_points, ids.size());
+    return;
+  }
+}
+
+// The tiles each process analyses: consecutive runs of them, balanced by points. first[r] is process
+// r's first tile (first[parts] = the tile count).
+std::vector<size_t> TilesPerProcess(const std::vector<Tile>& tiles, int parts) {
+  long long total = 0;
+  for (const Tile& t : tiles) total += static_cast<long long>(t.points.size());
+  std::vector<size_t> first(parts + 1, tiles.size());
+  first[0] = 0;
+  long long so_far = 0;
+  int r = 1;
+  for (size_t i = 0; i < tiles.size() && r < parts; ++i) {
+    so_far += static_cast<long long>(tiles[i].points.size());
+    while (r < parts && so_far * parts >= total * r) first[r++] = i + 1;
+  }
+  return first;
+}
+
 }  // namespace
 
 SurfaceAnalysis AnalyzeSurfaceInTiles(const SurfaceSamples& samples, const SurfaceAnalysisOptions& options,
@@ -145,7 +216,6 @@ SurfaceAnalysis AnalyzeSurfaceInTiles(const SurfaceSamples& samples, const Surfa
   if (!(tiling.tile_points > 0)) throw std::invalid_argument("tile points must be > 0");
   if (!(tiling.halo_in_spacings > 0) || !std::isfinite(tiling.halo_in_spacings))
     throw std::invalid_argument("the halo must be > 0 spacings");
-  TiledAnalysisStats counted;
   const Whole whole = MeasureWhole(samples, options);
   const double spacing_m = whole.context.median_spacing_m;
   if (!(spacing_m > 0)) return AnalyzeSurface(samples, options, progress);  // nothing to tile
@@ -160,6 +230,30 @@ SurfaceAnalysis AnalyzeSurfaceInTiles(const SurfaceSamples& samples, const Surfa
   }
   const std::vector<Tile> tiles = SplitIntoTiles(cube, std::move(all), tiling.tile_points);
 
+  // Every process fills its block of `slots` with its tiles' records (blocks of equal size, padded),
+  // and its TileCounts; the shares then give every process all of them.
+  const int parts = options.share.run ? std::max(1, options.share.parts) : 1;
+  const std::vector<size_t> first = TilesPerProcess(tiles, parts);
+  long long block = 1;
+  for (int r = 0; r < parts; ++r) {
+    long long points = 0;
+    for (size_t i = first[r]; i < first[r + 1]; ++i) points += static_cast<long long>(tiles[i].points.size());
+    block = std::max(block, points);
+  }
+  std::vector<SurfacePoint> slots(static_cast<size_t>(block) * parts);
+  std::vector<TileCounts> counts(parts);
+  TileCounts mine;
+  ShareItems(options.share, slots.data(), long(slots.size()), [&](long begin, long) {
+    const int r = static_cast<int>(begin / block);
+    long done = 0;
+    for (size_t i = first[r]; i < first[r + 1]; ++i) {
+      AnalyseTile(samples, whole, tiles[i], cube_m, options, tiling, &slots[begin + done], mine);
+      done += static_cast<long>(tiles[i].points.size());
+      if (progress) progress(done, long(block));
+    }
+  });
+  ShareItems(options.share, counts.data(), long(parts), [&](long begin, long) { counts[begin] = mine; });
+
   SurfaceAnalysis out;
   const int nv = samples.VertexCount();
   out.points.resize(nv);
@@ -167,62 +261,23 @@ SurfaceAnalysis AnalyzeSurfaceInTiles(const SurfaceSamples& samples, const Surfa
     out.points[v].frame.position_m = samples.positions_m[v];
     if (!samples.positions_m[v].allFinite()) out.points[v].status = SurfaceStatus::kNonFiniteInput;
   }
-  const double infinity = std::numeric_limits<double>::infinity();
-  long done = 0;
-  std::vector<int> ids;
-  for (const Tile& t : tiles) {
-    const Eigen::Vector3d core_low =
-        cube_m * Eigen::Vector3d(double(t.lo[0]), double(t.lo[1]), double(t.lo[2]));
-    const Eigen::Vector3d core_high =
-        cube_m * Eigen::Vector3d(double(t.hi[0] + 1), double(t.hi[1] + 1), double(t.hi[2] + 1));
-    for (double halo_m = tiling.halo_in_spacings * spacing_m;; halo_m *= 2) {
-      const Eigen::AlignedBox3d box(core_low - Eigen::Vector3d::Constant(halo_m),
-                                    core_high + Eigen::Vector3d::Constant(halo_m));
-      const bool everything = box.contains(whole.bounds_m);
-      TileContext context = whole.context;
-      context.complete_box_m = everything ? Eigen::AlignedBox3d(Eigen::Vector3d::Constant(-infinity),
-                                                                Eigen::Vector3d::Constant(infinity))
-                                          : box;
-      const SurfaceSamples tile_samples = TileSamples(samples, whole, box, ids);
-      context.core.resize(ids.size());
-      long core_count = 0;
-      for (size_t i = 0; i < ids.size(); ++i) {
-        const CellKey k = CellOf(tile_samples.positions_m[i], cube_m, 0);
-        const Cube c{k.x, k.y, k.z};
-        bool in = true;
-        for (int a = 0; a < 3; ++a) in = in && c[a] >= t.lo[a] && c[a] <= t.hi[a];
-        context.core[i] = in;
-        core_count += in;
-      }
-      SurfaceAnalysisOptions tile_options = options;
-      tile_options.tile = &context;
-      ProgressFn tile_progress;
-      if (progress) {
-        tile_progress = [&](long now, long) {
-          progress(done + now * core_count / std::max<long>(1, long(ids.size())),
-                   long(whole.finite_ids.size()));
-        };
-      }
-      const SurfaceAnalysis part = AnalyzeSurface(tile_samples, tile_options, tile_progress);
-      if (part.incomplete_queries > 0 && !everything) {
-        ++counted.tiles_redone;
-        continue;
-      }
-      for (size_t i = 0; i < ids.size(); ++i) {
-        if (context.core[i]) out.points[ids[i]] = part.points[i];
-      }
-      out.radius_m = part.radius_m;
-      out.scale_pilot_count += part.scale_pilot_count;
-      out.scale_shared_jet_count += part.scale_shared_jet_count;
-      ++counted.tiles;
-      counted.core_points += core_count;
-      counted.loaded_points += static_cast<long long>(ids.size());
-      counted.largest_tile_points = std::max<long long>(counted.largest_tile_points, ids.size());
-      done += core_count;
-      break;
+  TiledAnalysisStats counted;
+  for (int r = 0; r < parts; ++r) {
+    size_t at = static_cast<size_t>(block) * r;
+    for (size_t i = first[r]; i < first[r + 1]; ++i) {
+      for (int slot : tiles[i].points) out.points[whole.finite_ids[slot]] = slots[at++];
     }
+    const TileCounts& c = counts[r];
+    out.scale_pilot_count += c.pilots;
+    out.scale_shared_jet_count += c.sites;
+    counted.tiles += c.tiles;
+    counted.tiles_redone += c.tiles_redone;
+    counted.core_points += c.core_points;
+    counted.loaded_points += c.loaded_points;
+    counted.largest_tile_points = std::max(counted.largest_tile_points, c.largest_tile_points);
   }
   out.median_spacing_m = spacing_m;
+  out.radius_m = options.radius_m > 0 ? options.radius_m : options.radius_in_spacings * spacing_m;
   out.primitive_tolerance_m = PrimitiveTolerance(samples, whole.context.coordinate_precision_m);
   SummarisePoints(out);
   if (stats) *stats = counted;

@@ -19,6 +19,8 @@ struct ItemShare {
   using Run = std::function<void(long n, std::size_t item_bytes, void* items,
                                  const std::function<void(long begin, long end)>& fill)>;
   Run run;
+  /// The processes the items are split over (1 without `run`).
+  int parts = 1;
 
   /// Block `part` of [0, n) out of `parts` (as the MPI run splits it): [BlockBegin(n, p), BlockBegin(n, p +
   /// 1)).

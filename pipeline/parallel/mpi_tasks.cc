@@ -196,6 +196,7 @@ ItemShare MpiSession::Share() const {
 #ifdef SURFCAP_HAVE_MPI
   if (world_.size > 1) {
     const MpiWorld world = world_;
+    share.parts = world.size;
     share.run = [world](long n, std::size_t item_bytes, void* items,
                         const std::function<void(long, long)>& fill) {
       if (n > std::numeric_limits<int>::max()) {

@@ -142,5 +142,30 @@ TEST(Mpi, CurvatureOnTwoRanksWritesTheSameFilesAndRefusesBadInputOnce) {
   EXPECT_FALSE(test::Exists(dir.File("two/bad")));
 }
 
+// A cloud in tiles (--tile-points): the processes share the tiles, each analysing its run of them
+// whole, on 1, 2 and 3 processes (3: more ranks than the tiles split evenly into); every file the same
+// as one process's, the tiles record included.
+TEST(Mpi, CloudInTilesOnOneTwoAndThreeRanksWritesTheSameFiles) {
+#ifndef SURFCAP_HAVE_MPI
+  GTEST_SKIP() << "built without MPI";
+#endif
+  if (kMpirun.empty()) GTEST_SKIP() << "no mpirun";
+  test::TempDir dir;
+  ASSERT_EQ(test::Run(kSurfcap + " workpiece wp2 --cloud --spacing 2 -o " + dir.File("wp2.ply")).exit_code,
+            0);
+  const std::string args = " curvature ../wp2.ply --tile-points 3000 --no-report -o out";
+  ASSERT_EQ(test::Run("mkdir " + dir.File("one") + " " + dir.File("many")).exit_code, 0);
+  const auto one = test::Run("cd " + dir.File("one") + " && " + kSurfcap + args);
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  EXPECT_NE(test::ReadFile(dir.File("one/out/wp2_summary.json")).find("\"tiles_redone\""), std::string::npos);
+  for (int processes : {1, 2, 3}) {
+    SCOPED_TRACE(std::to_string(processes) + " processes");
+    ASSERT_EQ(test::Run("rm -rf " + dir.File("many/out")).exit_code, 0);
+    const auto many = test::Run("cd " + dir.File("many") + " && " + Mpirun(processes) + kSurfcap + args);
+    ASSERT_EQ(many.exit_code, 0) << many.err;
+    ExpectSameFiles(dir.File("one/out"), dir.File("many/out"), 5);
+  }
+}
+
 }  // namespace
 }  // namespace surfcap
