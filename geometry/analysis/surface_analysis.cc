@@ -330,9 +330,14 @@ SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnaly
                       });
   });
   spacing_task.wait();
-  if (setup.index) out.incomplete_queries = setup.index->IncompleteQueries();
+  if (setup.index) {
+    out.incomplete_queries = setup.index->IncompleteQueries();
+    out.incomplete_reach_m = setup.index->IncompleteReach();
+  }
   for (const PointLevel& level : setup.levels) {
-    if (level.owned) out.incomplete_queries += level.owned->IncompleteQueries();
+    if (!level.owned) continue;
+    out.incomplete_queries += level.owned->IncompleteQueries();
+    out.incomplete_reach_m = std::max(out.incomplete_reach_m, level.owned->IncompleteReach());
   }
   SummarisePoints(out);
   if (timings) {

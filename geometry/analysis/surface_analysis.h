@@ -192,6 +192,7 @@ struct SurfaceAnalysis {
   /// A tile's run (options.tile): the searches whose ball left the tile's complete box, for the core's
   /// points, their pilots or their sites. > 0: the core's results may differ from the whole input's.
   long incomplete_queries = 0;
+  double incomplete_reach_m = 0;  ///< The farthest one of them reached beyond the box, m.
 };
 
 /// Where AnalyzeSurface spent its time (for the bench and the summary).

@@ -145,7 +145,7 @@ struct TileCounts {
   long long core_points = 0, loaded_points = 0, largest_tile_points = 0;
 };
 
-// Tile t analysed with a halo that its searches stay in (doubled until they do, or it holds every
+// Tile t analysed with a halo that its searches stay in (widened until they do, or it holds every
 // point); its core points' records into `records` (in the order of t.points).
 void AnalyseTile(const SurfaceSamples& samples, const Whole& whole, const Tile& t, double cube_m,
                  const SurfaceAnalysisOptions& options, const TiledAnalysisOptions& tiling,
@@ -156,7 +156,11 @@ void AnalyseTile(const SurfaceSamples& samples, const Whole& whole, const Tile& 
   const Eigen::Vector3d core_high =
       cube_m * Eigen::Vector3d(double(t.hi[0] + 1), double(t.hi[1] + 1), double(t.hi[2] + 1));
   std::vector<int> ids;
-  for (double halo_m = tiling.halo_in_spacings * spacing_m;; halo_m *= 2) {
+  // A tile whose searches left the halo is redone with a halo wider by how far they went, plus a pilot
+  // cube (the levels' boxes are cut to whole cubes, and the searches may go on further once they have
+  // their points), and at least by a quarter.
+  for (double halo_m = tiling.halo_in_spacings * spacing_m, reach_m = 0;;
+       halo_m = std::max(1.25 * halo_m, halo_m + reach_m + cube_m)) {
     const Eigen::AlignedBox3d box(core_low - Eigen::Vector3d::Constant(halo_m),
                                   core_high + Eigen::Vector3d::Constant(halo_m));
     const bool everything = box.contains(whole.bounds_m);
@@ -175,6 +179,7 @@ void AnalyseTile(const SurfaceSamples& samples, const Whole& whole, const Tile& 
     const SurfaceAnalysis part = AnalyzeSurface(tile_samples, tile_options);
     if (part.incomplete_queries > 0 && !everything) {
       ++counts.tiles_redone;
+      reach_m = part.incomplete_reach_m;
       continue;
     }
     for (size_t i = 0, k = 0; i < ids.size(); ++i) {

@@ -1,10 +1,10 @@
-// Phase A of a point cloud in tiles: the cloud is split into boxes of whole pilot cubes balanced by
-// point count, and each box (its core) is analysed with a halo of the points around it, keeping only the
-// core's results. Every search a core point's result depends on (its neighbourhood, its pilots' ladders,
-// its site's patch) checks that its ball lies inside the halo; a tile where one does not is analysed
-// again with twice the halo. The values the whole cloud decides (the median spacing, the largest
-// coordinate, the subsampled levels' sizes) are measured once and given to every tile. So the result is
-// bit-identical to AnalyzeSurface on the whole cloud, for any tile size.
+// Phase A of a point cloud in tiles: the cloud is split into boxes of whole pilot cubes balanced by point
+// count, and each box (its core) is analysed with a halo of the points around it, keeping only the core's
+// results. Every search a core point's result depends on (its neighbourhood, its pilots' ladders, its
+// site's patch) checks that its ball lies inside the halo; a tile where one does not is analysed again
+// with a halo as much wider as they reached beyond it. The values the whole cloud decides (the median
+// spacing, the largest coordinate, the subsampled levels' sizes) are measured once and given to every
+// tile. So the result is bit-identical to AnalyzeSurface on the whole cloud, for any tile size.
 #pragma once
 
 #include "geometry/analysis/surface_analysis.h"
@@ -14,9 +14,11 @@ namespace surfcap {
 struct TiledAnalysisOptions {
   long long tile_points = 1 << 20;  ///< A tile's core holds at most about this many points (> 0); a pilot
                                     ///< cube (16 spacings) is never split, so a tile may hold more.
-  /// The first halo's width, in median spacings: enough for the defaults' searches (a pilot in a cube
-  /// next to the core, 16 spacings out, climbs to patches of 33 spacings gathered on cubes of up to 16).
-  double halo_in_spacings = 80;
+  /// The first halo's width, in median spacings. The defaults' searches reach up to about 65 (a pilot in
+  /// a cube next to the core, 16 spacings out, climbs to patches of up to 33 spacings gathered on cubes of
+  /// up to 16); on a noisy 10^6-point scan 56 sufficed for 10 tiles of 11, 40 for none. A tile whose
+  /// searches leave the halo is redone with a halo as much wider as they went.
+  double halo_in_spacings = 56;
 };
 
 struct TiledAnalysisStats {

@@ -139,15 +139,22 @@ void PointIndex::SetCompleteBox(const Eigen::AlignedBox3d& box_m) {
   has_box_ = true;
   box_m_ = box_m;
   incomplete_.store(0);
+  reach_m_.store(0);
 }
 
 void PointIndex::CheckBall(const Eigen::Vector3d& centre_m, double radius_m) const {
   // The margin covers the rounding of centre +- radius and of the cells a tile's box is made of.
   const double margin = 1e-9 * (centre_m.cwiseAbs().maxCoeff() + radius_m);
   const Eigen::Vector3d reach = Eigen::Vector3d::Constant(radius_m + margin);
-  const bool inside = ((centre_m - reach).array() > box_m_.min().array()).all() &&
-                      ((centre_m + reach).array() < box_m_.max().array()).all();
-  if (!inside) incomplete_.fetch_add(1, std::memory_order_relaxed);
+  const double beyond = std::max(((box_m_.min() - (centre_m - reach)).maxCoeff()),
+                                 (((centre_m + reach) - box_m_.max()).maxCoeff()));
+  if (!(beyond < 0)) {
+    incomplete_.fetch_add(1, std::memory_order_relaxed);
+    const double by = std::isnan(beyond) ? std::numeric_limits<double>::infinity() : beyond;
+    for (double now = reach_m_.load(std::memory_order_relaxed);
+         by > now && !reach_m_.compare_exchange_weak(now, by, std::memory_order_relaxed);) {
+    }
+  }
 }
 
 }  // namespace surfcap

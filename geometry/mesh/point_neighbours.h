@@ -42,6 +42,9 @@ class PointIndex {
   void SetCompleteBox(const Eigen::AlignedBox3d& box_m);
   /// The queries counted since SetCompleteBox (0 when it was never called).
   long IncompleteQueries() const { return incomplete_.load(std::memory_order_relaxed); }
+  /// The farthest a counted query's ball reached beyond the box, m (infinite where the index ran out of
+  /// points for a k nearest; 0 when none was counted).
+  double IncompleteReach() const { return reach_m_.load(std::memory_order_relaxed); }
 
  private:
   // Counts the query if its ball (centre, radius) leaves the complete box.
@@ -52,6 +55,7 @@ class PointIndex {
   bool has_box_ = false;
   Eigen::AlignedBox3d box_m_;
   mutable std::atomic<long> incomplete_{0};
+  mutable std::atomic<double> reach_m_{0};
 };
 
 }  // namespace surfcap
