@@ -1,5 +1,9 @@
 #include "geometry/analysis/tiled_analysis.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
+
 #include <algorithm>
 #include <array>
 #include <limits>
@@ -80,17 +84,20 @@ std::vector<long long> LevelPointCounts(const std::vector<Eigen::Vector3d>& poin
   std::vector<long long> counts;
   if (cells.empty()) return counts;
   std::vector<Cube> keys(points_m.size());
-  for (size_t i = 0; i < points_m.size(); ++i) {
-    const CellKey k = CellOf(points_m[i], cells[0], 0);
-    keys[i] = {k.x, k.y, k.z};
-  }
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, keys.size(), 65536),
+                    [&](const tbb::blocked_range<size_t>& r) {
+                      for (size_t i = r.begin(); i != r.end(); ++i) {
+                        const CellKey k = CellOf(points_m[i], cells[0], 0);
+                        keys[i] = {k.x, k.y, k.z};
+                      }
+                    });
   for (size_t level = 0; level < cells.size(); ++level) {
     if (level > 0) {
       for (Cube& k : keys) {
         for (long long& c : k) c = c >= 0 ? c / 2 : -((-c + 1) / 2);  // floor(c / 2)
       }
     }
-    std::sort(keys.begin(), keys.end());
+    tbb::parallel_sort(keys.begin(), keys.end());
     keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
     counts.push_back(static_cast<long long>(keys.size()));
   }
@@ -146,10 +153,10 @@ struct TileCounts {
 };
 
 // Tile t analysed with a halo that its searches stay in (widened until they do, or it holds every
-// point); its core points' records into `records` (in the order of t.points).
-void AnalyseTile(const SurfaceSamples& samples, const Whole& whole, const Tile& t, double cube_m,
-                 const SurfaceAnalysisOptions& options, const TiledAnalysisOptions& tiling,
-                 SurfacePoint* records, TileCounts& counts) {
+// point); returns its core points' records, in the order of t.points.
+std::vector<SurfacePoint> AnalyseTile(const SurfaceSamples& samples, const Whole& whole, const Tile& t,
+                                      double cube_m, const SurfaceAnalysisOptions& options,
+                                      const TiledAnalysisOptions& tiling, TileCounts& counts) {
   const double spacing_m = whole.context.median_spacing_m, infinity = std::numeric_limits<double>::infinity();
   const Eigen::Vector3d core_low =
       cube_m * Eigen::Vector3d(double(t.lo[0]), double(t.lo[1]), double(t.lo[2]));
@@ -182,8 +189,10 @@ void AnalyseTile(const SurfaceSamples& samples, const Whole& whole, const Tile& 
       reach_m = part.incomplete_reach_m;
       continue;
     }
-    for (size_t i = 0, k = 0; i < ids.size(); ++i) {
-      if (context.core[i]) records[k++] = part.points[i];
+    std::vector<SurfacePoint> records;
+    records.reserve(t.points.size());
+    for (size_t i = 0; i < ids.size(); ++i) {
+      if (context.core[i]) records.push_back(part.points[i]);
     }
     ++counts.tiles;
     counts.pilots += part.scale_pilot_count;
@@ -191,7 +200,7 @@ void AnalyseTile(const SurfaceSamples& samples, const Whole& whole, const Tile& 
     counts.core_points += static_cast<long long>(t.points.size());
     counts.loaded_points += static_cast<long long>(ids.size());
     counts.largest_tile_points = std::max<long long>(counts.largest_tile_points, ids.size());
-    return;
+    return records;
   }
 }
 
@@ -235,30 +244,6 @@ SurfaceAnalysis AnalyzeSurfaceInTiles(const SurfaceSamples& samples, const Surfa
   }
   const std::vector<Tile> tiles = SplitIntoTiles(cube, std::move(all), tiling.tile_points);
 
-  // Every process fills its block of `slots` with its tiles' records (blocks of equal size, padded),
-  // and its TileCounts; the shares then give every process all of them.
-  const int parts = options.share.run ? std::max(1, options.share.parts) : 1;
-  const std::vector<size_t> first = TilesPerProcess(tiles, parts);
-  long long block = 1;
-  for (int r = 0; r < parts; ++r) {
-    long long points = 0;
-    for (size_t i = first[r]; i < first[r + 1]; ++i) points += static_cast<long long>(tiles[i].points.size());
-    block = std::max(block, points);
-  }
-  std::vector<SurfacePoint> slots(static_cast<size_t>(block) * parts);
-  std::vector<TileCounts> counts(parts);
-  TileCounts mine;
-  ShareItems(options.share, slots.data(), long(slots.size()), [&](long begin, long) {
-    const int r = static_cast<int>(begin / block);
-    long done = 0;
-    for (size_t i = first[r]; i < first[r + 1]; ++i) {
-      AnalyseTile(samples, whole, tiles[i], cube_m, options, tiling, &slots[begin + done], mine);
-      done += static_cast<long>(tiles[i].points.size());
-      if (progress) progress(done, long(block));
-    }
-  });
-  ShareItems(options.share, counts.data(), long(parts), [&](long begin, long) { counts[begin] = mine; });
-
   SurfaceAnalysis out;
   const int nv = samples.VertexCount();
   out.points.resize(nv);
@@ -266,11 +251,47 @@ SurfaceAnalysis AnalyzeSurfaceInTiles(const SurfaceSamples& samples, const Surfa
     out.points[v].frame.position_m = samples.positions_m[v];
     if (!samples.positions_m[v].allFinite()) out.points[v].status = SurfaceStatus::kNonFiniteInput;
   }
+  auto place = [&](const Tile& t, const SurfacePoint* records) {
+    for (size_t k = 0; k < t.points.size(); ++k) out.points[whole.finite_ids[t.points[k]]] = records[k];
+  };
+  // Shared between processes, each fills its block of `slots` with its tiles' records (blocks of equal
+  // size, padded) and its TileCounts, and the shares give every process all of them. Alone, the records
+  // go straight to `out`.
+  const bool shared = static_cast<bool>(options.share.run);
+  const int parts = shared ? std::max(1, options.share.parts) : 1;
+  const std::vector<size_t> first = TilesPerProcess(tiles, parts);
+  long long block = 1;
+  for (int r = 0; r < parts; ++r) {
+    long long points = 0;
+    for (size_t i = first[r]; i < first[r + 1]; ++i) points += static_cast<long long>(tiles[i].points.size());
+    block = std::max(block, points);
+  }
+  std::vector<SurfacePoint> slots(shared ? static_cast<size_t>(block) * parts : 0);
+  std::vector<TileCounts> counts(parts);
+  TileCounts mine;
+  ShareItems(options.share, slots.data(), long(slots.size()), [&](long begin, long) {
+    const int r = static_cast<int>(begin / block);
+    long done = 0;
+    for (size_t i = first[r]; i < first[r + 1]; ++i) {
+      const std::vector<SurfacePoint> records =
+          AnalyseTile(samples, whole, tiles[i], cube_m, options, tiling, mine);
+      if (shared) {
+        std::copy(records.begin(), records.end(), slots.begin() + begin + done);
+      } else {
+        place(tiles[i], records.data());
+      }
+      done += static_cast<long>(tiles[i].points.size());
+      if (progress) progress(done, long(block));
+    }
+  });
+  ShareItems(options.share, counts.data(), long(parts), [&](long begin, long) { counts[begin] = mine; });
+
   TiledAnalysisStats counted;
   for (int r = 0; r < parts; ++r) {
     size_t at = static_cast<size_t>(block) * r;
-    for (size_t i = first[r]; i < first[r + 1]; ++i) {
-      for (int slot : tiles[i].points) out.points[whole.finite_ids[slot]] = slots[at++];
+    for (size_t i = first[r]; i < first[r + 1] && shared; ++i) {
+      place(tiles[i], &slots[at]);
+      at += tiles[i].points.size();
     }
     const TileCounts& c = counts[r];
     out.scale_pilot_count += c.pilots;

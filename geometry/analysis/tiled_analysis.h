@@ -16,9 +16,10 @@ struct TiledAnalysisOptions {
                                     ///< cube (16 spacings) is never split, so a tile may hold more.
   /// The first halo's width, in median spacings. The defaults' searches reach up to about 65 (a pilot in
   /// a cube next to the core, 16 spacings out, climbs to patches of up to 33 spacings gathered on cubes of
-  /// up to 16); on a noisy 10^6-point scan 56 sufficed for 10 tiles of 11, 40 for none. A tile whose
-  /// searches leave the halo is redone with a halo as much wider as they went.
-  double halo_in_spacings = 56;
+  /// up to 16). On a noisy 10^6-point scan in tiles of 130,000 and 250,000 points, 64 redid no tile, 60
+  /// and 56 one (a redo costs the tile again), 40 all. A tile whose searches leave the halo is redone
+  /// with a halo as much wider as they went.
+  double halo_in_spacings = 64;
 };
 
 struct TiledAnalysisStats {
