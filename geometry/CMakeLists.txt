@@ -7,7 +7,7 @@
 #   analysis/  Phase A as a stage: neighbourhoods, per-point fits, scale selection, noise  uses surface mesh fit
 #   paths/     tool paths on the analysed surface, their frames, the approach direction    uses surface mesh fit
 surfcap_layer(geometry surface SOURCES surface_frame workpiece PUBLIC_LIBS Eigen3::Eigen TBB::tbb)
-surfcap_layer(geometry mesh SOURCES weld_vertices mesh_sheets point_neighbours USES surface
+surfcap_layer(geometry mesh SOURCES weld_vertices mesh_sheets point_neighbours median_spacing USES surface
   PRIVATE_LIBS CGAL::CGAL CGAL::TBB_support)
 surfcap_layer(geometry fit SOURCES jet_fit small_least_squares native_jet_fit determined_jet_fit chord_curvature two_lines primitive_surface primitive_detection neighbourhood_check
   fit_plausibility USES surface PRIVATE_LIBS CGAL::CGAL)

@@ -33,7 +33,7 @@ surfcap_layer_tests(kinematics planning branch_choice path_feed best_tool_roll t
   LINKS surfcap_geometry_surface)
 surfcap_layer_tests(kinematics collision arm_capsules collision_check path_collisions)
 surfcap_layer_tests(geometry surface surface_frame workpiece item_share)
-surfcap_layer_tests(geometry mesh mesh_sheets weld_vertices)
+surfcap_layer_tests(geometry mesh mesh_sheets weld_vertices median_spacing)
 surfcap_layer_tests(geometry fit jet_fit native_jet_fit determined_jet_fit small_least_squares chord_curvature two_lines
   primitive_surface primitive_detection)
 surfcap_layer_tests(geometry cad cad_faces cad_seams)

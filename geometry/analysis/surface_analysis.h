@@ -59,7 +59,7 @@ constexpr double kDeterminedAboveCondition = 1e5;
 /// A tile of a larger cloud (geometry/analysis/tiled_analysis.h): what its run must take from the whole
 /// input, which of its points are its own, and the box in which it holds every input point.
 struct TileContext {
-  double median_spacing_m = 0;        ///< The whole input's (PointIndex::MedianSpacing).
+  double median_spacing_m = 0;        ///< The whole input's (PointIndex::MedianSpacing's value).
   double coordinate_precision_m = 0;  ///< Half a float32 ulp of the whole input's largest coordinate.
   long long finite_point_count = 0;   ///< The whole input's finite points.
   /// Scale selection's subsampled levels: how many points the whole input's level 1, 2, ... holds

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "geometry/analysis/surface_analysis_impl.h"
+#include "geometry/mesh/median_spacing.h"
 
 namespace surfcap {
 namespace {
@@ -123,7 +124,7 @@ Whole MeasureWhole(const SurfaceSamples& samples, const SurfaceAnalysisOptions& 
   TileContext& c = whole.context;
   c.finite_point_count = static_cast<long long>(whole.finite_ids.size());
   c.coordinate_precision_m = CoordinatePrecision(samples);
-  if (!whole.finite_points.empty()) c.median_spacing_m = PointIndex(whole.finite_points).MedianSpacing();
+  if (!whole.finite_points.empty()) c.median_spacing_m = MedianSpacingBySort(whole.finite_points);
   if (c.median_spacing_m > 0)
     c.level_point_counts = LevelPointCounts(whole.finite_points, options, c.median_spacing_m);
   return whole;
