@@ -96,7 +96,7 @@ class TiledAnalysis : public testing::TestWithParam<Case> {};
 
 TEST_P(TiledAnalysis, EqualsTheWholeCloudsForAnyTileSize) {
   const Case& c = GetParam();
-  const double spacing_m = 0.0005;
+  const double spacing_m = c.scan_preset ? 0.001 : 0.0005;  // the preset's radius patches cost more
   const SurfaceSamples cloud = WavyCloud(spacing_m, c.noise_in_spacings * spacing_m, c.normals, c.upright, 7);
   SurfaceAnalysisOptions options;
   if (c.scan_preset) options = ScanPreset(options);
@@ -105,7 +105,8 @@ TEST_P(TiledAnalysis, EqualsTheWholeCloudsForAnyTileSize) {
   ASSERT_GT(whole.status_counts[0], cloud.VertexCount() * 9 / 10);
   if (!c.scan_preset && c.noise_in_spacings > 0)
     EXPECT_GT(whole.scale_selected_count, cloud.VertexCount() / 2);
-  for (long long tile_points : {1500LL, 10000LL}) {
+  const long long n = cloud.VertexCount();
+  for (long long tile_points : {n / 24, n / 4}) {  // from a few pilot cubes to a quarter of the cloud
     SCOPED_TRACE("tile points " + std::to_string(tile_points));
     TiledAnalysisOptions tiling;
     tiling.tile_points = tile_points;
