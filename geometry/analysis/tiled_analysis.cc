@@ -178,9 +178,11 @@ std::vector<SurfacePoint> AnalyseTile(const SurfaceSamples& samples, const Whole
                                         : box;
     const SurfaceSamples tile_samples = TileSamples(samples, whole, box, ids);
     context.core.assign(ids.size(), 0);
-    for (size_t i = 0, k = 0; i < ids.size() && k < t.points.size(); ++i) {
-      if (ids[i] == whole.finite_ids[t.points[k]]) context.core[i] = 1, ++k;  // both in input order
+    size_t marked = 0;
+    for (size_t i = 0; i < ids.size() && marked < t.points.size(); ++i) {
+      if (ids[i] == whole.finite_ids[t.points[marked]]) context.core[i] = 1, ++marked;  // both in input order
     }
+    if (marked != t.points.size()) throw std::logic_error("a tile's halo does not hold its core");
     SurfaceAnalysisOptions tile_options = options;
     tile_options.tile = &context;
     tile_options.share = {};  // the processes share tiles, not a tile's points
