@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <regex>
-#include <sstream>
 
 #include "test_files.h"
 
@@ -14,14 +13,6 @@ namespace {
 
 const std::string kSurfcap = SURFCAP_BINARY;
 const std::string kMpirun = SURFCAP_MPIRUN;
-
-std::vector<std::string> FilesIn(const std::string& dir) {
-  const test::CommandResult ls = test::Run("ls -A '" + dir + "'");
-  std::vector<std::string> names;
-  std::istringstream in(ls.out);
-  for (std::string name; std::getline(in, name);) names.push_back(name);
-  return names;
-}
 
 // The summary without its timings (the stages' seconds and the rates differ from run to run).
 std::string WithoutTimings(const std::string& summary) {
@@ -39,9 +30,9 @@ std::string Mpirun(int processes) {
 // Every file of folder `one` is in `two`, the same byte for byte (the summaries without their timings),
 // and `two` holds no other.
 void ExpectSameFiles(const std::string& one, const std::string& two, size_t at_least) {
-  const std::vector<std::string> files = FilesIn(one);
+  const std::vector<std::string> files = test::FilesIn(one);
   EXPECT_GE(files.size(), at_least);
-  EXPECT_EQ(FilesIn(two), files);
+  EXPECT_EQ(test::FilesIn(two), files);
   for (const std::string& name : files) {
     std::string a = test::ReadFile(one + "/" + name), b = test::ReadFile(two + "/" + name);
     if (name.find("_summary.json") != std::string::npos) {

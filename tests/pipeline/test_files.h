@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -70,6 +71,15 @@ inline CommandResult Run(const std::string& command) {
   r.err = ReadFile(dir + "/err");
   std::system(("rm -rf '" + dir + "'").c_str());
   return r;
+}
+
+/// The names in a folder, sorted as `ls` sorts them (empty if it does not exist).
+inline std::vector<std::string> FilesIn(const std::string& dir) {
+  const CommandResult ls = Run("ls -A '" + dir + "'");
+  std::vector<std::string> names;
+  std::istringstream in(ls.out);
+  for (std::string name; std::getline(in, name);) names.push_back(name);
+  return names;
 }
 
 }  // namespace surfcap::test

@@ -7,7 +7,6 @@
 #include <cstdio>
 #include <random>
 #include <regex>
-#include <sstream>
 
 #include "geometry/surface/workpiece.h"
 #include "test_files.h"
@@ -16,14 +15,6 @@ namespace surfcap {
 namespace {
 
 const std::string kSurfcap = SURFCAP_BINARY;
-
-std::vector<std::string> FilesIn(const std::string& dir) {
-  const test::CommandResult ls = test::Run("ls -A '" + dir + "'");
-  std::vector<std::string> names;
-  std::istringstream in(ls.out);
-  for (std::string name; std::getline(in, name);) names.push_back(name);
-  return names;
-}
 
 // A summary or report without what a tiled run adds or changes: the flag on the command line, the
 // "tiles" record (JSON, or HTML-escaped JSON in the report) and the timings.
@@ -42,9 +33,9 @@ void ExpectSameFiles(const test::TempDir& dir, const std::string& args, const st
   ASSERT_EQ(one.exit_code, 0) << one.err;
   const auto two = test::Run("cd " + dir.File("two") + " && " + kSurfcap + args + flag);
   ASSERT_EQ(two.exit_code, 0) << two.err;
-  const std::vector<std::string> files = FilesIn(dir.File("one/out"));
+  const std::vector<std::string> files = test::FilesIn(dir.File("one/out"));
   EXPECT_GE(files.size(), at_least);
-  EXPECT_EQ(FilesIn(dir.File("two/out")), files);
+  EXPECT_EQ(test::FilesIn(dir.File("two/out")), files);
   for (const std::string& name : files) {
     std::string a = test::ReadFile(dir.File("one/out/" + name)),
                 b = test::ReadFile(dir.File("two/out/" + name));
