@@ -110,8 +110,11 @@ add_dependencies(cad_tests surfcap_occt_reader surfcap)
 gtest_discover_tests(cad_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS end_to_end COST 100)
 # Under the sanitizers the real parts are judged at one tessellation (the figures are the Release run's;
 # the sanitizers look at the same code on fewer vertices: CrankArm's nine exports took 223 s there).
+# The bench's end-to-end test runs one round there, not two (CGAL's RANSAC, whose cost does not fall with
+# the part's size, made it the sanitized run's longest test, 95 s).
 if(SURFCAP_SANITIZE)
   target_compile_definitions(cad_tests PRIVATE SURFCAP_SANITIZED=1)
+  target_compile_definitions(end_to_end_tests PRIVATE SURFCAP_SANITIZED=1)
 endif()
 
 # Benchmarks (Google Benchmark): built, never run by ctest.

@@ -68,9 +68,16 @@ const JsonValue& Member(const JsonValue& object, const std::string& key) {
 // stage times that add up, the ratio lines, and fits that agree with the baseline. (Times are only
 // checked to be there and consistent, never against a speed.)
 TEST(Cli, BenchReportsEveryConfiguration) {
+#ifdef SURFCAP_SANITIZED
+  const int rounds =
+      1;  // the same code once (95 s of the sanitized run with two rounds; see tests/CMakeLists.txt)
+#else
+  const int rounds = 2;
+#endif
   test::TempDir dir;
   const std::string json_path = dir.File("bench.json");
-  const test::CommandResult r = test::Run(kSurfcap + " bench --sizes 3000 --repeat 2 -q --json " + json_path);
+  const test::CommandResult r = test::Run(kSurfcap + " bench --sizes 3000 --repeat " +
+                                          std::to_string(rounds) + " -q --json " + json_path);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   for (const char* fit : {"cgal-qr   1", "baseline  1", "native    1"})
@@ -78,7 +85,8 @@ TEST(Cli, BenchReportsEveryConfiguration) {
   EXPECT_NE(r.out.find("x faster than the baseline; native fit "), std::string::npos) << r.out;
   if (cores > 1) {
     EXPECT_NE(r.out.find(" threads vs 1, native fit, end to end: "), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("(median of 2 rounds' ratios)"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("(median of " + std::to_string(rounds) + " rounds' ratios)"), std::string::npos)
+        << r.out;
   }
   const JsonValue bench = ParseJson(test::ReadFile(json_path));
   const JsonValue& runs = Member(bench, "runs");

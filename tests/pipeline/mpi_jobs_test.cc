@@ -142,9 +142,9 @@ TEST(Mpi, CloudInTilesOnOneTwoAndThreeRanksWritesTheSameFiles) {
 #endif
   if (kMpirun.empty()) GTEST_SKIP() << "no mpirun";
   test::TempDir dir;
-  ASSERT_EQ(test::Run(kSurfcap + " workpiece wp2 --cloud --spacing 2 -o " + dir.File("wp2.ply")).exit_code,
-            0);
-  const std::string args = " curvature ../wp2.ply --tile-points 3000 --no-report -o out";
+  ASSERT_EQ(test::Run(kSurfcap + " workpiece wp2 --cloud --spacing 4 -o " + dir.File("wp2.ply")).exit_code,
+            0);  // 3,969 points, in 5 or more tiles
+  const std::string args = " curvature ../wp2.ply --tile-points 800 --no-png --no-report -o out";
   ASSERT_EQ(test::Run("mkdir " + dir.File("one") + " " + dir.File("many")).exit_code, 0);
   const auto one = test::Run("cd " + dir.File("one") + " && " + kSurfcap + args);
   ASSERT_EQ(one.exit_code, 0) << one.err;
