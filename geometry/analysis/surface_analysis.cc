@@ -319,8 +319,7 @@ SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnaly
                       [&](const tbb::blocked_range<int>& r) {
                         Scratch& s = scratch.local();
                         for (int v = r.begin(); v != r.end(); ++v) {
-                          if (!options.tile || options.tile->core[v])
-                            AnalysePoint(setup, v, s, out.points[v]);
+                          if (IsCore(setup, v)) AnalysePoint(setup, v, s, out.points[v]);
                         }
                         const long now = done.fetch_add(r.size()) + r.size();
                         if (progress) {
