@@ -145,6 +145,11 @@ TEST(Cli, CommittedWorkpiecesMatchTheGenerator) {
     EXPECT_EQ(test::ReadFile(dir.File(wp + ".stl")), test::ReadFile(kSource + "/meshes/" + wp + ".stl"))
         << wp;
   }
+  // A mesh named .ply would be an STL body no reader takes: refused, nothing written.
+  const auto ply = test::Run(kSurfcap + " workpiece wp1 -o " + dir.File("wp1.ply"));
+  EXPECT_EQ(ply.exit_code, 2);
+  EXPECT_NE(ply.err.find("add --cloud"), std::string::npos) << ply.err;
+  EXPECT_FALSE(test::Exists(dir.File("wp1.ply")));
 }
 
 // Bad input: one line on stderr naming the file and the problem, the documented exit code, no output.

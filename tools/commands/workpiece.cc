@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
+#include <initializer_list>
 
 #include "pipeline/io/cad_writer.h"
 #include "pipeline/io/errors.h"
@@ -34,7 +35,7 @@ class WorkpieceCommand : public Command {
     app_->add_option("--spacing", spacing_mm_,
                      "Grid spacing of the top surface (of the STEP's interpolated heights), mm")
         ->capture_default_str();
-    app_->add_option("-o,--output", output_, "Output file: .stl, or .step / .stp")->required();
+    app_->add_option("-o,--output", output_, "Output file: .stl, or .step / .stp (with --cloud: .ply)")->required();
     app_->add_flag("--open", open_, "Only the top surface (default: a closed solid block)");
     app_->add_flag("--cloud", cloud_,
                    "The top surface's grid as a binary PLY point cloud with its exact normals (x y z nx ny\n"
@@ -53,6 +54,11 @@ class WorkpieceCommand : public Command {
       throw SurfcapError(kExitUsage, std::string("--spacing: ") + e.what());
     }
     if (IsStepName(output_)) return WriteStep(w, options);
+    if (!HasExtension(output_, {".stl", ".STL"})) {
+      throw SurfcapError(kExitUsage, "-o " + output_ +
+                                         ": the mesh is written as binary STL (.stl) or STEP (.step, .stp); "
+                                         "a .ply is the top grid as a point cloud (add --cloud)");
+    }
     const SurfaceSamples mesh = MakeWorkpieceMesh(w, options);
     const std::string header =
         "surfcap " + WorkpieceName(w) + " spacing " + std::to_string(spacing_mm_) + " mm";
@@ -64,12 +70,15 @@ class WorkpieceCommand : public Command {
   }
 
  private:
-  static bool IsStepName(const std::string& path) {
-    for (const char* ext : {".step", ".stp", ".STEP", ".STP"}) {
+  static bool HasExtension(const std::string& path, std::initializer_list<const char*> extensions) {
+    for (const char* ext : extensions) {
       const std::string e = ext;
       if (path.size() > e.size() && path.compare(path.size() - e.size(), e.size(), e) == 0) return true;
     }
     return false;
+  }
+  static bool IsStepName(const std::string& path) {
+    return HasExtension(path, {".step", ".stp", ".STEP", ".STP"});
   }
   // The top grid as a streamed PLY cloud: row-major like the mesh's top (i along x), exact normals.
   int WriteCloud(Workpiece w) {
