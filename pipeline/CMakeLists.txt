@@ -53,6 +53,7 @@ add_library(surfcap_pipeline
   job/curvature_error_job.cc
   job/job_options.cc
   job/job_stages.cc
+  job/memory_budget.cc
   job/place_job.cc
   job/path_job.cc
   job/path_surface.cc

@@ -66,6 +66,7 @@ add_executable(pipeline_tests
   pipeline/ply_reader_test.cc
   pipeline/joint_limits_yaml_test.cc
   pipeline/cam_path_test.cc
+  pipeline/memory_budget_test.cc
 )
 target_link_libraries(pipeline_tests PRIVATE surfcap_pipeline GTest::gtest_main PkgConfig::CAIRO)
 target_compile_definitions(pipeline_tests PRIVATE SURFCAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -3,7 +3,10 @@
 #include <tbb/global_control.h>
 #include <tbb/info.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -17,6 +20,7 @@
 #include "pipeline/job/config.h"
 #include "pipeline/job/config_json.h"
 #include "pipeline/job/job_stages.h"
+#include "pipeline/job/memory_budget.h"
 #include "pipeline/outputs/html_report.h"
 #include "pipeline/outputs/point_table.h"
 #include "pipeline/outputs/robot_maps.h"
@@ -29,6 +33,12 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double Seconds(Clock::time_point since) {
   return std::chrono::duration<double>(Clock::now() - since).count();
+}
+
+std::string Gigabytes(double bytes) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2f GB", bytes / 1e9);
+  return text;
 }
 
 }  // namespace
@@ -130,7 +140,8 @@ RollSummary SummarizeRoll(const RobotStage& robot, const SurfaceSamples& samples
 
 std::string Summary(const JobOptions& options, const LoadedSurface& loaded, const SurfaceStage& surface,
                     const RobotStage* robot, const Outputs& out, const JobResult& result,
-                    const std::vector<std::string>& files, double elapsed_s) {
+                    const std::optional<MemoryFigures>& memory, const std::vector<std::string>& files,
+                    double elapsed_s) {
   std::optional<RobotSummary> robot_summary;
   const std::optional<RollSummary>& roll = robot ? robot->roll : std::nullopt;
   if (robot) {
@@ -159,6 +170,7 @@ std::string Summary(const JobOptions& options, const LoadedSurface& loaded, cons
                    std::nullopt};
   in.approach_auto = options.approach_auto;
   if (surface.tiles) in.tiles = &*surface.tiles;
+  in.memory = memory;
   if (IsCadFormat(loaded.info.format)) {
     in.cad = options.cad;
     in.cad_face = &loaded.samples.cad_face;
@@ -166,6 +178,68 @@ std::string Summary(const JobOptions& options, const LoadedSurface& loaded, cons
     if (robot) in.robot_points = &robot->points;
   }
   return SummaryJson(in);
+}
+
+// Refuses a run this machine's memory cannot hold; with --memory, chooses the tiles (options.tile_points)
+// and says when the cap cannot be met. Returns the figures for the summary (with --memory).
+std::optional<MemoryFigures> PlanJobMemory(long long points, bool mesh, JobOptions& options,
+                                           std::vector<std::string>& warnings) {
+  const MemoryJob job{points, mesh, options.robot.enabled};
+  const double cap = options.memory_gb * 1e9;
+  MemoryPlan plan;
+  if (cap > 0) {
+    plan = PlanMemory(cap, job);
+    options.tile_points = plan.tile_points;
+  } else if (options.tile_points > 0 && !job.mesh) {
+    const double loaded = std::min(LoadedPoints(options.tile_points, 64), double(job.points));
+    plan.estimate_bytes = TiledRunHeldBytes(job) + TileBytes(static_cast<long long>(loaded));
+  } else {
+    plan.estimate_bytes = WholeRunBytes(job);
+  }
+  const std::string held = "surfcap holds every point's results whole, about " +
+                           std::to_string(std::lround(options.tile_points > 0 ? HeldBytesPerPoint(job)
+                                                                              : WholeBytesPerPoint(job))) +
+                           " bytes a point here";
+  const double physical = PhysicalMemoryBytes();
+  if (physical > 0 && plan.estimate_bytes > physical) {
+    throw InputError(options.input, std::to_string(job.points) + " points need about " +
+                                        Gigabytes(plan.estimate_bytes) + " of memory and this machine has " +
+                                        Gigabytes(physical) + " (" + held +
+                                        "): subsample or split the input");
+  }
+  if (!plan.within_cap) {
+    warnings.push_back(
+        "--memory " + Gigabytes(cap) + ": this run needs about " + Gigabytes(plan.estimate_bytes) + " (" +
+        held + (job.mesh ? "; a mesh is analysed whole" : "; tiles bound only the search structures") +
+        "), going on over the cap");
+  }
+  if (cap <= 0) return std::nullopt;
+  return MemoryFigures{cap, plan.estimate_bytes, 0, 0, plan.within_cap};
+}
+
+// A PLY file whose header declares more points than this machine's memory can analyse is refused before it
+// is parsed (10^8 points: 14 s and 7 GB to parse).
+void RefuseWhatMemoryCannotHold(const std::string& data, const JobOptions& options) {
+  const std::filesystem::path path(options.input);
+  if (path.extension() != ".ply" && path.extension() != ".PLY") return;
+  const InputInfo info = ValidateInput(options.input, data);  // the header only
+  if (info.vertex_count <= 0) return;
+  JobOptions copy = options;
+  std::vector<std::string> warnings;
+  PlanJobMemory(info.vertex_count, info.has_faces, copy, warnings);
+}
+
+// The peaks so far (the outputs are encoded by now; the commit only renames them), and a warning when the
+// cap was passed although the plan expected to stay under it.
+void MeasurePeak(MemoryFigures& memory, std::vector<std::string>& warnings) {
+  memory.peak_bytes = PeakResidentBytes();
+  memory.reader_peak_bytes = PeakChildResidentBytes();
+  const double peak = std::max(memory.peak_bytes, memory.reader_peak_bytes);
+  if (memory.cap_bytes > 0 && memory.within_cap && peak > memory.cap_bytes) {
+    memory.within_cap = false;
+    warnings.push_back("--memory " + Gigabytes(memory.cap_bytes) + ": the peak was " + Gigabytes(peak) +
+                       ", over the cap (the estimate was " + Gigabytes(memory.estimate_bytes) + ")");
+  }
 }
 
 // NAME_report.html: the summary and the pictures, maps first, then the histograms.
@@ -217,7 +291,11 @@ AnalysedPart LoadAndAnalyse(const JobOptions& requested) {
       std::async(std::launch::async, [&options] { return ReadWholeFile(options.input); });
   CadMeshOptions cad = options.cad;
   cad.progress = !options.quiet;
-  part.loaded = LoadSurface(options.input, input_bytes.get(), options.unit, cad);
+  {
+    const std::string data = input_bytes.get();
+    RefuseWhatMemoryCannotHold(data, options);
+    part.loaded = LoadSurface(options.input, data, options.unit, cad);
+  }  // the file's bytes freed before Phase A
   const LoadedSurface& loaded = part.loaded;
   if (IsCadFormat(loaded.info.format)) options.cad = loaded.cad;  // the default deflection resolved
   if (options.approach_auto) FindApproach(loaded, options);
@@ -226,6 +304,7 @@ AnalysedPart LoadAndAnalyse(const JobOptions& requested) {
   seconds["load"] = Seconds(t);
   result.warnings = loaded.warnings;
   result.points = loaded.samples.VertexCount();
+  part.memory = PlanJobMemory(result.points, loaded.samples.IsMesh(), options, result.warnings);
 
   // 2. Surface: Phase A.
   t = Clock::now();
@@ -308,7 +387,10 @@ JobResult RunJobOnPart(const JobOptions& requested, const AnalysedPart& part,
   std::vector<std::string> listed = files.paths();
   const std::string report_path = OutputPrefix(options) + "_report.html";
   if (options.write_report) listed.push_back(report_path);
-  const std::string summary = Summary(options, loaded, surface, robot_stage, outputs, result, listed, Seconds(t_start));
+  std::optional<MemoryFigures> memory = part.memory;
+  if (memory) MeasurePeak(*memory, result.warnings);
+  const std::string summary =
+      Summary(options, loaded, surface, robot_stage, outputs, result, memory, listed, Seconds(t_start));
   if (options.write_report) files.Add(report_path, Report(options, outputs, summary, first_pictures, lead));
   files.Add(OutputPrefix(options) + "_summary.json", summary);
 

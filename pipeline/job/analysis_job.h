@@ -18,13 +18,14 @@
 #include <array>
 #include <chrono>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "pipeline/io/load_surface.h"
 #include "pipeline/job/job_options.h"
-#include "pipeline/outputs/html_report.h"
 #include "pipeline/job/job_stages.h"
+#include "pipeline/outputs/html_report.h"
 
 namespace surfcap {
 
@@ -60,6 +61,8 @@ struct AnalysedPart {
   SurfaceStage surface;
   std::chrono::steady_clock::time_point t_start;
   JobResult result;  ///< So far: load and surface.
+  /// The memory plan (--memory); empty without a cap.
+  std::optional<MemoryFigures> memory = std::nullopt;
 };
 AnalysedPart LoadAndAnalyse(const JobOptions& options);
 

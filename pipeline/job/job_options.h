@@ -77,6 +77,10 @@ struct JobOptions {
   /// around it (geometry/analysis/tiled_analysis.h): the same results, bit for bit, with the search
   /// structures of one tile at a time. 0: the whole cloud at once. Meshes are analysed whole.
   long long tile_points = 0;
+  /// > 0: keep the peak memory under this many GB (10^9 bytes) where the job can
+  /// (pipeline/job/memory_budget.h): the whole run if it fits, else a cloud in the largest tiles that
+  /// do. A run that cannot fit goes on, warned, and the summary's "tiles" record says so. 0: no cap.
+  double memory_gb = 0;
   /// Writes the outputs. Under mpirun only rank 0 does; the others stop after Phase B (their results
   /// are rank 0's too).
   bool write_outputs = true;

@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <mutex>
 #include <stdexcept>
@@ -277,6 +278,11 @@ void CheckJobOptions(const JobOptions& options) {
     options.surface.Check();
     options.glyphs.Check();
     options.cad.Check();
+    if (options.tile_points < 0) throw std::invalid_argument("the tile size must be >= 0 points");
+    if (!(options.memory_gb >= 0) || !std::isfinite(options.memory_gb))
+      throw std::invalid_argument("the memory cap must be >= 0 GB");
+    if (options.memory_gb > 0 && options.tile_points > 0)
+      throw std::invalid_argument("--memory and --tile-points: give one (the memory cap chooses the tiles)");
     if (options.robot.enabled) {
       options.robot.robot.Check();
       options.robot.point.Check();

@@ -158,11 +158,13 @@ std::string Pictures(const std::vector<ReportPicture>& pictures) {
   return html;
 }
 
-// `v` without the wall-clock timings, at any depth: the report says what was computed, and the same
-// run writes the same report.
+// `v` without the wall-clock timings and the measured memory peaks, at any depth: the report says what was
+// computed, and the same run writes the same report.
 void DropTimings(Json& v) {
   if (v.is_object()) {
-    for (const char* key : {"seconds", "points_per_second", "table_mb_per_s"}) v.erase(key);
+    for (const char* key :
+         {"seconds", "points_per_second", "table_mb_per_s", "peak_memory_gb", "reader_peak_memory_gb"})
+      v.erase(key);
   }
   if (v.is_structured()) {
     for (Json& element : v) DropTimings(element);

@@ -229,8 +229,8 @@ std::string SummaryJson(const SummaryInputs& in) {
   }
   j["warnings"] = in.warnings;
   j["files"] = in.files;
-  if (in.tiles) {
-    const TiledAnalysisStats& t = *in.tiles;
+  if (in.tiles || in.memory) {
+    const TiledAnalysisStats t = in.tiles ? *in.tiles : TiledAnalysisStats{};
     j["tiles"] = {
         {"tiles", t.tiles},
         {"tiles_redone", t.tiles_redone},
@@ -238,6 +238,14 @@ std::string SummaryJson(const SummaryInputs& in) {
         {"loaded_points", t.loaded_points},
         {"halo_share", t.core_points > 0 ? double(t.loaded_points - t.core_points) / t.core_points : 0.0},
         {"largest_tile_points", t.largest_tile_points}};
+    if (in.memory) {
+      const MemoryFigures& m = *in.memory;
+      j["tiles"]["memory_cap_gb"] = m.cap_bytes / 1e9;
+      j["tiles"]["memory_estimate_gb"] = m.estimate_bytes / 1e9;
+      j["tiles"]["peak_memory_gb"] = m.peak_bytes / 1e9;
+      j["tiles"]["reader_peak_memory_gb"] = m.reader_peak_bytes / 1e9;
+      j["tiles"]["within_memory_cap"] = m.within_cap;
+    }
   }
   Json seconds = Json::object();
   for (const auto& [stage, s] : in.stage_seconds) seconds[stage] = s;

@@ -40,6 +40,15 @@ struct RobotSummary {
   const RollSummary* roll = nullptr;  ///< --roll best only.
 };
 
+/// A run's memory, in the summary's "tiles" record: the cap and estimate (--memory), the peaks measured.
+struct MemoryFigures {
+  double cap_bytes = 0;          ///< --memory (0: none).
+  double estimate_bytes = 0;     ///< What the chosen run was expected to peak at (0: not estimated).
+  double peak_bytes = 0;         ///< This process's peak resident memory, up to the summary.
+  double reader_peak_bytes = 0;  ///< The isolated file reader's (0: read in this process).
+  bool within_cap = true;        ///< False: the cap could not be met (the run was warned).
+};
+
 struct SummaryInputs {
   std::string command_line, input_file, input_format, unit;
   int points = 0, faces = 0;
@@ -60,7 +69,10 @@ struct SummaryInputs {
   const std::vector<int>* cad_face_types = nullptr;
   const ParallelTouchVector<PointKinematics>* robot_points = nullptr;  ///< With a robot.
   bool approach_auto = false;  ///< surface_options.approach was found from the part (--approach auto).
-  const TiledAnalysisStats* tiles = nullptr;  ///< A cloud analysed in tiles (--tile-points).
+  const TiledAnalysisStats* tiles = nullptr;  ///< A cloud analysed in tiles (--tile-points, --memory).
+  /// With --memory: the "tiles" record's memory figures (tiles 0 there: analysed whole). The peaks are
+  /// measurements, like the timings: they differ from run to run (the report leaves them out).
+  std::optional<MemoryFigures> memory = std::nullopt;
 };
 
 /// The summary document (JSON, keys in a fixed order).

@@ -3,8 +3,9 @@
 // (tests/golden/outputs.txt). Refactorings must not change a byte; a change of results must be
 // deliberate: re-record with SURFCAP_GOLDEN_RECORD=1 and say why in the commit.
 //
-// The summary is compared in a canonical form: parsed, the wall-clock timings removed
-// ("seconds", "points_per_second", "table_mb_per_s"), the run's temporary folder replaced by
+// The summary is compared in a canonical form: parsed, the wall-clock timings and memory peaks removed
+// ("seconds", "points_per_second", "table_mb_per_s", "peak_memory_gb", "reader_peak_memory_gb"), the run's
+// temporary folder replaced by
 // "<DIR>" (the program's path by "<SURFCAP>", the source tree's by "<SOURCE>"), and printed again with
 // shortest round-trip numbers. Its layout may change; its values may not. The report (which has no
 // timings) is compared with the same paths replaced.
@@ -44,7 +45,8 @@ void DropTimings(JsonValue& v) {
   members.erase(std::remove_if(members.begin(), members.end(),
                                [](const auto& m) {
                                  return m.first == "seconds" || m.first == "points_per_second" ||
-                                        m.first == "table_mb_per_s";
+                                        m.first == "table_mb_per_s" || m.first == "peak_memory_gb" ||
+                                        m.first == "reader_peak_memory_gb";
                                }),
                 members.end());
   for (auto& m : members) DropTimings(m.second);

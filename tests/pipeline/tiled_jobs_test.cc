@@ -1,7 +1,7 @@
 // `surfcap analyze|curvature CLOUD --tile-points N` (geometry/analysis/tiled_analysis.h) writes the
 // same files as the untiled run, byte for byte: the PLYs, the table and the pictures; the summary and the
-// report too, but for the command line (which names the flag), the timings and the summary's "tiles"
-// record. A mesh is analysed whole, with a warning; a negative tile size is refused.
+// report too, but for the command line (which names the flag), the timings, the summary's "tiles"
+// record and --memory's warning. A mesh is analysed whole, with a warning; a negative tile size is refused.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -21,6 +21,10 @@ const std::string kSurfcap = SURFCAP_BINARY;
 std::string Comparable(std::string text, const std::string& flag) {
   for (size_t at; (at = text.find(flag)) != std::string::npos;) text.erase(at, flag.size());
   text = std::regex_replace(text, std::regex("(\"|&quot;)tiles(\"|&quot;): \\{[^}]*\\},?\\s*"), "");
+  // --memory's warning that the cap cannot be met: in the summary's list and the report's.
+  text = std::regex_replace(text, std::regex("(\"|&quot;)warnings(\"|&quot;): \\[[^\\]]*\\]"), "warnings");
+  text = std::regex_replace(text, std::regex("<ul class=warn>\\s*<li>--memory [^<]*</li>\\s*</ul>"),
+                            "<p>No warnings.</p>");
   return std::regex_replace(
       text, std::regex("\"(seconds|[a-z_]*_per_s(econd)?)\": *(\\{[^}]*\\}|[-0-9.e+]+)"), "\"$1\": -");
 }
@@ -83,6 +87,40 @@ TEST(TiledJobs, CurvatureOfANoisyCloudInTilesWritesTheSameFiles) {
   EXPECT_GE(std::stoi(m[1]), 6);
   ASSERT_TRUE(std::regex_search(summary, m, std::regex("\"points_on_selected_patches\": (\\d+)"))) << summary;
   EXPECT_GT(std::stoi(m[1]), 15876 / 2);  // the noise grew most patches
+}
+
+// --memory (pipeline/job/memory_budget.h) on WP2's 1 mm cloud (63,001 points): a cap below what is held
+// whole is warned and the run goes on in the smallest tiles, to the same files; a cap that fits runs
+// whole, its peak under the estimate; a cap and a tile size together are refused.
+TEST(TiledJobs, AMemoryCapChoosesTheTilesAndSaysWhenItCannotBeMet) {
+  test::TempDir dir;
+  ASSERT_EQ(test::Run(kSurfcap + " workpiece wp2 --cloud --spacing 1 -o " + dir.File("wp2.ply")).exit_code,
+            0);
+  ExpectSameFiles(dir, " curvature ../wp2.ply -q --no-png -o out", " --memory 0.05", 4);
+  const std::string capped = test::ReadFile(dir.File("two/out/wp2_summary.json"));
+  EXPECT_NE(capped.find("\"tiles\": 2,"), std::string::npos) << capped;
+  EXPECT_NE(capped.find("\"within_memory_cap\": false"), std::string::npos) << capped;
+  EXPECT_NE(capped.find("--memory 0.05 GB: this run needs about"), std::string::npos) << capped;
+
+  const auto roomy = test::Run(kSurfcap + " curvature " + dir.File("wp2.ply") +
+                               " -q --no-png --no-report --memory 20 -o " + dir.File("roomy"));
+  ASSERT_EQ(roomy.exit_code, 0) << roomy.err;
+  const std::string whole = test::ReadFile(dir.File("roomy/wp2_summary.json"));
+  EXPECT_NE(whole.find("\"tiles\": 0,"), std::string::npos) << whole;
+  std::smatch peak, estimate;
+  ASSERT_TRUE(std::regex_search(whole, peak, std::regex("\"peak_memory_gb\": ([0-9.e-]+)"))) << whole;
+  ASSERT_TRUE(std::regex_search(whole, estimate, std::regex("\"memory_estimate_gb\": ([0-9.e-]+)")));
+  EXPECT_GT(std::stod(peak[1]), 0.01);
+#ifndef SURFCAP_SANITIZED  // the sanitizers' shadow memory and quarantine are not in the model
+  EXPECT_LT(std::stod(peak[1]), std::stod(estimate[1])) << whole;
+  EXPECT_NE(whole.find("\"within_memory_cap\": true"), std::string::npos) << whole;
+#endif
+
+  const auto both = test::Run(kSurfcap + " curvature " + dir.File("wp2.ply") +
+                              " --memory 1 --tile-points 5000 -o " + dir.File("both"));
+  EXPECT_EQ(both.exit_code, 2) << both.err;
+  EXPECT_NE(both.err.find("--memory and --tile-points: give one"), std::string::npos) << both.err;
+  EXPECT_FALSE(test::Exists(dir.File("both")));
 }
 
 TEST(TiledJobs, AMeshIsAnalysedWholeAndABadSizeIsRefused) {
