@@ -81,7 +81,7 @@ void AddRunFlags(CLI::App* app, JobOptions& job) {
          "--memory", job.memory_gb,
          "Keep the peak memory under this many GB (10^9 bytes) where the job can: the whole\n"
          "run if it fits, else a point cloud in the largest tiles that do (not with --tile-points).\n"
-         "Today a cloud's records stay whole (about 340 B a point for curvature, 640 for\n"
+         "Today a cloud's records stay whole (about 345 B a point for curvature, 650 for\n"
          "analyze), so a cap below that is warned and the run goes on. The summary's \"tiles\"\n"
          "gives the estimate and the measured peak. Default 0: no cap")
       ->check(CLI::NonNegativeNumber);
