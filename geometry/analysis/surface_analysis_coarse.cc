@@ -23,8 +23,13 @@
 namespace surfcap::analysis_internal {
 namespace {
 
-// A vertex's ring is coarse when its longest chord spans this angle of its largest curvature.
-constexpr double kCoarseChordRad = 0.2;
+// A vertex's ring is coarse when its longest chord spans this angle of its largest curvature. At 0.2
+// rad, rings at the usual angular deflection (0.2 rad) escaped the check where the jet read the face
+// flatter than it is (occt-misc's bearing.iges at 0.01 mm / 0.2 rad: H -131,690 where the face has
+// -164,014 1/m). From 0.1 rad, over 11 occt-misc parts in 9 exports each: wrong-but-ok 35,654 -> 30,931
+// vertices, right ones 1,237,897 -> 1,236,438 (tests/cad/README.md); WP2's STEP top (6 mm triangles on
+// a B-spline) 149 more vertices coarse_mesh, its 5 mm grid 17; the 1 and 2 mm grids byte-identical.
+constexpr double kCoarseChordRad = 0.1;
 // The jet and the chords agree within this share of the larger |k| + the floor (1/m).
 constexpr double kAgreeShareOfK = 0.02, kAgreeFloorPerM = 0.2;
 // The chords fit one Euler form when their RMS scatter about it is within this share + floor (1/m).
@@ -54,6 +59,14 @@ Chord ChordTo(const MongeFrame& m, const Eigen::Vector3d& p) {
   const double length = d.norm();
   if (!(length > 0)) return {};
   return {2 * m.normal.dot(d) / (length * length), length};
+}
+
+// How much of a chord's curvature the mesh's noise in the heights can make, 2 (3 sigma) / |d|^2 (a scan's
+// mesh: 0.01 mm of noise at 1 mm is 60 1/m), besides the normal's error, 2 eps / |d|. Only for whether a
+// ring is coarse: on a coarse CAD export the "noise" is the jets' truncation, and widening the checks by
+// it let wrong jets stand (occt-misc's Top.brep: 7,743 -> 13,103 wrong-but-ok over its 9 exports).
+double ChordNoise(const Chord& c, double noise_m) {
+  return 2 * kNormalErrorRad / c.length_m + 6 * noise_m / (c.length_m * c.length_m);
 }
 
 // Euler: every normal curvature lies between k2 and k1. Whether a chord's curvature 2 (n . d) / |d|^2
@@ -173,14 +186,14 @@ void CheckOnCoarseRing(const Setup& setup, int v, Scratch& s, SurfacePoint& poin
   MongeFrame& m = point.frame;
   const double longest = RingOf(setup, v, s);
   if (TakeFlatRing(setup, v, point, s.ring_points)) return;
-  // Coarse by the jet's curvature or by the chords' own (less what the normal's error can make of
-  // them): a jet that reaches past a fillet's tangent lines reads it flatter than it is (CrankArm's
-  // r 6.5 mm B-spline fillets at 0.05 mm: H 33-67 1/m by the jet where the face has 77, chords of
+  // Coarse by the jet's curvature or by the chords' own (less what the normal's error and the mesh's
+  // noise can make of them): a jet that reaches past a fillet's tangent lines reads it flatter than it is
+  // (CrankArm's r 6.5 mm B-spline fillets at 0.05 mm: H 33-67 1/m by the jet where the face has 77, chords of
   // 0.25 rad that the jet's k put at 0.16).
   double chord_k = 0;
   for (const Eigen::Vector3d& p : s.ring_points) {
     const Chord c = ChordTo(m, p);
-    if (c.length_m > 0) chord_k = std::max(chord_k, std::abs(c.k_per_m) - 2 * kNormalErrorRad / c.length_m);
+    if (c.length_m > 0) chord_k = std::max(chord_k, std::abs(c.k_per_m) - ChordNoise(c, setup.mesh_noise_m));
   }
   if (longest * std::max(LargerMagnitude(m.k1_per_m, m.k2_per_m), chord_k) < kCoarseChordRad) return;
   const ChordCurvature ring = FitChordCurvature(m.position_m, m.normal, s.ring_points);

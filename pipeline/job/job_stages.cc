@@ -118,7 +118,7 @@ std::vector<std::string> StatusWarnings(const SurfaceAnalysis& analysis, int n, 
   if (coarse > 0) {
     warnings.push_back(
         std::to_string(coarse) + " points (" + Percent(coarse, n) +
-        ") are coarse_mesh: the facets there span 0.2 rad or more of the curvature and the jet and the "
+        ") are coarse_mesh: the facets there span 0.1 rad or more of the curvature and the jet and the "
         "one-ring disagree; export it finer (an angular tolerance below 15 deg), or give surfcap the STEP "
         "file (exact curvature)");
   }

@@ -11,8 +11,8 @@
 // the one-ring check (2026-12-22): screw 3.1 %, linkrods 22.9 %, Pump_Nut 13.1 %, CrankArm refused
 // ("no root shape": a line after its root shape); after it 3.1, 12.3, 10.4, 12.4 %; with recognised
 // primitives and the ASCII files' digits (2026-12-24) 3.1, 4.5, 6.5, 10.0 %; with Euler's check
-// 3.1, 2.8, 5.5, 8.1 %; with planes tessellated by their boundary and a quadric on the one-ring's normal
-// (2026-12-25) 3.1, 2.8, 5.5, 6.0 %.
+// 3.1, 2.8, 5.5, 8.1 %; with planes tessellated by their boundary (2026-12-25) 3.1, 2.8, 5.5, 7.1 %; with
+// the one-ring check on rings from 0.1 rad (2026-12-25) 2.8, 2.6, 5.5, 6.8 %.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
@@ -51,8 +51,8 @@ struct RealPart {
 
 std::vector<RealPart> DefaultParts() {
   std::vector<RealPart> parts;
-  for (const RealPart& p : {RealPart{"step/screw.step", 0.041}, RealPart{"step/linkrods.step", 0.038},
-                            RealPart{"occ/Pump_Nut.brep", 0.065}, RealPart{"occ/CrankArm.brep", 0.081}})
+  for (const RealPart& p : {RealPart{"step/screw.step", 0.038}, RealPart{"step/linkrods.step", 0.036},
+                            RealPart{"occ/Pump_Nut.brep", 0.065}, RealPart{"occ/CrankArm.brep", 0.078}})
     parts.push_back({std::string(kData) + p.path, p.worst_wrong_share});
   return parts;
 }

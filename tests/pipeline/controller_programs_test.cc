@@ -124,9 +124,13 @@ bool WriteWp1Program(const test::TempDir& dir, const std::string& robot, const s
     EXPECT_EQ(p.exit_code, 0) << p.err;
     placement = " --config " + dir.File("placed/" + wp + "_placement.json");
   }
-  const auto r = test::Run(kSurfcap + " path " + stl +
-                           " --raster 0 --step 40 --no-table -q --no-report --no-png --robot " + robot +
-                           placement + " --joint-accel 10 --program " + format + extra + " -o " + out);
+  // Links retract by 20 mm: WP2 stands 70 mm high at 5 mm facets, and at some placements `surfcap place`
+  // finds a 10 mm retract lets a link's joint move dip the tool into a peak (the run then writes no
+  // program and says so: PathCollisions.*).
+  const auto r =
+      test::Run(kSurfcap + " path " + stl +
+                " --raster 0 --step 40 --clearance 20 --no-table -q --no-report --no-png --robot " + robot +
+                placement + " --joint-accel 10 --program " + format + extra + " -o " + out);
   EXPECT_EQ(r.exit_code, 0) << r.err;
   return r.exit_code == 0;
 }

@@ -137,6 +137,27 @@ TEST(PathCollisions, ArmThroughThePartGivesEventsAndNoProgram) {
   EXPECT_FALSE(test::Exists(dir.File("c/wp2_collisions.ply")));
 }
 
+// A link between raster lines whose 10 mm retract lets the joint move dip the tool into one of WP2's
+// peaks (5 mm grid, the UR5 at a placement `surfcap place` once found): the run names the link and
+// --clearance; 20 mm lifts it clear and the program is written.
+TEST(PathCollisions, ALinkIntoThePartNamesTheClearance) {
+  test::TempDir dir;
+  const std::string stl = dir.File("wp2.stl");
+  ASSERT_EQ(test::Run(kSurfcap + " workpiece wp2 --spacing 5 -o " + stl).exit_code, 0);
+  const std::string args = " path " + stl +
+                           " --raster 0 --step 40 --no-table -q --no-report --no-png --robot ur5"
+                           " --bottom-centre=-315.67,342.03,-68.35 --rotation-rpy 0,0,-64.23"
+                           " --branch right-up-noflip --joint-accel 10 --program ur -o ";
+  const auto low = test::Run(kSurfcap + args + dir.File("low"));
+  EXPECT_EQ(low.exit_code, 6) << low.err;
+  EXPECT_NE(low.err.find("on links between runs, which retract by --clearance 10 mm"), std::string::npos)
+      << low.err;
+  EXPECT_FALSE(test::Exists(dir.File("low/wp2.script")));
+  const auto high = test::Run(kSurfcap + args + dir.File("high") + " --clearance 20");
+  EXPECT_EQ(high.exit_code, 0) << high.err;
+  EXPECT_TRUE(test::Exists(dir.File("high/wp2.script")));
+}
+
 // A URDF arm has no collision model: --program is refused before any work (exit 2, naming the config
 // key and the flag); with robot.collision_radii_m it is checked; the wrong count is a config error.
 TEST(PathCollisions, UrdfArmNeedsRadii) {

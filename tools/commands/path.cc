@@ -1,5 +1,6 @@
 // surfcap path: the feed the robot can hold along a tool path on the part, and the raster direction
 // that machines it fastest.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -152,11 +153,19 @@ class PathCommand : public Command {
     const PathJobResult r = RunPathJob(job_, path_);
     Print(r);
     if (r.programs_withheld) {
+      const auto& on_link = r.collisions.on_link;
+      const long links = std::count(on_link.begin(), on_link.end(), 1);
+      char hint[160] = "";
+      if (links > 0) {
+        std::snprintf(hint, sizeof hint,
+                      "; %ld on links between runs, which retract by --clearance %g mm: a larger one lifts "
+                      "them clear",
+                      links, clearance_mm_);
+      }
       std::fprintf(stderr,
                    "surfcap: %zu collision(s) on the trajectory (NAME_path_summary.json, "
-                   "NAME_collisions.ply): no robot "
-                   "program written (--allow-collisions writes it anyway)\n",
-                   r.collisions.found.events.size());
+                   "NAME_collisions.ply): no robot program written (--allow-collisions writes it anyway)%s\n",
+                   r.collisions.found.events.size(), hint);
       return kExitCollision;
     }
     return kExitOk;
