@@ -191,7 +191,8 @@ std::optional<MemoryFigures> PlanJobMemory(long long points, bool mesh, JobOptio
     plan = PlanMemory(cap, job);
     options.tile_points = plan.tile_points;
   } else if (options.tile_points > 0 && !job.mesh) {
-    const double loaded = std::min(LoadedPoints(options.tile_points, 64), double(job.points));
+    const double halo = TiledAnalysisOptions().halo_in_spacings;
+    const double loaded = std::min(LoadedPoints(options.tile_points, halo), double(job.points));
     plan.estimate_bytes = TiledRunHeldBytes(job) + TileBytes(static_cast<long long>(loaded));
   } else {
     plan.estimate_bytes = WholeRunBytes(job);

@@ -17,6 +17,8 @@
 // 488 MB whole and 452 MB in tiles of 50,000.
 #pragma once
 
+#include "geometry/analysis/tiled_analysis.h"
+
 namespace surfcap {
 
 /// The run whose memory is estimated.
@@ -60,7 +62,8 @@ struct MemoryPlan {
 /// tile (at least kSmallestTilePoints) whose own structures fit beside what is held whole, else tiles
 /// adding kFallbackShare and within_cap false. A mesh, or a cloud of at most kSmallestTilePoints, is
 /// planned whole.
-MemoryPlan PlanMemory(double cap_bytes, const MemoryJob& job, double halo_in_spacings = 64);
+MemoryPlan PlanMemory(double cap_bytes, const MemoryJob& job,
+                      double halo_in_spacings = TiledAnalysisOptions().halo_in_spacings);
 
 /// This process's peak resident memory so far, bytes (getrusage RUSAGE_SELF).
 double PeakResidentBytes();
