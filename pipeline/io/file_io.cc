@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <csignal>
@@ -45,13 +46,36 @@ void OnSignal(int) {
 
 }  // namespace
 
-std::string ReadWholeFile(const std::string& path) {
-  struct stat st;
+namespace {
+
+// The file opened for reading, its size in st.
+std::FILE* OpenToRead(const std::string& path, struct stat& st) {
   if (::stat(path.c_str(), &st) != 0)
     throw InputError(path, std::string("cannot open: ") + std::strerror(errno));
   if (S_ISDIR(st.st_mode)) throw InputError(path, "is a directory, not a file");
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (!f) throw InputError(path, std::string("cannot open: ") + std::strerror(errno));
+  return f;
+}
+
+}  // namespace
+
+std::string ReadFileHead(const std::string& path, std::size_t max_bytes, std::int64_t& file_bytes) {
+  struct stat st;
+  std::FILE* f = OpenToRead(path, st);
+  file_bytes = static_cast<std::int64_t>(st.st_size);
+  std::string head(std::min<std::size_t>(max_bytes, static_cast<std::size_t>(st.st_size)), '\0');
+  const std::size_t got = std::fread(head.data(), 1, head.size(), f);
+  const bool failed = std::ferror(f);
+  std::fclose(f);
+  if (failed) throw InputError(path, "read error");
+  head.resize(got);
+  return head;
+}
+
+std::string ReadWholeFile(const std::string& path) {
+  struct stat st;
+  std::FILE* f = OpenToRead(path, st);
   // Read straight into a string of the file's size (no growth, no copies); a file that grows while
   // it is read is still read to its end.
   std::string data(static_cast<size_t>(st.st_size), '\0');

@@ -2,6 +2,8 @@
 // rename), so that a failed or interrupted run never leaves a half-written file behind.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <deque>
 #include <functional>
 #include <mutex>
@@ -13,6 +15,10 @@ namespace surfcap {
 /// The whole file. Throws SurfcapError(kExitBadInput) naming the file if it is missing, a
 /// directory or unreadable.
 std::string ReadWholeFile(const std::string& path);
+
+/// The file's first `max_bytes` (all of it when shorter), and its size in `file_bytes`. Throws as
+/// ReadWholeFile.
+std::string ReadFileHead(const std::string& path, std::size_t max_bytes, std::int64_t& file_bytes);
 
 /// Writes `content` to `path` through "path.tmp-<pid>-<n>" and rename(2). Throws
 /// SurfcapError(kExitIo) on failure, leaving neither file.

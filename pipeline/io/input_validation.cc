@@ -132,9 +132,9 @@ InputInfo ValidateStl(const std::string& path, const std::string& data) {
   throw InputError(path, "not an STL file (too short for binary, no 'solid' for ASCII)");
 }
 
-InputInfo ValidatePly(const std::string& path, const std::string& data) {
-  const PlyHeader h = ParsePlyHeader(path, data);
-  const size_t body = h.body_offset;
+// The PLY header's info, and a binary body's size checked against the `body_bytes` the file holds after its
+// header (an ASCII body's lines are counted by ValidatePly, which has them).
+InputInfo PlyHeaderInfo(const std::string& path, const PlyHeader& h, std::int64_t body_bytes) {
   const std::vector<PlyElement>& elements = h.elements;
   InputInfo info;
   info.format = InputFormat::kPly;
@@ -154,21 +154,27 @@ InputInfo ValidatePly(const std::string& path, const std::string& data) {
   info.has_normals = vertex->Find("nx") >= 0 || vertex->Find("normal_x") >= 0;
   info.vertex_count = vertex->count;
   if (vertex->count == 0) throw InputError(path, "PLY has no vertices");
-  const std::int64_t available = static_cast<std::int64_t>(data.size() - body);
+  if (h.format != PlyFormat::kAscii) {
+    std::int64_t minimum = 0;
+    for (const PlyElement& e : elements) minimum += e.count * (e.fixed_size + e.list_min_size);
+    if (minimum > body_bytes) {
+      throw InputError(path, "truncated binary PLY: header declares at least " + std::to_string(minimum) +
+                                 " bytes of data, file has " + std::to_string(body_bytes));
+    }
+  }
+  return info;
+}
+
+InputInfo ValidatePly(const std::string& path, const std::string& data) {
+  const PlyHeader h = ParsePlyHeader(path, data);
+  const InputInfo info = PlyHeaderInfo(path, h, static_cast<std::int64_t>(data.size() - h.body_offset));
   if (h.format == PlyFormat::kAscii) {
     std::int64_t records = 0;
-    for (const PlyElement& e : elements) records += e.count;
-    const std::int64_t lines = CountLines(data, body);
+    for (const PlyElement& e : h.elements) records += e.count;
+    const std::int64_t lines = CountLines(data, h.body_offset);
     if (lines < records) {
       throw InputError(path, "truncated ASCII PLY: header declares " + std::to_string(records) +
                                  " records, body has " + std::to_string(lines) + " lines");
-    }
-  } else {
-    std::int64_t minimum = 0;
-    for (const PlyElement& e : elements) minimum += e.count * (e.fixed_size + e.list_min_size);
-    if (minimum > available) {
-      throw InputError(path, "truncated binary PLY: header declares at least " + std::to_string(minimum) +
-                                 " bytes of data, file has " + std::to_string(available));
     }
   }
   return info;
@@ -429,6 +435,13 @@ bool IsCadFileName(const std::string& path) {
 
 bool IsCadFormat(InputFormat f) {
   return f == InputFormat::kStep || f == InputFormat::kIges || f == InputFormat::kBrep;
+}
+
+std::optional<InputInfo> ValidatePlyHead(const std::string& path, const std::string& head,
+                                         std::int64_t file_bytes) {
+  if (Extension(path) != "ply" || head.empty()) return std::nullopt;
+  const PlyHeader h = ParsePlyHeader(path, head);
+  return PlyHeaderInfo(path, h, file_bytes - static_cast<std::int64_t>(h.body_offset));
 }
 
 InputInfo ValidateInput(const std::string& path, const std::string& data) {

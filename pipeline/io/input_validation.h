@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 namespace surfcap {
@@ -31,5 +32,12 @@ bool ParseHeaderCount(const std::string& token, std::int64_t& out);
 /// SurfcapError(kExitBadInput) naming the file and the problem: missing, empty, unknown extension, truncated,
 /// malformed header, counts the file is too short to hold.
 InputInfo ValidateInput(const std::string& path, const std::string& data);
+
+/// A PLY file checked from its header before its body is read: `head` is the file's first bytes (at least
+/// its header, up to 1 MB, whole), `file_bytes` its size. Returns the header's info (a binary body's size
+/// checked: a truncated file is refused as ValidateInput would, without reading it), or nullopt when `path`
+/// is not a .ply. An ASCII body's lines are left to ValidateInput.
+std::optional<InputInfo> ValidatePlyHead(const std::string& path, const std::string& head,
+                                         std::int64_t file_bytes);
 
 }  // namespace surfcap

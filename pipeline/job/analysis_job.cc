@@ -16,6 +16,7 @@
 #include "geometry/paths/approach_direction.h"
 #include "pipeline/io/errors.h"
 #include "pipeline/io/file_io.h"
+#include "pipeline/io/input_validation.h"
 #include "pipeline/io/parallel_writer.h"
 #include "pipeline/job/config.h"
 #include "pipeline/job/config_json.h"
@@ -218,16 +219,17 @@ std::optional<MemoryFigures> PlanJobMemory(long long points, bool mesh, JobOptio
   return MemoryFigures{cap, plan.estimate_bytes, 0, 0, plan.within_cap};
 }
 
-// A PLY file whose header declares more points than this machine's memory can analyse is refused before it
-// is parsed (10^8 points: 14 s and 7 GB to parse).
-void RefuseWhatMemoryCannotHold(const std::string& data, const JobOptions& options) {
-  const std::filesystem::path path(options.input);
-  if (path.extension() != ".ply" && path.extension() != ".PLY") return;
-  const InputInfo info = ValidateInput(options.input, data);  // the header only
-  if (info.vertex_count <= 0) return;
+// A PLY is checked from its header before its body is read: a truncated binary body, or more points than
+// this machine's memory can analyse, is refused in milliseconds (reading 10^8 points' 2.4 GB took 0.4 s
+// cached and 3.7 s not, and 2.4 GB of memory, before the refusal).
+void CheckPlyBeforeReading(const JobOptions& options) {
+  std::int64_t file_bytes = 0;
+  const std::string head = ReadFileHead(options.input, (1 << 20) + 4096, file_bytes);  // a header's limit
+  const std::optional<InputInfo> info = ValidatePlyHead(options.input, head, file_bytes);
+  if (!info || info->vertex_count <= 0) return;
   JobOptions copy = options;
   std::vector<std::string> warnings;
-  PlanJobMemory(info.vertex_count, info.has_faces, copy, warnings);
+  PlanJobMemory(info->vertex_count, info->has_faces, copy, warnings);
 }
 
 // The peaks so far (the outputs are encoded by now; the commit only renames them), and a warning when the
@@ -288,13 +290,13 @@ AnalysedPart LoadAndAnalyse(const JobOptions& requested) {
 
   // 1. Load. The input is read while TBB starts (~1.5 ms on this project's VMs; reading 1 MB ~5 ms).
   auto t = Clock::now();
+  CheckPlyBeforeReading(options);
   std::future<std::string> input_bytes =
       std::async(std::launch::async, [&options] { return ReadWholeFile(options.input); });
   CadMeshOptions cad = options.cad;
   cad.progress = !options.quiet;
   {
     const std::string data = input_bytes.get();
-    RefuseWhatMemoryCannotHold(data, options);
     part.loaded = LoadSurface(options.input, data, options.unit, cad);
   }  // the file's bytes freed before Phase A
   const LoadedSurface& loaded = part.loaded;

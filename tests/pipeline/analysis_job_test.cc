@@ -1,12 +1,17 @@
 #include "pipeline/job/analysis_job.h"
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <filesystem>
 
+#include "pipeline/io/errors.h"
 #include "pipeline/io/file_io.h"
 #include "pipeline/io/stl_writer.h"
 #include "pipeline/job/config.h"
+#include "pipeline/job/memory_budget.h"
 #include "test_files.h"
 
 namespace surfcap {
@@ -90,6 +95,47 @@ TEST(AnalysisJob, FlatPlateIsNotColouredNoise) {
   const double half_range = -std::stod(ply.substr(at + 7));
   const double diagonal = std::sqrt(0.1 * 0.1 + 0.1 * 0.1 + 0.05 * 0.05);
   EXPECT_NEAR(half_range, 1 / (100 * diagonal), 1e-9) << "noise would set a range of ~1e-13";
+}
+
+// A PLY is judged from its header before its body is read. A sparse file (no disk used) whose header
+// declares 10^9 points and whose body is whole is refused for the memory the points would need, and one
+// a byte short as truncated: both with the file's name and without this process reading the file's 12 GB
+// (the peak grows by less than 1 GB; it read the file whole first and refused after, before).
+TEST(AnalysisJob, APlyIsRefusedFromItsHeaderBeforeItsBodyIsRead) {
+  test::TempDir dir;
+  const std::string header =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 1000000000\nproperty float x\n"
+      "property float y\nproperty float z\nend_header\n";
+  const off_t whole = static_cast<off_t>(header.size()) + 12LL * 1000000000LL;
+  struct Case {
+    const char* name;
+    off_t size;
+    const char* message;
+  };
+  for (const Case& c :
+       {Case{"big.ply", whole, "points need about"}, Case{"short.ply", whole - 1, "truncated binary PLY"}}) {
+    const std::string path = dir.path() + "/" + c.name;
+    const int fd = ::open(path.c_str(), O_CREAT | O_WRONLY | O_TRUNC, 0644);
+    ASSERT_GE(fd, 0);
+    ASSERT_EQ(::write(fd, header.data(), header.size()), static_cast<ssize_t>(header.size()));
+    ASSERT_EQ(::ftruncate(fd, c.size), 0) << "this file system cannot hold a 12 GB sparse file";
+    ::close(fd);
+    JobOptions job;  // surfcap curvature
+    job.input = path;
+    job.output_dir = dir.path() + "/out";
+    job.quiet = true;
+    const double peak_before = PeakResidentBytes();
+    try {
+      RunJob(job);
+      ADD_FAILURE() << c.name << " was not refused";
+    } catch (const SurfcapError& e) {
+      EXPECT_EQ(e.code(), kExitBadInput) << c.name;
+      EXPECT_NE(std::string(e.what()).find(c.name), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos) << e.what();
+    }
+    EXPECT_LT(PeakResidentBytes(), peak_before + 1e9) << c.name << " was read";
+    EXPECT_FALSE(std::filesystem::exists(job.output_dir)) << c.name;
+  }
 }
 
 }  // namespace
