@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
@@ -207,20 +208,53 @@ std::vector<SurfacePoint> AnalyseTile(const SurfaceSamples& samples, const Whole
   }
 }
 
-// The tiles each process analyses: consecutive runs of them, balanced by points. first[r] is process
-// r's first tile (first[parts] = the tile count).
-std::vector<size_t> TilesPerProcess(const std::vector<Tile>& tiles, int parts) {
-  long long total = 0;
-  for (const Tile& t : tiles) total += static_cast<long long>(t.points.size());
-  std::vector<size_t> first(parts + 1, tiles.size());
-  first[0] = 0;
-  long long so_far = 0;
-  int r = 1;
-  for (size_t i = 0; i < tiles.size() && r < parts; ++i) {
-    so_far += static_cast<long long>(tiles[i].points.size());
-    while (r < parts && so_far * parts >= total * r) first[r++] = i + 1;
+// Each tile's estimated cost: the points its first halo loads, counted on whole pilot cubes (the cubes
+// within `halo_cubes` of its core's). A tile's time follows the points it loads more than its core:
+// on WP2's 10^6-point cloud in 250,000-point tiles, 0.20 s for 122,000 core points loading 174,000,
+// 0.32 s for 128,000 loading 218,000.
+std::vector<long long> TileCosts(const std::vector<Tile>& tiles, const std::vector<Cube>& cube,
+                                 long long halo_cubes) {
+  // Each non-empty cube and its points, gathered tile by tile (a cube lies in one tile's core).
+  std::vector<std::vector<std::pair<Cube, long long>>> per_tile(tiles.size());
+  tbb::parallel_for(size_t(0), tiles.size(), [&](size_t i) {
+    std::vector<Cube> cubes;
+    cubes.reserve(tiles[i].points.size());
+    for (int p : tiles[i].points) cubes.push_back(cube[p]);
+    std::sort(cubes.begin(), cubes.end());
+    for (const Cube& c : cubes) {
+      if (per_tile[i].empty() || per_tile[i].back().first != c) per_tile[i].push_back({c, 0});
+      ++per_tile[i].back().second;
+    }
+  });
+  std::vector<std::pair<Cube, long long>> counts;
+  for (const auto& t : per_tile) counts.insert(counts.end(), t.begin(), t.end());
+  std::vector<long long> cost(tiles.size(), 0);
+  tbb::parallel_for(size_t(0), tiles.size(), [&](size_t i) {
+    for (const auto& [c, n] : counts) {
+      bool inside = true;
+      for (int a = 0; a < 3; ++a)
+        inside &= c[a] >= tiles[i].lo[a] - halo_cubes && c[a] <= tiles[i].hi[a] + halo_cubes;
+      if (inside) cost[i] += n;
+    }
+  });
+  return cost;
+}
+
+// The tiles each process analyses, in increasing order, balanced by estimated cost: the costliest tile
+// first, each to the process with the least so far (a tile's cost is not its core's size: halos differ).
+std::vector<std::vector<size_t>> TilesPerProcess(const std::vector<long long>& cost, int parts) {
+  std::vector<size_t> order(cost.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return cost[a] > cost[b]; });
+  std::vector<std::vector<size_t>> mine(parts);
+  std::vector<long long> load(parts, 0);
+  for (size_t i : order) {
+    const int r = static_cast<int>(std::min_element(load.begin(), load.end()) - load.begin());
+    mine[r].push_back(i);
+    load[r] += cost[i];
   }
-  return first;
+  for (std::vector<size_t>& m : mine) std::sort(m.begin(), m.end());
+  return mine;
 }
 
 }  // namespace
@@ -262,22 +296,25 @@ SurfaceAnalysis AnalyzeSurfaceInTiles(const SurfaceSamples& samples, const Surfa
   // go straight to `out`.
   const bool shared = static_cast<bool>(options.share.run);
   const int parts = shared ? std::max(1, options.share.parts) : 1;
-  const std::vector<size_t> first = TilesPerProcess(tiles, parts);
+  const auto halo_cubes =
+      static_cast<long long>(std::ceil(tiling.halo_in_spacings / options.pilot_cell_in_spacings));
+  const std::vector<std::vector<size_t>> mine_of = TilesPerProcess(
+      parts > 1 ? TileCosts(tiles, cube, halo_cubes) : std::vector<long long>(tiles.size(), 0), parts);
   long long block = 1;
-  for (int r = 0; r < parts; ++r) {
+  for (const std::vector<size_t>& m : mine_of) {
     long long points = 0;
-    for (size_t i = first[r]; i < first[r + 1]; ++i) points += static_cast<long long>(tiles[i].points.size());
+    for (size_t i : m) points += static_cast<long long>(tiles[i].points.size());
     block = std::max(block, points);
   }
   std::vector<SurfacePoint> slots(shared ? static_cast<size_t>(block) * parts : 0);
   std::vector<TileCounts> counts(parts);
-  TileCounts mine;
+  std::vector<TileCounts> own(parts);  // a process fills its own entry only
   ShareItems(options.share, slots.data(), long(slots.size()), [&](long begin, long) {
     const int r = static_cast<int>(begin / block);
     long done = 0;
-    for (size_t i = first[r]; i < first[r + 1]; ++i) {
+    for (size_t i : mine_of[r]) {
       const std::vector<SurfacePoint> records =
-          AnalyseTile(samples, whole, tiles[i], cube_m, options, tiling, mine);
+          AnalyseTile(samples, whole, tiles[i], cube_m, options, tiling, own[r]);
       if (shared) {
         std::copy(records.begin(), records.end(), slots.begin() + begin + done);
       } else {
@@ -287,12 +324,14 @@ SurfaceAnalysis AnalyzeSurfaceInTiles(const SurfaceSamples& samples, const Surfa
       if (progress) progress(done, long(block));
     }
   });
-  ShareItems(options.share, counts.data(), long(parts), [&](long begin, long) { counts[begin] = mine; });
+  ShareItems(options.share, counts.data(), long(parts),
+             [&](long begin, long) { counts[begin] = own[begin]; });
 
   TiledAnalysisStats counted;
   for (int r = 0; r < parts; ++r) {
     size_t at = static_cast<size_t>(block) * r;
-    for (size_t i = first[r]; i < first[r + 1] && shared; ++i) {
+    for (size_t i : mine_of[r]) {
+      if (!shared) break;
       place(tiles[i], &slots[at]);
       at += tiles[i].points.size();
     }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "geometry/surface/workpiece.h"
+#include "tests/geometry/simulated_processes.h"
 #include "tests/geometry/test_surfaces.h"
 
 namespace surfcap {
@@ -502,28 +503,6 @@ TEST(SurfaceAnalysis, CoarseFilletStripsAreRightOrFlagged) {
   EXPECT_EQ(right, judged);
 }
 
-// `parts` processes simulated in one: each part's block is filled on a copy of the items as they were
-// before the loop (so a block cannot see what another part computed), then the blocks are put
-// together, as MPI's exchange does (pipeline/parallel/mpi_tasks.cc).
-ItemShare SimulatedProcesses(int parts) {
-  ItemShare share;
-  share.run = [parts](long n, std::size_t item_bytes, void* items,
-                      const std::function<void(long, long)>& fill) {
-    char* bytes = static_cast<char*>(items);
-    const std::vector<char> before(bytes, bytes + n * item_bytes);
-    std::vector<char> after(before.size());
-    for (int part = 0; part < parts; ++part) {
-      std::copy(before.begin(), before.end(), bytes);
-      const long begin = ItemShare::BlockBegin(n, part, parts),
-                 end = ItemShare::BlockBegin(n, part + 1, parts);
-      fill(begin, end);
-      std::copy(bytes + begin * item_bytes, bytes + end * item_bytes, after.begin() + begin * item_bytes);
-    }
-    std::copy(after.begin(), after.end(), bytes);
-  };
-  return share;
-}
-
 // The per-point loops split into blocks (scale selection's pilots and shared jets, the points' fits)
 // give every point the same bytes as one loop, on a noisy cloud (scale selection's ladders, k nearest)
 // and on a coarse mesh (rings, the one-ring check, recognised primitives).
@@ -537,7 +516,7 @@ TEST(SurfaceAnalysis, BlocksOfPointsGiveTheSameResultAsOneLoop) {
     SurfaceAnalysisOptions options;
     const SurfaceAnalysis one = AnalyzeSurface(*samples, options);
     for (int parts : {2, 3, 7}) {
-      options.share = SimulatedProcesses(parts);
+      options.share = test::SimulatedProcesses(parts);
       const SurfaceAnalysis blocks = AnalyzeSurface(*samples, options);
       EXPECT_EQ(blocks.status_counts, one.status_counts);
       EXPECT_EQ(blocks.scale_shared_jet_count, one.scale_shared_jet_count);

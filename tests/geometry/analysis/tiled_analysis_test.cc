@@ -11,6 +11,8 @@
 #include <limits>
 #include <random>
 
+#include "tests/geometry/simulated_processes.h"
+
 namespace surfcap {
 namespace {
 
@@ -149,6 +151,27 @@ TEST(TiledAnalysis, OutliersNanAndANarrowHaloAreRedoneToTheSameResult) {
     const SurfaceAnalysis tiled = AnalyzeSurfaceInTiles(cloud, SurfaceAnalysisOptions{}, tiling, {}, &stats);
     ExpectIdentical(whole, tiled);
     EXPECT_GT(stats.tiles_redone, 0);  // the outliers' tiles at least
+  }
+}
+
+// Tiles shared between processes (simulated in one, as under mpirun), each taking the tiles that balance
+// their estimated costs: the whole cloud's result, for 2, 3 and 5 processes.
+TEST(TiledAnalysis, TilesSharedBetweenProcessesGiveTheWholeCloudsResult) {
+  const SurfaceSamples cloud = WavyCloud(0.0005, 0.05 * 0.0005, false, false, 5);
+  const SurfaceAnalysis whole = AnalyzeSurface(cloud, SurfaceAnalysisOptions{});
+  TiledAnalysisOptions tiling;
+  tiling.tile_points = cloud.VertexCount() / 24;
+  TiledAnalysisStats alone;
+  AnalyzeSurfaceInTiles(cloud, SurfaceAnalysisOptions{}, tiling, {}, &alone);
+  for (int parts : {2, 3, 5}) {
+    SCOPED_TRACE(std::to_string(parts) + " processes");
+    SurfaceAnalysisOptions options;
+    options.share = test::SimulatedProcesses(parts);
+    TiledAnalysisStats stats;
+    ExpectIdentical(whole, AnalyzeSurfaceInTiles(cloud, options, tiling, {}, &stats));
+    EXPECT_EQ(stats.tiles, alone.tiles);
+    EXPECT_EQ(stats.core_points, cloud.VertexCount());
+    EXPECT_EQ(stats.loaded_points, alone.loaded_points);
   }
 }
 
