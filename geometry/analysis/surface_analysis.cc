@@ -338,7 +338,7 @@ SurfaceAnalysis AnalyzeSurface(const SurfaceSamples& samples, const SurfaceAnaly
     out.incomplete_queries += level.owned->IncompleteQueries();
     out.incomplete_reach_m = std::max(out.incomplete_reach_m, level.owned->IncompleteReach());
   }
-  SummarisePoints(out);
+  if (!options.tile) SummarisePoints(out);  // a tile's are summarised over the whole cloud's points
   if (timings) {
     *timings = SurfaceTimings{};
     timings->setup_s = setup_s;

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 
@@ -76,24 +77,11 @@ std::vector<Tile> SplitIntoTiles(const std::vector<Cube>& cube, std::vector<int>
   return tiles;
 }
 
-// How many points each subsampled level of scale selection holds over the whole cloud: its non-empty
-// cubes (a level keeps the first point of each). The cubes nest (a level's cell is twice the one
-// below's, and halving a quotient is exact), so each level's cubes are the halved indices of the
-// level below's: only the first level looks at the points.
-std::vector<long long> LevelPointCounts(const std::vector<Eigen::Vector3d>& points_m,
-                                        const SurfaceAnalysisOptions& options, double spacing_m) {
-  const std::vector<double> cells = LevelCellSizes(options, spacing_m);
+// How many distinct cubes `keys` holds at each of `levels` levels, the first level's and each next one's
+// the halved indices of the one below (floor(c / 2)).
+std::vector<long long> DistinctCubesPerLevel(std::vector<Cube> keys, size_t levels) {
   std::vector<long long> counts;
-  if (cells.empty()) return counts;
-  std::vector<Cube> keys(points_m.size());
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, keys.size(), 65536),
-                    [&](const tbb::blocked_range<size_t>& r) {
-                      for (size_t i = r.begin(); i != r.end(); ++i) {
-                        const CellKey k = CellOf(points_m[i], cells[0], 0);
-                        keys[i] = {k.x, k.y, k.z};
-                      }
-                    });
-  for (size_t level = 0; level < cells.size(); ++level) {
+  for (size_t level = 0; level < levels; ++level) {
     if (level > 0) {
       for (Cube& k : keys) {
         for (long long& c : k) c = c >= 0 ? c / 2 : -((-c + 1) / 2);  // floor(c / 2)
@@ -102,6 +90,64 @@ std::vector<long long> LevelPointCounts(const std::vector<Eigen::Vector3d>& poin
     tbb::parallel_sort(keys.begin(), keys.end());
     keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
     counts.push_back(static_cast<long long>(keys.size()));
+  }
+  return counts;
+}
+
+// How many points each subsampled level of scale selection holds over the whole cloud: its non-empty
+// cubes (a level keeps the first point of each). The cubes nest (a level's cell is twice the one
+// below's, and halving a quotient is exact), so each level's cubes are the halved indices of the
+// level below's: only the first level looks at the points. The first level's cubes are packed 21 bits an
+// axis into one integer, offset by the lowest cube rounded down to a multiple of 2^levels (so that
+// halving commutes with the offset): sorting 8-byte keys instead of 24-byte ones (on WP2's 10^6-point
+// cloud, 0.2 s of a 250,000-point tiled run's 0.56 s of tiling overhead, one thread, was these sorts). A
+// cloud wider than 2^21 cubes (outliers far off) takes the unpacked keys.
+std::vector<long long> LevelPointCounts(const std::vector<Eigen::Vector3d>& points_m,
+                                        const SurfaceAnalysisOptions& options, double spacing_m) {
+  const std::vector<double> cells = LevelCellSizes(options, spacing_m);
+  if (cells.empty() || points_m.empty()) return {};
+  const auto cube_of = [&](size_t i) {
+    const CellKey k = CellOf(points_m[i], cells[0], 0);
+    return Cube{k.x, k.y, k.z};
+  };
+  Cube low = cube_of(0), high = low;
+  for (size_t i = 0; i < points_m.size(); ++i) {
+    const Cube k = cube_of(i);
+    for (int a = 0; a < 3; ++a) low[a] = std::min(low[a], k[a]), high[a] = std::max(high[a], k[a]);
+  }
+  constexpr long long kAxis = 1LL << 21;
+  const long long align = 1LL << cells.size();
+  bool fits = true;
+  for (int a = 0; a < 3; ++a) {
+    low[a] =
+        (low[a] >= 0 ? low[a] / align : -((-low[a] + align - 1) / align)) * align;  // floor to a multiple
+    fits &= high[a] - low[a] < kAxis;
+  }
+  if (!fits) {
+    std::vector<Cube> keys(points_m.size());
+    for (size_t i = 0; i < keys.size(); ++i) keys[i] = cube_of(i);
+    return DistinctCubesPerLevel(std::move(keys), cells.size());
+  }
+  std::vector<std::uint64_t> packed(points_m.size());
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, packed.size(), 65536),
+                    [&](const tbb::blocked_range<size_t>& r) {
+                      for (size_t i = r.begin(); i != r.end(); ++i) {
+                        const Cube k = cube_of(i);
+                        packed[i] = std::uint64_t(k[0] - low[0]) << 42 | std::uint64_t(k[1] - low[1]) << 21 |
+                                    std::uint64_t(k[2] - low[2]);
+                      }
+                    });
+  std::vector<long long> counts;
+  constexpr std::uint64_t kField = kAxis - 1;
+  for (size_t level = 0; level < cells.size(); ++level) {
+    if (level > 0) {
+      for (std::uint64_t& k : packed) {
+        k = ((k >> 42 & kField) >> 1) << 42 | ((k >> 21 & kField) >> 1) << 21 | (k & kField) >> 1;
+      }
+    }
+    tbb::parallel_sort(packed.begin(), packed.end());
+    packed.erase(std::unique(packed.begin(), packed.end()), packed.end());
+    counts.push_back(static_cast<long long>(packed.size()));
   }
   return counts;
 }

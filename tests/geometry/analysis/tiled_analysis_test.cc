@@ -154,6 +154,18 @@ TEST(TiledAnalysis, OutliersNanAndANarrowHaloAreRedoneToTheSameResult) {
   }
 }
 
+// A point kilometres off (a stray return): the cloud spans more than 2^21 of the levels' cubes, which the
+// whole cloud's level counts then take unpacked; the result is still the whole cloud's.
+TEST(TiledAnalysis, AFarStrayPointGivesTheWholeCloudsResult) {
+  SurfaceSamples cloud = WavyCloud(0.0005, 0.05 * 0.0005, false, false, 13);
+  cloud.positions_m.push_back(Eigen::Vector3d(3000, 0, 0));
+  const SurfaceAnalysis whole = AnalyzeSurface(cloud, SurfaceAnalysisOptions{});
+  EXPECT_GT(whole.status_counts[static_cast<int>(SurfaceStatus::kOk)], cloud.VertexCount() / 2);
+  TiledAnalysisOptions tiling;
+  tiling.tile_points = cloud.VertexCount() / 8;
+  ExpectIdentical(whole, AnalyzeSurfaceInTiles(cloud, SurfaceAnalysisOptions{}, tiling));
+}
+
 // Tiles shared between processes (simulated in one, as under mpirun), each taking the tiles that balance
 // their estimated costs: the whole cloud's result, for 2, 3 and 5 processes.
 TEST(TiledAnalysis, TilesSharedBetweenProcessesGiveTheWholeCloudsResult) {
