@@ -303,6 +303,46 @@ std::vector<std::vector<size_t>> TilesPerProcess(const std::vector<long long>& c
   return mine;
 }
 
+// The vertex each slot of the processes' shared records goes to: process r's block (slots r * block on)
+// holds its tiles' core points in order; the padding after them, and the slots up to `total`, take the
+// vertices no tile holds (the non-finite ones) and then nv, nv + 1, ... (dropped afterwards): a
+// permutation of [0, total).
+std::vector<int> SlotVertices(const std::vector<Tile>& tiles, const std::vector<std::vector<size_t>>& mine_of,
+                              long long block, const Whole& whole, size_t total) {
+  std::vector<int> target(total, -1);
+  std::vector<char> taken(total, 0);
+  for (size_t r = 0; r < mine_of.size(); ++r) {
+    size_t at = static_cast<size_t>(block) * r;
+    for (size_t i : mine_of[r]) {
+      for (int k : tiles[i].points) taken[target[at++] = whole.finite_ids[k]] = 1;
+    }
+  }
+  size_t next = 0;
+  for (int& t : target) {
+    if (t >= 0) continue;
+    while (taken[next]) ++next;
+    taken[next] = 1;
+    t = static_cast<int>(next);
+  }
+  return target;
+}
+
+// Moves the record in slot s to slot target[s], for every s, in place: each cycle of the permutation is
+// followed once, carrying one record (a second array of records would cost 168 bytes a point more).
+void PermuteInPlace(ParallelTouchVector<SurfacePoint>& points, const std::vector<int>& target) {
+  std::vector<char> done(target.size(), 0);
+  for (size_t s = 0; s < target.size(); ++s) {
+    if (done[s]) continue;
+    done[s] = 1;
+    SurfacePoint carried = points[s];
+    for (size_t j = static_cast<size_t>(target[s]); j != s; j = static_cast<size_t>(target[j])) {
+      std::swap(carried, points[j]);
+      done[j] = 1;
+    }
+    points[s] = carried;
+  }
+}
+
 }  // namespace
 
 SurfaceAnalysis AnalyzeSurfaceInTiles(const SurfaceSamples& samples, const SurfaceAnalysisOptions& options,
@@ -327,19 +367,9 @@ SurfaceAnalysis AnalyzeSurfaceInTiles(const SurfaceSamples& samples, const Surfa
   }
   const std::vector<Tile> tiles = SplitIntoTiles(cube, std::move(all), tiling.tile_points);
 
-  SurfaceAnalysis out;
-  const int nv = samples.VertexCount();
-  out.points.resize(nv);
-  for (int v = 0; v < nv; ++v) {
-    out.points[v].frame.position_m = samples.positions_m[v];
-    if (!samples.positions_m[v].allFinite()) out.points[v].status = SurfaceStatus::kNonFiniteInput;
-  }
-  auto place = [&](const Tile& t, const SurfacePoint* records) {
-    for (size_t k = 0; k < t.points.size(); ++k) out.points[whole.finite_ids[t.points[k]]] = records[k];
-  };
-  // Shared between processes, each fills its block of `slots` with its tiles' records (blocks of equal
-  // size, padded) and its TileCounts, and the shares give every process all of them. Alone, the records
-  // go straight to `out`.
+  // Shared between processes, each fills its block of the records with its tiles' (blocks of equal size,
+  // padded) and its TileCounts, and the shares give every process all of them, then moved to their
+  // vertices. Alone, each tile's records go straight to their vertices.
   const bool shared = static_cast<bool>(options.share.run);
   const int parts = shared ? std::max(1, options.share.parts) : 1;
   const auto halo_cubes =
@@ -352,19 +382,20 @@ SurfaceAnalysis AnalyzeSurfaceInTiles(const SurfaceSamples& samples, const Surfa
     for (size_t i : m) points += static_cast<long long>(tiles[i].points.size());
     block = std::max(block, points);
   }
-  std::vector<SurfacePoint> slots(shared ? static_cast<size_t>(block) * parts : 0);
+  SurfaceAnalysis out;
+  const int nv = samples.VertexCount();
+  const size_t slots = shared ? static_cast<size_t>(block) * parts : 0;
+  out.points.resize(std::max<size_t>(nv, slots));
   std::vector<TileCounts> counts(parts);
   std::vector<TileCounts> own(parts);  // a process fills its own entry only
-  ShareItems(options.share, slots.data(), long(slots.size()), [&](long begin, long) {
+  ShareItems(options.share, out.points.data(), long(slots), [&](long begin, long) {
     const int r = static_cast<int>(begin / block);
     long done = 0;
     for (size_t i : mine_of[r]) {
       const std::vector<SurfacePoint> records =
           AnalyseTile(samples, whole, tiles[i], cube_m, options, tiling, own[r]);
-      if (shared) {
-        std::copy(records.begin(), records.end(), slots.begin() + begin + done);
-      } else {
-        place(tiles[i], records.data());
+      for (size_t k = 0; k < records.size(); ++k) {
+        out.points[shared ? begin + done + k : whole.finite_ids[tiles[i].points[k]]] = records[k];
       }
       done += static_cast<long>(tiles[i].points.size());
       if (progress) progress(done, long(block));
@@ -372,15 +403,17 @@ SurfaceAnalysis AnalyzeSurfaceInTiles(const SurfaceSamples& samples, const Surfa
   });
   ShareItems(options.share, counts.data(), long(parts),
              [&](long begin, long) { counts[begin] = own[begin]; });
+  if (shared) PermuteInPlace(out.points, SlotVertices(tiles, mine_of, block, whole, out.points.size()));
+  out.points.resize(nv);
+  for (int v = 0; v < nv; ++v) {
+    if (samples.positions_m[v].allFinite()) continue;
+    out.points[v] = SurfacePoint{};
+    out.points[v].frame.position_m = samples.positions_m[v];
+    out.points[v].status = SurfaceStatus::kNonFiniteInput;
+  }
 
   TiledAnalysisStats counted;
   for (int r = 0; r < parts; ++r) {
-    size_t at = static_cast<size_t>(block) * r;
-    for (size_t i : mine_of[r]) {
-      if (!shared) break;
-      place(tiles[i], &slots[at]);
-      at += tiles[i].points.size();
-    }
     const TileCounts& c = counts[r];
     out.scale_pilot_count += c.pilots;
     out.scale_shared_jet_count += c.sites;

@@ -167,9 +167,12 @@ TEST(TiledAnalysis, AFarStrayPointGivesTheWholeCloudsResult) {
 }
 
 // Tiles shared between processes (simulated in one, as under mpirun), each taking the tiles that balance
-// their estimated costs: the whole cloud's result, for 2, 3 and 5 processes.
+// their estimated costs, their records moved to their vertices in place: the whole cloud's result, for 2,
+// 3 and 5 processes, with NaN points among them (which no tile holds).
 TEST(TiledAnalysis, TilesSharedBetweenProcessesGiveTheWholeCloudsResult) {
-  const SurfaceSamples cloud = WavyCloud(0.0005, 0.05 * 0.0005, false, false, 5);
+  SurfaceSamples cloud = WavyCloud(0.0005, 0.05 * 0.0005, false, false, 5);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (int v : {0, 777, cloud.VertexCount() - 1}) cloud.positions_m[v].y() = nan;
   const SurfaceAnalysis whole = AnalyzeSurface(cloud, SurfaceAnalysisOptions{});
   TiledAnalysisOptions tiling;
   tiling.tile_points = cloud.VertexCount() / 24;
@@ -182,7 +185,7 @@ TEST(TiledAnalysis, TilesSharedBetweenProcessesGiveTheWholeCloudsResult) {
     TiledAnalysisStats stats;
     ExpectIdentical(whole, AnalyzeSurfaceInTiles(cloud, options, tiling, {}, &stats));
     EXPECT_EQ(stats.tiles, alone.tiles);
-    EXPECT_EQ(stats.core_points, cloud.VertexCount());
+    EXPECT_EQ(stats.core_points, cloud.VertexCount() - 3);  // the finite points
     EXPECT_EQ(stats.loaded_points, alone.loaded_points);
   }
 }
