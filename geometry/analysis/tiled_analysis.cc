@@ -152,28 +152,38 @@ std::vector<long long> LevelPointCounts(const std::vector<Eigen::Vector3d>& poin
   return counts;
 }
 
-// The whole cloud's values every tile is given, and its finite points.
+// The whole cloud's values every tile is given, and its finite points: the input's own when every point is
+// finite (the usual cloud: no copy of 24 bytes a point), else a copy of the finite ones.
 struct Whole {
   std::vector<int> finite_ids;
-  std::vector<Eigen::Vector3d> finite_points;
+  const std::vector<Eigen::Vector3d>* input = nullptr;  // the input's positions
+  std::vector<Eigen::Vector3d> finite_copy;             // where some are not finite
+  const std::vector<Eigen::Vector3d>& finite_points() const {
+    return finite_ids.size() < input->size() ? finite_copy : *input;
+  }
   Eigen::AlignedBox3d bounds_m;
   TileContext context;  // core and box left empty
 };
 
 Whole MeasureWhole(const SurfaceSamples& samples, const SurfaceAnalysisOptions& options) {
   Whole whole;
+  whole.finite_ids.reserve(samples.positions_m.size());
   for (int v = 0; v < samples.VertexCount(); ++v) {
     if (!samples.positions_m[v].allFinite()) continue;
     whole.finite_ids.push_back(v);
-    whole.finite_points.push_back(samples.positions_m[v]);
     whole.bounds_m.extend(samples.positions_m[v]);
+  }
+  whole.input = &samples.positions_m;
+  if (whole.finite_ids.size() < samples.positions_m.size()) {
+    whole.finite_copy.reserve(whole.finite_ids.size());
+    for (int v : whole.finite_ids) whole.finite_copy.push_back(samples.positions_m[v]);
   }
   TileContext& c = whole.context;
   c.finite_point_count = static_cast<long long>(whole.finite_ids.size());
   c.coordinate_precision_m = CoordinatePrecision(samples);
-  if (!whole.finite_points.empty()) c.median_spacing_m = MedianSpacingBySort(whole.finite_points);
+  if (!whole.finite_ids.empty()) c.median_spacing_m = MedianSpacingBySort(whole.finite_points());
   if (c.median_spacing_m > 0)
-    c.level_point_counts = LevelPointCounts(whole.finite_points, options, c.median_spacing_m);
+    c.level_point_counts = LevelPointCounts(whole.finite_points(), options, c.median_spacing_m);
   return whole;
 }
 
@@ -185,7 +195,7 @@ SurfaceSamples TileSamples(const SurfaceSamples& samples, const Whole& whole,
   const bool normals = samples.normals.size() == samples.positions_m.size() && !samples.normals.empty();
   ids.clear();
   for (size_t i = 0; i < whole.finite_ids.size(); ++i) {
-    if (!box_m.contains(whole.finite_points[i])) continue;
+    if (!box_m.contains(whole.finite_points()[i])) continue;
     const int v = whole.finite_ids[i];
     ids.push_back(v);
     tile.positions_m.push_back(samples.positions_m[v]);
@@ -358,10 +368,10 @@ SurfaceAnalysis AnalyzeSurfaceInTiles(const SurfaceSamples& samples, const Surfa
   if (!(spacing_m > 0)) return AnalyzeSurface(samples, options, progress);  // nothing to tile
 
   const double cube_m = options.pilot_cell_in_spacings * spacing_m;  // as scale selection's pilots
-  std::vector<Cube> cube(whole.finite_points.size());
+  std::vector<Cube> cube(whole.finite_ids.size());
   std::vector<int> all(cube.size());
   for (size_t i = 0; i < cube.size(); ++i) {
-    const CellKey k = CellOf(whole.finite_points[i], cube_m, 0);
+    const CellKey k = CellOf(whole.finite_points()[i], cube_m, 0);
     cube[i] = {k.x, k.y, k.z};
     all[i] = static_cast<int>(i);
   }
