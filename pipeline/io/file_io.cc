@@ -145,9 +145,10 @@ void RemoveFiles(const std::vector<std::string>& paths) noexcept {
 
 namespace {
 
-// Writes everything `next` produces to fd and closes it; on any failure closes fd, removes tmp, throws.
+// Writes everything `next` produces to fd and closes it (unless !close_after: an unnamed temporary, closed
+// once linked); on any failure closes fd, removes tmp (if named), throws.
 void WriteFd(int fd, const std::string& path, const std::string& tmp,
-             const std::function<const std::string*()>& next) {
+             const std::function<const std::string*()>& next, bool close_after) {
   try {
     while (const std::string* piece = next()) {
       size_t done = 0;
@@ -162,12 +163,12 @@ void WriteFd(int fd, const std::string& path, const std::string& tmp,
     }
   } catch (...) {
     ::close(fd);
-    ::unlink(tmp.c_str());
+    if (!tmp.empty()) ::unlink(tmp.c_str());
     throw;
   }
-  if (::close(fd) != 0) {
+  if (close_after && ::close(fd) != 0) {
     const std::string why = std::strerror(errno);
-    ::unlink(tmp.c_str());
+    if (!tmp.empty()) ::unlink(tmp.c_str());
     throw IoError(path, "write failed: " + why);
   }
 }
@@ -186,9 +187,13 @@ int OutputSet::Open(const std::string& path) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (paths_.empty()) EnsureDirectory(dir_);
   Pending p;
-  p.tmp = path + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(paths_.size());
-  p.slot = Claim(p.tmp);
-  p.fd = ::open(p.tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  p.fd = ::open(folder.empty() ? "." : folder.c_str(), O_TMPFILE | O_WRONLY, 0644);
+  if (p.fd < 0) {  // a file system without unnamed files: a named temporary
+    p.tmp = path + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(paths_.size());
+    p.slot = Claim(p.tmp);
+    p.fd = ::open(p.tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  }
   if (p.fd < 0) {
     Release(p.slot);
     throw IoError(path, std::string("cannot create: ") + std::strerror(errno));
@@ -212,22 +217,35 @@ void OutputSet::Write(int index, const std::function<const std::string*()>& next
   std::string path;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (index < 0 || index >= static_cast<int>(pending_.size()) || pending_[index].fd < 0)
+    if (index < 0 || index >= static_cast<int>(pending_.size()) || pending_[index].fd < 0 ||
+        pending_[index].written)
       throw std::logic_error("OutputSet::Write: output " + std::to_string(index) + " is not open");
     p = &pending_[index];
     path = paths_[index];
   }
   const int fd = p->fd;
-  p->fd = -1;
+  const bool unnamed = p->tmp.empty();
+  if (!unnamed) p->fd = -1;
   try {
-    WriteFd(fd, path, p->tmp, next);  // on failure: closes, removes the temporary, throws
+    WriteFd(fd, path, p->tmp, next, /*close_after=*/!unnamed);  // on failure: closes, removes, throws
   } catch (...) {
+    p->fd = -1;
     Release(p->slot);
     p->slot = -1;
     throw;
   }
   p->written = true;
 }
+
+namespace {
+
+// Gives the unnamed temporary open as `fd` the name `path` (through /proc, which needs no privilege).
+bool LinkUnnamed(int fd, const std::string& path) {
+  const std::string self = "/proc/self/fd/" + std::to_string(fd);
+  return ::linkat(AT_FDCWD, self.c_str(), AT_FDCWD, path.c_str(), AT_SYMLINK_FOLLOW) == 0;
+}
+
+}  // namespace
 
 void OutputSet::Commit() {
   std::lock_guard<std::mutex> lock(mutex_);
@@ -243,10 +261,23 @@ void OutputSet::Commit() {
     // moment the path does not exist, and a power cut soon after a run may leave an output empty.
     // A failed unlink (no such file yet) is no error.
     ::unlink(paths_[i].c_str());
-    if (::rename(pending_[i].tmp.c_str(), paths_[i].c_str()) != 0) {
+    Pending& p = pending_[i];
+    const bool unnamed = p.tmp.empty();
+    if (unnamed ? !LinkUnnamed(p.fd, paths_[i]) : ::rename(p.tmp.c_str(), paths_[i].c_str()) != 0) {
       const std::string why = std::strerror(errno);
       RemoveFiles(renamed);
-      throw IoError(paths_[i], "cannot rename into place: " + why);
+      throw IoError(paths_[i],
+                    std::string(unnamed ? "cannot link into place: " : "cannot rename into place: ") + why);
+    }
+    if (unnamed) {
+      const bool closed = ::close(p.fd) == 0;
+      p.fd = -1;
+      if (!closed) {  // a write the kernel could not complete after all
+        const std::string why = std::strerror(errno);
+        renamed.push_back(paths_[i]);
+        RemoveFiles(renamed);
+        throw IoError(paths_[i], "write failed: " + why);
+      }
     }
     renamed.push_back(paths_[i]);
     Release(pending_[i].slot);
@@ -257,8 +288,8 @@ void OutputSet::Commit() {
 
 OutputSet::~OutputSet() {
   for (Pending& p : pending_) {
-    if (p.fd >= 0) ::close(p.fd);
-    if (p.slot >= 0 || !committed_) ::unlink(p.tmp.c_str());
+    if (p.fd >= 0) ::close(p.fd);  // an unnamed temporary not committed vanishes with it
+    if (!p.tmp.empty() && (p.slot >= 0 || !committed_)) ::unlink(p.tmp.c_str());
     Release(p.slot);
   }
 }

@@ -20,7 +20,7 @@ std::string ReadWholeFile(const std::string& path);
 /// ReadWholeFile.
 std::string ReadFileHead(const std::string& path, std::size_t max_bytes, std::int64_t& file_bytes);
 
-/// Writes `content` to `path` through "path.tmp-<pid>-<n>" and rename(2). Throws
+/// Writes `content` to `path` through a temporary (OutputSet's) given its name at the end. Throws
 /// SurfcapError(kExitIo) on failure, leaving neither file.
 void AtomicWriteFile(const std::string& path, const std::string& content);
 
@@ -44,9 +44,12 @@ std::string RunningProgramPath();
 void RemoveFiles(const std::vector<std::string>& paths) noexcept;
 
 /// A run's outputs, all or nothing: each file is written as soon as its content exists to a
-/// temporary file beside it (so that large outputs do not pile up in memory), Commit() renames them
-/// all. Without a Commit (an exception, Ctrl-C) every temporary is removed, and a failed Commit
-/// removes what it had renamed. An output that would overwrite `input` is refused.
+/// temporary file in its folder (so that large outputs do not pile up in memory), Commit() names them
+/// all. The temporaries are unnamed (O_TMPFILE, linked at Commit through /proc/self/fd) where the file
+/// system allows: they vanish with the process however it ends, SIGKILL included (mpirun kills its
+/// ranks 40 ms after passing Ctrl-C on as SIGTERM). Elsewhere they are named "path.tmp-<pid>-<n>" and
+/// renamed. Without a Commit (an exception, Ctrl-C) every temporary is removed, and a failed Commit
+/// removes what it had named. An output that would overwrite `input` is refused.
 ///
 /// Open() fixes a file's place in paths() and creates its temporary; Write() fills it, and may be
 /// called from several threads at once for different files (two files written side by side copy
@@ -72,10 +75,13 @@ class OutputSet {
   const std::vector<std::string>& paths() const { return paths_; }
 
  private:
+  // A temporary is unnamed where the file system allows (O_TMPFILE: it vanishes with the process however
+  // the process ends, SIGKILL included, and is linked to its name at Commit), else named `tmp` and
+  // removed by the destructor or the interrupt handler.
   struct Pending {
-    std::string tmp;
-    int fd = -1;    // open until written
-    int slot = -1;  // in the signal handler's list while the temporary exists
+    std::string tmp;  // empty for an unnamed temporary
+    int fd = -1;      // open until written (an unnamed one's until committed)
+    int slot = -1;    // a named one: in the signal handler's list while the temporary exists
     bool written = false;
   };
   std::string dir_, input_;

@@ -1,5 +1,6 @@
 // End-to-end tests of the surfcap program: what a user runs, checked against ground truth.
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include <Eigen/SVD>
 #include <algorithm>
@@ -8,11 +9,9 @@
 #include <sstream>
 #include <thread>
 
-#include <yaml-cpp/yaml.h>
-
 #include "geometry/surface/workpiece.h"
-#include "kinematics/method/constrained_jacobian.h"
 #include "kinematics/arms/forward_kinematics.h"
+#include "kinematics/method/constrained_jacobian.h"
 #include "pipeline/io/json.h"
 #include "test_files.h"
 #include "test_png.h"
@@ -396,11 +395,13 @@ namespace {
 TEST(Cli, InterruptLeavesNothingBehind) {
   test::TempDir dir;
   const std::string out = dir.File("out"), ready = dir.File("ready");
-  const auto r = test::Run("(SURFCAP_PAUSE_BEFORE_COMMIT=" + ready + " " + kSurfcap + " analyze " + kSource +
-                           "/meshes/wp2.stl -o " + out + " -q & pid=$!; for i in $(seq 1200); do [ -e " +
-                           ready + " ] && break; sleep 0.05; done; echo temporaries=$(ls -A " + out +
-                           " | grep -c .tmp-); kill -INT $pid; wait $pid; echo rc=$?)");
-  EXPECT_NE(r.out.find("temporaries=14"), std::string::npos) << r.out << r.err;  // 14 outputs, none committed
+  const auto r =
+      test::Run("(SURFCAP_PAUSE_BEFORE_COMMIT=" + ready + " " + kSurfcap + " analyze " + kSource +
+                "/meshes/wp2.stl -o " + out + " -q & pid=$!; for i in $(seq 1200); do [ -e " + ready +
+                " ] && break; sleep 0.05; done; echo temporaries=$(ls -l /proc/$pid/fd | grep -c -F " + out +
+                "/#); kill -INT $pid; wait $pid; echo rc=$?)");
+  // 14 outputs, none committed: unnamed temporaries (O_TMPFILE) open in the process
+  EXPECT_NE(r.out.find("temporaries=14"), std::string::npos) << r.out << r.err;
   EXPECT_NE(r.out.find("rc=130"), std::string::npos) << r.out << r.err;
   EXPECT_EQ(test::CountEntries(out), 0) << test::Run("ls -la " + out).out;
 }
@@ -651,7 +652,8 @@ std::string Wp1At5mm(const test::TempDir& dir) {
 }
 
 // A refusal: its exit code and message, and no output folder.
-void ExpectRefused(const test::CommandResult& r, int code, const std::string& message, const std::string& output) {
+void ExpectRefused(const test::CommandResult& r, int code, const std::string& message,
+                   const std::string& output) {
   EXPECT_EQ(r.exit_code, code) << r.err;
   EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
   EXPECT_FALSE(test::Exists(output)) << output;
@@ -769,7 +771,8 @@ TEST(Cli, RobotProgramsReadBack) {
   test::TempDir dir;
   const std::string stl = Wp1At5mm(dir);
   const std::string common = " --raster 0 --step 40 --no-table -q --no-report --no-png";
-  const auto r = test::Run(kSurfcap + " path " + stl + common + " --joint-accel 10 --program ur,ros -o " + dir.File("p"));
+  const auto r = test::Run(kSurfcap + " path " + stl + common + " --joint-accel 10 --program ur,ros -o " +
+                           dir.File("p"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Table traj = ReadCsv(dir.File("p/wp1_trajectory.csv"));
   const std::string script = test::ReadFile(dir.File("p/wp1.script"));
@@ -790,12 +793,17 @@ TEST(Cli, RobotProgramsReadBack) {
   const RobotModel ur5 = BuiltInRobot("ur5");
   double worst_q = 0, worst_p = 0, worst_speed = 0, worst_accel = 0;
   for (size_t i = 0; i < servo.size(); ++i) {
-    for (int j = 0; j < 6; ++j) worst_q = std::max(worst_q, std::abs(servo[i][j] - traj.Num(i, "q" + std::to_string(j + 1))));
+    for (int j = 0; j < 6; ++j)
+      worst_q = std::max(worst_q, std::abs(servo[i][j] - traj.Num(i, "q" + std::to_string(j + 1))));
     const Eigen::Vector3d p = TcpPose(ur5, servo[i]).translation();
-    worst_p = std::max(worst_p, (p - Eigen::Vector3d(traj.Num(i, "px"), traj.Num(i, "py"), traj.Num(i, "pz"))).norm());
+    worst_p = std::max(worst_p,
+                       (p - Eigen::Vector3d(traj.Num(i, "px"), traj.Num(i, "py"), traj.Num(i, "pz"))).norm());
     if (i > 0 && i + 2 < servo.size()) {
-      worst_speed = std::max(worst_speed, ((servo[i + 1] - servo[i - 1]) / 0.016).cwiseAbs().maxCoeff() / M_PI);
-      worst_accel = std::max(worst_accel, ((servo[i + 1] - 2 * servo[i] + servo[i - 1]) / (0.008 * 0.008)).cwiseAbs().maxCoeff() / 10);
+      worst_speed =
+          std::max(worst_speed, ((servo[i + 1] - servo[i - 1]) / 0.016).cwiseAbs().maxCoeff() / M_PI);
+      worst_accel = std::max(
+          worst_accel,
+          ((servo[i + 1] - 2 * servo[i] + servo[i - 1]) / (0.008 * 0.008)).cwiseAbs().maxCoeff() / 10);
     }
   }
   EXPECT_LT(worst_q, 1e-8);
@@ -812,7 +820,8 @@ TEST(Cli, RobotProgramsReadBack) {
   ASSERT_EQ(yaml["points"].size(), traj.rows.size());
   for (size_t i = 0; i < traj.rows.size(); i += 97) {
     const YAML::Node point = yaml["points"][i];
-    const double t = point["time_from_start"]["sec"].as<double>() + 1e-9 * point["time_from_start"]["nanosec"].as<double>();
+    const double t = point["time_from_start"]["sec"].as<double>() +
+                     1e-9 * point["time_from_start"]["nanosec"].as<double>();
     EXPECT_NEAR(t, traj.Num(i, "t_s"), 1e-6) << i;
     for (int j = 0; j < 6; ++j) {
       EXPECT_NEAR(point["positions"][j].as<double>(), servo[i][j], 1e-12) << i;
@@ -820,11 +829,14 @@ TEST(Cli, RobotProgramsReadBack) {
     }
   }
   // Formats the arm does not take, and programs without acceleration limits: exit 2, nothing written.
-  ExpectRefused(test::Run(kSurfcap + " path " + stl + common +
-                          " --robot kr6_r700_sixx --bottom-centre 450,0,0 --joint-accel 10 --program rapid -o " + dir.File("x")),
-                2, "'rapid' is not a format kr6_r700_sixx takes: krl, ros", dir.File("x"));
-  ExpectRefused(test::Run(kSurfcap + " path " + stl + common + " --joint-accel 10 --program krl -o " + dir.File("x")), 2,
-                "'krl' is not a format ur5 takes: ur, ros", dir.File("x"));
+  ExpectRefused(
+      test::Run(kSurfcap + " path " + stl + common +
+                " --robot kr6_r700_sixx --bottom-centre 450,0,0 --joint-accel 10 --program rapid -o " +
+                dir.File("x")),
+      2, "'rapid' is not a format kr6_r700_sixx takes: krl, ros", dir.File("x"));
+  ExpectRefused(
+      test::Run(kSurfcap + " path " + stl + common + " --joint-accel 10 --program krl -o " + dir.File("x")),
+      2, "'krl' is not a format ur5 takes: ur, ros", dir.File("x"));
   ExpectRefused(test::Run(kSurfcap + " path " + stl + common + " --program ur -o " + dir.File("x")), 2,
                 "--program needs the timed path", dir.File("x"));
 }
@@ -836,7 +848,8 @@ TEST(Cli, TimedPathKeepsTheLimitsAndSaysWhenItIsNotTimed) {
   test::TempDir dir;
   Wp1At5mm(dir);
   const std::string common = " --raster 0 --step 40 --no-table -q --no-report";
-  auto r = test::Run(kSurfcap + " path " + dir.File("wp1.stl") + common + " --joint-accel 10 -o " + dir.File("t"));
+  auto r =
+      test::Run(kSurfcap + " path " + dir.File("wp1.stl") + common + " --joint-accel 10 -o " + dir.File("t"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(test::InspectPng(test::ReadFile(dir.File("t/wp1_path_time.png"))).valid);
   const JsonValue summary = ParseJson(test::ReadFile(dir.File("t/wp1_path_summary.json")));
@@ -876,23 +889,24 @@ TEST(Cli, TimedPathKeepsTheLimitsAndSaysWhenItIsNotTimed) {
 
   // The same limits from a ROS joint_limits.yaml: the same cycle; a bad file exits 4, nothing written.
   std::string yaml = "joint_limits:\n";
-  for (const char* j : {"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint", "wrist_1_joint", "wrist_2_joint",
-                        "wrist_3_joint"})
+  for (const char* j : {"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint", "wrist_1_joint",
+                        "wrist_2_joint", "wrist_3_joint"})
     yaml += std::string("  ") + j + ":\n    has_acceleration_limits: true\n    max_acceleration: 10\n";
   test::WriteFile(dir.File("limits.yaml"), yaml);
-  r = test::Run(kSurfcap + " path " + dir.File("wp1.stl") + common + " --no-png --joint-limits " + dir.File("limits.yaml") +
-                " -o " + dir.File("y"));
+  r = test::Run(kSurfcap + " path " + dir.File("wp1.stl") + common + " --no-png --joint-limits " +
+                dir.File("limits.yaml") + " -o " + dir.File("y"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const JsonValue from_yaml = Member(ParseJson(test::ReadFile(dir.File("y/wp1_path_summary.json"))), "timing");
+  const JsonValue from_yaml =
+      Member(ParseJson(test::ReadFile(dir.File("y/wp1_path_summary.json"))), "timing");
   EXPECT_EQ(Member(from_yaml, "cycle_time_s").number, cycle);
   test::WriteFile(dir.File("bad.yaml"), "joint_limits:\n  elbow_joint: {max_acceleration: 3}\n");
-  ExpectRefused(test::Run(kSurfcap + " path " + dir.File("wp1.stl") + common + " --joint-limits " + dir.File("bad.yaml") +
-                          " -o " + dir.File("x")),
+  ExpectRefused(test::Run(kSurfcap + " path " + dir.File("wp1.stl") + common + " --joint-limits " +
+                          dir.File("bad.yaml") + " -o " + dir.File("x")),
                 4, "bad.yaml: no entry for joint 'shoulder_pan_joint'", dir.File("x"));
 
   // The report opens with the path's times.
-  r = test::Run(kSurfcap + " path " + dir.File("wp1.stl") + " --raster 0 --step 40 --no-table -q --no-png --joint-accel 10 -o " +
-                dir.File("rep"));
+  r = test::Run(kSurfcap + " path " + dir.File("wp1.stl") +
+                " --raster 0 --step 40 --no-table -q --no-png --joint-accel 10 -o " + dir.File("rep"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string report = test::ReadFile(dir.File("rep/wp1_report.html"));
   const size_t first_heading = report.find("<h2>");
@@ -900,8 +914,8 @@ TEST(Cli, TimedPathKeepsTheLimitsAndSaysWhenItIsNotTimed) {
   EXPECT_LT(report.find("cycle time"), report.find("Input and its checks"));
 
   // No acceleration limits: a warning, the velocity-only time, no trajectory.
-  r = test::Run(kSurfcap + " path " + dir.File("wp1.stl") + " --raster 0 --step 40 --no-table --no-report --no-png -o " +
-                dir.File("u"));
+  r = test::Run(kSurfcap + " path " + dir.File("wp1.stl") +
+                " --raster 0 --step 40 --no-table --no-report --no-png -o " + dir.File("u"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("no joint acceleration limits"), std::string::npos) << r.err;
   const JsonValue untimed = Member(ParseJson(test::ReadFile(dir.File("u/wp1_path_summary.json"))), "timing");

@@ -24,7 +24,8 @@ TEST(OutputSet, ConcurrentWritesLandWhole) {
       index.push_back(files.Open(out + "/f" + std::to_string(f)));
       expected.push_back(std::string(100000 + 7 * f, static_cast<char>('a' + f)));
     }
-    EXPECT_EQ(test::CountEntries(out), 6);  // the temporaries
+    EXPECT_EQ(test::CountTemporaries(out), 6);
+    EXPECT_EQ(test::CountEntries(out), 0);  // unnamed: nothing to see, nothing a SIGKILL could leave
     std::vector<std::thread> threads;
     for (int f = 5; f >= 0; --f) {
       threads.emplace_back([&, f] {
@@ -56,15 +57,16 @@ TEST(OutputSet, FailuresLeaveNothing) {
     OutputSet files(dir.path(), "");
     files.Add(dir.File("good"), std::string("content"));
     const int bad = files.Open(dir.File("bad"));
-    EXPECT_EQ(test::CountEntries(dir.path()), 2);
+    EXPECT_EQ(test::CountTemporaries(dir.path()), 2);
     EXPECT_THROW(
         files.Write(bad, [&]() -> const std::string* { throw std::runtime_error("encoder failed"); }),
         std::runtime_error);
-    EXPECT_EQ(test::CountEntries(dir.path()), 1);
+    EXPECT_EQ(test::CountTemporaries(dir.path()), 1);
     EXPECT_THROW(files.Commit(), std::logic_error);  // "bad" was never written
     EXPECT_FALSE(test::Exists(dir.File("good")));
   }
   EXPECT_EQ(test::CountEntries(dir.path()), 0);
+  EXPECT_EQ(test::CountTemporaries(dir.path()), 0);
   {
     OutputSet files(dir.path(), "");
     const int a = files.Open(dir.File("a"));

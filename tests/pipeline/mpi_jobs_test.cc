@@ -158,5 +158,28 @@ TEST(Mpi, CloudInTilesOnOneTwoAndThreeRanksWritesTheSameFiles) {
   }
 }
 
+// Ctrl-C on mpirun while every output is a temporary (rank 0 paused before its commit): mpirun passes it
+// on as SIGTERM and kills the ranks 40 ms later, before a cleanup of named temporaries could finish (10 of
+// 12 were left on a 10^6-point analyze); the temporaries are unnamed (O_TMPFILE) and vanish with the
+// process (while paused the folder shows none). mpirun exits non-zero and the output folder is empty.
+TEST(Mpi, CtrlCOnMpirunLeavesNothingBehind) {
+#ifndef SURFCAP_HAVE_MPI
+  GTEST_SKIP() << "built without MPI";
+#endif
+  if (kMpirun.empty()) GTEST_SKIP() << "no mpirun";
+  test::TempDir dir;
+  ASSERT_EQ(test::Run(kSurfcap + " workpiece wp1 --spacing 5 -o " + dir.File("wp1.stl")).exit_code, 0);
+  const std::string out = dir.File("out"), ready = dir.File("ready");
+  const auto r =
+      test::Run("(SURFCAP_PAUSE_BEFORE_COMMIT=" + ready + " " + Mpirun(2) + kSurfcap + " curvature " +
+                dir.File("wp1.stl") + " -q -o " + out + " & pid=$!; for i in $(seq 1200); do [ -e " + ready +
+                " ] && break; sleep 0.05; done; [ -e " + ready + " ] && echo paused visible=$(ls -A " + out +
+                " | wc -l); kill -INT $pid; wait $pid; echo rc=$?)");
+  // While paused, no temporary has a name: none that a SIGKILL could leave.
+  EXPECT_NE(r.out.find("paused visible=0"), std::string::npos) << r.out << r.err;
+  EXPECT_EQ(r.out.find("rc=0"), std::string::npos) << r.out << r.err;
+  EXPECT_EQ(test::CountEntries(out), 0) << test::Run("ls -la " + out).out;
+}
+
 }  // namespace
 }  // namespace surfcap
