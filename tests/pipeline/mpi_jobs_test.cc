@@ -20,6 +20,14 @@ std::string WithoutTimings(const std::string& summary) {
       summary, std::regex("\"(seconds|[a-z_]*_per_s(econd)?)\": *(\\{[^}]*\\}|[-0-9.e+]+)"), "\"$1\": -");
 }
 
+// Skips a test where surfcap was built without MPI or no mpirun was found.
+#ifdef SURFCAP_HAVE_MPI
+#define SKIP_WITHOUT_MPIRUN() \
+  if (kMpirun.empty()) GTEST_SKIP() << "no mpirun"
+#else
+#define SKIP_WITHOUT_MPIRUN() GTEST_SKIP() << "built without MPI"
+#endif
+
 // Under ASan: Open MPI's allocations kept past MPI_Finalize come through frames the fast unwinder
 // cannot walk; the full unwinder attributes them to its libraries (tests/lsan-suppressions.txt).
 std::string Mpirun(int processes) {
@@ -44,10 +52,7 @@ void ExpectSameFiles(const std::string& one, const std::string& two, size_t at_l
 }
 
 TEST(Mpi, TwoRanksWriteTheSameFilesAsOneProcess) {
-#ifndef SURFCAP_HAVE_MPI
-  GTEST_SKIP() << "built without MPI";
-#endif
-  if (kMpirun.empty()) GTEST_SKIP() << "no mpirun";
+  SKIP_WITHOUT_MPIRUN();
   test::TempDir dir;
   ASSERT_EQ(test::Run(kSurfcap + " workpiece wp1 --spacing 10 -o " + dir.File("wp1.stl")).exit_code, 0);
   // The same command line in two folders (the summary and the report name the command and the files).
@@ -82,10 +87,7 @@ TEST(Mpi, TwoRanksWriteTheSameFilesAsOneProcess) {
 // best tool roll's feeds are each split), on 1, 2 and 3 processes (3: blocks of unequal sizes): every
 // file the same as one process's. Run in folders of the same name, as the files name the command.
 TEST(Mpi, AnalyzeOnOneTwoAndThreeRanksWritesTheSameFiles) {
-#ifndef SURFCAP_HAVE_MPI
-  GTEST_SKIP() << "built without MPI";
-#endif
-  if (kMpirun.empty()) GTEST_SKIP() << "no mpirun";
+  SKIP_WITHOUT_MPIRUN();
   test::TempDir dir;
   ASSERT_EQ(test::Run(kSurfcap + " workpiece wp2 --cloud --spacing 5 -o " + dir.File("wp2.ply")).exit_code,
             0);
@@ -111,10 +113,7 @@ TEST(Mpi, AnalyzeOnOneTwoAndThreeRanksWritesTheSameFiles) {
 // curvature on a mesh (its sheets and creases; WP1's block) on 2 processes, and a bad input: one
 // message, the documented exit code, nothing written.
 TEST(Mpi, CurvatureOnTwoRanksWritesTheSameFilesAndRefusesBadInputOnce) {
-#ifndef SURFCAP_HAVE_MPI
-  GTEST_SKIP() << "built without MPI";
-#endif
-  if (kMpirun.empty()) GTEST_SKIP() << "no mpirun";
+  SKIP_WITHOUT_MPIRUN();
   test::TempDir dir;
   ASSERT_EQ(test::Run(kSurfcap + " workpiece wp1 --spacing 5 -o " + dir.File("wp1.stl")).exit_code, 0);
   ASSERT_EQ(test::Run("mkdir " + dir.File("one") + " " + dir.File("two")).exit_code, 0);
@@ -137,10 +136,7 @@ TEST(Mpi, CurvatureOnTwoRanksWritesTheSameFilesAndRefusesBadInputOnce) {
 // whole, on 1, 2 and 3 processes (3: more ranks than the tiles split evenly into); every file the same
 // as one process's, the tiles record included.
 TEST(Mpi, CloudInTilesOnOneTwoAndThreeRanksWritesTheSameFiles) {
-#ifndef SURFCAP_HAVE_MPI
-  GTEST_SKIP() << "built without MPI";
-#endif
-  if (kMpirun.empty()) GTEST_SKIP() << "no mpirun";
+  SKIP_WITHOUT_MPIRUN();
   test::TempDir dir;
   ASSERT_EQ(test::Run(kSurfcap + " workpiece wp2 --cloud --spacing 4 -o " + dir.File("wp2.ply")).exit_code,
             0);  // 3,969 points, in 5 or more tiles
@@ -163,10 +159,7 @@ TEST(Mpi, CloudInTilesOnOneTwoAndThreeRanksWritesTheSameFiles) {
 // 12 were left on a 10^6-point analyze); the temporaries are unnamed (O_TMPFILE) and vanish with the
 // process (while paused the folder shows none). mpirun exits non-zero and the output folder is empty.
 TEST(Mpi, CtrlCOnMpirunLeavesNothingBehind) {
-#ifndef SURFCAP_HAVE_MPI
-  GTEST_SKIP() << "built without MPI";
-#endif
-  if (kMpirun.empty()) GTEST_SKIP() << "no mpirun";
+  SKIP_WITHOUT_MPIRUN();
   test::TempDir dir;
   ASSERT_EQ(test::Run(kSurfcap + " workpiece wp1 --spacing 5 -o " + dir.File("wp1.stl")).exit_code, 0);
   const std::string out = dir.File("out"), ready = dir.File("ready");

@@ -43,14 +43,8 @@ inline bool Exists(const std::string& path) {
   return ::stat(path.c_str(), &st) == 0;
 }
 
-/// Number of entries in a folder (0 if it does not exist).
-// The temporaries process `pid` (-1: this one) holds in `dir` (an absolute path): its named ones
-// (NAME.tmp-PID-N) and the unnamed ones it has open (O_TMPFILE: /proc/PID/fd links to "DIR/#INODE
-// (deleted)").
-inline int CountTemporaries(const std::string& dir, int pid = -1) {
-  const std::string cmd = "(ls -A '" + dir + "' 2>/dev/null | grep '\\.tmp-'; ls -l /proc/" +
-                          std::to_string(pid < 0 ? ::getpid() : pid) + "/fd 2>/dev/null | grep -F -- '" +
-                          dir + "/#') | wc -l";
+/// The integer a shell command prints (0 if it prints none).
+inline int CommandInteger(const std::string& cmd) {
   FILE* p = ::popen(cmd.c_str(), "r");
   int n = 0;
   if (p) {
@@ -60,15 +54,18 @@ inline int CountTemporaries(const std::string& dir, int pid = -1) {
   return n;
 }
 
+/// Number of entries in a folder (0 if it does not exist).
 inline int CountEntries(const std::string& dir) {
-  const std::string cmd = "ls -A '" + dir + "' 2>/dev/null | wc -l";
-  FILE* p = ::popen(cmd.c_str(), "r");
-  int n = 0;
-  if (p) {
-    if (std::fscanf(p, "%d", &n) != 1) n = 0;
-    ::pclose(p);
-  }
-  return n;
+  return CommandInteger("ls -A '" + dir + "' 2>/dev/null | wc -l");
+}
+
+/// The temporaries process `pid` (-1: this one) holds in `dir` (an absolute path): its named ones
+/// (NAME.tmp-PID-N) and the unnamed ones it has open (O_TMPFILE: /proc/PID/fd links to "DIR/#INODE
+/// (deleted)").
+inline int CountTemporaries(const std::string& dir, int pid = -1) {
+  return CommandInteger("(ls -A '" + dir + "' 2>/dev/null | grep '\\.tmp-'; ls -l /proc/" +
+                        std::to_string(pid < 0 ? ::getpid() : pid) + "/fd 2>/dev/null | grep -F -- '" + dir +
+                        "/#') | wc -l");
 }
 
 struct CommandResult {
